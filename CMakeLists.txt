@@ -1,0 +1,66 @@
+# Pinch: two-finger grasp planning for randomized bin-picking (Dupuis et al.), as C++20 libraries and programs.
+cmake_minimum_required(VERSION 3.25)
+project(pinch VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+option(PINCH_BUILD_TESTS "Build tests and benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+
+# one library per module; third-party libraries are linked PRIVATE so they cannot leak upwards
+function(pinch_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(pinch_${name} STATIC ${M_SOURCES})
+  target_include_directories(pinch_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(pinch_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  target_compile_options(pinch_${name} PRIVATE -Wall -Wextra -Wno-sign-compare)
+endfunction()
+
+pinch_module(core
+  SOURCES src/core/mesh.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp
+  DEPS Eigen3::Eigen)
+pinch_module(io
+  SOURCES src/io/mesh_import.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
+          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp
+  DEPS pinch_core
+  PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_include_directories(pinch_io PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(pinch_io PRIVATE ${HDF5_C_DEFINITIONS})
+pinch_module(collide
+  SOURCES src/collide/gripper_collider.cpp
+  DEPS pinch_core
+  PRIVATE_DEPS fcl)
+pinch_module(geom
+  SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/part.cpp src/geom/cross_section.cpp
+          src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/conrod.cpp src/geom/conrod_csg.cpp
+  DEPS pinch_core pinch_io
+  PRIVATE_DEPS CGAL::CGAL)
+pinch_module(grasp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp
+  DEPS pinch_core pinch_geom pinch_io
+  PRIVATE_DEPS pinch_collide Threads::Threads)
+
+add_executable(pinch
+  src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
+  src/cli/cmd_make_conrod.cpp)
+target_link_libraries(pinch PRIVATE pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
+
+if(PINCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+// Everything one generation run produced and everything that made it: the grasp database held in memory.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pinch/core/grasp.h"
+
+namespace pinch::core {
+
+/// Loop counts and steps of the (segment, d, θ, φ) grid; samples are stored in this order, all of them.
+struct GridShape {
+  double delta_d = 0.0, delta_theta = 0.0, delta_phi = 0.0;
+  double average_radius = 0.0;     ///< R used for Δθ = Δφ = Δd / R (mm)
+  int n_theta = 0, n_phi = 0;
+  std::vector<int> n_d;            ///< per segment
+  std::vector<std::size_t> first;  ///< flat index of each segment's first sample
+  std::size_t total = 0;           ///< Σ n_d[i]·n_θ·n_φ
+
+  std::size_t flat(const GridIndex& g) const {
+    return first[g.segment] + (static_cast<std::size_t>(g.i_d) * n_theta + g.i_theta) * n_phi + g.i_phi;
+  }
+  GridIndex index(std::size_t flat) const;
+  std::size_t positions() const;  ///< Σ n_d[i]
+};
+
+struct GraspSet {
+  // provenance: enough to reproduce the run and to check it against other tools
+  std::string part_file, part_sha256, part_units;
+  std::string skeleton_json, gripper_json, params_json;  ///< the inputs exactly as used (R and Δθ, Δφ resolved)
+  Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();  ///< part frame, mm
+  double max_radius = 0.0;                                     ///< mm, torque scale of q
+  std::string generator = "pinch";
+
+  GridShape grid;
+  std::vector<GraspSample> samples;  ///< grid order: segment, i_d, i_θ, i_φ
+  std::vector<Contact> contacts;     ///< referenced by each sample's contact range
+
+  std::size_t count(GraspStatus s) const;
+  std::size_t feasible() const;
+};
+
+/// The conventions written into every database and export, in words.
+extern const char* const kGraspConventions;
+
+}  // namespace pinch::core

@@ -1,0 +1,44 @@
+// A parallel-jaw gripper: palm, two plate fingers, and the grasp region Psi_g between the fingertips.
+#pragma once
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+namespace pinch::core {
+
+/// Dimensions in mm. Gripper frame G: origin at the grasp point (by default the centre of Psi_g),
+/// x = pinching direction p (finger 1 at -x, finger 2 at +x), z = approach direction a (palm to
+/// fingertips), y = z cross x. The fingertips lie in the plane z = insertion_depth.
+struct GripperSpec {
+  std::string name = "parallel-jaw";
+  double max_opening = 50.0;       ///< gap between the inner finger faces when fully open
+  double finger_length = 100.0;    ///< along z, from the palm face to the fingertip
+  double finger_width = 16.0;      ///< along y
+  double finger_thickness = 8.0;   ///< along x
+  double pad_length = 20.0;        ///< contact pad at the fingertip, along z: the height of Psi_g
+  double insertion_depth = 10.0;   ///< grasp point to fingertip plane, along z
+  double palm_width = 90.0;        ///< along x
+  double palm_depth = 40.0;        ///< along y
+  double palm_height = 30.0;       ///< along z
+};
+
+/// An axis-aligned box in the gripper frame.
+struct GripperBox {
+  Eigen::Vector3d centre;
+  Eigen::Vector3d half_extent;
+};
+
+/// The three solids of the fully opened gripper: [0] finger 1 (-x), [1] finger 2 (+x), [2] palm.
+std::array<GripperBox, 3> open_gripper_solids(const GripperSpec& g);
+
+/// Psi_g as a rectangle in the gripper's x-z plane: x in [-max_opening/2, +max_opening/2],
+/// z in [insertion_depth - pad_length, insertion_depth].
+struct GraspRegion {
+  double x_min, x_max, z_min, z_max;
+};
+GraspRegion grasp_region(const GripperSpec& g);
+
+/// Radius of the smallest ball about the grasp point that holds Psi_g.
+double grasp_region_radius(const GripperSpec& g);
+
+}  // namespace pinch::core

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of Pinch from Debian 12's packages (the only source we use).
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+PKGS=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev          # core: linear algebra
+  libassimp-dev          # io: STL/OBJ/PLY/OFF/DAE import
+  libfcl-dev libccd-dev  # collide: gripper vs part and pile
+  libhdf5-dev            # io: grasp database
+  nlohmann-json3-dev     # io: hand-edited JSON files
+  libcli11-dev           # cli: the pinch command line
+  libqhull-dev           # grasp: reference epsilon hull (libqhull_r)
+  libcgal-dev            # geom: constructive solid geometry of the bundled con-rod
+  libssl-dev             # io: SHA-256 content hashes of inputs
+  libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+)
+# apt-get update only when the package lists are missing or older than a day
+if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then
+  $SUDO apt-get update -q
+fi
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+echo "install-deps: all ${#PKGS[@]} packages present"

@@ -1,0 +1,79 @@
+// pinch export: a grasp database as JSON or CSV for people and scripts (same fields as the HDF5 file).
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pinch/core/error.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_db.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+namespace {
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+std::string to_json(const core::GraspSet& set) {
+  nlohmann::json j{{"format", "pinch-grasp-export"}, {"version", 1}, {"conventions", core::kGraspConventions},
+                   {"generator", set.generator}};
+  j["inputs"] = {{"part_file", set.part_file}, {"part_sha256", set.part_sha256}, {"part_units", set.part_units},
+                 {"skeleton", nlohmann::json::parse(set.skeleton_json)}, {"gripper", nlohmann::json::parse(set.gripper_json)},
+                 {"params", nlohmann::json::parse(set.params_json)}, {"centre_of_mass", vec(set.centre_of_mass)},
+                 {"max_radius", set.max_radius}};
+  j["grid"] = {{"delta_d", set.grid.delta_d}, {"delta_theta", set.grid.delta_theta}, {"delta_phi", set.grid.delta_phi},
+               {"average_radius", set.grid.average_radius}, {"n_theta", set.grid.n_theta}, {"n_phi", set.grid.n_phi},
+               {"n_d", set.grid.n_d}};
+  auto& list = j["grasps"] = nlohmann::json::array();
+  for (const auto& g : set.samples) {
+    const Eigen::Quaterniond q(g.pose.linear());
+    nlohmann::json contacts = nlohmann::json::array();
+    for (std::uint32_t k = 0; k < g.contact_count; ++k) {
+      const auto& c = set.contacts[g.contact_begin + k];
+      contacts.push_back({{"point", vec(c.point)}, {"normal", vec(c.normal)}, {"finger", c.finger}});
+    }
+    list.push_back({{"index", {g.index.segment, g.index.i_d, g.index.i_theta, g.index.i_phi}},
+                    {"d", g.d}, {"theta", g.theta}, {"phi", g.phi}, {"position", vec(g.pose.translation())},
+                    {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}, {"status", core::to_string(g.status)},
+                    {"contacts", contacts}});
+  }
+  return j.dump(1) + "\n";
+}
+
+std::string to_csv(const core::GraspSet& set) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "# pinch grasp export v1; " << core::kGraspConventions << "\n";
+  s << "# part " << set.part_file << " sha256 " << set.part_sha256 << "; params " << nlohmann::json::parse(set.params_json).dump() << "\n";
+  s << "segment,i_d,i_theta,i_phi,d_mm,theta_rad,phi_rad,x_mm,y_mm,z_mm,qw,qx,qy,qz,status,n_contacts,"
+       "contacts(x y z nx ny nz finger;...)\n";
+  for (const auto& g : set.samples) {
+    const Eigen::Quaterniond q(g.pose.linear());
+    const Eigen::Vector3d t = g.pose.translation();
+    s << g.index.segment << ',' << g.index.i_d << ',' << g.index.i_theta << ',' << g.index.i_phi << ',' << g.d << ','
+      << g.theta << ',' << g.phi << ',' << t.x() << ',' << t.y() << ',' << t.z() << ',' << q.w() << ',' << q.x() << ','
+      << q.y() << ',' << q.z() << ',' << core::to_string(g.status) << ',' << g.contact_count << ',';
+    for (std::uint32_t k = 0; k < g.contact_count; ++k) {
+      const auto& c = set.contacts[g.contact_begin + k];
+      s << (k ? ";" : "") << c.point.x() << ' ' << c.point.y() << ' ' << c.point.z() << ' ' << c.normal.x() << ' '
+        << c.normal.y() << ' ' << c.normal.z() << ' ' << int(c.finger);
+    }
+    s << '\n';
+  }
+  return s.str();
+}
+}  // namespace
+
+void add_export(CLI::App& app) {
+  struct Opts { std::string db, format = "json", output; };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("export", "Write a grasp database as JSON or CSV");
+  sub->add_option("database", o->db, "grasp database (HDF5)")->required();
+  sub->add_option("--format,-f", o->format, "json or csv")->check(CLI::IsMember({"json", "csv"}))->capture_default_str();
+  sub->add_option("--output,-o", o->output, "file to write")->required();
+  sub->callback([o] {
+    const core::GraspSet set = io::read_grasp_db(o->db);
+    io::write_file_atomically(o->output, o->format == "json" ? to_json(set) : to_csv(set));
+  });
+}
+
+}  // namespace pinch::cli

@@ -1,0 +1,143 @@
+// pinch generate: dense grasp sampling along the skeleton into an HDF5 grasp database, with the Table II counts.
+#include <csignal>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "pinch/core/error.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/io/grasp_db.h"
+#include "pinch/io/json_files.h"
+#include "progress.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+void on_signal(int) { g_interrupted = true; }
+
+struct Opts {
+  std::string part, skeleton, gripper, params, output, units = "auto";
+  double delta_d = NAN, epsilon = NAN, alpha = NAN, mu = NAN, radius = NAN, delta_theta = NAN, delta_phi = NAN;
+  int threads = 0;
+  bool json = false;
+};
+
+core::Params resolve_params(const Opts& o) {
+  core::Params p = o.params.empty() ? core::Params{} : io::read_params(o.params);
+  auto take = [](double flag, double& field, const char* name, double lo) {
+    if (std::isnan(flag)) return;
+    if (!(flag >= lo) || !std::isfinite(flag)) throw core::InputError("", name, "must be a finite number >= " + std::to_string(lo));
+    field = flag;
+  };
+  take(o.delta_d, p.delta_d, "--delta-d", 0.01);
+  take(o.epsilon, p.epsilon, "--epsilon", 0.0);
+  take(o.alpha, p.alpha, "--alpha", 0.0);
+  take(o.mu, p.mu, "--mu", 0.0);
+  take(o.radius, p.average_radius, "--radius", 0.01);
+  take(o.delta_theta, p.delta_theta, "--delta-theta", 1e-3);
+  take(o.delta_phi, p.delta_phi, "--delta-phi", 1e-3);
+  return p;
+}
+}  // namespace
+
+void add_generate(CLI::App& app) {
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("generate", "Sample grasps densely along a skeleton (paper Fig. 4) into a grasp database");
+  sub->add_option("part", o->part, "part mesh")->required();
+  sub->add_option("--skeleton,-s", o->skeleton, "skeleton JSON (S_p)")->required();
+  sub->add_option("--gripper,-g", o->gripper, "gripper JSON")->required();
+  sub->add_option("--params,-p", o->params, "parameters JSON (defaults: Table I)");
+  sub->add_option("--output,-o", o->output, "grasp database to write (HDF5)")->required();
+  sub->add_option("--units", o->units, "units of the part file: mm, m, in or auto")->capture_default_str();
+  sub->add_option("--delta-d", o->delta_d, "translational step Δd, mm (3)");
+  sub->add_option("--epsilon", o->epsilon, "soft-finger tolerance ε, mm (3)");
+  sub->add_option("--alpha", o->alpha, "stability exponent α (2)");
+  sub->add_option("--mu", o->mu, "friction coefficient μ (0.5)");
+  sub->add_option("--radius", o->radius, "average radius R for Δθ = Δφ = Δd/R, mm (default: mean surface distance to the skeleton)");
+  sub->add_option("--delta-theta", o->delta_theta, "axial step Δθ, rad (overrides Δd/R)");
+  sub->add_option("--delta-phi", o->delta_phi, "approach step Δφ, rad (overrides Δd/R)");
+  sub->add_option("--threads,-j", o->threads, "worker threads (0: all cores); results do not depend on it");
+  sub->add_flag("--json", o->json, "machine-readable summary");
+  sub->callback([o] {
+    const core::Params params = resolve_params(*o);
+    const geom::Part part = geom::load_part(o->part, io::parse_units(o->units));
+    core::Skeleton skeleton = io::read_skeleton(o->skeleton);
+    const core::GripperSpec gripper = io::read_gripper(o->gripper);
+    std::vector<std::string> warnings = part.warnings;
+    for (auto& w : warnings) w = part.file + ": " + w;
+    for (const auto& w : grasp::check_skeleton(part, skeleton, params, o->skeleton)) warnings.push_back(w);
+    if (!o->json)
+      for (const auto& w : warnings) std::cerr << "pinch: warning: " << w << "\n";
+
+    Progress bar("generate", "positions", !o->json);
+    grasp::GenerateOptions options;
+    options.threads = o->threads;
+    options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+    options.cancel = &g_interrupted;
+    auto old_int = std::signal(SIGINT, on_signal);
+    auto old_term = std::signal(SIGTERM, on_signal);
+    grasp::PhaseTimes times;
+    const auto t0 = std::chrono::steady_clock::now();
+    core::GraspSet set;
+    try {
+      set = grasp::generate_grasps(part, skeleton, gripper, params, options, &times);
+    } catch (const grasp::Cancelled&) {
+      bar.finish();
+      std::cerr << "pinch: interrupted; " << o->output << " was left as it was\n";
+      std::exit(130);
+    }
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bar.finish();
+
+    const std::size_t n = set.samples.size(), feasible = set.feasible(), with_contacts = set.count(core::GraspStatus::kContacts);
+    if (with_contacts == 0)
+      throw core::InputError(o->gripper, "max_opening",
+                             "the gripper closes on the part nowhere along the skeleton (" + std::to_string(n) +
+                                 " samples: " + std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
+                                 std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide)");
+    io::write_grasp_db(o->output, set);
+
+    const auto& g = set.grid;
+    const double pct = 100.0 / static_cast<double>(n);
+    if (o->json) {
+      nlohmann::json j{{"database", o->output}, {"samples", n}, {"positions", g.positions()}, {"n_theta", g.n_theta},
+                       {"n_phi", g.n_phi}, {"average_radius_mm", g.average_radius}, {"delta_d_mm", g.delta_d},
+                       {"delta_theta_rad", g.delta_theta}, {"delta_phi_rad", g.delta_phi}, {"feasible", feasible},
+                       {"with_contacts", with_contacts}, {"warnings", warnings}, {"seconds", seconds},
+                       {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
+      for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
+                     core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
+        j["status"][std::string(core::to_string(s))] = set.count(s);
+      std::cout << j.dump(2) << "\n";
+      return;
+    }
+    std::printf("part        %s (%zu triangles, %s)\n", part.file.c_str(), part.mesh.triangles.size(),
+                part.report.closed ? "closed" : "open");
+    std::printf("skeleton    %zu segments, %.1f mm in all\n", skeleton.segments.size(), skeleton.total_length());
+    std::printf("R           %.3f mm%s -> dtheta %.4f rad, dphi %.4f rad\n", g.average_radius,
+                std::isfinite(params.average_radius) ? " (given)" : " (mean surface distance to the skeleton)",
+                g.delta_theta, g.delta_phi);
+    std::printf("samples     %zu = sum(floor(L_i/dd)+1) * N_theta * N_phi = %zu * %d * %d   (paper: 26650 = 82 * 25 * 13)\n",
+                n, g.positions(), g.n_theta, g.n_phi);
+    std::printf("%-28s %8s %7s   %8s %7s\n", "", "ours", "%", "paper", "%");
+    std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "feasible", feasible, feasible * pct, 18041, 67.7);
+    std::printf("%-28s %8zu %6.1f%%\n", "  with contacts on both", with_contacts, with_contacts * pct);
+    std::printf("%-28s %8zu %6.1f%%\n", "  nothing between fingers", set.count(core::GraspStatus::kEmpty),
+                set.count(core::GraspStatus::kEmpty) * pct);
+    std::printf("%-28s %8zu %6.1f%%\n", "  one side only", set.count(core::GraspStatus::kOneSided),
+                set.count(core::GraspStatus::kOneSided) * pct);
+    std::printf("%-28s %8zu %6.1f%%\n", "infeasible: collision", set.count(core::GraspStatus::kCollision),
+                set.count(core::GraspStatus::kCollision) * pct);
+    std::printf("%-28s %8zu %6.1f%%\n", "infeasible: wider than open", set.count(core::GraspStatus::kTooWide),
+                set.count(core::GraspStatus::kTooWide) * pct);
+    std::printf("contacts    %zu in all\n", set.contacts.size());
+    std::printf("time        %.2f s wall (collision %.2f s, slicing %.2f s, contacts %.2f s, summed over threads)\n",
+                seconds, times.collision, times.slicing, times.contacts);
+    std::printf("wrote       %s\n", o->output.c_str());
+  });
+}
+
+}  // namespace pinch::cli

@@ -1,0 +1,30 @@
+// pinch: the command line for the offline and online grasp pipeline.
+#include <iostream>
+
+#include "pinch/core/error.h"
+#include "verbs.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pinch: two-finger grasp planning for randomized bin-picking (all lengths in mm)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pinch 0.1.0");
+  pinch::cli::add_info(app);
+  pinch::cli::add_generate(app);
+  pinch::cli::add_export(app);
+  pinch::cli::add_make_conrod(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const pinch::core::InputError& e) {
+    std::cerr << "pinch: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "pinch: error: out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "pinch: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+// The verbs of the pinch command line; each adds its own subcommand to the app.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace pinch::cli {
+
+void add_info(CLI::App& app);
+void add_generate(CLI::App& app);
+void add_export(CLI::App& app);
+void add_make_conrod(CLI::App& app);
+
+}  // namespace pinch::cli

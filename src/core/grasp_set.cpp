@@ -1,0 +1,45 @@
+// Counting helpers and the stated conventions of a grasp set.
+#include "pinch/core/grasp_set.h"
+
+namespace pinch::core {
+
+const char* const kGraspConventions =
+    "units: mm and radians. frames: every pose and contact is in the part frame (the mesh file's axes scaled to mm). "
+    "gripper frame G: origin at the grasp point (skeleton point at d), x = pinching direction p (finger 1 at -x, "
+    "finger 2 at +x), z = approach direction a (palm to fingertips), y = z cross x; fingertips at z = insertion_depth. "
+    "grasps/transforms[i] is the 4x4 homogeneous T_part_gripper (row-major, last row 0 0 0 1). quaternions, where "
+    "written, are (w, x, y, z) of T_part_gripper's rotation. sampling: t = segment direction, u0 = world axis least "
+    "aligned with t made orthogonal to t, p = cos(theta) u0 + sin(theta) (t x u0), a = cos(phi) (t x p) + sin(phi) t; "
+    "d = i_d * delta_d, theta = i_theta * delta_theta, phi = i_phi * delta_phi. contact normals are unit, point into "
+    "the part; contacts are band end points reduced to the hull corners of equal-normal groups.";
+
+GridIndex GridShape::index(std::size_t flat_index) const {
+  GridIndex g;
+  while (g.segment + 1 < static_cast<int>(first.size()) && first[g.segment + 1] <= flat_index) ++g.segment;
+  std::size_t r = flat_index - first[g.segment];
+  g.i_phi = static_cast<int>(r % n_phi);
+  r /= n_phi;
+  g.i_theta = static_cast<int>(r % n_theta);
+  g.i_d = static_cast<int>(r / n_theta);
+  return g;
+}
+
+std::size_t GridShape::positions() const {
+  std::size_t n = 0;
+  for (int k : n_d) n += k;
+  return n;
+}
+
+std::size_t GraspSet::count(GraspStatus s) const {
+  std::size_t n = 0;
+  for (const auto& g : samples) n += g.status == s;
+  return n;
+}
+
+std::size_t GraspSet::feasible() const {
+  std::size_t n = 0;
+  for (const auto& g : samples) n += is_feasible(g.status);
+  return n;
+}
+
+}  // namespace pinch::core

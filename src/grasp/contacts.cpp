@@ -1,0 +1,98 @@
+// Band contacts at the extrema of the clipped cross-section, with exact equal-normal reduction.
+#include "pinch/grasp/contacts.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace pinch::grasp {
+
+namespace {
+struct BandPoint {
+  Eigen::Vector2d x;       // plane coordinates
+  Eigen::Vector3d normal;  // inward, part frame
+};
+
+double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// corners of the convex hull (Andrew's monotone chain), collinear points dropped, deterministic order
+std::vector<Eigen::Vector2d> hull_corners(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
+  p.erase(std::unique(p.begin(), p.end(), [](const auto& a, const auto& b) { return (a - b).norm() < 1e-12; }), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 1e-12) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 1e-12) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+void emit_reduced(const std::vector<BandPoint>& pts, const Eigen::Isometry3d& pose, std::uint8_t finger,
+                  std::vector<core::Contact>& out) {
+  std::vector<char> used(pts.size(), 0);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (used[i]) continue;
+    std::vector<Eigen::Vector2d> group;
+    for (std::size_t j = i; j < pts.size(); ++j)
+      if (!used[j] && pts[j].normal.dot(pts[i].normal) > 1.0 - 1e-9) {
+        used[j] = 1;
+        group.push_back(pts[j].x);
+      }
+    for (const auto& x : hull_corners(group))
+      out.push_back({pose * Eigen::Vector3d(x.x(), 0.0, x.y()), pts[i].normal, finger});
+  }
+}
+}  // namespace
+
+core::GraspStatus find_contacts(const std::vector<geom::SectionSegment>& section, const core::Mesh& mesh,
+                                const Eigen::Isometry3d& pose, const core::GraspRegion& region, double epsilon,
+                                std::vector<core::Contact>& out) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTol = 1e-9;
+  struct Piece { Eigen::Vector2d a, b; int triangle; };
+  std::vector<Piece> inside;
+  bool too_wide = false;
+  for (const auto& s : section) {
+    Eigen::Vector2d a = s.a, b = s.b;
+    if (!geom::clip_to_box(a, b, -kInf, kInf, region.z_min, region.z_max)) continue;
+    if (std::min(a.x(), b.x()) < region.x_min - kTol || std::max(a.x(), b.x()) > region.x_max + kTol) too_wide = true;
+    if (!geom::clip_to_box(a, b, region.x_min, region.x_max, region.z_min, region.z_max)) continue;
+    inside.push_back({a, b, s.triangle});
+  }
+  if (too_wide) return core::GraspStatus::kTooWide;
+  if (inside.empty()) return core::GraspStatus::kEmpty;
+
+  double x_lo = kInf, x_hi = -kInf;
+  for (const auto& p : inside) {
+    x_lo = std::min({x_lo, p.a.x(), p.b.x()});
+    x_hi = std::max({x_hi, p.a.x(), p.b.x()});
+  }
+  const Eigen::Vector3d pinch = pose.linear().col(0);
+  std::vector<BandPoint> band[2];
+  for (const auto& p : inside) {
+    const Eigen::Vector3d inward = -core::face_normal(mesh, p.triangle);
+    const double facing = inward.dot(pinch);
+    for (int finger = 0; finger < 2; ++finger) {
+      if (finger == 0 ? !(facing > kTol) : !(facing < -kTol)) continue;
+      Eigen::Vector2d a = p.a, b = p.b;
+      const double x0 = finger == 0 ? x_lo : x_hi - epsilon, x1 = finger == 0 ? x_lo + epsilon : x_hi;
+      if (!geom::clip_to_box(a, b, x0, x1, -kInf, kInf)) continue;
+      band[finger].push_back({a, inward});
+      band[finger].push_back({b, inward});
+    }
+  }
+  if (band[0].empty() || band[1].empty()) return core::GraspStatus::kOneSided;
+  emit_reduced(band[0], pose, 1, out);
+  emit_reduced(band[1], pose, 2, out);
+  return core::GraspStatus::kContacts;
+}
+
+}  // namespace pinch::grasp

@@ -1,0 +1,216 @@
+// HDF5 grasp database, layout version 1: writer (atomic, timestamp-free) and validating reader.
+#include "pinch/io/grasp_db.h"
+
+#include <cmath>
+
+#include "hdf5_file.h"
+#include "pinch/io/atomic_file.h"
+
+namespace pinch::io {
+
+namespace {
+constexpr long kVersion = 1;
+constexpr hsize_t kMaxRows = 1ull << 31;
+
+}  // namespace
+
+void write_grasp_db(const std::string& path, const core::GraspSet& set) {
+  h5::QuietErrors quiet;
+  AtomicOutput out(path);
+  {
+    h5::Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    h5::Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
+    h5::Handle file(H5Fcreate(out.temp_path().c_str(), H5F_ACC_TRUNC, fcpl, fapl), H5Fclose);
+    if (!file.valid()) throw core::InputError(path, "", "cannot create the file (is the folder there and writable?)");
+    h5::Writer w(file, path);
+    w.attr_string("/", "format", "pinch-grasp-db");
+    w.attr_int("/", "version", kVersion);
+    w.attr_string("/", "conventions", core::kGraspConventions);
+    w.attr_string("/", "generator", set.generator);
+
+    w.group("/inputs");
+    w.attr_string("/inputs", "part_file", set.part_file);
+    w.attr_string("/inputs", "part_sha256", set.part_sha256);
+    w.attr_string("/inputs", "part_units", set.part_units);
+    w.attr_string("/inputs", "skeleton", set.skeleton_json);
+    w.attr_string("/inputs", "gripper", set.gripper_json);
+    w.attr_string("/inputs", "params", set.params_json);
+    w.dataset("/inputs/centre_of_mass", H5T_NATIVE_DOUBLE, {3}, set.centre_of_mass.data());
+    w.dataset("/inputs/max_radius", H5T_NATIVE_DOUBLE, {1}, &set.max_radius);
+
+    const auto& g = set.grid;
+    w.group("/grid");
+    w.attr_double("/grid", "delta_d", g.delta_d);
+    w.attr_double("/grid", "delta_theta", g.delta_theta);
+    w.attr_double("/grid", "delta_phi", g.delta_phi);
+    w.attr_double("/grid", "average_radius", g.average_radius);
+    w.attr_int("/grid", "n_theta", g.n_theta);
+    w.attr_int("/grid", "n_phi", g.n_phi);
+    std::vector<std::int32_t> n_d(g.n_d.begin(), g.n_d.end());
+    w.dataset("/grid/n_d", H5T_NATIVE_INT32, {n_d.size()}, n_d.data());
+
+    const std::size_t n = set.samples.size();
+    std::vector<double> transforms(n * 16), params(n * 3);
+    std::vector<std::int32_t> index(n * 4);
+    std::vector<std::uint8_t> status(n);
+    std::vector<std::uint32_t> range(n * 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& s = set.samples[i];
+      const Eigen::Matrix4d m = s.pose.matrix();
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) transforms[i * 16 + r * 4 + c] = m(r, c);
+      index[i * 4 + 0] = s.index.segment;
+      index[i * 4 + 1] = s.index.i_d;
+      index[i * 4 + 2] = s.index.i_theta;
+      index[i * 4 + 3] = s.index.i_phi;
+      params[i * 3 + 0] = s.d;
+      params[i * 3 + 1] = s.theta;
+      params[i * 3 + 2] = s.phi;
+      status[i] = static_cast<std::uint8_t>(s.status);
+      range[i * 2 + 0] = s.contact_begin;
+      range[i * 2 + 1] = s.contact_count;
+    }
+    w.group("/grasps");
+    w.dataset("/grasps/transforms", H5T_NATIVE_DOUBLE, {n, 4, 4}, transforms.data());
+    w.dataset("/grasps/index", H5T_NATIVE_INT32, {n, 4}, index.data());
+    w.dataset("/grasps/params", H5T_NATIVE_DOUBLE, {n, 3}, params.data());
+    w.dataset("/grasps/status", H5T_NATIVE_UINT8, {n}, status.data());
+    w.attr_string("/grasps/status", "names", "0 contacts, 1 collision, 2 too_wide, 3 empty, 4 one_sided");
+    w.dataset("/grasps/contact_range", H5T_NATIVE_UINT32, {n, 2}, range.data());
+
+    const std::size_t m = set.contacts.size();
+    std::vector<double> points(m * 3), normals(m * 3);
+    std::vector<std::uint8_t> finger(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        points[i * 3 + k] = set.contacts[i].point[k];
+        normals[i * 3 + k] = set.contacts[i].normal[k];
+      }
+      finger[i] = set.contacts[i].finger;
+    }
+    w.group("/contacts");
+    w.dataset("/contacts/points", H5T_NATIVE_DOUBLE, {m, 3}, points.data());
+    w.dataset("/contacts/normals", H5T_NATIVE_DOUBLE, {m, 3}, normals.data());
+    w.dataset("/contacts/finger", H5T_NATIVE_UINT8, {m}, finger.data());
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw core::InputError(path, "", "HDF5 flush failed (disk full?)");
+  }
+  out.commit();
+}
+
+core::GraspSet read_grasp_db(const std::string& path) {
+  h5::QuietErrors quiet;
+  {
+    std::string head;
+    head = read_file(path).substr(0, 8);  // also reports a missing file clearly
+    if (head != std::string("\x89HDF\r\n\x1a\n", 8)) throw core::InputError(path, "", "not an HDF5 file");
+  }
+  h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw core::InputError(path, "", "cannot open as HDF5 (truncated or damaged?)");
+  h5::Reader r(file, path);
+  if (r.attr_string("/", "format") != "pinch-grasp-db") r.fail("/@format", "not a pinch grasp database");
+  const long version = r.attr_int("/", "version");
+  if (version != kVersion) r.fail("/@version", "version " + std::to_string(version) + " is not supported (expected 1)");
+  core::GraspSet set;
+  set.generator = r.attr_string("/", "generator");
+  set.part_file = r.attr_string("/inputs", "part_file");
+  set.part_sha256 = r.attr_string("/inputs", "part_sha256");
+  set.part_units = r.attr_string("/inputs", "part_units");
+  set.skeleton_json = r.attr_string("/inputs", "skeleton");
+  set.gripper_json = r.attr_string("/inputs", "gripper");
+  set.params_json = r.attr_string("/inputs", "params");
+  if (r.dims("/inputs/centre_of_mass", 1, 3)[0] != 3) r.fail("/inputs/centre_of_mass", "expected 3 values");
+  r.read("/inputs/centre_of_mass", H5T_NATIVE_DOUBLE, set.centre_of_mass.data());
+  if (r.dims("/inputs/max_radius", 1, 1)[0] != 1) r.fail("/inputs/max_radius", "expected 1 value");
+  r.read("/inputs/max_radius", H5T_NATIVE_DOUBLE, &set.max_radius);
+  if (!set.centre_of_mass.allFinite() || !(set.max_radius > 0.0)) r.fail("/inputs", "centre_of_mass or max_radius not finite");
+
+  auto& g = set.grid;
+  g.delta_d = r.attr_double("/grid", "delta_d");
+  g.delta_theta = r.attr_double("/grid", "delta_theta");
+  g.delta_phi = r.attr_double("/grid", "delta_phi");
+  g.average_radius = r.attr_double("/grid", "average_radius");
+  g.n_theta = static_cast<int>(r.attr_int("/grid", "n_theta"));
+  g.n_phi = static_cast<int>(r.attr_int("/grid", "n_phi"));
+  if (!(g.delta_d > 0) || !(g.delta_theta > 0) || !(g.delta_phi > 0) || g.n_theta < 1 || g.n_phi < 1 ||
+      g.n_theta > 100000 || g.n_phi > 100000)
+    r.fail("/grid", "steps or loop counts out of range");
+  const auto sd = r.dims("/grid/n_d", 1, 1u << 20);
+  std::vector<std::int32_t> n_d(sd[0]);
+  r.read("/grid/n_d", H5T_NATIVE_INT32, n_d.data());
+  for (auto k : n_d) {
+    if (k < 1 || k > 10000000) r.fail("/grid/n_d", "count out of range");
+    g.first.push_back(g.total);
+    g.n_d.push_back(k);
+    g.total += static_cast<std::size_t>(k) * g.n_theta * g.n_phi;
+    if (g.total > kMaxRows) r.fail("/grid/n_d", "grid too large");
+  }
+
+  const hsize_t n = r.dims("/grasps/transforms", 3, kMaxRows)[0];
+  if (n != g.total) r.fail("/grasps/transforms", "row count " + std::to_string(n) + " differs from the grid's " + std::to_string(g.total));
+  auto expect_rows = [&](const std::string& name, int rank, hsize_t rows, hsize_t cols) {
+    const auto d = r.dims(name, rank, kMaxRows * 16);
+    if (d[0] != rows || (rank > 1 && d[1] != cols) || (rank > 2 && d[2] != cols)) r.fail(name, "wrong shape");
+  };
+  expect_rows("/grasps/transforms", 3, n, 4);
+  expect_rows("/grasps/index", 2, n, 4);
+  expect_rows("/grasps/params", 2, n, 3);
+  expect_rows("/grasps/status", 1, n, 0);
+  expect_rows("/grasps/contact_range", 2, n, 2);
+  std::vector<double> transforms(n * 16), params(n * 3);
+  std::vector<std::int32_t> index(n * 4);
+  std::vector<std::uint8_t> status(n);
+  std::vector<std::uint32_t> range(n * 2);
+  r.read("/grasps/transforms", H5T_NATIVE_DOUBLE, transforms.data());
+  r.read("/grasps/index", H5T_NATIVE_INT32, index.data());
+  r.read("/grasps/params", H5T_NATIVE_DOUBLE, params.data());
+  r.read("/grasps/status", H5T_NATIVE_UINT8, status.data());
+  r.read("/grasps/contact_range", H5T_NATIVE_UINT32, range.data());
+
+  const hsize_t m = r.dims("/contacts/points", 2, kMaxRows)[0];
+  expect_rows("/contacts/points", 2, m, 3);
+  expect_rows("/contacts/normals", 2, m, 3);
+  expect_rows("/contacts/finger", 1, m, 0);
+  std::vector<double> points(m * 3), normals(m * 3);
+  std::vector<std::uint8_t> finger(m);
+  r.read("/contacts/points", H5T_NATIVE_DOUBLE, points.data());
+  r.read("/contacts/normals", H5T_NATIVE_DOUBLE, normals.data());
+  r.read("/contacts/finger", H5T_NATIVE_UINT8, finger.data());
+
+  set.samples.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& s = set.samples[i];
+    s.index = {index[i * 4], index[i * 4 + 1], index[i * 4 + 2], index[i * 4 + 3]};
+    if (s.index.segment < 0 || s.index.segment >= static_cast<int>(g.n_d.size()) || s.index.i_d < 0 ||
+        s.index.i_d >= g.n_d[s.index.segment] || s.index.i_theta < 0 || s.index.i_theta >= g.n_theta ||
+        s.index.i_phi < 0 || s.index.i_phi >= g.n_phi || g.flat(s.index) != i)
+      r.fail("/grasps/index[" + std::to_string(i) + "]", "not the grid index of row " + std::to_string(i));
+    Eigen::Matrix4d mat;
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) mat(a, b) = transforms[i * 16 + a * 4 + b];
+    if (!mat.allFinite() || (mat.topLeftCorner<3, 3>().transpose() * mat.topLeftCorner<3, 3>() - Eigen::Matrix3d::Identity()).norm() > 1e-6)
+      r.fail("/grasps/transforms[" + std::to_string(i) + "]", "not a finite rigid transform");
+    s.pose.matrix() = mat;
+    s.d = params[i * 3];
+    s.theta = params[i * 3 + 1];
+    s.phi = params[i * 3 + 2];
+    if (status[i] > 4) r.fail("/grasps/status[" + std::to_string(i) + "]", "unknown status " + std::to_string(status[i]));
+    s.status = static_cast<core::GraspStatus>(status[i]);
+    s.contact_begin = range[i * 2];
+    s.contact_count = range[i * 2 + 1];
+    if (static_cast<std::uint64_t>(s.contact_begin) + s.contact_count > m)
+      r.fail("/grasps/contact_range[" + std::to_string(i) + "]", "points past the end of /contacts");
+  }
+  set.contacts.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    auto& c = set.contacts[i];
+    c.point = Eigen::Vector3d(points[i * 3], points[i * 3 + 1], points[i * 3 + 2]);
+    c.normal = Eigen::Vector3d(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
+    c.finger = finger[i];
+    if (!c.point.allFinite() || !c.normal.allFinite() || std::abs(c.normal.norm() - 1.0) > 1e-6 || (c.finger != 1 && c.finger != 2))
+      r.fail("/contacts[" + std::to_string(i) + "]", "point, normal or finger out of range");
+  }
+  return set;
+}
+
+}  // namespace pinch::io

@@ -1,0 +1,147 @@
+// Readers and writers of skeleton, gripper and parameter JSON, strict about every field.
+#include "pinch/io/json_files.h"
+
+#include <cmath>
+
+#include "json_fields.h"
+#include "pinch/io/atomic_file.h"
+
+namespace pinch::io {
+
+using nlohmann::json;
+
+core::Skeleton parse_skeleton(const std::string& text, const std::string& file) {
+  const json j = parse_json(text, file);
+  JsonFields f(j, file);
+  f.expect("format", "pinch-skeleton");
+  f.integer("version", 1, 1);
+  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
+  if (f.string_or("frame", "part") != "part") f.fail("frame", "only \"part\" is supported");
+  core::Skeleton s;
+  if (f.has("part")) {
+    JsonFields p(f.raw("part"), file, "part");
+    s.part_file = p.string_or("file", "");
+    s.part_sha256 = p.string_or("sha256", "");
+    p.finish();
+  }
+  const json& nodes = f.raw("nodes");
+  if (!nodes.is_array()) f.fail("nodes", "expected an array of [x, y, z]");
+  if (nodes.size() > 100000) f.fail("nodes", "more than 100000 nodes");
+  for (std::size_t i = 0; i < nodes.size(); ++i) s.nodes.push_back(vec3(nodes[i], file, "nodes[" + std::to_string(i) + "]"));
+  const json& segs = f.raw("segments");
+  if (!segs.is_array() || segs.empty()) f.fail("segments", "expected a non-empty array of [a, b] node pairs");
+  if (segs.size() > 100000) f.fail("segments", "more than 100000 segments");
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const std::string field = "segments[" + std::to_string(i) + "]";
+    const json& e = segs[i];
+    if (!e.is_array() || e.size() != 2 || !e[0].is_number_integer() || !e[1].is_number_integer())
+      throw core::InputError(file, field, "expected [a, b] with integer node indices");
+    const long a = e[0].get<long>(), b = e[1].get<long>();
+    const long n = static_cast<long>(s.nodes.size());
+    if (a < 0 || a >= n || b < 0 || b >= n) throw core::InputError(file, field, "node index out of range 0.." + std::to_string(n - 1));
+    if ((s.nodes[a] - s.nodes[b]).norm() < 1e-6) throw core::InputError(file, field, "zero-length segment");
+    for (std::size_t k = 0; k < s.segments.size(); ++k) {
+      const auto& o = s.segments[k];
+      if ((o[0] == a && o[1] == b) || (o[0] == b && o[1] == a))
+        throw core::InputError(file, field, "duplicate of segments[" + std::to_string(k) + "]");
+    }
+    s.segments.push_back({static_cast<int>(a), static_cast<int>(b)});
+  }
+  f.finish();
+  return s;
+}
+
+std::string skeleton_to_json(const core::Skeleton& s) {
+  json j;
+  j["format"] = "pinch-skeleton";
+  j["version"] = 1;
+  j["units"] = "mm";
+  j["frame"] = "part";
+  j["part"] = {{"file", s.part_file}, {"sha256", s.part_sha256}};
+  j["nodes"] = json::array();
+  for (const auto& n : s.nodes) j["nodes"].push_back({n.x(), n.y(), n.z()});
+  j["segments"] = json::array();
+  for (const auto& e : s.segments) j["segments"].push_back({e[0], e[1]});
+  return j.dump(2) + "\n";
+}
+
+core::GripperSpec parse_gripper(const std::string& text, const std::string& file) {
+  const json j = parse_json(text, file);
+  JsonFields f(j, file);
+  f.expect("format", "pinch-gripper");
+  f.integer("version", 1, 1);
+  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
+  core::GripperSpec g;
+  g.name = f.string_or("name", g.name);
+  const double big = 1e4;
+  g.max_opening = f.number("max_opening", 0.1, big);
+  g.finger_length = f.number("finger_length", 0.1, big);
+  g.finger_width = f.number("finger_width", 0.1, big);
+  g.finger_thickness = f.number("finger_thickness", 0.1, big);
+  g.pad_length = f.number("pad_length", 0.1, big);
+  g.insertion_depth = f.number("insertion_depth", 0.0, big);
+  g.palm_width = f.number("palm_width", 0.1, big);
+  g.palm_depth = f.number("palm_depth", 0.1, big);
+  g.palm_height = f.number("palm_height", 0.1, big);
+  f.finish();
+  if (g.pad_length > g.finger_length) f.fail("pad_length", "longer than finger_length");
+  if (g.insertion_depth > g.finger_length) f.fail("insertion_depth", "deeper than finger_length");
+  if (g.palm_width < g.max_opening + 2.0 * g.finger_thickness)
+    f.fail("palm_width", "narrower than max_opening + 2 * finger_thickness: the fingers would hang off the palm");
+  return g;
+}
+
+std::string gripper_to_json(const core::GripperSpec& g) {
+  json j{{"format", "pinch-gripper"}, {"version", 1}, {"units", "mm"}, {"name", g.name},
+         {"max_opening", g.max_opening}, {"finger_length", g.finger_length}, {"finger_width", g.finger_width},
+         {"finger_thickness", g.finger_thickness}, {"pad_length", g.pad_length},
+         {"insertion_depth", g.insertion_depth}, {"palm_width", g.palm_width}, {"palm_depth", g.palm_depth},
+         {"palm_height", g.palm_height}};
+  return j.dump(2) + "\n";
+}
+
+core::Params parse_params(const std::string& text, const std::string& file) {
+  const json j = parse_json(text, file);
+  JsonFields f(j, file);
+  f.expect("format", "pinch-params");
+  f.integer("version", 1, 1);
+  core::Params p;
+  p.delta_d = f.number_or("delta_d", p.delta_d, 0.01, 1e4);
+  p.epsilon = f.number_or("epsilon", p.epsilon, 0.0, 1e4);
+  if (f.has("rho")) {
+    const json& r = f.raw("rho");
+    if (!r.is_array() || r.size() != 3) f.fail("rho", "expected [n_d, n_theta, n_phi]");
+    for (int k = 0; k < 3; ++k) {
+      if (!r[k].is_number_integer() || r[k].get<long>() < 1 || r[k].get<long>() > 99 || r[k].get<long>() % 2 == 0)
+        f.fail("rho", "each size must be an odd integer from 1 to 99");
+      p.rho[k] = r[k].get<int>();
+    }
+  }
+  p.alpha = f.number_or("alpha", p.alpha, 0.0, 100.0);
+  p.mu = f.number_or("mu", p.mu, 0.0, 10.0);
+  if (f.has("cone_edges")) p.cone_edges = static_cast<int>(f.integer("cone_edges", 3, 64));
+  p.average_radius = f.number_or("average_radius", p.average_radius, 0.01, 1e5);
+  p.delta_theta = f.number_or("delta_theta", p.delta_theta, 1e-3, M_PI);
+  p.delta_phi = f.number_or("delta_phi", p.delta_phi, 1e-3, M_PI);
+  f.finish();
+  return p;
+}
+
+static json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+std::string params_to_json(const core::Params& p) {
+  json j{{"format", "pinch-params"}, {"version", 1}, {"delta_d", p.delta_d}, {"epsilon", p.epsilon},
+         {"rho", {p.rho[0], p.rho[1], p.rho[2]}}, {"alpha", p.alpha}, {"mu", p.mu}, {"cone_edges", p.cone_edges},
+         {"average_radius", finite_or_null(p.average_radius)}, {"delta_theta", finite_or_null(p.delta_theta)},
+         {"delta_phi", finite_or_null(p.delta_phi)}};
+  return j.dump(2) + "\n";
+}
+
+core::Skeleton read_skeleton(const std::string& path) { return parse_skeleton(read_file(path), path); }
+core::GripperSpec read_gripper(const std::string& path) { return parse_gripper(read_file(path), path); }
+core::Params read_params(const std::string& path) { return parse_params(read_file(path), path); }
+void write_skeleton(const std::string& path, const core::Skeleton& s) { write_file_atomically(path, skeleton_to_json(s)); }
+void write_gripper(const std::string& path, const core::GripperSpec& g) { write_file_atomically(path, gripper_to_json(g)); }
+void write_params(const std::string& path, const core::Params& p) { write_file_atomically(path, params_to_json(p)); }
+
+}  // namespace pinch::io

@@ -1,0 +1,25 @@
+# Unit and end-to-end tests (GoogleTest, run by ctest) and benchmarks (Google Benchmark, not run by ctest).
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+add_library(pinch_test_support STATIC support/test_paths.cpp)
+target_include_directories(pinch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pinch_test_support PUBLIC
+  PINCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PINCH_BINARY="$<TARGET_FILE:pinch>")
+target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io GTest::gtest)
+
+set(PINCH_TESTS
+  core/gripper_test.cpp
+  io/mesh_import_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
+  geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp
+  collide/gripper_collider_test.cpp
+  grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp
+  cli/cli_test.cpp)
+add_executable(pinch_tests ${PINCH_TESTS})
+target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_collide GTest::gtest_main)
+add_dependencies(pinch_tests pinch)
+gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_executable(pinch_bench bench/generate_bench.cpp)
+target_link_libraries(pinch_bench PRIVATE pinch_test_support benchmark::benchmark)
