@@ -17,6 +17,7 @@ std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
 
 struct Opts {
+  CLI::App* sub = nullptr;
   std::string part, skeleton, gripper, params, output, units = "auto";
   double delta_d = NAN, epsilon = NAN, alpha = NAN, mu = NAN, radius = NAN, delta_theta = NAN, delta_phi = NAN;
   int threads = 0;
@@ -25,8 +26,8 @@ struct Opts {
 
 core::Params resolve_params(const Opts& o) {
   core::Params p = o.params.empty() ? core::Params{} : io::read_params(o.params);
-  auto take = [](double flag, double& field, const char* name, double lo) {
-    if (std::isnan(flag)) return;
+  auto take = [&o](double flag, double& field, const char* name, double lo) {
+    if (o.sub->count(name) == 0) return;
     if (!(flag >= lo) || !std::isfinite(flag)) throw core::InputError("", name, "must be a finite number >= " + std::to_string(lo));
     field = flag;
   };
@@ -44,6 +45,7 @@ core::Params resolve_params(const Opts& o) {
 void add_generate(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("generate", "Sample grasps densely along a skeleton (paper Fig. 4) into a grasp database");
+  o->sub = sub;
   sub->add_option("part", o->part, "part mesh")->required();
   sub->add_option("--skeleton,-s", o->skeleton, "skeleton JSON (S_p)")->required();
   sub->add_option("--gripper,-g", o->gripper, "gripper JSON")->required();

@@ -50,6 +50,9 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   core::GraspSet set;
   set.grid = plan_grid(part, skeleton, params);
   const core::GridShape& grid = set.grid;
+  if (grid.total > kMaxSamples)
+    throw core::InputError("", "delta_d", "the grid has " + std::to_string(grid.total) + " samples, more than the limit of " +
+                                              std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps");
   core::Params used = params;
   used.average_radius = grid.average_radius;
   used.delta_theta = grid.delta_theta;
@@ -89,7 +92,8 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
       const double d = i_d * grid.delta_d;
       const std::vector<int> near = geom::triangles_near(part.mesh, frames[s].origin + d * frames[s].t, reach);
       std::vector<core::Contact>& contacts = contacts_of[w];
-      for (int it = 0; it < grid.n_theta; ++it)
+      for (int it = 0; it < grid.n_theta && !stop; ++it) {
+        if (options.cancel && options.cancel->load()) { stop = true; break; }
         for (int ip = 0; ip < grid.n_phi; ++ip) {
           const core::GridIndex gi{s, i_d, it, ip};
           core::GraspSample& g = set.samples[grid.flat(gi)];
@@ -115,6 +119,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
           local.slicing += std::chrono::duration<double>(t2 - t1).count();
           local.contacts += std::chrono::duration<double>(t3 - t2).count();
         }
+      }
       const std::size_t n = ++done;
       if (options.progress) options.progress(n, positions.size());
     }

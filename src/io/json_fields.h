@@ -81,6 +81,8 @@ inline nlohmann::json parse_json(const std::string& text, const std::string& fil
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw core::InputError(file, "", std::string("not valid JSON at byte ") + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception&) {
+    throw core::InputError(file, "", "a number is out of range (too large for a double)");
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cctype>
 #include <functional>
 
 #include "pinch/core/error.h"
@@ -48,6 +49,8 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   Assimp::Importer importer;
   // lines and points are removed rather than turned into degenerate triangles
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
+  // the part frame is the file's own axes: no Y-up rotation of COLLADA files
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
@@ -84,7 +87,14 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   if (m.triangles.empty()) throw core::InputError(path, "triangles", "the file holds no triangles");
 
   const double extent = core::bounds(m).size().maxCoeff();
-  if (units == Units::kAuto) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".dae") {
+    // COLLADA declares its unit and assimp has already scaled the numbers to metres
+    if (units != Units::kAuto && units != Units::kMetre)
+      out.warnings.push_back(std::string("--units ") + units_name(units) + " ignored: COLLADA files declare their own unit");
+    units = Units::kMetre;
+  } else if (units == Units::kAuto) {
     units = extent < 1.0 ? Units::kMetre : extent < 20.0 ? Units::kInch : Units::kMillimetre;
     out.units_guessed = true;
     char buf[160];

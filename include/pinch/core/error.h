@@ -15,9 +15,10 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string compose(const std::string& file, const std::string& field, const std::string& message) {
-    std::string s = file.empty() ? std::string("<input>") : file;
-    if (!field.empty()) s += ": " + field;
-    return s + ": " + message;
+    // no file: the value came from the command line, and the field (a flag) names it
+    std::string s = file;
+    if (!field.empty()) s += (s.empty() ? "" : ": ") + field;
+    return s.empty() ? message : s + ": " + message;
   }
   std::string file_, field_;
 };

@@ -29,11 +29,14 @@ struct PhaseTimes {
   double collision = 0.0, slicing = 0.0, contacts = 0.0;
 };
 
+/// Grids larger than this are refused (each sample holds a pose: about 170 bytes before contacts).
+constexpr std::size_t kMaxSamples = 10'000'000;
+
 /// Resolves R (params.average_radius, or the mean surface-to-skeleton distance) and returns the grid.
 core::GridShape plan_grid(const geom::Part& part, const core::Skeleton& skeleton, const core::Params& params);
 
 /// Samples every (segment, d, θ, φ) of the grid and records status and contacts. The skeleton is used as given
-/// (call check_skeleton first for user input).
+/// (call check_skeleton first for user input). Throws InputError("", "delta_d", ...) for grids over kMaxSamples.
 core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
                                const core::Params& params, const GenerateOptions& options = {},
                                PhaseTimes* times = nullptr);

@@ -24,6 +24,7 @@ struct ImportedMesh {
 /// Loads every triangle of every mesh in the file, node transforms applied. Lines and points are dropped
 /// with a warning. Throws core::InputError(path, field, why) for unreadable, empty or non-finite input.
 /// Auto units: the largest bounding-box extent E of the raw numbers picks m (E < 1), in (1 <= E < 20) or mm.
+/// COLLADA (.dae) files declare their unit, which assimp applies: their units are always the file's own.
 ImportedMesh import_mesh(const std::string& path, Units units);
 
 }  // namespace pinch::io

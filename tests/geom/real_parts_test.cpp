@@ -1,0 +1,52 @@
+// Every third-party mesh in ../shared/parts/real/ loads with the units and topology SOURCES.md states.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "pinch/geom/part.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+struct Expected {
+  const char* file;
+  io::Units units;
+  int triangles;
+  bool closed;
+  double largest_extent_mm;
+};
+const Expected kParts[] = {
+    {"conrod_ariac.stl", io::Units::kMillimetre, 244, false, 161.5},
+    {"regulator_ariac.stl", io::Units::kMetre, 528, true, 115.0},
+    {"bolt_m12_factory.obj", io::Units::kMetre, 23506, true, 32.0},
+    {"gear_small_factory.obj", io::Units::kMetre, 20524, true, 22.0},
+    {"bracket_wrs.stl", io::Units::kMetre, 960, true, 180.0},
+    {"housing_cap_wrs.stl", io::Units::kMetre, 724, true, 53.2},
+    {"shaft_d_wrs.stl", io::Units::kMetre, 124, true, 65.0},
+    {"plate_featuretype_trimesh.stl", io::Units::kInch, 3476, true, 127.0},
+};
+}  // namespace
+
+TEST(RealParts, LoadWithTheRightUnitsOrAClearWarning) {
+  if (!std::filesystem::exists(test::shared_path("parts/real/SOURCES.md"))) GTEST_SKIP() << "../shared/parts/real/ not present";
+  for (const auto& e : kParts) {
+    SCOPED_TRACE(e.file);
+    const geom::Part p = geom::load_part(test::shared_path(std::string("parts/real/") + e.file), io::Units::kAuto);
+    EXPECT_EQ(p.units, e.units);
+    EXPECT_TRUE(p.units_guessed);
+    EXPECT_EQ(p.report.triangles, e.triangles);
+    EXPECT_EQ(p.report.closed, e.closed);
+    EXPECT_NEAR(p.report.bounds.size().maxCoeff(), e.largest_extent_mm, 0.01 * e.largest_extent_mm);
+    EXPECT_GT(p.report.volume, 0.0);
+    EXPECT_GT(p.report.max_radius, 0.0);
+    bool says_units = false, says_open = false;
+    for (const auto& w : p.warnings) {
+      says_units |= w.find("units guessed as") != std::string::npos;
+      says_open |= w.find("open or non-manifold") != std::string::npos;
+    }
+    EXPECT_TRUE(says_units);
+    EXPECT_EQ(says_open, !e.closed);
+    if (!e.closed) EXPECT_NE(p.report.mass_method, "solid");
+  }
+}

@@ -1,0 +1,97 @@
+// End-to-end sampling: counts match the formula, results do not depend on threads, the con-rod looks like Table II.
+#include <gtest/gtest.h>
+
+#include "pinch/core/error.h"
+#include "pinch/geom/conrod.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/io/json_files.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+geom::Part bundled_conrod() {
+  return geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+}
+core::Skeleton bundled_skeleton() { return io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")); }
+core::GripperSpec bundled_gripper() { return io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")); }
+}  // namespace
+
+TEST(Generate, SameResultWithOneOrTwoThreads) {
+  const geom::Part part = bundled_conrod();
+  core::Params p;
+  p.delta_d = 6.0;
+  grasp::GenerateOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = grasp::generate_grasps(part, bundled_skeleton(), bundled_gripper(), p, one);
+  const auto b = grasp::generate_grasps(part, bundled_skeleton(), bundled_gripper(), p, two);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    ASSERT_EQ(a.samples[i].status, b.samples[i].status);
+    ASSERT_EQ(a.samples[i].contact_begin, b.samples[i].contact_begin);
+    ASSERT_TRUE(a.samples[i].pose.matrix() == b.samples[i].pose.matrix());
+  }
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) ASSERT_TRUE(a.contacts[i].point == b.contacts[i].point);
+}
+
+TEST(Generate, ConrodWithTableIParameters) {
+  const geom::Part part = bundled_conrod();
+  const core::Skeleton skel = bundled_skeleton();
+  const auto set = grasp::generate_grasps(part, skel, bundled_gripper(), core::Params{});
+  // the paper's formula: Σ(⌊L_i/Δd⌋+1)·N_θ·N_φ
+  std::size_t positions = 0;
+  for (int i = 0; i < 5; ++i) positions += static_cast<std::size_t>(std::floor(skel.length(i) / 3.0 + 1e-9)) + 1;
+  EXPECT_EQ(set.samples.size(), positions * set.grid.n_theta * set.grid.n_phi);
+  EXPECT_NEAR(set.grid.average_radius, 9.4, 1.0);
+  // a majority feasible (paper: 67.7%); bores and the eye walls make approaches from inside the eyes collide
+  const double feasible = double(set.feasible()) / set.samples.size();
+  EXPECT_GT(feasible, 0.5);
+  EXPECT_LT(feasible, 0.8);
+  // every feasible sample along a skeleton inside the part has something between its fingers
+  EXPECT_EQ(set.count(core::GraspStatus::kEmpty), 0u);
+  for (const auto& g : set.samples) {
+    if (g.status != core::GraspStatus::kContacts) continue;
+    int f1 = 0, f2 = 0;
+    for (std::uint32_t k = 0; k < g.contact_count; ++k) {
+      const auto& c = set.contacts[g.contact_begin + k];
+      (c.finger == 1 ? f1 : f2)++;
+      // each contact lies in the gripper's closing plane, inside Psi_g
+      const Eigen::Vector3d local = g.pose.inverse() * c.point;
+      ASSERT_NEAR(local.y(), 0.0, 1e-9);
+      ASSERT_LE(std::abs(local.x()), 25.0 + 1e-9);
+    }
+    ASSERT_GT(f1, 0);
+    ASSERT_GT(f2, 0);
+  }
+}
+
+TEST(Generate, SkeletonChecksNameTheField) {
+  const geom::Part part = bundled_conrod();
+  core::Skeleton s = bundled_skeleton();
+  s.nodes[2] = Eigen::Vector3d(0, 0, 0);  // in the big-end bore: inside the box, outside the solid
+  try {
+    grasp::check_skeleton(part, s, core::Params{}, "skel.json");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "skel.json: nodes[2]: outside the part's solid: nodes must lie inside the material");
+  }
+  s = bundled_skeleton();
+  s.nodes[0] = Eigen::Vector3d(0, 500, 0);
+  EXPECT_THROW(grasp::check_skeleton(part, s, core::Params{}, "skel.json"), core::InputError);
+  s = bundled_skeleton();
+  core::Params coarse;
+  coarse.delta_d = 20.0;  // longer than the small-end crown
+  const auto warnings = grasp::check_skeleton(part, s, coarse, "skel.json");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("segments[4]: shorter than delta_d"), std::string::npos);
+}
+
+TEST(Generate, CancelStopsEarly) {
+  std::atomic<bool> cancel{true};
+  grasp::GenerateOptions o;
+  o.cancel = &cancel;
+  EXPECT_THROW(grasp::generate_grasps(bundled_conrod(), bundled_skeleton(), bundled_gripper(), core::Params{}, o),
+               grasp::Cancelled);
+}

@@ -1,0 +1,102 @@
+// The HDF5 database: lossless round trip, byte-identical rewrites, and clear errors for damaged files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "pinch/core/error.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_db.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+core::GraspSet small_set() {
+  core::GraspSet s;
+  s.part_file = "p.stl";
+  s.part_sha256 = "abc";
+  s.part_units = "mm";
+  s.skeleton_json = "{}";
+  s.gripper_json = "{}";
+  s.params_json = "{}";
+  s.max_radius = 12.0;
+  s.centre_of_mass = {1, 2, 3};
+  s.grid.delta_d = 3;
+  s.grid.delta_theta = s.grid.delta_phi = 1.0;
+  s.grid.average_radius = 3;
+  s.grid.n_theta = 2;
+  s.grid.n_phi = 2;
+  s.grid.n_d = {2};
+  s.grid.first = {0};
+  s.grid.total = 8;
+  for (std::size_t i = 0; i < 8; ++i) {
+    core::GraspSample g;
+    g.index = s.grid.index(i);
+    g.d = g.index.i_d * 3.0;
+    g.pose = Eigen::Isometry3d(Eigen::AngleAxisd(0.1 * i, Eigen::Vector3d::UnitZ()));
+    g.pose.translation() = Eigen::Vector3d(i, 0, 0);
+    g.status = i % 2 ? core::GraspStatus::kCollision : core::GraspStatus::kContacts;
+    if (g.status == core::GraspStatus::kContacts) {
+      g.contact_begin = static_cast<std::uint32_t>(s.contacts.size());
+      g.contact_count = 2;
+      s.contacts.push_back({{double(i), 1, 0}, {1, 0, 0}, 1});
+      s.contacts.push_back({{double(i), -1, 0}, {-1, 0, 0}, 2});
+    }
+    s.samples.push_back(g);
+  }
+  return s;
+}
+}  // namespace
+
+TEST(GraspDb, RoundTripIsLossless) {
+  const std::string path = test::temp_dir() + "/db.h5";
+  const core::GraspSet a = small_set();
+  io::write_grasp_db(path, a);
+  const core::GraspSet b = io::read_grasp_db(path);
+  ASSERT_EQ(b.samples.size(), a.samples.size());
+  ASSERT_EQ(b.contacts.size(), a.contacts.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    EXPECT_EQ(b.samples[i].index, a.samples[i].index);
+    EXPECT_EQ(b.samples[i].status, a.samples[i].status);
+    EXPECT_TRUE(b.samples[i].pose.matrix() == a.samples[i].pose.matrix());
+  }
+  EXPECT_TRUE(b.contacts[3].point == a.contacts[3].point);
+  EXPECT_EQ(b.part_sha256, "abc");
+  EXPECT_EQ(b.grid.total, 8u);
+}
+
+TEST(GraspDb, RewriteIsByteIdentical) {
+  const std::string dir = test::temp_dir();
+  io::write_grasp_db(dir + "/a.h5", small_set());
+  io::write_grasp_db(dir + "/b.h5", small_set());
+  EXPECT_EQ(io::read_file(dir + "/a.h5"), io::read_file(dir + "/b.h5"));
+}
+
+TEST(GraspDb, DamagedFilesAreRefused) {
+  const std::string dir = test::temp_dir();
+  io::write_grasp_db(dir + "/good.h5", small_set());
+  const std::string bytes = io::read_file(dir + "/good.h5");
+  std::ofstream(dir + "/truncated.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  std::ofstream(dir + "/garbage.h5", std::ios::binary) << "not hdf5 at all";
+  std::ofstream(dir + "/empty.h5", std::ios::binary);
+  for (const std::string name : {"truncated.h5", "garbage.h5", "empty.h5", "missing.h5"}) {
+    SCOPED_TRACE(name);
+    try {
+      io::read_grasp_db(dir + "/" + name);
+      ADD_FAILURE() << "accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(GraspDb, FailedWriteLeavesThePreviousFile) {
+  const std::string dir = test::temp_dir();
+  io::write_grasp_db(dir + "/db.h5", small_set());
+  const std::string before = io::read_file(dir + "/db.h5");
+  core::GraspSet bad = small_set();
+  EXPECT_THROW(io::write_grasp_db(dir + "/no-such-folder/db.h5", bad), core::InputError);
+  EXPECT_EQ(io::read_file(dir + "/db.h5"), before);
+  for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "db.h5") << "no temporaries left";
+}

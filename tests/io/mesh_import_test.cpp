@@ -1,0 +1,121 @@
+// Every supported mesh format loads the same box; units convert; bad files give one clear error.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "pinch/core/error.h"
+#include "pinch/geom/part.h"
+#include "pinch/io/mesh_import.h"
+#include "pinch/io/stl_writer.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// the unit box [0,s]^3 as 12 triangles, in several text formats
+const int kQuads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+Eigen::Vector3d corner(int k, double s) { return {(k & 1) * s, ((k >> 1) & 1) * s, ((k >> 2) & 1) * s}; }
+
+std::string obj(double s) {
+  std::string o;
+  for (int k = 0; k < 8; ++k) o += "v " + std::to_string(corner(k, s).x()) + " " + std::to_string(corner(k, s).y()) + " " + std::to_string(corner(k, s).z()) + "\n";
+  for (const auto& q : kQuads) o += "f " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " + std::to_string(q[2] + 1) + " " + std::to_string(q[3] + 1) + "\n";
+  return o;
+}
+std::string off(double s) {
+  std::string o = "OFF\n8 6 0\n";
+  for (int k = 0; k < 8; ++k) o += std::to_string(corner(k, s).x()) + " " + std::to_string(corner(k, s).y()) + " " + std::to_string(corner(k, s).z()) + "\n";
+  for (const auto& q : kQuads) o += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+  return o;
+}
+std::string ply(double s) {
+  std::string o = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int k = 0; k < 8; ++k) o += std::to_string(corner(k, s).x()) + " " + std::to_string(corner(k, s).y()) + " " + std::to_string(corner(k, s).z()) + "\n";
+  for (const auto& q : kQuads) o += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+  return o;
+}
+std::string ascii_stl(double s) {
+  std::string o = "solid box\n";
+  for (const auto& q : kQuads)
+    for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+      o += "facet normal 0 0 0\nouter loop\n";
+      for (int k : t) o += "vertex " + std::to_string(corner(k, s).x()) + " " + std::to_string(corner(k, s).y()) + " " + std::to_string(corner(k, s).z()) + "\n";
+      o += "endloop\nendfacet\n";
+    }
+  return o + "endsolid box\n";
+}
+std::string dae(double s) {
+  std::string pos, idx;
+  for (int k = 0; k < 8; ++k) pos += std::to_string(corner(k, s).x()) + " " + std::to_string(corner(k, s).y()) + " " + std::to_string(corner(k, s).z()) + " ";
+  for (const auto& q : kQuads) idx += std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " + std::to_string(q[0]) + " " + std::to_string(q[2]) + " " + std::to_string(q[3]) + " ";
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><unit name="millimeter" meter="0.001"/><up_axis>Z_UP</up_axis></asset>
+<library_geometries><geometry id="box" name="box"><mesh>
+<source id="box-pos"><float_array id="box-pos-array" count="24">)" + pos + R"(</float_array>
+<technique_common><accessor source="#box-pos-array" count="8" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="box-vtx"><input semantic="POSITION" source="#box-pos"/></vertices>
+<triangles count="12"><input semantic="VERTEX" source="#box-vtx" offset="0"/><p>)" + idx + R"(</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#box"/></node></visual_scene></library_visual_scenes>
+<scene><instance_visual_scene url="#s"/></scene></COLLADA>
+)";
+}
+}  // namespace
+
+TEST(MeshImport, EveryFormatGivesTheSameClosedBox) {
+  const std::string dir = test::temp_dir();
+  const double s = 30.0;
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"box.obj", obj(s)}, {"box.off", off(s)}, {"box.ply", ply(s)}, {"box_ascii.stl", ascii_stl(s)}, {"box.dae", dae(s)}};
+  for (const auto& [name, text] : files) write(dir + "/" + name, text);
+  io::write_stl(dir + "/box_binary.stl", test::box_mesh({15, 15, 15}, {30, 30, 30}), "binary box");
+  for (const std::string name : {"box.obj", "box.off", "box.ply", "box_ascii.stl", "box.dae", "box_binary.stl"}) {
+    SCOPED_TRACE(name);
+    const geom::Part p = geom::load_part(dir + "/" + name, io::Units::kMillimetre);
+    EXPECT_TRUE(p.report.closed);
+    EXPECT_EQ(p.report.shells, 1);
+    EXPECT_EQ(p.report.triangles, 12);
+    // assimp may apply the DAE's own unit and up axis; volume and size do not depend on either
+    EXPECT_NEAR(p.report.volume, s * s * s, 1e-3 * s * s * s);
+    EXPECT_NEAR(p.report.bounds.size().maxCoeff(), s, 1e-3 * s);
+  }
+}
+
+TEST(MeshImport, UnitsAreConvertedAndGuessed) {
+  const std::string dir = test::temp_dir();
+  write(dir + "/m.obj", obj(0.03));  // a 30 mm box written in metres
+  write(dir + "/in.obj", obj(1.5));  // 1.5 inch
+  const auto m = io::import_mesh(dir + "/m.obj", io::Units::kAuto);
+  EXPECT_EQ(m.units, io::Units::kMetre);
+  EXPECT_TRUE(m.units_guessed);
+  EXPECT_NEAR(core::bounds(m.mesh).size().x(), 30.0, 1e-4);  // assimp reads float32
+  EXPECT_NE(m.warnings.back().find("guessed as m"), std::string::npos);
+  const auto in = io::import_mesh(dir + "/in.obj", io::Units::kAuto);
+  EXPECT_EQ(in.units, io::Units::kInch);
+  EXPECT_NEAR(core::bounds(in.mesh).size().x(), 38.1, 1e-4);
+  const auto forced = io::import_mesh(dir + "/in.obj", io::Units::kMillimetre);
+  EXPECT_NEAR(core::bounds(forced.mesh).size().x(), 1.5, 1e-6);
+  EXPECT_THROW(io::parse_units("cm"), core::InputError);
+}
+
+TEST(MeshImport, BadFilesGiveAnErrorNamingTheFile) {
+  const std::string dir = test::temp_dir();
+  write(dir + "/empty.stl", "");
+  write(dir + "/garbage.stl", std::string("\x01\x02\x03garbage\xff\xfe", 12));
+  std::string truncated = ascii_stl(10.0);
+  write(dir + "/truncated.obj", obj(10.0).substr(0, 20) + "\nf 1 2 99\n");
+  write(dir + "/nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (const std::string name : {"missing.stl", "empty.stl", "garbage.stl", "truncated.obj", "nan.obj"}) {
+    SCOPED_TRACE(name);
+    try {
+      io::import_mesh(dir + "/" + name, io::Units::kMillimetre);
+      ADD_FAILURE() << "no error";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+    }
+  }
+}
