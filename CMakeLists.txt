@@ -19,6 +19,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(Qhull REQUIRED)
 find_package(Threads REQUIRED)
 
 # one library per module; third-party libraries are linked PRIVATE so they cannot leak upwards
@@ -35,7 +36,7 @@ pinch_module(core
   DEPS Eigen3::Eigen)
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
-          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp
+          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
   DEPS pinch_core
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_include_directories(pinch_io PRIVATE ${HDF5_C_INCLUDE_DIRS})
@@ -50,13 +51,13 @@ pinch_module(geom
   DEPS pinch_core pinch_io
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp
   DEPS pinch_core pinch_geom pinch_io
-  PRIVATE_DEPS pinch_collide Threads::Threads)
+  PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp)
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp)
 target_link_libraries(pinch PRIVATE pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 

@@ -5,6 +5,7 @@
 
 #include "pinch/core/error.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
 #include "progress.h"
@@ -20,6 +21,7 @@ struct Opts {
   CLI::App* sub = nullptr;
   std::string part, skeleton, gripper, params, output, units = "auto";
   double delta_d = NAN, epsilon = NAN, alpha = NAN, mu = NAN, radius = NAN, delta_theta = NAN, delta_phi = NAN;
+  std::string quality;
   int threads = 0;
   bool json = false;
 };
@@ -38,6 +40,7 @@ core::Params resolve_params(const Opts& o) {
   take(o.radius, p.average_radius, "--radius", 0.01);
   take(o.delta_theta, p.delta_theta, "--delta-theta", 1e-3);
   take(o.delta_phi, p.delta_phi, "--delta-phi", 1e-3);
+  if (!o.quality.empty()) p.quality_method = o.quality;
   return p;
 }
 }  // namespace
@@ -59,6 +62,8 @@ void add_generate(CLI::App& app) {
   sub->add_option("--radius", o->radius, "average radius R for Δθ = Δφ = Δd/R, mm (default: mean surface distance to the skeleton)");
   sub->add_option("--delta-theta", o->delta_theta, "axial step Δθ, rad (overrides Δd/R)");
   sub->add_option("--delta-phi", o->delta_phi, "approach step Δφ, rad (overrides Δd/R)");
+  sub->add_option("--quality", o->quality, "epsilon method: support (exact, fast; default) or qhull (full-hull reference)")
+      ->check(CLI::IsMember({"support", "qhull"}));
   sub->add_option("--threads,-j", o->threads, "worker threads (0: all cores); results do not depend on it");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
@@ -82,8 +87,15 @@ void add_generate(CLI::App& app) {
     grasp::PhaseTimes times;
     const auto t0 = std::chrono::steady_clock::now();
     core::GraspSet set;
+    double quality_seconds = 0.0;
     try {
       set = grasp::generate_grasps(part, skeleton, gripper, params, options, &times);
+      bar.finish();
+      Progress qbar("quality", "grasps", !o->json);
+      options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };
+      const auto tq = std::chrono::steady_clock::now();
+      grasp::score_grasps(set, params, options);
+      quality_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
     } catch (const grasp::Cancelled&) {
       bar.finish();
       std::cerr << "pinch: interrupted; " << o->output << " was left as it was\n";
@@ -95,6 +107,7 @@ void add_generate(CLI::App& app) {
     bar.finish();
 
     const std::size_t n = set.samples.size(), feasible = set.feasible(), with_contacts = set.count(core::GraspStatus::kContacts);
+    const std::size_t stable = set.scores.count(core::GraspScores::kStable), robust = set.scores.count(core::GraspScores::kRobust);
     if (with_contacts == 0)
       throw core::InputError(o->gripper, "max_opening",
                              "the gripper closes on the part nowhere along the skeleton (" + std::to_string(n) +
@@ -108,7 +121,8 @@ void add_generate(CLI::App& app) {
       nlohmann::json j{{"database", o->output}, {"samples", n}, {"positions", g.positions()}, {"n_theta", g.n_theta},
                        {"n_phi", g.n_phi}, {"average_radius_mm", g.average_radius}, {"delta_d_mm", g.delta_d},
                        {"delta_theta_rad", g.delta_theta}, {"delta_phi_rad", g.delta_phi}, {"feasible", feasible},
-                       {"with_contacts", with_contacts}, {"warnings", warnings}, {"seconds", seconds},
+                       {"with_contacts", with_contacts}, {"stable_feasible", stable}, {"robust", robust},
+                       {"warnings", warnings}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
                        {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
       for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
                      core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
@@ -135,9 +149,11 @@ void add_generate(CLI::App& app) {
                 set.count(core::GraspStatus::kCollision) * pct);
     std::printf("%-28s %8zu %6.1f%%\n", "infeasible: wider than open", set.count(core::GraspStatus::kTooWide),
                 set.count(core::GraspStatus::kTooWide) * pct);
+    std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "stable and feasible (q > 0)", stable, stable * pct, 15378, 57.7);
+    std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "robust", robust, robust * pct, 4284, 16.1);
     std::printf("contacts    %zu in all\n", set.contacts.size());
-    std::printf("time        %.2f s wall (collision %.2f s, slicing %.2f s, contacts %.2f s, summed over threads)\n",
-                seconds, times.collision, times.slicing, times.contacts);
+    std::printf("time        %.2f s wall; sampling: collision %.2f s, slicing %.2f s, contacts %.2f s (summed over threads);"
+                " quality %.2f s wall\n", seconds, times.collision, times.slicing, times.contacts, quality_seconds);
     std::printf("wrote       %s\n", o->output.c_str());
   });
 }

@@ -8,5 +8,6 @@ void add_info(CLI::App& app);
 void add_generate(CLI::App& app);
 void add_export(CLI::App& app);
 void add_make_conrod(CLI::App& app);
+void add_select(CLI::App& app);
 
 }  // namespace pinch::cli

@@ -30,6 +30,12 @@ std::size_t GridShape::positions() const {
   return n;
 }
 
+std::size_t GraspScores::count(std::uint8_t flag) const {
+  std::size_t n = 0;
+  for (auto f : flags) n += (f & flag) != 0;
+  return n;
+}
+
 std::size_t GraspSet::count(GraspStatus s) const {
   std::size_t n = 0;
   for (const auto& g : samples) n += g.status == s;

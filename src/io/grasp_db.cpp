@@ -93,6 +93,29 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
     w.dataset("/contacts/points", H5T_NATIVE_DOUBLE, {m, 3}, points.data());
     w.dataset("/contacts/normals", H5T_NATIVE_DOUBLE, {m, 3}, normals.data());
     w.dataset("/contacts/finger", H5T_NATIVE_UINT8, {m}, finger.data());
+    const auto& sc = set.scores;
+    if (sc.present()) {
+      w.group("/grasps/quality");
+      w.attr_string("/grasps/quality", "convention",
+                    "GraspIt! epsilon (L1 Ferrari-Canny): pyramid edges f = n + mu (cos t1 + sin t2), not normalised; "
+                    "wrench (f, (c - com) x f / torque_scale); q = distance from the origin to the nearest hull facet, "
+                    "0 when not force closure. r = 1 / sample std of q over rho (theta wraps, no crossing between "
+                    "segments), robust = all of rho feasible and stable; Q = (q/max q)^alpha (r/max r) over the robust set");
+      w.attr_string("/grasps/quality", "method", sc.method);
+      w.attr_double("/grasps/quality", "mu", sc.mu);
+      w.attr_int("/grasps/quality", "cone_edges", sc.cone_edges);
+      w.attr_double("/grasps/quality", "torque_scale", sc.torque_scale);
+      w.attr_double("/grasps/quality", "alpha", sc.alpha);
+      std::vector<std::int32_t> rho(sc.rho.begin(), sc.rho.end());
+      w.dataset("/grasps/quality/rho", H5T_NATIVE_INT32, {3}, rho.data());
+      w.dataset("/grasps/quality/q", H5T_NATIVE_DOUBLE, {n}, sc.q.data());
+      w.dataset("/grasps/quality/r", H5T_NATIVE_DOUBLE, {n}, sc.r.data());
+      w.dataset("/grasps/quality/Q", H5T_NATIVE_DOUBLE, {n}, sc.Q.data());
+      w.dataset("/grasps/quality/reason", H5T_NATIVE_UINT8, {n}, sc.reason.data());
+      w.attr_string("/grasps/quality/reason", "names", "0 stable, 1 not_evaluated, 2 origin_outside, 3 flat_hull, 4 hull_error");
+      w.dataset("/grasps/quality/flags", H5T_NATIVE_UINT8, {n}, sc.flags.data());
+      w.attr_string("/grasps/quality/flags", "bits", "1 stable, 2 robust, 4 sigma_zero");
+    }
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw core::InputError(path, "", "HDF5 flush failed (disk full?)");
   }
   out.commit();
@@ -209,6 +232,33 @@ core::GraspSet read_grasp_db(const std::string& path) {
     c.finger = finger[i];
     if (!c.point.allFinite() || !c.normal.allFinite() || std::abs(c.normal.norm() - 1.0) > 1e-6 || (c.finger != 1 && c.finger != 2))
       r.fail("/contacts[" + std::to_string(i) + "]", "point, normal or finger out of range");
+  }
+  if (H5Lexists(file, "/grasps/quality", H5P_DEFAULT) > 0) {
+    auto& sc = set.scores;
+    sc.method = r.attr_string("/grasps/quality", "method");
+    sc.mu = r.attr_double("/grasps/quality", "mu");
+    sc.cone_edges = static_cast<int>(r.attr_int("/grasps/quality", "cone_edges"));
+    sc.torque_scale = r.attr_double("/grasps/quality", "torque_scale");
+    sc.alpha = r.attr_double("/grasps/quality", "alpha");
+    if (r.dims("/grasps/quality/rho", 1, 3)[0] != 3) r.fail("/grasps/quality/rho", "expected 3 sizes");
+    std::int32_t rho[3];
+    r.read("/grasps/quality/rho", H5T_NATIVE_INT32, rho);
+    for (int k = 0; k < 3; ++k) sc.rho[k] = rho[k];
+    for (const char* name : {"q", "r", "Q", "reason", "flags"}) expect_rows(std::string("/grasps/quality/") + name, 1, n, 0);
+    sc.q.resize(n);
+    sc.r.resize(n);
+    sc.Q.resize(n);
+    sc.reason.resize(n);
+    sc.flags.resize(n);
+    r.read("/grasps/quality/q", H5T_NATIVE_DOUBLE, sc.q.data());
+    r.read("/grasps/quality/r", H5T_NATIVE_DOUBLE, sc.r.data());
+    r.read("/grasps/quality/Q", H5T_NATIVE_DOUBLE, sc.Q.data());
+    r.read("/grasps/quality/reason", H5T_NATIVE_UINT8, sc.reason.data());
+    r.read("/grasps/quality/flags", H5T_NATIVE_UINT8, sc.flags.data());
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(sc.q[i]) || !std::isfinite(sc.r[i]) || !std::isfinite(sc.Q[i]) || sc.q[i] < 0 || sc.Q[i] < 0 ||
+          sc.Q[i] > 1.0 + 1e-12 || sc.reason[i] > 4)
+        r.fail("/grasps/quality[" + std::to_string(i) + "]", "q, r, Q or reason out of range");
   }
   return set;
 }

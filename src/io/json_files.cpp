@@ -120,6 +120,8 @@ core::Params parse_params(const std::string& text, const std::string& file) {
   p.alpha = f.number_or("alpha", p.alpha, 0.0, 100.0);
   p.mu = f.number_or("mu", p.mu, 0.0, 10.0);
   if (f.has("cone_edges")) p.cone_edges = static_cast<int>(f.integer("cone_edges", 3, 64));
+  p.quality_method = f.string_or("quality_method", p.quality_method);
+  if (p.quality_method != "support" && p.quality_method != "qhull") f.fail("quality_method", "expected \"support\" or \"qhull\"");
   p.average_radius = f.number_or("average_radius", p.average_radius, 0.01, 1e5);
   p.delta_theta = f.number_or("delta_theta", p.delta_theta, 1e-3, M_PI);
   p.delta_phi = f.number_or("delta_phi", p.delta_phi, 1e-3, M_PI);
@@ -132,7 +134,7 @@ static json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(
 std::string params_to_json(const core::Params& p) {
   json j{{"format", "pinch-params"}, {"version", 1}, {"delta_d", p.delta_d}, {"epsilon", p.epsilon},
          {"rho", {p.rho[0], p.rho[1], p.rho[2]}}, {"alpha", p.alpha}, {"mu", p.mu}, {"cone_edges", p.cone_edges},
-         {"average_radius", finite_or_null(p.average_radius)}, {"delta_theta", finite_or_null(p.delta_theta)},
+         {"quality_method", p.quality_method}, {"average_radius", finite_or_null(p.average_radius)}, {"delta_theta", finite_or_null(p.delta_theta)},
          {"delta_phi", finite_or_null(p.delta_phi)}};
   return j.dump(2) + "\n";
 }

@@ -1,5 +1,6 @@
 // Everything one generation run produced and everything that made it: the grasp database held in memory.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,6 +25,22 @@ struct GridShape {
   std::size_t positions() const;  ///< Σ n_d[i]
 };
 
+/// Stability, robustness and overall quality of every sample (paper §II-B); empty until scored.
+struct GraspScores {
+  static constexpr std::uint8_t kStable = 1;     ///< q > 0
+  static constexpr std::uint8_t kRobust = 2;     ///< every neighbour in ρ exists, is feasible and stable
+  static constexpr std::uint8_t kSigmaZero = 4;  ///< σ of q over ρ was 0; r set to the largest finite r (see robustness.h)
+  std::vector<double> q, r, Q;          ///< per sample; r and Q are 0 unless robust
+  std::vector<std::uint8_t> reason;     ///< grasp::QualityReason per sample
+  std::vector<std::uint8_t> flags;      ///< bit set of the constants above
+  double mu = 0.5, torque_scale = 1.0, alpha = 2.0;
+  int cone_edges = 8;
+  std::array<int, 3> rho{3, 3, 3};
+  std::string method = "qhull";         ///< how q was computed
+  bool present() const { return !q.empty(); }
+  std::size_t count(std::uint8_t flag) const;
+};
+
 struct GraspSet {
   // provenance: enough to reproduce the run and to check it against other tools
   std::string part_file, part_sha256, part_units;
@@ -35,6 +52,7 @@ struct GraspSet {
   GridShape grid;
   std::vector<GraspSample> samples;  ///< grid order: segment, i_d, i_θ, i_φ
   std::vector<Contact> contacts;     ///< referenced by each sample's contact range
+  GraspScores scores;
 
   std::size_t count(GraspStatus s) const;
   std::size_t feasible() const;

@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <limits>
+#include <string>
 
 namespace pinch::core {
 
@@ -12,6 +13,7 @@ struct Params {
   double alpha = 2.0;             ///< stability exponent α in Q = q̂^α·r̂
   double mu = 0.5;                ///< Coulomb friction coefficient
   int cone_edges = 8;             ///< friction pyramid edges per contact
+  std::string quality_method = "support";  ///< "support" (exact, fast) or "qhull" (the full-hull reference)
   /// R for the arc-length rule Δθ = Δφ = Δd / R; NaN means "mean distance from the part surface to the skeleton".
   double average_radius = std::numeric_limits<double>::quiet_NaN();
   double delta_theta = std::numeric_limits<double>::quiet_NaN();  ///< overrides Δd/R when finite

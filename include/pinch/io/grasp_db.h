@@ -18,6 +18,9 @@ namespace pinch::io {
 ///   /grasps/contact_range  N x 2 uint32 (first, count) into /contacts
 ///   /contacts/points       M x 3 float64, part frame;  /contacts/normals M x 3 (unit, into the part)
 ///   /contacts/finger       M uint8 (1 at -p, 2 at +p)
+///   /grasps/quality        (once scored) attrs convention, method, mu, cone_edges, torque_scale, alpha; rho[3];
+///                          q, r, Q N float64; reason N uint8 (grasp::QualityReason); flags N uint8 (1 stable,
+///                          2 robust, 4 sigma_zero)
 /// Written without timestamps, so equal inputs give byte-identical files; written to a temporary file, then renamed.
 void write_grasp_db(const std::string& path, const core::GraspSet& set);
 

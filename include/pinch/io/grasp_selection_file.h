@@ -1,0 +1,28 @@
+// The top-μ grasp set used online: a small JSON file that `pinch evaluate` and the studio read.
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "pinch/core/grasp.h"
+
+namespace pinch::io {
+
+struct SelectedGrasp {
+  core::GridIndex index;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< T_part_gripper, mm
+  double q = 0.0, r = 0.0, Q = 0.0;
+};
+
+struct GraspSelection {
+  std::string database, database_sha256, part_file, part_sha256, gripper_json;
+  std::string rule;        ///< in words, e.g. "top 10% of 801 robust grasps by Q"
+  std::vector<SelectedGrasp> grasps;  ///< best first
+};
+
+/// {"format":"pinch-grasp-set","version":1,...}; transforms are 16 numbers, row-major T_part_gripper.
+void write_grasp_selection(const std::string& path, const GraspSelection& s);
+/// Strict reader; throws InputError(path, field, why).
+GraspSelection read_grasp_selection(const std::string& path);
+
+}  // namespace pinch::io

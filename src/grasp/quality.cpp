@@ -1,0 +1,174 @@
+// Friction-pyramid wrenches and the qhull reference for the epsilon quality.
+#include "pinch/grasp/quality.h"
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <Eigen/SVD>
+#include <limits>
+
+namespace pinch::grasp {
+
+std::string_view to_string(QualityReason r) {
+  switch (r) {
+    case QualityReason::kStable: return "stable";
+    case QualityReason::kNotEvaluated: return "not_evaluated";
+    case QualityReason::kOriginOutside: return "origin_outside";
+    case QualityReason::kFlatHull: return "flat_hull";
+    case QualityReason::kHullError: return "hull_error";
+  }
+  return "unknown";
+}
+
+std::vector<Wrench> contact_wrenches(const core::Contact* contacts, std::size_t count, const QualityModel& m) {
+  std::vector<Wrench> out;
+  out.reserve(count * m.cone_edges);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d n = contacts[i].normal;
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(n[k]) < std::abs(n[axis])) axis = k;
+    const Eigen::Vector3d t1 = n.cross(Eigen::Vector3d::Unit(axis)).normalized();
+    const Eigen::Vector3d t2 = n.cross(t1);
+    const Eigen::Vector3d r = (contacts[i].point - m.centre_of_mass) / m.torque_scale;
+    for (int k = 0; k < m.cone_edges; ++k) {
+      const double a = 2.0 * M_PI * k / m.cone_edges;
+      const Eigen::Vector3d f = n + m.mu * (std::cos(a) * t1 + std::sin(a) * t2);
+      Wrench w;
+      w << f, r.cross(f);
+      out.push_back(w);
+    }
+  }
+  return out;
+}
+
+namespace {
+struct Facet {
+  Wrench normal;    // outward, unit
+  double distance;  // from the origin to the facet's hyperplane, negative when the origin is outside it
+};
+
+// one qhull run over the chosen wrenches; returns qhull's exit code and, on success, every facet
+int run_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, const char* opts, std::vector<Facet>* facets,
+              double* min_distance) {
+  const std::size_t n = subset ? subset->size() : all.size();
+  std::vector<coordT> points(n * 6);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Wrench& w = all[subset ? (*subset)[i] : i];
+    for (int k = 0; k < 6; ++k) points[i * 6 + k] = w[k];
+  }
+  static thread_local FILE* sink = std::fopen("/dev/null", "w");
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, sink);
+  char options[32];
+  std::snprintf(options, sizeof options, "%s", opts);
+  const int code = qh_new_qhull(qh, 6, static_cast<int>(n), points.data(), False, options, nullptr, sink);
+  if (code == qh_ERRnone) {
+    *min_distance = std::numeric_limits<double>::infinity();
+    facetT* facet;
+    FORALLfacets {
+      *min_distance = std::min(*min_distance, -facet->offset);
+      if (facets) {
+        Facet f;
+        for (int k = 0; k < 6; ++k) f.normal[k] = facet->normal[k];
+        f.distance = -facet->offset;
+        facets->push_back(f);
+      }
+    }
+  }
+  int curlong = 0, totlong = 0;
+  qh_freeqhull(qh, !qh_ALL);
+  qh_memfreeshort(qh, &curlong, &totlong);
+  return code;
+}
+
+// qhull's default merging, then with wide merges allowed (Q12): the second succeeds where the first stops on
+// "wide merge" precision errors, which our nearly coplanar wrench sets provoke
+int robust_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, std::vector<Facet>* facets, double* q) {
+  int code = run_qhull(all, subset, "qhull Qt", facets, q);
+  if (code != qh_ERRnone && code != qh_ERRsingular) {
+    if (facets) facets->clear();
+    code = run_qhull(all, subset, "qhull Qt Q12", facets, q);
+  }
+  return code;
+}
+
+double scale_of(const std::vector<Wrench>& w) {
+  double s = 0.0;
+  for (const auto& x : w) s = std::max(s, x.norm());
+  return s;
+}
+
+Quality classify(double q, double scale) {
+  // the origin on the boundary (to rounding) is not strictly inside: not force closure
+  return q > kBoundaryTolerance * scale ? Quality{q, QualityReason::kStable} : Quality{0.0, QualityReason::kOriginOutside};
+}
+
+std::size_t support_index(const std::vector<Wrench>& w, const Wrench& u) {
+  std::size_t best = 0;
+  double h = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double v = u.dot(w[i]);
+    if (v > h) { h = v; best = i; }
+  }
+  return best;
+}
+}  // namespace
+
+Quality epsilon_qhull(const std::vector<Wrench>& wrenches) {
+  if (wrenches.size() < 7) return {0.0, QualityReason::kFlatHull};
+  double q = 0.0;
+  const int code = robust_qhull(wrenches, nullptr, nullptr, &q);
+  if (code == qh_ERRsingular) return {0.0, QualityReason::kFlatHull};
+  if (code != qh_ERRnone) return {0.0, QualityReason::kHullError};
+  return classify(q, scale_of(wrenches));
+}
+
+Quality epsilon_support(const std::vector<Wrench>& w) {
+  if (w.size() < 7) return {0.0, QualityReason::kFlatHull};
+  const double scale = scale_of(w), tol = 1e-12 * scale;
+  std::vector<int> S;
+  auto add = [&](std::size_t i) {
+    if (std::find(S.begin(), S.end(), static_cast<int>(i)) != S.end()) return false;
+    S.push_back(static_cast<int>(i));
+    return true;
+  };
+  for (int k = 0; k < 6; ++k)
+    for (double sign : {1.0, -1.0}) add(support_index(w, sign * Wrench::Unit(k)));
+  std::vector<Facet> facets;
+  for (int iteration = 0; iteration < 10000; ++iteration) {
+    facets.clear();
+    double q_inner = 0.0;
+    const int code = S.size() < 7 ? qh_ERRsingular : robust_qhull(w, &S, &facets, &q_inner);
+    if (code == qh_ERRsingular) {
+      // the chosen points are flat: look for wrenches off their hyperplane, on either side
+      Eigen::Matrix<double, Eigen::Dynamic, 6> M(S.size(), 6);
+      for (std::size_t i = 0; i < S.size(); ++i) M.row(i) = w[S[i]].transpose();
+      const Wrench v = Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6>>(M, Eigen::ComputeFullV).matrixV().col(5);
+      const std::size_t a = support_index(w, v), b = support_index(w, -v);
+      const bool grew = (v.dot(w[a]) > tol && add(a)) | (-v.dot(w[b]) > tol && add(b));
+      if (!grew) return {0.0, QualityReason::kFlatHull};
+      continue;
+    }
+    if (code != qh_ERRnone) return epsilon_qhull(w);  // never seen; the full hull decides
+    std::sort(facets.begin(), facets.end(), [](const Facet& x, const Facet& y) { return x.distance < y.distance; });
+    // the nearest facet of the inner hull is a facet of the whole hull when no wrench lies beyond it; then
+    // inner ⊆ whole gives q_whole >= q_inner and the shared facet gives q_whole <= q_inner: exact
+    bool grew = false, nearest_is_final = false;
+    for (std::size_t f = 0; f < facets.size() && f < 6; ++f) {
+      const std::size_t j = support_index(w, facets[f].normal);
+      if (facets[f].normal.dot(w[j]) > facets[f].distance + tol) grew |= add(j);
+      else if (f == 0) nearest_is_final = true;
+      if (nearest_is_final) break;
+    }
+    if (nearest_is_final || !grew) return classify(facets[0].distance, scale);
+  }
+  return epsilon_qhull(w);
+}
+
+}  // namespace pinch::grasp

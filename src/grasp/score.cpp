@@ -1,0 +1,54 @@
+// Parallel stability scoring followed by robustness and Q.
+#include "pinch/grasp/score.h"
+
+#include <thread>
+
+#include "pinch/grasp/quality.h"
+#include "pinch/grasp/robustness.h"
+
+namespace pinch::grasp {
+
+void score_grasps(core::GraspSet& set, const core::Params& params, const GenerateOptions& options) {
+  core::GraspScores& s = set.scores;
+  const std::size_t n = set.samples.size();
+  s.q.assign(n, 0.0);
+  s.reason.assign(n, static_cast<std::uint8_t>(QualityReason::kNotEvaluated));
+  s.flags.assign(n, 0);
+  s.mu = params.mu;
+  s.cone_edges = params.cone_edges;
+  s.torque_scale = set.max_radius;
+  s.alpha = params.alpha;
+  s.rho = params.rho;
+  s.method = params.quality_method;
+  QualityModel model{params.mu, params.cone_edges, set.max_radius, set.centre_of_mass};
+
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (set.samples[i].status == core::GraspStatus::kContacts) todo.push_back(i);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  auto worker = [&] {
+    for (std::size_t k; !stop && (k = next++) < todo.size();) {
+      if (options.cancel && options.cancel->load()) { stop = true; break; }
+      const std::size_t i = todo[k];
+      const auto& g = set.samples[i];
+      const auto wrenches = contact_wrenches(set.contacts.data() + g.contact_begin, g.contact_count, model);
+      const Quality q = params.quality_method == "qhull" ? epsilon_qhull(wrenches) : epsilon_support(wrenches);
+      s.q[i] = q.q;
+      s.reason[i] = static_cast<std::uint8_t>(q.reason);
+      if (q.q > 0.0) s.flags[i] |= core::GraspScores::kStable;
+      const std::size_t d = ++done;
+      if (options.progress && (d % 64 == 0 || d == todo.size())) options.progress(d, todo.size());
+    }
+  };
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, threads);
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (stop) throw Cancelled();
+  score_robustness(set.grid, set.samples, params.rho, params.alpha, s);
+}
+
+}  // namespace pinch::grasp

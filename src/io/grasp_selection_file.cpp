@@ -1,0 +1,79 @@
+// JSON reader and writer of selected grasp sets.
+#include "pinch/io/grasp_selection_file.h"
+
+#include "json_fields.h"
+#include "pinch/core/grasp_set.h"
+#include "pinch/io/atomic_file.h"
+
+namespace pinch::io {
+
+void write_grasp_selection(const std::string& path, const GraspSelection& s) {
+  nlohmann::json j{{"format", "pinch-grasp-set"}, {"version", 1}, {"units", "mm"}, {"frame", "part"},
+                   {"conventions", core::kGraspConventions}, {"rule", s.rule}};
+  j["source"] = {{"database", s.database}, {"database_sha256", s.database_sha256}, {"part_file", s.part_file},
+                 {"part_sha256", s.part_sha256}};
+  j["gripper"] = nlohmann::json::parse(s.gripper_json.empty() ? "{}" : s.gripper_json);
+  j["grasps"] = nlohmann::json::array();
+  for (const auto& g : s.grasps) {
+    nlohmann::json t = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) t.push_back(g.pose.matrix()(r, c));
+    j["grasps"].push_back({{"index", {g.index.segment, g.index.i_d, g.index.i_theta, g.index.i_phi}},
+                           {"transform", t}, {"q", g.q}, {"r", g.r}, {"Q", g.Q}});
+  }
+  write_file_atomically(path, j.dump(1) + "\n");
+}
+
+GraspSelection read_grasp_selection(const std::string& path) {
+  const nlohmann::json j = parse_json(read_file(path), path);
+  JsonFields f(j, path);
+  f.expect("format", "pinch-grasp-set");
+  f.integer("version", 1, 1);
+  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
+  if (f.string_or("frame", "part") != "part") f.fail("frame", "only \"part\" is supported");
+  f.string_or("conventions", "");
+  GraspSelection s;
+  s.rule = f.string_or("rule", "");
+  if (f.has("source")) {
+    JsonFields src(f.raw("source"), path, "source");
+    s.database = src.string_or("database", "");
+    s.database_sha256 = src.string_or("database_sha256", "");
+    s.part_file = src.string_or("part_file", "");
+    s.part_sha256 = src.string_or("part_sha256", "");
+    src.finish();
+  }
+  if (f.has("gripper")) s.gripper_json = f.raw("gripper").dump();
+  const auto& list = f.raw("grasps");
+  if (!list.is_array() || list.size() > 1000000) f.fail("grasps", "expected an array of at most 1000000 grasps");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string prefix = "grasps[" + std::to_string(i) + "]";
+    JsonFields g(list[i], path, prefix);
+    SelectedGrasp e;
+    const auto& idx = g.raw("index");
+    if (!idx.is_array() || idx.size() != 4) g.fail("index", "expected [segment, i_d, i_theta, i_phi]");
+    for (const auto& v : idx)
+      if (!v.is_number_integer() || v.get<long>() < 0 || v.get<long>() > 100000000) g.fail("index", "expected non-negative integers");
+    e.index = {idx[0].get<int>(), idx[1].get<int>(), idx[2].get<int>(), idx[3].get<int>()};
+    const auto& t = g.raw("transform");
+    if (!t.is_array() || t.size() != 16) g.fail("transform", "expected 16 numbers (row-major 4x4)");
+    Eigen::Matrix4d m;
+    for (int k = 0; k < 16; ++k) {
+      if (!t[k].is_number()) g.fail("transform", "expected numbers");
+      m(k / 4, k % 4) = t[k].get<double>();
+    }
+    const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
+    if (!m.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0 ||
+        (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-12)
+      g.fail("transform", "not a rigid transform");
+    e.pose.matrix() = m;
+    e.q = g.number("q", 0.0, 1e12);
+    e.r = g.number("r", 0.0, 1e300);
+    e.Q = g.number("Q", 0.0, 1.0 + 1e-12);
+    g.finish();
+    s.grasps.push_back(e);
+  }
+  f.finish();
+  return s;
+}
+
+}  // namespace pinch::io
