@@ -14,7 +14,8 @@ set(PINCH_TESTS
   io/mesh_import_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
   geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp
   collide/gripper_collider_test.cpp
-  grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp
+  grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
+  grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
   cli/cli_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_collide GTest::gtest_main)

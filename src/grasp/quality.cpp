@@ -29,10 +29,15 @@ std::vector<Wrench> contact_wrenches(const core::Contact* contacts, std::size_t 
   out.reserve(count * m.cone_edges);
   for (std::size_t i = 0; i < count; ++i) {
     const Eigen::Vector3d n = contacts[i].normal;
-    int axis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::abs(n[k]) < std::abs(n[axis])) axis = k;
-    const Eigen::Vector3d t1 = n.cross(Eigen::Vector3d::Unit(axis)).normalized();
+    Eigen::Vector3d t1 = m.tangent_reference - m.tangent_reference.dot(n) * n;
+    if (t1.norm() > 1e-6 * std::max(1.0, m.tangent_reference.norm())) {
+      t1.normalize();
+    } else {
+      int axis = 0;
+      for (int k = 1; k < 3; ++k)
+        if (std::abs(n[k]) < std::abs(n[axis])) axis = k;
+      t1 = n.cross(Eigen::Vector3d::Unit(axis)).normalized();
+    }
     const Eigen::Vector3d t2 = n.cross(t1);
     const Eigen::Vector3d r = (contacts[i].point - m.centre_of_mass) / m.torque_scale;
     for (int k = 0; k < m.cone_edges; ++k) {
@@ -146,12 +151,13 @@ Quality epsilon_support(const std::vector<Wrench>& w) {
     double q_inner = 0.0;
     const int code = S.size() < 7 ? qh_ERRsingular : robust_qhull(w, &S, &facets, &q_inner);
     if (code == qh_ERRsingular) {
-      // the chosen points are flat: look for wrenches off their hyperplane, on either side
-      Eigen::Matrix<double, Eigen::Dynamic, 6> M(S.size(), 6);
-      for (std::size_t i = 0; i < S.size(); ++i) M.row(i) = w[S[i]].transpose();
+      // the chosen points span less than 6 dimensions: look for wrenches off their affine hull, on either side
+      Eigen::Matrix<double, Eigen::Dynamic, 6> M(S.size() - 1, 6);
+      for (std::size_t i = 1; i < S.size(); ++i) M.row(i - 1) = (w[S[i]] - w[S[0]]).transpose();
       const Wrench v = Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6>>(M, Eigen::ComputeFullV).matrixV().col(5);
+      const double level = v.dot(w[S[0]]);
       const std::size_t a = support_index(w, v), b = support_index(w, -v);
-      const bool grew = (v.dot(w[a]) > tol && add(a)) | (-v.dot(w[b]) > tol && add(b));
+      const bool grew = (v.dot(w[a]) - level > tol && add(a)) | (level - v.dot(w[b]) > tol && add(b));
       if (!grew) return {0.0, QualityReason::kFlatHull};
       continue;
     }

@@ -97,7 +97,8 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
     if (sc.present()) {
       w.group("/grasps/quality");
       w.attr_string("/grasps/quality", "convention",
-                    "GraspIt! epsilon (L1 Ferrari-Canny): pyramid edges f = n + mu (cos t1 + sin t2), not normalised; "
+                    "GraspIt! epsilon (L1 Ferrari-Canny): pyramid edges f = n + mu (cos t1 + sin t2), not normalised, t1 = the "
+                    "approach direction a made tangent; "
                     "wrench (f, (c - com) x f / torque_scale); q = distance from the origin to the nearest hull facet, "
                     "0 when not force closure. r = 1 / sample std of q over rho (theta wraps, no crossing between "
                     "segments), robust = all of rho feasible and stable; Q = (q/max q)^alpha (r/max r) over the robust set");

@@ -27,10 +27,14 @@ struct QualityModel {
   int cone_edges = 8;              ///< pyramid edges f_k = n + μ(cos(2πk/m) t1 + sin(2πk/m) t2), not normalised
   double torque_scale = 1.0;       ///< R_max (mm): torques are (c - COM) x f / R_max
   Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
+  /// Orients each pyramid about its normal: t1 = this direction made tangent. Scoring passes the gripper's approach
+  /// direction a, so q moves with the part and gripper instead of depending on the world axes. Zero: see below.
+  Eigen::Vector3d tangent_reference = Eigen::Vector3d::Zero();
 };
 
-/// The edge wrenches of all contacts, cone_edges per contact, in contact order. t1 = normalise(n x e), e the world
-/// axis least aligned with n; t2 = n x t1.
+/// The edge wrenches of all contacts, cone_edges per contact, in contact order. t1 = tangent_reference made
+/// orthogonal to n and normalised; when that is zero or parallel to n, t1 = normalise(n x e) with e the world axis
+/// least aligned with n. t2 = n x t1.
 std::vector<Wrench> contact_wrenches(const core::Contact* contacts, std::size_t count, const QualityModel& model);
 
 struct Quality {
