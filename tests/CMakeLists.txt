@@ -22,5 +22,5 @@ target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_collide GTest
 add_dependencies(pinch_tests pinch)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(pinch_bench bench/generate_bench.cpp)
+add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp)
 target_link_libraries(pinch_bench PRIVATE pinch_test_support benchmark::benchmark)

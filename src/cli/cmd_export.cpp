@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "pinch/core/error.h"
+#include "pinch/grasp/quality.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "verbs.h"
@@ -23,8 +24,13 @@ std::string to_json(const core::GraspSet& set) {
   j["grid"] = {{"delta_d", set.grid.delta_d}, {"delta_theta", set.grid.delta_theta}, {"delta_phi", set.grid.delta_phi},
                {"average_radius", set.grid.average_radius}, {"n_theta", set.grid.n_theta}, {"n_phi", set.grid.n_phi},
                {"n_d", set.grid.n_d}};
+  const auto& sc = set.scores;
+  if (sc.present())
+    j["quality"] = {{"method", sc.method}, {"mu", sc.mu}, {"cone_edges", sc.cone_edges}, {"torque_scale", sc.torque_scale},
+                    {"alpha", sc.alpha}, {"rho", sc.rho}};
   auto& list = j["grasps"] = nlohmann::json::array();
-  for (const auto& g : set.samples) {
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const auto& g = set.samples[i];
     const Eigen::Quaterniond q(g.pose.linear());
     nlohmann::json contacts = nlohmann::json::array();
     for (std::uint32_t k = 0; k < g.contact_count; ++k) {
@@ -35,6 +41,14 @@ std::string to_json(const core::GraspSet& set) {
                     {"d", g.d}, {"theta", g.theta}, {"phi", g.phi}, {"position", vec(g.pose.translation())},
                     {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}, {"status", core::to_string(g.status)},
                     {"contacts", contacts}});
+    if (sc.present()) {
+      auto& e = list.back();
+      e["q"] = sc.q[i];
+      e["r"] = sc.r[i];
+      e["Q"] = sc.Q[i];
+      e["q_reason"] = grasp::to_string(static_cast<grasp::QualityReason>(sc.reason[i]));
+      e["robust"] = (sc.flags[i] & core::GraspScores::kRobust) != 0;
+    }
   }
   return j.dump(1) + "\n";
 }
@@ -44,14 +58,22 @@ std::string to_csv(const core::GraspSet& set) {
   s.precision(10);
   s << "# pinch grasp export v1; " << core::kGraspConventions << "\n";
   s << "# part " << set.part_file << " sha256 " << set.part_sha256 << "; params " << nlohmann::json::parse(set.params_json).dump() << "\n";
-  s << "segment,i_d,i_theta,i_phi,d_mm,theta_rad,phi_rad,x_mm,y_mm,z_mm,qw,qx,qy,qz,status,n_contacts,"
+  const auto& sc = set.scores;
+  s << "segment,i_d,i_theta,i_phi,d_mm,theta_rad,phi_rad,x_mm,y_mm,z_mm,qw,qx,qy,qz,status,q,r,Q,q_reason,robust,n_contacts,"
        "contacts(x y z nx ny nz finger;...)\n";
-  for (const auto& g : set.samples) {
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const auto& g = set.samples[i];
     const Eigen::Quaterniond q(g.pose.linear());
     const Eigen::Vector3d t = g.pose.translation();
     s << g.index.segment << ',' << g.index.i_d << ',' << g.index.i_theta << ',' << g.index.i_phi << ',' << g.d << ','
       << g.theta << ',' << g.phi << ',' << t.x() << ',' << t.y() << ',' << t.z() << ',' << q.w() << ',' << q.x() << ','
-      << q.y() << ',' << q.z() << ',' << core::to_string(g.status) << ',' << g.contact_count << ',';
+      << q.y() << ',' << q.z() << ',' << core::to_string(g.status) << ',';
+    if (sc.present())
+      s << sc.q[i] << ',' << sc.r[i] << ',' << sc.Q[i] << ',' << grasp::to_string(static_cast<grasp::QualityReason>(sc.reason[i]))
+        << ',' << ((sc.flags[i] & core::GraspScores::kRobust) ? 1 : 0) << ',';
+    else
+      s << ",,,,,";
+    s << g.contact_count << ',';
     for (std::uint32_t k = 0; k < g.contact_count; ++k) {
       const auto& c = set.contacts[g.contact_begin + k];
       s << (k ? ";" : "") << c.point.x() << ' ' << c.point.y() << ' ' << c.point.z() << ' ' << c.normal.x() << ' '

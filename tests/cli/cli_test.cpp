@@ -6,6 +6,7 @@
 
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
+#include "pinch/io/grasp_selection_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -29,7 +30,7 @@ TEST(Cli, InfoJson) {
 TEST(Cli, GenerateThenExport) {
   const std::string dir = test::temp_dir();
   std::string out;
-  ASSERT_EQ(test::run(cmd("generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " --units mm --delta-d 6 -o " +
+  ASSERT_EQ(test::run(cmd("generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " --units mm --delta-d 4 -o " +
                             dir + "/db.h5 --json"), &out), 0) << out;
   const auto j = nlohmann::json::parse(out);
   const std::size_t n = j["samples"];
@@ -39,6 +40,20 @@ TEST(Cli, GenerateThenExport) {
   const auto e = nlohmann::json::parse(io::read_file(dir + "/db.json"));
   EXPECT_EQ(e["grasps"].size(), n);
   EXPECT_EQ(e["grasps"][0]["quaternion_wxyz"].size(), 4u);
+  EXPECT_TRUE(e["grasps"][0].contains("Q"));
+  ASSERT_EQ(test::run(cmd("select " + dir + "/db.h5 --top 10% -o " + dir + "/set.json --json"), &out), 0) << out;
+  const auto sel = nlohmann::json::parse(out);
+  EXPECT_EQ(sel["selected"].get<std::size_t>(), std::max<std::size_t>(1, sel["robust"].get<std::size_t>() / 10));
+  EXPECT_EQ(sel["robust"].get<std::size_t>(), j["robust"].get<std::size_t>());
+  const auto set = io::read_grasp_selection(dir + "/set.json");
+  ASSERT_EQ(set.grasps.size(), sel["selected"].get<std::size_t>());
+  for (std::size_t k = 1; k < set.grasps.size(); ++k) EXPECT_GE(set.grasps[k - 1].Q, set.grasps[k].Q) << "best first";
+  for (const auto& g : set.grasps) {
+    EXPECT_GT(g.Q, 0.0);
+    EXPECT_LE(g.Q, 1.0);  // q̂ and r̂ peak at different grasps, so the best Q is usually below 1
+  }
+  EXPECT_NE(test::run(cmd("select " + dir + "/db.h5 --top 0% -o " + dir + "/x.json"), &out), 0);
+  EXPECT_NE(out.find("--top"), std::string::npos);
   ASSERT_EQ(test::run(cmd("export " + dir + "/db.h5 -f csv -o " + dir + "/db.csv"), &out), 0) << out;
   std::ifstream csv(dir + "/db.csv");
   std::size_t lines = 0;

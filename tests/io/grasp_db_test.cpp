@@ -63,6 +63,32 @@ TEST(GraspDb, RoundTripIsLossless) {
   }
   EXPECT_TRUE(b.contacts[3].point == a.contacts[3].point);
   EXPECT_EQ(b.part_sha256, "abc");
+  EXPECT_FALSE(b.scores.present());
+}
+
+TEST(GraspDb, ScoresRoundTrip) {
+  const std::string path = test::temp_dir() + "/db.h5";
+  core::GraspSet a = small_set();
+  const std::size_t n = a.samples.size();
+  a.scores.q.assign(n, 0.0);
+  a.scores.r.assign(n, 0.0);
+  a.scores.Q.assign(n, 0.0);
+  a.scores.reason.assign(n, 1);
+  a.scores.flags.assign(n, 0);
+  a.scores.q[2] = 0.25;
+  a.scores.r[2] = 40.0;
+  a.scores.Q[2] = 1.0;
+  a.scores.flags[2] = core::GraspScores::kStable | core::GraspScores::kRobust;
+  a.scores.reason[2] = 0;
+  a.scores.mu = 0.4;
+  a.scores.rho = {3, 5, 3};
+  io::write_grasp_db(path, a);
+  const core::GraspSet b = io::read_grasp_db(path);
+  ASSERT_TRUE(b.scores.present());
+  EXPECT_EQ(b.scores.q, a.scores.q);
+  EXPECT_EQ(b.scores.flags, a.scores.flags);
+  EXPECT_DOUBLE_EQ(b.scores.mu, 0.4);
+  EXPECT_EQ(b.scores.rho[1], 5);
   EXPECT_EQ(b.grid.total, 8u);
 }
 
