@@ -37,12 +37,13 @@ pinch_module(core
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
           src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
+          src/io/pile_file.cpp
   DEPS pinch_core
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_include_directories(pinch_io PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(pinch_io PRIVATE ${HDF5_C_DEFINITIONS})
 pinch_module(collide
-  SOURCES src/collide/gripper_collider.cpp
+  SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp
   DEPS pinch_core
   PRIVATE_DEPS fcl)
 pinch_module(geom
@@ -51,14 +52,21 @@ pinch_module(geom
   DEPS pinch_core pinch_io
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp
   DEPS pinch_core pinch_geom pinch_io
   PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pinch_module(bin
+  SOURCES src/bin/pile.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
+  DEPS pinch_core pinch_collide pinch_geom
+  PRIVATE_DEPS PkgConfig::BULLET)
+
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp)
-target_link_libraries(pinch PRIVATE pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp)
+target_link_libraries(pinch PRIVATE pinch_bin pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 if(PINCH_BUILD_TESTS)

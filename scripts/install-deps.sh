@@ -13,6 +13,7 @@ PKGS=(
   libcli11-dev           # cli: the pinch command line
   libqhull-dev           # grasp: reference epsilon hull (libqhull_r)
   libcgal-dev            # geom: constructive solid geometry of the bundled con-rod
+  libbullet-dev          # bin: physically simulated random piles
   libssl-dev             # io: SHA-256 content hashes of inputs
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
 )

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   pinch::cli::add_generate(app);
   pinch::cli::add_export(app);
   pinch::cli::add_select(app);
+  pinch::cli::add_pile(app);
+  pinch::cli::add_evaluate(app);
+  pinch::cli::add_experiment(app);
   pinch::cli::add_make_conrod(app);
   try {
     app.parse(argc, argv);

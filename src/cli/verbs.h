@@ -9,5 +9,8 @@ void add_generate(CLI::App& app);
 void add_export(CLI::App& app);
 void add_make_conrod(CLI::App& app);
 void add_select(CLI::App& app);
+void add_pile(CLI::App& app);
+void add_evaluate(CLI::App& app);
+void add_experiment(CLI::App& app);
 
 }  // namespace pinch::cli

@@ -1,0 +1,34 @@
+// Online candidate evaluation (paper §III): every grasp of a set placed on each candidate, checked against the pile.
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "pinch/collide/scene_collider.h"
+#include "pinch/core/pile.h"
+
+namespace pinch::bin {
+
+struct CandidateRating {
+  int part = 0;                    ///< index in the pile's order of addition
+  std::vector<int> free_grasps;    ///< indices into the grasp set, in set order (best first for {G})
+  std::vector<int> blocked_by;     ///< per grasp of the set: collide::kFree, kGround, kWall or the part that blocks it
+  int best = -1;                   ///< the first free grasp (the set is ordered best first), -1 if none
+  bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
+};
+
+struct EvaluateOptions {
+  int candidates = 15;       ///< the last K parts added
+  double lift_check = 0.0;   ///< mm; > 0 turns on the pinned/buried test (off for the paper reproduction)
+};
+
+struct PileRating {
+  std::vector<CandidateRating> ranked;  ///< valid picking options only, most free grasps first (ties: later part first)
+  std::vector<CandidateRating> all;     ///< every candidate, in pile order
+  int valid_options() const { return static_cast<int>(ranked.size()); }
+};
+
+/// Rates the candidates of `pile` for the grasp set (T_part_gripper poses, best first).
+PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
+                         const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
+
+}  // namespace pinch::bin

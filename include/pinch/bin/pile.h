@@ -1,0 +1,27 @@
+// Random piles: parts dropped one at a time from seeded random poses and settled by Bullet (paper §IV, Fig. 8 (a)).
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "pinch/core/pile.h"
+#include "pinch/core/mesh.h"
+#include "pinch/core/skeleton.h"
+
+namespace pinch::bin {
+
+/// Convex pieces for the physics: the part's vertices split by nearest skeleton segment, segments cut into
+/// pieces of at most `max_piece_length` mm, each piece's convex hull. Why: the skeleton already says how the part
+/// decomposes into roughly convex limbs, so no general decomposition is needed and bores stay open between limbs.
+std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,
+                                                                 double max_piece_length = 30.0);
+
+/// Simulates the pile (Bullet, fixed 1/240 s steps, single-threaded: the same seed gives the same pile).
+/// `centre_of_mass` is the part's, in the part frame. Penetration is left for measure_penetration.
+core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
+                   const core::PileSpec& spec);
+
+/// Deepest penetration (mm) of any part's vertices into another part, and the number of intersecting pairs.
+void measure_penetration(const core::Mesh& mesh, core::Pile& pile);
+
+}  // namespace pinch::bin

@@ -1,0 +1,51 @@
+// Piles simulated and rated in parallel, one pile per work item, outcomes in pile order.
+#include "pinch/bin/experiment.h"
+
+#include <atomic>
+#include <thread>
+
+#include "pinch/bin/pile.h"
+
+namespace pinch::bin {
+
+ExperimentResult run_experiment(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& com,
+                                const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& generated,
+                                const std::vector<Eigen::Isometry3d>& nominal, const ExperimentSpec& spec,
+                                const std::function<void(std::size_t, std::size_t)>& progress) {
+  ExperimentResult out;
+  out.piles.resize(spec.piles);
+  std::atomic<int> next{0};
+  std::atomic<std::size_t> done{0};
+  auto worker = [&] {
+    for (int i; (i = next++) < spec.piles;) {
+      core::PileSpec ps = spec.pile;
+      ps.seed = spec.pile.seed + static_cast<unsigned>(i);
+      core::Pile pile = simulate_pile(mesh, skeleton, com, ps);
+      if (spec.measure_penetration) measure_penetration(mesh, pile);
+      const collide::SceneCollider scene(mesh, pile.poses, gripper, ps.walls);
+      PileOutcome& o = out.piles[i];
+      o.seed = ps.seed;
+      o.valid_generated = evaluate_pile(scene, pile, generated, spec.evaluate).valid_options();
+      o.valid_nominal = evaluate_pile(scene, pile, nominal, spec.evaluate).valid_options();
+      o.max_penetration = pile.max_penetration;
+      o.touching_pairs = pile.touching_pairs;
+      const std::size_t d = ++done;
+      if (progress) progress(d, spec.piles);
+    }
+  };
+  int threads = spec.threads > 0 ? spec.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, std::min(threads, spec.piles));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  std::vector<double> g, n;
+  for (const auto& o : out.piles) {
+    g.push_back(o.valid_generated);
+    n.push_back(o.valid_nominal);
+  }
+  if (spec.piles >= 2) out.test = paired_t_test(g, n);
+  return out;
+}
+
+}  // namespace pinch::bin

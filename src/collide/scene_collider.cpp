@@ -1,0 +1,130 @@
+// FCL broadphase over the pile's parts; analytic half-space tests for the ground and the walls.
+#include "pinch/collide/scene_collider.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+
+namespace pinch::collide {
+
+struct SceneCollider::Impl {
+  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> part;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::array<std::shared_ptr<fcl::Boxd>, 3> boxes;
+  std::array<core::GripperBox, 3> solids;
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<Eigen::Vector3d> vertices;  // part vertices, part frame
+  BinWalls walls;
+};
+
+SceneCollider::SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& poses,
+                             const core::GripperSpec& gripper, const BinWalls& walls)
+    : impl_(new Impl) {
+  impl_->part = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> v(part.vertices.begin(), part.vertices.end());
+  std::vector<fcl::Triangle> t;
+  for (const auto& f : part.triangles) t.emplace_back(f[0], f[1], f[2]);
+  impl_->part->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
+  impl_->part->addSubModel(v, t);
+  impl_->part->endModel();
+  impl_->poses = poses;
+  impl_->vertices = part.vertices;
+  impl_->walls = walls;
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(impl_->part, poses[i]));
+    impl_->objects.back()->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i + 1)));  // 0 marks the probe
+    raw.push_back(impl_->objects.back().get());
+  }
+  impl_->manager.registerObjects(raw);
+  impl_->manager.setup();
+  impl_->solids = core::open_gripper_solids(gripper);
+  for (int k = 0; k < 3; ++k) impl_->boxes[k] = std::make_shared<fcl::Boxd>(2.0 * impl_->solids[k].half_extent);
+}
+
+SceneCollider::~SceneCollider() = default;
+
+namespace {
+struct Query {
+  int ignore;
+  int hit = kFree;
+};
+bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto* q = static_cast<Query*>(data);
+  if (q->hit != kFree) return true;
+  fcl::CollisionObjectd* part = a->getUserData() ? a : b;  // parts carry index + 1, the probe nullptr
+  fcl::CollisionObjectd* probe = part == a ? b : a;
+  const int index = static_cast<int>(reinterpret_cast<std::intptr_t>(part->getUserData())) - 1;
+  if (index == q->ignore) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(probe, part, request, result);
+  if (result.isCollision()) q->hit = index;
+  return q->hit != kFree;
+}
+
+// corners of a box in the world
+std::array<Eigen::Vector3d, 8> corners(const Eigen::Isometry3d& T, const Eigen::Vector3d& h) {
+  std::array<Eigen::Vector3d, 8> c;
+  for (int k = 0; k < 8; ++k) c[k] = T * Eigen::Vector3d((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(), (k & 4) ? h.z() : -h.z());
+  return c;
+}
+}  // namespace
+
+int SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const {
+  // ground and walls: a box meets a half-space exactly when one of its corners is inside it
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(impl_->solids[k].centre);
+    for (const auto& c : corners(T, impl_->solids[k].half_extent)) {
+      if (c.z() < 0.0) return kGround;
+      if (impl_->walls.present && c.z() < impl_->walls.height &&
+          (std::abs(c.x()) > impl_->walls.half_width || std::abs(c.y()) > impl_->walls.half_width))
+        return kWall;
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    fcl::CollisionObjectd probe(impl_->boxes[k], world_T_gripper * Eigen::Translation3d(impl_->solids[k].centre));
+    probe.computeAABB();
+    Query q{ignore};
+    impl_->manager.collide(&probe, &q, on_pair);
+    if (q.hit != kFree) return q.hit;
+  }
+  return kFree;
+}
+
+int SceneCollider::part_blocker(int index, const Eigen::Isometry3d& world_T_part) const {
+  fcl::CollisionObjectd probe(impl_->part, world_T_part);
+  probe.computeAABB();
+  Query q{index};
+  impl_->manager.collide(&probe, &q, on_pair);
+  return q.hit;
+}
+
+std::vector<int> SceneCollider::parts_touching(int index) const {
+  struct All {
+    int ignore;
+    std::vector<int> hits;
+  } all{index, {}};
+  fcl::CollisionObjectd probe(impl_->part, impl_->poses[index]);
+  probe.computeAABB();
+  impl_->manager.collide(&probe, &all, [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+    auto* q = static_cast<All*>(data);
+    fcl::CollisionObjectd* part = a->getUserData() ? a : b;
+    fcl::CollisionObjectd* other = part == a ? b : a;
+    const int i = static_cast<int>(reinterpret_cast<std::intptr_t>(part->getUserData())) - 1;
+    if (i == q->ignore) return false;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(other, part, request, result);
+    if (result.isCollision()) q->hits.push_back(i);
+    return false;
+  });
+  std::sort(all.hits.begin(), all.hits.end());
+  return all.hits;
+}
+
+}  // namespace pinch::collide

@@ -1,0 +1,86 @@
+// JSON reader and writer of piles.
+#include "pinch/io/pile_file.h"
+
+#include "json_fields.h"
+#include "pinch/io/atomic_file.h"
+
+namespace pinch::io {
+
+void write_pile(const std::string& path, const core::Pile& p) {
+  nlohmann::json j{{"format", "pinch-pile"}, {"version", 1}, {"units", "mm"},
+                   {"frame", "world: z up, ground plane z = 0; pose = world_T_part"}, {"quaternion_order", "w x y z"},
+                   {"part", {{"file", p.part_file}, {"sha256", p.part_sha256}}}, {"seed", p.spec.seed},
+                   {"count", p.spec.count}, {"drop_radius", p.spec.drop_radius}, {"drop_clearance", p.spec.drop_clearance},
+                   {"bin", {{"present", p.spec.walls.present}, {"half_width", p.spec.walls.half_width}, {"height", p.spec.walls.height}}},
+                   {"penetration", {{"max_mm", p.max_penetration}, {"touching_pairs", p.touching_pairs}}}};
+  j["parts"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.poses.size(); ++i) {
+    const Eigen::Quaterniond q(p.poses[i].linear());
+    const Eigen::Vector3d t = p.poses[i].translation();
+    j["parts"].push_back({{"order", i}, {"position", {t.x(), t.y(), t.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}});
+  }
+  write_file_atomically(path, j.dump(1) + "\n");
+}
+
+core::Pile read_pile(const std::string& path) {
+  const nlohmann::json j = parse_json(read_file(path), path);
+  JsonFields f(j, path);
+  f.expect("format", "pinch-pile");
+  f.integer("version", 1, 1);
+  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
+  f.string_or("frame", "");
+  if (f.string_or("quaternion_order", "w x y z") != "w x y z") f.fail("quaternion_order", "only \"w x y z\" is supported");
+  core::Pile p;
+  {
+    JsonFields part(f.raw("part"), path, "part");
+    p.part_file = part.string_or("file", "");
+    p.part_sha256 = part.string_or("sha256", "");
+    part.finish();
+  }
+  p.spec.seed = static_cast<unsigned>(f.integer("seed", 0, 4294967295L));
+  p.spec.count = static_cast<int>(f.integer("count", 1, 10000));
+  p.spec.drop_radius = f.number_or("drop_radius", p.spec.drop_radius, 0.0, 1e5);
+  p.spec.drop_clearance = f.number_or("drop_clearance", p.spec.drop_clearance, 0.0, 1e5);
+  if (f.has("bin")) {
+    JsonFields b(f.raw("bin"), path, "bin");
+    if (b.has("present")) {
+      if (!b.raw("present").is_boolean()) b.fail("present", "expected true or false");
+      p.spec.walls.present = b.raw("present").get<bool>();
+    }
+    p.spec.walls.half_width = b.number_or("half_width", p.spec.walls.half_width, 1.0, 1e5);
+    p.spec.walls.height = b.number_or("height", p.spec.walls.height, 0.0, 1e5);
+    b.finish();
+  }
+  if (f.has("penetration")) {
+    JsonFields pen(f.raw("penetration"), path, "penetration");
+    p.max_penetration = pen.number_or("max_mm", 0.0, 0.0, 1e5);
+    p.touching_pairs = static_cast<int>(pen.has("touching_pairs") ? pen.integer("touching_pairs", 0, 100000000) : 0);
+    pen.finish();
+  }
+  const auto& parts = f.raw("parts");
+  if (!parts.is_array() || static_cast<int>(parts.size()) != p.spec.count) f.fail("parts", "expected one entry per part (count)");
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string prefix = "parts[" + std::to_string(i) + "]";
+    JsonFields e(parts[i], path, prefix);
+    if (e.integer("order", 0, 100000) != static_cast<long>(i)) e.fail("order", "parts must be listed in the order of addition");
+    const Eigen::Vector3d t = vec3(e.raw("position"), path, e.name("position"));
+    const auto& q = e.raw("quaternion_wxyz");
+    if (!q.is_array() || q.size() != 4) e.fail("quaternion_wxyz", "expected [w, x, y, z]");
+    double v[4];
+    for (int k = 0; k < 4; ++k) {
+      if (!q[k].is_number()) e.fail("quaternion_wxyz", "expected numbers");
+      v[k] = q[k].get<double>();
+    }
+    const Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
+    if (!std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-6) e.fail("quaternion_wxyz", "not a unit quaternion");
+    e.finish();
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = quat.normalized().toRotationMatrix();
+    T.translation() = t;
+    p.poses.push_back(T);
+  }
+  f.finish();
+  return p;
+}
+
+}  // namespace pinch::io
