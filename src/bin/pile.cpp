@@ -8,8 +8,6 @@
 #include <cmath>
 #include <memory>
 #include <random>
-#include <cstdio>
-#include <cstdlib>
 
 #include "pinch/collide/scene_collider.h"
 #include "pinch/geom/cross_section.h"
@@ -25,8 +23,16 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_piece_length)));
     for (int k = 0; k < n; ++k) pieces.push_back({a + (b - a) * (double(k) / n), a + (b - a) * (double(k + 1) / n)});
   }
+  // the surface sampled every 3 mm or closer, not only its vertices: a CAD mesh has none along a flat shank
+  std::vector<Eigen::Vector3d> samples = mesh.vertices;
+  for (const auto& f : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[f[0]], b = mesh.vertices[f[1]], c = mesh.vertices[f[2]];
+    const int n = static_cast<int>(std::ceil(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}) / 3.0));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) samples.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
+  }
   std::vector<std::vector<Eigen::Vector3d>> out(pieces.size());
-  for (const auto& v : mesh.vertices) {
+  for (const auto& v : samples) {
     std::size_t best = 0;
     double bd = 1e300;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
@@ -47,7 +53,8 @@ constexpr double kMetre = 1e-3;  // Bullet works in metres: its tolerances are t
 Eigen::Isometry3d to_eigen(const btTransform& t) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   const btQuaternion q = t.getRotation();
-  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  // Debian's Bullet is single precision: normalise in double so the pose is a rotation to 1e-16
+  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
   const btVector3 p = t.getOrigin();
   T.translation() = Eigen::Vector3d(p.x(), p.y(), p.z()) / kMetre;
   return T;
@@ -145,7 +152,6 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
       for (auto* b : parts) still &= b->getLinearVelocity().length() < 0.02 && b->getAngularVelocity().length() < 0.5;
       calm = still ? calm + 1 : 0;
     }
-    if (std::getenv("PINCH_DEBUG_PILE")) std::fprintf(stderr, "part %d settled=%d z=%.1f\n", i, calm, parts.back()->getWorldTransform().getOrigin().z() / kMetre);
     for (auto* b : parts) {
       btVector3 lo, hi;
       b->getAabb(lo, hi);

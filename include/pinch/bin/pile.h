@@ -10,7 +10,7 @@
 
 namespace pinch::bin {
 
-/// Convex pieces for the physics: the part's vertices split by nearest skeleton segment, segments cut into
+/// Convex pieces for the physics: the part's surface (vertices and points every 3 mm) split by nearest skeleton segment, segments cut into
 /// pieces of at most `max_piece_length` mm, each piece's convex hull. Why: the skeleton already says how the part
 /// decomposes into roughly convex limbs, so no general decomposition is needed and bores stay open between limbs.
 std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,

@@ -1,0 +1,81 @@
+// Candidate rating on a hand-built pile where every grasp's blocker is known from the dimensions.
+#include <gtest/gtest.h>
+
+#include "pinch/bin/evaluate.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+// top-down grasp (a = -z) pinching along y, gripper origin `height` above the part frame's origin
+Eigen::Isometry3d top_down(double height) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = Eigen::Vector3d(0, 1, 0);   // p
+  T.linear().col(1) = Eigen::Vector3d(1, 0, 0);   // a x p
+  T.linear().col(2) = Eigen::Vector3d(0, 0, -1);  // a
+  T.translation() = Eigen::Vector3d(0, 0, height);
+  return T;
+}
+// horizontal approach along +x pinching along z: the lower finger goes below the ground
+Eigen::Isometry3d from_the_side() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = Eigen::Vector3d(0, 0, 1);
+  T.linear().col(1) = Eigen::Vector3d(0, -1, 0);
+  T.linear().col(2) = Eigen::Vector3d(1, 0, 0);
+  return T;
+}
+Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+}  // namespace
+
+TEST(Evaluate, HandBuiltPile) {
+  // two 60 x 20 x 10 bars on the ground, 10 mm apart along y
+  const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
+  core::Pile pile;
+  pile.poses = {at(0, 0, 5), at(0, 30, 5)};
+  const core::GripperSpec g;  // 50 mm opening, 8 mm fingers, fingertips 10 mm ahead of the grasp point
+  const collide::SceneCollider scene(bar, pile.poses, g);
+  // G0: fingertips at z = 7, finger 2 spans y 25..33 beside part 0: it reaches down into part 1 (y 20..40, z 0..10)
+  // G1: the lower finger goes under the ground
+  // G2: fingertips at z = 11, above both bars: free
+  const std::vector<Eigen::Isometry3d> grasps = {top_down(12), from_the_side(), top_down(16)};
+  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[0], 0), 1);
+  EXPECT_EQ(scene.blocker(pile.poses[1] * grasps[0], 1), 0);
+  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[1], 0), collide::kGround);
+  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[2], 0), collide::kFree);
+
+  const bin::PileRating r = bin::evaluate_pile(scene, pile, grasps, {2, 0.0});
+  ASSERT_EQ(r.valid_options(), 2);
+  EXPECT_EQ(r.ranked[0].part, 1) << "a tie goes to the part added later (nearer the top)";
+  for (const auto& c : r.all) {
+    EXPECT_EQ(c.free_grasps, std::vector<int>{2});
+    EXPECT_EQ(c.best, 2);
+    EXPECT_EQ(c.blocked_by[1], collide::kGround);
+    EXPECT_EQ(c.blocked_by[0], 1 - c.part);
+  }
+  // only the last candidate considered
+  EXPECT_EQ(bin::evaluate_pile(scene, pile, grasps, {1, 0.0}).all.size(), 1u);
+  // without G2 nothing is free: both eliminated
+  EXPECT_EQ(bin::evaluate_pile(scene, pile, {grasps[0], grasps[1]}, {2, 0.0}).valid_options(), 0);
+}
+
+TEST(Evaluate, WallsAndPinnedParts) {
+  const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
+  core::Pile pile;
+  pile.poses = {at(0, 0, 5), at(0, 30, 5), at(0, 15, 15)};  // part 2 lies across the gap, on top of both
+  core::BinWalls walls;
+  walls.present = true;
+  walls.half_width = 35.0;
+  const collide::SceneCollider scene(bar, pile.poses, core::GripperSpec{}, walls);
+  // on part 1 (y 20..40) a top-down pinch along y puts finger 2 at y 55..63, past the wall at 35
+  EXPECT_EQ(scene.blocker(pile.poses[1] * top_down(16), 1), collide::kWall);
+  // lifted 5 mm, part 0 hits part 2 resting on it; part 2 is free to go
+  EXPECT_NE(scene.part_blocker(0, at(0, 0, 10)), collide::kFree);
+  EXPECT_EQ(scene.part_blocker(2, at(0, 15, 20)), collide::kFree);
+  bin::EvaluateOptions o{3, 5.0};
+  const auto r = bin::evaluate_pile(scene, pile, {top_down(40)}, o);
+  for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part != 2) << "part " << c.part;
+}

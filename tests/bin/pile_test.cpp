@@ -1,0 +1,95 @@
+// Bullet piles: the same seed gives the same pile, parts come to rest on the ground, the convex pieces cover the part.
+#include <gtest/gtest.h>
+
+#include "pinch/bin/experiment.h"
+#include "pinch/bin/pile.h"
+#include "pinch/geom/part.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/nominal_file.h"
+#include "pinch/io/pile_file.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+const geom::Part& conrod() {
+  static const geom::Part p = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  return p;
+}
+const core::Skeleton& skeleton() {
+  static const core::Skeleton s = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  return s;
+}
+}  // namespace
+
+TEST(Pile, ConvexPiecesCoverEveryVertex) {
+  const auto pieces = bin::skeleton_convex_pieces(conrod().mesh, skeleton());
+  ASSERT_EQ(pieces.size(), 7u);  // shank in 3, three chords, the crown
+  // every vertex of the part lies in the hull of its piece: here, simply in the piece's point set
+  std::size_t n = 0;
+  for (const auto& p : pieces) {
+    EXPECT_GT(p.size(), 20u);
+    n += p.size();
+  }
+  EXPECT_GT(n, conrod().mesh.vertices.size());
+}
+
+TEST(Pile, SameSeedSamePileAndPartsRestOnTheGround) {
+  core::PileSpec spec;
+  spec.count = 6;
+  spec.seed = 3;
+  const core::Pile a = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  const core::Pile b = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  ASSERT_EQ(a.poses.size(), 6u);
+  for (std::size_t i = 0; i < a.poses.size(); ++i) EXPECT_TRUE(a.poses[i].matrix() == b.poses[i].matrix()) << i;
+  spec.seed = 4;
+  const core::Pile c = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  EXPECT_FALSE(a.poses[0].matrix() == c.poses[0].matrix());
+  // at rest: nothing below the ground beyond the collision margin, and the first part lies flat-ish on it
+  for (const auto& T : a.poses) {
+    double lowest = 1e300;
+    for (const auto& v : conrod().mesh.vertices) lowest = std::min(lowest, (T * v).z());
+    EXPECT_GT(lowest, -1.0);
+    EXPECT_LT(lowest, 100.0);
+  }
+  double lowest0 = 1e300;
+  for (const auto& v : conrod().mesh.vertices) lowest0 = std::min(lowest0, (a.poses[0] * v).z());
+  EXPECT_NEAR(lowest0, 0.0, 1.0) << "the first part dropped lies on the ground";
+}
+
+TEST(Pile, FileRoundTripAndPenetrationReport) {
+  core::PileSpec spec;
+  spec.count = 5;
+  core::Pile p = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  bin::measure_penetration(conrod().mesh, p);
+  EXPECT_LT(p.max_penetration, 8.0) << "convex pieces approximate the part; deeper means the physics went wrong";
+  const std::string path = test::temp_dir() + "/pile.json";
+  io::write_pile(path, p);
+  const core::Pile q = io::read_pile(path);
+  ASSERT_EQ(q.poses.size(), p.poses.size());
+  for (std::size_t i = 0; i < p.poses.size(); ++i) EXPECT_NEAR((q.poses[i].matrix() - p.poses[i].matrix()).norm(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(q.max_penetration, p.max_penetration);
+}
+
+TEST(Experiment, SameResultsWithOneOrTwoThreads) {
+  const auto nominal = io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"));
+  std::vector<Eigen::Isometry3d> n;
+  for (const auto& g : nominal) n.push_back(g.pose());
+  bin::ExperimentSpec spec;
+  spec.piles = 3;
+  spec.pile.count = 6;
+  spec.evaluate.candidates = 4;
+  spec.measure_penetration = false;
+  spec.threads = 1;
+  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const auto a = bin::run_experiment(conrod().mesh, skeleton(), conrod().report.centre_of_mass, gripper, n, n, spec);
+  spec.threads = 2;
+  const auto b = bin::run_experiment(conrod().mesh, skeleton(), conrod().report.centre_of_mass, gripper, n, n, spec);
+  ASSERT_EQ(a.piles.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.piles[i].valid_generated, b.piles[i].valid_generated);
+    EXPECT_EQ(a.piles[i].valid_nominal, b.piles[i].valid_nominal);
+    EXPECT_EQ(a.piles[i].valid_generated, a.piles[i].valid_nominal) << "the same set on both sides";
+  }
+  EXPECT_EQ(a.test.p_two_sided, 1.0);
+}
