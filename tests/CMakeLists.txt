@@ -23,5 +23,5 @@ target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_bin pinch_col
 add_dependencies(pinch_tests pinch)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp)
-target_link_libraries(pinch_bench PRIVATE pinch_test_support benchmark::benchmark)
+add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp)
+target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_bin benchmark::benchmark)

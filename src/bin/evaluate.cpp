@@ -2,6 +2,7 @@
 #include "pinch/bin/evaluate.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pinch::bin {
 
@@ -14,8 +15,17 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     c.part = part;
     c.blocked_by.resize(grasps.size());
     for (std::size_t g = 0; g < grasps.size(); ++g) {
-      c.blocked_by[g] = scene.blocker(pile.poses[part] * grasps[g], part);
-      if (c.blocked_by[g] == collide::kFree) c.free_grasps.push_back(static_cast<int>(g));
+      const Eigen::Isometry3d T = pile.poses[part] * grasps[g];
+      int& blocked = c.blocked_by[g];
+      blocked = collide::kFree;
+      if (options.reach_cone_deg > 0.0) {
+        const double down = -T.linear().col(2).z();  // cosine between a and straight down
+        if (down < std::cos(options.reach_cone_deg * M_PI / 180.0)) blocked = kUnreachable;
+      }
+      if (blocked == collide::kFree) blocked = scene.blocker(T, part);
+      for (double back = 5.0; blocked == collide::kFree && back <= options.approach_path + 1e-9; back += 5.0)
+        blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), part);
+      if (blocked == collide::kFree) c.free_grasps.push_back(static_cast<int>(g));
     }
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
     if (options.lift_check > 0.0) {

@@ -93,15 +93,21 @@ void add_pile(CLI::App& app) {
 }
 
 void add_evaluate(CLI::App& app) {
-  struct Opts { std::string pile, grasps, nominal, gripper, units = "auto"; int candidates = 15; double lift = 0; bool json = false; };
+  struct Opts {
+    std::string pile, grasps, nominal, gripper, units = "auto";
+    bin::EvaluateOptions eval;
+    bool json = false;
+  };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("evaluate", "Rate a pile's candidates by their collision-free grasps (paper §III)");
   sub->add_option("pile", o->pile, "pile JSON")->required();
   sub->add_option("--grasps", o->grasps, "grasp set JSON from pinch select")->required();
   sub->add_option("--nominal", o->nominal, "also rate the nominal grasps {N} of this file");
   sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
-  sub->add_option("--candidates,-k", o->candidates, "the last K parts added are candidates")->capture_default_str();
-  sub->add_option("--lift-check", o->lift, "mm; > 0 also eliminates pinned candidates (lifted this far, they hit a neighbour)");
+  sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
+  sub->add_option("--lift-check", o->eval.lift_check, "mm; > 0 also eliminates pinned candidates (lifted this far, they hit a neighbour)");
+  sub->add_option("--approach-path", o->eval.approach_path, "mm; > 0 also checks the gripper every 5 mm back along its approach");
+  sub->add_option("--reach-cone", o->eval.reach_cone_deg, "deg; > 0 rejects approaches further than this from straight down");
   sub->add_option("--units", o->units, "units of the pile's part file")->capture_default_str();
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
@@ -112,13 +118,13 @@ void add_evaluate(CLI::App& app) {
     if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
       throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
     const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);
-    bin::EvaluateOptions eo{o->candidates, o->lift};
+    const bin::EvaluateOptions& eo = o->eval;
     const auto t0 = std::chrono::steady_clock::now();
     const bin::PileRating rg = bin::evaluate_pile(scene, pile, poses_of(set), eo);
     const double tg = seconds_since(t0);
     std::vector<std::string> gnames;
     for (std::size_t i = 0; i < set.grasps.size(); ++i) gnames.push_back("G" + std::to_string(i));
-    nlohmann::json j{{"pile", o->pile}, {"candidates", o->candidates}, {"generated", {{"grasps", set.grasps.size()},
+    nlohmann::json j{{"pile", o->pile}, {"candidates", eo.candidates}, {"generated", {{"grasps", set.grasps.size()},
                      {"valid_options", rg.valid_options()}, {"ranking", rating_json(rg, gnames)}, {"seconds", tg}}}};
     std::vector<io::NominalGraspEntry> nominal;
     bin::PileRating rn;
@@ -133,7 +139,7 @@ void add_evaluate(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return;
     }
-    std::printf("pile %s: %zu parts, candidates = the last %d\n", o->pile.c_str(), pile.poses.size(), o->candidates);
+    std::printf("pile %s: %zu parts, candidates = the last %d\n", o->pile.c_str(), pile.poses.size(), eo.candidates);
     std::printf("{G} %zu grasps: %d valid picking options (%.2f ms)\n", set.grasps.size(), rg.valid_options(), 1e3 * tg);
     for (std::size_t k = 0; k < rg.ranked.size(); ++k)
       std::printf("  #%zu part %2d  %3zu free  best G%d (Q %.3f)\n", k + 1, rg.ranked[k].part, rg.ranked[k].free_grasps.size(),
@@ -167,6 +173,8 @@ void add_experiment(CLI::App& app) {
   sub->add_option("--seed", o->spec.pile.seed, "seed of the first pile; pile i uses seed + i")->capture_default_str();
   sub->add_flag("--bin", o->spec.pile.walls.present, "piles in a bin with walls");
   sub->add_option("--lift-check", o->spec.evaluate.lift_check, "mm; > 0 eliminates pinned candidates (beyond the paper)");
+  sub->add_option("--approach-path", o->spec.evaluate.approach_path, "mm; > 0 checks the approach path too (beyond the paper)");
+  sub->add_option("--reach-cone", o->spec.evaluate.reach_cone_deg, "deg; > 0 limits approach directions (beyond the paper)");
   sub->add_flag("--no-penetration", o->no_penetration, "skip measuring interpenetration on the true meshes");
   sub->add_option("--threads,-j", o->spec.threads, "parallel piles (0: all cores); results do not depend on it");
   sub->add_option("--csv", o->csv, "per-pile CSV to write");
@@ -200,7 +208,8 @@ void add_experiment(CLI::App& app) {
       std::ostringstream s;
       s << "# pinch experiment: part " << part.file << " (sha256 " << part.sha256 << "), grasps " << o->grasps << " ("
         << set.grasps.size() << "), nominal " << o->nominal << " (" << nominal.size() << "), parts " << o->spec.pile.count
-        << ", candidates " << o->spec.evaluate.candidates << ", lift_check " << o->spec.evaluate.lift_check << " mm\n";
+        << ", candidates " << o->spec.evaluate.candidates << ", lift_check " << o->spec.evaluate.lift_check << " mm, approach_path "
+        << o->spec.evaluate.approach_path << " mm, reach_cone " << o->spec.evaluate.reach_cone_deg << " deg\n";
       s << "pile,seed,valid_generated,valid_nominal,max_penetration_mm,touching_pairs\n";
       for (std::size_t i = 0; i < r.piles.size(); ++i)
         s << i << ',' << r.piles[i].seed << ',' << r.piles[i].valid_generated << ',' << r.piles[i].valid_nominal << ','

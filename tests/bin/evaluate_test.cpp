@@ -79,3 +79,24 @@ TEST(Evaluate, WallsAndPinnedParts) {
   const auto r = bin::evaluate_pile(scene, pile, {top_down(40)}, o);
   for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part != 2) << "part " << c.part;
 }
+
+TEST(Evaluate, ApproachPathAndReachCone) {
+  const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
+  core::Pile pile;
+  // part 1 hangs 150 mm above part 0: the final pose on part 0 is free, the way down to it is not
+  pile.poses = {at(0, 0, 5), at(0, 0, 150)};
+  const collide::SceneCollider scene(bar, pile.poses, core::GripperSpec{});
+  const std::vector<Eigen::Isometry3d> grasps = {top_down(16)};
+  bin::EvaluateOptions o{2, 0.0};
+  EXPECT_EQ(bin::evaluate_pile(scene, pile, grasps, o).all[0].free_grasps.size(), 1u);
+  o.approach_path = 100.0;
+  EXPECT_EQ(bin::evaluate_pile(scene, pile, grasps, o).all[0].blocked_by[0], 1);
+  // straight down passes any cone; from the side fails a 45 degree cone
+  o = {2, 0.0};
+  o.reach_cone_deg = 45.0;
+  Eigen::Isometry3d tilted = top_down(16);
+  tilted.linear() = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitY()).toRotationMatrix() * tilted.linear();
+  const auto r = bin::evaluate_pile(scene, pile, {top_down(16), tilted}, o);
+  EXPECT_EQ(r.all[0].blocked_by[0], collide::kFree);
+  EXPECT_EQ(r.all[0].blocked_by[1], bin::kUnreachable);
+}

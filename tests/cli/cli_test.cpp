@@ -101,3 +101,33 @@ TEST(Cli, InterruptedGenerateLeavesThePreviousDatabase) {
   EXPECT_EQ(io::read_file(db), before);
   for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "db.h5");
 }
+
+TEST(Cli, PileEvaluateExperiment) {
+  const std::string dir = test::temp_dir();
+  std::string out;
+  ASSERT_EQ(test::run(cmd("pile " + kConrod + " --units mm -s " + kSkeleton + " --count 6 --seed 2 -o " + dir + "/pile.json --json"),
+                      &out), 0) << out;
+  const auto p = nlohmann::json::parse(out);
+  EXPECT_EQ(p["parts"], 6);
+  // the nominal file doubles as a small grasp set here: evaluate needs a selection, so make one from a database
+  ASSERT_EQ(test::run(cmd("generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " --units mm --delta-d 4 -o " + dir +
+                          "/db.h5 --json"), &out), 0) << out;
+  ASSERT_EQ(test::run(cmd("select " + dir + "/db.h5 --top 20% -o " + dir + "/set.json"), &out), 0) << out;
+  const std::string nominal = test::source_path("assets/parts/conrod/nominal.json");
+  ASSERT_EQ(test::run(cmd("evaluate " + dir + "/pile.json --units mm --grasps " + dir + "/set.json --nominal " + nominal +
+                          " --candidates 4 --json"), &out), 0) << out;
+  const auto e = nlohmann::json::parse(out);
+  EXPECT_LE(e["generated"]["valid_options"].get<int>(), 4);
+  EXPECT_EQ(e["generated"]["ranking"].size(), e["generated"]["valid_options"].get<std::size_t>());
+  ASSERT_EQ(test::run(cmd("experiment " + kConrod + " --units mm -s " + kSkeleton + " --grasps " + dir + "/set.json --nominal " +
+                          nominal + " --piles 2 --count 5 --candidates 3 --no-penetration --csv " + dir + "/exp.csv --json"),
+                      &out), 0) << out;
+  const auto x = nlohmann::json::parse(out);
+  EXPECT_EQ(x["piles"], 2);
+  EXPECT_EQ(x["nominal"]["q"].size(), 6u) << "{N} is scored by the same quality code";
+  EXPECT_TRUE(std::filesystem::exists(dir + "/exp.csv"));
+  // a damaged pile file is refused with its field named
+  std::ofstream(dir + "/bad.json") << R"({"format":"pinch-pile","version":1,"part":{"file":"x"},"seed":1,"count":2,"parts":[]})";
+  EXPECT_NE(test::run(cmd("evaluate " + dir + "/bad.json --grasps " + dir + "/set.json"), &out), 0);
+  EXPECT_NE(out.find("bad.json: parts: expected one entry per part"), std::string::npos) << out;
+}

@@ -11,14 +11,20 @@ namespace pinch::bin {
 struct CandidateRating {
   int part = 0;                    ///< index in the pile's order of addition
   std::vector<int> free_grasps;    ///< indices into the grasp set, in set order (best first for {G})
-  std::vector<int> blocked_by;     ///< per grasp of the set: collide::kFree, kGround, kWall or the part that blocks it
+  std::vector<int> blocked_by;     ///< per grasp: collide::kFree, kGround, kWall, kUnreachable or the blocking part
   int best = -1;                   ///< the first free grasp (the set is ordered best first), -1 if none
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
 };
 
+/// A grasp whose approach direction is outside the reachability cone.
+constexpr int kUnreachable = -4;
+
+/// The paper's evaluation with everything below off; each extra is the paper's own future work.
 struct EvaluateOptions {
-  int candidates = 15;       ///< the last K parts added
-  double lift_check = 0.0;   ///< mm; > 0 turns on the pinned/buried test (off for the paper reproduction)
+  int candidates = 15;          ///< the last K parts added
+  double lift_check = 0.0;      ///< mm; > 0: a candidate that, lifted this far along world +z, hits a neighbour is pinned
+  double approach_path = 0.0;   ///< mm; > 0: the open gripper is also checked every 5 mm back along -a to this distance
+  double reach_cone_deg = 0.0;  ///< deg; > 0: approach directions further than this from straight down are unreachable
 };
 
 struct PileRating {
