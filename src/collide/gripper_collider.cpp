@@ -5,6 +5,8 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 
+#include "part_bvh.h"
+
 namespace pinch::collide {
 
 struct GripperCollider::Impl {
@@ -14,14 +16,7 @@ struct GripperCollider::Impl {
 };
 
 GripperCollider::GripperCollider(const core::Mesh& part, const core::GripperSpec& gripper) : impl_(new Impl) {
-  impl_->part = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> v(part.vertices.begin(), part.vertices.end());
-  std::vector<fcl::Triangle> t;
-  t.reserve(part.triangles.size());
-  for (const auto& f : part.triangles) t.emplace_back(f[0], f[1], f[2]);
-  impl_->part->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-  impl_->part->addSubModel(v, t);
-  impl_->part->endModel();
+  impl_->part = make_part_bvh(part);
   const auto solids = core::open_gripper_solids(gripper);
   for (int k = 0; k < 3; ++k) {
     impl_->boxes[k] = std::make_shared<fcl::Boxd>(2.0 * solids[k].half_extent);

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 
+#include "part_bvh.h"
+
 namespace pinch::collide {
 
 struct SceneCollider::Impl {
@@ -24,13 +26,7 @@ struct SceneCollider::Impl {
 SceneCollider::SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& poses,
                              const core::GripperSpec& gripper, const BinWalls& walls)
     : impl_(new Impl) {
-  impl_->part = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> v(part.vertices.begin(), part.vertices.end());
-  std::vector<fcl::Triangle> t;
-  for (const auto& f : part.triangles) t.emplace_back(f[0], f[1], f[2]);
-  impl_->part->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-  impl_->part->addSubModel(v, t);
-  impl_->part->endModel();
+  impl_->part = make_part_bvh(part);
   impl_->poses = poses;
   impl_->vertices = part.vertices;
   impl_->walls = walls;
@@ -55,16 +51,8 @@ struct Query {
 };
 bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
   auto* q = static_cast<Query*>(data);
-  if (q->hit != kFree) return true;
-  fcl::CollisionObjectd* part = a->getUserData() ? a : b;  // parts carry index + 1, the probe nullptr
-  fcl::CollisionObjectd* probe = part == a ? b : a;
-  const int index = static_cast<int>(reinterpret_cast<std::intptr_t>(part->getUserData())) - 1;
-  if (index == q->ignore) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(probe, part, request, result);
-  if (result.isCollision()) q->hit = index;
-  return q->hit != kFree;
+  if (q->hit == kFree) q->hit = part_hit(a, b, q->ignore);
+  return q->hit != kFree;  // true stops the broadphase: the first blocker is enough
 }
 
 // corners of a box in the world
@@ -113,14 +101,8 @@ std::vector<int> SceneCollider::parts_touching(int index) const {
   probe.computeAABB();
   impl_->manager.collide(&probe, &all, [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
     auto* q = static_cast<All*>(data);
-    fcl::CollisionObjectd* part = a->getUserData() ? a : b;
-    fcl::CollisionObjectd* other = part == a ? b : a;
-    const int i = static_cast<int>(reinterpret_cast<std::intptr_t>(part->getUserData())) - 1;
-    if (i == q->ignore) return false;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(other, part, request, result);
-    if (result.isCollision()) q->hits.push_back(i);
+    const int i = part_hit(a, b, q->ignore);
+    if (i >= 0) q->hits.push_back(i);
     return false;
   });
   std::sort(all.hits.begin(), all.hits.end());
