@@ -43,6 +43,20 @@ core::GripperSpec gripper_of(const io::GraspSelection& s, const std::string& pat
   return io::parse_gripper(s.gripper_json, path + " (gripper)");
 }
 
+// why the grasps of every candidate were blocked, summed over the candidates (the blame for each rejection)
+nlohmann::json blame_json(const bin::PileRating& r) {
+  std::size_t free = 0, ground = 0, wall = 0, unreachable = 0, parts = 0;
+  for (const auto& c : r.all)
+    for (int b : c.blocked_by) {
+      if (b == collide::kFree) ++free;
+      else if (b == collide::kGround) ++ground;
+      else if (b == collide::kWall) ++wall;
+      else if (b == bin::kUnreachable) ++unreachable;
+      else ++parts;
+    }
+  return {{"free", free}, {"ground", ground}, {"wall", wall}, {"unreachable", unreachable}, {"other_parts", parts}};
+}
+
 nlohmann::json rating_json(const bin::PileRating& r, const std::vector<std::string>& names) {
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t k = 0; k < r.ranked.size(); ++k) {
@@ -125,7 +139,8 @@ void add_evaluate(CLI::App& app) {
     std::vector<std::string> gnames;
     for (std::size_t i = 0; i < set.grasps.size(); ++i) gnames.push_back("G" + std::to_string(i));
     nlohmann::json j{{"pile", o->pile}, {"candidates", eo.candidates}, {"generated", {{"grasps", set.grasps.size()},
-                     {"valid_options", rg.valid_options()}, {"ranking", rating_json(rg, gnames)}, {"seconds", tg}}}};
+                     {"valid_options", rg.valid_options()}, {"ranking", rating_json(rg, gnames)}, {"blocked", blame_json(rg)},
+                     {"seconds", tg}}}};
     std::vector<io::NominalGraspEntry> nominal;
     bin::PileRating rn;
     if (!o->nominal.empty()) {
@@ -133,19 +148,22 @@ void add_evaluate(CLI::App& app) {
       rn = bin::evaluate_pile(scene, pile, poses_of(nominal), eo);
       std::vector<std::string> names;
       for (const auto& n : nominal) names.push_back(n.name);
-      j["nominal"] = {{"grasps", nominal.size()}, {"valid_options", rn.valid_options()}, {"ranking", rating_json(rn, names)}};
+      j["nominal"] = {{"grasps", nominal.size()}, {"valid_options", rn.valid_options()}, {"ranking", rating_json(rn, names)},
+                      {"blocked", blame_json(rn)}};
     }
     if (o->json) {
       std::cout << j.dump(2) << "\n";
       return;
     }
     std::printf("pile %s: %zu parts, candidates = the last %d\n", o->pile.c_str(), pile.poses.size(), eo.candidates);
-    std::printf("{G} %zu grasps: %d valid picking options (%.2f ms)\n", set.grasps.size(), rg.valid_options(), 1e3 * tg);
+    std::printf("{G} %zu grasps: %d valid picking options (%.2f ms); blocked: %s\n", set.grasps.size(), rg.valid_options(),
+                1e3 * tg, blame_json(rg).dump().c_str());
     for (std::size_t k = 0; k < rg.ranked.size(); ++k)
       std::printf("  #%zu part %2d  %3zu free  best G%d (Q %.3f)\n", k + 1, rg.ranked[k].part, rg.ranked[k].free_grasps.size(),
                   rg.ranked[k].best, set.grasps[rg.ranked[k].best].Q);
     if (!o->nominal.empty()) {
-      std::printf("{N} %zu grasps: %d valid picking options\n", nominal.size(), rn.valid_options());
+      std::printf("{N} %zu grasps: %d valid picking options; blocked: %s\n", nominal.size(), rn.valid_options(),
+                  blame_json(rn).dump().c_str());
       for (std::size_t k = 0; k < rn.ranked.size(); ++k)
         std::printf("  #%zu part %2d  %3zu free  best %s\n", k + 1, rn.ranked[k].part, rn.ranked[k].free_grasps.size(),
                     nominal[rn.ranked[k].best].name.c_str());

@@ -92,13 +92,14 @@ int run_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, co
   return code;
 }
 
-// qhull's default merging, then with wide merges allowed (Q12): the second succeeds where the first stops on
-// "wide merge" precision errors, which our nearly coplanar wrench sets provoke
+// qhull's default merging, then with wide merges allowed (Q12), then also merging pinched vertices (Q14): each
+// later one succeeds where the one before stops on a precision error, which our nearly coplanar wrench sets provoke
 int robust_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, std::vector<Facet>* facets, double* q) {
-  int code = run_qhull(all, subset, "qhull Qt", facets, q);
-  if (code != qh_ERRnone && code != qh_ERRsingular) {
+  int code = qh_ERRnone;
+  for (const char* options : {"qhull Qt", "qhull Qt Q12", "qhull Qt Q12 Q14"}) {
     if (facets) facets->clear();
-    code = run_qhull(all, subset, "qhull Qt Q12", facets, q);
+    code = run_qhull(all, subset, options, facets, q);
+    if (code == qh_ERRnone || code == qh_ERRsingular) break;
   }
   return code;
 }

@@ -2,6 +2,8 @@
 #include "pinch/io/grasp_db.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "hdf5_file.h"
 #include "pinch/io/atomic_file.h"
@@ -125,9 +127,12 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
 core::GraspSet read_grasp_db(const std::string& path) {
   h5::QuietErrors quiet;
   {
-    std::string head;
-    head = read_file(path).substr(0, 8);  // also reports a missing file clearly
-    if (head != std::string("\x89HDF\r\n\x1a\n", 8)) throw core::InputError(path, "", "not an HDF5 file");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
+    std::ifstream f(path, std::ios::binary);
+    char head[8] = {};
+    f.read(head, 8);
+    if (std::string(head, 8) != std::string("\x89HDF\r\n\x1a\n", 8)) throw core::InputError(path, "", "not an HDF5 file");
   }
   h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) throw core::InputError(path, "", "cannot open as HDF5 (truncated or damaged?)");
