@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# The main job: installs dependencies, builds, and generates the bundled con-rod's grasps with Table I's parameters.
+# The main job: installs dependencies, builds, then on the bundled (scan-like) con-rod generates and scores its
+# grasps with Table I's parameters, selects the top 10 %, simulates one pile and rates its candidates.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j 2 --target pinch
 mkdir -p out
-./build/pinch generate assets/parts/conrod/conrod.stl --units mm \
-  --skeleton assets/parts/conrod/skeleton.json --gripper assets/grippers/parallel_jaw_50.json \
-  -o out/conrod.h5
+part=assets/parts/conrod/conrod_scan.stl
+./build/pinch generate "$part" --units mm \
+  --skeleton assets/parts/conrod/skeleton.json --gripper assets/grippers/parallel_jaw_50.json -o out/conrod_scan.h5
+./build/pinch select out/conrod_scan.h5 --top 10% -o out/conrod_scan_top10.json
+./build/pinch pile "$part" --units mm --skeleton assets/parts/conrod/skeleton.json --count 25 --seed 1 -o out/pile_1.json
+./build/pinch evaluate out/pile_1.json --units mm --grasps out/conrod_scan_top10.json \
+  --nominal assets/parts/conrod/nominal.json
+echo "The paper's 100-pile experiment (about 17 minutes on 2 cores):"
+echo "  ./build/pinch experiment $part --units mm -s assets/parts/conrod/skeleton.json \\"
+echo "    --grasps out/conrod_scan_top10.json --nominal assets/parts/conrod/nominal.json --piles 100 --csv out/experiment.csv"
