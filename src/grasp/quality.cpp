@@ -92,11 +92,12 @@ int run_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, co
   return code;
 }
 
-// qhull's default merging, then with wide merges allowed (Q12), then also merging pinched vertices (Q14): each
-// later one succeeds where the one before stops on a precision error, which our nearly coplanar wrench sets provoke
+// qhull's default merging, then with wide merges allowed (Q12), then also merging pinched vertices (Q14), and last
+// joggled input (QJ, qhull's fixed default seed, so still deterministic): each later one succeeds where the one
+// before stops on a precision error, which our nearly coplanar wrench sets provoke
 int robust_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, std::vector<Facet>* facets, double* q) {
   int code = qh_ERRnone;
-  for (const char* options : {"qhull Qt", "qhull Qt Q12", "qhull Qt Q12 Q14"}) {
+  for (const char* options : {"qhull Qt", "qhull Qt Q12", "qhull Qt Q12 Q14", "qhull QJ"}) {
     if (facets) facets->clear();
     code = run_qhull(all, subset, options, facets, q);
     if (code == qh_ERRnone || code == qh_ERRsingular) break;

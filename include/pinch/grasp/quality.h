@@ -45,8 +45,8 @@ struct Quality {
 /// q at or below this fraction of the largest wrench norm means the origin is on the hull's boundary: not stable.
 constexpr double kBoundaryTolerance = 1e-12;
 
-/// Reference ε: the full 6-D convex hull by qhull (libqhull_r "Qt", rerun with "Qt Q12" and then "Qt Q12 Q14" when
-/// qhull stops on a precision error; never joggled, so deterministic); q = the smallest distance from the origin to
+/// Reference ε: the full 6-D convex hull by qhull (libqhull_r "Qt", rerun with "Qt Q12", "Qt Q12 Q14" and last
+/// "QJ" (joggled with qhull's fixed seed) when qhull stops on a precision error; deterministic); q = the smallest distance from the origin to
 /// a facet hyperplane.
 Quality epsilon_qhull(const std::vector<Wrench>& wrenches);
 
