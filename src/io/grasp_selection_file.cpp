@@ -27,10 +27,7 @@ void write_grasp_selection(const std::string& path, const GraspSelection& s) {
 GraspSelection read_grasp_selection(const std::string& path) {
   const nlohmann::json j = parse_json(read_file(path), path);
   JsonFields f(j, path);
-  f.expect("format", "pinch-grasp-set");
-  f.integer("version", 1, 1);
-  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
-  if (f.string_or("frame", "part") != "part") f.fail("frame", "only \"part\" is supported");
+  f.expect_part_frame_header("pinch-grasp-set");
   f.string_or("conventions", "");
   GraspSelection s;
   s.rule = f.string_or("rule", "");

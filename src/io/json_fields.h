@@ -51,6 +51,13 @@ class JsonFields {
   void expect(const std::string& key, const std::string& value) {
     if (string(key) != value) fail(key, "expected \"" + value + "\"");
   }
+  /// The header of a part-frame file: its format name, version 1, units "mm" and frame "part" (both optional).
+  void expect_part_frame_header(const std::string& format) {
+    expect("format", format);
+    integer("version", 1, 1);
+    if (string_or("units", "mm") != "mm") fail("units", "only \"mm\" is supported");
+    if (string_or("frame", "part") != "part") fail("frame", "only \"part\" is supported");
+  }
   /// Fails on any key that no accessor asked for: a typo must not be silently ignored.
   void finish() const {
     for (auto it = j_.begin(); it != j_.end(); ++it)

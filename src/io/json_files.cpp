@@ -13,10 +13,7 @@ using nlohmann::json;
 core::Skeleton parse_skeleton(const std::string& text, const std::string& file) {
   const json j = parse_json(text, file);
   JsonFields f(j, file);
-  f.expect("format", "pinch-skeleton");
-  f.integer("version", 1, 1);
-  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
-  if (f.string_or("frame", "part") != "part") f.fail("frame", "only \"part\" is supported");
+  f.expect_part_frame_header("pinch-skeleton");
   core::Skeleton s;
   if (f.has("part")) {
     JsonFields p(f.raw("part"), file, "part");

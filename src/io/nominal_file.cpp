@@ -18,10 +18,7 @@ Eigen::Isometry3d NominalGraspEntry::pose() const {
 std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path) {
   const nlohmann::json j = parse_json(read_file(path), path);
   JsonFields f(j, path);
-  f.expect("format", "pinch-nominal-grasps");
-  f.integer("version", 1, 1);
-  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
-  if (f.string_or("frame", "part") != "part") f.fail("frame", "only \"part\" is supported");
+  f.expect_part_frame_header("pinch-nominal-grasps");
   f.string_or("part", "");
   f.string_or("conventions", "");
   const auto& list = f.raw("grasps");
