@@ -16,6 +16,13 @@ PKGS=(
   libbullet-dev          # bin: physically simulated random piles
   libssl-dev             # io: SHA-256 content hashes of inputs
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+  libosmesa6-dev         # render: headless off-screen GL 3.3 core context
+  libgl-dev libegl-dev   # render: GL headers and the windowed context's libGL
+  libglfw3-dev           # render/studio: the window and input
+  python3-glad           # render: GL loader generated at build time (glad 2)
+  libimgui-dev           # studio: Dear ImGui and its shipped backend sources
+  libstb-dev             # render: PNG writing and reading (stb_image_write, stb_image)
+  xvfb xauth             # tests: the real GLFW window under a virtual X server
 )
 # apt-get update only when the package lists are missing or older than a day
 if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then

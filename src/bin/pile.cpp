@@ -1,7 +1,7 @@
 // Bullet pile simulation with compound convex-hull shapes built from the skeleton.
 #include "pinch/bin/pile.h"
 
-#include <BulletCollision/CollisionShapes/btShapeHull.h>
+#include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -31,24 +31,35 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) samples.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
   }
+  // each piece's cloud holds its own stretch of skeleton too: the surface samples nearest to a piece may be two
+  // separate sheets (the outside of the big end and its bore), and the hull of those alone leaves the wall between
+  // them uncovered; with the skeleton inside, the hull reaches from the surface in to the skeleton
   std::vector<std::vector<Eigen::Vector3d>> out(pieces.size());
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (int k = 0; k <= 4; ++k) out[p].push_back(pieces[p].a + (pieces[p].b - pieces[p].a) * (k / 4.0));
+  // a sample joins its nearest piece and every piece within 3 mm (the sample spacing) of that distance: the
+  // pieces overlap a little, so no sliver between two pieces' samples is left out of both hulls
+  std::vector<double> dist(pieces.size());
   for (const auto& v : samples) {
-    std::size_t best = 0;
-    double bd = 1e300;
+    double nearest = 1e300;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       const Eigen::Vector3d ab = pieces[p].b - pieces[p].a;
       const double t = std::clamp((v - pieces[p].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const double d = (pieces[p].a + t * ab - v).squaredNorm();
-      if (d < bd) { bd = d; best = p; }
+      dist[p] = (pieces[p].a + t * ab - v).norm();
+      nearest = std::min(nearest, dist[p]);
     }
-    out[best].push_back(v);
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+      if (dist[p] <= nearest + 3.0) out[p].push_back(v);
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const auto& c) { return c.size() < 4; }), out.end());
+  out.erase(std::remove_if(out.begin(), out.end(), [](const auto& c) { return c.size() < 9; }), out.end());
   return out;
 }
 
 namespace {
 constexpr double kMetre = 1e-3;  // Bullet works in metres: its tolerances are tuned for bodies of 0.05 to 10 units
+constexpr double kMaxHullOverlap = 1.0;  // mm: deepest overlap of a resting part's hulls with the pile's or the ground
+constexpr int kMaxDrops = 8;             // tries per part before a deeper overlap is accepted
+constexpr int kHullDirections = 64;      // support directions that define each convex piece's reduced hull
 
 Eigen::Isometry3d to_eigen(const btTransform& t) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -69,11 +80,14 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
   world.setGravity(btVector3(0, 0, -9.81));
-  gDeactivationTime = 0.5;  // s below the sleeping thresholds before a body sleeps (Bullet's default: 2 s)
-
+  // hull against hull by separating axes and clipping, not GJK/EPA: Debian's single-precision GJK misses some
+  // deep overlaps of these flat-sided hulls (a point 5 mm inside a hull reported as no contact), and parts then
+  // come to rest up to 6 mm inside each other
+  world.getDispatchInfo().m_enableSatConvex = true;
+  
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btMotionState>> states;
+  std::vector<std::unique_ptr<btDefaultMotionState>> states;
   // Bullet's default collision margin is 4 cm: far too thick for parts of a few centimetres
   constexpr double kMargin = 0.0005;
   auto add_static = [&](btCollisionShape* shape, const btTransform& at) {
@@ -102,14 +116,26 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
   auto* compound = new btCompoundShape();
   std::vector<std::unique_ptr<btConvexHullShape>> hulls;
   for (const auto& piece : skeleton_convex_pieces(mesh, skeleton)) {
-    btConvexHullShape cloud;
-    for (const auto& v : piece) cloud.addPoint(btVector3((v.x() - com.x()) * kMetre, (v.y() - com.y()) * kMetre, (v.z() - com.z()) * kMetre), false);
-    cloud.setMargin(0.0);  // btShapeHull samples support points including the margin
-    cloud.recalcLocalAabb();
-    // a few dozen hull vertices instead of hundreds of cluster points: contact queries cost per support vertex
-    btShapeHull reduced(&cloud);
-    reduced.buildHull(0.0);
-    auto hull = std::make_unique<btConvexHullShape>(&reduced.getVertexPointer()->getX(), reduced.numVertices(), sizeof(btVector3));
+    std::vector<double> coords;
+    coords.reserve(piece.size() * 3);
+    for (const auto& v : piece)
+      for (int k = 0; k < 3; ++k) coords.push_back((v[k] - com[k]) * kMetre);
+    // the exact hull of the piece first (hundreds of vertices on the big end's curves)
+    btConvexHullComputer exact;
+    exact.compute(coords.data(), 3 * sizeof(double), static_cast<int>(piece.size()), 0, 0);
+    const btConvexHullShape full(&exact.vertices[0].getX(), exact.vertices.size(), sizeof(btVector3));
+    // then its support points in 64 evenly spread directions: separating-axis tests cost faces times edges, and
+    // 64 directions keep the hull within about a millimetre of the full one (btShapeHull's 42 cut 2 mm)
+    std::vector<double> support;
+    for (int k = 0; k < kHullDirections; ++k) {
+      const double z = 1 - 2 * (k + 0.5) / kHullDirections, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
+      const btVector3 v = full.localGetSupportingVertexWithoutMargin(btVector3(std::cos(a) * r, std::sin(a) * r, z));
+      for (int c = 0; c < 3; ++c) support.push_back(v[c]);
+    }
+    btConvexHullComputer reduced;
+    reduced.compute(support.data(), 3 * sizeof(double), kHullDirections, 0, 0);
+    auto hull = std::make_unique<btConvexHullShape>(&reduced.vertices[0].getX(), reduced.vertices.size(), sizeof(btVector3));
+    hull->initializePolyhedralFeatures();
     hull->setMargin(kMargin);
     compound->addChildShape(identity, hull.get());
     hulls.push_back(std::move(hull));
@@ -126,40 +152,66 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
   const double part_radius = core::bounds(mesh).diagonal() / 2;
   double top = 0.0;
   std::vector<btRigidBody*> parts;
+  int redrops = 0;
   for (int i = 0; i < spec.count; ++i) {
-    const double r = spec.drop_radius * std::sqrt(uni(rng)), a = 2 * M_PI * uni(rng);
-    const Eigen::Quaterniond q = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized();
-    btTransform at;
-    at.setOrigin(btVector3(r * std::cos(a), r * std::sin(a), top + spec.drop_clearance + part_radius) * kMetre);
-    at.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-    states.emplace_back(new btDefaultMotionState(at));
-    btRigidBody::btRigidBodyConstructionInfo info(mass, states.back().get(), compound, inertia);
-    info.m_friction = 0.5;
-    info.m_restitution = 0.1;
-    info.m_linearDamping = 0.1;
-    info.m_angularDamping = 0.3;
-    bodies.emplace_back(new btRigidBody(info));
-    // parts at rest sleep (Bullet wakes them when touched), so only the settling neighbourhood costs time
-    bodies.back()->setSleepingThresholds(0.02, 0.5);
-    world.addRigidBody(bodies.back().get());
-    parts.push_back(bodies.back().get());
-    // settle: every part slower than 20 mm/s and 0.5 rad/s for 0.1 s (a pile never stops jittering entirely),
-    // or 3 s of simulated time
-    int calm = 0;
-    for (int step = 0; step < 720 && calm < 24; ++step) {
-      world.stepSimulation(1.0 / 240.0, 0);
-      bool still = true;
-      for (auto* b : parts) still &= b->getLinearVelocity().length() < 0.02 && b->getAngularVelocity().length() < 0.5;
-      calm = still ? calm + 1 : 0;
-    }
-    for (auto* b : parts) {
+    for (int attempt = 0;; ++attempt) {
+      const double r = spec.drop_radius * std::sqrt(uni(rng)), a = 2 * M_PI * uni(rng);
+      const Eigen::Quaterniond q = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized();
+      btTransform at;
+      at.setOrigin(btVector3(r * std::cos(a), r * std::sin(a), top + spec.drop_clearance + part_radius) * kMetre);
+      at.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+      auto state = std::make_unique<btDefaultMotionState>(at);
+      btRigidBody::btRigidBodyConstructionInfo info(mass, state.get(), compound, inertia);
+      info.m_friction = 0.5;
+      info.m_restitution = 0.1;
+      info.m_linearDamping = 0.1;
+      info.m_angularDamping = 0.3;
+      auto body = std::make_unique<btRigidBody>(info);
+      world.addRigidBody(body.get());
+      // settle the new part: slower than 20 mm/s and 0.5 rad/s for 0.1 s, or 3 s of simulated time. The parts
+      // below are frozen (static) once they have settled: the new part comes to rest on them as on terrain. Left
+      // dynamic, the whole pile is one Bullet island that never sleeps while a part is moving, and each step costs
+      // every contact in the pile (6,000 manifolds and 18 s per 25-part pile, against about a second frozen).
+      int calm = 0;
+      for (int step = 0; step < 720 && calm < 24; ++step) {
+        world.stepSimulation(1.0 / 240.0, 0);
+        const bool still = body->getLinearVelocity().length() < 0.02 && body->getAngularVelocity().length() < 0.5;
+        calm = still ? calm + 1 : 0;
+      }
+      // Bullet sometimes lets a falling part wedge deep into another's hulls (11 mm seen) and rest there. Such a
+      // drop is thrown away and made again from the next random pose, so that resting hulls overlap by at most
+      // kMaxHullOverlap; after kMaxDrops tries the last one is kept (the true-mesh depth is reported either way).
+      struct Deepest : btCollisionWorld::ContactResultCallback {
+        double depth = 0.0;
+        btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                                 const btCollisionObjectWrapper*, int, int) override {
+          depth = std::max(depth, -static_cast<double>(cp.getDistance()));
+          return 0;
+        }
+      } deepest;
+      world.contactTest(body.get(), deepest);
+      world.removeRigidBody(body.get());
+      if (deepest.depth > kMaxHullOverlap * kMetre && attempt + 1 < kMaxDrops) {
+        ++redrops;
+        continue;
+      }
+      body->setMassProps(0, btVector3(0, 0, 0));
+      body->setLinearVelocity(btVector3(0, 0, 0));
+      body->setAngularVelocity(btVector3(0, 0, 0));
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world.addRigidBody(body.get());
       btVector3 lo, hi;
-      b->getAabb(lo, hi);
+      body->getAabb(lo, hi);
       top = std::max(top, hi.z() / kMetre);
+      parts.push_back(body.get());
+      states.push_back(std::move(state));
+      bodies.push_back(std::move(body));
+      break;
     }
   }
   core::Pile pile;
   pile.spec = spec;
+  pile.redrops = redrops;
   const Eigen::Isometry3d body_T_part(Eigen::Translation3d(-com));
   for (auto* b : parts) pile.poses.push_back(to_eigen(b->getWorldTransform()) * body_T_part);
   for (auto& b : bodies) world.removeRigidBody(b.get());
@@ -207,12 +259,15 @@ void measure_penetration(const core::Mesh& mesh, core::Pile& pile) {
       if (j <= i) continue;
       ++pile.touching_pairs;
       // depth: the deepest vertex of either part inside the other, as its exact distance to that part's surface
-      for (const auto [from, into] : {std::pair{i, j}, std::pair{j, i}}) {
+      for (const auto& [from, into] : {std::pair{i, j}, std::pair{j, i}}) {
         const Eigen::Isometry3d into_T_from = pile.poses[into].inverse() * pile.poses[from];
         for (const auto& v : mesh.vertices) {
           const Eigen::Vector3d p = into_T_from * v;
           if ((p.array() < box.min.array()).any() || (p.array() > box.max.array()).any()) continue;
-          if (geom::is_inside(mesh, p)) pile.max_penetration = std::max(pile.max_penetration, distance_to_surface(mesh, p));
+          if (geom::is_inside(mesh, p)) {
+            const double d = distance_to_surface(mesh, p);
+            pile.max_penetration = std::max(pile.max_penetration, d);
+          }
         }
       }
     }

@@ -95,13 +95,13 @@ void add_pile(CLI::App& app) {
     io::write_pile(o->output, pile);
     if (o->json) {
       std::cout << nlohmann::json{{"parts", pile.poses.size()}, {"seed", o->spec.seed}, {"simulation_seconds", sim},
-                                  {"max_penetration_mm", pile.max_penetration}, {"touching_pairs", pile.touching_pairs},
+                                  {"max_penetration_mm", pile.max_penetration}, {"touching_pairs", pile.touching_pairs}, {"redrops", pile.redrops},
                                   {"output", o->output}}.dump(2) << "\n";
       return;
     }
     std::printf("pile        %zu parts, seed %u, simulated in %.2f s\n", pile.poses.size(), o->spec.seed, sim);
-    std::printf("contact     %d touching pairs; deepest interpenetration %.2f mm (true meshes)\n", pile.touching_pairs,
-                pile.max_penetration);
+    std::printf("contact     %d touching pairs; deepest interpenetration %.2f mm (true meshes); %d drops redone\n",
+                pile.touching_pairs, pile.max_penetration, pile.redrops);
     std::printf("wrote       %s\n", o->output.c_str());
   });
 }

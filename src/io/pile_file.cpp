@@ -12,7 +12,10 @@ void write_pile(const std::string& path, const core::Pile& p) {
                    {"part", {{"file", p.part_file}, {"sha256", p.part_sha256}}}, {"seed", p.spec.seed},
                    {"count", p.spec.count}, {"drop_radius", p.spec.drop_radius}, {"drop_clearance", p.spec.drop_clearance},
                    {"bin", {{"present", p.spec.walls.present}, {"half_width", p.spec.walls.half_width}, {"height", p.spec.walls.height}}},
-                   {"penetration", {{"max_mm", p.max_penetration}, {"touching_pairs", p.touching_pairs}}}};
+                   {"penetration", {{"max_mm", p.max_penetration}, {"touching_pairs", p.touching_pairs}}},
+                   {"simulation", {{"engine", "Bullet, convex hulls per 30 mm skeleton piece, 240 Hz"},
+                                   {"method", "parts dropped one at a time; each settles, then is frozen"},
+                                   {"redrops", p.redrops}}}};
   j["parts"] = nlohmann::json::array();
   for (std::size_t i = 0; i < p.poses.size(); ++i) {
     const Eigen::Quaterniond q(p.poses[i].linear());
@@ -56,6 +59,13 @@ core::Pile read_pile(const std::string& path) {
     p.max_penetration = pen.number_or("max_mm", 0.0, 0.0, 1e5);
     p.touching_pairs = static_cast<int>(pen.has("touching_pairs") ? pen.integer("touching_pairs", 0, 100000000) : 0);
     pen.finish();
+  }
+  if (f.has("simulation")) {
+    JsonFields sim(f.raw("simulation"), path, "simulation");
+    sim.string_or("engine", "");
+    sim.string_or("method", "");
+    p.redrops = static_cast<int>(sim.has("redrops") ? sim.integer("redrops", 0, 100000000) : 0);
+    sim.finish();
   }
   const auto& parts = f.raw("parts");
   if (!parts.is_array() || static_cast<int>(parts.size()) != p.spec.count) f.fail("parts", "expected one entry per part (count)");

@@ -3,6 +3,7 @@
 
 #include "pinch/bin/experiment.h"
 #include "pinch/bin/pile.h"
+#include "pinch/geom/cross_section.h"
 #include "pinch/geom/part.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -22,16 +23,48 @@ const core::Skeleton& skeleton() {
 }
 }  // namespace
 
-TEST(Pile, ConvexPiecesCoverEveryVertex) {
+TEST(Pile, ConvexPiecesCoverTheSolid) {
   const auto pieces = bin::skeleton_convex_pieces(conrod().mesh, skeleton());
   ASSERT_EQ(pieces.size(), 7u);  // shank in 3, three chords, the crown
-  // every vertex of the part lies in the hull of its piece: here, simply in the piece's point set
-  std::size_t n = 0;
-  for (const auto& p : pieces) {
-    EXPECT_GT(p.size(), 20u);
-    n += p.size();
+  // each piece's hull as its support values in 300 directions (a polytope that contains the hull): a point of
+  // the solid outside all of them is uncovered. Without the skeleton in each cloud the big end's wall was.
+  std::vector<Eigen::Vector3d> dirs;
+  for (int k = 0; k < 300; ++k) {
+    const double z = 1 - 2 * (k + 0.5) / 300, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
+    dirs.emplace_back(std::cos(a) * r, std::sin(a) * r, z);
   }
-  EXPECT_GT(n, conrod().mesh.vertices.size());
+  std::vector<std::vector<double>> support(pieces.size(), std::vector<double>(dirs.size(), -1e300));
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (const auto& v : pieces[p])
+      for (std::size_t k = 0; k < dirs.size(); ++k) support[p][k] = std::max(support[p][k], dirs[k].dot(v));
+  const core::Bounds box = core::bounds(conrod().mesh);
+  int inside = 0, uncovered = 0;
+  for (double x = box.min.x() + 0.5; x < box.max.x(); x += 2.0)
+    for (double y = box.min.y() + 0.5; y < box.max.y(); y += 2.0)
+      for (double z = box.min.z() + 0.5; z < box.max.z(); z += 2.0) {
+        const Eigen::Vector3d q(x, y, z);
+        if (!geom::is_inside(conrod().mesh, q)) continue;
+        ++inside;
+        bool covered = false;
+        for (std::size_t p = 0; p < pieces.size() && !covered; ++p) {
+          covered = true;
+          for (std::size_t k = 0; k < dirs.size() && covered; ++k) covered = dirs[k].dot(q) <= support[p][k] + 1e-9;
+        }
+        uncovered += !covered;
+      }
+  EXPECT_GT(inside, 5000);
+  EXPECT_EQ(uncovered, 0) << "of " << inside << " grid points inside the part";
+}
+
+TEST(Pile, RestingPartsBarelyInterpenetrate) {
+  // 25 parts: Bullet's separating-axis hull contacts and the redrop rule keep the true meshes within ~1 mm
+  // (GJK contacts let them rest up to 6 mm inside each other)
+  core::PileSpec spec;
+  spec.seed = 1;
+  core::Pile p = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  bin::measure_penetration(conrod().mesh, p);
+  EXPECT_GT(p.touching_pairs, 5) << "a pile, not parts lying apart";
+  EXPECT_LT(p.max_penetration, 1.5);
 }
 
 TEST(Pile, SameSeedSamePileAndPartsRestOnTheGround) {
@@ -62,13 +95,14 @@ TEST(Pile, FileRoundTripAndPenetrationReport) {
   spec.count = 5;
   core::Pile p = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
   bin::measure_penetration(conrod().mesh, p);
-  EXPECT_LT(p.max_penetration, 8.0) << "convex pieces approximate the part; deeper means the physics went wrong";
+  EXPECT_LT(p.max_penetration, 1.5) << "convex pieces cover the part; deeper means the physics went wrong";
   const std::string path = test::temp_dir() + "/pile.json";
   io::write_pile(path, p);
   const core::Pile q = io::read_pile(path);
   ASSERT_EQ(q.poses.size(), p.poses.size());
   for (std::size_t i = 0; i < p.poses.size(); ++i) EXPECT_NEAR((q.poses[i].matrix() - p.poses[i].matrix()).norm(), 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(q.max_penetration, p.max_penetration);
+  EXPECT_EQ(q.redrops, p.redrops);
 }
 
 TEST(Experiment, SameResultsWithOneOrTwoThreads) {

@@ -16,7 +16,8 @@ namespace pinch::bin {
 std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,
                                                                  double max_piece_length = 30.0);
 
-/// Simulates the pile (Bullet, fixed 1/240 s steps, single-threaded: the same seed gives the same pile).
+/// Simulates the pile (Bullet, fixed 1/240 s steps, single-threaded: the same seed gives the same pile). Parts drop one
+/// at a time; each settles and is then frozen; a drop that rests with hulls overlapping by over 1 mm is made again.
 /// `centre_of_mass` is the part's, in the part frame. Penetration is left for measure_penetration.
 core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
                    const core::PileSpec& spec);

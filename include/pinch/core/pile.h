@@ -27,6 +27,7 @@ struct Pile {
   std::vector<Eigen::Isometry3d> poses;  ///< world_T_part of each part, in the order of addition
   double max_penetration = 0.0;          ///< mm, deepest vertex of one part inside another (true meshes)
   int touching_pairs = 0;                ///< pairs of parts whose true meshes intersect (contact or penetration)
+  int redrops = 0;                       ///< drops thrown away because the part came to rest overlapping the pile
 };
 
 }  // namespace pinch::core
