@@ -247,6 +247,14 @@ double distance_to_surface(const core::Mesh& m, const Eigen::Vector3d& p) {
     best = std::min(best, (closest_on_triangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - p).squaredNorm());
   return std::sqrt(best);
 }
+
+// the world-axis box around a part's box placed at `pose`
+Eigen::AlignedBox3d world_box(const Eigen::Isometry3d& pose, const core::Bounds& b) {
+  Eigen::AlignedBox3d out;
+  for (int c = 0; c < 8; ++c)
+    out.extend(pose * Eigen::Vector3d(c & 1 ? b.max.x() : b.min.x(), c & 2 ? b.max.y() : b.min.y(), c & 4 ? b.max.z() : b.min.z()));
+  return out;
+}
 }  // namespace
 
 void measure_penetration(const core::Mesh& mesh, core::Pile& pile) {
@@ -261,7 +269,10 @@ void measure_penetration(const core::Mesh& mesh, core::Pile& pile) {
       // depth: the deepest vertex of either part inside the other, as its exact distance to that part's surface
       for (const auto& [from, into] : {std::pair{i, j}, std::pair{j, i}}) {
         const Eigen::Isometry3d into_T_from = pile.poses[into].inverse() * pile.poses[from];
+        // only vertices in the overlap of the two parts' world boxes can be inside the other part
+        const Eigen::AlignedBox3d overlap = world_box(pile.poses[i], box).intersection(world_box(pile.poses[j], box));
         for (const auto& v : mesh.vertices) {
+          if (!overlap.contains(pile.poses[from] * v)) continue;
           const Eigen::Vector3d p = into_T_from * v;
           if ((p.array() < box.min.array()).any() || (p.array() > box.max.array()).any()) continue;
           if (geom::is_inside(mesh, p)) {
