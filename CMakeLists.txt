@@ -63,10 +63,33 @@ pinch_module(bin
   DEPS pinch_core pinch_collide pinch_geom
   PRIVATE_DEPS PkgConfig::BULLET)
 
+# render: OpenGL 3.3 core through a glad loader generated at build time (python3-glad, bundled Khronos spec, no
+# download), GLSL from shaders/ embedded in the binary, OSMesa off-screen. No target links libGL: every GL entry
+# point is loaded through the current context's get-proc-address, so OSMesa's and libGL's gl* symbols never clash.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+add_custom_command(OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --reproducible --api gl:core=3.3 --extensions= --out-path ${GLAD_DIR} c
+  COMMENT "glad: OpenGL 3.3 core loader" VERBATIM)
+add_library(pinch_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(pinch_glad PUBLIC ${GLAD_DIR}/include)
+file(GLOB PINCH_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/shader_sources.cpp
+  COMMAND ${CMAKE_COMMAND} "-DSHADERS=${PINCH_SHADERS}" -DOUT=${CMAKE_BINARY_DIR}/shader_sources.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${PINCH_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake COMMENT "embedding shaders/" VERBATIM)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pinch_module(render
+  SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
+          src/render/renderer.cpp src/render/scene.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
+  DEPS pinch_core
+  PRIVATE_DEPS pinch_bin pinch_collide pinch_geom pinch_io pinch_glad PkgConfig::OSMESA PkgConfig::STB nlohmann_json::nlohmann_json)
+
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp)
-target_link_libraries(pinch PRIVATE pinch_bin pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp)
+target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 if(PINCH_BUILD_TESTS)

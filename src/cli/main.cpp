@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_evaluate(app);
   pinch::cli::add_experiment(app);
   pinch::cli::add_make_conrod(app);
+  pinch::cli::add_render(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

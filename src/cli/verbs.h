@@ -12,5 +12,6 @@ void add_select(CLI::App& app);
 void add_pile(CLI::App& app);
 void add_evaluate(CLI::App& app);
 void add_experiment(CLI::App& app);
+void add_render(CLI::App& app);
 
 }  // namespace pinch::cli

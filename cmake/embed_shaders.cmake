@@ -1,0 +1,10 @@
+# Writes OUT: a C++ source defining pinch::render::shader_source(name) from the GLSL files in SHADERS.
+set(body "// Generated from shaders/ by cmake/embed_shaders.cmake: do not edit.\n#include <cstring>\nnamespace pinch::render {\nconst char* shader_source(const char* name) {\n")
+foreach(file ${SHADERS})
+  get_filename_component(name ${file} NAME)
+  file(READ ${file} text)
+  set(body "${body}  if (std::strcmp(name, \"${name}\") == 0) return R\"pinch_glsl(${text})pinch_glsl\";\n")
+endforeach()
+set(body "${body}  return nullptr;\n}\n}  // namespace pinch::render\n")
+file(WRITE ${OUT}.tmp "${body}")
+file(RENAME ${OUT}.tmp ${OUT})

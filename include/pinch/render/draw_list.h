@@ -1,0 +1,53 @@
+// What the renderer draws, as plain geometry in the world frame (mm): built from a Scene, drawn by a Renderer.
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace pinch::render {
+
+/// Look-at camera, world frame, mm; vertical field of view in degrees.
+struct Camera {
+  Eigen::Vector3d eye{300, -300, 300}, target{0, 0, 0}, up{0, 0, 1};
+  double fov_deg = 30.0;
+  Eigen::Matrix4d view() const;
+  Eigen::Matrix4d projection(double aspect, double near_mm, double far_mm) const;
+};
+
+/// One triangle mesh drawn once per instance (instanced): flat normals, per-instance pose and RGBA colour.
+struct MeshBatch {
+  std::vector<Eigen::Vector3f> positions, normals;  ///< three per triangle
+  std::vector<Eigen::Matrix4f> instance_poses;      ///< world_T_mesh
+  std::vector<Eigen::Vector4f> instance_colours;    ///< RGBA; alpha < 1 draws in the transparent pass
+  bool wireframe_overlay = false;                    ///< draw the triangle edges over the shading
+};
+
+struct LineBatch {
+  std::vector<Eigen::Vector3f> points;   ///< two per segment, world frame
+  std::vector<Eigen::Vector4f> colours;  ///< one per point
+};
+
+/// 2-D overlay in pixels, origin top left: filled triangles (legend bars, text from stb_easy_font).
+struct Overlay {
+  std::vector<Eigen::Vector2f> points;   ///< three per triangle
+  std::vector<Eigen::Vector4f> colours;  ///< one per point
+  void rect(float x0, float y0, float x1, float y1, const Eigen::Vector4f& c);
+  /// Text at (x, y) in pixels, `scale` × stb_easy_font's 7-pixel-high glyphs.
+  void text(float x, float y, const std::string& s, const Eigen::Vector4f& c, float scale = 2.0f);
+};
+
+struct DrawList {
+  Camera camera;
+  Eigen::Vector3f background{1.0f, 1.0f, 1.0f};
+  std::vector<MeshBatch> meshes;
+  LineBatch lines;
+  Overlay overlay;
+  /// Text anchored at world points (numbers of picking options): placed in the overlay at their projections.
+  struct Label { Eigen::Vector3d at; std::string text; Eigen::Vector4f colour; };
+  std::vector<Label> labels;
+};
+
+/// A unit cube [-0.5, 0.5]^3 as 12 flat triangles: the building block of boxes and glyphs.
+MeshBatch unit_cube();
+
+}  // namespace pinch::render

@@ -1,0 +1,32 @@
+// Draws a DrawList into the current GL context (OpenGL 3.3 core, GLSL from shaders/) and reads the pixels back.
+#pragma once
+#include <memory>
+
+#include "pinch/render/draw_list.h"
+#include "pinch/render/gl_context.h"
+#include "pinch/render/image.h"
+
+namespace pinch::render {
+
+class Renderer {
+ public:
+  /// Loads GL through the context's get-proc-address and compiles the shaders. Throws std::runtime_error.
+  explicit Renderer(GlContext& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  /// Draws into the default framebuffer of the context's size: opaque meshes, lines, transparent meshes (no
+  /// depth writes), then labels and the overlay.
+  void draw(const DrawList& list);
+  /// The framebuffer as RGBA8, top row first.
+  Image read_pixels() const;
+  /// Where a world point lands, in pixels from the top left (for labels and tests).
+  static Eigen::Vector2d project(const DrawList& list, const Eigen::Vector3d& world, int width, int height);
+
+ private:
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  GlContext& context_;
+};
+
+}  // namespace pinch::render

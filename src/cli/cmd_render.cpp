@@ -1,0 +1,75 @@
+// `pinch render`: a scene file, or the common views given directly, drawn headless (OSMesa) to a PNG.
+#include <chrono>
+#include <cstdio>
+#include <regex>
+
+#include "pinch/core/error.h"
+#include "pinch/render/renderer.h"
+#include "pinch/render/scene.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+void add_render(CLI::App& app) {
+  struct Opts {
+    std::string scene_file, output, size, save_scene;
+    render::Scene scene;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("render", "Draw a scene headless (OSMesa, OpenGL 3.3 core) to a PNG");
+  sub->add_option("scene", o->scene_file, "scene JSON (pinch-scene); the options below override or replace it");
+  sub->add_option("--output,-o", o->output, "PNG to write")->required();
+  sub->add_option("--size", o->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
+  sub->add_option("--part", o->scene.part, "part mesh");
+  sub->add_option("--units", o->scene.units, "units of the part file")->capture_default_str();
+  sub->add_option("--skeleton,-s", o->scene.skeleton, "skeleton JSON");
+  sub->add_option("--grasps", o->scene.grasps, "grasp database (.h5) or grasp set (.json), drawn as T glyphs");
+  sub->add_option("--filter", o->scene.filter, "all | feasible | stable | robust (database)")->capture_default_str();
+  sub->add_option("--colour-by", o->scene.colour_by, "q | r | Q")->capture_default_str();
+  sub->add_option("--inspect", o->scene.inspect, "sample or grasp index: draw the gripper there and the contacts");
+  sub->add_option("--pile", o->scene.pile, "pile JSON");
+  sub->add_option("--pile-grasps", o->scene.pile_grasps, "grasp set to rate the pile with; options numbered by rating");
+  sub->add_option("--view", o->scene.view, "iso | top | front")->capture_default_str();
+  sub->add_option("--alpha", o->scene.part_alpha, "part opacity, 0 to 1")->capture_default_str();
+  sub->add_flag("--wireframe", o->scene.wireframe, "draw the part's triangle edges");
+  sub->add_option("--save-scene", o->save_scene, "also write the scene as JSON, to render again or open in the studio");
+  sub->callback([o, sub] {
+    render::Scene s = o->scene;
+    if (!o->scene_file.empty()) {
+      s = render::read_scene(o->scene_file);
+      // command-line options given explicitly win over the file
+      for (const char* name : {"--part", "--skeleton", "--grasps", "--pile", "--pile-grasps", "--view", "--inspect", "--filter"})
+        if (sub->count(name)) {
+          const std::string n(name);
+          if (n == "--part") s.part = o->scene.part;
+          else if (n == "--skeleton") s.skeleton = o->scene.skeleton;
+          else if (n == "--grasps") s.grasps = o->scene.grasps;
+          else if (n == "--pile") s.pile = o->scene.pile;
+          else if (n == "--pile-grasps") s.pile_grasps = o->scene.pile_grasps;
+          else if (n == "--view") s.view = o->scene.view;
+          else if (n == "--inspect") s.inspect = o->scene.inspect;
+          else s.filter = o->scene.filter;
+        }
+    }
+    if (!o->size.empty()) {
+      std::smatch m;
+      if (!std::regex_match(o->size, m, std::regex(R"((\d{1,5})x(\d{1,5}))")))
+        throw core::InputError("", "--size", "expected WIDTHxHEIGHT, e.g. 1280x720");
+      s.width = std::stoi(m[1]);
+      s.height = std::stoi(m[2]);
+    }
+    if (s.part.empty() && s.pile.empty() && s.grasps.empty() && s.skeleton.empty())
+      throw core::InputError("", "scene", "nothing to draw: give a scene file, --part, --pile, --grasps or --skeleton");
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::DrawList list = render::build_draw_list(s);
+    auto ctx = render::make_osmesa_context(s.width, s.height);
+    render::Renderer renderer(*ctx);
+    renderer.draw(list);
+    render::write_png(o->output, renderer.read_pixels());
+    if (!o->save_scene.empty()) render::write_scene(o->save_scene, s);
+    std::printf("rendered    %dx%d in %.2f s (%s)\nwrote       %s\n", s.width, s.height,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), ctx->name(), o->output.c_str());
+  });
+}
+
+}  // namespace pinch::cli

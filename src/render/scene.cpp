@@ -1,0 +1,368 @@
+// Scene files and the geometry each layer contributes: part, skeleton, T glyphs, gripper, contacts, pile, grid.
+#include "pinch/render/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pinch/bin/evaluate.h"
+#include "pinch/collide/scene_collider.h"
+#include "pinch/core/error.h"
+#include "pinch/core/gripper.h"
+#include "pinch/geom/part.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_db.h"
+#include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/pile_file.h"
+#include "pinch/render/colour_map.h"
+
+namespace pinch::render {
+namespace {
+
+using nlohmann::json;
+
+Eigen::Matrix4f to_matrix(const Eigen::Isometry3d& T, double scale = 1.0) {
+  Eigen::Matrix4d m = T.matrix();
+  m.block<3, 3>(0, 0) *= scale;
+  return m.cast<float>();
+}
+
+MeshBatch mesh_batch(const core::Mesh& mesh) {
+  MeshBatch b;
+  for (const auto& f : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[f[0]], c1 = mesh.vertices[f[1]], c2 = mesh.vertices[f[2]];
+    const Eigen::Vector3d n = (c1 - a).cross(c2 - a).normalized();
+    for (const auto& v : {a, c1, c2}) {
+      b.positions.push_back(v.cast<float>());
+      b.normals.push_back(n.cast<float>());
+    }
+  }
+  return b;
+}
+
+// a box from `from` to `to` of square cross-section `width`, as a pose of the unit cube
+Eigen::Matrix4f bar(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double width) {
+  const Eigen::Vector3d axis = to - from;
+  const Eigen::Vector3d z = axis.normalized();
+  const Eigen::Vector3d x = (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(z).normalized();
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 1>(0, 0) = x * width;
+  m.block<3, 1>(0, 1) = z.cross(x) * width;
+  m.block<3, 1>(0, 2) = axis;
+  m.block<3, 1>(0, 3) = (from + to) / 2;
+  return m.cast<float>();
+}
+
+void add_box(LineBatch&, MeshBatch& cubes, const Eigen::Isometry3d& T, const core::GripperBox& box, const Eigen::Vector4f& c) {
+  Eigen::Isometry3d B = T * Eigen::Translation3d(box.centre);
+  Eigen::Matrix4d m = B.matrix();
+  for (int k = 0; k < 3; ++k) m.block<3, 1>(0, k) *= 2 * box.half_extent[k];
+  cubes.instance_poses.push_back(m.cast<float>());
+  cubes.instance_colours.push_back(c);
+}
+
+Camera standard_view(const std::string& view, const Eigen::AlignedBox3d& box, double aspect, const std::string& file) {
+  Camera cam;
+  const Eigen::Vector3d centre = box.center();
+  const double radius = std::max(1.0, box.diagonal().norm() / 2);
+  Eigen::Vector3d dir;
+  if (view == "iso") dir = Eigen::Vector3d(1, -1, 0.8).normalized(), cam.up = Eigen::Vector3d::UnitZ();
+  else if (view == "top") dir = Eigen::Vector3d::UnitZ(), cam.up = Eigen::Vector3d::UnitY();
+  else if (view == "front") dir = -Eigen::Vector3d::UnitY(), cam.up = Eigen::Vector3d::UnitZ();
+  else throw core::InputError(file, "view", "expected iso, top, front or camera, got \"" + view + "\"");
+  const double half = cam.fov_deg * M_PI / 360.0;
+  const double fit = radius / std::sin(std::min(half, std::atan(std::tan(half) * aspect)));
+  cam.target = centre;
+  cam.eye = centre + dir * fit * 1.05;
+  return cam;
+}
+
+std::string resolve(const std::string& base, const std::string& p) {
+  if (p.empty() || base.empty() || std::filesystem::path(p).is_absolute()) return p;
+  return (std::filesystem::path(base).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace
+
+DrawList build_draw_list(const Scene& s) {
+  DrawList list;
+  list.background = s.background;
+  Eigen::AlignedBox3d box;
+  MeshBatch cubes = unit_cube();
+  const Eigen::Vector4f ink(0.15f, 0.15f, 0.2f, 1.0f);
+
+  std::optional<geom::Part> part;
+  if (!s.part.empty()) part = geom::load_part(s.part, io::parse_units(s.units));
+  std::optional<core::Pile> pile;
+  if (!s.pile.empty()) {
+    pile = io::read_pile(s.pile);
+    if (!part) part = geom::load_part(resolve(s.pile, pile->part_file), io::Units::kMillimetre);
+  }
+
+  if (part && !pile) {
+    MeshBatch m = mesh_batch(part->mesh);
+    m.instance_poses.push_back(Eigen::Matrix4f::Identity());
+    m.instance_colours.push_back({0.72f, 0.74f, 0.78f, float(std::clamp(s.part_alpha, 0.05, 1.0))});
+    m.wireframe_overlay = s.wireframe;
+    list.meshes.push_back(std::move(m));
+    for (const auto& v : part->mesh.vertices) box.extend(v);
+  }
+
+  if (!s.skeleton.empty()) {
+    const core::Skeleton sk = io::read_skeleton(s.skeleton);
+    const double w = 1.2;
+    for (const auto& seg : sk.segments) {
+      cubes.instance_poses.push_back(bar(sk.nodes[seg[0]], sk.nodes[seg[1]], w));
+      cubes.instance_colours.push_back({0.85f, 0.2f, 0.15f, 1.0f});
+    }
+    for (const auto& n : sk.nodes) {
+      cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(n)), 3.0));
+      cubes.instance_colours.push_back({0.55f, 0.05f, 0.05f, 1.0f});
+      box.extend(n);
+    }
+  }
+
+  if (!s.grasps.empty()) {
+    // glyphs: (pose, value) of every shown grasp; contacts of the inspected one
+    struct Glyph { Eigen::Isometry3d pose; double value; };
+    std::vector<Glyph> glyphs;
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
+    std::string gripper_json;
+    std::optional<Eigen::Isometry3d> inspected;
+    const bool is_db = s.grasps.size() > 3 && s.grasps.substr(s.grasps.size() - 3) == ".h5";
+    if (is_db) {
+      const core::GraspSet set = io::read_grasp_db(s.grasps);
+      gripper_json = set.gripper_json;
+      const auto& sc = set.scores;
+      for (std::size_t i = 0; i < set.samples.size(); ++i) {
+        const bool feasible = set.samples[i].status == core::GraspStatus::kContacts;
+        const bool stable = sc.present() && (sc.flags[i] & core::GraspScores::kStable);
+        const bool robust = sc.present() && (sc.flags[i] & core::GraspScores::kRobust);
+        bool show = s.filter == "all" || (s.filter == "feasible" && feasible) || (s.filter == "stable" && stable) ||
+                    (s.filter == "robust" && robust);
+        if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust")
+          throw core::InputError("scene", "filter", "expected all, feasible, stable or robust");
+        if (!show) continue;
+        double v = 1.0;
+        if (sc.present()) v = s.colour_by == "q" ? sc.q[i] : s.colour_by == "r" ? sc.r[i] : sc.Q[i];
+        glyphs.push_back({set.samples[i].pose, v});
+      }
+      if (s.inspect >= 0) {
+        if (s.inspect >= static_cast<long>(set.samples.size())) throw core::InputError(s.grasps, "inspect", "no such sample");
+        const auto& g = set.samples[s.inspect];
+        inspected = g.pose;
+        for (std::uint32_t c = 0; c < g.contact_count; ++c)
+          contacts.emplace_back(set.contacts[g.contact_begin + c].point, set.contacts[g.contact_begin + c].normal);
+      }
+    } else {
+      const io::GraspSelection set = io::read_grasp_selection(s.grasps);
+      gripper_json = set.gripper_json;
+      for (const auto& g : set.grasps) glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : g.Q});
+      if (s.inspect >= 0) {
+        if (s.inspect >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
+        inspected = set.grasps[s.inspect].pose;
+      }
+    }
+    double vmax = 0.0;
+    for (const auto& g : glyphs) vmax = std::max(vmax, std::isfinite(g.value) ? g.value : 0.0);
+    if (vmax <= 0) vmax = 1.0;
+    for (const auto& g : glyphs) {
+      const double t = std::clamp(g.value / vmax, 0.0, 1.0);
+      const double len = s.glyph_size * (0.25 + 0.75 * t), width = std::max(0.4, len * 0.08);
+      const Eigen::Vector3d p = g.pose.translation(), x = g.pose.linear().col(0), z = g.pose.linear().col(2);
+      const Eigen::Vector3f c = quality_colour(t);
+      const Eigen::Vector4f rgba(c.x(), c.y(), c.z(), 1.0f);
+      // T glyph (Fig. 6): the bar along the pinching direction at the grasp point, the stem back along -a
+      cubes.instance_poses.push_back(bar(p - x * len / 2, p + x * len / 2, width));
+      cubes.instance_colours.push_back(rgba);
+      cubes.instance_poses.push_back(bar(p - z * len, p, width));
+      cubes.instance_colours.push_back(rgba);
+      box.extend(p);
+    }
+    if (inspected) {
+      const core::GripperSpec gs = !s.gripper.empty() ? io::read_gripper(s.gripper)
+                                   : io::parse_gripper(gripper_json, s.grasps);
+      for (const auto& solid : core::open_gripper_solids(gs))
+        add_box(list.lines, cubes, *inspected, solid, {0.3f, 0.5f, 0.9f, 0.35f});
+      for (const auto& [p, n] : contacts) {
+        cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0));
+        cubes.instance_colours.push_back({0.1f, 0.8f, 0.2f, 1.0f});
+        list.lines.points.push_back(p.cast<float>());
+        list.lines.points.push_back((p - n * 8.0).cast<float>());
+        list.lines.colours.insert(list.lines.colours.end(), 2, {0.1f, 0.6f, 0.1f, 1.0f});
+      }
+    }
+    if (s.legend) {
+      const float x0 = float(s.width) - 60, y0 = 40, h = 200;
+      for (int k = 0; k < 50; ++k) {
+        const Eigen::Vector3f c = quality_colour(1.0 - k / 49.0);
+        list.overlay.rect(x0, y0 + h * k / 50, x0 + 20, y0 + h * (k + 1) / 50 + 0.5f, {c.x(), c.y(), c.z(), 1.0f});
+      }
+      std::ostringstream top;
+      top.precision(3);
+      top << vmax;
+      list.overlay.text(x0 - 30, y0 - 22, s.colour_by + " " + top.str(), ink, 1.5f);
+      list.overlay.text(x0 + 24, y0 + h - 10, "0", ink, 1.5f);
+    }
+  }
+
+  if (pile) {
+    std::vector<int> rank(pile->poses.size(), 0);  // 0: not a candidate, -1: eliminated, k: k-th option
+    if (!s.pile_grasps.empty()) {
+      const io::GraspSelection set = io::read_grasp_selection(s.pile_grasps);
+      const core::GripperSpec gs = !s.gripper.empty() ? io::read_gripper(s.gripper) : io::parse_gripper(set.gripper_json, s.pile_grasps);
+      const collide::SceneCollider scene(part->mesh, pile->poses, gs, pile->spec.walls);
+      std::vector<Eigen::Isometry3d> poses;
+      for (const auto& g : set.grasps) poses.push_back(g.pose);
+      bin::EvaluateOptions eo;
+      eo.candidates = s.candidates;
+      const bin::PileRating rating = bin::evaluate_pile(scene, *pile, poses, eo);
+      for (const auto& c : rating.all) rank[c.part] = -1;
+      for (std::size_t k = 0; k < rating.ranked.size(); ++k) {
+        const auto& c = rating.ranked[k];
+        rank[c.part] = static_cast<int>(k) + 1;
+        const Eigen::Vector3d centre = pile->poses[c.part] * part->report.centre_of_mass;
+        list.labels.push_back({centre + Eigen::Vector3d(0, 0, 25), std::to_string(k + 1), ink});
+        if (k == 0 && c.best >= 0) {
+          for (const auto& solid : core::open_gripper_solids(gs))
+            add_box(list.lines, cubes, pile->poses[c.part] * set.grasps[c.best].pose, solid, {0.3f, 0.5f, 0.9f, 0.4f});
+        }
+      }
+    }
+    MeshBatch m = mesh_batch(part->mesh);
+    for (std::size_t i = 0; i < pile->poses.size(); ++i) {
+      m.instance_poses.push_back(to_matrix(pile->poses[i]));
+      const Eigen::Vector3f c = rank[i] > 0 ? quality_colour(0.35 + 0.6 * (1.0 - (rank[i] - 1) / 15.0))
+                                : rank[i] < 0 ? Eigen::Vector3f(0.85f, 0.45f, 0.4f) : Eigen::Vector3f(0.7f, 0.7f, 0.72f);
+      m.instance_colours.push_back({c.x(), c.y(), c.z(), 1.0f});
+      for (const auto& v : part->mesh.vertices) box.extend(pile->poses[i] * v);
+    }
+    list.meshes.push_back(std::move(m));
+  }
+
+  if (s.grid) {
+    // a 10 mm ground grid under the scene (world z = 0 for piles, the part's lowest point otherwise)
+    const double z = pile ? 0.0 : (box.isEmpty() ? 0.0 : box.min().z());
+    const double ext = box.isEmpty() ? 100.0 : std::ceil(box.diagonal().head<2>().norm() * 0.75 / 10.0) * 10.0;
+    const Eigen::Vector3d c = box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center());
+    const double cx = std::round(c.x() / 10) * 10, cy = std::round(c.y() / 10) * 10;
+    for (double t = -ext; t <= ext + 1e-9; t += 10.0) {
+      const Eigen::Vector4f col = std::abs(t) < 1e-9 ? Eigen::Vector4f(0.55f, 0.55f, 0.6f, 1.0f) : Eigen::Vector4f(0.82f, 0.82f, 0.85f, 1.0f);
+      for (const auto& [a, b] : {std::pair{Eigen::Vector3d(cx + t, cy - ext, z), Eigen::Vector3d(cx + t, cy + ext, z)},
+                                 std::pair{Eigen::Vector3d(cx - ext, cy + t, z), Eigen::Vector3d(cx + ext, cy + t, z)}}) {
+        list.lines.points.push_back(a.cast<float>());
+        list.lines.points.push_back(b.cast<float>());
+        list.lines.colours.push_back(col);
+        list.lines.colours.push_back(col);
+      }
+    }
+  }
+  if (!cubes.instance_poses.empty()) list.meshes.push_back(std::move(cubes));
+  if (box.isEmpty()) box.extend(Eigen::Vector3d(-50, -50, -50)), box.extend(Eigen::Vector3d(50, 50, 50));
+  list.camera = s.view == "camera" ? (s.camera ? *s.camera : Camera{}) : standard_view(s.view, box, double(s.width) / s.height, "scene");
+  return list;
+}
+
+namespace {
+Eigen::Vector3d vec(const json& j, const std::string& file, const std::string& field) {
+  if (!j.is_array() || j.size() != 3) throw core::InputError(file, field, "expected [x, y, z]");
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    if (!j[k].is_number()) throw core::InputError(file, field, "expected numbers");
+    v[k] = j[k].get<double>();
+    if (!std::isfinite(v[k])) throw core::InputError(file, field, "not finite");
+  }
+  return v;
+}
+}  // namespace
+
+Scene read_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path, "", "cannot open the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json j;
+  try {
+    j = json::parse(ss.str());
+  } catch (const std::exception& e) {
+    throw core::InputError(path, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "pinch-scene") throw core::InputError(path, "format", "expected \"pinch-scene\"");
+  if (j.value("version", 0) != 1) throw core::InputError(path, "version", "only version 1 is supported");
+  Scene s;
+  static const char* known[] = {"format", "version", "size", "view", "camera", "background", "part", "units", "part_alpha",
+                                "wireframe", "skeleton", "grasps", "filter", "colour_by", "glyph_size", "inspect", "gripper",
+                                "pile", "pile_grasps", "candidates", "grid", "legend", "units_note"};
+  for (const auto& [k, v] : j.items())
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* n) { return k == n; }) == std::end(known))
+      throw core::InputError(path, k, "unknown field");
+  try {
+    if (j.contains("size")) {
+      const auto& z = j["size"];
+      if (!z.is_array() || z.size() != 2 || !z[0].is_number_integer() || !z[1].is_number_integer())
+        throw core::InputError(path, "size", "expected [width, height] in pixels");
+      s.width = z[0].get<int>();
+      s.height = z[1].get<int>();
+      if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192) throw core::InputError(path, "size", "1 to 8192 pixels each way");
+    }
+    s.view = j.value("view", s.view);
+    if (j.contains("camera")) {
+      const auto& c = j["camera"];
+      Camera cam;
+      cam.eye = vec(c.at("eye"), path, "camera.eye");
+      cam.target = vec(c.at("target"), path, "camera.target");
+      if (c.contains("up")) cam.up = vec(c["up"], path, "camera.up");
+      cam.fov_deg = c.value("fov_deg", cam.fov_deg);
+      if (!(cam.fov_deg > 1 && cam.fov_deg < 170)) throw core::InputError(path, "camera.fov_deg", "expected 1 to 170 degrees");
+      if ((cam.eye - cam.target).norm() < 1e-9) throw core::InputError(path, "camera", "eye and target coincide");
+      s.camera = cam;
+    }
+    if (j.contains("background")) s.background = vec(j["background"], path, "background").cast<float>();
+    auto file = [&](const char* k) { return j.contains(k) ? resolve(path, j[k].get<std::string>()) : std::string(); };
+    s.part = file("part");
+    s.skeleton = file("skeleton");
+    s.grasps = file("grasps");
+    s.gripper = file("gripper");
+    s.pile = file("pile");
+    s.pile_grasps = file("pile_grasps");
+    s.units = j.value("units", s.units);
+    s.part_alpha = j.value("part_alpha", s.part_alpha);
+    if (!(s.part_alpha >= 0 && s.part_alpha <= 1)) throw core::InputError(path, "part_alpha", "expected 0 to 1");
+    s.wireframe = j.value("wireframe", s.wireframe);
+    s.filter = j.value("filter", s.filter);
+    s.colour_by = j.value("colour_by", s.colour_by);
+    if (s.colour_by != "q" && s.colour_by != "r" && s.colour_by != "Q") throw core::InputError(path, "colour_by", "expected q, r or Q");
+    s.glyph_size = j.value("glyph_size", s.glyph_size);
+    if (!(s.glyph_size > 0 && s.glyph_size < 1e4)) throw core::InputError(path, "glyph_size", "expected mm > 0");
+    s.inspect = j.value("inspect", s.inspect);
+    s.candidates = j.value("candidates", s.candidates);
+    s.grid = j.value("grid", s.grid);
+    s.legend = j.value("legend", s.legend);
+  } catch (const json::exception& e) {
+    throw core::InputError(path, "", std::string("wrong type: ") + e.what());
+  }
+  return s;
+}
+
+void write_scene(const std::string& path, const Scene& s) {
+  json j{{"format", "pinch-scene"}, {"version", 1}, {"units_note", "mm, world frame z up; part frame = world unless in a pile"},
+         {"size", {s.width, s.height}}, {"view", s.view}, {"background", {s.background.x(), s.background.y(), s.background.z()}},
+         {"units", s.units}, {"part_alpha", s.part_alpha}, {"wireframe", s.wireframe}, {"filter", s.filter},
+         {"colour_by", s.colour_by}, {"glyph_size", s.glyph_size}, {"inspect", s.inspect}, {"candidates", s.candidates},
+         {"grid", s.grid}, {"legend", s.legend}};
+  for (const auto& [k, v] : {std::pair{"part", s.part}, {"skeleton", s.skeleton}, {"grasps", s.grasps}, {"gripper", s.gripper},
+                             {"pile", s.pile}, {"pile_grasps", s.pile_grasps}})
+    if (!v.empty()) j[k] = std::filesystem::absolute(v).string();
+  if (s.camera)
+    j["camera"] = {{"eye", {s.camera->eye.x(), s.camera->eye.y(), s.camera->eye.z()}},
+                   {"target", {s.camera->target.x(), s.camera->target.y(), s.camera->target.z()}},
+                   {"up", {s.camera->up.x(), s.camera->up.y(), s.camera->up.z()}}, {"fov_deg", s.camera->fov_deg}};
+  io::write_file_atomically(path, j.dump(1) + "\n");
+}
+
+}  // namespace pinch::render
