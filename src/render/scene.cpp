@@ -78,7 +78,7 @@ Camera standard_view(const std::string& view, const Eigen::AlignedBox3d& box, do
   const double half = cam.fov_deg * M_PI / 360.0;
   const double fit = radius / std::sin(std::min(half, std::atan(std::tan(half) * aspect)));
   cam.target = centre;
-  cam.eye = centre + dir * fit * 1.05;
+  cam.eye = centre + dir * fit * 0.8;  // the bounding sphere is loose for long parts
   return cam;
 }
 
@@ -101,7 +101,9 @@ DrawList build_draw_list(const Scene& s) {
   std::optional<core::Pile> pile;
   if (!s.pile.empty()) {
     pile = io::read_pile(s.pile);
-    if (!part) part = geom::load_part(resolve(s.pile, pile->part_file), io::Units::kMillimetre);
+    // the pile names its part as `pinch pile` was given it: from the working folder, else beside the pile file
+    const std::string f = std::filesystem::exists(pile->part_file) ? pile->part_file : resolve(s.pile, pile->part_file);
+    if (!part) part = geom::load_part(f, io::parse_units(s.units));
   }
 
   if (part && !pile) {

@@ -1,0 +1,114 @@
+// Golden-free renderer checks: clear colour, triangle orientation, a glyph's position and size, depth ordering.
+#include <gtest/gtest.h>
+
+#include "pinch/render/colour_map.h"
+#include "pinch/render/renderer.h"
+
+using namespace pinch::render;
+
+namespace {
+// a camera straight down the -z axis: world +x to the right, +y up in the image
+DrawList top_view() {
+  DrawList l;
+  l.background = {0.2f, 0.4f, 0.6f};
+  l.camera.eye = {0, 0, 100};
+  l.camera.target = {0, 0, 0};
+  l.camera.up = {0, 1, 0};
+  l.camera.fov_deg = 60;
+  return l;
+}
+Image render(const DrawList& l, int w = 160, int h = 120) {
+  auto ctx = make_osmesa_context(w, h);
+  Renderer r(*ctx);
+  r.draw(l);
+  return r.read_pixels();
+}
+MeshBatch cube_at(const Eigen::Vector3d& c, double size, const Eigen::Vector4f& colour) {
+  MeshBatch m = unit_cube();
+  Eigen::Matrix4f T = Eigen::Matrix4f::Identity();
+  T.block<3, 3>(0, 0) *= float(size);
+  T.block<3, 1>(0, 3) = c.cast<float>();
+  m.instance_poses.push_back(T);
+  m.instance_colours.push_back(colour);
+  return m;
+}
+}  // namespace
+
+TEST(Render, ClearColourFillsEveryPixel) {
+  const Image img = render(top_view());
+  ASSERT_EQ(img.width, 160);
+  ASSERT_EQ(img.height, 120);
+  for (int y = 0; y < img.height; y += 7)
+    for (int x = 0; x < img.width; x += 5) {
+      EXPECT_EQ(img.at(x, y)[0], 51);
+      EXPECT_EQ(img.at(x, y)[1], 102);
+      EXPECT_EQ(img.at(x, y)[2], 153);
+    }
+}
+
+TEST(Render, TriangleInTheUpperRightQuadrantShowsThere) {
+  DrawList l = top_view();
+  MeshBatch m;
+  for (const Eigen::Vector3f v : {Eigen::Vector3f(5, 5, 0), Eigen::Vector3f(40, 5, 0), Eigen::Vector3f(5, 40, 0)}) {
+    m.positions.push_back(v);
+    m.normals.push_back(Eigen::Vector3f::UnitZ());
+  }
+  m.instance_poses.push_back(Eigen::Matrix4f::Identity());
+  m.instance_colours.push_back({1, 0, 0, 1});
+  l.meshes.push_back(m);
+  const Image img = render(l);
+  // top right of the image centre (image y grows downwards) is red; bottom left is background
+  const Eigen::Vector2d p = Renderer::project(l, {12, 12, 0}, 160, 120);
+  EXPECT_GT(p.x(), 80);
+  EXPECT_LT(p.y(), 60);
+  EXPECT_GT(img.at(int(p.x()), int(p.y()))[0], 200);
+  EXPECT_LT(img.at(int(p.x()), int(p.y()))[2], 30);
+  const Eigen::Vector2d q = Renderer::project(l, {-12, -12, 0}, 160, 120);
+  EXPECT_EQ(img.at(int(q.x()), int(q.y()))[2], 153);
+}
+
+TEST(Render, GlyphLandsWhereProjectedWithItsSize) {
+  DrawList l = top_view();
+  // a flat 10 mm square (a cube squashed to 0.01 mm), so no side faces widen its silhouette
+  MeshBatch square = cube_at({20, -10, 0}, 10, {1, 1, 0, 1});
+  square.instance_poses[0](2, 2) = 0.01f;
+  l.meshes.push_back(square);
+  const Image img = render(l, 200, 200);
+  int n = 0;
+  double sx = 0, sy = 0;
+  int xmin = 1 << 30, xmax = -1;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (img.at(x, y)[0] > 100 && img.at(x, y)[2] < 100) ++n, sx += x + 0.5, sy += y + 0.5, xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+  ASSERT_GT(n, 0);
+  const Eigen::Vector2d c = Renderer::project(l, {20, -10, 0}, 200, 200);
+  EXPECT_NEAR(sx / n, c.x(), 1.0);
+  EXPECT_NEAR(sy / n, c.y(), 1.0);
+  // 100 mm from the eye, 10 mm spans 10 / (2 · 100 · tan 30°) of the 200 pixels
+  const double expected = 10.0 / (2 * 100 * std::tan(M_PI / 6)) * 200;
+  EXPECT_NEAR(xmax - xmin + 1, expected, 1.5);
+}
+
+TEST(Render, NearerSurfaceWinsWhateverTheDrawOrder) {
+  for (bool red_first : {true, false}) {
+    DrawList l = top_view();
+    MeshBatch red = cube_at({0, 0, 20}, 10, {1, 0, 0, 1}), blue = cube_at({0, 0, 0}, 20, {0, 0, 1, 1});
+    if (red_first) l.meshes = {red, blue};
+    else l.meshes = {blue, red};
+    const Image img = render(l);
+    const auto* p = img.at(80, 60);
+    EXPECT_GT(p[0], 150) << red_first;
+    EXPECT_LT(p[2], 50) << red_first;
+  }
+}
+
+TEST(Render, QualityColoursGetLighterAlongTheMap) {
+  double last = -1;
+  for (int k = 0; k <= 10; ++k) {
+    const Eigen::Vector3f c = quality_colour(k / 10.0);
+    const double luma = 0.2126 * c.x() + 0.7152 * c.y() + 0.0722 * c.z();
+    EXPECT_GT(luma, last) << k;
+    last = luma;
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(c[i] >= 0 && c[i] <= 1);
+  }
+}

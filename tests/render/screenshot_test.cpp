@@ -1,0 +1,103 @@
+// Screenshot regression: fixed scenes rendered headless against the references in screenshots/.
+// To update them after an intended change: PINCH_UPDATE_SCREENSHOTS=1 build/tests/pinch_tests --gtest_filter='Screenshot*'
+// (refused under CI=true).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "pinch/render/renderer.h"
+#include "pinch/render/scene.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+constexpr int kChannelTolerance = 8;        // llvmpipe versions differ by a few levels at edges
+constexpr double kAllowedFraction = 0.005;  // of pixels beyond the tolerance
+
+void check_screenshot(const std::string& name, const render::Scene& scene) {
+  const render::DrawList list = render::build_draw_list(scene);
+  auto ctx = render::make_osmesa_context(scene.width, scene.height);
+  render::Renderer r(*ctx);
+  r.draw(list);
+  const render::Image actual = r.read_pixels();
+  const std::string reference = test::source_path("screenshots/" + name + ".png");
+  if (std::getenv("PINCH_UPDATE_SCREENSHOTS")) {
+    const char* ci = std::getenv("CI");
+    ASSERT_FALSE(ci && std::string(ci) == "true") << "refusing to update reference screenshots under CI=true";
+    render::write_png(reference, actual);
+    GTEST_SKIP() << "updated " << reference;
+  }
+  ASSERT_TRUE(std::filesystem::exists(reference)) << reference << " is missing";
+  const render::Image expected = render::read_png(reference);
+  const render::ImageDiff d = render::compare_images(actual, expected, kChannelTolerance);
+  const std::string out = test::temp_dir() + "/" + name;
+  if (!d.same_size || d.differing_fraction > kAllowedFraction) {
+    render::write_png(out + ".actual.png", actual);
+    if (d.same_size) render::write_png(out + ".diff.png", d.difference);
+  }
+  ASSERT_TRUE(d.same_size) << name << ": " << actual.width << "x" << actual.height << " against " << expected.width << "x"
+                           << expected.height;
+  EXPECT_LE(d.differing_fraction, kAllowedFraction)
+      << name << ": " << d.differing_fraction * 100 << " % of pixels differ by more than " << kChannelTolerance
+      << " (PSNR " << d.psnr_db << " dB, max " << d.max_channel_difference << "); see " << out << ".actual.png and .diff.png";
+}
+
+render::Scene conrod_scene() {
+  render::Scene s;
+  s.width = 480;
+  s.height = 270;
+  s.part = test::source_path("assets/parts/conrod/conrod.stl");
+  s.units = "mm";
+  s.skeleton = test::source_path("assets/parts/conrod/skeleton.json");
+  return s;
+}
+}  // namespace
+
+TEST(Screenshot, ConrodSeeThroughWithSkeletonIso) {
+  render::Scene s = conrod_scene();
+  s.part_alpha = 0.35;
+  check_screenshot("conrod_skeleton_iso", s);
+}
+
+TEST(Screenshot, ConrodWireframeTop) {
+  render::Scene s = conrod_scene();
+  s.view = "top";
+  s.wireframe = true;
+  s.skeleton.clear();
+  check_screenshot("conrod_wireframe_top", s);
+}
+
+TEST(Screenshot, ComparisonCatchesAChangedCamera) {
+  // the check itself: the same scene seen from the front is far from the iso reference
+  render::Scene s = conrod_scene();
+  s.part_alpha = 0.35;
+  s.view = "front";
+  const render::DrawList list = render::build_draw_list(s);
+  auto ctx = render::make_osmesa_context(s.width, s.height);
+  render::Renderer r(*ctx);
+  r.draw(list);
+  const render::Image expected = render::read_png(test::source_path("screenshots/conrod_skeleton_iso.png"));
+  const render::ImageDiff d = render::compare_images(r.read_pixels(), expected, kChannelTolerance);
+  ASSERT_TRUE(d.same_size);
+  EXPECT_GT(d.differing_fraction, 0.05);
+  EXPECT_LT(d.psnr_db, 25.0);
+}
+
+TEST(Screenshot, SceneFileRoundTrip) {
+  render::Scene s = conrod_scene();
+  s.view = "camera";
+  s.camera = render::Camera{{200, -150, 120}, {0, 60, 0}, {0, 0, 1}, 40};
+  s.part_alpha = 0.5;
+  const std::string path = test::temp_dir() + "/scene.json";
+  render::write_scene(path, s);
+  const render::Scene t = render::read_scene(path);
+  EXPECT_EQ(t.part, s.part);
+  EXPECT_EQ(t.skeleton, s.skeleton);
+  EXPECT_EQ(t.width, 480);
+  ASSERT_TRUE(t.camera.has_value());
+  EXPECT_NEAR((t.camera->eye - s.camera->eye).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(t.part_alpha, 0.5);
+  EXPECT_EQ(t.view, "camera");
+}
