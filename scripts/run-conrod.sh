@@ -14,6 +14,6 @@ part=assets/parts/conrod/conrod_scan.stl
 ./build/pinch pile "$part" --units mm --skeleton assets/parts/conrod/skeleton.json --count 25 --seed 1 -o out/pile_1.json
 ./build/pinch evaluate out/pile_1.json --units mm --grasps out/conrod_scan_top10.json \
   --nominal assets/parts/conrod/nominal.json
-echo "The paper's 100-pile experiment (about 17 minutes on 2 cores):"
+echo "The paper's 100-pile experiment (about 20 minutes on 2 cores):"
 echo "  ./build/pinch experiment $part --units mm -s assets/parts/conrod/skeleton.json \\"
 echo "    --grasps out/conrod_scan_top10.json --nominal assets/parts/conrod/nominal.json --piles 100 --csv out/experiment.csv"

@@ -1,5 +1,7 @@
 // The ideal con-rod as CAD would model it: exact CSG of extruded prisms with CGAL corefinement (sharp edges, few triangles).
 // This is one of the few translation units that include CGAL (each costs ~30 s and ~1 GB to compile).
+#include <algorithm>
+#include <tuple>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -94,7 +96,32 @@ core::Mesh make_conrod_mesh(const ConrodSpec& s) {
     for (auto v : CGAL::vertices_around_face(rod.halfedge(f), rod)) tri[k++] = index[v.idx()];
     mesh.triangles.push_back(tri);
   }
-  return mesh;
+  // canonical order: CGAL's boolean operations give the same triangles in an order that varies from run to run
+  // (it follows memory addresses), and the bundled file must be byte-identical whenever it is rebuilt. Vertices
+  // sorted by coordinates, each triangle rotated to start at its smallest index (orientation kept), triangles sorted.
+  std::vector<int> order(mesh.vertices.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  auto less = [&](int a, int b) {
+    const auto& p = mesh.vertices[a];
+    const auto& q = mesh.vertices[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> rank(order.size());
+  core::Mesh canonical;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    rank[order[i]] = static_cast<int>(i);
+    canonical.vertices.push_back(mesh.vertices[order[i]]);
+  }
+  for (const auto& t : mesh.triangles) {
+    Eigen::Vector3i r(rank[t[0]], rank[t[1]], rank[t[2]]);
+    while (r[0] > r[1] || r[0] > r[2]) r = Eigen::Vector3i(r[1], r[2], r[0]);
+    canonical.triangles.push_back(r);
+  }
+  std::sort(canonical.triangles.begin(), canonical.triangles.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
+  });
+  return canonical;
 }
 
 }  // namespace pinch::geom
