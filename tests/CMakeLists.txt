@@ -17,12 +17,12 @@ set(PINCH_TESTS
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
   bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp
-  render/render_test.cpp render/screenshot_test.cpp
+  render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp
   cli/cli_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_render pinch_bin pinch_collide GTest::gtest_main)
 add_dependencies(pinch_tests pinch)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp)
-target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_bin benchmark::benchmark)
+add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp bench/render_bench.cpp)
+target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_render pinch_bin benchmark::benchmark)

@@ -56,6 +56,17 @@ Eigen::Matrix4d view_projection(const DrawList& list, int w, int h) {
   return list.camera.projection(double(w) / h, dist / 100.0, dist * 20.0) * list.camera.view();
 }
 
+// glad's entry points are process-wide: reload them whenever a renderer on another kind of context draws (OSMesa's
+// and GLX's functions are different), so one process can use both, as the studio's tests do
+void load_gl(GlContext& context) {
+  static GlContext::ProcAddress loaded = nullptr;
+  context.make_current();
+  if (loaded == context.proc_address()) return;
+  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(context.proc_address())))
+    throw std::runtime_error(std::string(context.name()) + ": cannot load OpenGL entry points");
+  loaded = context.proc_address();
+}
+
 }  // namespace
 
 struct Renderer::Gl {
@@ -63,9 +74,7 @@ struct Renderer::Gl {
 };
 
 Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(context) {
-  context_.make_current();
-  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(context_.proc_address())))
-    throw std::runtime_error(std::string(context_.name()) + ": cannot load OpenGL entry points");
+  load_gl(context_);
   if (!GLAD_GL_VERSION_3_3) throw std::runtime_error(std::string(context_.name()) + ": OpenGL 3.3 core is not available");
   gl_->mesh = program("mesh.vert", "mesh.frag");
   gl_->line = program("line.vert", "flat.frag");
@@ -75,7 +84,7 @@ Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(c
 }
 
 Renderer::~Renderer() {
-  context_.make_current();
+  load_gl(context_);
   glDeleteBuffers(4, gl_->buffers);
   glDeleteVertexArrays(1, &gl_->vao);
   glDeleteProgram(gl_->mesh);
@@ -89,7 +98,7 @@ Eigen::Vector2d Renderer::project(const DrawList& list, const Eigen::Vector3d& w
 }
 
 void Renderer::draw(const DrawList& list) {
-  context_.make_current();
+  load_gl(context_);
   const int w = context_.width(), h = context_.height();
   glViewport(0, 0, w, h);
   glClearColor(list.background.x(), list.background.y(), list.background.z(), 1.0f);
@@ -190,7 +199,7 @@ void Renderer::draw(const DrawList& list) {
 }
 
 Image Renderer::read_pixels() const {
-  context_.make_current();
+  load_gl(context_);
   const int w = context_.width(), h = context_.height();
   Image img{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
   std::vector<std::uint8_t> rows(img.rgba.size());

@@ -1,6 +1,7 @@
-// One interface over the GL contexts Pinch renders into: OSMesa off-screen now, a GLFW window or EGL behind it later.
+// One interface over the GL contexts Pinch renders into: OSMesa off-screen, a GLFW window; EGL could stand behind it.
 #pragma once
 #include <memory>
+#include <string>
 
 namespace pinch::render {
 
@@ -15,9 +16,14 @@ class GlContext {
   virtual int height() const = 0;
   virtual ProcAddress proc_address() const = 0;
   virtual const char* name() const = 0;
+  /// The window behind the context (GLFWwindow*), or nullptr off-screen.
+  virtual void* native() const { return nullptr; }
 };
 
 /// Off-screen core 3.3 context through OSMesaCreateContextAttribs (Mesa's llvmpipe). Throws std::runtime_error.
 std::unique_ptr<GlContext> make_osmesa_context(int width, int height);
+
+/// A GLFW window with a core 3.3 context (needs a display: X11, or Xvfb in tests). Throws std::runtime_error.
+std::unique_ptr<GlContext> make_glfw_context(int width, int height, const std::string& title, bool visible = true);
 
 }  // namespace pinch::render

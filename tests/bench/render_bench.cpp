@@ -1,0 +1,54 @@
+// Benchmarks of headless rendering: one 1280x720 OSMesa frame of the con-rod with its robust (or all) glyphs.
+#include <benchmark/benchmark.h>
+
+#include "pinch/geom/part.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/io/grasp_db.h"
+#include "pinch/io/json_files.h"
+#include "pinch/render/renderer.h"
+#include "pinch/render/scene.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+// the CAD con-rod's scored database, written once
+const std::string& conrod_db() {
+  static const std::string path = [] {
+    const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+    core::GraspSet set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
+                                                io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
+    grasp::score_grasps(set, core::Params{});
+    const std::string p = test::temp_dir() + "/conrod.h5";
+    io::write_grasp_db(p, set);
+    return p;
+  }();
+  return path;
+}
+
+void render_frames(benchmark::State& state, const std::string& filter) {
+  render::Scene s;
+  s.part = test::source_path("assets/parts/conrod/conrod.stl");
+  s.units = "mm";
+  s.skeleton = test::source_path("assets/parts/conrod/skeleton.json");
+  s.grasps = conrod_db();
+  s.filter = filter;
+  s.part_alpha = 0.35;
+  const render::DrawList list = render::build_draw_list(s);
+  auto ctx = render::make_osmesa_context(1280, 720);
+  render::Renderer r(*ctx);
+  for (auto _ : state) {
+    r.draw(list);
+    benchmark::DoNotOptimize(r.read_pixels());
+  }
+  std::size_t instances = 0;
+  for (const auto& m : list.meshes) instances += m.instance_poses.size();
+  state.counters["instances"] = static_cast<double>(instances);
+}
+}  // namespace
+
+static void BM_RenderConrodRobustGlyphs(benchmark::State& state) { render_frames(state, "robust"); }
+BENCHMARK(BM_RenderConrodRobustGlyphs)->Unit(benchmark::kMillisecond)->UseRealTime();
+static void BM_RenderConrodAllGlyphs(benchmark::State& state) { render_frames(state, "all"); }
+BENCHMARK(BM_RenderConrodAllGlyphs)->Unit(benchmark::kMillisecond)->UseRealTime();
