@@ -12,7 +12,7 @@ namespace pinch::cli {
 
 void add_render(CLI::App& app) {
   struct Opts {
-    std::string scene_file, output, size, save_scene;
+    std::string scene_file, output, size, save_scene, inspect;
     render::Scene scene;
   };
   auto o = std::make_shared<Opts>();
@@ -26,7 +26,7 @@ void add_render(CLI::App& app) {
   sub->add_option("--grasps", o->scene.grasps, "grasp database (.h5) or grasp set (.json), drawn as T glyphs");
   sub->add_option("--filter", o->scene.filter, "all | feasible | stable | robust (database)")->capture_default_str();
   sub->add_option("--colour-by", o->scene.colour_by, "q | r | Q")->capture_default_str();
-  sub->add_option("--inspect", o->scene.inspect, "sample or grasp index: draw the gripper there and the contacts");
+  sub->add_option("--inspect", o->inspect, "sample or grasp index, or \"best\": the gripper there, its cross-section and contacts");
   sub->add_option("--pile", o->scene.pile, "pile JSON");
   sub->add_option("--pile-grasps", o->scene.pile_grasps, "grasp set to rate the pile with; options numbered by rating");
   sub->add_option("--view", o->scene.view, "iso | top | front")->capture_default_str();
@@ -34,6 +34,11 @@ void add_render(CLI::App& app) {
   sub->add_flag("--wireframe", o->scene.wireframe, "draw the part's triangle edges");
   sub->add_option("--save-scene", o->save_scene, "also write the scene as JSON, to render again or open in the studio");
   sub->callback([o, sub] {
+    if (!o->inspect.empty()) {
+      if (o->inspect == "best") o->scene.inspect = render::kInspectBest;
+      else if (std::regex_match(o->inspect, std::regex(R"(\d{1,9})"))) o->scene.inspect = std::stol(o->inspect);
+      else throw core::InputError("", "--inspect", "expected a sample index or \"best\"");
+    }
     render::Scene s = o->scene;
     if (!o->scene_file.empty()) {
       s = render::read_scene(o->scene_file);

@@ -13,6 +13,7 @@
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/error.h"
 #include "pinch/core/gripper.h"
+#include "pinch/geom/cross_section.h"
 #include "pinch/geom/part.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
@@ -154,9 +155,12 @@ DrawList build_draw_list(const Scene& s) {
         if (sc.present()) v = s.colour_by == "q" ? sc.q[i] : s.colour_by == "r" ? sc.r[i] : sc.Q[i];
         glyphs.push_back({set.samples[i].pose, v});
       }
-      if (s.inspect >= 0) {
-        if (s.inspect >= static_cast<long>(set.samples.size())) throw core::InputError(s.grasps, "inspect", "no such sample");
-        const auto& g = set.samples[s.inspect];
+      long pick = s.inspect;
+      if (pick == kInspectBest && sc.present())
+        pick = static_cast<long>(std::max_element(sc.Q.begin(), sc.Q.end()) - sc.Q.begin());
+      if (pick >= 0) {
+        if (pick >= static_cast<long>(set.samples.size())) throw core::InputError(s.grasps, "inspect", "no such sample");
+        const auto& g = set.samples[pick];
         inspected = g.pose;
         for (std::uint32_t c = 0; c < g.contact_count; ++c)
           contacts.emplace_back(set.contacts[g.contact_begin + c].point, set.contacts[g.contact_begin + c].normal);
@@ -165,9 +169,10 @@ DrawList build_draw_list(const Scene& s) {
       const io::GraspSelection set = io::read_grasp_selection(s.grasps);
       gripper_json = set.gripper_json;
       for (const auto& g : set.grasps) glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : g.Q});
-      if (s.inspect >= 0) {
-        if (s.inspect >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
-        inspected = set.grasps[s.inspect].pose;
+      const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
+      if (pick >= 0) {
+        if (pick >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
+        inspected = set.grasps[pick].pose;
       }
     }
     double vmax = 0.0;
@@ -191,6 +196,18 @@ DrawList build_draw_list(const Scene& s) {
                                    : io::parse_gripper(gripper_json, s.grasps);
       for (const auto& solid : core::open_gripper_solids(gs))
         add_box(list.lines, cubes, *inspected, solid, {0.3f, 0.5f, 0.9f, 0.35f});
+      if (part) {
+        // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
+        // within the gripper's reach, as in Fig. 5
+        const double reach = std::max(gs.max_opening, gs.finger_length + gs.insertion_depth);
+        std::vector<geom::SectionSegment> section;
+        geom::slice_plane(part->mesh, geom::triangles_near(part->mesh, inspected->translation(), reach), *inspected, section);
+        for (const auto& seg : section)
+          for (const auto& q : {seg.a, seg.b}) {
+            list.lines.points.push_back((*inspected * Eigen::Vector3d(q.x(), 0, q.y())).cast<float>());
+            list.lines.colours.push_back({0.9f, 0.45f, 0.0f, 1.0f});
+          }
+      }
       for (const auto& [p, n] : contacts) {
         cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0));
         cubes.instance_colours.push_back({0.1f, 0.8f, 0.2f, 1.0f});

@@ -101,3 +101,23 @@ TEST(Screenshot, SceneFileRoundTrip) {
   EXPECT_DOUBLE_EQ(t.part_alpha, 0.5);
   EXPECT_EQ(t.view, "camera");
 }
+
+TEST(Screenshot, RenderCommandWritesAPngAndRefusesBadInput) {
+  const std::string dir = test::temp_dir(), png = dir + "/part.png";
+  std::string out;
+  ASSERT_EQ(test::run(test::pinch_binary() + " render --part " + test::source_path("assets/parts/conrod/conrod.stl") +
+                          " --units mm --size 320x200 --view front -o " + png + " --save-scene " + dir + "/s.json", &out), 0) << out;
+  const render::Image img = render::read_png(png);
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 200);
+  // the saved scene renders the same picture again
+  ASSERT_EQ(test::run(test::pinch_binary() + " render " + dir + "/s.json -o " + dir + "/again.png", &out), 0) << out;
+  EXPECT_EQ(render::compare_images(render::read_png(dir + "/again.png"), img, 0).max_channel_difference, 0);
+  // bad input: one line naming the field, non-zero exit, no output file
+  for (const std::string& bad : {" --part /nonexistent.stl -o " + dir + "/x.png", " --part " + png + " --size 12 -o " + dir + "/x.png",
+                                 " " + png + " -o " + dir + "/x.png"}) {
+    EXPECT_NE(test::run(test::pinch_binary() + " render" + bad, &out), 0) << bad;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.png")) << bad;
+  }
+}

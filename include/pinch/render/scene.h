@@ -8,6 +8,8 @@
 
 namespace pinch::render {
 
+constexpr long kInspectBest = -2;  ///< Scene::inspect: the grasp with the highest Q
+
 struct Scene {
   int width = 1280, height = 720;             ///< pixels
   std::string view = "iso";                   ///< iso | top | front | camera (use `camera`)
@@ -21,7 +23,8 @@ struct Scene {
   std::string filter = "robust";              ///< all | feasible | stable | robust (database only)
   std::string colour_by = "Q";                ///< q | r | Q, normalised by the shown maximum
   double glyph_size = 12.0;                   ///< mm: stem and bar length of the best glyph (scaled by Q̂)
-  long inspect = -1;                          ///< sample index (database) or grasp index (set): gripper, contacts
+  long inspect = -1;                          ///< sample index (database) or grasp index (set): gripper, section, contacts
+
   std::string gripper;                        ///< gripper JSON (default: the one recorded in the grasps file)
   std::string pile;                           ///< pile JSON: every part at its pose, candidates coloured
   std::string pile_grasps;                    ///< grasp set to rate the pile with: options numbered by rating
