@@ -90,22 +90,39 @@ std::string resolve(const std::string& base, const std::string& p) {
 
 }  // namespace
 
-DrawList build_draw_list(const Scene& s) {
+SceneData load_scene_data(const Scene& s) {
+  SceneData d;
+  if (!s.part.empty()) d.part = geom::load_part(s.part, io::parse_units(s.units));
+  if (!s.pile.empty()) {
+    d.pile = io::read_pile(s.pile);
+    // the pile names its part as `pinch pile` was given it: from the working folder, else beside the pile file
+    const std::string f = std::filesystem::exists(d.pile->part_file) ? d.pile->part_file : resolve(s.pile, d.pile->part_file);
+    if (!d.part) d.part = geom::load_part(f, io::parse_units(s.units));
+  }
+  if (!s.skeleton.empty()) d.skeleton = io::read_skeleton(s.skeleton);
+  if (d.database || d.selection) {
+    if (s.grasps.size() > 3 && s.grasps.substr(s.grasps.size() - 3) == ".h5") d.database = io::read_grasp_db(s.grasps);
+    else d.selection = io::read_grasp_selection(s.grasps);
+  }
+  if (!s.pile_grasps.empty()) d.pile_selection = io::read_grasp_selection(s.pile_grasps);
+  if (!s.gripper.empty()) d.gripper = io::read_gripper(s.gripper);
+  else if (d.database) d.gripper = io::parse_gripper(d.database->gripper_json, s.grasps);
+  else if (d.selection) d.gripper = io::parse_gripper(d.selection->gripper_json, s.grasps);
+  else if (d.pile_selection) d.gripper = io::parse_gripper(d.pile_selection->gripper_json, s.pile_grasps);
+  return d;
+}
+
+DrawList build_draw_list(const Scene& s) { return build_draw_list(s, load_scene_data(s)); }
+
+DrawList build_draw_list(const Scene& s, const SceneData& d) {
   DrawList list;
   list.background = s.background;
   Eigen::AlignedBox3d box;
   MeshBatch cubes = unit_cube();
   const Eigen::Vector4f ink(0.15f, 0.15f, 0.2f, 1.0f);
-
-  std::optional<geom::Part> part;
-  if (!s.part.empty()) part = geom::load_part(s.part, io::parse_units(s.units));
-  std::optional<core::Pile> pile;
-  if (!s.pile.empty()) {
-    pile = io::read_pile(s.pile);
-    // the pile names its part as `pinch pile` was given it: from the working folder, else beside the pile file
-    const std::string f = std::filesystem::exists(pile->part_file) ? pile->part_file : resolve(s.pile, pile->part_file);
-    if (!part) part = geom::load_part(f, io::parse_units(s.units));
-  }
+  const std::optional<geom::Part>& part = d.part;
+  const std::optional<core::Pile>& pile = d.pile;
+  const core::GripperSpec gs = d.gripper ? *d.gripper : core::GripperSpec{};
 
   if (part && !pile) {
     MeshBatch m = mesh_batch(part->mesh);
@@ -116,8 +133,8 @@ DrawList build_draw_list(const Scene& s) {
     for (const auto& v : part->mesh.vertices) box.extend(v);
   }
 
-  if (!s.skeleton.empty()) {
-    const core::Skeleton sk = io::read_skeleton(s.skeleton);
+  if (d.skeleton) {
+    const core::Skeleton& sk = *d.skeleton;
     const double w = 1.2;
     for (const auto& seg : sk.segments) {
       cubes.instance_poses.push_back(bar(sk.nodes[seg[0]], sk.nodes[seg[1]], w));
@@ -135,12 +152,9 @@ DrawList build_draw_list(const Scene& s) {
     struct Glyph { Eigen::Isometry3d pose; double value; };
     std::vector<Glyph> glyphs;
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
-    std::string gripper_json;
     std::optional<Eigen::Isometry3d> inspected;
-    const bool is_db = s.grasps.size() > 3 && s.grasps.substr(s.grasps.size() - 3) == ".h5";
-    if (is_db) {
-      const core::GraspSet set = io::read_grasp_db(s.grasps);
-      gripper_json = set.gripper_json;
+    if (d.database) {
+      const core::GraspSet& set = *d.database;
       const auto& sc = set.scores;
       for (std::size_t i = 0; i < set.samples.size(); ++i) {
         const bool feasible = set.samples[i].status == core::GraspStatus::kContacts;
@@ -166,8 +180,7 @@ DrawList build_draw_list(const Scene& s) {
           contacts.emplace_back(set.contacts[g.contact_begin + c].point, set.contacts[g.contact_begin + c].normal);
       }
     } else {
-      const io::GraspSelection set = io::read_grasp_selection(s.grasps);
-      gripper_json = set.gripper_json;
+      const io::GraspSelection& set = *d.selection;
       for (const auto& g : set.grasps) glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : g.Q});
       const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
       if (pick >= 0) {
@@ -192,8 +205,6 @@ DrawList build_draw_list(const Scene& s) {
       box.extend(p);
     }
     if (inspected) {
-      const core::GripperSpec gs = !s.gripper.empty() ? io::read_gripper(s.gripper)
-                                   : io::parse_gripper(gripper_json, s.grasps);
       for (const auto& solid : core::open_gripper_solids(gs))
         add_box(list.lines, cubes, *inspected, solid, {0.3f, 0.5f, 0.9f, 0.35f});
       if (part) {
@@ -232,9 +243,8 @@ DrawList build_draw_list(const Scene& s) {
 
   if (pile) {
     std::vector<int> rank(pile->poses.size(), 0);  // 0: not a candidate, -1: eliminated, k: k-th option
-    if (!s.pile_grasps.empty()) {
-      const io::GraspSelection set = io::read_grasp_selection(s.pile_grasps);
-      const core::GripperSpec gs = !s.gripper.empty() ? io::read_gripper(s.gripper) : io::parse_gripper(set.gripper_json, s.pile_grasps);
+    if (d.pile_selection) {
+      const io::GraspSelection& set = *d.pile_selection;
       const collide::SceneCollider scene(part->mesh, pile->poses, gs, pile->spec.walls);
       std::vector<Eigen::Isometry3d> poses;
       for (const auto& g : set.grasps) poses.push_back(g.pose);

@@ -4,6 +4,12 @@
 #include <optional>
 #include <string>
 
+#include "pinch/core/gripper.h"
+#include "pinch/core/grasp_set.h"
+#include "pinch/core/pile.h"
+#include "pinch/core/skeleton.h"
+#include "pinch/geom/part.h"
+#include "pinch/io/grasp_selection_file.h"
 #include "pinch/render/draw_list.h"
 
 namespace pinch::render {
@@ -37,7 +43,23 @@ struct Scene {
 Scene read_scene(const std::string& path);
 void write_scene(const std::string& path, const Scene& scene);
 
-/// Loads every file the scene names and builds the geometry. Throws InputError naming the file and field.
+/// What a scene's files hold, loaded once: the studio keeps its own (an edited skeleton, a fresh grasp set) and
+/// rebuilds the draw list from it; `pinch render` loads it from the files.
+struct SceneData {
+  std::optional<geom::Part> part;
+  std::optional<core::Skeleton> skeleton;
+  std::optional<core::GraspSet> database;
+  std::optional<io::GraspSelection> selection;
+  std::optional<core::Pile> pile;
+  std::optional<io::GraspSelection> pile_selection;
+  std::optional<core::GripperSpec> gripper;  ///< default: the one recorded with the grasps
+};
+/// Loads every file the scene names. Throws InputError naming the file and field.
+SceneData load_scene_data(const Scene& scene);
+
+/// The geometry of the scene's layers from loaded data; the scene's file names are only used in messages.
+DrawList build_draw_list(const Scene& scene, const SceneData& data);
+/// load_scene_data, then build_draw_list.
 DrawList build_draw_list(const Scene& scene);
 
 }  // namespace pinch::render
