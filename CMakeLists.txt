@@ -93,6 +93,20 @@ add_executable(pinch
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 
+# pinch-studio: Dear ImGui (Debian's libimgui-dev) with the backend sources Debian ships, compiled here against
+# glad so that the same UI renders in a GLFW window and under OSMesa
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(pinch_imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_compile_definitions(pinch_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
+set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h")
+target_link_libraries(pinch_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW pinch_glad)
+target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVATE /usr/include/imgui/backends)
+add_executable(pinch-studio src/studio/main.cpp src/studio/studio_app.cpp src/studio/orbit_camera.cpp
+  src/studio/skeleton_editor.cpp src/studio/generation_worker.cpp)
+target_link_libraries(pinch-studio PRIVATE pinch_render pinch_grasp pinch_imgui_backends CLI11::CLI11 Threads::Threads)
+target_compile_options(pinch-studio PRIVATE -Wall -Wextra -Wno-sign-compare)
+
 if(PINCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -100,7 +100,7 @@ SceneData load_scene_data(const Scene& s) {
     if (!d.part) d.part = geom::load_part(f, io::parse_units(s.units));
   }
   if (!s.skeleton.empty()) d.skeleton = io::read_skeleton(s.skeleton);
-  if (d.database || d.selection) {
+  if (!s.grasps.empty()) {
     if (s.grasps.size() > 3 && s.grasps.substr(s.grasps.size() - 3) == ".h5") d.database = io::read_grasp_db(s.grasps);
     else d.selection = io::read_grasp_selection(s.grasps);
   }
@@ -147,7 +147,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     }
   }
 
-  if (!s.grasps.empty()) {
+  if (d.database || d.selection) {
     // glyphs: (pose, value) of every shown grasp; contacts of the inspected one
     struct Glyph { Eigen::Isometry3d pose; double value; };
     std::vector<Glyph> glyphs;

@@ -1,0 +1,208 @@
+// pinch-studio: the interactive authoring tool in a GLFW window, or headless under OSMesa driven by a script.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "pinch/render/gl_context.h"
+#include "pinch/render/image.h"
+#include "studio_app.h"
+
+using namespace pinch;
+
+namespace {
+
+// one headless frame: ImGui input as given, UI and scene drawn into the OSMesa framebuffer
+void headless_frame(studio::StudioApp& app, int w, int h) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(float(w), float(h));
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  app.frame();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+// Runs the script's commands; returns the exit status. Each failing line is reported with its number.
+int run_script(const std::string& path, int w, int h) {
+  std::ifstream in(path);
+  if (!in) return std::fprintf(stderr, "pinch-studio: error: %s: cannot open the script\n", path.c_str()), 2;
+  auto ctx = render::make_osmesa_context(w, h);
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini: the same script, the same layout
+  ImGui::StyleColorsLight();
+  studio::StudioApp app(*ctx, w, h);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  ImGuiIO& io = ImGui::GetIO();
+  // the key codes GLFW's backend would map, so scripts press the same keys as a user
+  io.KeyMap[ImGuiKey_Escape] = GLFW_KEY_ESCAPE;
+  io.KeyMap[ImGuiKey_Enter] = GLFW_KEY_ENTER;
+  io.KeyMap[ImGuiKey_Tab] = GLFW_KEY_TAB;
+  io.KeyMap[ImGuiKey_Backspace] = GLFW_KEY_BACKSPACE;
+  io.KeyMap[ImGuiKey_Delete] = GLFW_KEY_DELETE;
+  for (auto [key, code] : {std::pair{ImGuiKey_A, 'A'}, {ImGuiKey_C, 'C'}, {ImGuiKey_V, 'V'}, {ImGuiKey_X, 'X'},
+                           {ImGuiKey_Y, 'Y'}, {ImGuiKey_Z, 'Z'}})
+    io.KeyMap[key] = code;
+  headless_frame(app, w, h);
+  std::string line;
+  int number = 0, status = 0;
+  auto click = [&](double x, double y, int button) {
+    io.MousePos = ImVec2(float(x), float(y));
+    headless_frame(app, w, h);
+    io.MouseDown[button] = true;
+    headless_frame(app, w, h);
+    io.MouseDown[button] = false;
+    headless_frame(app, w, h);
+  };
+  while (status == 0 && std::getline(in, line)) {
+    ++number;
+    std::istringstream ss(line);
+    std::string cmd;
+    if (!(ss >> cmd) || cmd[0] == '#') continue;
+    auto fail = [&](const std::string& why) {
+      std::fprintf(stderr, "pinch-studio: error: %s: line %d: %s\n", path.c_str(), number, why.c_str());
+      status = 2;
+    };
+    if (cmd == "open") {
+      std::string p, units = "auto";
+      ss >> p >> units;
+      if (!app.open_part(p, units)) fail(app.status);
+    } else if (cmd == "skeleton") {
+      std::string p;
+      ss >> p;
+      if (!app.open_skeleton(p)) fail(app.status);
+    } else if (cmd == "save-skeleton") {
+      std::string p;
+      ss >> p;
+      if (!app.save_skeleton(p)) fail(app.status);
+    } else if (cmd == "view") {
+      std::string v;
+      ss >> v;
+      app.set_view(v.c_str());
+    } else if (cmd == "click" || cmd == "click-world" || cmd == "orbit") {
+      double x = 0, y = 0, z = 0;
+      if (cmd == "click-world") {
+        if (!(ss >> x >> y >> z)) { fail("expected x y z (mm)"); continue; }
+        const Eigen::Vector2d p = app.project({x, y, z});
+        click(p.x(), p.y(), 0);
+      } else if (cmd == "click") {
+        if (!(ss >> x >> y)) { fail("expected x y (pixels)"); continue; }
+        click(x, y, 0);
+      } else {
+        if (!(ss >> x >> y)) { fail("expected dx dy (pixels)"); continue; }
+        app.camera.orbit(x, y);
+      }
+    } else if (cmd == "key") {
+      std::string k, mod;
+      ss >> k >> mod;
+      const int code = k == "esc" ? ImGui::GetKeyIndex(ImGuiKey_Escape) : (k.size() == 1 ? std::toupper(k[0]) : -1);
+      if (code < 0) { fail("unknown key " + k); continue; }
+      io.KeyCtrl = mod == "ctrl";
+      io.KeysDown[code] = true;
+      headless_frame(app, w, h);
+      io.KeysDown[code] = false;
+      headless_frame(app, w, h);
+      io.KeyCtrl = false;
+    } else if (cmd == "set") {
+      std::string name;
+      double v = 0;
+      if (!(ss >> name >> v)) { fail("expected a name and a number"); continue; }
+      if (name == "delta_d") app.params.delta_d = v;
+      else if (name == "epsilon") app.params.epsilon = v;
+      else if (name == "alpha") app.params.alpha = v;
+      else if (name == "mu") app.params.mu = v;
+      else fail("unknown parameter " + name);
+    } else if (cmd == "filter") {
+      ss >> app.scene.filter;
+      app.scene.grid = app.scene.grid;  // filters apply at the next rebuild
+    } else if (cmd == "generate") {
+      app.generate();
+      headless_frame(app, w, h);
+      app.wait_for_generation();
+      if (app.status.rfind("error", 0) == 0) fail(app.status);
+    } else if (cmd == "frames") {
+      int n = 1;
+      ss >> n;
+      for (int k = 0; k < n; ++k) headless_frame(app, w, h);
+    } else if (cmd == "screenshot") {
+      std::string p;
+      ss >> p;
+      headless_frame(app, w, h);
+      headless_frame(app, w, h);
+      render::write_png(p, app.screenshot());
+      std::printf("screenshot  %s\n", p.c_str());
+    } else {
+      fail("unknown command " + cmd);
+    }
+  }
+  std::printf("status      %s\n", app.status.c_str());
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  return status;
+}
+
+int run_window(const std::string& part, const std::string& units, const std::string& skeleton, int w, int h, int frames) {
+  auto ctx = render::make_glfw_context(w, h, "pinch-studio");
+  auto* window = static_cast<GLFWwindow*>(ctx->native());
+  ImGui::CreateContext();
+  ImGui::StyleColorsLight();
+  studio::StudioApp app(*ctx, ctx->width(), ctx->height());
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  glfwSetWindowUserPointer(window, &app);
+  glfwSetDropCallback(window, [](GLFWwindow* win, int n, const char** paths) {
+    if (n > 0) static_cast<studio::StudioApp*>(glfwGetWindowUserPointer(win))->open_part(paths[0]);
+  });
+  if (!part.empty()) app.open_part(part, units);
+  if (!skeleton.empty()) app.open_skeleton(skeleton);
+  glfwSwapInterval(1);
+  for (int f = 0; !glfwWindowShouldClose(window) && !app.quit && (frames <= 0 || f < frames); ++f) {
+    glfwPollEvents();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    app.resize(fw, fh);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    app.frame();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window);
+  }
+  std::printf("status      %s\n", app.status.c_str());
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"pinch-studio: draw a part's skeleton, generate and inspect its grasps"};
+  std::string part, units = "auto", skeleton, script, size = "1280x720";
+  int frames = 0;
+  cli.add_option("part", part, "part mesh to open");
+  cli.add_option("--units", units, "units of the part file")->capture_default_str();
+  cli.add_option("--skeleton,-s", skeleton, "skeleton JSON to open");
+  cli.add_option("--script", script, "run headless under OSMesa: a file of commands (see README)");
+  cli.add_option("--size", size, "WIDTHxHEIGHT")->capture_default_str();
+  cli.add_option("--frames", frames, "quit after this many frames (smoke tests)");
+  CLI11_PARSE(cli, argc, argv);
+  int w = 0, h = 0;
+  if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
+    return std::fprintf(stderr, "pinch-studio: error: --size: expected WIDTHxHEIGHT, 64 to 8192 each\n"), 2;
+  try {
+    return script.empty() ? run_window(part, units, skeleton, w, h, frames) : run_script(script, w, h);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pinch-studio: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,250 @@
+// Panels, menus and viewport interaction of pinch-studio.
+#include "studio_app.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "pinch/grasp/generate.h"
+#include "pinch/io/json_files.h"
+
+namespace pinch::studio {
+
+StudioApp::StudioApp(render::GlContext& context, int width, int height)
+    : context_(context), renderer_(context), width_(width), height_(height) {
+  scene.part_alpha = 0.35;
+  scene.legend = true;
+}
+
+StudioApp::~StudioApp() = default;
+
+bool StudioApp::open_part(const std::string& path, const std::string& units) {
+  try {
+    data.part = geom::load_part(path, io::parse_units(units));
+    scene.part = path;
+    scene.units = units;
+    data.database.reset();
+    editor.reset(core::Skeleton{});
+    Eigen::AlignedBox3d box;
+    for (const auto& v : data.part->mesh.vertices) box.extend(v);
+    camera.fit(box, double(width_) / height_);
+    status = "opened " + path + " (" + std::to_string(data.part->mesh.triangles.size()) + " triangles)";
+    dirty_ = true;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+bool StudioApp::open_skeleton(const std::string& path) {
+  try {
+    editor.reset(io::read_skeleton(path));
+    skeleton_path = path;
+    status = "skeleton " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+bool StudioApp::save_skeleton(const std::string& path) {
+  try {
+    core::Skeleton s = editor.skeleton();
+    if (data.part) s.part_file = data.part->file, s.part_sha256 = data.part->sha256;
+    io::write_skeleton(path, s);
+    skeleton_path = path;
+    status = "saved " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+void StudioApp::generate() {
+  if (!data.part) return void(status = "error: no part");
+  try {
+    grasp::check_skeleton(*data.part, editor.skeleton(), params, "skeleton");
+    if (editor.skeleton().segments.empty()) throw std::runtime_error("the skeleton has no segment: click on the part to add nodes");
+    worker_.start(*data.part, editor.skeleton(), gripper, params);
+    status = "generating";
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+  }
+}
+
+void StudioApp::set_view(const char* view) {
+  camera.standard(view);
+  if (data.part) {
+    Eigen::AlignedBox3d box;
+    for (const auto& v : data.part->mesh.vertices) box.extend(v);
+    camera.fit(box, double(width_) / height_);
+  }
+}
+
+Eigen::Vector2d StudioApp::project(const Eigen::Vector3d& world) const {
+  render::DrawList l;
+  l.camera = camera.camera();
+  return render::Renderer::project(l, world, width_, height_);
+}
+
+int StudioApp::node_under(double x, double y) const {
+  const auto& nodes = editor.skeleton().nodes;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Eigen::Vector2d p = render::Renderer::project(list_, nodes[i], width_, height_);
+    if ((p - Eigen::Vector2d(x, y)).norm() < 8.0) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void StudioApp::click_viewport(double x, double y) {
+  if (!data.part) return;
+  const int node = node_under(x, y);
+  if (node >= 0) return editor.click_node(node);
+  const auto [o, d] = camera.ray(x, y, width_, height_);
+  if (const auto p = chord_midpoint(data.part->mesh, o, d)) editor.add_node(*p);
+  else editor.end_chain();  // a click beside the part ends the chain
+}
+
+void StudioApp::poll_worker() {
+  if (auto r = worker_.take_result()) {
+    data.database = std::move(*r);
+    const auto& sc = data.database->scores;
+    status = "generated " + std::to_string(data.database->samples.size()) + " samples: " +
+             std::to_string(data.database->feasible()) + " feasible, " + std::to_string(sc.count(core::GraspScores::kStable)) +
+             " stable, " + std::to_string(sc.count(core::GraspScores::kRobust)) + " robust";
+    dirty_ = true;
+  }
+  if (std::string e = worker_.take_error(); !e.empty()) status = "error: " + e;
+}
+
+void StudioApp::rebuild() {
+  data.skeleton = editor.skeleton();
+  try {
+    list_ = render::build_draw_list(scene, data);
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+  }
+  built_revision_ = editor.revision();
+  dirty_ = false;
+}
+
+void StudioApp::ui_menu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    ImGui::InputText("part", open_path_, sizeof open_path_);
+    if (ImGui::MenuItem("Open part")) open_part(open_path_);
+    ImGui::InputText("skeleton", save_path_, sizeof save_path_);
+    if (ImGui::MenuItem("Load skeleton")) open_skeleton(save_path_);
+    if (ImGui::MenuItem("Save skeleton", "Ctrl+S")) save_skeleton(save_path_);
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) quit = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, editor.can_undo())) editor.undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, editor.can_redo())) editor.redo();
+    if (ImGui::MenuItem("End chain", "Esc")) editor.end_chain();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Fit to part", "F")) set_view("keep");
+    if (ImGui::MenuItem("Iso", "1")) set_view("iso");
+    if (ImGui::MenuItem("Top", "2")) set_view("top");
+    if (ImGui::MenuItem("Front", "3")) set_view("front");
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void StudioApp::ui_panels() {
+  ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, 330), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Parameters");
+  bool changed = false;
+  float dd = float(params.delta_d), eps = float(params.epsilon), alpha = float(params.alpha), mu = float(params.mu);
+  changed |= ImGui::SliderFloat("delta d (mm)", &dd, 0.5f, 20.0f, "%.2f");
+  changed |= ImGui::SliderFloat("epsilon (mm)", &eps, 0.1f, 10.0f, "%.2f");
+  changed |= ImGui::SliderFloat("alpha", &alpha, 0.0f, 5.0f, "%.2f");
+  changed |= ImGui::SliderFloat("mu", &mu, 0.05f, 1.5f, "%.2f");
+  if (changed) params.delta_d = dd, params.epsilon = eps, params.alpha = alpha, params.mu = mu;
+  if (data.part && !editor.skeleton().segments.empty()) {
+    try {
+      const core::GridShape g = grasp::plan_grid(*data.part, editor.skeleton(), params);
+      ImGui::Text("R %.2f mm, dtheta = dphi = %.3f rad", g.average_radius, g.delta_theta);
+      ImGui::Text("%zu samples (%d x %d per position)", g.total, g.n_theta, g.n_phi);
+    } catch (const std::exception& e) {
+      ImGui::TextWrapped("%s", e.what());
+    }
+  }
+  if (worker_.running()) {
+    ImGui::ProgressBar(float(worker_.progress()), ImVec2(-1, 0), worker_.stage());
+    if (ImGui::Button("Cancel")) worker_.cancel();
+  } else if (ImGui::Button("Generate", ImVec2(-1, 0))) {
+    generate();
+  }
+  const char* filters[] = {"all", "feasible", "stable", "robust"};
+  int f = 3;
+  for (int k = 0; k < 4; ++k) f = scene.filter == filters[k] ? k : f;
+  if (ImGui::Combo("show", &f, filters, 4)) scene.filter = filters[f], dirty_ = true;
+  const char* colours[] = {"q", "r", "Q"};
+  int c = 2;
+  for (int k = 0; k < 3; ++k) c = scene.colour_by == colours[k] ? k : c;
+  if (ImGui::Combo("colour by", &c, colours, 3)) scene.colour_by = colours[c], dirty_ = true;
+  float a = float(scene.part_alpha);
+  if (ImGui::SliderFloat("part opacity", &a, 0.05f, 1.0f)) scene.part_alpha = a, dirty_ = true;
+  if (ImGui::Checkbox("wireframe", &scene.wireframe)) dirty_ = true;
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(8, 366), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, 200), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Skeleton");
+  const auto& sk = editor.skeleton();
+  ImGui::Text("%zu nodes, %zu segments, %.1f mm", sk.nodes.size(), sk.segments.size(), sk.total_length());
+  for (std::size_t i = 0; i < sk.segments.size(); ++i) {
+    const int n = static_cast<int>(std::floor(sk.length(static_cast<int>(i)) / params.delta_d)) + 1;
+    ImGui::Text("s%zu: %d-%d  %.1f mm  %d positions", i, sk.segments[i][0], sk.segments[i][1], sk.length(static_cast<int>(i)), n);
+  }
+  ImGui::End();
+
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - 24));
+  ImGui::SetNextWindowSize(ImVec2(vp->Size.x, 24));
+  ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::TextUnformatted(status.c_str());
+  ImGui::End();
+}
+
+void StudioApp::frame() {
+  poll_worker();
+  ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) click_viewport(io.MousePos.x, io.MousePos.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) camera.pan(io.MouseDelta.x, io.MouseDelta.y, height_);
+    if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
+  }
+  if (!io.WantCaptureKeyboard) {
+    // ImGui 1.86 indexes keys by the platform's codes; GLFW's letters and digits are their ASCII capitals
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key); };
+    if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Z))) editor.undo();
+    if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Y))) editor.redo();
+    if (io.KeyCtrl && pressed('S')) save_skeleton(save_path_);
+    if (io.KeyCtrl && pressed('Q')) quit = true;
+    if (io.KeyCtrl && pressed('G')) generate();
+    if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) editor.end_chain();
+    if (!io.KeyCtrl && pressed('F')) set_view("keep");
+    if (pressed('1')) set_view("iso");
+    if (pressed('2')) set_view("top");
+    if (pressed('3')) set_view("front");
+  }
+  ui_menu();
+  ui_panels();
+  if (dirty_ || built_revision_ != editor.revision()) rebuild();
+  list_.camera = camera.camera();
+  renderer_.draw(list_);
+}
+
+}  // namespace pinch::studio

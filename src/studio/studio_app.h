@@ -1,0 +1,63 @@
+// The studio's state and UI: one ImGui frame at a time over the 3-D viewport, the same in a window and headless.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "generation_worker.h"
+#include "orbit_camera.h"
+#include "pinch/render/renderer.h"
+#include "pinch/render/scene.h"
+#include "skeleton_editor.h"
+
+namespace pinch::studio {
+
+class StudioApp {
+ public:
+  StudioApp(render::GlContext& context, int width, int height);
+  ~StudioApp();
+  /// Opening files: errors go to the status line, never out of the program.
+  bool open_part(const std::string& path, const std::string& units = "auto");
+  bool open_skeleton(const std::string& path);
+  bool save_skeleton(const std::string& path);
+  void generate();
+  void wait_for_generation() { worker_.wait(); poll_worker(); }
+  void set_view(const char* view);
+  /// A click in the viewport (pixels from the top left): places a node, or picks an existing one.
+  void click_viewport(double x, double y);
+  /// Draws one frame: the scene, then the UI (ImGui::NewFrame must have been called by the host).
+  void frame();
+  void resize(int width, int height) { width_ = width, height_ = height; }
+  /// The framebuffer with the UI, after ImGui has drawn into it.
+  render::Image screenshot() const { return renderer_.read_pixels(); }
+  /// Where a world point shows in the viewport, pixels from the top left.
+  Eigen::Vector2d project(const Eigen::Vector3d& world) const;
+  bool generating() const { return worker_.running(); }
+
+  render::Scene scene;          ///< view options, exactly what `pinch render` takes
+  render::SceneData data;       ///< what is shown: the loaded part, the edited skeleton, the latest grasp set
+  core::Params params;
+  core::GripperSpec gripper;
+  OrbitCamera camera;
+  SkeletonEditor editor;
+  std::string status = "open a part: File > Open, or pinch-studio PART";
+  std::string skeleton_path = "skeleton.json";
+  bool quit = false;
+
+ private:
+  void rebuild();
+  void poll_worker();
+  void ui_menu();
+  void ui_panels();
+  int node_under(double x, double y) const;
+  render::GlContext& context_;
+  render::Renderer renderer_;
+  render::DrawList list_;
+  int width_, height_;
+  int built_revision_ = -1;
+  bool dirty_ = true;
+  GenerationWorker worker_;
+  char open_path_[512] = "";
+  char save_path_[512] = "skeleton.json";
+};
+
+}  // namespace pinch::studio
