@@ -102,9 +102,13 @@ target_compile_definitions(pinch_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER
 set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h")
 target_link_libraries(pinch_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW pinch_glad)
 target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVATE /usr/include/imgui/backends)
-add_executable(pinch-studio src/studio/main.cpp src/studio/studio_app.cpp src/studio/orbit_camera.cpp
-  src/studio/skeleton_editor.cpp src/studio/generation_worker.cpp)
-target_link_libraries(pinch-studio PRIVATE pinch_render pinch_grasp pinch_imgui_backends CLI11::CLI11 Threads::Threads)
+add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
+  src/studio/generation_worker.cpp)
+target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
+target_link_libraries(pinch_studio PUBLIC pinch_render pinch_grasp pinch_imgui_backends Threads::Threads)
+target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
+add_executable(pinch-studio src/studio/main.cpp)
+target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)
 target_compile_options(pinch-studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 if(PINCH_BUILD_TESTS)

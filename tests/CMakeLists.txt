@@ -6,7 +6,7 @@ include(GoogleTest)
 add_library(pinch_test_support STATIC support/test_paths.cpp)
 target_include_directories(pinch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pinch_test_support PUBLIC
-  PINCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PINCH_BINARY="$<TARGET_FILE:pinch>")
+  PINCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PINCH_BINARY="$<TARGET_FILE:pinch>" PINCH_STUDIO="$<TARGET_FILE:pinch-studio>")
 target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io GTest::gtest)
 
 set(PINCH_TESTS
@@ -18,10 +18,11 @@ set(PINCH_TESTS
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
   bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp
+  studio/studio_test.cpp
   cli/cli_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
-target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_render pinch_bin pinch_collide GTest::gtest_main)
-add_dependencies(pinch_tests pinch)
+target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)
+add_dependencies(pinch_tests pinch pinch-studio)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp bench/render_bench.cpp)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pinch/io/json_files.h"
 #include "pinch/render/gl_context.h"
 #include "pinch/render/image.h"
 #include "studio_app.h"
@@ -31,7 +32,7 @@ void headless_frame(studio::StudioApp& app, int w, int h) {
 }
 
 // Runs the script's commands; returns the exit status. Each failing line is reported with its number.
-int run_script(const std::string& path, int w, int h) {
+int run_script(const std::string& path, int w, int h, const core::GripperSpec& gripper) {
   std::ifstream in(path);
   if (!in) return std::fprintf(stderr, "pinch-studio: error: %s: cannot open the script\n", path.c_str()), 2;
   auto ctx = render::make_osmesa_context(w, h);
@@ -39,6 +40,7 @@ int run_script(const std::string& path, int w, int h) {
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini: the same script, the same layout
   ImGui::StyleColorsLight();
   studio::StudioApp app(*ctx, w, h);
+  app.gripper = gripper;
   ImGui_ImplOpenGL3_Init("#version 330 core");
   ImGuiIO& io = ImGui::GetIO();
   // the key codes GLFW's backend would map, so scripts press the same keys as a user
@@ -78,6 +80,14 @@ int run_script(const std::string& path, int w, int h) {
       std::string p;
       ss >> p;
       if (!app.open_skeleton(p)) fail(app.status);
+    } else if (cmd == "gripper") {
+      std::string p;
+      ss >> p;
+      try {
+        app.gripper = io::read_gripper(p);
+      } catch (const std::exception& e) {
+        fail(e.what());
+      }
     } else if (cmd == "save-skeleton") {
       std::string p;
       ss >> p;
@@ -148,12 +158,14 @@ int run_script(const std::string& path, int w, int h) {
   return status;
 }
 
-int run_window(const std::string& part, const std::string& units, const std::string& skeleton, int w, int h, int frames) {
+int run_window(const std::string& part, const std::string& units, const std::string& skeleton, int w, int h, int frames,
+               const core::GripperSpec& gripper) {
   auto ctx = render::make_glfw_context(w, h, "pinch-studio");
   auto* window = static_cast<GLFWwindow*>(ctx->native());
   ImGui::CreateContext();
   ImGui::StyleColorsLight();
   studio::StudioApp app(*ctx, ctx->width(), ctx->height());
+  app.gripper = gripper;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   glfwSetWindowUserPointer(window, &app);
@@ -187,11 +199,12 @@ int run_window(const std::string& part, const std::string& units, const std::str
 
 int main(int argc, char** argv) {
   CLI::App cli{"pinch-studio: draw a part's skeleton, generate and inspect its grasps"};
-  std::string part, units = "auto", skeleton, script, size = "1280x720";
+  std::string part, units = "auto", skeleton, script, size = "1280x720", gripper_file;
   int frames = 0;
   cli.add_option("part", part, "part mesh to open");
   cli.add_option("--units", units, "units of the part file")->capture_default_str();
   cli.add_option("--skeleton,-s", skeleton, "skeleton JSON to open");
+  cli.add_option("--gripper,-g", gripper_file, "gripper JSON (default: the built-in 50 mm parallel jaw)");
   cli.add_option("--script", script, "run headless under OSMesa: a file of commands (see README)");
   cli.add_option("--size", size, "WIDTHxHEIGHT")->capture_default_str();
   cli.add_option("--frames", frames, "quit after this many frames (smoke tests)");
@@ -200,7 +213,8 @@ int main(int argc, char** argv) {
   if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
     return std::fprintf(stderr, "pinch-studio: error: --size: expected WIDTHxHEIGHT, 64 to 8192 each\n"), 2;
   try {
-    return script.empty() ? run_window(part, units, skeleton, w, h, frames) : run_script(script, w, h);
+    const core::GripperSpec gripper = gripper_file.empty() ? core::GripperSpec{} : io::read_gripper(gripper_file);
+    return script.empty() ? run_window(part, units, skeleton, w, h, frames, gripper) : run_script(script, w, h, gripper);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pinch-studio: error: %s\n", e.what());
     return 1;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_files.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
 #include "support/test_paths.h"
@@ -120,4 +122,45 @@ TEST(Screenshot, RenderCommandWritesAPngAndRefusesBadInput) {
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
     EXPECT_FALSE(std::filesystem::exists(dir + "/x.png")) << bad;
   }
+}
+
+TEST(Screenshot, GraspFilesAreDrawnAsGlyphsSizedByQuality) {
+  // two grasps of a hand-written set: Q 1 (yellow, 12 mm) and Q 0.1 (violet, 3.9 mm), pinching along x, approach -z
+  io::GraspSelection set;
+  set.gripper_json = io::gripper_to_json(core::GripperSpec{});
+  for (const auto& [x, Q] : {std::pair{-20.0, 1.0}, std::pair{20.0, 0.1}}) {
+    io::SelectedGrasp g;
+    g.pose = Eigen::Translation3d(x, 0, 0) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+    g.q = g.Q = Q;
+    set.grasps.push_back(g);
+  }
+  const std::string dir = test::temp_dir(), path = dir + "/set.json";
+  io::write_grasp_selection(path, set);
+  render::Scene s;
+  s.width = 400;
+  s.height = 200;
+  s.view = "top";
+  s.grasps = path;
+  s.grid = false;
+  s.legend = false;
+  const render::DrawList list = render::build_draw_list(s);
+  auto ctx = render::make_osmesa_context(s.width, s.height);
+  render::Renderer r(*ctx);
+  r.draw(list);
+  const render::Image img = r.read_pixels();
+  // count non-background pixels left and right of the centre: the Q = 1 glyph is the bigger one
+  int left = 0, right = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (img.at(x, y)[0] < 250 || img.at(x, y)[2] < 250) (x < img.width / 2 ? left : right)++;
+  EXPECT_GT(left, 0);
+  EXPECT_GT(right, 0);
+  EXPECT_GT(left, 2 * right) << "glyph area grows with Q";
+  // the best glyph's bar (4 mm along the pinching direction from the grasp point, clear of the stem that points at
+  // the camera) is drawn in the map's top colour (yellow: red and green high, blue low)
+  const Eigen::Vector2d c = render::Renderer::project(list, {-16, 0, 0}, s.width, s.height);
+  const auto* p = img.at(int(c.x()), int(c.y()));
+  EXPECT_GT(p[0], 150);
+  EXPECT_GT(p[1], 150);
+  EXPECT_LT(p[2], 120);
 }

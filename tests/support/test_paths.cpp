@@ -17,6 +17,7 @@ std::string shared_path(const std::string& relative) {
 }
 
 std::string pinch_binary() { return PINCH_BINARY; }
+std::string studio_binary() { return PINCH_STUDIO; }
 
 std::string temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

@@ -9,6 +9,7 @@ namespace pinch::test {
 std::string source_path(const std::string& relative);  ///< a path inside the repository
 std::string shared_path(const std::string& relative);  ///< a path inside ../shared/ (next to the repository)
 std::string pinch_binary();
+std::string studio_binary();
 std::string temp_dir();                                ///< a fresh folder for this test
 /// Runs a shell command, returns its exit code; stdout and stderr go to `output` together.
 int run(const std::string& command, std::string* output = nullptr);

@@ -1,0 +1,140 @@
+// pinch-studio: chords and picking rays, skeleton editing with undo, and the real program driven by a script
+// (headless, OSMesa) and in a window (Xvfb).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "orbit_camera.h"
+#include "pinch/io/json_files.h"
+#include "pinch/render/image.h"
+#include "pinch/render/renderer.h"
+#include "skeleton_editor.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+TEST(Studio, ChordMidpointIsTheMiddleOfTheSolidAlongTheRay) {
+  const core::Mesh box = test::box_mesh({10, 20, 5}, {40, 20, 10});  // x 10±20, y 20±10, z 5±5
+  const auto p = studio::chord_midpoint(box, {13, 22, 100}, {0, 0, -1});
+  ASSERT_TRUE(p);
+  EXPECT_NEAR((*p - Eigen::Vector3d(13, 22, 5)).norm(), 0.0, 1e-9);
+  // slanted: entry at z = 10, exit at z = 0 along (1, 0, -1)/√2 from (0, 22, 20)
+  const auto q = studio::chord_midpoint(box, {0, 22, 20}, Eigen::Vector3d(1, 0, -1).normalized());
+  ASSERT_TRUE(q);
+  EXPECT_NEAR((*q - Eigen::Vector3d(15, 22, 5)).norm(), 0.0, 1e-9);
+  EXPECT_FALSE(studio::chord_midpoint(box, {100, 100, 100}, {0, 0, -1}));
+}
+
+TEST(Studio, PickingRayPassesThroughTheProjectedPoint) {
+  studio::OrbitCamera cam;
+  cam.target = {10, 50, 0};
+  cam.distance = 300;
+  for (const char* view : {"iso", "top", "front"}) {
+    cam.standard(view);
+    render::DrawList l;
+    l.camera = cam.camera();
+    const Eigen::Vector3d x(30, 80, 7);
+    const Eigen::Vector2d px = render::Renderer::project(l, x, 800, 500);
+    const auto [o, d] = cam.ray(px.x(), px.y(), 800, 500);
+    const Eigen::Vector3d closest = o + d * (x - o).dot(d);
+    EXPECT_NEAR((closest - x).norm(), 0.0, 1e-6) << view;
+  }
+}
+
+TEST(Studio, EditorChainsBranchesJoinsAndUndoes) {
+  studio::SkeletonEditor e;
+  e.add_node({0, 0, 0});
+  e.add_node({0, 10, 0});
+  e.add_node({0, 20, 0});
+  ASSERT_EQ(e.skeleton().segments.size(), 2u);
+  e.click_node(1);  // branch from the middle node
+  e.add_node({10, 10, 0});
+  ASSERT_EQ(e.skeleton().segments.size(), 3u);
+  EXPECT_EQ(e.skeleton().segments[2][0], 1);
+  e.click_node(0);  // join back to the first node: a loop
+  ASSERT_EQ(e.skeleton().segments.size(), 4u);
+  e.click_node(3);  // already joined to 0: no duplicate
+  EXPECT_EQ(e.skeleton().segments.size(), 4u);
+  e.delete_node(1);  // its three segments go, later nodes renumber
+  EXPECT_EQ(e.skeleton().nodes.size(), 3u);
+  ASSERT_EQ(e.skeleton().segments.size(), 1u);
+  EXPECT_EQ(e.skeleton().segments[0], (std::array<int, 2>{2, 0}));
+  EXPECT_TRUE(e.undo());
+  EXPECT_EQ(e.skeleton().nodes.size(), 4u);
+  EXPECT_EQ(e.skeleton().segments.size(), 4u);
+  while (e.undo()) {}
+  EXPECT_TRUE(e.skeleton().nodes.empty());
+  EXPECT_TRUE(e.redo());
+  EXPECT_EQ(e.skeleton().nodes.size(), 1u);
+}
+
+TEST(Studio, ScriptDrawsASkeletonByClicksGeneratesAndMatchesTheReference) {
+  const std::string dir = test::temp_dir(), script = dir + "/script.txt", skel = dir + "/skeleton.json", png = dir + "/studio.png";
+  {
+    std::ofstream s(script);
+    s << "open " << test::source_path("assets/parts/conrod/conrod.stl") << " mm\n"
+      << "gripper " << test::source_path("assets/grippers/parallel_jaw_50.json") << "\n"
+      << "view top\nclick-world -24.3 3.2 0\nclick-world 0 40 0\nclick-world 0 100 0\nkey esc\n"
+      << "save-skeleton " << skel << "\nset delta_d 6\ngenerate\nscreenshot " << png << "\n";
+  }
+  std::string out;
+  ASSERT_EQ(test::run(test::studio_binary() + " --script " + script + " --size 1000x640", &out), 0) << out;
+  // the clicks put the nodes on the shank's mid-plane (the con-rod is symmetric about z = 0), where clicked
+  const core::Skeleton s = io::read_skeleton(skel);
+  ASSERT_EQ(s.nodes.size(), 3u);
+  ASSERT_EQ(s.segments.size(), 2u);
+  // (where the first chord is not symmetric, at the pockets' ends, the middle rises and shifts along the ray)
+  const double xs[] = {-24.3, 0, 0}, ys[] = {3.2, 40, 100};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(s.nodes[i].x(), xs[i], 0.2) << i;
+    EXPECT_NEAR(s.nodes[i].y(), ys[i], 0.2) << i;
+    EXPECT_NEAR(s.nodes[i].z(), 0.0, 1e-6) << i;
+  }
+  // the same skeleton and Δd through the command line give the same counts
+  std::string cli;
+  ASSERT_EQ(test::run(test::pinch_binary() + " generate " + test::source_path("assets/parts/conrod/conrod.stl") + " --units mm -s " +
+                          skel + " -g " + test::source_path("assets/grippers/parallel_jaw_50.json") + " --delta-d 6 -o " + dir +
+                          "/cli.h5 --json", &cli), 0) << cli;
+  const auto j = nlohmann::json::parse(cli.substr(cli.find('{')));
+  const std::string expected = "generated " + std::to_string(j["samples"].get<int>()) + " samples: " +
+                               std::to_string(j["feasible"].get<int>()) + " feasible, " + std::to_string(j["stable_feasible"].get<int>()) +
+                               " stable, " + std::to_string(j["robust"].get<int>()) + " robust";
+  EXPECT_NE(out.find(expected), std::string::npos) << out << "\nexpected: " << expected;
+  const render::Image actual = render::read_png(png);
+  const std::string reference = test::source_path("screenshots/studio_scripted.png");
+  if (std::getenv("PINCH_UPDATE_SCREENSHOTS")) {
+    const char* ci = std::getenv("CI");
+    ASSERT_FALSE(ci && std::string(ci) == "true") << "refusing to update reference screenshots under CI=true";
+    render::write_png(reference, actual);
+    GTEST_SKIP() << "updated " << reference;
+  }
+  const render::ImageDiff d = render::compare_images(actual, render::read_png(reference), 8);
+  ASSERT_TRUE(d.same_size);
+  if (d.differing_fraction > 0.005) render::write_png(dir + "/diff.png", d.difference);
+  EXPECT_LE(d.differing_fraction, 0.005) << "PSNR " << d.psnr_db << " dB; actual " << png << ", diff " << dir << "/diff.png";
+}
+
+TEST(Studio, ScriptErrorsNameTheLineAndExitNonZero) {
+  const std::string dir = test::temp_dir(), script = dir + "/bad.txt";
+  std::ofstream(script) << "open /nonexistent/part.stl\n";
+  std::string out;
+  EXPECT_NE(test::run(test::studio_binary() + " --script " + script, &out), 0);
+  EXPECT_NE(out.find("line 1"), std::string::npos) << out;
+  std::ofstream(script) << "# fine\nfly away\n";
+  EXPECT_NE(test::run(test::studio_binary() + " --script " + script, &out), 0);
+  EXPECT_NE(out.find("line 2: unknown command fly"), std::string::npos) << out;
+}
+
+TEST(Studio, WindowOpensThePartUnderADisplay) {
+  if (!std::getenv("DISPLAY")) {
+    const char* ci = std::getenv("CI");
+    ASSERT_FALSE(ci && std::string(ci) == "true") << "CI must run the tests under a display (scripts/test.sh uses xvfb-run)";
+    GTEST_SKIP() << "no DISPLAY";
+  }
+  std::string out;
+  ASSERT_EQ(test::run(test::studio_binary() + " " + test::source_path("assets/parts/conrod/conrod.stl") +
+                          " --units mm -s " + test::source_path("assets/parts/conrod/skeleton.json") + " --frames 10", &out), 0) << out;
+  EXPECT_NE(out.find("skeleton"), std::string::npos) << out;
+}
