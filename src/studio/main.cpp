@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -63,7 +64,9 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
     io.MouseDown[button] = false;
     headless_frame(app, w, h);
   };
+  std::string shown;
   while (status == 0 && std::getline(in, line)) {
+    if (app.status != shown) std::printf("status      %s\n", (shown = app.status).c_str());
     ++number;
     std::istringstream ss(line);
     std::string cmd;
@@ -112,7 +115,9 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
     } else if (cmd == "key") {
       std::string k, mod;
       ss >> k >> mod;
-      const int code = k == "esc" ? ImGui::GetKeyIndex(ImGuiKey_Escape) : (k.size() == 1 ? std::toupper(k[0]) : -1);
+      const int code = k == "esc" ? ImGui::GetKeyIndex(ImGuiKey_Escape)
+                       : k == "del" ? ImGui::GetKeyIndex(ImGuiKey_Delete)
+                                    : (k.size() == 1 ? std::toupper(k[0]) : -1);
       if (code < 0) { fail("unknown key " + k); continue; }
       io.KeyCtrl = mod == "ctrl";
       io.KeysDown[code] = true;
@@ -137,6 +142,9 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       headless_frame(app, w, h);
       app.wait_for_generation();
       if (app.status.rfind("error", 0) == 0) fail(app.status);
+    } else if (cmd == "kill") {
+      std::fflush(stdout);
+      std::raise(SIGKILL);  // as a user's kill -9: tests check that the autosave survives it
     } else if (cmd == "frames") {
       int n = 1;
       ss >> n;
@@ -152,7 +160,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       fail("unknown command " + cmd);
     }
   }
-  std::printf("status      %s\n", app.status.c_str());
+  if (app.status != shown) std::printf("status      %s\n", app.status.c_str());
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
   return status;

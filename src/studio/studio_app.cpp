@@ -3,8 +3,11 @@
 
 #include <imgui.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "pinch/grasp/generate.h"
 #include "pinch/io/json_files.h"
@@ -31,11 +34,30 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     camera.fit(box, double(width_) / height_);
     status = "opened " + path + " (" + std::to_string(data.part->mesh.triangles.size()) + " triangles)";
     dirty_ = true;
+    const std::string autosave = autosave_path();
+    if (std::filesystem::exists(autosave)) {
+      try {
+        editor.reset(io::read_skeleton(autosave));
+        status += "; recovered the autosaved skeleton " + autosave;
+      } catch (const std::exception& e) {
+        status += std::string("; the autosaved skeleton is unreadable: ") + e.what();
+      }
+    }
+    autosaved_revision_ = editor.revision();
     return true;
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
     return false;
   }
+}
+
+std::string StudioApp::autosave_path() const {
+  if (!data.part) return "";
+  std::filesystem::path dir;
+  if (const char* d = std::getenv("PINCH_STATE_DIR")) dir = d;
+  else if (const char* home = std::getenv("HOME")) dir = std::filesystem::path(home) / ".local/state/pinch";
+  else dir = std::filesystem::temp_directory_path() / "pinch";
+  return (dir / ("skeleton-" + data.part->sha256.substr(0, 16) + ".json")).string();
 }
 
 bool StudioApp::open_skeleton(const std::string& path) {
@@ -147,6 +169,7 @@ void StudioApp::ui_menu() {
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, editor.can_undo())) editor.undo();
     if (ImGui::MenuItem("Redo", "Ctrl+Y", false, editor.can_redo())) editor.redo();
     if (ImGui::MenuItem("End chain", "Esc")) editor.end_chain();
+    if (ImGui::MenuItem("Delete node", "Del", false, editor.active() >= 0)) editor.delete_node(editor.active());
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -181,6 +204,7 @@ void StudioApp::ui_panels() {
   }
   if (worker_.running()) {
     ImGui::ProgressBar(float(worker_.progress()), ImVec2(-1, 0), worker_.stage());
+    if (worker_.samples_per_second() > 0) ImGui::Text("%.0f samples/s", worker_.samples_per_second());
     if (ImGui::Button("Cancel")) worker_.cancel();
   } else if (ImGui::Button("Generate", ImVec2(-1, 0))) {
     generate();
@@ -193,6 +217,33 @@ void StudioApp::ui_panels() {
   int c = 2;
   for (int k = 0; k < 3; ++k) c = scene.colour_by == colours[k] ? k : c;
   if (ImGui::Combo("colour by", &c, colours, 3)) scene.colour_by = colours[c], dirty_ = true;
+  if (data.database) {
+    const auto& db = *data.database;
+    const auto& sc = db.scores;
+    const double n = double(db.samples.size());
+    if (ImGui::BeginTable("table2", 3, ImGuiTableFlags_Borders)) {
+      auto row = [&](const char* name, std::size_t k) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(name);
+        ImGui::TableNextColumn();
+        ImGui::Text("%zu", k);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f %%", 100.0 * double(k) / std::max(1.0, n));
+      };
+      row("samples", db.samples.size());
+      row("feasible", db.feasible());
+      row("stable", sc.count(core::GraspScores::kStable));
+      row("robust", sc.count(core::GraspScores::kRobust));
+      ImGui::EndTable();
+    }
+    std::vector<float> hist(20, 0.0f);
+    double qmax = 0;
+    for (std::size_t i = 0; i < sc.Q.size(); ++i) qmax = std::max(qmax, sc.Q[i]);
+    for (std::size_t i = 0; i < sc.Q.size(); ++i)
+      if (sc.flags[i] & core::GraspScores::kRobust) hist[std::min<std::size_t>(19, std::size_t(sc.Q[i] / std::max(qmax, 1e-300) * 20))] += 1;
+    ImGui::PlotHistogram("Q of robust", hist.data(), 20, 0, nullptr, 0.0f, FLT_MAX, ImVec2(0, 50));
+  }
   float a = float(scene.part_alpha);
   if (ImGui::SliderFloat("part opacity", &a, 0.05f, 1.0f)) scene.part_alpha = a, dirty_ = true;
   if (ImGui::Checkbox("wireframe", &scene.wireframe)) dirty_ = true;
@@ -203,6 +254,13 @@ void StudioApp::ui_panels() {
   ImGui::Begin("Skeleton");
   const auto& sk = editor.skeleton();
   ImGui::Text("%zu nodes, %zu segments, %.1f mm", sk.nodes.size(), sk.segments.size(), sk.total_length());
+  if (editor.active() >= 0) {
+    Eigen::Vector3f p = sk.nodes[editor.active()].cast<float>();
+    ImGui::Text("node %d (mm, part frame)", editor.active());
+    if (ImGui::InputFloat3("##node", p.data(), "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
+      editor.move_node(editor.active(), p.cast<double>(), true);
+    if (ImGui::Button("Delete node (Del)")) editor.delete_node(editor.active());
+  }
   for (std::size_t i = 0; i < sk.segments.size(); ++i) {
     const int n = static_cast<int>(std::floor(sk.length(static_cast<int>(i)) / params.delta_d)) + 1;
     ImGui::Text("s%zu: %d-%d  %.1f mm  %d positions", i, sk.segments[i][0], sk.segments[i][1], sk.length(static_cast<int>(i)), n);
@@ -219,6 +277,17 @@ void StudioApp::ui_panels() {
 
 void StudioApp::frame() {
   poll_worker();
+  if (data.part && editor.revision() != autosaved_revision_) {
+    try {
+      std::filesystem::create_directories(std::filesystem::path(autosave_path()).parent_path());
+      core::Skeleton s = editor.skeleton();
+      s.part_file = data.part->file, s.part_sha256 = data.part->sha256;
+      io::write_skeleton(autosave_path(), s);  // written to a temporary file, then renamed
+    } catch (const std::exception& e) {
+      status = std::string("error: autosave: ") + e.what();
+    }
+    autosaved_revision_ = editor.revision();
+  }
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) click_viewport(io.MousePos.x, io.MousePos.y);
@@ -235,6 +304,7 @@ void StudioApp::frame() {
     if (io.KeyCtrl && pressed('Q')) quit = true;
     if (io.KeyCtrl && pressed('G')) generate();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) editor.end_chain();
+    if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && editor.active() >= 0) editor.delete_node(editor.active());
     if (!io.KeyCtrl && pressed('F')) set_view("keep");
     if (pressed('1')) set_view("iso");
     if (pressed('2')) set_view("top");

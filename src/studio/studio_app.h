@@ -42,6 +42,9 @@ class StudioApp {
   std::string status = "open a part: File > Open, or pinch-studio PART";
   std::string skeleton_path = "skeleton.json";
   bool quit = false;
+  /// Where the skeleton is autosaved after every change: $PINCH_STATE_DIR, else ~/.local/state/pinch, one file per
+  /// part content hash, so a killed studio loses nothing and reopening the part recovers it.
+  std::string autosave_path() const;
 
  private:
   void rebuild();
@@ -54,6 +57,7 @@ class StudioApp {
   render::DrawList list_;
   int width_, height_;
   int built_revision_ = -1;
+  int autosaved_revision_ = -1;
   bool dirty_ = true;
   GenerationWorker worker_;
   char open_path_[512] = "";

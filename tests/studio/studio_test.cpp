@@ -80,7 +80,7 @@ TEST(Studio, ScriptDrawsASkeletonByClicksGeneratesAndMatchesTheReference) {
       << "save-skeleton " << skel << "\nset delta_d 6\ngenerate\nscreenshot " << png << "\n";
   }
   std::string out;
-  ASSERT_EQ(test::run(test::studio_binary() + " --script " + script + " --size 1000x640", &out), 0) << out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + script + " --size 1000x640", &out), 0) << out;
   // the clicks put the nodes on the shank's mid-plane (the con-rod is symmetric about z = 0), where clicked
   const core::Skeleton s = io::read_skeleton(skel);
   ASSERT_EQ(s.nodes.size(), 3u);
@@ -137,4 +137,21 @@ TEST(Studio, WindowOpensThePartUnderADisplay) {
   ASSERT_EQ(test::run(test::studio_binary() + " " + test::source_path("assets/parts/conrod/conrod.stl") +
                           " --units mm -s " + test::source_path("assets/parts/conrod/skeleton.json") + " --frames 10", &out), 0) << out;
   EXPECT_NE(out.find("skeleton"), std::string::npos) << out;
+}
+
+TEST(Studio, AutosavedSkeletonSurvivesAKillAndComesBackWithThePart) {
+  const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  const std::string env = "PINCH_STATE_DIR=" + dir + "/state ";
+  std::ofstream(dir + "/draw.txt") << "open " << part << " mm\nview top\nclick-world 0 40 0\nclick-world 0 100 0\n"
+                                   << "click-world 13.16 -20.66 0\nkey del\nframes 2\nkill\n";
+  std::string out;
+  EXPECT_NE(test::run(env + test::studio_binary() + " --script " + dir + "/draw.txt", &out), 0) << "killed";
+  std::ofstream(dir + "/reopen.txt") << "open " << part << " mm\nsave-skeleton " << dir << "/recovered.json\n";
+  ASSERT_EQ(test::run(env + test::studio_binary() + " --script " + dir + "/reopen.txt", &out), 0) << out;
+  EXPECT_NE(out.find("recovered the autosaved skeleton"), std::string::npos) << out;
+  const core::Skeleton s = io::read_skeleton(dir + "/recovered.json");
+  // three clicks, then Delete took the third (active) node and its segment away
+  ASSERT_EQ(s.nodes.size(), 2u);
+  ASSERT_EQ(s.segments.size(), 1u);
+  EXPECT_NEAR(s.nodes[1].y(), 100.0, 0.2);
 }
