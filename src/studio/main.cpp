@@ -136,12 +136,37 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       else fail("unknown parameter " + name);
     } else if (cmd == "filter") {
       ss >> app.scene.filter;
-      app.scene.grid = app.scene.grid;  // filters apply at the next rebuild
+      app.touch();
     } else if (cmd == "generate") {
       app.generate();
       headless_frame(app, w, h);
       app.wait_for_generation();
       if (app.status.rfind("error", 0) == 0) fail(app.status);
+    } else if (cmd == "mode") {
+      std::string m;
+      ss >> m;
+      if (m == "inspect") app.mode = studio::StudioApp::Mode::kInspect;
+      else if (m == "skeleton") app.mode = studio::StudioApp::Mode::kSkeleton;
+      else fail("expected inspect or skeleton");
+    } else if (cmd == "inspect-best") {
+      app.inspect_best();
+    } else if (cmd == "add-nominal") {
+      if (!app.add_nominal()) fail(app.status);
+    } else if (cmd == "save-nominal") {
+      std::string p;
+      ss >> p;
+      if (!app.save_nominal(p)) fail(app.status);
+    } else if (cmd == "pile") {
+      unsigned seed = 1;
+      ss >> seed;
+      app.make_pile(seed);
+      app.wait_for_pile();
+      if (app.status.rfind("error", 0) == 0) fail(app.status);
+    } else if (cmd == "show-pile") {
+      std::string v;
+      ss >> v;
+      app.show_pile = v != "off";
+      app.touch();
     } else if (cmd == "kill") {
       std::fflush(stdout);
       std::raise(SIGKILL);  // as a user's kill -9: tests check that the autosave survives it

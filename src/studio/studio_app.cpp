@@ -9,7 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "pinch/bin/pile.h"
+#include "pinch/collide/scene_collider.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/grasp/select.h"
 #include "pinch/io/json_files.h"
 
 namespace pinch::studio {
@@ -122,8 +125,114 @@ int StudioApp::node_under(double x, double y) const {
   return -1;
 }
 
+void StudioApp::inspect_at(double x, double y) {
+  if (!data.database) return;
+  const auto& db = *data.database;
+  const auto& sc = db.scores;
+  long best = -1;
+  double bd = 10.0;
+  for (std::size_t i = 0; i < db.samples.size(); ++i) {
+    const bool feasible = db.samples[i].status == core::GraspStatus::kContacts;
+    const std::uint8_t f = sc.present() ? sc.flags[i] : 0;
+    const bool shown = scene.filter == "all" || (scene.filter == "feasible" && feasible) ||
+                       (scene.filter == "stable" && (f & core::GraspScores::kStable)) ||
+                       (scene.filter == "robust" && (f & core::GraspScores::kRobust));
+    if (!shown) continue;
+    const double d = (project(db.samples[i].pose.translation()) - Eigen::Vector2d(x, y)).norm();
+    if (d < bd) bd = d, best = static_cast<long>(i);
+  }
+  scene.inspect = best;
+  dirty_ = true;
+}
+
+void StudioApp::inspect_best() {
+  if (!data.database || !data.database->scores.present()) return;
+  // by Q; when nothing is robust (Q = 0 everywhere), by stability q
+  const auto& sc = data.database->scores;
+  const auto& v = *std::max_element(sc.Q.begin(), sc.Q.end()) > 0 ? sc.Q : sc.q;
+  scene.inspect = static_cast<long>(std::max_element(v.begin(), v.end()) - v.begin());
+  dirty_ = true;
+}
+
+bool StudioApp::add_nominal() {
+  if (!data.database || scene.inspect < 0) return status = "error: inspect a grasp first", false;
+  const Eigen::Isometry3d& T = data.database->samples[scene.inspect].pose;
+  nominal.push_back({"N" + std::to_string(nominal.size() + 1), T.translation(), T.linear().col(2), T.linear().col(0)});
+  status = "nominal grasp " + nominal.back().name + " = sample " + std::to_string(scene.inspect);
+  return true;
+}
+
+bool StudioApp::save_nominal(const std::string& path) {
+  try {
+    io::write_nominal_grasps(path, nominal, data.part ? data.part->file : "");
+    status = "saved " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+void StudioApp::make_pile(unsigned seed) {
+  if (!data.part || !data.database || !data.database->scores.present())
+    return void(status = "error: a pile needs a part and a generated grasp set");
+  if (editor.skeleton().segments.empty()) return void(status = "error: a pile needs the skeleton (its convex pieces)");
+  pile_seed = seed;
+  io::GraspSelection top;
+  for (std::size_t i : grasp::top_by_quality(*data.database, 10.0)) {
+    const auto& g = data.database->samples[i];
+    const auto& sc = data.database->scores;
+    top.grasps.push_back({g.index, g.pose, sc.q[i], sc.r[i], sc.Q[i]});
+  }
+  top.gripper_json = data.database->gripper_json;
+  top.rule = "top 10% by Q";
+  status = "simulating pile " + std::to_string(seed);
+  pile_job_ = std::async(std::launch::async, [part = *data.part, skel = editor.skeleton(), gripper = gripper, nominal = nominal,
+                                              top = std::move(top), seed] {
+    core::PileSpec spec;
+    spec.seed = seed;
+    PileResult r;
+    r.pile = bin::simulate_pile(part.mesh, skel, part.report.centre_of_mass, spec);
+    r.pile.part_file = part.file;
+    const collide::SceneCollider scene(part.mesh, r.pile.poses, gripper, r.pile.spec.walls);
+    std::vector<Eigen::Isometry3d> g, n;
+    for (const auto& x : top.grasps) g.push_back(x.pose);
+    for (const auto& x : nominal) n.push_back(x.pose());
+    r.valid_g = bin::evaluate_pile(scene, r.pile, g).valid_options();
+    r.valid_n = n.empty() ? 0 : bin::evaluate_pile(scene, r.pile, n).valid_options();
+    r.g = g.size();
+    r.n = n.size();
+    r.top = std::move(top);
+    return r;
+  });
+}
+
+void StudioApp::wait_for_pile() {
+  if (pile_job_.valid()) pile_job_.wait();
+  poll_pile();
+}
+
+void StudioApp::poll_pile() {
+  if (!pile_job_.valid() || pile_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    pile_ = pile_job_.get();
+    Eigen::AlignedBox3d box;  // frame the whole pile
+    for (const auto& T : pile_->pile.poses)
+      for (const auto& v : data.part->mesh.vertices) box.extend(T * v);
+    camera.standard("iso");
+    camera.fit(box, double(width_) / height_);
+    status = "pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
+             std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)";
+    show_pile = true;
+  } catch (const std::exception& e) {
+    status = std::string("error: pile: ") + e.what();
+  }
+  dirty_ = true;
+}
+
 void StudioApp::click_viewport(double x, double y) {
   if (!data.part) return;
+  if (mode == Mode::kInspect) return inspect_at(x, y);
   const int node = node_under(x, y);
   if (node >= 0) return editor.click_node(node);
   const auto [o, d] = camera.ray(x, y, width_, height_);
@@ -146,7 +255,19 @@ void StudioApp::poll_worker() {
 void StudioApp::rebuild() {
   data.skeleton = editor.skeleton();
   try {
-    list_ = render::build_draw_list(scene, data);
+    if (show_pile && pile_) {
+      // the pile view: the same scene layers `pinch render --pile --pile-grasps` draws
+      render::SceneData pd;
+      pd.part = data.part;
+      pd.pile = pile_->pile;
+      pd.pile_selection = pile_->top;
+      pd.gripper = gripper;
+      render::Scene ps = scene;
+      ps.inspect = -1;
+      list_ = render::build_draw_list(ps, pd);
+    } else {
+      list_ = render::build_draw_list(scene, data);
+    }
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
   }
@@ -182,7 +303,59 @@ void StudioApp::ui_menu() {
   ImGui::EndMainMenuBar();
 }
 
+void StudioApp::ui_inspector() {
+  ImGui::SetNextWindowPos(ImVec2(float(width_) - 330, 28), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 330), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Inspect and piles");
+  int m = mode == Mode::kSkeleton ? 0 : 1;
+  ImGui::RadioButton("click adds nodes", &m, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("click inspects", &m, 1);
+  mode = m == 0 ? Mode::kSkeleton : Mode::kInspect;
+  if (data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(data.database->samples.size())) {
+    const auto& g = data.database->samples[scene.inspect];
+    const auto& sc = data.database->scores;
+    static const char* names[] = {"contacts", "collision", "too wide", "empty", "one-sided"};
+    ImGui::Text("sample %ld: segment %d, d %d, theta %d, phi %d", scene.inspect, g.index.segment, g.index.i_d, g.index.i_theta,
+                g.index.i_phi);
+    ImGui::Text("status %s, %u contacts", names[static_cast<int>(g.status)], g.contact_count);
+    if (sc.present()) ImGui::Text("q %.4g  r %.4g  Q %.4g", sc.q[scene.inspect], sc.r[scene.inspect], sc.Q[scene.inspect]);
+    if (ImGui::Button("Add as nominal grasp")) add_nominal();
+  }
+  if (data.database && ImGui::Button("Inspect the best grasp")) inspect_best();
+  ImGui::Separator();
+  ImGui::Text("nominal grasps {N}: %zu", nominal.size());
+  for (std::size_t i = 0; i < nominal.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Text("%s at (%.1f, %.1f, %.1f)", nominal[i].name.c_str(), nominal[i].point.x(), nominal[i].point.y(), nominal[i].point.z());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) {
+      nominal.erase(nominal.begin() + static_cast<long>(i));
+      ImGui::PopID();
+      break;
+    }
+    ImGui::PopID();
+  }
+  ImGui::InputText("##nominal", nominal_path_, sizeof nominal_path_);
+  ImGui::SameLine();
+  if (ImGui::Button("Save {N}")) save_nominal(nominal_path_);
+  ImGui::Separator();
+  int seed = static_cast<int>(pile_seed);
+  ImGui::InputInt("pile seed", &seed);
+  pile_seed = static_cast<unsigned>(std::max(1, seed));
+  const bool busy = pile_job_.valid();
+  if (!busy && ImGui::Button("Make pile and rate {G}, {N}")) make_pile(pile_seed);
+  if (!busy && pile_) {
+    ImGui::SameLine();
+    if (ImGui::Button("next")) make_pile(pile_seed + 1);
+  }
+  if (busy) ImGui::TextUnformatted("simulating ...");
+  if (pile_ && ImGui::Checkbox("show the pile", &show_pile)) dirty_ = true;
+  ImGui::End();
+}
+
 void StudioApp::ui_panels() {
+  ui_inspector();
   ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(300, 330), ImGuiCond_FirstUseEver);
   ImGui::Begin("Parameters");
@@ -277,6 +450,7 @@ void StudioApp::ui_panels() {
 
 void StudioApp::frame() {
   poll_worker();
+  poll_pile();
   if (data.part && editor.revision() != autosaved_revision_) {
     try {
       std::filesystem::create_directories(std::filesystem::path(autosave_path()).parent_path());

@@ -3,7 +3,11 @@
 #include <optional>
 #include <string>
 
+#include <future>
+
 #include "generation_worker.h"
+#include "pinch/bin/evaluate.h"
+#include "pinch/io/nominal_file.h"
 #include "orbit_camera.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
@@ -27,11 +31,31 @@ class StudioApp {
   /// Draws one frame: the scene, then the UI (ImGui::NewFrame must have been called by the host).
   void frame();
   void resize(int width, int height) { width_ = width, height_ = height; }
+  /// The view options changed: rebuild the draw list before the next frame.
+  void touch() { dirty_ = true; }
   /// The framebuffer with the UI, after ImGui has drawn into it.
   render::Image screenshot() const { return renderer_.read_pixels(); }
   /// Where a world point shows in the viewport, pixels from the top left.
   Eigen::Vector2d project(const Eigen::Vector3d& world) const;
   bool generating() const { return worker_.running(); }
+
+  /// What a left click in the viewport does.
+  enum class Mode { kSkeleton, kInspect };
+  Mode mode = Mode::kSkeleton;
+  /// Inspect mode: the shown glyph nearest the click (within 10 px), or nothing.
+  void inspect_at(double x, double y);
+  void inspect_best();
+  /// The inspected grasp joins the nominal grasps {N}.
+  bool add_nominal();
+  bool save_nominal(const std::string& path);
+  std::vector<io::NominalGraspEntry> nominal;
+
+  /// Piles: simulated on a worker thread, then rated with {G} (top 10 % of the generated set) and {N}.
+  void make_pile(unsigned seed);
+  void wait_for_pile();
+  bool show_pile = false;
+  unsigned pile_seed = 1;
+  struct PileResult { core::Pile pile; int valid_g = 0, valid_n = 0; std::size_t g = 0, n = 0; io::GraspSelection top; };
 
   render::Scene scene;          ///< view options, exactly what `pinch render` takes
   render::SceneData data;       ///< what is shown: the loaded part, the edited skeleton, the latest grasp set
@@ -62,6 +86,11 @@ class StudioApp {
   GenerationWorker worker_;
   char open_path_[512] = "";
   char save_path_[512] = "skeleton.json";
+  char nominal_path_[512] = "nominal.json";
+  void poll_pile();
+  void ui_inspector();
+  std::future<PileResult> pile_job_;
+  std::optional<PileResult> pile_;
 };
 
 }  // namespace pinch::studio

@@ -1,6 +1,8 @@
 // The bundled con-rod: rebuilt by the generator exactly as committed, closed, con-rod sized, skeleton inside.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "pinch/geom/conrod.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/geom/part.h"
@@ -15,8 +17,28 @@ TEST(Conrod, BundledFilesAreWhatTheGeneratorMakes) {
   const std::string dir = test::temp_dir();
   std::string out;
   ASSERT_EQ(test::run(test::pinch_binary() + " make-conrod -o " + dir, &out), 0) << out;
-  for (const std::string f : {"conrod.stl", "conrod_scan.stl", "skeleton.json", "nominal.json"})
+  for (const std::string f : {"conrod_scan.stl", "nominal.json"})
     EXPECT_EQ(io::sha256_file(dir + "/" + f), io::sha256_file(test::source_path("assets/parts/conrod/" + f))) << f;
+  // the CAD part: CGAL's corefinement may triangulate one near-degenerate spot (where the shank's flat side meets a
+  // vertex of the small end's circle) differently from run to run (3 of 2,772 triangles seen), so the rebuilt file
+  // is compared as a solid: the same vertices, triangle count, volume and area
+  const geom::Part a = geom::load_part(dir + "/conrod.stl", io::Units::kMillimetre);
+  const geom::Part b = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  EXPECT_EQ(a.mesh.triangles.size(), b.mesh.triangles.size());
+  EXPECT_NEAR(a.report.volume, b.report.volume, 1e-6 * b.report.volume);
+  double area_a = 0, area_b = 0;
+  for (int t = 0; t < static_cast<int>(a.mesh.triangles.size()); ++t) area_a += core::face_area(a.mesh, t);
+  for (int t = 0; t < static_cast<int>(b.mesh.triangles.size()); ++t) area_b += core::face_area(b.mesh, t);
+  EXPECT_NEAR(area_a, area_b, 1e-6 * area_b);
+  auto key = [](const Eigen::Vector3d& v) { return std::array<float, 3>{float(v.x()), float(v.y()), float(v.z())}; };
+  std::set<std::array<float, 3>> va, vb;
+  for (const auto& v : a.mesh.vertices) va.insert(key(v));
+  for (const auto& v : b.mesh.vertices) vb.insert(key(v));
+  EXPECT_TRUE(va == vb) << va.size() << " against " << vb.size() << " vertices";
+  // the skeleton is the same but for the part hash it records
+  core::Skeleton sa = io::read_skeleton(dir + "/skeleton.json"), sb = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  EXPECT_EQ(sa.nodes, sb.nodes);
+  EXPECT_EQ(sa.segments, sb.segments);
 }
 
 TEST(Conrod, ClosedAndSizedLikeAConrod) {
