@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "orbit_camera.h"
+#include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
+#include "pinch/io/nominal_file.h"
 #include "pinch/render/image.h"
 #include "pinch/render/renderer.h"
 #include "skeleton_editor.h"
@@ -154,4 +156,36 @@ TEST(Studio, AutosavedSkeletonSurvivesAKillAndComesBackWithThePart) {
   ASSERT_EQ(s.nodes.size(), 2u);
   ASSERT_EQ(s.segments.size(), 1u);
   EXPECT_NEAR(s.nodes[1].y(), 100.0, 0.2);
+}
+
+TEST(Studio, InspectNominalAndPileAgreeWithTheCommandLine) {
+  const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  const std::string gripper = test::source_path("assets/grippers/parallel_jaw_50.json");
+  const std::string skel = dir + "/skeleton.json", nominal = dir + "/nominal.json";
+  // a shank-and-big-end skeleton drawn by clicks, Δd 6, the best grasp made nominal, pile seed 1 rated
+  std::ofstream(dir + "/s.txt") << "open " << part << " mm\ngripper " << gripper << "\nview top\nclick-world -24.3 3.2 0\n"
+                                << "click-world 0 40 0\nclick-world 0 100 0\nkey esc\nsave-skeleton " << skel << "\nset delta_d 6\n"
+                                << "generate\nmode inspect\ninspect-best\nadd-nominal\nsave-nominal " << nominal << "\npile 1\n"
+                                << "screenshot " << dir << "/pile.png\n";
+  std::string out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + dir + "/s.txt --size 800x500", &out), 0) << out;
+  // the same through the command line: generate, select the top 10 %, the same pile, evaluate {G} and {N}
+  const std::string pinch = test::pinch_binary();
+  std::string cli;
+  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " + gripper + " --delta-d 6 -o " + dir + "/g.h5", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --seed 1 -o " + dir + "/pile.json", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " evaluate " + dir + "/pile.json --units mm --grasps " + dir + "/top.json --nominal " + nominal +
+                          " --json", &cli), 0) << cli;
+  const auto j = nlohmann::json::parse(cli.substr(cli.find('{')));
+  const std::string expected = "pile 1: {G} " + std::to_string(j["generated"]["valid_options"].get<int>()) + " valid picking options (" +
+                               std::to_string(j["generated"]["grasps"].get<int>()) + " grasps), {N} " +
+                               std::to_string(j["nominal"]["valid_options"].get<int>()) + " (1 grasps)";
+  EXPECT_NE(out.find(expected), std::string::npos) << out << "\nexpected: " << expected;
+  // the nominal grasp is the database's best sample by Q
+  const core::GraspSet db = io::read_grasp_db(dir + "/g.h5");
+  const auto best = std::max_element(db.scores.Q.begin(), db.scores.Q.end()) - db.scores.Q.begin();
+  const auto n = io::read_nominal_grasps(nominal);
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NEAR((n[0].pose().matrix() - db.samples[best].pose.matrix()).norm(), 0.0, 1e-9);
 }
