@@ -85,7 +85,7 @@ pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
           src/render/renderer.cpp src/render/scene.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
   DEPS pinch_core pinch_geom pinch_io
-  PRIVATE_DEPS pinch_bin pinch_collide pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS pinch_bin pinch_grasp pinch_collide pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp

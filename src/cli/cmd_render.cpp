@@ -24,7 +24,8 @@ void add_render(CLI::App& app) {
   sub->add_option("--units", o->scene.units, "units of the part file")->capture_default_str();
   sub->add_option("--skeleton,-s", o->scene.skeleton, "skeleton JSON");
   sub->add_option("--grasps", o->scene.grasps, "grasp database (.h5) or grasp set (.json), drawn as T glyphs");
-  sub->add_option("--filter", o->scene.filter, "all | feasible | stable | robust (database)")->capture_default_str();
+  sub->add_option("--filter", o->scene.filter, "all | feasible | stable | robust | top (database)")->capture_default_str();
+  sub->add_option("--top", o->scene.top_percent, "filter top: this share (%) of the robust grasps by Q")->capture_default_str();
   sub->add_option("--colour-by", o->scene.colour_by, "q | r | Q")->capture_default_str();
   sub->add_option("--inspect", o->inspect, "sample or grasp index, or \"best\": the gripper there, its cross-section and contacts");
   sub->add_option("--pile", o->scene.pile, "pile JSON");

@@ -15,6 +15,7 @@
 #include "pinch/core/gripper.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/geom/part.h"
+#include "pinch/grasp/select.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
@@ -156,14 +157,20 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     if (d.database) {
       const core::GraspSet& set = *d.database;
       const auto& sc = set.scores;
+      std::vector<bool> top;  // filter "top": the same rule as `pinch select --top P%`
+      if (s.filter == "top") {
+        top.assign(set.samples.size(), false);
+        if (sc.present())
+          for (std::size_t i : grasp::top_by_quality(set, s.top_percent)) top[i] = true;
+      }
       for (std::size_t i = 0; i < set.samples.size(); ++i) {
         const bool feasible = set.samples[i].status == core::GraspStatus::kContacts;
         const bool stable = sc.present() && (sc.flags[i] & core::GraspScores::kStable);
         const bool robust = sc.present() && (sc.flags[i] & core::GraspScores::kRobust);
         bool show = s.filter == "all" || (s.filter == "feasible" && feasible) || (s.filter == "stable" && stable) ||
-                    (s.filter == "robust" && robust);
-        if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust")
-          throw core::InputError("scene", "filter", "expected all, feasible, stable or robust");
+                    (s.filter == "robust" && robust) || (s.filter == "top" && top[i]);
+        if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust" && s.filter != "top")
+          throw core::InputError("scene", "filter", "expected all, feasible, stable, robust or top");
         if (!show) continue;
         double v = 1.0;
         if (sc.present()) v = s.colour_by == "q" ? sc.q[i] : s.colour_by == "r" ? sc.r[i] : sc.Q[i];
@@ -326,7 +333,7 @@ Scene read_scene(const std::string& path) {
   Scene s;
   static const char* known[] = {"format", "version", "size", "view", "camera", "background", "part", "units", "part_alpha",
                                 "wireframe", "skeleton", "grasps", "filter", "colour_by", "glyph_size", "inspect", "gripper",
-                                "pile", "pile_grasps", "candidates", "grid", "legend", "units_note"};
+                                "pile", "pile_grasps", "candidates", "grid", "legend", "units_note", "top_percent"};
   for (const auto& [k, v] : j.items())
     if (std::find_if(std::begin(known), std::end(known), [&](const char* n) { return k == n; }) == std::end(known))
       throw core::InputError(path, k, "unknown field");
@@ -364,6 +371,8 @@ Scene read_scene(const std::string& path) {
     if (!(s.part_alpha >= 0 && s.part_alpha <= 1)) throw core::InputError(path, "part_alpha", "expected 0 to 1");
     s.wireframe = j.value("wireframe", s.wireframe);
     s.filter = j.value("filter", s.filter);
+    s.top_percent = j.value("top_percent", s.top_percent);
+    if (!(s.top_percent > 0 && s.top_percent <= 100)) throw core::InputError(path, "top_percent", "expected 0 < share <= 100");
     s.colour_by = j.value("colour_by", s.colour_by);
     if (s.colour_by != "q" && s.colour_by != "r" && s.colour_by != "Q") throw core::InputError(path, "colour_by", "expected q, r or Q");
     s.glyph_size = j.value("glyph_size", s.glyph_size);
@@ -381,7 +390,7 @@ Scene read_scene(const std::string& path) {
 void write_scene(const std::string& path, const Scene& s) {
   json j{{"format", "pinch-scene"}, {"version", 1}, {"units_note", "mm, world frame z up; part frame = world unless in a pile"},
          {"size", {s.width, s.height}}, {"view", s.view}, {"background", {s.background.x(), s.background.y(), s.background.z()}},
-         {"units", s.units}, {"part_alpha", s.part_alpha}, {"wireframe", s.wireframe}, {"filter", s.filter},
+         {"units", s.units}, {"part_alpha", s.part_alpha}, {"wireframe", s.wireframe}, {"filter", s.filter}, {"top_percent", s.top_percent},
          {"colour_by", s.colour_by}, {"glyph_size", s.glyph_size}, {"inspect", s.inspect}, {"candidates", s.candidates},
          {"grid", s.grid}, {"legend", s.legend}};
   for (const auto& [k, v] : {std::pair{"part", s.part}, {"skeleton", s.skeleton}, {"grasps", s.grasps}, {"gripper", s.gripper},

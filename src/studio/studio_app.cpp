@@ -382,10 +382,14 @@ void StudioApp::ui_panels() {
   } else if (ImGui::Button("Generate", ImVec2(-1, 0))) {
     generate();
   }
-  const char* filters[] = {"all", "feasible", "stable", "robust"};
+  const char* filters[] = {"all", "feasible", "stable", "robust", "top"};
   int f = 3;
-  for (int k = 0; k < 4; ++k) f = scene.filter == filters[k] ? k : f;
-  if (ImGui::Combo("show", &f, filters, 4)) scene.filter = filters[f], dirty_ = true;
+  for (int k = 0; k < 5; ++k) f = scene.filter == filters[k] ? k : f;
+  if (ImGui::Combo("show", &f, filters, 5)) scene.filter = filters[f], dirty_ = true;
+  if (scene.filter == "top") {
+    float t = float(scene.top_percent);
+    if (ImGui::SliderFloat("top %", &t, 1.0f, 100.0f, "%.0f %%")) scene.top_percent = t, dirty_ = true;
+  }
   const char* colours[] = {"q", "r", "Q"};
   int c = 2;
   for (int k = 0; k < 3; ++k) c = scene.colour_by == colours[k] ? k : c;

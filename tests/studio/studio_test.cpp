@@ -182,6 +182,12 @@ TEST(Studio, InspectNominalAndPileAgreeWithTheCommandLine) {
                                std::to_string(j["generated"]["grasps"].get<int>()) + " grasps), {N} " +
                                std::to_string(j["nominal"]["valid_options"].get<int>()) + " (1 grasps)";
   EXPECT_NE(out.find(expected), std::string::npos) << out << "\nexpected: " << expected;
+  // the render filter "top 10" of the database draws exactly what `pinch select --top 10%` wrote
+  const std::string common = pinch + " render --part " + part + " --units mm --view top --size 400x300 --grasps ";
+  ASSERT_EQ(test::run(common + dir + "/g.h5 --filter top --top 10 -o " + dir + "/a.png", &cli), 0) << cli;
+  ASSERT_EQ(test::run(common + dir + "/top.json -o " + dir + "/b.png", &cli), 0) << cli;
+  const render::ImageDiff same = render::compare_images(render::read_png(dir + "/a.png"), render::read_png(dir + "/b.png"), 0);
+  EXPECT_EQ(same.max_channel_difference, 0);
   // the nominal grasp is the database's best sample by Q
   const core::GraspSet db = io::read_grasp_db(dir + "/g.h5");
   const auto best = std::max_element(db.scores.Q.begin(), db.scores.Q.end()) - db.scores.Q.begin();

@@ -26,7 +26,8 @@ struct Scene {
   bool wireframe = false;
   std::string skeleton;                       ///< skeleton JSON: segments and nodes
   std::string grasps;                         ///< grasp database (.h5) or grasp set (.json): T glyphs
-  std::string filter = "robust";              ///< all | feasible | stable | robust (database only)
+  std::string filter = "robust";              ///< all | feasible | stable | robust | top (database only)
+  double top_percent = 10.0;                  ///< filter "top": this share of the robust grasps, best by Q
   std::string colour_by = "Q";                ///< q | r | Q, normalised by the shown maximum
   double glyph_size = 12.0;                   ///< mm: stem and bar length of the best glyph (scaled by Q̂)
   long inspect = -1;                          ///< sample index (database) or grasp index (set): gripper, section, contacts
