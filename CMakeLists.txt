@@ -105,7 +105,7 @@ target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVAT
 add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
   src/studio/generation_worker.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
-target_link_libraries(pinch_studio PUBLIC pinch_render pinch_grasp pinch_imgui_backends Threads::Threads)
+target_link_libraries(pinch_studio PUBLIC pinch_render pinch_grasp pinch_imgui_backends Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 add_executable(pinch-studio src/studio/main.cpp)
 target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)

@@ -167,6 +167,10 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       ss >> v;
       app.show_pile = v != "off";
       app.touch();
+    } else if (cmd == "save-session" || cmd == "load-session") {
+      std::string p;
+      ss >> p;
+      if (!(cmd == "save-session" ? app.save_session(p) : app.load_session(p))) fail(app.status);
     } else if (cmd == "kill") {
       std::fflush(stdout);
       std::raise(SIGKILL);  // as a user's kill -9: tests check that the autosave survives it
@@ -208,8 +212,12 @@ int run_window(const std::string& part, const std::string& units, const std::str
   if (!part.empty()) app.open_part(part, units);
   if (!skeleton.empty()) app.open_skeleton(skeleton);
   glfwSwapInterval(1);
-  for (int f = 0; !glfwWindowShouldClose(window) && !app.quit && (frames <= 0 || f < frames); ++f) {
+  for (int f = 0; !app.quit && (frames <= 0 || f < frames); ++f) {
     glfwPollEvents();
+    if (glfwWindowShouldClose(window)) {  // the window's close button asks about unsaved changes first
+      glfwSetWindowShouldClose(window, GLFW_FALSE);
+      app.request_quit();
+    }
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window, &fw, &fh);
     app.resize(fw, fh);

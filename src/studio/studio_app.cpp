@@ -3,15 +3,21 @@
 
 #include <imgui.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "pinch/bin/pile.h"
 #include "pinch/collide/scene_collider.h"
+#include "pinch/core/error.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_db.h"
 #include "pinch/grasp/select.h"
 #include "pinch/io/json_files.h"
 
@@ -63,10 +69,102 @@ std::string StudioApp::autosave_path() const {
   return (dir / ("skeleton-" + data.part->sha256.substr(0, 16) + ".json")).string();
 }
 
+bool StudioApp::save_session(const std::string& path) {
+  try {
+    if (!data.part) throw std::runtime_error("no part to save a session of");
+    nlohmann::json j{{"format", "pinch-session"}, {"version", 1}, {"units", "mm"}, {"frame", "part"},
+                     {"part", {{"file", std::filesystem::absolute(scene.part).string()}, {"units", scene.units},
+                               {"sha256", data.part->sha256}}},
+                     {"skeleton", nlohmann::json::parse(io::skeleton_to_json(editor.skeleton()))},
+                     {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
+                     {"params", nlohmann::json::parse(io::params_to_json(params))},
+                     {"view", {{"filter", scene.filter}, {"colour_by", scene.colour_by}, {"part_alpha", scene.part_alpha},
+                               {"wireframe", scene.wireframe}, {"top_percent", scene.top_percent}}}};
+    j["nominal"] = nlohmann::json::array();
+    for (const auto& n : nominal)
+      j["nominal"].push_back({{"name", n.name}, {"point", {n.point.x(), n.point.y(), n.point.z()}},
+                              {"approach", {n.approach.x(), n.approach.y(), n.approach.z()}},
+                              {"pinch", {n.pinch.x(), n.pinch.y(), n.pinch.z()}}});
+    if (data.database) {
+      io::write_grasp_db(path + ".h5", *data.database);
+      j["database"] = std::filesystem::path(path + ".h5").filename().string();
+    }
+    io::write_file_atomically(path, j.dump(1) + "\n");
+    saved_revision_ = editor.revision();
+    status = "saved session " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+bool StudioApp::load_session(const std::string& path) {
+  try {
+    std::ifstream in(path);
+    if (!in) throw core::InputError(path, "", "cannot open the session file");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw core::InputError(path, "", std::string("not valid JSON: ") + e.what());
+    }
+    if (!j.is_object() || j.value("format", "") != "pinch-session") throw core::InputError(path, "format", "expected \"pinch-session\"");
+    if (j.value("version", 0) != 1) throw core::InputError(path, "version", "only version 1 is supported");
+    // everything is checked before anything of the open session is replaced
+    auto need = [&](const char* k) -> const nlohmann::json& {
+      if (!j.contains(k) || !j[k].is_object()) throw core::InputError(path, k, "missing or not an object");
+      return j[k];
+    };
+    if (!need("part").contains("file") || !j["part"]["file"].is_string()) throw core::InputError(path, "part.file", "missing");
+    const core::Skeleton skel = io::parse_skeleton(need("skeleton").dump(), path + ": skeleton");
+    const core::GripperSpec g = io::parse_gripper(need("gripper").dump(), path + ": gripper");
+    const core::Params p = io::parse_params(need("params").dump(), path + ": params");
+    std::optional<core::GraspSet> db;
+    if (j.contains("database"))
+      db = io::read_grasp_db((std::filesystem::path(path).parent_path() / j["database"].get<std::string>()).string());
+    std::vector<io::NominalGraspEntry> nom;
+    for (const auto& n : j.value("nominal", nlohmann::json::array())) {
+      auto v = [&](const char* k) {
+        const auto& a = n.at(k);
+        return Eigen::Vector3d(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+      };
+      nom.push_back({n.at("name").get<std::string>(), v("point"), v("approach"), v("pinch")});
+    }
+    if (!open_part(j["part"].at("file").get<std::string>(), j["part"].value("units", "auto"))) return false;
+    editor.reset(skel);
+    gripper = g;
+    params = p;
+    nominal = nom;
+    data.database = std::move(db);
+    if (j.contains("view")) {
+      const auto& v = j["view"];
+      scene.filter = v.value("filter", scene.filter);
+      scene.colour_by = v.value("colour_by", scene.colour_by);
+      scene.part_alpha = v.value("part_alpha", scene.part_alpha);
+      scene.wireframe = v.value("wireframe", scene.wireframe);
+      scene.top_percent = v.value("top_percent", scene.top_percent);
+    }
+    saved_revision_ = editor.revision();
+    status = "session " + path;
+    dirty_ = true;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+void StudioApp::request_quit() {
+  if (unsaved()) quit_prompt_ = true;
+  else quit = true;
+}
+
 bool StudioApp::open_skeleton(const std::string& path) {
   try {
     editor.reset(io::read_skeleton(path));
     skeleton_path = path;
+    saved_revision_ = editor.revision();
     status = "skeleton " + path;
     return true;
   } catch (const std::exception& e) {
@@ -81,6 +179,7 @@ bool StudioApp::save_skeleton(const std::string& path) {
     if (data.part) s.part_file = data.part->file, s.part_sha256 = data.part->sha256;
     io::write_skeleton(path, s);
     skeleton_path = path;
+    saved_revision_ = editor.revision();
     status = "saved " + path;
     return true;
   } catch (const std::exception& e) {
@@ -283,7 +382,10 @@ void StudioApp::ui_menu() {
     ImGui::InputText("skeleton", save_path_, sizeof save_path_);
     if (ImGui::MenuItem("Load skeleton")) open_skeleton(save_path_);
     if (ImGui::MenuItem("Save skeleton", "Ctrl+S")) save_skeleton(save_path_);
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) quit = true;
+    ImGui::InputText("session", session_path_, sizeof session_path_);
+    if (ImGui::MenuItem("Save session")) save_session(session_path_);
+    if (ImGui::MenuItem("Load session")) load_session(session_path_);
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -479,7 +581,7 @@ void StudioApp::frame() {
     if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Z))) editor.undo();
     if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Y))) editor.redo();
     if (io.KeyCtrl && pressed('S')) save_skeleton(save_path_);
-    if (io.KeyCtrl && pressed('Q')) quit = true;
+    if (io.KeyCtrl && pressed('Q')) request_quit();
     if (io.KeyCtrl && pressed('G')) generate();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) editor.end_chain();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && editor.active() >= 0) editor.delete_node(editor.active());
@@ -490,6 +592,19 @@ void StudioApp::frame() {
   }
   ui_menu();
   ui_panels();
+  if (quit_prompt_) {
+    ImGui::OpenPopup("Unsaved changes");
+    quit_prompt_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The skeleton has changes that are not saved (the autosave keeps them).");
+    if (ImGui::Button("Save skeleton and quit")) { if (save_skeleton(save_path_)) quit = true; ImGui::CloseCurrentPopup(); }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit")) { quit = true; ImGui::CloseCurrentPopup(); }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
   if (dirty_ || built_revision_ != editor.revision()) rebuild();
   list_.camera = camera.camera();
   renderer_.draw(list_);

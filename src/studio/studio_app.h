@@ -33,6 +33,12 @@ class StudioApp {
   void resize(int width, int height) { width_ = width, height_ = height; }
   /// The view options changed: rebuild the draw list before the next frame.
   void touch() { dirty_ = true; }
+  /// Session: part, skeleton, gripper, parameters, view options, nominal grasps and the generated set (written
+  /// beside it as PATH.h5). Atomic; errors go to the status line.
+  bool save_session(const std::string& path);
+  bool load_session(const std::string& path);
+  /// Changes since the skeleton or session was last saved (the quit prompt asks about them).
+  bool unsaved() const { return editor.revision() != saved_revision_; }
   /// The framebuffer with the UI, after ImGui has drawn into it.
   render::Image screenshot() const { return renderer_.read_pixels(); }
   /// Where a world point shows in the viewport, pixels from the top left.
@@ -66,6 +72,8 @@ class StudioApp {
   std::string status = "open a part: File > Open, or pinch-studio PART";
   std::string skeleton_path = "skeleton.json";
   bool quit = false;
+  /// Set when the window asks to close: quits at once if nothing is unsaved, else asks.
+  void request_quit();
   /// Where the skeleton is autosaved after every change: $PINCH_STATE_DIR, else ~/.local/state/pinch, one file per
   /// part content hash, so a killed studio loses nothing and reopening the part recovers it.
   std::string autosave_path() const;
@@ -82,6 +90,9 @@ class StudioApp {
   int width_, height_;
   int built_revision_ = -1;
   int autosaved_revision_ = -1;
+  int saved_revision_ = 0;
+  bool quit_prompt_ = false;
+  char session_path_[512] = "session.pinch.json";
   bool dirty_ = true;
   GenerationWorker worker_;
   char open_path_[512] = "";

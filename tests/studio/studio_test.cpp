@@ -195,3 +195,31 @@ TEST(Studio, InspectNominalAndPileAgreeWithTheCommandLine) {
   ASSERT_EQ(n.size(), 1u);
   EXPECT_NEAR((n[0].pose().matrix() - db.samples[best].pose.matrix()).norm(), 0.0, 1e-9);
 }
+
+TEST(Studio, SessionSavesAndRestoresTheWholeState) {
+  const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  const std::string env = "PINCH_STATE_DIR=" + dir + "/state ";
+  std::ofstream(dir + "/a.txt") << "open " << part << " mm\ngripper " << test::source_path("assets/grippers/parallel_jaw_50.json")
+                                << "\nview top\nclick-world 0 40 0\nclick-world 0 100 0\nset delta_d 6\nset mu 0.4\ngenerate\n"
+                                << "inspect-best\nadd-nominal\nsave-skeleton " << dir << "/a_skel.json\nsave-nominal " << dir
+                                << "/a_nom.json\nsave-session " << dir << "/s.pinch.json\n";
+  std::string out;
+  ASSERT_EQ(test::run(env + test::studio_binary() + " --script " + dir + "/a.txt", &out), 0) << out;
+  std::ofstream(dir + "/b.txt") << "load-session " << dir << "/s.pinch.json\nsave-skeleton " << dir << "/b_skel.json\nsave-nominal "
+                                << dir << "/b_nom.json\n";
+  ASSERT_EQ(test::run(env + test::studio_binary() + " --script " + dir + "/b.txt", &out), 0) << out;
+  const core::Skeleton a = io::read_skeleton(dir + "/a_skel.json"), b = io::read_skeleton(dir + "/b_skel.json");
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.segments, b.segments);
+  const auto na = io::read_nominal_grasps(dir + "/a_nom.json"), nb = io::read_nominal_grasps(dir + "/b_nom.json");
+  ASSERT_EQ(na.size(), 1u);
+  ASSERT_EQ(nb.size(), 1u);
+  EXPECT_NEAR((na[0].pose().matrix() - nb[0].pose().matrix()).norm(), 0.0, 1e-12);
+  const core::GraspSet db = io::read_grasp_db(dir + "/s.pinch.json.h5");
+  EXPECT_EQ(db.scores.mu, 0.4) << "the session's parameters made its grasp set";
+  // a broken session leaves a one-line error naming the file and field
+  std::ofstream(dir + "/bad.json") << R"({"format": "pinch-session", "version": 1, "part": {"file": "x.stl"}})";
+  std::ofstream(dir + "/c.txt") << "load-session " << dir << "/bad.json\n";
+  EXPECT_NE(test::run(env + test::studio_binary() + " --script " + dir + "/c.txt", &out), 0);
+  EXPECT_NE(out.find("bad.json"), std::string::npos) << out;
+}
