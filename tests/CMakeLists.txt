@@ -25,5 +25,6 @@ target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_studio pinch_
 add_dependencies(pinch_tests pinch pinch-studio)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp bench/render_bench.cpp)
-target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_render pinch_bin benchmark::benchmark)
+add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp bench/render_bench.cpp
+  bench/studio_bench.cpp)
+target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_studio pinch_render pinch_bin benchmark::benchmark)

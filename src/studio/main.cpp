@@ -167,6 +167,11 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       ss >> v;
       app.show_pile = v != "off";
       app.touch();
+    } else if (cmd == "open-recent") {
+      std::size_t k = 0;
+      ss >> k;
+      if (k >= app.recent.size()) fail("no recent part " + std::to_string(k));
+      else if (!app.open_part(app.recent[k])) fail(app.status);
     } else if (cmd == "save-session" || cmd == "load-session") {
       std::string p;
       ss >> p;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,9 @@ StudioApp::StudioApp(render::GlContext& context, int width, int height)
     : context_(context), renderer_(context), width_(width), height_(height) {
   scene.part_alpha = 0.35;
   scene.legend = true;
+  std::ifstream in(std::filesystem::path(state_dir()) / "recent.txt");
+  for (std::string line; std::getline(in, line) && recent.size() < 8;)
+    if (!line.empty()) recent.push_back(line);
 }
 
 StudioApp::~StudioApp() = default;
@@ -41,6 +45,7 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     Eigen::AlignedBox3d box;
     for (const auto& v : data.part->mesh.vertices) box.extend(v);
     camera.fit(box, double(width_) / height_);
+    remember(path);
     status = "opened " + path + " (" + std::to_string(data.part->mesh.triangles.size()) + " triangles)";
     dirty_ = true;
     const std::string autosave = autosave_path();
@@ -60,13 +65,57 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
   }
 }
 
+std::string StudioApp::state_dir() const {
+  if (const char* d = std::getenv("PINCH_STATE_DIR")) return d;
+  if (const char* home = std::getenv("HOME")) return (std::filesystem::path(home) / ".local/state/pinch").string();
+  return (std::filesystem::temp_directory_path() / "pinch").string();
+}
+
 std::string StudioApp::autosave_path() const {
   if (!data.part) return "";
-  std::filesystem::path dir;
-  if (const char* d = std::getenv("PINCH_STATE_DIR")) dir = d;
-  else if (const char* home = std::getenv("HOME")) dir = std::filesystem::path(home) / ".local/state/pinch";
-  else dir = std::filesystem::temp_directory_path() / "pinch";
-  return (dir / ("skeleton-" + data.part->sha256.substr(0, 16) + ".json")).string();
+  return (std::filesystem::path(state_dir()) / ("skeleton-" + data.part->sha256.substr(0, 16) + ".json")).string();
+}
+
+void StudioApp::remember(const std::string& part) {
+  const std::string abs = std::filesystem::absolute(part).lexically_normal().string();
+  recent.erase(std::remove(recent.begin(), recent.end(), abs), recent.end());
+  recent.insert(recent.begin(), abs);
+  if (recent.size() > 8) recent.resize(8);
+  try {
+    std::filesystem::create_directories(state_dir());
+    std::string text;
+    for (const auto& r : recent) text += r + "\n";
+    io::write_file_atomically((std::filesystem::path(state_dir()) / "recent.txt").string(), text);
+  } catch (const std::exception&) {
+    // a read-only home loses the list, nothing else
+  }
+}
+
+void StudioApp::ui_file_browser() {
+  if (!browser_open_) return;
+  ImGui::SetNextWindowSize(ImVec2(460, 360), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Open part", &browser_open_)) return ImGui::End();
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::absolute(browser_dir_, ec).lexically_normal();
+  ImGui::TextWrapped("%s", here.string().c_str());
+  if (ImGui::Selectable("..")) browser_dir_ = here.parent_path().string();
+  std::vector<std::filesystem::directory_entry> entries;
+  for (const auto& e : std::filesystem::directory_iterator(here, std::filesystem::directory_options::skip_permission_denied, ec))
+    entries.push_back(e);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(!a.is_directory(), a.path().filename()) < std::make_pair(!b.is_directory(), b.path().filename());
+  });
+  for (const auto& e : entries) {
+    const std::string name = e.path().filename().string();
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (e.is_directory()) {
+      if (ImGui::Selectable((name + "/").c_str())) browser_dir_ = e.path().string();
+    } else if (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".dae") {
+      if (ImGui::Selectable(name.c_str()) && open_part(e.path().string())) browser_open_ = false;
+    }
+  }
+  ImGui::End();
 }
 
 bool StudioApp::save_session(const std::string& path) {
@@ -377,8 +426,17 @@ void StudioApp::rebuild() {
 void StudioApp::ui_menu() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open part...", "Ctrl+O")) browser_open_ = true;
     ImGui::InputText("part", open_path_, sizeof open_path_);
-    if (ImGui::MenuItem("Open part")) open_part(open_path_);
+    if (ImGui::MenuItem("Open the part at this path")) open_part(open_path_);
+    if (ImGui::BeginMenu("Recent parts", !recent.empty())) {
+      for (const auto& r : recent)
+        if (ImGui::MenuItem(r.c_str())) {
+          open_part(r);
+          break;
+        }
+      ImGui::EndMenu();
+    }
     ImGui::InputText("skeleton", save_path_, sizeof save_path_);
     if (ImGui::MenuItem("Load skeleton")) open_skeleton(save_path_);
     if (ImGui::MenuItem("Save skeleton", "Ctrl+S")) save_skeleton(save_path_);
@@ -582,6 +640,7 @@ void StudioApp::frame() {
     if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Y))) editor.redo();
     if (io.KeyCtrl && pressed('S')) save_skeleton(save_path_);
     if (io.KeyCtrl && pressed('Q')) request_quit();
+    if (io.KeyCtrl && pressed('O')) browser_open_ = true;
     if (io.KeyCtrl && pressed('G')) generate();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) editor.end_chain();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && editor.active() >= 0) editor.delete_node(editor.active());
@@ -592,6 +651,7 @@ void StudioApp::frame() {
   }
   ui_menu();
   ui_panels();
+  ui_file_browser();
   if (quit_prompt_) {
     ImGui::OpenPopup("Unsaved changes");
     quit_prompt_ = false;

@@ -77,6 +77,8 @@ class StudioApp {
   /// Where the skeleton is autosaved after every change: $PINCH_STATE_DIR, else ~/.local/state/pinch, one file per
   /// part content hash, so a killed studio loses nothing and reopening the part recovers it.
   std::string autosave_path() const;
+  /// The last parts opened, newest first (kept in the same state folder).
+  std::vector<std::string> recent;
 
  private:
   void rebuild();
@@ -93,6 +95,11 @@ class StudioApp {
   int saved_revision_ = 0;
   bool quit_prompt_ = false;
   char session_path_[512] = "session.pinch.json";
+  std::string state_dir() const;
+  void remember(const std::string& part);
+  void ui_file_browser();
+  bool browser_open_ = false;
+  std::string browser_dir_ = ".";
   bool dirty_ = true;
   GenerationWorker worker_;
   char open_path_[512] = "";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -136,7 +137,7 @@ TEST(Studio, WindowOpensThePartUnderADisplay) {
     GTEST_SKIP() << "no DISPLAY";
   }
   std::string out;
-  ASSERT_EQ(test::run(test::studio_binary() + " " + test::source_path("assets/parts/conrod/conrod.stl") +
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + test::temp_dir() + " " + test::studio_binary() + " " + test::source_path("assets/parts/conrod/conrod.stl") +
                           " --units mm -s " + test::source_path("assets/parts/conrod/skeleton.json") + " --frames 10", &out), 0) << out;
   EXPECT_NE(out.find("skeleton"), std::string::npos) << out;
 }
@@ -222,4 +223,17 @@ TEST(Studio, SessionSavesAndRestoresTheWholeState) {
   std::ofstream(dir + "/c.txt") << "load-session " << dir << "/bad.json\n";
   EXPECT_NE(test::run(env + test::studio_binary() + " --script " + dir + "/c.txt", &out), 0);
   EXPECT_NE(out.find("bad.json"), std::string::npos) << out;
+}
+
+TEST(Studio, RecentPartsAreRememberedAcrossRuns) {
+  const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  const std::string env = "PINCH_STATE_DIR=" + dir + "/state ";
+  std::ofstream(dir + "/a.txt") << "open " << part << " mm\n";
+  std::string out;
+  ASSERT_EQ(test::run(env + test::studio_binary() + " --script " + dir + "/a.txt", &out), 0) << out;
+  std::ofstream(dir + "/b.txt") << "open-recent 0\n";
+  ASSERT_EQ(test::run(env + test::studio_binary() + " --script " + dir + "/b.txt", &out), 0) << out;
+  EXPECT_NE(out.find("opened " + std::filesystem::path(part).lexically_normal().string()), std::string::npos) << out;
+  std::ofstream(dir + "/c.txt") << "open-recent 3\n";
+  EXPECT_NE(test::run(env + test::studio_binary() + " --script " + dir + "/c.txt", &out), 0);
 }

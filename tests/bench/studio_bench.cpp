@@ -1,0 +1,47 @@
+// Benchmark of one pinch-studio frame (UI and scene) headless at 1280x720 with all of the con-rod's samples shown.
+#include <benchmark/benchmark.h>
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/io/json_files.h"
+#include "studio_app.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+static void BM_StudioFrameAllSamples(benchmark::State& state) {
+  auto ctx = render::make_osmesa_context(1280, 720);
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  studio::StudioApp app(*ctx, 1280, 720);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
+  app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
+  core::GraspSet set = grasp::generate_grasps(*app.data.part, app.editor.skeleton(),
+                                              io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
+  grasp::score_grasps(set, core::Params{});
+  app.data.database = std::move(set);
+  app.scene.filter = "all";
+  app.touch();
+  auto frame = [&] {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1280, 720);
+    io.DeltaTime = 1.0f / 60.0f;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    app.frame();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    benchmark::DoNotOptimize(app.screenshot());  // glReadPixels waits for the frame to finish
+  };
+  frame();  // builds the draw list once
+  for (auto _ : state) {
+    app.camera.orbit(2.0, 0.0);  // the view moves every frame, as while orbiting
+    frame();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+}
+BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
