@@ -112,6 +112,23 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
         if (!(ss >> x >> y)) { fail("expected dx dy (pixels)"); continue; }
         app.camera.orbit(x, y);
       }
+    } else if (cmd == "drag-world") {
+      // shift + left-drag from one world point's pixel to another's, in 8 steps
+      Eigen::Vector3d a, b;
+      if (!(ss >> a.x() >> a.y() >> a.z() >> b.x() >> b.y() >> b.z())) { fail("expected x0 y0 z0 x1 y1 z1 (mm)"); continue; }
+      const Eigen::Vector2d pa = app.project(a), pb = app.project(b);
+      io.KeyShift = true;
+      io.MousePos = ImVec2(float(pa.x()), float(pa.y()));
+      headless_frame(app, w, h);
+      io.MouseDown[0] = true;
+      for (int k = 0; k <= 8; ++k) {
+        const Eigen::Vector2d p = pa + (pb - pa) * (k / 8.0);
+        io.MousePos = ImVec2(float(p.x()), float(p.y()));
+        headless_frame(app, w, h);
+      }
+      io.MouseDown[0] = false;
+      headless_frame(app, w, h);
+      io.KeyShift = false;
     } else if (cmd == "key") {
       std::string k, mod;
       ss >> k >> mod;

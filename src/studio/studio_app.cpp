@@ -526,6 +526,18 @@ void StudioApp::ui_panels() {
   changed |= ImGui::SliderFloat("alpha", &alpha, 0.0f, 5.0f, "%.2f");
   changed |= ImGui::SliderFloat("mu", &mu, 0.05f, 1.5f, "%.2f");
   if (changed) params.delta_d = dd, params.epsilon = eps, params.alpha = alpha, params.mu = mu;
+  int rho[3] = {params.rho[0], params.rho[1], params.rho[2]};
+  if (ImGui::InputInt3("rho (d, theta, phi)", rho))
+    for (int k = 0; k < 3; ++k) params.rho[k] = std::clamp(rho[k] | 1, 1, 9);  // odd sizes: a centred neighbourhood
+  if (ImGui::TreeNode("Gripper (mm)")) {
+    float g[5] = {float(gripper.max_opening), float(gripper.finger_length), float(gripper.finger_width),
+                  float(gripper.finger_thickness), float(gripper.insertion_depth)};
+    const char* names[5] = {"opening", "finger length", "finger width", "finger thickness", "insertion depth"};
+    for (int k = 0; k < 5; ++k) ImGui::SliderFloat(names[k], &g[k], k == 4 ? 0.0f : 1.0f, k == 1 ? 300.0f : 150.0f, "%.1f");
+    gripper.max_opening = g[0], gripper.finger_length = g[1], gripper.finger_width = g[2], gripper.finger_thickness = g[3];
+    gripper.insertion_depth = std::min<double>(g[4], gripper.pad_length);
+    ImGui::TreePop();
+  }
   if (data.part && !editor.skeleton().segments.empty()) {
     try {
       const core::GridShape g = grasp::plan_grid(*data.part, editor.skeleton(), params);
@@ -628,7 +640,28 @@ void StudioApp::frame() {
   }
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) click_viewport(io.MousePos.x, io.MousePos.y);
+    // Shift + left-drag on a node moves it, kept inside the part at the chord middle under the cursor
+    if (io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      drag_node_ = node_under(io.MousePos.x, io.MousePos.y);
+      drag_started_ = false;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      click_viewport(io.MousePos.x, io.MousePos.y);
+    }
+    if (drag_node_ >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && data.part) {
+      const auto [o, d] = camera.ray(io.MousePos.x, io.MousePos.y, width_, height_);
+      if (const auto p = chord_midpoint(data.part->mesh, o, d)) {
+        editor.move_node(drag_node_, *p, !drag_started_);
+        drag_started_ = true;
+      }
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_node_ = -1;
+    // inspect mode: hovering over a glyph inspects it
+    if (mode == Mode::kInspect && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && data.database) {
+      const long before = scene.inspect;
+      inspect_at(io.MousePos.x, io.MousePos.y);
+      if (scene.inspect < 0) scene.inspect = before;
+      dirty_ = scene.inspect != before || dirty_;
+    }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) camera.pan(io.MouseDelta.x, io.MouseDelta.y, height_);
     if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);

@@ -99,6 +99,8 @@ class StudioApp {
   void remember(const std::string& part);
   void ui_file_browser();
   bool browser_open_ = false;
+  int drag_node_ = -1;
+  bool drag_started_ = false;
   std::string browser_dir_ = ".";
   bool dirty_ = true;
   GenerationWorker worker_;

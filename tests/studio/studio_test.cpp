@@ -237,3 +237,18 @@ TEST(Studio, RecentPartsAreRememberedAcrossRuns) {
   std::ofstream(dir + "/c.txt") << "open-recent 3\n";
   EXPECT_NE(test::run(env + test::studio_binary() + " --script " + dir + "/c.txt", &out), 0);
 }
+
+TEST(Studio, ShiftDragMovesANodeInsideThePartInOneUndoStep) {
+  const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  std::ofstream(dir + "/a.txt") << "open " << part << " mm\nview top\nclick-world 0 40 0\nclick-world 0 100 0\nkey esc\n"
+                                << "drag-world 0 100 0 0 70 0\nsave-skeleton " << dir << "/moved.json\nkey z ctrl\nsave-skeleton " << dir
+                                << "/undone.json\n";
+  std::string out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + dir + "/a.txt", &out), 0) << out;
+  const core::Skeleton moved = io::read_skeleton(dir + "/moved.json"), undone = io::read_skeleton(dir + "/undone.json");
+  ASSERT_EQ(moved.nodes.size(), 2u);
+  EXPECT_NEAR(moved.nodes[1].y(), 70.0, 0.3);
+  EXPECT_NEAR(moved.nodes[1].z(), 0.0, 1e-6) << "still at the chord middle";
+  EXPECT_NEAR(moved.nodes[0].y(), 40.0, 0.3) << "the other node stays";
+  EXPECT_NEAR(undone.nodes[1].y(), 100.0, 0.3) << "one Ctrl+Z undoes the whole drag";
+}
