@@ -45,3 +45,39 @@ static void BM_StudioFrameAllSamples(benchmark::State& state) {
   ImGui::DestroyContext();
 }
 BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// UI latency while generation runs: frames drawn (robust glyphs of the previous set shown) while the worker
+// generates and scores the con-rod with Table I's parameters on the other core
+static void BM_StudioFrameWhileGenerating(benchmark::State& state) {
+  auto ctx = render::make_osmesa_context(1280, 720);
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  studio::StudioApp app(*ctx, 1280, 720);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
+  app.gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
+  auto frame = [&] {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1280, 720);
+    io.DeltaTime = 1.0f / 60.0f;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    app.frame();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    benchmark::DoNotOptimize(app.screenshot());
+  };
+  frame();
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (!app.generating()) app.generate();
+    state.ResumeTiming();
+    app.camera.orbit(2.0, 0.0);
+    frame();
+  }
+  app.wait_for_generation();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+}
+BENCHMARK(BM_StudioFrameWhileGenerating)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(100);
