@@ -60,7 +60,7 @@ Eigen::Matrix4f bar(const Eigen::Vector3d& from, const Eigen::Vector3d& to, doub
   return m.cast<float>();
 }
 
-void add_box(LineBatch&, MeshBatch& cubes, const Eigen::Isometry3d& T, const core::GripperBox& box, const Eigen::Vector4f& c) {
+void add_box(MeshBatch& cubes, const Eigen::Isometry3d& T, const core::GripperBox& box, const Eigen::Vector4f& c) {
   Eigen::Isometry3d B = T * Eigen::Translation3d(box.centre);
   Eigen::Matrix4d m = B.matrix();
   for (int k = 0; k < 3; ++k) m.block<3, 1>(0, k) *= 2 * box.half_extent[k];
@@ -213,7 +213,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     }
     if (inspected) {
       for (const auto& solid : core::open_gripper_solids(gs))
-        add_box(list.lines, cubes, *inspected, solid, {0.3f, 0.5f, 0.9f, 0.35f});
+        add_box(cubes, *inspected, solid, {0.3f, 0.5f, 0.9f, 0.35f});
       if (part) {
         // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
         // within the gripper's reach, as in Fig. 5
@@ -266,7 +266,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
         list.labels.push_back({centre + Eigen::Vector3d(0, 0, 25), std::to_string(k + 1), ink});
         if (k == 0 && c.best >= 0) {
           for (const auto& solid : core::open_gripper_solids(gs))
-            add_box(list.lines, cubes, pile->poses[c.part] * set.grasps[c.best].pose, solid, {0.3f, 0.5f, 0.9f, 0.4f});
+            add_box(cubes, pile->poses[c.part] * set.grasps[c.best].pose, solid, {0.3f, 0.5f, 0.9f, 0.4f});
         }
       }
     }

@@ -20,18 +20,6 @@ using namespace pinch;
 
 namespace {
 
-// one headless frame: ImGui input as given, UI and scene drawn into the OSMesa framebuffer
-void headless_frame(studio::StudioApp& app, int w, int h) {
-  ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(float(w), float(h));
-  io.DeltaTime = 1.0f / 60.0f;
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  app.frame();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-}
-
 // Runs the script's commands; returns the exit status. Each failing line is reported with its number.
 int run_script(const std::string& path, int w, int h, const core::GripperSpec& gripper) {
   std::ifstream in(path);
@@ -53,16 +41,16 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
   for (auto [key, code] : {std::pair{ImGuiKey_A, 'A'}, {ImGuiKey_C, 'C'}, {ImGuiKey_V, 'V'}, {ImGuiKey_X, 'X'},
                            {ImGuiKey_Y, 'Y'}, {ImGuiKey_Z, 'Z'}})
     io.KeyMap[key] = code;
-  headless_frame(app, w, h);
+  studio::headless_frame(app, w, h);
   std::string line;
   int number = 0, status = 0;
   auto click = [&](double x, double y, int button) {
     io.MousePos = ImVec2(float(x), float(y));
-    headless_frame(app, w, h);
+    studio::headless_frame(app, w, h);
     io.MouseDown[button] = true;
-    headless_frame(app, w, h);
+    studio::headless_frame(app, w, h);
     io.MouseDown[button] = false;
-    headless_frame(app, w, h);
+    studio::headless_frame(app, w, h);
   };
   std::string shown;
   while (status == 0 && std::getline(in, line)) {
@@ -119,15 +107,15 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       const Eigen::Vector2d pa = app.project(a), pb = app.project(b);
       io.KeyShift = true;
       io.MousePos = ImVec2(float(pa.x()), float(pa.y()));
-      headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
       io.MouseDown[0] = true;
       for (int k = 0; k <= 8; ++k) {
         const Eigen::Vector2d p = pa + (pb - pa) * (k / 8.0);
         io.MousePos = ImVec2(float(p.x()), float(p.y()));
-        headless_frame(app, w, h);
+        studio::headless_frame(app, w, h);
       }
       io.MouseDown[0] = false;
-      headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
       io.KeyShift = false;
     } else if (cmd == "key") {
       std::string k, mod;
@@ -138,9 +126,9 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       if (code < 0) { fail("unknown key " + k); continue; }
       io.KeyCtrl = mod == "ctrl";
       io.KeysDown[code] = true;
-      headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
       io.KeysDown[code] = false;
-      headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
       io.KeyCtrl = false;
     } else if (cmd == "set") {
       std::string name;
@@ -156,7 +144,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       app.touch();
     } else if (cmd == "generate") {
       app.generate();
-      headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
       app.wait_for_generation();
       if (app.status.rfind("error", 0) == 0) fail(app.status);
     } else if (cmd == "mode") {
@@ -199,12 +187,12 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
     } else if (cmd == "frames") {
       int n = 1;
       ss >> n;
-      for (int k = 0; k < n; ++k) headless_frame(app, w, h);
+      for (int k = 0; k < n; ++k) studio::headless_frame(app, w, h);
     } else if (cmd == "screenshot") {
       std::string p;
       ss >> p;
-      headless_frame(app, w, h);
-      headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
+      studio::headless_frame(app, w, h);
       render::write_png(p, app.screenshot());
       std::printf("screenshot  %s\n", p.c_str());
     } else {

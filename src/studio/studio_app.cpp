@@ -2,6 +2,7 @@
 #include "studio_app.h"
 
 #include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
 
 #include <nlohmann/json.hpp>
 
@@ -701,6 +702,17 @@ void StudioApp::frame() {
   if (dirty_ || built_revision_ != editor.revision()) rebuild();
   list_.camera = camera.camera();
   renderer_.draw(list_);
+}
+
+void headless_frame(StudioApp& app, int w, int h) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(float(w), float(h));
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  app.frame();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 }  // namespace pinch::studio

@@ -113,4 +113,8 @@ class StudioApp {
   std::optional<PileResult> pile_;
 };
 
+/// One headless frame at w x h: ImGui input as the caller left it in ImGui::GetIO(), then the UI and the scene drawn
+/// into the current (OSMesa) framebuffer through the OpenGL 3 backend. The script runner and the benchmarks use it.
+void headless_frame(StudioApp& app, int w, int h);
+
 }  // namespace pinch::studio

@@ -26,14 +26,7 @@ static void BM_StudioFrameAllSamples(benchmark::State& state) {
   app.scene.filter = "all";
   app.touch();
   auto frame = [&] {
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280, 720);
-    io.DeltaTime = 1.0f / 60.0f;
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui::NewFrame();
-    app.frame();
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    studio::headless_frame(app, 1280, 720);
     benchmark::DoNotOptimize(app.screenshot());  // glReadPixels waits for the frame to finish
   };
   frame();  // builds the draw list once
@@ -58,14 +51,7 @@ static void BM_StudioFrameWhileGenerating(benchmark::State& state) {
   app.gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
   app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
   auto frame = [&] {
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280, 720);
-    io.DeltaTime = 1.0f / 60.0f;
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui::NewFrame();
-    app.frame();
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    studio::headless_frame(app, 1280, 720);
     benchmark::DoNotOptimize(app.screenshot());
   };
   frame();
