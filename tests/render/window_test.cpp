@@ -10,11 +10,7 @@
 using namespace pinch;
 
 TEST(Window, GlfwWindowDrawsWhatOsmesaDraws) {
-  if (!std::getenv("DISPLAY")) {
-    const char* ci = std::getenv("CI");
-    ASSERT_FALSE(ci && std::string(ci) == "true") << "CI must run the tests under a display (scripts/test.sh uses xvfb-run)";
-    GTEST_SKIP() << "no DISPLAY";
-  }
+  if (!test::has_display()) GTEST_SKIP() << "no DISPLAY";
   render::Scene s;
   s.width = 480;
   s.height = 270;

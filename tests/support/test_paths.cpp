@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 namespace pinch::test {
@@ -18,6 +19,13 @@ std::string shared_path(const std::string& relative) {
 
 std::string pinch_binary() { return PINCH_BINARY; }
 std::string studio_binary() { return PINCH_STUDIO; }
+
+bool has_display() {
+  if (std::getenv("DISPLAY")) return true;
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "true") ADD_FAILURE() << "CI must run the tests under a display (scripts/test.sh uses xvfb-run)";
+  return false;
+}
 
 std::string temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

@@ -10,6 +10,9 @@ std::string source_path(const std::string& relative);  ///< a path inside the re
 std::string shared_path(const std::string& relative);  ///< a path inside ../shared/ (next to the repository)
 std::string pinch_binary();
 std::string studio_binary();
+/// True when a display is set. Without one it records a failure under CI=true (CI must run the window tests, under
+/// xvfb-run: scripts/test.sh) and returns false, so the caller skips.
+bool has_display();
 std::string temp_dir();                                ///< a fresh folder for this test
 /// Runs a shell command, returns its exit code; stdout and stderr go to `output` together.
 int run(const std::string& command, std::string* output = nullptr);
