@@ -49,6 +49,7 @@ pinch_module(collide
 pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/part.cpp src/geom/cross_section.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/conrod.cpp src/geom/conrod_csg.cpp
+          src/geom/skeleton_suggestion.cpp src/geom/ray_chord.cpp
   DEPS pinch_core pinch_io
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
@@ -89,7 +90,8 @@ pinch_module(render
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp)
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp
+  src/cli/cmd_suggest_skeleton.cpp)
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 

@@ -12,7 +12,7 @@ target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io 
 set(PINCH_TESTS
   core/gripper_test.cpp
   io/mesh_import_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
-  geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp
+  geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp geom/skeleton_suggestion_test.cpp
   collide/gripper_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_experiment(app);
   pinch::cli::add_make_conrod(app);
   pinch::cli::add_render(app);
+  pinch::cli::add_suggest_skeleton(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,5 +13,6 @@ void add_pile(CLI::App& app);
 void add_evaluate(CLI::App& app);
 void add_experiment(CLI::App& app);
 void add_render(CLI::App& app);
+void add_suggest_skeleton(CLI::App& app);
 
 }  // namespace pinch::cli

@@ -1,4 +1,4 @@
-// Skeleton editing with snapshot undo/redo, and ray-mesh chords (Möller–Trumbore).
+// Skeleton editing with snapshot undo/redo.
 #include "skeleton_editor.h"
 
 #include <Eigen/Geometry>
@@ -7,31 +7,6 @@
 #include <cmath>
 
 namespace pinch::studio {
-
-std::optional<Eigen::Vector3d> chord_midpoint(const core::Mesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  std::vector<double> hits;
-  for (const auto& f : mesh.triangles) {
-    const Eigen::Vector3d a = mesh.vertices[f[0]], e1 = mesh.vertices[f[1]] - a, e2 = mesh.vertices[f[2]] - a;
-    const Eigen::Vector3d p = d.cross(e2);
-    const double det = e1.dot(p);
-    if (std::abs(det) < 1e-14) continue;
-    const Eigen::Vector3d s = o - a;
-    const double u = s.dot(p) / det;
-    if (u < 0 || u > 1) continue;
-    const Eigen::Vector3d q = s.cross(e1);
-    const double v = d.dot(q) / det;
-    if (v < 0 || u + v > 1) continue;
-    const double t = e2.dot(q) / det;
-    if (t > 0) hits.push_back(t);
-  }
-  if (hits.empty()) return std::nullopt;
-  std::sort(hits.begin(), hits.end());
-  // hits on a shared edge come twice: skip near-duplicates to find the exit
-  std::size_t exit = 1;
-  while (exit < hits.size() && hits[exit] - hits[0] < 1e-6) ++exit;
-  const double t = exit < hits.size() ? (hits[0] + hits[exit]) / 2 : hits[0];
-  return o + d * t;
-}
 
 void SkeletonEditor::reset(const core::Skeleton& s) {
   skeleton_ = s;

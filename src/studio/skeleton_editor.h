@@ -6,11 +6,11 @@
 
 #include "pinch/core/mesh.h"
 #include "pinch/core/skeleton.h"
+#include "pinch/geom/ray_chord.h"
 
 namespace pinch::studio {
 
-/// The middle of the first chord the ray cuts through the mesh (entry to exit), or the first hit on an open mesh.
-std::optional<Eigen::Vector3d> chord_midpoint(const core::Mesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir);
+using geom::chord_midpoint;
 
 class SkeletonEditor {
  public:

@@ -1,0 +1,309 @@
+// Suggested skeletons: CGAL mean-curvature-flow skeletonization, then spur pruning and Douglas-Peucker straightening.
+// One of the few translation units that include CGAL (MCF and edge collapse are heavy templates: keep them here).
+#define CGAL_EIGEN3_ENABLED 1
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Mean_curvature_flow_skeletonization.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "pinch/core/error.h"
+#include "pinch/geom/ray_chord.h"
+#include "pinch/geom/skeleton_suggestion.h"
+
+namespace pinch::geom {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+using Mcf = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
+
+Eigen::Vector3d to_eigen(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+// A terminal branch shorter than this many local radii at its junction is a corner spur, not a limb.
+constexpr double kSpurRadii = 2.0;
+
+// The curve skeleton as plain arrays: points, the local radius at each, and adjacency.
+struct Curve {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> radius;
+  std::vector<std::vector<int>> adjacent;
+};
+
+// A maximal run of degree-2 vertices between two junctions (vertices of degree != 2); front == back for a loop.
+struct Chain {
+  std::vector<int> v;
+  bool alive = true;
+};
+
+double chain_length(const Curve& c, const Chain& ch) {
+  double l = 0;
+  for (std::size_t k = 1; k < ch.v.size(); ++k) l += (c.points[ch.v[k]] - c.points[ch.v[k - 1]]).norm();
+  return l;
+}
+
+std::vector<Chain> trace_chains(const Curve& c) {
+  const int n = static_cast<int>(c.points.size());
+  std::vector<Chain> chains;
+  std::set<std::pair<int, int>> used;
+  auto walk = [&](int start, int next) {
+    Chain ch{{start}};
+    int prev = start, at = next;
+    used.insert(std::minmax(prev, at));
+    ch.v.push_back(at);
+    while (c.adjacent[at].size() == 2 && at != start) {
+      const int nx = c.adjacent[at][0] == prev ? c.adjacent[at][1] : c.adjacent[at][0];
+      if (used.count(std::minmax(at, nx))) break;
+      used.insert(std::minmax(at, nx));
+      prev = at, at = nx;
+      ch.v.push_back(at);
+    }
+    chains.push_back(std::move(ch));
+  };
+  for (int v = 0; v < n; ++v)
+    if (c.adjacent[v].size() != 2)
+      for (int w : c.adjacent[v])
+        if (!used.count(std::minmax(v, w))) walk(v, w);
+  for (int v = 0; v < n; ++v)  // what is left are pure loops: start each at its lowest vertex
+    for (int w : c.adjacent[v])
+      if (!used.count(std::minmax(v, w))) walk(v, w);
+  return chains;
+}
+
+// Ends of live chains at each vertex (a loop counts twice, as a degree would).
+std::map<int, int> end_degrees(const std::vector<Chain>& chains) {
+  std::map<int, int> d;
+  for (const auto& ch : chains)
+    if (ch.alive) ++d[ch.v.front()], ++d[ch.v.back()];
+  return d;
+}
+
+// Removes short terminal branches and joins the chains that then meet at a vertex of degree 2.
+int prune_spurs(const Curve& c, std::vector<Chain>& chains) {
+  int pruned = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    auto deg = end_degrees(chains);
+    for (auto& ch : chains) {
+      if (!ch.alive || ch.v.front() == ch.v.back()) continue;
+      const int a = ch.v.front(), b = ch.v.back();
+      const bool leaf_a = deg[a] == 1, leaf_b = deg[b] == 1;
+      if (leaf_a == leaf_b) continue;  // an inner chain, or an isolated one: keep
+      const int junction = leaf_a ? b : a;
+      if (chain_length(c, ch) < kSpurRadii * c.radius[junction]) {
+        ch.alive = false, ++pruned, changed = true;
+        --deg[a], --deg[b];
+      }
+    }
+    deg = end_degrees(chains);
+    for (auto& [v, d] : deg) {
+      if (d != 2) continue;
+      std::vector<Chain*> at;
+      for (auto& ch : chains)
+        if (ch.alive && (ch.v.front() == v || ch.v.back() == v)) at.push_back(&ch);
+      if (at.size() != 2) continue;  // a loop through v: leave it
+      Chain& x = *at[0];
+      Chain& y = *at[1];
+      if (x.v.back() != v) std::reverse(x.v.begin(), x.v.end());
+      if (y.v.front() != v) std::reverse(y.v.begin(), y.v.end());
+      x.v.insert(x.v.end(), y.v.begin() + 1, y.v.end());
+      y.alive = false;
+      changed = true;
+      break;  // degrees changed: recount
+    }
+  }
+  return pruned;
+}
+
+double distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (l2 <= 0) return (p - a).norm();
+  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+// Douglas-Peucker on chain positions [i, j]: marks the kept ones.
+void straighten(const Curve& c, const Chain& ch, std::size_t i, std::size_t j, double tol, std::vector<bool>& keep) {
+  if (j <= i + 1) return;
+  double worst = -1;
+  std::size_t at = i;
+  for (std::size_t k = i + 1; k < j; ++k) {
+    const double d = distance_to_line(c.points[ch.v[k]], c.points[ch.v[i]], c.points[ch.v[j]]);
+    if (d > worst) worst = d, at = k;
+  }
+  if (worst <= tol) return;
+  keep[at] = true;
+  straighten(c, ch, i, at, tol, keep);
+  straighten(c, ch, at, j, tol, keep);
+}
+
+Curve curve_skeleton(const SurfaceMesh& sm) {
+  Mcf::Skeleton skel;
+  Mcf mcf(sm);
+  mcf(skel);
+  Curve c;
+  const auto n = boost::num_vertices(skel);
+  c.points.resize(n);
+  c.radius.resize(n, 0.0);
+  c.adjacent.resize(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    c.points[v] = to_eigen(skel[v].point);
+    // the nearest of the surface vertices that contracted onto this point: the local half-thickness
+    double nearest = 0;
+    for (auto mv : skel[v].vertices) {
+      const double d = (to_eigen(sm.point(mv)) - c.points[v]).norm();
+      nearest = nearest > 0 ? std::min(nearest, d) : d;
+    }
+    c.radius[v] = nearest;
+  }
+  for (auto [e, end] = boost::edges(skel); e != end; ++e) {
+    const int a = static_cast<int>(boost::source(*e, skel)), b = static_cast<int>(boost::target(*e, skel));
+    if (a == b) continue;
+    c.adjacent[a].push_back(b);
+    c.adjacent[b].push_back(a);
+  }
+  for (auto& adj : c.adjacent) std::sort(adj.begin(), adj.end());  // a canonical order, whatever boost's
+  // vertices that no mesh vertex collapsed onto take their neighbours' radius
+  std::vector<double> known;
+  for (double r : c.radius)
+    if (r > 0) known.push_back(r);
+  const double fallback = known.empty() ? 0.0 : known[known.size() / 2];
+  for (auto& r : c.radius)
+    if (r <= 0) r = fallback;
+  return c;
+}
+
+}  // namespace
+
+SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& options) {
+  const MeshReport& r = part.report;
+  if (!r.closed)
+    throw core::InputError(part.file, "mesh",
+                           "a suggested skeleton needs a closed mesh (" + std::to_string(r.boundary_edges) + " boundary, " +
+                               std::to_string(r.non_manifold_edges) + " non-manifold edges); draw the skeleton by hand");
+  if (!(r.volume > 0)) throw core::InputError(part.file, "mesh", "the mesh encloses no volume: no skeleton to suggest");
+
+  SurfaceMesh sm;
+  std::vector<SurfaceMesh::Vertex_index> vi;
+  vi.reserve(part.mesh.vertices.size());
+  for (const auto& p : part.mesh.vertices) vi.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
+  for (const auto& t : part.mesh.triangles)
+    if (sm.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) == SurfaceMesh::null_face())
+      throw core::InputError(part.file, "mesh", "not a manifold surface CGAL can take: draw the skeleton by hand");
+
+  // CGAL's triangulations and remeshing draw from its default random generator: seed it, so that the same mesh
+  // always gives the same skeleton (it is per thread)
+  CGAL::get_default_random() = CGAL::Random(0);
+  SkeletonSuggestion out;
+  // MCF wants well-shaped triangles: CAD meshes have long slivers (a shaft is a few dozen of them) and scans have
+  // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    const double edge = std::sqrt(r.surface_area / (0.433 * std::max(100, options.triangles)));
+    PMP::isotropic_remeshing(faces(sm), edge, sm, CGAL::parameters::number_of_iterations(3));
+    sm.collect_garbage();
+  }
+  out.remeshed_to = static_cast<int>(sm.number_of_faces());
+
+  const Curve c = curve_skeleton(sm);
+  out.curve_vertices = static_cast<int>(c.points.size());
+  std::vector<Chain> chains = trace_chains(c);
+  if (chains.empty())
+    throw core::InputError(part.file, "mesh",
+                           "the curve skeleton is a single point (a compact, unelongated part): draw the skeleton by hand");
+  out.pruned_branches = prune_spurs(c, chains);
+
+  std::vector<double> radii = c.radius;
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  out.median_radius = radii[radii.size() / 2];
+  out.tolerance = options.tolerance > 0 ? options.tolerance : std::max(0.5, 0.5 * out.median_radius);
+
+  // straight segments between kept curve vertices; curve vertices become nodes once
+  std::map<int, int> node_of;
+  core::Skeleton& s = out.skeleton;
+  auto node = [&](int v) {
+    auto [it, fresh] = node_of.emplace(v, static_cast<int>(s.nodes.size()));
+    if (fresh) s.nodes.push_back(c.points[v]);
+    return it->second;
+  };
+  for (const auto& ch : chains) {
+    if (!ch.alive) continue;
+    std::vector<bool> keep(ch.v.size(), false);
+    keep.front() = keep.back() = true;
+    straighten(c, ch, 0, ch.v.size() - 1, out.tolerance, keep);
+    int prev = -1;
+    for (std::size_t k = 0; k < ch.v.size(); ++k) {
+      if (!keep[k]) continue;
+      const int n = node(ch.v[k]);
+      if (prev >= 0 && prev != n) s.segments.push_back({prev, n});
+      prev = n;
+    }
+  }
+
+  // MCF can leave a node on or just beyond the surface, at a sheet's edge or a thin wall: move it into the material,
+  // or drop it with its segments when no chord under it lands inside
+  int moved = 0, lost = 0;
+  double farthest = 0;
+  std::vector<bool> outside(s.nodes.size(), false);
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    if (const auto q = move_inside(part.mesh, s.nodes[i])) {
+      const double by = (*q - s.nodes[i]).norm();
+      if (by > 0) ++moved, farthest = std::max(farthest, by);
+      s.nodes[i] = *q;
+    } else {
+      outside[i] = true, ++lost;
+    }
+  }
+  std::erase_if(s.segments, [&](const auto& seg) { return outside[seg[0]] || outside[seg[1]]; });
+  if (moved)
+    out.warnings.push_back(std::to_string(moved) + " node(s) moved into the solid, by up to " + std::to_string(farthest) + " mm");
+  if (lost) out.warnings.push_back(std::to_string(lost) + " node(s) outside the solid dropped with their segments");
+  // nodes closer than the tolerance are one node (MCF leaves junctions as small clusters)
+  std::vector<int> into(s.nodes.size());
+  std::iota(into.begin(), into.end(), 0);
+  std::function<int(int)> root = [&](int i) { return into[i] == i ? i : into[i] = root(into[i]); };
+  for (std::size_t k = 0; k < s.segments.size(); ++k)
+    if (s.length(static_cast<int>(k)) < out.tolerance) {
+      const int a = root(s.segments[k][0]), b = root(s.segments[k][1]);
+      into[std::max(a, b)] = std::min(a, b);
+    }
+  // the merged skeleton keeps the nodes its segments use, in first-use order
+  std::vector<int> index(s.nodes.size(), -1);
+  core::Skeleton merged;
+  auto node_index = [&](int i) {
+    const int r = root(i);
+    if (index[r] < 0) index[r] = static_cast<int>(merged.nodes.size()), merged.nodes.push_back(s.nodes[r]);
+    return index[r];
+  };
+  std::set<std::pair<int, int>> seen;
+  for (const auto& seg : s.segments) {
+    if (root(seg[0]) == root(seg[1])) continue;
+    const int a = node_index(seg[0]), b = node_index(seg[1]);
+    if (seen.insert(std::minmax(a, b)).second) merged.segments.push_back({a, b});
+  }
+  if (merged.segments.empty()) {
+    // a compact part (a block, a cap) whose curve skeleton folds into one node: its longest span is the one segment
+    std::size_t a = 0, b = 0;
+    for (std::size_t i = 0; i < c.points.size(); ++i)
+      for (std::size_t j = i + 1; j < c.points.size(); ++j)
+        if ((c.points[i] - c.points[j]).squaredNorm() > (c.points[a] - c.points[b]).squaredNorm()) a = i, b = j;
+    const auto pa = move_inside(part.mesh, c.points[a]), pb = move_inside(part.mesh, c.points[b]);
+    if (!pa || !pb || (*pa - *pb).norm() < 1e-3 * r.bounds.diagonal())
+      throw core::InputError(part.file, "mesh", "the curve skeleton is a point (a compact part): draw the skeleton by hand");
+    merged.nodes = {*pa, *pb};
+    merged.segments = {{0, 1}};
+    out.warnings.push_back("a compact part: the suggestion is its longest curve-skeleton span, one segment");
+  }
+  merged.part_file = part.file;
+  merged.part_sha256 = part.sha256;
+  out.skeleton = std::move(merged);
+  return out;
+}
+
+}  // namespace pinch::geom
