@@ -2,6 +2,7 @@
 #include "pinch/grasp/generate.h"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <mutex>
 #include <thread>
@@ -118,6 +119,8 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
           const auto t3 = Clock::now();
           local.slicing += std::chrono::duration<double>(t2 - t1).count();
           local.contacts += std::chrono::duration<double>(t3 - t2).count();
+          if (options.on_evaluated && g.status == core::GraspStatus::kContacts)
+            options.on_evaluated(g, std::numeric_limits<double>::quiet_NaN());
         }
       }
       const std::size_t n = ++done;

@@ -39,6 +39,7 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
       s.q[i] = q.q;
       s.reason[i] = static_cast<std::uint8_t>(q.reason);
       if (q.q > 0.0) s.flags[i] |= core::GraspScores::kStable;
+      if (options.on_evaluated) options.on_evaluated(g, q.q);
       const std::size_t d = ++done;
       if (options.progress && (d % 64 == 0 || d == todo.size())) options.progress(d, todo.size());
     }

@@ -2,6 +2,7 @@
 #include "generation_worker.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
@@ -30,6 +31,12 @@ void GenerationWorker::start(const geom::Part& part, const core::Skeleton& skele
   running_ = true;
   done_ = 0;
   total_ = 1;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    preview_ = {};
+    preview_.rule = "being generated";
+    ++preview_version_;
+  }
   started_ = now();
   stage_ = "sampling";
   thread_ = std::thread([this, part, skeleton, gripper, params] {
@@ -37,9 +44,20 @@ void GenerationWorker::start(const geom::Part& part, const core::Skeleton& skele
       grasp::GenerateOptions o;
       o.cancel = &cancel_;
       o.progress = [this](std::size_t d, std::size_t t) { done_ = d, total_ = 2 * t; };
+      o.on_evaluated = [this](const core::GraspSample& g, double q) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (std::isnan(q)) preview_.grasps.push_back({g.index, g.pose, 0.0, 0.0, 0.0});
+        else if (q > 0) preview_.grasps.push_back({g.index, g.pose, q, q, q});
+        ++preview_version_;
+      };
       core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params, o);
       samples_ = set.samples.size();
       stage_ = "quality";
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        preview_.grasps.clear();  // from here on: the stable ones, as they are scored
+        ++preview_version_;
+      }
       o.progress = [this](std::size_t d, std::size_t t) { done_ = t + d, total_ = 2 * t; };
       grasp::score_grasps(set, params, o);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -68,6 +86,14 @@ std::optional<core::GraspSet> GenerationWorker::take_result() {
   std::optional<core::GraspSet> r = std::move(result_);
   result_.reset();
   return r;
+}
+
+bool GenerationWorker::take_preview(io::GraspSelection& out, std::size_t& version) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (version == preview_version_) return false;
+  out = preview_;
+  version = preview_version_;
+  return true;
 }
 
 std::string GenerationWorker::take_error() {

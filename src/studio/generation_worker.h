@@ -12,6 +12,7 @@
 #include "pinch/core/skeleton.h"
 #include "pinch/core/params.h"
 #include "pinch/geom/part.h"
+#include "pinch/io/grasp_selection_file.h"
 
 namespace pinch::studio {
 
@@ -29,6 +30,10 @@ class GenerationWorker {
   std::optional<core::GraspSet> take_result();
   std::string take_error();
   void wait();
+  /// The glyphs evaluated so far, so they appear while the job runs: while sampling, every sample that found
+  /// contacts (q = r = Q = 0, drawn smallest); while scoring, every stable one with q (as r and Q too).
+  /// Returns false, and leaves `out` alone, when nothing changed since `version`, which it then updates.
+  bool take_preview(io::GraspSelection& out, std::size_t& version);
 
  private:
   std::thread thread_;
@@ -38,6 +43,8 @@ class GenerationWorker {
   std::atomic<const char*> stage_{"idle"};
   std::mutex mutex_;
   std::optional<core::GraspSet> result_;
+  io::GraspSelection preview_;
+  std::size_t preview_version_ = 0;
   std::string error_;
 };
 

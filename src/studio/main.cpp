@@ -147,6 +147,15 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       studio::headless_frame(app, w, h);
       app.wait_for_generation();
       if (app.status.rfind("error", 0) == 0) fail(app.status);
+    } else if (cmd == "wait") {  // for the background jobs a key or button started: suggestion, generation, pile
+      app.wait_for_suggestion();
+      app.wait_for_generation();
+      app.wait_for_pile();
+      studio::headless_frame(app, w, h);
+    } else if (cmd == "suggest") {
+      app.suggest_skeleton();
+      app.wait_for_suggestion();
+      if (app.status.rfind("error", 0) == 0) fail(app.status);
     } else if (cmd == "mode") {
       std::string m;
       ss >> m;

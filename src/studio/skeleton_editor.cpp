@@ -16,6 +16,12 @@ void SkeletonEditor::reset(const core::Skeleton& s) {
   ++revision_;
 }
 
+void SkeletonEditor::replace(const core::Skeleton& s) {
+  checkpoint();
+  skeleton_ = s;
+  active_ = -1;
+}
+
 void SkeletonEditor::checkpoint() {
   undo_.emplace_back(skeleton_, active_);
   redo_.clear();

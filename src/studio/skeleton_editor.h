@@ -16,6 +16,8 @@ class SkeletonEditor {
  public:
   const core::Skeleton& skeleton() const { return skeleton_; }
   void reset(const core::Skeleton& s);
+  /// The whole skeleton replaced as one undoable step (a suggested skeleton, say).
+  void replace(const core::Skeleton& s);
   /// A click that placed a point: a new node, joined to the active node by a segment; it becomes active.
   void add_node(const Eigen::Vector3d& p);
   /// A click on an existing node: joins it to the active node (if any, and not already joined); it becomes active.

@@ -244,6 +244,11 @@ void StudioApp::generate() {
     grasp::check_skeleton(*data.part, editor.skeleton(), params, "skeleton");
     if (editor.skeleton().segments.empty()) throw std::runtime_error("the skeleton has no segment: click on the part to add nodes");
     worker_.start(*data.part, editor.skeleton(), gripper, params);
+    // the old set steps aside while the new one streams in as preview glyphs; a cancelled run brings it back
+    if (data.database) previous_database_ = std::move(data.database);
+    data.database.reset();
+    scene.inspect = -1;
+    preview_version_ = 0;
     status = "generating";
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
@@ -356,6 +361,30 @@ void StudioApp::make_pile(unsigned seed) {
   });
 }
 
+void StudioApp::suggest_skeleton() {
+  if (!data.part) return void(status = "error: no part");
+  if (suggest_job_.valid()) return;  // one at a time
+  status = "suggesting a skeleton (mean-curvature flow)";
+  suggest_job_ = std::async(std::launch::async, [part = *data.part] { return geom::suggest_skeleton(part); });
+}
+
+void StudioApp::wait_for_suggestion() {
+  if (suggest_job_.valid()) suggest_job_.wait();
+  poll_suggestion();
+}
+
+void StudioApp::poll_suggestion() {
+  if (!suggest_job_.valid() || suggest_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    const geom::SkeletonSuggestion s = suggest_job_.get();
+    editor.replace(s.skeleton);
+    status = "suggested " + std::to_string(s.skeleton.segments.size()) + " segments (Ctrl+Z undoes)";
+    for (const auto& w : s.warnings) status += "; " + w;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+  }
+}
+
 void StudioApp::wait_for_pile() {
   if (pile_job_.valid()) pile_job_.wait();
   poll_pile();
@@ -390,7 +419,17 @@ void StudioApp::click_viewport(double x, double y) {
 }
 
 void StudioApp::poll_worker() {
+  // streamed glyphs: at most ten rebuilds a second, so drawing them never slows the UI down
+  const auto now = std::chrono::steady_clock::now();
+  if (worker_.running() && now - preview_shown_ > std::chrono::milliseconds(100) &&
+      worker_.take_preview(preview_, preview_version_)) {
+    preview_shown_ = now;
+    data.selection = preview_;
+    dirty_ = true;
+  }
   if (auto r = worker_.take_result()) {
+    data.selection.reset();
+    previous_database_.reset();
     data.database = std::move(*r);
     const auto& sc = data.database->scores;
     status = "generated " + std::to_string(data.database->samples.size()) + " samples: " +
@@ -398,7 +437,13 @@ void StudioApp::poll_worker() {
              " stable, " + std::to_string(sc.count(core::GraspScores::kRobust)) + " robust";
     dirty_ = true;
   }
-  if (std::string e = worker_.take_error(); !e.empty()) status = "error: " + e;
+  if (std::string e = worker_.take_error(); !e.empty()) {
+    status = "error: " + e;
+    data.selection.reset();
+    if (previous_database_) data.database = std::move(previous_database_);
+    previous_database_.reset();
+    dirty_ = true;
+  }
 }
 
 void StudioApp::rebuild() {
@@ -452,6 +497,7 @@ void StudioApp::ui_menu() {
     if (ImGui::MenuItem("Redo", "Ctrl+Y", false, editor.can_redo())) editor.redo();
     if (ImGui::MenuItem("End chain", "Esc")) editor.end_chain();
     if (ImGui::MenuItem("Delete node", "Del", false, editor.active() >= 0)) editor.delete_node(editor.active());
+    if (ImGui::MenuItem("Suggest a skeleton", "Ctrl+K", false, data.part && !suggest_job_.valid())) suggest_skeleton();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -604,6 +650,9 @@ void StudioApp::ui_panels() {
   ImGui::Begin("Skeleton");
   const auto& sk = editor.skeleton();
   ImGui::Text("%zu nodes, %zu segments, %.1f mm", sk.nodes.size(), sk.segments.size(), sk.total_length());
+  ImGui::BeginDisabled(!data.part || suggest_job_.valid());
+  if (ImGui::Button("Suggest a skeleton (Ctrl+K)")) suggest_skeleton();
+  ImGui::EndDisabled();
   if (editor.active() >= 0) {
     Eigen::Vector3f p = sk.nodes[editor.active()].cast<float>();
     ImGui::Text("node %d (mm, part frame)", editor.active());
@@ -628,6 +677,7 @@ void StudioApp::ui_panels() {
 void StudioApp::frame() {
   poll_worker();
   poll_pile();
+  poll_suggestion();
   if (data.part && editor.revision() != autosaved_revision_) {
     try {
       std::filesystem::create_directories(std::filesystem::path(autosave_path()).parent_path());
@@ -676,6 +726,7 @@ void StudioApp::frame() {
     if (io.KeyCtrl && pressed('Q')) request_quit();
     if (io.KeyCtrl && pressed('O')) browser_open_ = true;
     if (io.KeyCtrl && pressed('G')) generate();
+    if (io.KeyCtrl && pressed('K')) suggest_skeleton();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) editor.end_chain();
     if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && editor.active() >= 0) editor.delete_node(editor.active());
     if (!io.KeyCtrl && pressed('F')) set_view("keep");

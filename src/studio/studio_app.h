@@ -7,6 +7,7 @@
 
 #include "generation_worker.h"
 #include "pinch/bin/evaluate.h"
+#include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/nominal_file.h"
 #include "orbit_camera.h"
 #include "pinch/render/renderer.h"
@@ -24,6 +25,9 @@ class StudioApp {
   bool open_skeleton(const std::string& path);
   bool save_skeleton(const std::string& path);
   void generate();
+  /// "Suggest a skeleton" (CGAL mean-curvature flow) on a worker; it replaces the skeleton as one undoable step.
+  void suggest_skeleton();
+  void wait_for_suggestion();
   void wait_for_generation() { worker_.wait(); poll_worker(); }
   void set_view(const char* view);
   /// A click in the viewport (pixels from the top left): places a node, or picks an existing one.
@@ -104,12 +108,18 @@ class StudioApp {
   std::string browser_dir_ = ".";
   bool dirty_ = true;
   GenerationWorker worker_;
+  std::optional<core::GraspSet> previous_database_;  ///< the set shown before a running generation
+  io::GraspSelection preview_;                      ///< glyphs streamed from the running generation
+  std::size_t preview_version_ = 0;
+  std::chrono::steady_clock::time_point preview_shown_{};
   char open_path_[512] = "";
   char save_path_[512] = "skeleton.json";
   char nominal_path_[512] = "nominal.json";
   void poll_pile();
   void ui_inspector();
   std::future<PileResult> pile_job_;
+  std::future<geom::SkeletonSuggestion> suggest_job_;
+  void poll_suggestion();
   std::optional<PileResult> pile_;
 };
 

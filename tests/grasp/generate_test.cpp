@@ -1,9 +1,14 @@
 // End-to-end sampling: counts match the formula, results do not depend on threads, the con-rod looks like Table II.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <mutex>
+
+
 #include "pinch/core/error.h"
 #include "pinch/geom/conrod.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
 #include "support/test_paths.h"
 
@@ -94,4 +99,32 @@ TEST(Generate, CancelStopsEarly) {
   o.cancel = &cancel;
   EXPECT_THROW(grasp::generate_grasps(bundled_conrod(), bundled_skeleton(), bundled_gripper(), core::Params{}, o),
                grasp::Cancelled);
+}
+
+TEST(Generate, EverySampleIsReportedOnceAsItIsEvaluated) {
+  const geom::Part part = bundled_conrod();
+  core::Params p;
+  p.delta_d = 8.0;
+  std::mutex m;
+  std::vector<int> seen_generate, seen_score;
+  std::vector<double> q_seen;
+  grasp::GenerateOptions o;
+  auto set = [&] {
+    core::GridShape grid = grasp::plan_grid(part, bundled_skeleton(), p);
+    seen_generate.assign(grid.total, 0), seen_score.assign(grid.total, 0), q_seen.assign(grid.total, -1);
+    o.on_evaluated = [&, grid](const core::GraspSample& g, double q) {
+      std::lock_guard<std::mutex> lock(m);
+      const std::size_t i = grid.flat(g.index);
+      if (std::isnan(q)) ++seen_generate[i];
+      else ++seen_score[i], q_seen[i] = q;
+    };
+    return grasp::generate_grasps(part, bundled_skeleton(), bundled_gripper(), p, o);
+  }();
+  grasp::score_grasps(set, p, o);
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const int expected = set.samples[i].status == core::GraspStatus::kContacts ? 1 : 0;
+    ASSERT_EQ(seen_generate[i], expected) << i;
+    ASSERT_EQ(seen_score[i], expected) << i;
+    if (expected) ASSERT_EQ(q_seen[i], set.scores.q[i]) << i;
+  }
 }

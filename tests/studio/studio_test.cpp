@@ -7,6 +7,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include <thread>
+
+#include "generation_worker.h"
 #include "orbit_camera.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
@@ -247,4 +250,53 @@ TEST(Studio, ShiftDragMovesANodeInsideThePartInOneUndoStep) {
   EXPECT_NEAR(moved.nodes[1].z(), 0.0, 1e-6) << "still at the chord middle";
   EXPECT_NEAR(moved.nodes[0].y(), 40.0, 0.3) << "the other node stays";
   EXPECT_NEAR(undone.nodes[1].y(), 100.0, 0.3) << "one Ctrl+Z undoes the whole drag";
+}
+
+TEST(Studio, GlyphsStreamFromTheWorkerAsSamplesAreEvaluated) {
+  // the worker's preview holds every sample with contacts while sampling, then the stable ones as they are
+  // scored; at the end it is exactly the finished set's stable grasps, with their q
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  core::Params params;
+  params.delta_d = 8.0;
+  studio::GenerationWorker worker;
+  io::GraspSelection preview;
+  std::size_t version = 0, updates = 0, largest = 0;
+  worker.start(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
+               io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
+  while (worker.running()) {
+    if (worker.take_preview(preview, version)) ++updates, largest = std::max(largest, preview.grasps.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  worker.wait();
+  const auto set = worker.take_result();
+  ASSERT_TRUE(set) << worker.take_error();
+  ASSERT_TRUE(worker.take_preview(preview, version) || updates > 0);
+  EXPECT_GT(updates, 1u);
+  EXPECT_FALSE(worker.take_preview(preview, version));  // nothing new since
+  const auto& sc = set->scores;
+  ASSERT_EQ(preview.grasps.size(), sc.count(core::GraspScores::kStable));
+  EXPECT_LE(largest, set->feasible());
+  for (const auto& g : preview.grasps) {
+    const std::size_t i = set->grid.flat(g.index);
+    EXPECT_EQ(g.q, sc.q[i]);
+    EXPECT_TRUE(g.pose.matrix() == set->samples[i].pose.matrix());
+  }
+}
+
+TEST(Studio, SuggestedSkeletonReplacesTheDrawnOneInOneUndoStepAndGenerates) {
+  // Ctrl+K on the CAD con-rod: the suggestion replaces the drawn segment, Ctrl+Z brings that back, Ctrl+Y the
+  // suggestion again, and generation accepts it (every node inside the solid)
+  const std::string dir = test::temp_dir(), script = dir + "/suggest.txt";
+  std::ofstream(script) << "open " << test::source_path("assets/parts/conrod/conrod.stl") << " mm\n"
+                        << "view top\nclick-world 0 40 0\nclick-world 0 100 0\nkey esc\n"
+                        << "key K ctrl\nwait\nsave-skeleton " << dir << "/suggested.json\n"
+                        << "key Z ctrl\nsave-skeleton " << dir << "/undone.json\n"
+                        << "key Y ctrl\nsuggest\nset delta_d 12\ngenerate\n";
+  std::string out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + script + " --size 800x600", &out), 0) << out;
+  const core::Skeleton s = io::read_skeleton(dir + "/suggested.json");
+  EXPECT_GE(s.segments.size(), 4u);
+  EXPECT_GE(s.segments.size(), s.nodes.size());  // the big-end ring is a loop
+  EXPECT_EQ(io::read_skeleton(dir + "/undone.json").segments.size(), 1u);
+  EXPECT_NE(out.find("generated"), std::string::npos) << out;
 }

@@ -18,6 +18,10 @@ struct GenerateOptions {
   /// Called from worker threads with (positions done, positions in all); keep it cheap.
   std::function<void(std::size_t, std::size_t)> progress;
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop early; generate_grasps then throws Cancelled
+  /// Called from worker threads for each sample as it is evaluated, so a viewer can draw it at once: by
+  /// generate_grasps for every sample that found contacts (q = NaN: not scored yet), by score_grasps for every
+  /// scored sample with its q. The sample's contact_begin is not final during generate_grasps.
+  std::function<void(const core::GraspSample&, double q)> on_evaluated;
 };
 
 struct Cancelled : std::runtime_error {
