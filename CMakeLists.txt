@@ -53,7 +53,7 @@ pinch_module(geom
   DEPS pinch_core pinch_io
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp
   DEPS pinch_core pinch_geom pinch_io
   PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 

@@ -1,5 +1,7 @@
-// Friction-pyramid wrenches and the qhull reference for the epsilon quality.
+// Friction-pyramid wrenches and the qhull reference for the epsilon quality (the production ε: expanding_polytope.cpp).
 #include "pinch/grasp/quality.h"
+
+#include "epsilon_common.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -8,7 +10,6 @@ extern "C" {
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
-#include <Eigen/SVD>
 #include <limits>
 
 namespace pinch::grasp {
@@ -105,26 +106,6 @@ int robust_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset,
   return code;
 }
 
-double scale_of(const std::vector<Wrench>& w) {
-  double s = 0.0;
-  for (const auto& x : w) s = std::max(s, x.norm());
-  return s;
-}
-
-Quality classify(double q, double scale) {
-  // the origin on the boundary (to rounding) is not strictly inside: not force closure
-  return q > kBoundaryTolerance * scale ? Quality{q, QualityReason::kStable} : Quality{0.0, QualityReason::kOriginOutside};
-}
-
-std::size_t support_index(const std::vector<Wrench>& w, const Wrench& u) {
-  std::size_t best = 0;
-  double h = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    const double v = u.dot(w[i]);
-    if (v > h) { h = v; best = i; }
-  }
-  return best;
-}
 }  // namespace
 
 Quality epsilon_qhull(const std::vector<Wrench>& wrenches) {
@@ -133,50 +114,7 @@ Quality epsilon_qhull(const std::vector<Wrench>& wrenches) {
   const int code = robust_qhull(wrenches, nullptr, nullptr, &q);
   if (code == qh_ERRsingular) return {0.0, QualityReason::kFlatHull};
   if (code != qh_ERRnone) return {0.0, QualityReason::kHullError};
-  return classify(q, scale_of(wrenches));
-}
-
-Quality epsilon_support(const std::vector<Wrench>& w) {
-  if (w.size() < 7) return {0.0, QualityReason::kFlatHull};
-  const double scale = scale_of(w), tol = 1e-12 * scale;
-  std::vector<int> S;
-  auto add = [&](std::size_t i) {
-    if (std::find(S.begin(), S.end(), static_cast<int>(i)) != S.end()) return false;
-    S.push_back(static_cast<int>(i));
-    return true;
-  };
-  for (int k = 0; k < 6; ++k)
-    for (double sign : {1.0, -1.0}) add(support_index(w, sign * Wrench::Unit(k)));
-  std::vector<Facet> facets;
-  for (int iteration = 0; iteration < 10000; ++iteration) {
-    facets.clear();
-    double q_inner = 0.0;
-    const int code = S.size() < 7 ? qh_ERRsingular : robust_qhull(w, &S, &facets, &q_inner);
-    if (code == qh_ERRsingular) {
-      // the chosen points span less than 6 dimensions: look for wrenches off their affine hull, on either side
-      Eigen::Matrix<double, Eigen::Dynamic, 6> M(S.size() - 1, 6);
-      for (std::size_t i = 1; i < S.size(); ++i) M.row(i - 1) = (w[S[i]] - w[S[0]]).transpose();
-      const Wrench v = Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 6>>(M, Eigen::ComputeFullV).matrixV().col(5);
-      const double level = v.dot(w[S[0]]);
-      const std::size_t a = support_index(w, v), b = support_index(w, -v);
-      const bool grew = (v.dot(w[a]) - level > tol && add(a)) | (level - v.dot(w[b]) > tol && add(b));
-      if (!grew) return {0.0, QualityReason::kFlatHull};
-      continue;
-    }
-    if (code != qh_ERRnone) return epsilon_qhull(w);  // never seen; the full hull decides
-    std::sort(facets.begin(), facets.end(), [](const Facet& x, const Facet& y) { return x.distance < y.distance; });
-    // the nearest facet of the inner hull is a facet of the whole hull when no wrench lies beyond it; then
-    // inner ⊆ whole gives q_whole >= q_inner and the shared facet gives q_whole <= q_inner: exact
-    bool grew = false, nearest_is_final = false;
-    for (std::size_t f = 0; f < facets.size() && f < 6; ++f) {
-      const std::size_t j = support_index(w, facets[f].normal);
-      if (facets[f].normal.dot(w[j]) > facets[f].distance + tol) grew |= add(j);
-      else if (f == 0) nearest_is_final = true;
-      if (nearest_is_final) break;
-    }
-    if (nearest_is_final || !grew) return classify(facets[0].distance, scale);
-  }
-  return epsilon_qhull(w);
+  return classify_epsilon(q, epsilon_scale(wrenches));
 }
 
 }  // namespace pinch::grasp

@@ -35,6 +35,8 @@ void BM_Epsilon(benchmark::State& state) {
   for (auto _ : state)
     for (const auto& w : sets) benchmark::DoNotOptimize(Method(w));
   state.counters["grasps"] = static_cast<double>(sets.size());
+  const auto c = grasp::epsilon_support_counts();
+  if (c.calls) state.counters["fallback%"] = 100.0 * double(c.fallbacks) / double(c.calls);
   state.counters["grasps/s"] = benchmark::Counter(static_cast<double>(sets.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 }  // namespace

@@ -50,9 +50,12 @@ constexpr double kBoundaryTolerance = 1e-12;
 /// a facet hyperplane.
 Quality epsilon_qhull(const std::vector<Wrench>& wrenches);
 
-/// Production ε, exact without the full hull: grows an inner hull from support points (max_i u·w_i) until its
-/// nearest facet has no wrench beyond it; that facet is then a facet of the full hull, so its distance is ε.
-/// Each step hulls only the few chosen points. Agrees with epsilon_qhull to 1e-9 relative (tested).
+/// Production ε, exact without the full hull: an expanding polytope (EPA-style, after Zheng 2013) grows from a
+/// starting simplex by the support point beyond its facet nearest the origin, until no wrench lies beyond that facet;
+/// its distance is then ε. A degenerate step falls back to epsilon_qhull. Agrees with it to 1e-9 relative (tested).
 Quality epsilon_support(const std::vector<Wrench>& wrenches);
+/// How many epsilon_support calls in this process fell back to qhull, and how many ran in all (diagnostics).
+struct EpsilonSupportCounts { std::size_t calls = 0, fallbacks = 0; };
+EpsilonSupportCounts epsilon_support_counts();
 
 }  // namespace pinch::grasp
