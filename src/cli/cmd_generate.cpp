@@ -94,7 +94,7 @@ void add_generate(CLI::App& app) {
       Progress qbar("quality", "grasps", !o->json);
       options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };
       const auto tq = std::chrono::steady_clock::now();
-      grasp::score_grasps(set, params, options);
+      grasp::score_grasps(set, params, options, &times);
       quality_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
     } catch (const grasp::Cancelled&) {
       bar.finish();
@@ -123,6 +123,9 @@ void add_generate(CLI::App& app) {
                        {"delta_theta_rad", g.delta_theta}, {"delta_phi_rad", g.delta_phi}, {"feasible", feasible},
                        {"with_contacts", with_contacts}, {"stable_feasible", stable}, {"robust", robust},
                        {"warnings", warnings}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
+                       {"phases_seconds", {{"collision", times.collision}, {"slicing", times.slicing}, {"contacts", times.contacts},
+                                           {"quality", times.quality}, {"robustness", times.robustness}}},
+                       {"epsilon_fallbacks", times.epsilon_fallbacks},
                        {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
       for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
                      core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
@@ -152,8 +155,12 @@ void add_generate(CLI::App& app) {
     std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "stable and feasible (q > 0)", stable, stable * pct, 15378, 57.7);
     std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "robust", robust, robust * pct, 4284, 16.1);
     std::printf("contacts    %zu in all\n", set.contacts.size());
-    std::printf("time        %.2f s wall; sampling: collision %.2f s, slicing %.2f s, contacts %.2f s (summed over threads);"
-                " quality %.2f s wall\n", seconds, times.collision, times.slicing, times.contacts, quality_seconds);
+    std::printf("time        %.2f s wall: sampling %.2f s wall, scoring %.2f s wall\n", seconds, seconds - quality_seconds,
+                quality_seconds);
+    std::printf("phases      collision %.3f s, slicing %.3f s, contacts %.3f s, quality (epsilon) %.3f s (summed over "
+                "threads), robustness %.3f s; %zu of %zu epsilon sets fell back to qhull\n",
+                times.collision, times.slicing, times.contacts, times.quality, times.robustness, times.epsilon_fallbacks,
+                with_contacts);
     std::printf("wrote       %s\n", o->output.c_str());
   });
 }

@@ -1,6 +1,8 @@
 // Parallel stability scoring followed by robustness and Q.
 #include "pinch/grasp/score.h"
 
+#include <chrono>
+#include <cstdint>
 #include <thread>
 
 #include "pinch/grasp/quality.h"
@@ -8,7 +10,8 @@
 
 namespace pinch::grasp {
 
-void score_grasps(core::GraspSet& set, const core::Params& params, const GenerateOptions& options) {
+void score_grasps(core::GraspSet& set, const core::Params& params, const GenerateOptions& options, PhaseTimes* times) {
+  using Clock = std::chrono::steady_clock;
   core::GraspScores& s = set.scores;
   const std::size_t n = set.samples.size();
   s.q.assign(n, 0.0);
@@ -27,7 +30,10 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
     if (set.samples[i].status == core::GraspStatus::kContacts) todo.push_back(i);
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
+  std::atomic<std::int64_t> quality_ns{0};
+  const auto fallbacks_before = epsilon_support_counts().fallbacks;
   auto worker = [&] {
+    const auto t0 = Clock::now();
     for (std::size_t k; !stop && (k = next++) < todo.size();) {
       if (options.cancel && options.cancel->load()) { stop = true; break; }
       const std::size_t i = todo[k];
@@ -43,6 +49,7 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
       const std::size_t d = ++done;
       if (options.progress && (d % 64 == 0 || d == todo.size())) options.progress(d, todo.size());
     }
+    quality_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
   };
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, threads);
@@ -51,7 +58,14 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
   worker();
   for (auto& t : pool) t.join();
   if (stop) throw Cancelled();
+  const auto t1 = Clock::now();
   score_robustness(set.grid, set.samples, params.rho, params.alpha, s);
+  if (times) {
+    times->quality += 1e-9 * double(quality_ns.load());
+    times->robustness += std::chrono::duration<double>(Clock::now() - t1).count();
+    // other threads' calls can land in this count too; the CLI scores one set at a time
+    times->epsilon_fallbacks += epsilon_support_counts().fallbacks - fallbacks_before;
+  }
 }
 
 }  // namespace pinch::grasp

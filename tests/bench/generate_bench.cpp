@@ -25,18 +25,34 @@ static void BM_GenerateConrod(benchmark::State& state) {
 }
 BENCHMARK(BM_GenerateConrod)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The whole offline stage on 2 threads (#7: at most 1 s with Table I's parameters), with its phases as counters
+// (seconds; collision, slicing, contacts and quality are summed over both threads). Arg: delta_d in tenths of a mm,
+// so 30 is Table I's 3 mm and each halving of delta_d gives about 8x the samples (d, theta and phi all halve).
 static void BM_GenerateAndScoreConrod(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const auto skel = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
   const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
   grasp::GenerateOptions o;
   o.threads = 2;
+  core::Params params;
+  params.delta_d = static_cast<double>(state.range(0)) / 10.0;
+  grasp::PhaseTimes t;
+  std::size_t samples = 0;
   for (auto _ : state) {
-    auto set = grasp::generate_grasps(part, skel, gripper, core::Params{}, o);
-    grasp::score_grasps(set, core::Params{}, o);
+    auto set = grasp::generate_grasps(part, skel, gripper, params, o, &t);
+    grasp::score_grasps(set, params, o, &t);
+    samples = set.samples.size();
     benchmark::DoNotOptimize(set);
   }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["samples"] = static_cast<double>(samples);
+  state.counters["collision_s"] = t.collision / n;
+  state.counters["slicing_s"] = t.slicing / n;
+  state.counters["contacts_s"] = t.contacts / n;
+  state.counters["quality_s"] = t.quality / n;
+  state.counters["robustness_s"] = t.robustness / n;
 }
-BENCHMARK(BM_GenerateAndScoreConrod)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_GenerateAndScoreConrod)->Arg(120)->Arg(60)->Arg(30)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_GenerateAndScoreConrod)->Arg(15)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();

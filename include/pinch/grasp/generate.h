@@ -30,7 +30,10 @@ struct Cancelled : std::runtime_error {
 
 /// Seconds spent in each phase, summed over threads (diagnostics only; never written to databases).
 struct PhaseTimes {
-  double collision = 0.0, slicing = 0.0, contacts = 0.0;
+  double collision = 0.0, slicing = 0.0, contacts = 0.0;  ///< generate_grasps
+  double quality = 0.0;     ///< score_grasps: ε of every sample with contacts, summed over threads
+  double robustness = 0.0;  ///< score_grasps: r, the robust rules and Q (one thread, wall)
+  std::size_t epsilon_fallbacks = 0;  ///< ε sets the expanding polytope handed to qhull (degenerate steps)
 };
 
 /// Grids larger than this are refused (each sample holds a pose: about 170 bytes before contacts).

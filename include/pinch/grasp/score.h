@@ -11,6 +11,7 @@ namespace pinch::grasp {
 
 /// Uses params.mu, cone_edges, rho and alpha, and the set's centre of mass and R_max. Deterministic for any thread
 /// count. options.progress counts samples with contacts.
-void score_grasps(core::GraspSet& set, const core::Params& params, const GenerateOptions& options = {});
+void score_grasps(core::GraspSet& set, const core::Params& params, const GenerateOptions& options = {},
+                  PhaseTimes* times = nullptr);
 
 }  // namespace pinch::grasp
