@@ -10,7 +10,7 @@
 namespace pinch::collide {
 
 struct GripperCollider::Impl {
-  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> part;
+  std::shared_ptr<fcl::BVHModel<fcl::OBBd>> part;
   std::array<std::shared_ptr<fcl::Boxd>, 3> boxes;
   std::array<Eigen::Vector3d, 3> centres;
 };

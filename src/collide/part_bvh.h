@@ -9,8 +9,8 @@
 
 namespace pinch::collide {
 
-inline std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> make_part_bvh(const core::Mesh& mesh) {
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+inline std::shared_ptr<fcl::BVHModel<fcl::OBBd>> make_part_bvh(const core::Mesh& mesh) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBd>>();
   std::vector<fcl::Vector3d> v(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> t;
   t.reserve(mesh.triangles.size());

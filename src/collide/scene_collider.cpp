@@ -13,7 +13,7 @@
 namespace pinch::collide {
 
 struct SceneCollider::Impl {
-  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> part;
+  std::shared_ptr<fcl::BVHModel<fcl::OBBd>> part;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::array<std::shared_ptr<fcl::Boxd>, 3> boxes;

@@ -41,7 +41,9 @@ static void BM_EvaluatePile(benchmark::State& state) {
   core::GraspSet set = grasp::generate_grasps(f.part, f.skeleton, f.gripper, core::Params{});
   grasp::score_grasps(set, core::Params{});
   std::vector<Eigen::Isometry3d> g, n;
-  for (std::size_t i : grasp::top_by_quality(set, 10.0)) g.push_back(set.samples[i].pose);
+  // {G}: the best grasps by Q, as many as the argument (the paper's {G} held 428; our top 10 % holds 62)
+  for (std::size_t i : grasp::top_by_quality(set, 100.0))
+    if (g.size() < static_cast<std::size_t>(state.range(0))) g.push_back(set.samples[i].pose);
   for (const auto& e : io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"))) n.push_back(e.pose());
   core::PileSpec spec;
   const core::Pile pile = bin::simulate_pile(f.part.mesh, f.skeleton, f.part.report.centre_of_mass, spec);
@@ -52,4 +54,4 @@ static void BM_EvaluatePile(benchmark::State& state) {
   }
   state.counters["grasps"] = static_cast<double>(g.size() + n.size());
 }
-BENCHMARK(BM_EvaluatePile)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EvaluatePile)->Arg(62)->Arg(428)->Unit(benchmark::kMillisecond)->UseRealTime();
