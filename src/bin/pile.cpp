@@ -5,6 +5,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -59,7 +60,9 @@ namespace {
 constexpr double kMetre = 1e-3;  // Bullet works in metres: its tolerances are tuned for bodies of 0.05 to 10 units
 constexpr double kMaxHullOverlap = 1.0;  // mm: deepest overlap of a resting part's hulls with the pile's or the ground
 constexpr int kMaxDrops = 8;             // tries per part before a deeper overlap is accepted
-constexpr int kHullDirections = 64;      // support directions that define each convex piece's reduced hull
+constexpr int kHullDirections = 32;      // support directions that define each convex piece's reduced hull
+constexpr double kStep = 1.0 / 120.0;    // s: Bullet time step (1/240 cost 2.6x the time for the same piles)
+constexpr int kCalmSteps = 12;           // steps (0.1 s) a new part must stay slow before it is frozen
 
 Eigen::Isometry3d to_eigen(const btTransform& t) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -124,8 +127,8 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
     btConvexHullComputer exact;
     exact.compute(coords.data(), 3 * sizeof(double), static_cast<int>(piece.size()), 0, 0);
     const btConvexHullShape full(&exact.vertices[0].getX(), exact.vertices.size(), sizeof(btVector3));
-    // then its support points in 64 evenly spread directions: separating-axis tests cost faces times edges, and
-    // 64 directions keep the hull within about a millimetre of the full one (btShapeHull's 42 cut 2 mm)
+    // then its support points in 32 evenly spread directions: separating-axis tests cost faces times edges, and
+    // 32 directions keep true-mesh overlaps in the pile under 1.5 mm (64 cost twice the time for 0.3 mm less)
     std::vector<double> support;
     for (int k = 0; k < kHullDirections; ++k) {
       const double z = 1 - 2 * (k + 0.5) / kHullDirections, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
@@ -173,8 +176,8 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
       // dynamic, the whole pile is one Bullet island that never sleeps while a part is moving, and each step costs
       // every contact in the pile (6,000 manifolds and 18 s per 25-part pile, against about a second frozen).
       int calm = 0;
-      for (int step = 0; step < 720 && calm < 24; ++step) {
-        world.stepSimulation(1.0 / 240.0, 0);
+      for (int step = 0; step < 360 && calm < kCalmSteps; ++step) {
+        world.stepSimulation(kStep, 0);
         const bool still = body->getLinearVelocity().length() < 0.02 && body->getAngularVelocity().length() < 0.5;
         calm = still ? calm + 1 : 0;
       }
