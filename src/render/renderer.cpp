@@ -160,7 +160,9 @@ void Renderer::draw(const DrawList& list) {
     }
   };
 
+  glDisable(GL_BLEND);  // opaque instances: blending them changes nothing and costs llvmpipe a read per fragment
   draw_meshes(false);
+  glEnable(GL_BLEND);
   if (!list.lines.points.empty()) {
     glUseProgram(gl_->line);
     glUniformMatrix4fv(glGetUniformLocation(gl_->line, "view_projection"), 1, GL_FALSE, vp.data());
@@ -195,6 +197,11 @@ void Renderer::draw(const DrawList& list) {
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay.points.size()));
     glEnable(GL_DEPTH_TEST);
   }
+  glFinish();
+}
+
+void Renderer::finish() const {
+  load_gl(context_);
   glFinish();
 }
 

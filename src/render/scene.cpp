@@ -198,17 +198,26 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     double vmax = 0.0;
     for (const auto& g : glyphs) vmax = std::max(vmax, std::isfinite(g.value) ? g.value : 0.0);
     if (vmax <= 0) vmax = 1.0;
+    // thousands of glyphs (every sample shown) are drawn as lines: 4 vertices a glyph instead of 72, which keeps
+    // the studio interactive on llvmpipe; fewer are solid bars, as in the paper's figures
+    const bool as_lines = glyphs.size() > kSolidGlyphLimit;
     for (const auto& g : glyphs) {
-      const double t = std::clamp(g.value / vmax, 0.0, 1.0);
+      const double t = std::clamp(std::isfinite(g.value) ? g.value / vmax : 0.0, 0.0, 1.0);
       const double len = s.glyph_size * (0.25 + 0.75 * t), width = std::max(0.4, len * 0.08);
       const Eigen::Vector3d p = g.pose.translation(), x = g.pose.linear().col(0), z = g.pose.linear().col(2);
       const Eigen::Vector3f c = quality_colour(t);
       const Eigen::Vector4f rgba(c.x(), c.y(), c.z(), 1.0f);
       // T glyph (Fig. 6): the bar along the pinching direction at the grasp point, the stem back along -a
-      cubes.instance_poses.push_back(bar(p - x * len / 2, p + x * len / 2, width));
-      cubes.instance_colours.push_back(rgba);
-      cubes.instance_poses.push_back(bar(p - z * len, p, width));
-      cubes.instance_colours.push_back(rgba);
+      if (as_lines) {
+        for (const Eigen::Vector3d& q : {Eigen::Vector3d(p - x * len / 2), Eigen::Vector3d(p + x * len / 2), Eigen::Vector3d(p - z * len), p})
+          list.lines.points.push_back(q.cast<float>());
+        list.lines.colours.insert(list.lines.colours.end(), 4, rgba);
+      } else {
+        cubes.instance_poses.push_back(bar(p - x * len / 2, p + x * len / 2, width));
+        cubes.instance_colours.push_back(rgba);
+        cubes.instance_poses.push_back(bar(p - z * len, p, width));
+        cubes.instance_colours.push_back(rgba);
+      }
       box.extend(p);
     }
     if (inspected) {

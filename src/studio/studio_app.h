@@ -45,6 +45,8 @@ class StudioApp {
   bool unsaved() const { return editor.revision() != saved_revision_; }
   /// The framebuffer with the UI, after ImGui has drawn into it.
   render::Image screenshot() const { return renderer_.read_pixels(); }
+  /// Blocks until the frame is drawn (a window's swap does this; headless timing needs it).
+  void finish() const { renderer_.finish(); }
   /// Where a world point shows in the viewport, pixels from the top left.
   Eigen::Vector2d project(const Eigen::Vector3d& world) const;
   bool generating() const { return worker_.running(); }

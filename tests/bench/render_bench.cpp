@@ -52,3 +52,15 @@ static void BM_RenderConrodRobustGlyphs(benchmark::State& state) { render_frames
 BENCHMARK(BM_RenderConrodRobustGlyphs)->Unit(benchmark::kMillisecond)->UseRealTime();
 static void BM_RenderConrodAllGlyphs(benchmark::State& state) { render_frames(state, "all"); }
 BENCHMARK(BM_RenderConrodAllGlyphs)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The floor of a headless frame: clearing 1280x720 and finishing, nothing drawn (llvmpipe's own cost)
+static void BM_RenderEmptyFrame(benchmark::State& state) {
+  auto ctx = render::make_osmesa_context(1280, 720);
+  render::Renderer r(*ctx);
+  const render::DrawList list;
+  for (auto _ : state) {
+    r.draw(list);
+    r.finish();
+  }
+}
+BENCHMARK(BM_RenderEmptyFrame)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -27,7 +27,7 @@ static void BM_StudioFrameAllSamples(benchmark::State& state) {
   app.touch();
   auto frame = [&] {
     studio::headless_frame(app, 1280, 720);
-    benchmark::DoNotOptimize(app.screenshot());  // glReadPixels waits for the frame to finish
+    app.finish();  // glFinish: the frame is drawn (a window would swap here; reading pixels back is not part of it)
   };
   frame();  // builds the draw list once
   for (auto _ : state) {

@@ -3,6 +3,7 @@
 
 #include "pinch/render/colour_map.h"
 #include "pinch/render/renderer.h"
+#include "pinch/render/scene.h"
 
 using namespace pinch::render;
 
@@ -111,4 +112,30 @@ TEST(Render, QualityColoursGetLighterAlongTheMap) {
     last = luma;
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(c[i] >= 0 && c[i] <= 1);
   }
+}
+
+TEST(Render, ThousandsOfGlyphsBecomeLineTsAndAFewStaySolid) {
+  // solid T's up to kSolidGlyphLimit glyphs (two bars each); beyond it every glyph is two line segments
+  auto count = [](std::size_t n) {
+    SceneData d;
+    d.selection.emplace();
+    for (std::size_t i = 0; i < n; ++i) {
+      pinch::io::SelectedGrasp g;
+      g.pose.translation() = Eigen::Vector3d(double(i % 100), double(i / 100), 0);
+      g.q = g.r = g.Q = 1.0 + double(i % 7);
+      d.selection->grasps.push_back(g);
+    }
+    Scene s;
+    s.legend = s.grid = false;
+    const DrawList l = build_draw_list(s, d);
+    std::size_t instances = 0;
+    for (const auto& m : l.meshes) instances += m.instance_poses.size();
+    return std::pair{instances, l.lines.points.size()};
+  };
+  const auto [few_solid, few_lines] = count(10);
+  EXPECT_EQ(few_solid, 20u);
+  EXPECT_EQ(few_lines, 0u);
+  const auto [many_solid, many_lines] = count(kSolidGlyphLimit + 1);
+  EXPECT_EQ(many_solid, 0u);
+  EXPECT_EQ(many_lines, 4 * (kSolidGlyphLimit + 1));
 }

@@ -20,6 +20,8 @@ class Renderer {
   void draw(const DrawList& list);
   /// The framebuffer as RGBA8, top row first.
   Image read_pixels() const;
+  /// Waits until the GPU (llvmpipe) has finished every command so far: the end of a frame, for timing.
+  void finish() const;
   /// Where a world point lands, in pixels from the top left (for labels and tests).
   static Eigen::Vector2d project(const DrawList& list, const Eigen::Vector3d& world, int width, int height);
 

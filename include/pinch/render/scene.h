@@ -15,6 +15,8 @@
 namespace pinch::render {
 
 constexpr long kInspectBest = -2;  ///< Scene::inspect: the grasp with the highest Q
+/// More glyphs than this are drawn as 1-pixel line T's instead of solid bars (the studio's "all samples" view).
+constexpr std::size_t kSolidGlyphLimit = 4000;
 
 struct Scene {
   int width = 1280, height = 720;             ///< pixels
