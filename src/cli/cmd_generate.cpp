@@ -1,5 +1,6 @@
 // pinch generate: dense grasp sampling along the skeleton into an HDF5 grasp database, with the Table II counts.
 #include <csignal>
+#include <sys/resource.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,15 @@
 #include "verbs.h"
 
 namespace pinch::cli {
+
+namespace {
+// the process's peak resident set so far (Linux reports kilobytes)
+double peak_memory_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+}  // namespace
 
 namespace {
 std::atomic<bool> g_interrupted{false};
@@ -125,7 +135,7 @@ void add_generate(CLI::App& app) {
                        {"warnings", warnings}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
                        {"phases_seconds", {{"collision", times.collision}, {"slicing", times.slicing}, {"contacts", times.contacts},
                                            {"quality", times.quality}, {"robustness", times.robustness}}},
-                       {"epsilon_fallbacks", times.epsilon_fallbacks},
+                       {"epsilon_fallbacks", times.epsilon_fallbacks}, {"peak_memory_mb", peak_memory_mb()},
                        {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
       for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
                      core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
@@ -161,6 +171,7 @@ void add_generate(CLI::App& app) {
                 "threads), robustness %.3f s; %zu of %zu epsilon sets fell back to qhull\n",
                 times.collision, times.slicing, times.contacts, times.quality, times.robustness, times.epsilon_fallbacks,
                 with_contacts);
+    std::printf("memory      %.0f MB peak (resident)\n", peak_memory_mb());
     std::printf("wrote       %s\n", o->output.c_str());
   });
 }

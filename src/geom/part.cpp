@@ -1,6 +1,7 @@
 // Part loading: import, weld, orient and analyse.
 #include "pinch/geom/part.h"
 
+#include "pinch/core/error.h"
 #include "pinch/geom/weld.h"
 #include "pinch/io/sha256.h"
 
@@ -13,6 +14,10 @@ Part make_part(core::Mesh mesh, std::string name) {
   if (w.degenerate_triangles) p.warnings.push_back(std::to_string(w.degenerate_triangles) + " degenerate triangles dropped");
   if (w.duplicate_triangles) p.warnings.push_back(std::to_string(w.duplicate_triangles) + " duplicate triangles dropped");
   p.mesh = std::move(w.mesh);
+  if (p.mesh.triangles.empty())
+    throw core::InputError(p.file, "mesh", "no triangles with area" +
+                                               (w.degenerate_triangles ? " (all " + std::to_string(w.degenerate_triangles) +
+                                                                             " were degenerate)" : std::string()));
   p.report = analyse_mesh(p.mesh);
   if (p.report.inside_out) {
     for (auto& t : p.mesh.triangles) std::swap(t[1], t[2]);

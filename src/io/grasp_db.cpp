@@ -2,11 +2,13 @@
 #include "pinch/io/grasp_db.h"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "hdf5_file.h"
 #include "pinch/io/atomic_file.h"
+#include "pinch/io/sha256.h"
 
 namespace pinch::io {
 
@@ -16,11 +18,17 @@ constexpr hsize_t kMaxRows = 1ull << 31;
 
 }  // namespace
 
+namespace {
+constexpr hsize_t kUserBlock = 512;  // bytes before HDF5's superblock (a power of two, at least 512)
+constexpr const char* kChecksumTag = "pinch-grasp-db sha256 ";
+}  // namespace
+
 void write_grasp_db(const std::string& path, const core::GraspSet& set) {
   h5::QuietErrors quiet;
   AtomicOutput out(path);
   {
     h5::Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    H5Pset_userblock(fcpl, kUserBlock);  // room for the checksum line, written once HDF5 has closed the file
     h5::Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
     h5::Handle file(H5Fcreate(out.temp_path().c_str(), H5F_ACC_TRUNC, fcpl, fapl), H5Fclose);
@@ -121,6 +129,15 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
     }
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw core::InputError(path, "", "HDF5 flush failed (disk full?)");
   }
+  // the user block: a line with the SHA-256 of everything after it, so a truncated or damaged file is refused
+  // before libhdf5 parses it (libhdf5 can crash on corrupt metadata)
+  std::string bytes = read_file(out.temp_path());
+  if (bytes.size() < kUserBlock) throw core::InputError(path, "", "HDF5 wrote a file without its user block");
+  const std::string line = std::string(kChecksumTag) + sha256_hex(bytes.substr(kUserBlock)) + "\n";
+  std::fstream f(out.temp_path(), std::ios::in | std::ios::out | std::ios::binary);
+  f.write(line.data(), static_cast<std::streamsize>(line.size()));
+  if (!f.flush()) throw core::InputError(path, "", "cannot write the checksum (disk full?)");
+  f.close();
   out.commit();
 }
 
@@ -129,10 +146,17 @@ core::GraspSet read_grasp_db(const std::string& path) {
   {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
-    std::ifstream f(path, std::ios::binary);
-    char head[8] = {};
-    f.read(head, 8);
-    if (std::string(head, 8) != std::string("\x89HDF\r\n\x1a\n", 8)) throw core::InputError(path, "", "not an HDF5 file");
+    const std::string bytes = read_file(path);
+    const std::size_t tag = std::strlen(kChecksumTag);
+    if (bytes.size() < kUserBlock || bytes.compare(0, tag, kChecksumTag) != 0) {
+      if (bytes.compare(0, 8, std::string("\x89HDF\r\n\x1a\n", 8)) == 0)
+        throw core::InputError(path, "", "an HDF5 file without Pinch's checksum (written by another tool or an older Pinch: regenerate it)");
+      throw core::InputError(path, "", "not a pinch grasp database (no checksum line at the start)");
+    }
+    if (bytes.compare(tag, 64, sha256_hex(bytes.substr(kUserBlock))) != 0)
+      throw core::InputError(path, "sha256", "checksum mismatch: the file is truncated or damaged");
+    if (bytes.compare(kUserBlock, 8, std::string("\x89HDF\r\n\x1a\n", 8)) != 0)
+      throw core::InputError(path, "", "no HDF5 data after the checksum line");
   }
   h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) throw core::InputError(path, "", "cannot open as HDF5 (truncated or damaged?)");

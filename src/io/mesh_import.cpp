@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <cctype>
+#include <fstream>
 #include <functional>
 
 #include "pinch/core/error.h"
@@ -46,6 +47,15 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
   if (fs::file_size(path, ec) == 0) throw core::InputError(path, "", "file is empty");
 
+  // assimp's PLY reader never returns on a header without end_header (seen with a truncated file): check it first
+  {
+    std::ifstream f(path, std::ios::binary);
+    std::string head(4096, '\0');
+    f.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(f.gcount()));
+    if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos)
+      throw core::InputError(path, "header", "a PLY header without end_header in its first 4 kB (truncated?)");
+  }
   Assimp::Importer importer;
   // lines and points are removed rather than turned into degenerate triangles
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);

@@ -380,6 +380,8 @@ Scene read_scene(const std::string& path) {
     if (!(s.part_alpha >= 0 && s.part_alpha <= 1)) throw core::InputError(path, "part_alpha", "expected 0 to 1");
     s.wireframe = j.value("wireframe", s.wireframe);
     s.filter = j.value("filter", s.filter);
+    if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust" && s.filter != "top")
+      throw core::InputError(path, "filter", "expected all, feasible, stable, robust or top");
     s.top_percent = j.value("top_percent", s.top_percent);
     if (!(s.top_percent > 0 && s.top_percent <= 100)) throw core::InputError(path, "top_percent", "expected 0 < share <= 100");
     s.colour_by = j.value("colour_by", s.colour_by);

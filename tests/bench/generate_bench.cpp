@@ -39,18 +39,18 @@ static void BM_GenerateAndScoreConrod(benchmark::State& state) {
   grasp::PhaseTimes t;
   std::size_t samples = 0;
   for (auto _ : state) {
+    t = {};  // the phases of the last run are reported
     auto set = grasp::generate_grasps(part, skel, gripper, params, o, &t);
     grasp::score_grasps(set, params, o, &t);
     samples = set.samples.size();
     benchmark::DoNotOptimize(set);
   }
-  const double n = static_cast<double>(state.iterations());
   state.counters["samples"] = static_cast<double>(samples);
-  state.counters["collision_s"] = t.collision / n;
-  state.counters["slicing_s"] = t.slicing / n;
-  state.counters["contacts_s"] = t.contacts / n;
-  state.counters["quality_s"] = t.quality / n;
-  state.counters["robustness_s"] = t.robustness / n;
+  state.counters["collision_s"] = t.collision;
+  state.counters["slicing_s"] = t.slicing;
+  state.counters["contacts_s"] = t.contacts;
+  state.counters["quality_s"] = t.quality;
+  state.counters["robustness_s"] = t.robustness;
 }
 BENCHMARK(BM_GenerateAndScoreConrod)->Arg(120)->Arg(60)->Arg(30)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_GenerateAndScoreConrod)->Arg(15)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

@@ -74,7 +74,7 @@ TEST(Cli, BadInputGivesOneLineNamingTheFileAndNonZeroExit) {
       {"info " + dir + "/missing.stl", "missing.stl: no such file"},
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + dir + "/tiny.json -o " + dir + "/o.h5 --units mm", "tiny.json: max_opening"},
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --delta-d nan", "--delta-d"},
-      {"export " + dir + "/garbage.stl -o " + dir + "/x.json", "garbage.stl: not an HDF5 file"},
+      {"export " + dir + "/garbage.stl -o " + dir + "/x.json", "garbage.stl: not a pinch grasp database"},
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --units mm --delta-d 0.01", "delta_d: the grid has"},
   };
   for (const auto& c : cases) {

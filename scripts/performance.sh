@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Measures every performance target of issue #7 on this machine and prints them as one Markdown table:
+# benchmark medians (Google Benchmark, 3 repetitions), pinch generate's wall time and peak memory, and the
+# 100-pile experiment end to end. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick]
+# (--quick: 10 piles instead of 100, and the figure scaled to 100).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+piles=100
+[ "${1:-}" = "--quick" ] && piles=10
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j 2 --target pinch pinch_bench >/dev/null
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+./build/tests/pinch_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json \
+  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame' \
+  >"$out/bench.json" 2>/dev/null
+# qhull is slow: one run of it, for the speed-up column
+./build/tests/pinch_bench --benchmark_filter='BM_EpsilonQhull' --benchmark_format=json >"$out/qhull.json" 2>/dev/null
+
+conrod=assets/parts/conrod
+for part in conrod conrod_scan; do
+  ./build/pinch generate "$conrod/$part.stl" --units mm -s "$conrod/skeleton.json" \
+    --gripper assets/grippers/parallel_jaw_50.json -o "$out/$part.h5" --json >"$out/$part.json"
+done
+./build/pinch select "$out/conrod_scan.h5" --top 10% -o "$out/top10.json" >/dev/null
+start=$(date +%s.%N)
+./build/pinch experiment "$conrod/conrod_scan.stl" --units mm -s "$conrod/skeleton.json" --grasps "$out/top10.json" \
+  --nominal "$conrod/nominal.json" --piles "$piles" --seed 1 --no-penetration >"$out/experiment.txt"
+end=$(date +%s.%N)
+echo "$start $end $piles" >"$out/experiment_time"
+
+python3 - "$out" <<'EOF'
+import json, sys
+out = sys.argv[1]
+runs = {}
+for f in ("bench.json", "qhull.json"):
+    for b in json.load(open(f"{out}/{f}"))["benchmarks"]:
+        if b.get("aggregate_name", "median") == "median":
+            runs[b["run_name"]] = b
+def ms(name):
+    b = runs[name]
+    scale = {"ms": 1.0, "us": 1e-3, "ns": 1e-6, "s": 1e3}[b["time_unit"]]
+    return b["real_time"] * scale
+gen = {p: json.load(open(f"{out}/{p}.json")) for p in ("conrod", "conrod_scan")}
+start, end, piles = open(f"{out}/experiment_time").read().split()
+experiment_s = (float(end) - float(start)) * 100 / int(piles)
+eps = runs["BM_EpsilonSupport/real_time"]
+grasps = eps["grasps"]
+support_ms = ms("BM_EpsilonSupport/real_time") / grasps
+qhull_ms = ms("BM_EpsilonQhull/iterations:1/real_time") / grasps
+g = runs["BM_GenerateAndScoreConrod/30/iterations:3/real_time"]
+rows = [
+    ("exact ε, per con-rod grasp (expanding polytope vs qhull)", f"{support_ms:.3f} ms vs {qhull_ms:.1f} ms: {qhull_ms / support_ms:.0f}x", ">= 100x", qhull_ms / support_ms >= 100),
+    ("ε sets handed to qhull (degenerate steps)", f"{eps.get('fallback%', 0):.2f} %", "-", True),
+    ("generation + scoring, CAD con-rod, Table I, 2 threads (bench)", f"{ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time'):.0f} ms", "<= 1 s", ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time') <= 1000),
+    ("  phases (s, summed over threads): collision, slicing, contacts, quality, robustness",
+     ", ".join(f"{g[k]:.3f}" for k in ("collision_s", "slicing_s", "contacts_s", "quality_s", "robustness_s")), "-", True),
+]
+for arg in (120, 60, 30):
+    b = runs[f"BM_GenerateAndScoreConrod/{arg}/iterations:3/real_time"]
+    rows.append((f"  delta_d = {arg / 10:g} mm", f"{ms(b['run_name']):.0f} ms, {b['samples']:.0f} samples", "-", True))
+for p, label in (("conrod", "CAD"), ("conrod_scan", "scan-like")):
+    j = gen[p]
+    rows.append((f"pinch generate, {label} con-rod: wall, peak memory", f"{j['seconds']:.2f} s, {j['peak_memory_mb']:.0f} MB", "<= 300 MB", j["peak_memory_mb"] <= 300))
+rows += [
+    ("evaluate one pile, 15 candidates x (428 + 6) grasps, one core", f"{ms('BM_EvaluatePile/428/real_time'):.1f} ms", "<= 10 ms", ms('BM_EvaluatePile/428/real_time') <= 10),
+    ("simulate one 25-part pile (CAD con-rod)", f"{ms('BM_SimulatePile25/iterations:3/real_time') / 1000:.2f} s", "<= 0.5 s", ms('BM_SimulatePile25/iterations:3/real_time') <= 500),
+    (f"100-pile experiment end to end (scan-like part{'' if int(piles) == 100 else f', {piles} piles scaled'})", f"{experiment_s:.0f} s", "<= 60 s", experiment_s <= 60),
+    ("headless 1280x720 frame, con-rod + robust glyphs", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
+    ("studio frame, all samples shown, orbiting", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps)", ">= 60 fps", ms('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),
+    ("studio frame while generation runs (UI latency)", f"{ms('BM_StudioFrameWhileGenerating/iterations:100/real_time'):.1f} ms", "-", True),
+]
+print("| figure | measured | target | met |")
+print("|---|---|---|---|")
+for name, value, target, met in rows:
+    print(f"| {name} | {value} | {target} | {'' if target == '-' else 'yes' if met else '**no**'} |")
+EOF

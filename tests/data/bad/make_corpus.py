@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""Writes the hand-made bad-input corpus beside this script: one folder per input type, one file per way to be wrong.
+
+Run it again after changing it; the files are committed, so the tests need no Python. Each file must make Pinch
+refuse with one line naming the file (and the field, where there is one), a non-zero exit and no output written.
+"""
+import json
+import math
+import os
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
+
+
+def write(kind, name, data):
+    os.makedirs(os.path.join(HERE, kind), exist_ok=True)
+    mode = "wb" if isinstance(data, bytes) else "w"
+    with open(os.path.join(HERE, kind, name), mode) as f:
+        f.write(data)
+
+
+def load(path):
+    with open(os.path.join(ROOT, path)) as f:
+        return json.load(f)
+
+
+def variants(kind, good, ext=".json", optional=(), long_lists_allowed=()):
+    """The ways a JSON file of this kind can go wrong, from the valid file `good` (a dict); leaving out an
+    `optional` key is no error, so those get no _missing file."""
+    text = json.dumps(good, indent=1)
+    write(kind, "empty" + ext, "")
+    write(kind, "truncated" + ext, text[: len(text) // 2])
+    write(kind, "garbage" + ext, bytes(range(256)) * 4)
+    write(kind, "not_an_object" + ext, "[1, 2, 3]")
+    write(kind, "wrong_format" + ext, json.dumps({**good, "format": "pinch-something-else"}))
+    write(kind, "no_format" + ext, json.dumps({k: v for k, v in good.items() if k != "format"}))
+    write(kind, "future_version" + ext, json.dumps({**good, "version": 99}))
+    write(kind, "nul_bytes" + ext, text[:20] + "\0\0\0" + text[20:])
+    write(kind, "deep_nesting" + ext, "[" * 20000 + "]" * 20000)
+    for key, value in good.items():
+        if key in ("format", "version"):
+            continue
+        if key not in optional:
+            write(kind, f"{key}_missing{ext}", json.dumps({k: v for k, v in good.items() if k != key}))
+        write(kind, f"{key}_wrong_type{ext}", json.dumps({**good, key: {"a": "b"}}))
+        # NaN and Inf are not JSON; Python writes them as NaN and Infinity, which a strict reader refuses
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            write(kind, f"{key}_nan{ext}", json.dumps({**good, key: math.nan}))
+            write(kind, f"{key}_inf{ext}", json.dumps({**good, key: math.inf}))
+            write(kind, f"{key}_negative{ext}", json.dumps({**good, key: -abs(value) - 1}))
+            write(kind, f"{key}_huge{ext}", json.dumps({**good, key: 1e308}))
+        if isinstance(value, list) and value and key not in long_lists_allowed:
+            write(kind, f"{key}_empty{ext}", json.dumps({**good, key: []}))
+            # many entries, but no file over about 200 kB in the repository
+            repeat = max(1000, 200000 // len(json.dumps(value[0])))
+            write(kind, f"{key}_huge{ext}", json.dumps({**good, key: [value[0]] * repeat}))
+            write(kind, f"{key}_nan_inside{ext}", json.dumps({**good, key: [[math.nan] * 3] + value[1:]}))
+
+
+skeleton = load("assets/parts/conrod/skeleton.json")
+variants("skeleton", skeleton, optional=("frame", "part", "units"))
+write("skeleton", "zero_length_segment.json", json.dumps({**skeleton, "segments": [[0, 0]]}))
+write("skeleton", "node_index_out_of_range.json", json.dumps({**skeleton, "segments": [[0, 10**9]]}))
+write("skeleton", "negative_node_index.json", json.dumps({**skeleton, "segments": [[-1, 0]]}))
+write("skeleton", "outside_the_part.json", json.dumps({**skeleton, "nodes": [[500.0 + i, 0.0, 0.0] for i in range(len(skeleton["nodes"]))]}))
+write("skeleton", "in_metres.json", json.dumps({**skeleton, "nodes": [[x / 1000 for x in n] for n in skeleton["nodes"]]}))
+
+gripper = load("assets/grippers/parallel_jaw_50.json")
+variants("gripper", gripper, optional=("name", "units"))
+write("gripper", "too_small.json", json.dumps({**gripper, "max_opening": 2.0}))
+write("gripper", "zero_fingers.json", json.dumps({**gripper, "finger_length": 0.0}))
+
+params = {"format": "pinch-params", "version": 1, "delta_d": 3.0, "epsilon": 3.0, "alpha": 2.0, "mu": 0.5}
+variants("params", params, optional=("delta_d", "epsilon", "alpha", "mu"))
+write("params", "grid_too_fine.json", json.dumps({**params, "delta_d": 1e-4}))
+
+nominal = load("assets/parts/conrod/nominal.json")
+variants("nominal", nominal, optional=("conventions", "frame", "part", "units"), long_lists_allowed=("grasps",))
+write("nominal", "parallel_axes.json", json.dumps({**nominal, "grasps": [{**nominal["grasps"][0], "pinch": nominal["grasps"][0]["approach"]}]}))
+
+scene = {"format": "pinch-scene", "version": 1, "part": "../../../../assets/parts/conrod/conrod.stl", "units": "mm",
+         "skeleton": "../../../../assets/parts/conrod/skeleton.json", "size": [320, 200]}
+variants("scene", scene, optional=("part", "size", "skeleton", "units"))
+write("scene", "missing_part_file.json", json.dumps({**scene, "part": "no/such/part.stl"}))
+write("scene", "huge_image.json", json.dumps({**scene, "size": [100000, 100000]}))
+write("scene", "unknown_filter.json", json.dumps({**scene, "filter": "sparkly"}))
+
+pile = {"format": "pinch-pile", "version": 1, "part": {"file": "../../../../assets/parts/conrod/conrod.stl", "sha256": ""},
+        "seed": 1, "count": 2, "frame": "world",
+        "parts": [{"order": 0, "position": [0, 0, 5], "quaternion_wxyz": [1, 0, 0, 0]},
+                  {"order": 1, "position": [0, 0, 15], "quaternion_wxyz": [1, 0, 0, 0]}]}
+variants("pile", pile, optional=("frame",))
+write("pile", "count_mismatch.json", json.dumps({**pile, "count": 5}))
+write("pile", "zero_quaternion.json", json.dumps({**pile, "parts": [{"order": 0, "position": [0, 0, 5], "quaternion_wxyz": [0, 0, 0, 0]}] * 2}))
+
+# grasp databases (HDF5 behind a checksum line) and meshes: binary files
+write("db", "empty.h5", b"")
+write("db", "garbage.h5", bytes(range(256)) * 64)
+write("db", "plain_hdf5_signature.h5", b"\x89HDF\r\n\x1a\n" + b"\0" * 2000)
+write("db", "checksum_line_only.h5", b"pinch-grasp-db sha256 " + b"0" * 64 + b"\n")
+write("db", "wrong_checksum.h5", (b"pinch-grasp-db sha256 " + b"0" * 64 + b"\n").ljust(512, b"\0") + b"\x89HDF\r\n\x1a\n" + b"\0" * 4000)
+write("db", "a_json_file.h5", json.dumps(skeleton))
+
+tri = struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 10, 0, 0, 0, 10, 0, 0)
+write("mesh", "empty.stl", b"")
+write("mesh", "garbage.stl", bytes(range(256)) * 16)
+write("mesh", "header_only.stl", b"\0" * 80)
+write("mesh", "huge_count.stl", b"\0" * 80 + struct.pack("<I", 0xFFFFFFF0) + tri)
+write("mesh", "truncated_binary.stl", b"\0" * 80 + struct.pack("<I", 100) + tri * 3)
+write("mesh", "nan_vertex.stl", b"\0" * 80 + struct.pack("<I", 1) + struct.pack("<12fH", 0, 0, 1, math.nan, 0, 0, 10, 0, 0, 0, 10, 0, 0))
+write("mesh", "inf_vertex.stl", b"\0" * 80 + struct.pack("<I", 1) + struct.pack("<12fH", 0, 0, 1, math.inf, 0, 0, 10, 0, 0, 0, 10, 0, 0))
+write("mesh", "degenerate_only.stl", b"\0" * 80 + struct.pack("<I", 1) + struct.pack("<12fH", 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0))
+write("mesh", "ascii_truncated.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0")
+write("mesh", "ascii_words.stl", "solid x\n facet normal a b c\n  outer loop\n   vertex x y z\n")
+write("mesh", "obj_bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n")
+write("mesh", "obj_no_faces.obj", "v 0 0 0\nv 1 0 0\n")
+write("mesh", "ply_truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n")
+write("mesh", "off_huge_count.off", "OFF\n999999999 999999999 0\n0 0 0\n")
+write("mesh", "a_json_file.stl", json.dumps(skeleton))
