@@ -10,6 +10,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 option(PINCH_BUILD_TESTS "Build tests and benchmarks" ON)
+# Sanitizer builds for CI (scripts/test.sh): every target instrumented. "address,undefined" for the test suite,
+# "thread" for the threaded paths (target pinch_thread_tests).
+set(PINCH_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined or thread (empty: none)")
+if(PINCH_SANITIZE)
+  add_compile_options(-fsanitize=${PINCH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PINCH_SANITIZE})
+endif()
+# libFuzzer targets (clang only; tests/fuzz): the libraries they read with are instrumented for coverage, ASan, UBSan
+option(PINCH_FUZZ "Build the libFuzzer targets (configure with clang)" OFF)
+if(PINCH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
@@ -48,9 +61,13 @@ pinch_module(collide
   PRIVATE_DEPS fcl)
 pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/part.cpp src/geom/cross_section.cpp
-          src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/conrod.cpp src/geom/conrod_csg.cpp
-          src/geom/skeleton_suggestion.cpp src/geom/ray_chord.cpp
-  DEPS pinch_core pinch_io
+          src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
+  DEPS pinch_core pinch_io)
+# the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
+# project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
+pinch_module(geom_cgal
+  SOURCES src/geom/conrod.cpp src/geom/conrod_csg.cpp src/geom/skeleton_suggestion.cpp
+  DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
   SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp
@@ -92,7 +109,7 @@ add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
   src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
-target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 # pinch-studio: Dear ImGui (Debian's libimgui-dev) with the backend sources Debian ships, compiled here against
@@ -107,7 +124,7 @@ target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVAT
 add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
   src/studio/generation_worker.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
-target_link_libraries(pinch_studio PUBLIC pinch_render pinch_grasp pinch_imgui_backends Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(pinch_studio PUBLIC pinch_render pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 add_executable(pinch-studio src/studio/main.cpp)
 target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)
@@ -116,4 +133,7 @@ target_compile_options(pinch-studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 if(PINCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PINCH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

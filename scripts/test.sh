@@ -1,12 +1,43 @@
 #!/usr/bin/env bash
-# The whole test suite from a clean clone: installs dependencies, builds (Release, Ninja), runs every test with ctest.
+# The whole test suite from a clean clone: installs dependencies, then
+#   1. builds (Release, Ninja) and runs every test with ctest;
+#   2. builds again with AddressSanitizer + UBSan (build-asan/) and runs every test there too;
+#   3. builds the threaded paths with ThreadSanitizer (build-tsan/) and runs them;
+#   4. builds the libFuzzer targets with clang (build-fuzz/) and fuzzes each input type for 20 s.
+# PINCH_QUICK=1 stops after step 1 (for a quick check while working).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+
+# the window tests need a display: without one, ctest runs under a virtual X server (Xvfb)
+run_ctest() {
+  if [ -z "${DISPLAY:-}" ]; then
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$1" -j 2 --output-on-failure --timeout 1800 "${@:2}"
+  else
+    ctest --test-dir "$1" -j 2 --output-on-failure --timeout 1800 "${@:2}"
+  fi
+}
+
+echo "== 1/4 the test suite"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j 2
-# the window tests need a display: without one, the suite runs under a virtual X server (Xvfb)
-if [ -z "${DISPLAY:-}" ]; then
-  exec xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build -j 2 --output-on-failure --timeout 900
-fi
-ctest --test-dir build -j 2 --output-on-failure --timeout 900
+run_ctest build
+[ "${PINCH_QUICK:-0}" = 1 ] && exit 0
+
+echo "== 2/4 the test suite under AddressSanitizer and UBSan"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_SANITIZE=address,undefined
+cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests
+# leaks inside Mesa's llvmpipe, LLVM and X11 are theirs, not ours (tests/sanitizers/lsan.supp)
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+run_ctest build-asan
+unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
+
+echo "== 3/4 the threaded paths under ThreadSanitizer"
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_SANITIZE=thread
+cmake --build build-tsan -j 2 --target pinch_thread_tests
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ./build-tsan/tests/pinch_thread_tests
+
+echo "== 4/4 fuzzing every input type"
+bash scripts/fuzz.sh 20

@@ -25,6 +25,20 @@
 
 namespace pinch::studio {
 
+namespace {
+std::vector<io::NominalGraspEntry> session_nominal(const nlohmann::json& j) {
+  std::vector<io::NominalGraspEntry> nom;
+  for (const auto& n : j.value("nominal", nlohmann::json::array())) {
+    auto v = [&](const char* k) {
+      const auto& a = n.at(k);
+      return Eigen::Vector3d(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+    };
+    nom.push_back({n.at("name").get<std::string>(), v("point"), v("approach"), v("pinch")});
+  }
+  return nom;
+}
+}  // namespace
+
 StudioApp::StudioApp(render::GlContext& context, int width, int height)
     : context_(context), renderer_(context), width_(width), height_(height) {
   scene.part_alpha = 0.35;
@@ -58,7 +72,22 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
         status += std::string("; the autosaved skeleton is unreadable: ") + e.what();
       }
     }
+    // the rest of the last session on this part (gripper, parameters, nominal grasps, view), as autosaved
+    if (const std::string s = session_autosave_path(); std::filesystem::exists(s)) {
+      try {
+        const nlohmann::json j = nlohmann::json::parse(io::read_file(s));
+        const core::GripperSpec g = io::parse_gripper(j.at("gripper").dump(), s + ": gripper");
+        const core::Params p = io::parse_params(j.at("params").dump(), s + ": params");
+        const auto nom = session_nominal(j);
+        gripper = g, params = p, nominal = nom;
+        apply_session_view(j);
+        status += "; recovered the autosaved session " + s;
+      } catch (const std::exception& e) {
+        status += std::string("; the autosaved session is unreadable: ") + e.what();
+      }
+    }
     autosaved_revision_ = editor.revision();
+    autosaved_session_ = data.part ? session_json().dump() : "";
     return true;
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
@@ -119,10 +148,24 @@ void StudioApp::ui_file_browser() {
   ImGui::End();
 }
 
-bool StudioApp::save_session(const std::string& path) {
-  try {
-    if (!data.part) throw std::runtime_error("no part to save a session of");
-    nlohmann::json j{{"format", "pinch-session"}, {"version", 1}, {"units", "mm"}, {"frame", "part"},
+
+void StudioApp::apply_session_view(const nlohmann::json& j) {
+  if (!j.contains("view")) return;
+  const auto& v = j["view"];
+  scene.filter = v.value("filter", scene.filter);
+  scene.colour_by = v.value("colour_by", scene.colour_by);
+  scene.part_alpha = v.value("part_alpha", scene.part_alpha);
+  scene.wireframe = v.value("wireframe", scene.wireframe);
+  scene.top_percent = v.value("top_percent", scene.top_percent);
+}
+
+std::string StudioApp::session_autosave_path() const {
+  if (!data.part) return "";
+  return (std::filesystem::path(state_dir()) / ("session-" + data.part->sha256.substr(0, 16) + ".json")).string();
+}
+
+nlohmann::json StudioApp::session_json() const {
+  nlohmann::json j{{"format", "pinch-session"}, {"version", 1}, {"units", "mm"}, {"frame", "part"},
                      {"part", {{"file", std::filesystem::absolute(scene.part).string()}, {"units", scene.units},
                                {"sha256", data.part->sha256}}},
                      {"skeleton", nlohmann::json::parse(io::skeleton_to_json(editor.skeleton()))},
@@ -135,6 +178,13 @@ bool StudioApp::save_session(const std::string& path) {
       j["nominal"].push_back({{"name", n.name}, {"point", {n.point.x(), n.point.y(), n.point.z()}},
                               {"approach", {n.approach.x(), n.approach.y(), n.approach.z()}},
                               {"pinch", {n.pinch.x(), n.pinch.y(), n.pinch.z()}}});
+  return j;
+}
+
+bool StudioApp::save_session(const std::string& path) {
+  try {
+    if (!data.part) throw std::runtime_error("no part to save a session of");
+    nlohmann::json j = session_json();
     if (data.database) {
       io::write_grasp_db(path + ".h5", *data.database);
       j["database"] = std::filesystem::path(path + ".h5").filename().string();
@@ -173,28 +223,14 @@ bool StudioApp::load_session(const std::string& path) {
     std::optional<core::GraspSet> db;
     if (j.contains("database"))
       db = io::read_grasp_db((std::filesystem::path(path).parent_path() / j["database"].get<std::string>()).string());
-    std::vector<io::NominalGraspEntry> nom;
-    for (const auto& n : j.value("nominal", nlohmann::json::array())) {
-      auto v = [&](const char* k) {
-        const auto& a = n.at(k);
-        return Eigen::Vector3d(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
-      };
-      nom.push_back({n.at("name").get<std::string>(), v("point"), v("approach"), v("pinch")});
-    }
+    const std::vector<io::NominalGraspEntry> nom = session_nominal(j);
     if (!open_part(j["part"].at("file").get<std::string>(), j["part"].value("units", "auto"))) return false;
     editor.reset(skel);
     gripper = g;
     params = p;
     nominal = nom;
     data.database = std::move(db);
-    if (j.contains("view")) {
-      const auto& v = j["view"];
-      scene.filter = v.value("filter", scene.filter);
-      scene.colour_by = v.value("colour_by", scene.colour_by);
-      scene.part_alpha = v.value("part_alpha", scene.part_alpha);
-      scene.wireframe = v.value("wireframe", scene.wireframe);
-      scene.top_percent = v.value("top_percent", scene.top_percent);
-    }
+    apply_session_view(j);
     saved_revision_ = editor.revision();
     status = "session " + path;
     dirty_ = true;
@@ -688,6 +724,19 @@ void StudioApp::frame() {
       status = std::string("error: autosave: ") + e.what();
     }
     autosaved_revision_ = editor.revision();
+  }
+  // the session's settings whenever they changed (a few kB of JSON compared each frame; the grasp set is not
+  // autosaved: it is regenerated from them)
+  if (data.part) {
+    std::string now = session_json().dump();
+    if (now != autosaved_session_) {
+      try {
+        io::write_file_atomically(session_autosave_path(), now + "\n");
+        autosaved_session_ = std::move(now);
+      } catch (const std::exception& e) {
+        status = std::string("error: autosave: ") + e.what();
+      }
+    }
   }
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {

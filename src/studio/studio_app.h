@@ -3,7 +3,10 @@
 #include <optional>
 #include <string>
 
+#include <chrono>
 #include <future>
+
+#include <nlohmann/json.hpp>
 
 #include "generation_worker.h"
 #include "pinch/bin/evaluate.h"
@@ -83,10 +86,16 @@ class StudioApp {
   /// Where the skeleton is autosaved after every change: $PINCH_STATE_DIR, else ~/.local/state/pinch, one file per
   /// part content hash, so a killed studio loses nothing and reopening the part recovers it.
   std::string autosave_path() const;
+  /// The session's settings (gripper, parameters, nominal grasps, view) are autosaved beside it whenever they
+  /// change; reopening the part restores them.
+  std::string session_autosave_path() const;
   /// The last parts opened, newest first (kept in the same state folder).
   std::vector<std::string> recent;
 
  private:
+  nlohmann::json session_json() const;  ///< the session file's content without the grasp set
+  void apply_session_view(const nlohmann::json& j);
+  std::string autosaved_session_;
   void rebuild();
   void poll_worker();
   void ui_menu();

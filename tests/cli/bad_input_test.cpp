@@ -61,7 +61,12 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
       ASSERT_FALSE(args.empty()) << "no command for corpus folder " << kind;
       // a hang or runaway allocation fails the test instead of the machine: 120 s and 4 GB of address space
       std::string output;
-      const int rc = test::run("ulimit -v 4000000; timeout 120 " + pinch + " " + args, &output);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+      const std::string limit = "";  // sanitizers reserve terabytes of address space for their shadow memory
+#else
+      const std::string limit = "ulimit -v 4000000; ";
+#endif
+      const int rc = test::run(limit + "timeout 120 " + pinch + " " + args, &output);
       EXPECT_NE(rc, 0) << output;
       EXPECT_NE(rc, 124) << "timed out";
       EXPECT_LT(rc, 128) << "killed by a signal: " << output;

@@ -11,6 +11,7 @@
 
 #include "generation_worker.h"
 #include "orbit_camera.h"
+#include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -145,10 +146,11 @@ TEST(Studio, AutosavedSkeletonSurvivesAKillAndComesBackWithThePart) {
   const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
   const std::string env = "PINCH_STATE_DIR=" + dir + "/state ";
   std::ofstream(dir + "/draw.txt") << "open " << part << " mm\nview top\nclick-world 0 40 0\nclick-world 0 100 0\n"
-                                   << "click-world 13.16 -20.66 0\nkey del\nframes 2\nkill\n";
+                                   << "click-world 13.16 -20.66 0\nkey del\nset delta_d 7\nframes 2\nkill\n";
   std::string out;
   EXPECT_NE(test::run(env + test::studio_binary() + " --script " + dir + "/draw.txt", &out), 0) << "killed";
-  std::ofstream(dir + "/reopen.txt") << "open " << part << " mm\nsave-skeleton " << dir << "/recovered.json\n";
+  std::ofstream(dir + "/reopen.txt") << "open " << part << " mm\nsave-skeleton " << dir << "/recovered.json\n"
+                                     << "save-session " << dir << "/session.json\n";
   ASSERT_EQ(test::run(env + test::studio_binary() + " --script " + dir + "/reopen.txt", &out), 0) << out;
   EXPECT_NE(out.find("recovered the autosaved skeleton"), std::string::npos) << out;
   const core::Skeleton s = io::read_skeleton(dir + "/recovered.json");
@@ -156,6 +158,9 @@ TEST(Studio, AutosavedSkeletonSurvivesAKillAndComesBackWithThePart) {
   ASSERT_EQ(s.nodes.size(), 2u);
   ASSERT_EQ(s.segments.size(), 1u);
   EXPECT_NEAR(s.nodes[1].y(), 100.0, 0.2);
+  // and the session's settings: the changed delta_d came back too
+  EXPECT_NE(out.find("recovered the autosaved session"), std::string::npos) << out;
+  EXPECT_EQ(nlohmann::json::parse(io::read_file(dir + "/session.json"))["params"]["delta_d"].get<double>(), 7.0);
 }
 
 TEST(Studio, InspectNominalAndPileAgreeWithTheCommandLine) {

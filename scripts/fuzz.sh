@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each for a bounded time from a seed
+# corpus: the project's own valid files plus the bad-input corpus. Fails on any crash, leak, timeout or runaway
+# memory; prints the executions per target. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] (default 20).
+# Needs a normal build in build/ (scripts/test.sh makes it) for the seed database, pile and scene.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON \
+  -DPINCH_BUILD_TESTS=OFF >/dev/null
+cmake --build build-fuzz -j 2 --target pinch_fuzzers
+
+seeds=build-fuzz/seeds
+rm -rf "$seeds" && mkdir -p "$seeds"
+for t in mesh skeleton gripper params nominal scene pile grasp_db; do mkdir -p "$seeds/$t"; done
+conrod=assets/parts/conrod
+cp "$conrod/skeleton.json" "$seeds/skeleton/"
+cp assets/grippers/*.json "$seeds/gripper/"
+cp "$conrod/nominal.json" "$seeds/nominal/"
+echo '{"format":"pinch-params","version":1,"delta_d":3,"epsilon":3,"alpha":2,"mu":0.5}' >"$seeds/params/table1.json"
+# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF)
+{ printf '\x00'; cat "$conrod/conrod.stl"; } >"$seeds/mesh/conrod.stl.bin"
+printf '\x01v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' >"$seeds/mesh/tetra.obj.bin"
+printf '\x02ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$seeds/mesh/tri.ply.bin"
+printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' >"$seeds/mesh/tetra.off.bin"
+# outputs of the real program: a small database, a pile, a scene
+./build/pinch generate "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" -g assets/grippers/parallel_jaw_50.json \
+  --delta-d 12 -o "$seeds/grasp_db/conrod.h5" >/dev/null
+./build/pinch pile "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --count 3 --seed 1 -o "$seeds/pile/pile.json" >/dev/null
+./build/pinch render --part "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --size 64x48 -o build-fuzz/seed.png \
+  --save-scene "$seeds/scene/scene.json" >/dev/null
+# and every hand-made bad file of the same kind
+for t in skeleton gripper params nominal scene pile; do cp tests/data/bad/$t/* "$seeds/$t/"; done
+cp tests/data/bad/db/* "$seeds/grasp_db/"
+
+printf '%-10s %12s %10s\n' target executions exec/s
+total=0
+for t in mesh skeleton gripper params nominal scene pile grasp_db; do
+  work=build-fuzz/corpus/$t
+  mkdir -p "$work" build-fuzz/crashes
+  log=build-fuzz/fuzz_$t.log
+  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+      -max_len=1048576 -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
+    echo "fuzz_$t failed; the input is in build-fuzz/crashes/:" >&2
+    grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
+    exit 1
+  fi
+  runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
+  rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
+  printf '%-10s %12s %10s\n' "$t" "$runs" "$rate"
+  total=$((total + runs))
+done
+echo "fuzz executions in all: $total ($seconds s per target, no crash)"

@@ -1,0 +1,95 @@
+// The threaded paths, small enough to run under ThreadSanitizer: parallel generation and scoring, the studio's
+// generation worker (streamed preview, cancel, restart) and the parallel experiment. Results must not depend on
+// the number of threads.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "generation_worker.h"
+#include "pinch/bin/experiment.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/nominal_file.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+geom::Part conrod() { return geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre); }
+core::Skeleton skeleton() { return io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")); }
+core::GripperSpec gripper() { return io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")); }
+}  // namespace
+
+TEST(Threads, GenerateAndScoreGiveTheSameSetOnOneOrTwoThreads) {
+  const geom::Part part = conrod();
+  core::Params p;
+  p.delta_d = 8.0;
+  std::vector<core::GraspSet> sets;
+  for (int threads : {1, 2}) {
+    grasp::GenerateOptions o;
+    o.threads = threads;
+    core::GraspSet s = grasp::generate_grasps(part, skeleton(), gripper(), p, o);
+    grasp::score_grasps(s, p, o);
+    sets.push_back(std::move(s));
+  }
+  ASSERT_EQ(sets[0].samples.size(), sets[1].samples.size());
+  EXPECT_EQ(sets[0].scores.q, sets[1].scores.q);
+  EXPECT_EQ(sets[0].scores.Q, sets[1].scores.Q);
+  EXPECT_EQ(sets[0].scores.flags, sets[1].scores.flags);
+}
+
+TEST(Threads, WorkerStreamsCancelsAndRestartsWhileTheUiReads) {
+  const geom::Part part = conrod();
+  core::Params p;
+  p.delta_d = 8.0;
+  studio::GenerationWorker worker;
+  io::GraspSelection preview;
+  std::size_t version = 0;
+  worker.start(part, skeleton(), gripper(), p);
+  // the UI thread reads progress and previews while the worker writes them, then cancels half-way
+  for (int k = 0; k < 20 && worker.running(); ++k) {
+    worker.take_preview(preview, version);
+    (void)worker.progress(), (void)worker.samples_per_second(), (void)worker.stage();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  worker.cancel();
+  worker.wait();
+  (void)worker.take_result();
+  (void)worker.take_error();
+  // a second run to the end: its result is the stable grasps the preview streamed
+  worker.start(part, skeleton(), gripper(), p);
+  while (worker.running()) worker.take_preview(preview, version);
+  worker.wait();
+  const auto set = worker.take_result();
+  ASSERT_TRUE(set);
+  worker.take_preview(preview, version);
+  EXPECT_EQ(preview.grasps.size(), set->scores.count(core::GraspScores::kStable));
+}
+
+TEST(Threads, ExperimentGivesTheSameResultsOnOneOrTwoThreads) {
+  const geom::Part part = conrod();
+  core::Params p;
+  p.delta_d = 6.0;
+  core::GraspSet s = grasp::generate_grasps(part, skeleton(), gripper(), p);
+  grasp::score_grasps(s, p);
+  std::vector<Eigen::Isometry3d> g, n;
+  for (std::size_t i = 0; i < s.samples.size() && g.size() < 40; ++i)
+    if (s.scores.flags[i] & core::GraspScores::kRobust) g.push_back(s.samples[i].pose);
+  for (const auto& e : io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"))) n.push_back(e.pose());
+  std::vector<bin::ExperimentResult> results;
+  for (int threads : {1, 2}) {
+    bin::ExperimentSpec spec;
+    spec.piles = 3;
+    spec.pile.count = 6;
+    spec.threads = threads;
+    spec.measure_penetration = false;
+    results.push_back(bin::run_experiment(part.mesh, skeleton(), part.report.centre_of_mass, gripper(), g, n, spec));
+  }
+  ASSERT_EQ(results[0].piles.size(), results[1].piles.size());
+  for (std::size_t k = 0; k < results[0].piles.size(); ++k) {
+    EXPECT_EQ(results[0].piles[k].valid_generated, results[1].piles[k].valid_generated);
+    EXPECT_EQ(results[0].piles[k].valid_nominal, results[1].piles[k].valid_nominal);
+  }
+}
