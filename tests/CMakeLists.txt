@@ -19,7 +19,7 @@ set(PINCH_TESTS
   bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp
   studio/studio_test.cpp
-  cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp)
+  cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)

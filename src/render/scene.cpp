@@ -343,9 +343,11 @@ Scene read_scene(const std::string& path) {
   static const char* known[] = {"format", "version", "size", "view", "camera", "background", "part", "units", "part_alpha",
                                 "wireframe", "skeleton", "grasps", "filter", "colour_by", "glyph_size", "inspect", "gripper",
                                 "pile", "pile_grasps", "candidates", "grid", "legend", "units_note", "top_percent"};
-  for (const auto& [k, v] : j.items())
+  for (const auto& item : j.items()) {
+    const std::string& k = item.key();  // a plain name: clang 14 cannot capture structured bindings
     if (std::find_if(std::begin(known), std::end(known), [&](const char* n) { return k == n; }) == std::end(known))
       throw core::InputError(path, k, "unknown field");
+  }
   try {
     if (j.contains("size")) {
       const auto& z = j["size"];
