@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <cctype>
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <functional>
 
 #include "pinch/core/error.h"
@@ -41,20 +43,75 @@ static double scale_of(Units u) {
   }
 }
 
+namespace {
+// The PLY header grammar: "ply", "format ascii|binary_little_endian|binary_big_endian 1.0", then comment, obj_info,
+// "element NAME COUNT", "property TYPE NAME" and "property list TYPE TYPE NAME" lines, and "end_header". A vertex
+// element with x, y and z comes first; counts are bounded by the file size.
+void check_ply_header(const std::string& path, const std::string& head) {
+  const std::size_t end = head.find("\nend_header");
+  if (end == std::string::npos) throw core::InputError(path, "header", "a PLY header without end_header in its first 64 kB");
+  static const char* const kTypes[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8",
+                                       "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  auto is_type = [](const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); };
+  std::istringstream in(head.substr(0, end));
+  std::string line;
+  int number = 0, elements = 0;
+  bool vertex = false, x = false, y = false, z = false;
+  std::string element;
+  const auto size = std::filesystem::file_size(path);
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string w, a, b, c, extra;
+    words >> w;
+    auto fail = [&](const std::string& why) {
+      throw core::InputError(path, "header line " + std::to_string(number), why + ": \"" + line.substr(0, 60) + "\"");
+    };
+    if (number == 1) {
+      if (line != "ply") fail("expected ply");
+    } else if (number == 2) {
+      words >> a >> b;
+      if (w != "format" || (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian") || b != "1.0")
+        fail("expected format ascii|binary_little_endian|binary_big_endian 1.0");
+    } else if (w == "comment" || w == "obj_info") {
+    } else if (w == "element") {
+      long long count = -1;
+      if (!(words >> element >> count) || count < 0 || (words >> extra)) fail("expected element NAME COUNT");
+      if (static_cast<unsigned long long>(count) > size) fail("more elements than the file has bytes");
+      if (++elements == 1) vertex = element == "vertex";
+    } else if (w == "property") {
+      if (elements == 0) fail("a property before any element");
+      if (!(words >> a >> b)) fail("expected property TYPE NAME");
+      if (a == "list") {
+        std::string name;
+        if (!(words >> c >> name) || !is_type(b) || !is_type(c) || (words >> extra)) fail("expected property list TYPE TYPE NAME");
+      } else {
+        if (!is_type(a) || (words >> extra)) fail("expected property TYPE NAME");
+        if (elements == 1) x |= b == "x", y |= b == "y", z |= b == "z";
+      }
+    } else {
+      fail("not a PLY header line");
+    }
+  }
+  if (!vertex || !(x && y && z)) throw core::InputError(path, "header", "a PLY file whose first element is not vertex with x, y, z");
+}
+}  // namespace
+
 ImportedMesh import_mesh(const std::string& path, Units units) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
   if (fs::file_size(path, ec) == 0) throw core::InputError(path, "", "file is empty");
 
-  // assimp's PLY reader never returns on a header without end_header (seen with a truncated file): check it first
+  // assimp's PLY reader can loop for ever on a malformed header (seen: no end_header, a broken property line), so
+  // PLY headers are checked line by line against the format's grammar before assimp sees the file
   {
     std::ifstream f(path, std::ios::binary);
-    std::string head(4096, '\0');
+    std::string head(65536, '\0');
     f.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(f.gcount()));
-    if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos)
-      throw core::InputError(path, "header", "a PLY header without end_header in its first 4 kB (truncated?)");
+    if (head.rfind("ply", 0) == 0) check_ply_header(path, head);
   }
   Assimp::Importer importer;
   // lines and points are removed rather than turned into degenerate triangles

@@ -118,6 +118,8 @@ write("mesh", "obj_no_faces.obj", "v 0 0 0\nv 1 0 0\n")
 write("mesh", "ply_truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n")
 write("mesh", "off_huge_count.off", "OFF\n999999999 999999999 0\n0 0 0\n")
 write("mesh", "a_json_file.stl", json.dumps(skeleton))
+# found by fuzz_mesh: a property line run into end_header made assimp's PLY reader loop for ever
+write("mesh", "ply_broken_property.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int verSt13runtime_end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 # found by fuzz_mesh: a vertex line with five numbers shifts the faces, one index runs past the vertices, and
 # assimp's post-processing aborted the process (now validated first)
 write("mesh", "off_face_index_beyond.off", "OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 1 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
