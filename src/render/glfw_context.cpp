@@ -7,8 +7,21 @@
 
 #include "pinch/render/gl_context.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace pinch::render {
 namespace {
+
+// What libGL's driver allocates while GLFW opens and closes it lives as long as the process and belongs to a
+// library that is unloaded before exit, where LeakSanitizer reports it as "<unknown module>": not ours to free.
+struct DriverAllocations {
+#if defined(__SANITIZE_ADDRESS__)
+  DriverAllocations() { __lsan_disable(); }
+  ~DriverAllocations() { __lsan_enable(); }
+#endif
+};
 
 std::string glfw_error() {
   const char* text = nullptr;
@@ -19,6 +32,7 @@ std::string glfw_error() {
 class GlfwContext final : public GlContext {
  public:
   GlfwContext(int w, int h, const std::string& title, bool visible) {
+    const DriverAllocations driver;
     if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (" + glfw_error() + "); is DISPLAY set?");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -35,10 +49,14 @@ class GlfwContext final : public GlContext {
     make_current();
   }
   ~GlfwContext() override {
+    const DriverAllocations driver;
     glfwDestroyWindow(window_);
     glfwTerminate();
   }
-  void make_current() override { glfwMakeContextCurrent(window_); }
+  void make_current() override {
+    const DriverAllocations driver;
+    glfwMakeContextCurrent(window_);
+  }
   int width() const override {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);

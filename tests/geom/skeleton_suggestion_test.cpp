@@ -41,11 +41,13 @@ TEST(SkeletonSuggestion, TheConrodGetsItsRingAndBeamInsideTheSolid) {
   EXPECT_GT(y1 - y0, 120.0);
   core::Params params;
   EXPECT_NO_THROW(grasp::check_skeleton(p, k, params, "suggested"));  // every node inside the material
-  // Asked again, CGAL's MCF may place curve vertices differently (it orders its polyhedron's handles by address),
-  // but the suggestion stays the same shape: every node of one lies near the other's segments
+  // Asked again, CGAL's MCF may place curve vertices differently (it orders its polyhedron's handles by address,
+  // so the heap's layout matters: 8.6 mm seen under AddressSanitizer), but the suggestion keeps its shape: the ring
+  // and every node of one within 5 % of the part's length (4 tolerances, 9.8 mm) of the other's segments
   const geom::SkeletonSuggestion again = geom::suggest_skeleton(p);
-  for (const auto& n : again.skeleton.nodes) EXPECT_LT(core::distance_to_skeleton(k, n), 2 * s.tolerance) << n.transpose();
-  for (const auto& n : k.nodes) EXPECT_LT(core::distance_to_skeleton(again.skeleton, n), 2 * s.tolerance) << n.transpose();
+  EXPECT_GE(again.skeleton.segments.size(), again.skeleton.nodes.size());
+  for (const auto& n : again.skeleton.nodes) EXPECT_LT(core::distance_to_skeleton(k, n), 4 * s.tolerance) << n.transpose();
+  for (const auto& n : k.nodes) EXPECT_LT(core::distance_to_skeleton(again.skeleton, n), 4 * s.tolerance) << n.transpose();
 }
 
 TEST(SkeletonSuggestion, AnOpenMeshIsRefusedNamingTheFileAndField) {

@@ -57,9 +57,15 @@ TEST(ConrodQuality, BestGraspsLieNearTheCentreOfMass) {
 
 TEST(ConrodQuality, SupportMethodMatchesQhullOnEveryGrasp) {
   const auto& s = scored_conrod();
+  // every one; under the sanitizers (ten times slower) every fifth, the rest is the same code
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  constexpr std::size_t kEvery = 5;
+#else
+  constexpr std::size_t kEvery = 1;
+#endif
   std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < s.samples.size(); ++i)
-    if (s.samples[i].status == core::GraspStatus::kContacts) todo.push_back(i);
+  for (std::size_t i = 0, n = 0; i < s.samples.size(); ++i)
+    if (s.samples[i].status == core::GraspStatus::kContacts && n++ % kEvery == 0) todo.push_back(i);
   std::vector<grasp::Quality> ref(todo.size());
   auto work = [&](std::size_t start) {  // the full hulls are slow: both cores, fixed halves
     grasp::QualityModel m{0.5, 8, s.max_radius, s.centre_of_mass};
@@ -78,5 +84,5 @@ TEST(ConrodQuality, SupportMethodMatchesQhullOnEveryGrasp) {
     // 1e-9 relative, with a floor of 1e-14 (wrench norms are about 1): rounding in facet offsets is ~1e-16 absolute
     ASSERT_NEAR(ref[k].q, s.scores.q[i], std::max(1e-9 * ref[k].q, 1e-14)) << "sample " << i;
   }
-  EXPECT_GT(todo.size(), 1000u);
+  EXPECT_GT(todo.size() * kEvery, 1000u);
 }

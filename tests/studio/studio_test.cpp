@@ -305,3 +305,20 @@ TEST(Studio, SuggestedSkeletonReplacesTheDrawnOneInOneUndoStepAndGenerates) {
   EXPECT_EQ(io::read_skeleton(dir + "/undone.json").segments.size(), 1u);
   EXPECT_NE(out.find("generated"), std::string::npos) << out;
 }
+
+TEST(Studio, WholeLoopOnARealPartWithKeysAndButtonsOnly) {
+  // a new user's loop on a third-party scan-like part, no file edited: open (units guessed), Ctrl+K suggests a
+  // skeleton, Ctrl+G generates, inspect the best grasp, add it to {N}, make a pile and rate it
+  const std::string bolt = test::shared_path("parts/real/bolt_m12_factory.obj");
+  if (!std::filesystem::exists(bolt)) GTEST_SKIP() << "../shared/parts/real/ not present";
+  const std::string dir = test::temp_dir(), script = dir + "/loop.txt";
+  std::ofstream(script) << "open " << bolt << "\nkey K ctrl\nwait\nkey G ctrl\nwait\nmode inspect\ninspect-best\nadd-nominal\n"
+                        << "pile 1\nsave-session " << dir << "/bolt.pinch.json\n";
+  std::string out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + script + " --size 800x600", &out), 0) << out;
+  EXPECT_NE(out.find("suggested 1 segments"), std::string::npos) << out;  // a bolt's skeleton is its axis
+  EXPECT_NE(out.find("valid picking options"), std::string::npos) << out;
+  const auto j = nlohmann::json::parse(io::read_file(dir + "/bolt.pinch.json"));
+  EXPECT_EQ(j["nominal"].size(), 1u);
+  EXPECT_GT(io::read_grasp_db(dir + "/bolt.pinch.json.h5").scores.count(core::GraspScores::kRobust), 100u);
+}
