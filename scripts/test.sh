@@ -26,7 +26,7 @@ run_ctest build
 
 echo "== 2/4 the test suite under AddressSanitizer and UBSan"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_SANITIZE=address,undefined
-cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests
+cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests pinch_thread_tests
 # leaks inside Mesa's llvmpipe, LLVM and X11 are theirs, not ours (tests/sanitizers/lsan.supp)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <cstdint>
 #include <unordered_map>
 
 namespace pinch::geom {
@@ -12,7 +13,9 @@ namespace pinch::geom {
 namespace {
 struct CellHash {
   std::size_t operator()(const std::array<long long, 3>& c) const {
-    return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+    // unsigned: the products wrap by definition (signed overflow, which far-out cells reached, is undefined)
+    const auto u = [](long long v) { return static_cast<std::uint64_t>(v); };
+    return static_cast<std::size_t>(u(c[0]) * 73856093ULL ^ u(c[1]) * 19349663ULL ^ u(c[2]) * 83492791ULL);
   }
 };
 }  // namespace

@@ -112,6 +112,16 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
     f.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(f.gcount()));
     if (head.rfind("ply", 0) == 0) check_ply_header(path, head);
+    // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
+    if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
+      std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
+      long long vertices = -1, faces = -1;
+      in >> vertices >> faces;
+      const auto size = static_cast<long long>(std::filesystem::file_size(path));
+      if (vertices < 0 || faces < 0 || vertices > size || faces > size)
+        throw core::InputError(path, "header", "OFF counts " + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
+                                                   " faces: more than a file of " + std::to_string(size) + " bytes can hold");
+    }
   }
   Assimp::Importer importer;
   // lines and points are removed rather than turned into degenerate triangles
