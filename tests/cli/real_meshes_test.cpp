@@ -25,10 +25,11 @@ TEST(RealMeshes, InfoSuggestGenerateAndRenderGiveOutputOrAClearRefusal) {
   if (!std::filesystem::exists(test::shared_path("parts/real/SOURCES.md"))) GTEST_SKIP() << "../shared/parts/real/ not present";
   const std::string pinch = test::pinch_binary(), gripper = test::source_path("assets/grippers/parallel_jaw_50.json");
   int generated = 0, refused = 0;
+  const std::string base = test::temp_dir();
   for (const char* name : {"conrod_ariac.stl", "regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj",
                            "bracket_wrs.stl", "housing_cap_wrs.stl", "shaft_d_wrs.stl", "plate_featuretype_trimesh.stl"}) {
     SCOPED_TRACE(name);
-    const std::string part = test::shared_path(std::string("parts/real/") + name), dir = test::temp_dir() + "/" + name;
+    const std::string part = test::shared_path(std::string("parts/real/") + name), dir = base + "/" + name;
     std::filesystem::create_directories(dir);
     std::string out;
     ASSERT_EQ(test::run(pinch + " info --json " + part, &out), 0) << out;

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <unistd.h>
+
 namespace pinch::test {
 
 std::string source_path(const std::string& relative) { return std::string(PINCH_SOURCE_DIR) + "/" + relative; }
@@ -32,7 +34,8 @@ std::string temp_dir() {
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "pinch";
   for (char& c : name)
     if (c == '/') c = '_';
-  const auto dir = std::filesystem::temp_directory_path() / ("pinch-test-" + name);
+  // the process id too: two suites running at once (a sanitizer build beside the plain one) must not share folders
+  const auto dir = std::filesystem::temp_directory_path() / ("pinch-test-" + name + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
