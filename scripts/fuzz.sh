@@ -33,6 +33,8 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 for t in skeleton gripper params nominal scene pile; do cp tests/data/bad/$t/* "$seeds/$t/"; done
 cp tests/data/bad/db/* "$seeds/grasp_db/"
 
+# leaks inside assimp's own error paths (its PLY reader on a bad number) are assimp's: tests/sanitizers/lsan.supp
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 printf '%-10s %12s %10s\n' target executions exec/s
 total=0
 for t in mesh skeleton gripper params nominal scene pile grasp_db; do
