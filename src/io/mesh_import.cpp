@@ -128,10 +128,28 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
   // the part frame is the file's own axes: no Y-up rotation of COLLADA files
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // validation first: it turns a face with out-of-range indices (a truncated OFF, say) into an error, where the
-  // later steps would abort the process
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  // read without post-processing first and check every face's indices ourselves: assimp's post-processing steps
+  // abort the process (an assertion) on a face index past the vertices, which a truncated OFF or PLY produces
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (!scene || !scene->mRootNode) {
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "not a readable mesh";
+    throw core::InputError(path, "mesh", why);
+  }
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+    const aiMesh* am = scene->mMeshes[k];
+    if (!am || (am->mNumFaces && !am->mFaces) || (am->mNumVertices && !am->mVertices))
+      throw core::InputError(path, "mesh", "a mesh without its faces or vertices");
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      if (am->mFaces[f].mNumIndices == 0)  // a PLY face count of 0: the post-processing asserts on it too
+        throw core::InputError(path, "faces[" + std::to_string(f) + "]", "a face with no vertices");
+      for (unsigned i = 0; i < am->mFaces[f].mNumIndices; ++i)
+        if (!am->mFaces[f].mIndices || am->mFaces[f].mIndices[i] >= am->mNumVertices)
+          throw core::InputError(path, "faces[" + std::to_string(f) + "]",
+                                 "vertex index past the " + std::to_string(am->mNumVertices) + " vertices");
+    }
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "not a readable mesh";

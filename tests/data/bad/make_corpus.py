@@ -120,6 +120,9 @@ write("mesh", "off_huge_count.off", "OFF\n999999999 999999999 0\n0 0 0\n")
 write("mesh", "a_json_file.stl", json.dumps(skeleton))
 # found by fuzz_mesh: a property line run into end_header made assimp's PLY reader loop for ever
 write("mesh", "ply_broken_property.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int verSt13runtime_end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+# found by fuzz_mesh: two vertices declared, so the third vertex line is read as a face of 0 vertices and
+# assimp's post-processing aborted the process (faces are now checked before it runs)
+write("mesh", "ply_face_of_no_vertices.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 # found by fuzz_mesh: a vertex line with five numbers shifts the faces, one index runs past the vertices, and
 # assimp's post-processing aborted the process (now validated first)
 write("mesh", "off_face_index_beyond.off", "OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 1 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
