@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each for a bounded time from a seed
 # corpus: the project's own valid files plus the bad-input corpus. Fails on any crash, leak, timeout or runaway
-# memory; prints the executions per target. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] (default 20).
+# memory; prints the executions per target. The seed is fixed (1), so a run repeats what an earlier one tried. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] (default 20).
 # Needs a normal build in build/ (scripts/test.sh makes it) for the seed database, pile and scene.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,7 +41,7 @@ for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   work=build-fuzz/corpus/$t
   mkdir -p "$work" build-fuzz/crashes
   log=build-fuzz/fuzz_$t.log
-  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -max_total_time="$seconds" -seed=1 -timeout=20 -rss_limit_mb=2048 \
       -max_len=1048576 -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
     echo "fuzz_$t failed; the input is in build-fuzz/crashes/:" >&2
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2

@@ -69,7 +69,7 @@ void check_ply_header(const std::string& path, const std::string& head) {
       throw core::InputError(path, "header line " + std::to_string(number), why + ": \"" + line.substr(0, 60) + "\"");
     };
     if (number == 1) {
-      if (line != "ply") fail("expected ply");
+      if (line != "ply") fail("expected ply (lower case)");
     } else if (number == 2) {
       words >> a >> b;
       if (w != "format" || (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian") || b != "1.0")
@@ -111,7 +111,10 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
     std::string head(65536, '\0');
     f.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(f.gcount()));
-    if (head.rfind("ply", 0) == 0) check_ply_header(path, head);
+    // assimp takes "ply" in any case ("pLy" too), so the check does
+    std::string magic = head.substr(0, 3);
+    for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (magic == "ply") check_ply_header(path, head);
     // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
     if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
       std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
