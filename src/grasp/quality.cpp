@@ -53,39 +53,22 @@ std::vector<Wrench> contact_wrenches(const core::Contact* contacts, std::size_t 
 }
 
 namespace {
-struct Facet {
-  Wrench normal;    // outward, unit
-  double distance;  // from the origin to the facet's hyperplane, negative when the origin is outside it
-};
-
-// one qhull run over the chosen wrenches; returns qhull's exit code and, on success, every facet
-int run_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, const char* opts, std::vector<Facet>* facets,
-              double* min_distance) {
-  const std::size_t n = subset ? subset->size() : all.size();
-  std::vector<coordT> points(n * 6);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Wrench& w = all[subset ? (*subset)[i] : i];
-    for (int k = 0; k < 6; ++k) points[i * 6 + k] = w[k];
-  }
+// one qhull run over the wrenches; returns qhull's exit code and, on success, the smallest facet offset
+int run_qhull(const std::vector<Wrench>& w, const char* opts, double* min_distance) {
+  std::vector<coordT> points(w.size() * 6);
+  for (std::size_t i = 0; i < w.size(); ++i)
+    for (int k = 0; k < 6; ++k) points[i * 6 + k] = w[i][k];
   static thread_local FILE* sink = std::fopen("/dev/null", "w");
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, sink);
   char options[32];
   std::snprintf(options, sizeof options, "%s", opts);
-  const int code = qh_new_qhull(qh, 6, static_cast<int>(n), points.data(), False, options, nullptr, sink);
+  const int code = qh_new_qhull(qh, 6, static_cast<int>(w.size()), points.data(), False, options, nullptr, sink);
   if (code == qh_ERRnone) {
     *min_distance = std::numeric_limits<double>::infinity();
     facetT* facet;
-    FORALLfacets {
-      *min_distance = std::min(*min_distance, -facet->offset);
-      if (facets) {
-        Facet f;
-        for (int k = 0; k < 6; ++k) f.normal[k] = facet->normal[k];
-        f.distance = -facet->offset;
-        facets->push_back(f);
-      }
-    }
+    FORALLfacets *min_distance = std::min(*min_distance, -facet->offset);
   }
   int curlong = 0, totlong = 0;
   qh_freeqhull(qh, !qh_ALL);
@@ -96,11 +79,10 @@ int run_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, co
 // qhull's default merging, then with wide merges allowed (Q12), then also merging pinched vertices (Q14), and last
 // joggled input (QJ, qhull's fixed default seed, so still deterministic): each later one succeeds where the one
 // before stops on a precision error, which our nearly coplanar wrench sets provoke
-int robust_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset, std::vector<Facet>* facets, double* q) {
+int robust_qhull(const std::vector<Wrench>& w, double* q) {
   int code = qh_ERRnone;
   for (const char* options : {"qhull Qt", "qhull Qt Q12", "qhull Qt Q12 Q14", "qhull QJ"}) {
-    if (facets) facets->clear();
-    code = run_qhull(all, subset, options, facets, q);
+    code = run_qhull(w, options, q);
     if (code == qh_ERRnone || code == qh_ERRsingular) break;
   }
   return code;
@@ -111,7 +93,7 @@ int robust_qhull(const std::vector<Wrench>& all, const std::vector<int>* subset,
 Quality epsilon_qhull(const std::vector<Wrench>& wrenches) {
   if (wrenches.size() < 7) return {0.0, QualityReason::kFlatHull};
   double q = 0.0;
-  const int code = robust_qhull(wrenches, nullptr, nullptr, &q);
+  const int code = robust_qhull(wrenches, &q);
   if (code == qh_ERRsingular) return {0.0, QualityReason::kFlatHull};
   if (code != qh_ERRnone) return {0.0, QualityReason::kHullError};
   return classify_epsilon(q, epsilon_scale(wrenches));
