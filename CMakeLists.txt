@@ -48,7 +48,7 @@ pinch_module(core
   SOURCES src/core/mesh.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp
   DEPS Eigen3::Eigen)
 pinch_module(io
-  SOURCES src/io/mesh_import.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
+  SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
           src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
           src/io/pile_file.cpp
   DEPS pinch_core

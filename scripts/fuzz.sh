@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each for a bounded time from a seed
-# corpus: the project's own valid files plus the bad-input corpus. Fails on any crash, leak, timeout or runaway
-# memory; prints the executions per target. The seed is fixed (1), so a run repeats what an earlier one tried. Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] (default 20).
+# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each from a seed corpus (the
+# project's own valid files plus the bad-input corpus). Fails on any crash, leak, timeout or runaway memory; prints
+# the executions per target. Each target runs a fixed number of inputs from a fresh working corpus with a fixed seed
+# (1), so a run here repeats exactly what CI tried, whatever the machine's speed; SECONDS_PER_TARGET only caps a
+# slow machine. Usage: scripts/fuzz.sh [SCALE] [SECONDS_PER_TARGET] (defaults 1 and 120: about 20 s a target here;
+# SCALE multiplies the inputs, e.g. 10 for a longer search).
 # Needs a normal build in build/ (scripts/test.sh makes it) for the seed database, pile and scene.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-20}
+scale=${1:-1}
+seconds=${2:-120}
+# inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
+declare -A runs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
+  [pile]=16000 [grasp_db]=50000)
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON \
   -DPINCH_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz -j 2 --target pinch_fuzzers
@@ -39,9 +46,11 @@ printf '%-10s %12s %10s\n' target executions exec/s
 total=0
 for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   work=build-fuzz/corpus/$t
-  mkdir -p "$work" build-fuzz/crashes
+  rm -rf "$work" && mkdir -p "$work" build-fuzz/crashes
+  # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that
+  timeout=20 && [ "$t" = mesh ] && timeout=150
   log=build-fuzz/fuzz_$t.log
-  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -max_total_time="$seconds" -seed=1 -timeout=20 -rss_limit_mb=2048 \
+  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((runs[$t] * scale)) -max_total_time="$seconds" -seed=1 -timeout=$timeout -rss_limit_mb=2048 \
       -max_len=1048576 -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
     echo "fuzz_$t failed; the input is in build-fuzz/crashes/:" >&2
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
@@ -52,4 +61,4 @@ for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   printf '%-10s %12s %10s\n' "$t" "$runs" "$rate"
   total=$((total + runs))
 done
-echo "fuzz executions in all: $total ($seconds s per target, no crash)"
+echo "fuzz executions in all: $total (seed 1, scale $scale, no crash)"

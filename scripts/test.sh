@@ -40,4 +40,4 @@ cmake --build build-tsan -j 2 --target pinch_thread_tests
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ./build-tsan/tests/pinch_thread_tests
 
 echo "== 4/4 fuzzing every input type"
-bash scripts/fuzz.sh 20
+bash scripts/fuzz.sh

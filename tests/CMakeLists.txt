@@ -11,7 +11,7 @@ target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io 
 
 set(PINCH_TESTS
   core/gripper_test.cpp
-  io/mesh_import_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
+  io/mesh_import_test.cpp io/child_process_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
   geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp geom/skeleton_suggestion_test.cpp
   collide/gripper_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
@@ -23,6 +23,8 @@ set(PINCH_TESTS
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)
+# the io module's internal child-process runner is tested directly
+target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)

@@ -12,8 +12,27 @@
 #include <fstream>
 #include <sstream>
 #include <functional>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
 
+#include "child_process.h"
 #include "pinch/core/error.h"
+
+#if defined(__SANITIZE_THREAD__)
+#define PINCH_THREAD_SANITIZED_BUILD 1
+#elif defined(__has_feature)
+#define PINCH_THREAD_SANITIZED_BUILD __has_feature(thread_sanitizer)
+#else
+#define PINCH_THREAD_SANITIZED_BUILD 0
+#endif
+#if defined(__SANITIZE_ADDRESS__) || PINCH_THREAD_SANITIZED_BUILD
+#define PINCH_SANITIZED_BUILD 1
+#elif defined(__has_feature)
+#define PINCH_SANITIZED_BUILD __has_feature(address_sanitizer)
+#else
+#define PINCH_SANITIZED_BUILD 0
+#endif
 
 namespace pinch::io {
 
@@ -98,34 +117,16 @@ void check_ply_header(const std::string& path, const std::string& head) {
 }
 }  // namespace
 
-ImportedMesh import_mesh(const std::string& path, Units units) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
-  if (fs::file_size(path, ec) == 0) throw core::InputError(path, "", "file is empty");
+namespace {
+// the mesh as the file holds it (node transforms applied, not yet scaled to mm) and the primitives dropped
+struct RawMesh {
+  core::Mesh mesh;
+  std::uint64_t dropped = 0;
+};
 
-  // assimp's PLY reader can loop for ever on a malformed header (seen: no end_header, a broken property line), so
-  // PLY headers are checked line by line against the format's grammar before assimp sees the file
-  {
-    std::ifstream f(path, std::ios::binary);
-    std::string head(65536, '\0');
-    f.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(f.gcount()));
-    // assimp takes "ply" in any case ("pLy" too), so the check does
-    std::string magic = head.substr(0, 3);
-    for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (magic == "ply") check_ply_header(path, head);
-    // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
-    if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
-      std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
-      long long vertices = -1, faces = -1;
-      in >> vertices >> faces;
-      const auto size = static_cast<long long>(std::filesystem::file_size(path));
-      if (vertices < 0 || faces < 0 || vertices > size || faces > size)
-        throw core::InputError(path, "header", "OFF counts " + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
-                                                   " faces: more than a file of " + std::to_string(size) + " bytes can hold");
-    }
-  }
+// Everything that touches assimp. It runs in a child process (import_mesh), so it only throws InputError for a
+// refusal; a crash, hang or runaway allocation inside assimp ends the child instead.
+RawMesh read_with_assimp(const std::string& path) {
   Assimp::Importer importer;
   // lines and points are removed rather than turned into degenerate triangles
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_LINE | aiPrimitiveType_POINT);
@@ -159,12 +160,14 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
     throw core::InputError(path, "mesh", why);
   }
 
-  ImportedMesh out;
-  core::Mesh& m = out.mesh;
-  std::size_t dropped = 0;
-  std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node, const aiMatrix4x4& parent) {
+  RawMesh raw;
+  core::Mesh& m = raw.mesh;
+  std::function<void(const aiNode*, const aiMatrix4x4&, int)> visit = [&](const aiNode* node, const aiMatrix4x4& parent,
+                                                                          int depth) {
+    if (depth > 256) throw core::InputError(path, "nodes", "a node hierarchy deeper than 256 levels");
     const aiMatrix4x4 T = parent * node->mTransformation;
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      if (node->mMeshes[k] >= scene->mNumMeshes) throw core::InputError(path, "nodes", "a node names a mesh that is not in the file");
       const aiMesh* am = scene->mMeshes[node->mMeshes[k]];
       const int base = static_cast<int>(m.vertices.size());
       for (unsigned v = 0; v < am->mNumVertices; ++v) {
@@ -175,14 +178,159 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
       }
       for (unsigned f = 0; f < am->mNumFaces; ++f) {
         const aiFace& face = am->mFaces[f];
-        if (face.mNumIndices != 3) { ++dropped; continue; }
+        if (face.mNumIndices != 3) { ++raw.dropped; continue; }
         m.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
                                  base + static_cast<int>(face.mIndices[2]));
       }
     }
-    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], T);
+    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], T, depth + 1);
   };
-  visit(scene->mRootNode, aiMatrix4x4());
+  visit(scene->mRootNode, aiMatrix4x4(), 0);
+  return raw;
+}
+
+// The child's answer on the pipe: 'M', the vertex and triangle counts, the coordinates, the indices and the dropped
+// count; or 'E', the field and the reason of a refusal. Host byte order: both ends are this program.
+template <class T>
+void put(std::string& out, const T& value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); }
+
+std::string encode(const RawMesh& raw) {
+  std::string out = "M";
+  put(out, static_cast<std::uint64_t>(raw.mesh.vertices.size()));
+  put(out, static_cast<std::uint64_t>(raw.mesh.triangles.size()));
+  for (const auto& v : raw.mesh.vertices) put(out, v.x()), put(out, v.y()), put(out, v.z());
+  for (const auto& t : raw.mesh.triangles) put(out, t.x()), put(out, t.y()), put(out, t.z());
+  put(out, raw.dropped);
+  return out;
+}
+
+std::string encode(const core::InputError& e) {
+  // what() is "FILE: FIELD: reason"; the parent composes it again from its own path
+  std::string why = e.what();
+  const std::string prefix = e.file() + (e.field().empty() ? "" : ": " + e.field()) + ": ";
+  if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+  std::string out = "E";
+  put(out, static_cast<std::uint64_t>(e.field().size()));
+  out += e.field();
+  put(out, static_cast<std::uint64_t>(why.size()));
+  out += why;
+  return out;
+}
+
+struct Reader {
+  const std::string& in;
+  std::size_t at = 1;
+  template <class T>
+  T get() {
+    T value{};
+    if (in.size() - at < sizeof value) throw std::length_error("short");
+    std::memcpy(&value, in.data() + at, sizeof value);
+    at += sizeof value;
+    return value;
+  }
+  std::string text() {
+    const auto n = get<std::uint64_t>();
+    if (in.size() - at < n) throw std::length_error("short");
+    at += n;
+    return in.substr(at - n, n);
+  }
+};
+
+RawMesh decode(const std::string& path, const std::string& in) {
+  Reader r{in};
+  try {
+    if (!in.empty() && in[0] == 'E') {
+      std::string field = r.text();
+      std::string why = r.text();
+      throw core::InputError(path, field, why);
+    }
+    if (in.empty() || in[0] != 'M') throw std::length_error("tag");
+    RawMesh raw;
+    const auto nv = r.get<std::uint64_t>(), nt = r.get<std::uint64_t>();
+    if (nv > in.size() / 24 || nt > in.size() / 12) throw std::length_error("counts");
+    raw.mesh.vertices.reserve(nv);
+    raw.mesh.triangles.reserve(nt);
+    for (std::uint64_t k = 0; k < nv; ++k) {
+      const double x = r.get<double>(), y = r.get<double>(), z = r.get<double>();
+      raw.mesh.vertices.emplace_back(x, y, z);
+    }
+    for (std::uint64_t k = 0; k < nt; ++k) {
+      const int a = r.get<int>(), b = r.get<int>(), c = r.get<int>();
+      raw.mesh.triangles.emplace_back(a, b, c);
+    }
+    raw.dropped = r.get<std::uint64_t>();
+    if (r.at != in.size()) throw std::length_error("trailing");
+    return raw;
+  } catch (const std::length_error&) {
+    throw core::InputError(path, "mesh", "the import process sent a malformed answer");
+  }
+}
+}  // namespace
+
+ImportedMesh import_mesh(const std::string& path, Units units) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
+  if (fs::file_size(path, ec) == 0) throw core::InputError(path, "", "file is empty");
+
+  // assimp's PLY reader can loop for ever on a malformed header (seen: no end_header, a broken property line), so
+  // PLY headers are checked line by line against the format's grammar before assimp sees the file
+  {
+    std::ifstream f(path, std::ios::binary);
+    std::string head(65536, '\0');
+    f.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(f.gcount()));
+    // assimp takes "ply" in any case ("pLy" too), so the check does
+    std::string magic = head.substr(0, 3);
+    for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (magic == "ply") check_ply_header(path, head);
+    // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
+    if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
+      std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
+      long long vertices = -1, faces = -1;
+      in >> vertices >> faces;
+      const auto size = static_cast<long long>(std::filesystem::file_size(path));
+      if (vertices < 0 || faces < 0 || vertices > size || faces > size)
+        throw core::InputError(path, "header", "OFF counts " + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
+                                                   " faces: more than a file of " + std::to_string(size) + " bytes can hold");
+    }
+  }
+  // assimp runs in a child process: Debian's assimp 5.2.5 has crashed (SEGV, failed assertions) and looped for ever
+  // on malformed files found by fuzzing, and no amount of checking before it can rule out the next one. A child that
+  // crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file: a
+  // million-triangle STL (50 MB) takes about 3 s and 1 GB.
+  const auto bytes = fs::file_size(path, ec);
+  ChildLimits limits;
+  limits.seconds = 60.0 + 2.0 * static_cast<double>(bytes) / 1e6;
+#if !PINCH_SANITIZED_BUILD  // sanitizers reserve terabytes of shadow address space
+  limits.address_space = (std::size_t{4} << 30) + 64 * static_cast<std::size_t>(bytes);
+#endif
+  RawMesh raw;
+#if PINCH_THREAD_SANITIZED_BUILD
+  // ThreadSanitizer kills a child forked from a process with threads; its builds read in this process
+  raw = read_with_assimp(path);
+#else
+  const ChildResult child = run_in_child(
+      [&] {
+        try {
+          return encode(read_with_assimp(path));
+        } catch (const core::InputError& e) {
+          return encode(e);
+        }
+      },
+      limits);
+  if (child.outcome == ChildResult::Outcome::kNotStarted)
+    raw = read_with_assimp(path);  // no process to spare: read here, unprotected, rather than not at all
+  else if (child.outcome != ChildResult::Outcome::kFinished)
+    throw core::InputError(path, "mesh", "not a readable mesh: the importer (assimp) " + describe_failure(child, limits));
+  else
+    raw = decode(path, child.output);
+#endif
+
+  ImportedMesh out;
+  out.mesh = std::move(raw.mesh);
+  core::Mesh& m = out.mesh;
+  const std::uint64_t dropped = raw.dropped;
   if (dropped) out.warnings.push_back(std::to_string(dropped) + " non-triangle primitives (lines or points) ignored");
   if (m.triangles.empty()) throw core::InputError(path, "triangles", "the file holds no triangles");
 

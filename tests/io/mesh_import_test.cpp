@@ -119,3 +119,21 @@ TEST(MeshImport, BadFilesGiveAnErrorNamingTheFile) {
     }
   }
 }
+
+TEST(MeshImport, ACrashInsideAssimpIsARefusalAndTheProgramGoesOn) {
+  // assimp 5.2.5's OFF reader dies with a SEGV on this file (found by fuzz_mesh); it reads in a child process
+  const std::string path = test::source_path("tests/data/bad/mesh/off_assimp_segv.off");
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      io::import_mesh(path, io::Units::kMillimetre);
+      ADD_FAILURE() << "no error";
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(e.field(), "mesh");
+      EXPECT_NE(std::string(e.what()).find("the importer (assimp) crashed"), std::string::npos) << e.what();
+    }
+  }
+  // and a good file still reads afterwards, in full
+  const auto conrod = io::import_mesh(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  EXPECT_EQ(conrod.mesh.triangles.size(), 2772u);
+}

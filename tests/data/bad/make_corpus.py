@@ -126,3 +126,6 @@ write("mesh", "ply_face_of_no_vertices.ply", "ply\nformat ascii 1.0\nelement ver
 # found by fuzz_mesh: a vertex line with five numbers shifts the faces, one index runs past the vertices, and
 # assimp's post-processing aborted the process (now validated first)
 write("mesh", "off_face_index_beyond.off", "OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 1 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
+# found by fuzz_mesh (in CI): faces of no numbers after an "OFF4 4 0" header crash assimp's OFF reader with a SEGV.
+# No check before assimp can foresee every such fault, so assimp now reads in a child process (src/io/child_process)
+write("mesh", "off_assimp_segv.off", "OFF4 4 0\n0 0 0\n0 1 0\n0 0 1\n0 1 0\n \nf\n \nf\n ")

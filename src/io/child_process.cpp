@@ -1,0 +1,134 @@
+// fork(), a pipe for the result, poll() against a deadline, and waitpid(): see child_process.h.
+#include "child_process.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+// under libFuzzer or a sanitizer, a crash in the child would run the parent's death callback (libFuzzer's writes a
+// crash artifact for an input the parent then refuses cleanly); the child clears it. Weak: absent in plain builds.
+extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
+
+namespace pinch::io {
+
+namespace {
+constexpr int kExitOutOfMemory = 86;
+constexpr int kExitException = 87;
+
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+[[noreturn]] void child_main(int fd, const std::function<std::string()>& work, const ChildLimits& limits) {
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
+  if (limits.address_space > 0) {
+    const rlimit lim{limits.address_space, limits.address_space};
+    ::setrlimit(RLIMIT_AS, &lim);
+  }
+  int code = 0;
+  try {
+    const std::string out = work();
+    if (!write_all(fd, out.data(), out.size())) code = kExitException;
+  } catch (const std::bad_alloc&) {
+    code = kExitOutOfMemory;
+  } catch (...) {
+    code = kExitException;
+  }
+  ::close(fd);
+  // _exit: no atexit handlers, no stdio flush, no leak check of the parent's copied heap
+  ::_exit(code);
+}
+}  // namespace
+
+ChildResult run_in_child(const std::function<std::string()>& work, const ChildLimits& limits) {
+  ChildResult result;
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return result;
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return result;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_main(fds[1], work, limits);
+  }
+  ::close(fds[1]);
+
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(limits.seconds));
+  bool timed_out = false;
+  char buffer[1 << 16];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
+    if (left <= 0) { timed_out = true; break; }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n <= 0) break;  // end of file: the child closed its end (finished or died)
+    result.output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    result.outcome = ChildResult::Outcome::kTimedOut;
+  } else if (WIFSIGNALED(status)) {
+    result.outcome = ChildResult::Outcome::kCrashed;
+    result.signal = WTERMSIG(status);
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    result.outcome = ChildResult::Outcome::kFinished;
+    return result;
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutOfMemory) {
+    result.outcome = ChildResult::Outcome::kOutOfMemory;
+  } else {
+    // an exception, or a sanitizer's report (which exits with 1): both are crashes of the child's work
+    result.outcome = ChildResult::Outcome::kCrashed;
+    result.signal = WIFEXITED(status) && WEXITSTATUS(status) == kExitException ? SIGABRT : 0;
+  }
+  result.output.clear();
+  return result;
+}
+
+std::string describe_failure(const ChildResult& result, const ChildLimits& limits) {
+  switch (result.outcome) {
+    case ChildResult::Outcome::kFinished: return "finished";
+    case ChildResult::Outcome::kCrashed:
+      return result.signal ? std::string("crashed (") + ::strsignal(result.signal) + ")" : std::string("crashed");
+    case ChildResult::Outcome::kTimedOut:
+    {
+      char text[64];
+      std::snprintf(text, sizeof text, "did not finish within %.3g s", limits.seconds);
+      return text;
+    }
+    case ChildResult::Outcome::kOutOfMemory:
+      return "ran out of its " + std::to_string(limits.address_space >> 20) + " MB of memory";
+    case ChildResult::Outcome::kNotStarted: return "could not be started (fork failed)";
+  }
+  return "failed";
+}
+
+}  // namespace pinch::io
