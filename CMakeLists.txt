@@ -77,7 +77,7 @@ pinch_module(grasp
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pinch_module(bin
-  SOURCES src/bin/pile.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
+  SOURCES src/bin/pile.cpp src/bin/hull_contact.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
   DEPS pinch_core pinch_collide pinch_geom
   PRIVATE_DEPS PkgConfig::BULLET)
 

@@ -16,15 +16,17 @@ set(PINCH_TESTS
   collide/gripper_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
-  bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp
+  bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp bin/hull_contact_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp
   studio/studio_test.cpp
   cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)
-# the io module's internal child-process runner is tested directly
-target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+# the io module's child-process runner and the bin module's hull contacts are tested directly
+target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/bin)
+# the hull-contact test compares with Bullet's own separating-axis test
+target_link_libraries(pinch_tests PRIVATE PkgConfig::BULLET)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)

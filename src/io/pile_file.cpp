@@ -13,7 +13,7 @@ void write_pile(const std::string& path, const core::Pile& p) {
                    {"count", p.spec.count}, {"drop_radius", p.spec.drop_radius}, {"drop_clearance", p.spec.drop_clearance},
                    {"bin", {{"present", p.spec.walls.present}, {"half_width", p.spec.walls.half_width}, {"height", p.spec.walls.height}}},
                    {"penetration", {{"max_mm", p.max_penetration}, {"touching_pairs", p.touching_pairs}}},
-                   {"simulation", {{"engine", "Bullet, convex hulls per 30 mm skeleton piece, 120 Hz, 32-direction hulls"},
+                   {"simulation", {{"engine", "Bullet, convex hulls per 30 mm skeleton piece, 120 Hz, 32-direction hulls, separating-axis contacts with Gauss-map pruning"},
                                    {"method", "parts dropped one at a time; each settles, then is frozen"},
                                    {"redrops", p.redrops}}}};
   j["parts"] = nlohmann::json::array();

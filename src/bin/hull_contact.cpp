@@ -1,0 +1,273 @@
+// The Gauss-map-pruned separating-axis test and the Bullet collision algorithm around it: see hull_contact.h.
+#include "hull_contact.h"
+
+#include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
+#include <BulletCollision/BroadphaseCollision/btDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+#include <BulletCollision/CollisionShapes/btPolyhedralConvexShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletCollision/NarrowPhaseCollision/btPolyhedralContactClipping.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <new>
+
+namespace pinch::bin {
+
+namespace {
+Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btVector3 to_bullet(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+Eigen::Matrix3d to_eigen(const btMatrix3x3& m) {
+  Eigen::Matrix3d out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = m[r][c];
+  return out;
+}
+}  // namespace
+
+HullFeatures hull_features(const btConvexPolyhedron& hull) {
+  HullFeatures f;
+  for (int v = 0; v < hull.m_vertices.size(); ++v) f.vertices.push_back(to_eigen(hull.m_vertices[v]));
+  f.centre = to_eigen(hull.m_localCenter);
+  std::map<std::pair<int, int>, std::vector<int>> faces_of;
+  for (int i = 0; i < hull.m_faces.size(); ++i) {
+    const btFace& face = hull.m_faces[i];
+    f.normals.push_back(Eigen::Vector3d(face.m_plane[0], face.m_plane[1], face.m_plane[2]).normalized());
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (const auto& v : f.vertices) lo = std::min(lo, f.normals.back().dot(v)), hi = std::max(hi, f.normals.back().dot(v));
+    f.lowest.push_back(lo);
+    f.highest.push_back(hi);
+    const int n = face.m_indices.size();
+    for (int k = 0; k < n; ++k) {
+      const int a = face.m_indices[k], b = face.m_indices[(k + 1) % n];
+      faces_of[{std::min(a, b), std::max(a, b)}].push_back(i);
+    }
+  }
+  f.valid = !f.vertices.empty() && !f.normals.empty();
+  for (const auto& [ends, faces] : faces_of) {
+    if (faces.size() != 2 || faces[0] == faces[1]) {
+      f.valid = false;
+      continue;
+    }
+    // an edge between two coplanar faces (Bullet left them unmerged) is no edge of the solid: its arc is a point
+    if (f.normals[faces[0]].dot(f.normals[faces[1]]) > 1 - 1e-9) continue;
+    f.edges.push_back({ends.first, ends.second, faces[0], faces[1]});
+  }
+  return f;
+}
+
+bool find_separating_axis(const HullFeatures& a, const HullFeatures& b, const btTransform& world_a,
+                          const btTransform& world_b, btVector3& axis_out, double& depth_out,
+                          btDiscreteCollisionDetectorInterface::Result* result, Eigen::Vector3d* last_separating) {
+  // everything in A's frame: B's vertices and normals moved there once
+  const Eigen::Matrix3d Ra = to_eigen(world_a.getBasis()), Rb = to_eigen(world_b.getBasis());
+  const Eigen::Vector3d ta = to_eigen(world_a.getOrigin()), tb = to_eigen(world_b.getOrigin());
+  const Eigen::Matrix3d R = Ra.transpose() * Rb;  // B's axes in A's frame
+  const Eigen::Vector3d t = Ra.transpose() * (tb - ta);
+  thread_local std::vector<Eigen::Vector3d> vb, nb;
+  vb.resize(b.vertices.size());
+  nb.resize(b.normals.size());
+  for (std::size_t k = 0; k < b.vertices.size(); ++k) vb[k] = R * b.vertices[k] + t;
+  for (std::size_t k = 0; k < b.normals.size(); ++k) nb[k] = R * b.normals[k];
+  const Eigen::Vector3d delta = a.centre - (R * b.centre + t);  // Bullet's DeltaC2: from B's centre to A's
+
+  double best = std::numeric_limits<double>::max();
+  Eigen::Vector3d best_axis = Eigen::Vector3d::UnitZ();
+  int best_edge_a = -1, best_edge_b = -1;
+  Eigen::Vector3d witness_a = Eigen::Vector3d::Zero(), witness_b = Eigen::Vector3d::Zero();
+  // the extent of a point set along an axis, and where it is reached
+  struct Extent {
+    double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
+    int ilo = 0, ihi = 0;
+  };
+  auto extent = [](const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& axis) {
+    Extent e;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double d = axis.dot(points[k]);
+      if (d < e.lo) e.lo = d, e.ilo = static_cast<int>(k);
+      if (d > e.hi) e.hi = d, e.ihi = static_cast<int>(k);
+    }
+    return e;
+  };
+  // Bullet's TestSepAxis: both hulls' extents along the axis; false if they are apart. A hull's extent along its
+  // own face normal is known (HullFeatures::lowest and highest), so only the other hull is projected; the witness
+  // vertex on the known side is found only when the axis becomes the best
+  Eigen::Vector3d separating;
+  auto apart = [&](const Extent& ea, const Extent& eb) { return ea.hi < eb.lo || eb.hi < ea.lo; };
+  auto consider = [&](const Eigen::Vector3d& axis, Extent ea, Extent eb, int edge_a, int edge_b, bool find_a, bool find_b) {
+    if (apart(ea, eb)) {
+      separating = axis;
+      return false;
+    }
+    const double d0 = ea.hi - eb.lo, d1 = eb.hi - ea.lo;
+    const double d = std::min(d0, d1);
+    if (d < best) {
+      if (find_a) ea = extent(a.vertices, axis);
+      if (find_b) eb = extent(vb, axis);
+      best = d;
+      best_axis = axis;
+      best_edge_a = edge_a;
+      best_edge_b = edge_b;
+      witness_a = d0 < d1 ? a.vertices[ea.ihi] : a.vertices[ea.ilo];
+      witness_b = d0 < d1 ? vb[eb.ilo] : vb[eb.ihi];
+    }
+    return true;
+  };
+  auto test = [&](Eigen::Vector3d axis, int edge_a, int edge_b) {
+    if (delta.dot(axis) < 0) axis = -axis;
+    return consider(axis, extent(a.vertices, axis), extent(vb, axis), edge_a, edge_b, false, false);
+  };
+  if (last_separating && !last_separating->isZero()) {
+    if (apart(extent(a.vertices, *last_separating), extent(vb, *last_separating))) return false;
+    last_separating->setZero();
+  }
+  auto remember = [&] {
+    if (last_separating) *last_separating = separating;
+    return false;
+  };
+  for (std::size_t k = 0; k < a.normals.size(); ++k) {
+    // along A's own normal n, A spans [lowest, highest]; flipped to face B's side, [-highest, -lowest]
+    const bool flip = delta.dot(a.normals[k]) < 0;
+    const Eigen::Vector3d axis = flip ? -a.normals[k] : a.normals[k];
+    Extent ea;
+    ea.lo = flip ? -a.highest[k] : a.lowest[k];
+    ea.hi = flip ? -a.lowest[k] : a.highest[k];
+    if (!consider(axis, ea, extent(vb, axis), -1, -1, true, false)) return remember();
+  }
+  for (std::size_t k = 0; k < nb.size(); ++k) {
+    // B's extent along its own normal, moved into A's frame by the offset of B's origin
+    const bool flip = delta.dot(nb[k]) < 0;
+    const Eigen::Vector3d axis = flip ? -nb[k] : nb[k];
+    const double shift = nb[k].dot(t);
+    Extent eb;
+    eb.lo = flip ? -(b.highest[k] + shift) : b.lowest[k] + shift;
+    eb.hi = flip ? -(b.lowest[k] + shift) : b.highest[k] + shift;
+    if (!consider(axis, extent(a.vertices, axis), eb, -1, -1, false, true)) return remember();
+  }
+  // edge pairs: only those whose arcs on the Gauss map cross (A's arc between its two face normals, B's between
+  // its two negated normals) form a face of the Minkowski difference; the others cannot give the least overlap
+  for (std::size_t i = 0; i < a.edges.size(); ++i) {
+    const auto& ea = a.edges[i];
+    const Eigen::Vector3d& n1 = a.normals[ea.left];
+    const Eigen::Vector3d& n2 = a.normals[ea.right];
+    const Eigen::Vector3d n2_x_n1 = n2.cross(n1);
+    const Eigen::Vector3d dir_a = a.vertices[ea.to] - a.vertices[ea.from];
+    for (std::size_t j = 0; j < b.edges.size(); ++j) {
+      const auto& eb = b.edges[j];
+      const Eigen::Vector3d c = -nb[eb.left], d = -nb[eb.right];
+      const double cba = c.dot(n2_x_n1), dba = d.dot(n2_x_n1);
+      if (cba * dba >= 0) continue;
+      const Eigen::Vector3d d_x_c = d.cross(c);
+      const double adc = n1.dot(d_x_c), bdc = n2.dot(d_x_c);
+      if (adc * bdc >= 0 || cba * bdc <= 0) continue;
+      Eigen::Vector3d axis = dir_a.cross(vb[eb.to] - vb[eb.from]);
+      const double length = axis.norm();
+      if (length < 1e-12 * dir_a.norm()) continue;
+      if (!test(axis / length, static_cast<int>(i), static_cast<int>(j))) return remember();
+    }
+  }
+  if (best_edge_a >= 0 && result) {
+    // Bullet's edge-edge contact: the closest points of the two edges' lines through the witnesses
+    const Eigen::Vector3d da = (a.vertices[a.edges[best_edge_a].to] - a.vertices[a.edges[best_edge_a].from]).normalized();
+    const Eigen::Vector3d db = (vb[b.edges[best_edge_b].to] - vb[b.edges[best_edge_b].from]).normalized();
+    const Eigen::Vector3d w = witness_b - witness_a;
+    const double ab = da.dot(db), aw = da.dot(w), bw = db.dot(w), denom = 1 - ab * ab;
+    const double sa = denom == 0 ? 0 : (aw - bw * ab) / denom, sb = sa * ab - bw;
+    Eigen::Vector3d gap = w - da * sa + db * sb;
+    const double distance = gap.norm();
+    if (distance * distance > SIMD_EPSILON) {
+      gap /= distance;
+      if (gap.dot(delta) < 0) gap = -gap;
+      const Eigen::Vector3d on_b = witness_b + db * sb;
+      result->addContactPoint(to_bullet(Ra * gap), to_bullet(Ra * on_b + ta), btScalar(-distance));
+    }
+  }
+  axis_out = to_bullet(Ra * best_axis);
+  depth_out = best;
+  return true;
+}
+
+namespace {
+// Bullet's polyhedral path of btConvexConvexAlgorithm (its SAT branch), with the axis from find_separating_axis
+class HullHullAlgorithm : public btCollisionAlgorithm {
+ public:
+  HullHullAlgorithm(const btCollisionAlgorithmConstructionInfo& info, HullHullCreateFunc& owner)
+      : btCollisionAlgorithm(info), owner_(owner), manifold_(info.m_manifold) {}
+  ~HullHullAlgorithm() override {
+    if (own_ && manifold_) m_dispatcher->releaseManifold(manifold_);
+  }
+  void processCollision(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b, const btDispatcherInfo&,
+                        btManifoldResult* out) override {
+    if (!manifold_) {
+      manifold_ = m_dispatcher->getNewManifold(a->getCollisionObject(), b->getCollisionObject());
+      own_ = true;
+    }
+    out->setPersistentManifold(manifold_);
+    const auto* hull_a = static_cast<const btPolyhedralConvexShape*>(a->getCollisionShape())->getConvexPolyhedron();
+    const auto* hull_b = static_cast<const btPolyhedralConvexShape*>(b->getCollisionShape())->getConvexPolyhedron();
+    if (!hull_a || !hull_b) return;
+    // a pair's algorithm sees the same two child shapes each step; looked up again only if they change
+    if (hull_a != hull_a_ || hull_b != hull_b_) {
+      hull_a_ = hull_a, hull_b_ = hull_b;
+      features_a_ = &owner_.features(hull_a), features_b_ = &owner_.features(hull_b);
+      last_separating_.setZero();
+    }
+    btVector3 axis;
+    bool found;
+    if (features_a_->valid && features_b_->valid) {
+      double depth;
+      found = find_separating_axis(*features_a_, *features_b_, a->getWorldTransform(), b->getWorldTransform(), axis, depth,
+                                   out, &last_separating_);
+    } else {
+      found = btPolyhedralContactClipping::findSeparatingAxis(*hull_a, *hull_b, a->getWorldTransform(),
+                                                              b->getWorldTransform(), axis, *out);
+    }
+    if (found) {
+      const btScalar threshold = manifold_->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
+      // scratch polygons, per thread rather than per pair: the algorithm must fit Bullet's pool blocks
+      thread_local btVertexArray vertices_1, vertices_2;
+      vertices_1.resize(0);
+      btPolyhedralContactClipping::clipHullAgainstHull(axis, *hull_a, *hull_b, a->getWorldTransform(), b->getWorldTransform(),
+                                                       btScalar(-1e30) - threshold, threshold, vertices_1, vertices_2, *out);
+    }
+    if (own_) out->refreshContactPoints();
+  }
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&, btManifoldResult*) override {
+    return 1;
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    if (manifold_ && own_) manifolds.push_back(manifold_);
+  }
+
+ private:
+  HullHullCreateFunc& owner_;
+  btPersistentManifold* manifold_;
+  bool own_ = false;
+  const btConvexPolyhedron* hull_a_ = nullptr;
+  const btConvexPolyhedron* hull_b_ = nullptr;
+  const HullFeatures* features_a_ = nullptr;
+  const HullFeatures* features_b_ = nullptr;
+  Eigen::Vector3d last_separating_ = Eigen::Vector3d::Zero();
+};
+}  // namespace
+
+btCollisionAlgorithm* HullHullCreateFunc::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& info,
+                                                                   const btCollisionObjectWrapper*, const btCollisionObjectWrapper*) {
+  // Bullet's pool hands out blocks of its largest built-in algorithm's size without checking the size asked for
+  static_assert(sizeof(HullHullAlgorithm) <= sizeof(btConvexConvexAlgorithm), "bigger than Bullet's pool blocks");
+  void* memory = info.m_dispatcher1->allocateCollisionAlgorithm(sizeof(HullHullAlgorithm));
+  return new (memory) HullHullAlgorithm(info, *this);
+}
+
+const HullFeatures& HullHullCreateFunc::features(const btConvexPolyhedron* hull) {
+  auto it = cache_.find(hull);
+  if (it == cache_.end()) it = cache_.emplace(hull, hull_features(*hull)).first;
+  return it->second;
+}
+
+}  // namespace pinch::bin
