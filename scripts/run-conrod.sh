@@ -15,7 +15,7 @@ part=assets/parts/conrod/conrod_scan.stl
 ./build/pinch pile "$part" --units mm --skeleton assets/parts/conrod/skeleton.json --count 25 --seed 1 -o out/pile_1.json
 ./build/pinch evaluate out/pile_1.json --units mm --grasps out/conrod_scan_top10.json \
   --nominal assets/parts/conrod/nominal.json
-echo "The paper's 100-pile experiment (about 20 minutes on 2 cores):"
+echo "The paper's 100-pile experiment (about a minute on 2 cores):"
 echo "  ./build/pinch experiment $part --units mm -s assets/parts/conrod/skeleton.json \\"
 echo "    --grasps out/conrod_scan_top10.json --nominal assets/parts/conrod/nominal.json --piles 100 --csv out/experiment.csv"
 ./build/pinch render --part "$part" --units mm -s assets/parts/conrod/skeleton.json --grasps out/conrod_scan.h5 \
