@@ -39,7 +39,11 @@ bool write_all(int fd, const char* data, std::size_t size) {
 [[noreturn]] void child_main(int fd, const std::function<std::string()>& work, const ChildLimits& limits) {
   if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   if (limits.address_space > 0) {
-    const rlimit lim{limits.address_space, limits.address_space};
+    // never above a limit the parent already runs under (a test's ulimit -v, say)
+    rlimit lim{};
+    ::getrlimit(RLIMIT_AS, &lim);
+    const rlim_t wanted = std::min<rlim_t>(limits.address_space, lim.rlim_max);
+    lim.rlim_cur = lim.rlim_max = wanted;
     ::setrlimit(RLIMIT_AS, &lim);
   }
   int code = 0;
@@ -113,6 +117,16 @@ ChildResult run_in_child(const std::function<std::string()>& work, const ChildLi
   return result;
 }
 
+std::size_t address_space_in_use() {
+  // the first field of /proc/self/statm is the whole virtual size in pages
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long pages = 0;
+  const int read = std::fscanf(f, "%lu", &pages);
+  std::fclose(f);
+  return read == 1 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) : 0;
+}
+
 std::string describe_failure(const ChildResult& result, const ChildLimits& limits) {
   switch (result.outcome) {
     case ChildResult::Outcome::kFinished: return "finished";
@@ -125,7 +139,7 @@ std::string describe_failure(const ChildResult& result, const ChildLimits& limit
       return text;
     }
     case ChildResult::Outcome::kOutOfMemory:
-      return "ran out of its " + std::to_string(limits.address_space >> 20) + " MB of memory";
+      return "ran out of memory (its address space was limited to " + std::to_string(limits.address_space >> 20) + " MB)";
     case ChildResult::Outcome::kNotStarted: return "could not be started (fork failed)";
   }
   return "failed";

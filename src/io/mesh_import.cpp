@@ -298,12 +298,13 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   // assimp runs in a child process: Debian's assimp 5.2.5 has crashed (SEGV, failed assertions) and looped for ever
   // on malformed files found by fuzzing, and no amount of checking before it can rule out the next one. A child that
   // crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file: a
-  // million-triangle STL (50 MB) takes about 3 s and 1 GB.
+  // million-triangle STL (50 MB) takes about 3 s and 1 GB; the memory limit comes on top of what this process
+  // already maps, which the child starts with.
   const auto bytes = fs::file_size(path, ec);
   ChildLimits limits;
   limits.seconds = 60.0 + 2.0 * static_cast<double>(bytes) / 1e6;
 #if !PINCH_SANITIZED_BUILD  // sanitizers reserve terabytes of shadow address space
-  limits.address_space = (std::size_t{4} << 30) + 64 * static_cast<std::size_t>(bytes);
+  limits.address_space = address_space_in_use() + (std::size_t{4} << 30) + 64 * static_cast<std::size_t>(bytes);
 #endif
   RawMesh raw;
 #if PINCH_THREAD_SANITIZED_BUILD

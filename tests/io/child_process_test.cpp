@@ -70,5 +70,15 @@ TEST(ChildProcess, RunawayMemoryStopsAtTheLimit) {
       },
       limits);
   EXPECT_EQ(r.outcome, Outcome::kOutOfMemory);
-  EXPECT_NE(io::describe_failure(r, limits).find("512 MB"), std::string::npos);
+  EXPECT_NE(io::describe_failure(r, limits).find("limited to 512 MB"), std::string::npos);
+}
+
+TEST(ChildProcess, AddressSpaceInUseIsThisProcesssVirtualSize) {
+  const std::size_t before = io::address_space_in_use();
+  EXPECT_GT(before, std::size_t{1} << 20) << "a running test program maps more than a megabyte";
+  // a fresh 256 MB mapping (reserved, never touched) shows in the virtual size
+  std::vector<char>* big = new std::vector<char>();
+  big->reserve(std::size_t{256} << 20);
+  EXPECT_GE(io::address_space_in_use(), before + (std::size_t{250} << 20));
+  delete big;
 }
