@@ -194,7 +194,7 @@ RawMesh read_with_assimp(const std::string& path) {
 template <class T>
 void put(std::string& out, const T& value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); }
 
-std::string encode(const RawMesh& raw) {
+[[maybe_unused]] std::string encode(const RawMesh& raw) {
   std::string out = "M";
   put(out, static_cast<std::uint64_t>(raw.mesh.vertices.size()));
   put(out, static_cast<std::uint64_t>(raw.mesh.triangles.size()));
@@ -204,7 +204,7 @@ std::string encode(const RawMesh& raw) {
   return out;
 }
 
-std::string encode(const core::InputError& e) {
+[[maybe_unused]] std::string encode(const core::InputError& e) {
   // what() is "FILE: FIELD: reason"; the parent composes it again from its own path
   std::string why = e.what();
   const std::string prefix = e.file() + (e.field().empty() ? "" : ": " + e.field()) + ": ";
@@ -236,7 +236,7 @@ struct Reader {
   }
 };
 
-RawMesh decode(const std::string& path, const std::string& in) {
+[[maybe_unused]] RawMesh decode(const std::string& path, const std::string& in) {
   Reader r{in};
   try {
     if (!in.empty() && in[0] == 'E') {
