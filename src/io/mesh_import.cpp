@@ -66,7 +66,7 @@ namespace {
 // The PLY header grammar: "ply", "format ascii|binary_little_endian|binary_big_endian 1.0", then comment, obj_info,
 // "element NAME COUNT", "property TYPE NAME" and "property list TYPE TYPE NAME" lines, and "end_header". A vertex
 // element with x, y and z comes first; counts are bounded by the file size.
-void check_ply_header(const std::string& path, const std::string& head) {
+void check_ply_header(const std::string& path, const std::string& head, std::uintmax_t size) {
   const std::size_t end = head.find("\nend_header");
   if (end == std::string::npos) throw core::InputError(path, "header", "a PLY header without end_header in its first 64 kB");
   static const char* const kTypes[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8",
@@ -77,7 +77,6 @@ void check_ply_header(const std::string& path, const std::string& head) {
   int number = 0, elements = 0;
   bool vertex = false, x = false, y = false, z = false;
   std::string element;
-  const auto size = std::filesystem::file_size(path);
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -134,12 +133,13 @@ RawMesh read_with_assimp(const std::string& path) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // read without post-processing first and check every face's indices ourselves: assimp's post-processing steps
   // abort the process (an assertion) on a face index past the vertices, which a truncated OFF or PLY produces
-  const aiScene* scene = importer.ReadFile(path, 0);
-  if (!scene || !scene->mRootNode) {
+  auto check = [&](const aiScene* scene) {
+    if (scene && scene->mRootNode) return scene;
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "not a readable mesh";
     throw core::InputError(path, "mesh", why);
-  }
+  };
+  const aiScene* scene = check(importer.ReadFile(path, 0));
   for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
     const aiMesh* am = scene->mMeshes[k];
     if (!am || (am->mNumFaces && !am->mFaces) || (am->mNumVertices && !am->mVertices))
@@ -153,12 +153,7 @@ RawMesh read_with_assimp(const std::string& path) {
                                  "vertex index past the " + std::to_string(am->mNumVertices) + " vertices");
     }
   }
-  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (!scene || !scene->mRootNode) {
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "not a readable mesh";
-    throw core::InputError(path, "mesh", why);
-  }
+  scene = check(importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType));
 
   RawMesh raw;
   core::Mesh& m = raw.mesh;
@@ -271,7 +266,8 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
-  if (fs::file_size(path, ec) == 0) throw core::InputError(path, "", "file is empty");
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (ec || bytes == 0) throw core::InputError(path, "", ec ? "cannot read its size: " + ec.message() : "file is empty");
 
   // assimp's PLY reader can loop for ever on a malformed header (seen: no end_header, a broken property line), so
   // PLY headers are checked line by line against the format's grammar before assimp sees the file
@@ -283,13 +279,13 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
     // assimp takes "ply" in any case ("pLy" too), so the check does
     std::string magic = head.substr(0, 3);
     for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (magic == "ply") check_ply_header(path, head);
+    if (magic == "ply") check_ply_header(path, head, bytes);
     // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
     if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
       std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
       long long vertices = -1, faces = -1;
       in >> vertices >> faces;
-      const auto size = static_cast<long long>(std::filesystem::file_size(path));
+      const auto size = static_cast<long long>(bytes);
       if (vertices < 0 || faces < 0 || vertices > size || faces > size)
         throw core::InputError(path, "header", "OFF counts " + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
                                                    " faces: more than a file of " + std::to_string(size) + " bytes can hold");
@@ -300,7 +296,6 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   // crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file: a
   // million-triangle STL (50 MB) takes about 3 s and 1 GB; the memory limit comes on top of what this process
   // already maps, which the child starts with.
-  const auto bytes = fs::file_size(path, ec);
   ChildLimits limits;
   limits.seconds = 60.0 + 2.0 * static_cast<double>(bytes) / 1e6;
 #if !PINCH_SANITIZED_BUILD  // sanitizers reserve terabytes of shadow address space
