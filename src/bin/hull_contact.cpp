@@ -99,6 +99,13 @@ bool find_separating_axis(const HullFeatures& a, const HullFeatures& b, const bt
   // vertex on the known side is found only when the axis becomes the best
   Eigen::Vector3d separating;
   auto apart = [&](const Extent& ea, const Extent& eb) { return ea.hi < eb.lo || eb.hi < ea.lo; };
+  // a known extent [lo, hi] along n, seen along -n when the axis is flipped to face B's side
+  auto known = [](double lo, double hi, bool flip) {
+    Extent e;
+    e.lo = flip ? -hi : lo;
+    e.hi = flip ? -lo : hi;
+    return e;
+  };
   auto consider = [&](const Eigen::Vector3d& axis, Extent ea, Extent eb, int edge_a, int edge_b, bool find_a, bool find_b) {
     if (apart(ea, eb)) {
       separating = axis;
@@ -131,23 +138,17 @@ bool find_separating_axis(const HullFeatures& a, const HullFeatures& b, const bt
     return false;
   };
   for (std::size_t k = 0; k < a.normals.size(); ++k) {
-    // along A's own normal n, A spans [lowest, highest]; flipped to face B's side, [-highest, -lowest]
     const bool flip = delta.dot(a.normals[k]) < 0;
     const Eigen::Vector3d axis = flip ? -a.normals[k] : a.normals[k];
-    Extent ea;
-    ea.lo = flip ? -a.highest[k] : a.lowest[k];
-    ea.hi = flip ? -a.lowest[k] : a.highest[k];
-    if (!consider(axis, ea, extent(vb, axis), -1, -1, true, false)) return remember();
+    if (!consider(axis, known(a.lowest[k], a.highest[k], flip), extent(vb, axis), -1, -1, true, false)) return remember();
   }
   for (std::size_t k = 0; k < nb.size(); ++k) {
     // B's extent along its own normal, moved into A's frame by the offset of B's origin
     const bool flip = delta.dot(nb[k]) < 0;
     const Eigen::Vector3d axis = flip ? -nb[k] : nb[k];
     const double shift = nb[k].dot(t);
-    Extent eb;
-    eb.lo = flip ? -(b.highest[k] + shift) : b.lowest[k] + shift;
-    eb.hi = flip ? -(b.lowest[k] + shift) : b.highest[k] + shift;
-    if (!consider(axis, extent(a.vertices, axis), eb, -1, -1, false, true)) return remember();
+    if (!consider(axis, extent(a.vertices, axis), known(b.lowest[k] + shift, b.highest[k] + shift, flip), -1, -1, false, true))
+      return remember();
   }
   // edge pairs: only those whose arcs on the Gauss map cross (A's arc between its two face normals, B's between
   // its two negated normals) form a face of the Minkowski difference; the others cannot give the least overlap
