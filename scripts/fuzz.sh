@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 scale=${1:-1}
 seconds=${2:-120}
 # inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
-declare -A runs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
+declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
   [pile]=16000 [grasp_db]=50000)
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON \
   -DPINCH_BUILD_TESTS=OFF >/dev/null
@@ -50,7 +50,7 @@ for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that
   timeout=20 && [ "$t" = mesh ] && timeout=150
   log=build-fuzz/fuzz_$t.log
-  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((runs[$t] * scale)) -max_total_time="$seconds" -seed=1 -timeout=$timeout -rss_limit_mb=2048 \
+  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((inputs[$t] * scale)) -max_total_time="$seconds" -seed=1 -timeout=$timeout -rss_limit_mb=2048 \
       -max_len=1048576 -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
     echo "fuzz_$t failed; the input is in build-fuzz/crashes/:" >&2
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
