@@ -36,6 +36,9 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 ./build/pinch pile "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --count 3 --seed 1 -o "$seeds/pile/pile.json" >/dev/null
 ./build/pinch render --part "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --size 64x48 -o build-fuzz/seed.png \
   --save-scene "$seeds/scene/scene.json" >/dev/null
+# the scene names its files by absolute path; made relative, the seed (and so every input tried) is the same
+# whatever folder the clone is in
+sed -i "s#\"$PWD/#\"#g" "$seeds/scene/scene.json"
 # and every hand-made bad file of the same kind
 for t in skeleton gripper params nominal scene pile; do cp tests/data/bad/$t/* "$seeds/$t/"; done
 cp tests/data/bad/db/* "$seeds/grasp_db/"

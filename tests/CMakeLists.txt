@@ -17,8 +17,8 @@ set(PINCH_TESTS
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
   bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp bin/hull_contact_test.cpp
-  render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp
-  studio/studio_test.cpp
+  render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
+  studio/studio_test.cpp studio/session_file_test.cpp
   cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)

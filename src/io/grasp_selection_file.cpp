@@ -1,7 +1,7 @@
 // JSON reader and writer of selected grasp sets.
 #include "pinch/io/grasp_selection_file.h"
 
-#include "json_fields.h"
+#include "pinch/io/json_fields.h"
 #include "pinch/core/grasp_set.h"
 #include "pinch/io/atomic_file.h"
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "json_fields.h"
+#include "pinch/io/json_fields.h"
 #include "pinch/io/atomic_file.h"
 
 namespace pinch::io {

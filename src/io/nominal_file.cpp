@@ -1,7 +1,7 @@
 // Reader and writer of nominal-grasp JSON files.
 #include "pinch/io/nominal_file.h"
 
-#include "json_fields.h"
+#include "pinch/io/json_fields.h"
 #include "pinch/io/atomic_file.h"
 
 namespace pinch::io {
@@ -15,23 +15,19 @@ Eigen::Isometry3d NominalGraspEntry::pose() const {
   return T;
 }
 
-std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path) {
-  const nlohmann::json j = parse_json(read_file(path), path);
-  JsonFields f(j, path);
-  f.expect_part_frame_header("pinch-nominal-grasps");
-  f.string_or("part", "");
-  f.string_or("conventions", "");
-  const auto& list = f.raw("grasps");
-  if (!list.is_array() || list.empty() || list.size() > 10000) f.fail("grasps", "expected 1 to 10000 grasps");
+std::vector<NominalGraspEntry> parse_nominal_grasps(const nlohmann::json& list, const std::string& file, const std::string& field,
+                                                     bool allow_empty) {
+  if (!list.is_array() || list.size() < (allow_empty ? 0u : 1u) || list.size() > 10000)
+    throw core::InputError(file, field, allow_empty ? "expected up to 10000 grasps" : "expected 1 to 10000 grasps");
   std::vector<NominalGraspEntry> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string prefix = "grasps[" + std::to_string(i) + "]";
-    JsonFields g(list[i], path, prefix);
+    const std::string prefix = field + "[" + std::to_string(i) + "]";
+    JsonFields g(list[i], file, prefix);
     NominalGraspEntry e;
     e.name = g.string_or("name", prefix);
-    e.point = vec3(g.raw("point"), path, g.name("point"));
-    e.approach = vec3(g.raw("approach"), path, g.name("approach"));
-    e.pinch = vec3(g.raw("pinch"), path, g.name("pinch"));
+    e.point = vec3(g.raw("point"), file, g.name("point"));
+    e.approach = vec3(g.raw("approach"), file, g.name("approach"));
+    e.pinch = vec3(g.raw("pinch"), file, g.name("pinch"));
     g.finish();
     if (e.approach.norm() < 1e-9) g.fail("approach", "zero vector");
     if (e.pinch.norm() < 1e-9) g.fail("pinch", "zero vector");
@@ -41,6 +37,16 @@ std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path) {
     e.pinch = (e.pinch - e.pinch.dot(e.approach) * e.approach).normalized();
     out.push_back(e);
   }
+  return out;
+}
+
+std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path) {
+  const nlohmann::json j = parse_json(read_file(path), path);
+  JsonFields f(j, path);
+  f.expect_part_frame_header("pinch-nominal-grasps");
+  f.string_or("part", "");
+  f.string_or("conventions", "");
+  std::vector<NominalGraspEntry> out = parse_nominal_grasps(f.raw("grasps"), path, "grasps", false);
   f.finish();
   return out;
 }

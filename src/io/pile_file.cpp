@@ -1,7 +1,7 @@
 // JSON reader and writer of piles.
 #include "pinch/io/pile_file.h"
 
-#include "json_fields.h"
+#include "pinch/io/json_fields.h"
 #include "pinch/io/atomic_file.h"
 
 namespace pinch::io {
@@ -46,10 +46,7 @@ core::Pile read_pile(const std::string& path) {
   p.spec.drop_clearance = f.number_or("drop_clearance", p.spec.drop_clearance, 0.0, 1e5);
   if (f.has("bin")) {
     JsonFields b(f.raw("bin"), path, "bin");
-    if (b.has("present")) {
-      if (!b.raw("present").is_boolean()) b.fail("present", "expected true or false");
-      p.spec.walls.present = b.raw("present").get<bool>();
-    }
+    p.spec.walls.present = b.boolean_or("present", p.spec.walls.present);
     p.spec.walls.half_width = b.number_or("half_width", p.spec.walls.half_width, 1.0, 1e5);
     p.spec.walls.height = b.number_or("height", p.spec.walls.height, 0.0, 1e5);
     b.finish();

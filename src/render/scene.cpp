@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "pinch/bin/evaluate.h"
@@ -19,6 +20,7 @@
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_fields.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/pile_file.h"
 #include "pinch/render/colour_map.h"
@@ -313,90 +315,70 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   return list;
 }
 
-namespace {
-Eigen::Vector3d vec(const json& j, const std::string& file, const std::string& field) {
-  if (!j.is_array() || j.size() != 3) throw core::InputError(file, field, "expected [x, y, z]");
-  Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) {
-    if (!j[k].is_number()) throw core::InputError(file, field, "expected numbers");
-    v[k] = j[k].get<double>();
-    if (!std::isfinite(v[k])) throw core::InputError(file, field, "not finite");
-  }
-  return v;
-}
-}  // namespace
+bool is_filter_name(const std::string& n) { return n == "all" || n == "feasible" || n == "stable" || n == "robust" || n == "top"; }
+bool is_colour_by_name(const std::string& n) { return n == "q" || n == "r" || n == "Q"; }
 
 Scene read_scene(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError(path, "", "cannot open the scene file");
   std::stringstream ss;
   ss << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(ss.str());
-  } catch (const std::exception& e) {
-    throw core::InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object() || j.value("format", "") != "pinch-scene") throw core::InputError(path, "format", "expected \"pinch-scene\"");
-  if (j.value("version", 0) != 1) throw core::InputError(path, "version", "only version 1 is supported");
+  // every field through the strict reader: a wrong type or an out-of-range number is a refusal naming the field,
+  // never an exception of the JSON library or a float-to-int overflow
+  const json j = io::parse_json(ss.str(), path);
+  io::JsonFields f(j, path);
+  f.expect("format", "pinch-scene");
+  f.integer("version", 1, 1);
   Scene s;
-  static const char* known[] = {"format", "version", "size", "view", "camera", "background", "part", "units", "part_alpha",
-                                "wireframe", "skeleton", "grasps", "filter", "colour_by", "glyph_size", "inspect", "gripper",
-                                "pile", "pile_grasps", "candidates", "grid", "legend", "units_note", "top_percent"};
-  for (const auto& item : j.items()) {
-    const std::string& k = item.key();  // a plain name: clang 14 cannot capture structured bindings
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* n) { return k == n; }) == std::end(known))
-      throw core::InputError(path, k, "unknown field");
+  if (f.has("size")) {
+    const auto& z = f.raw("size");
+    if (!z.is_array() || z.size() != 2 || !z[0].is_number_integer() || !z[1].is_number_integer())
+      f.fail("size", "expected [width, height] in pixels");
+    const long w = z[0].get<long>(), h = z[1].get<long>();
+    if (w < 1 || h < 1 || w > 8192 || h > 8192) f.fail("size", "1 to 8192 pixels each way");
+    s.width = int(w), s.height = int(h);
   }
-  try {
-    if (j.contains("size")) {
-      const auto& z = j["size"];
-      if (!z.is_array() || z.size() != 2 || !z[0].is_number_integer() || !z[1].is_number_integer())
-        throw core::InputError(path, "size", "expected [width, height] in pixels");
-      s.width = z[0].get<int>();
-      s.height = z[1].get<int>();
-      if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192) throw core::InputError(path, "size", "1 to 8192 pixels each way");
-    }
-    s.view = j.value("view", s.view);
-    if (j.contains("camera")) {
-      const auto& c = j["camera"];
-      Camera cam;
-      cam.eye = vec(c.at("eye"), path, "camera.eye");
-      cam.target = vec(c.at("target"), path, "camera.target");
-      if (c.contains("up")) cam.up = vec(c["up"], path, "camera.up");
-      cam.fov_deg = c.value("fov_deg", cam.fov_deg);
-      if (!(cam.fov_deg > 1 && cam.fov_deg < 170)) throw core::InputError(path, "camera.fov_deg", "expected 1 to 170 degrees");
-      if ((cam.eye - cam.target).norm() < 1e-9) throw core::InputError(path, "camera", "eye and target coincide");
-      s.camera = cam;
-    }
-    if (j.contains("background")) s.background = vec(j["background"], path, "background").cast<float>();
-    auto file = [&](const char* k) { return j.contains(k) ? resolve(path, j[k].get<std::string>()) : std::string(); };
-    s.part = file("part");
-    s.skeleton = file("skeleton");
-    s.grasps = file("grasps");
-    s.gripper = file("gripper");
-    s.pile = file("pile");
-    s.pile_grasps = file("pile_grasps");
-    s.units = j.value("units", s.units);
-    s.part_alpha = j.value("part_alpha", s.part_alpha);
-    if (!(s.part_alpha >= 0 && s.part_alpha <= 1)) throw core::InputError(path, "part_alpha", "expected 0 to 1");
-    s.wireframe = j.value("wireframe", s.wireframe);
-    s.filter = j.value("filter", s.filter);
-    if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust" && s.filter != "top")
-      throw core::InputError(path, "filter", "expected all, feasible, stable, robust or top");
-    s.top_percent = j.value("top_percent", s.top_percent);
-    if (!(s.top_percent > 0 && s.top_percent <= 100)) throw core::InputError(path, "top_percent", "expected 0 < share <= 100");
-    s.colour_by = j.value("colour_by", s.colour_by);
-    if (s.colour_by != "q" && s.colour_by != "r" && s.colour_by != "Q") throw core::InputError(path, "colour_by", "expected q, r or Q");
-    s.glyph_size = j.value("glyph_size", s.glyph_size);
-    if (!(s.glyph_size > 0 && s.glyph_size < 1e4)) throw core::InputError(path, "glyph_size", "expected mm > 0");
-    s.inspect = j.value("inspect", s.inspect);
-    s.candidates = j.value("candidates", s.candidates);
-    s.grid = j.value("grid", s.grid);
-    s.legend = j.value("legend", s.legend);
-  } catch (const json::exception& e) {
-    throw core::InputError(path, "", std::string("wrong type: ") + e.what());
+  s.view = f.string_or("view", s.view);
+  if (s.view != "iso" && s.view != "top" && s.view != "front" && s.view != "camera") f.fail("view", "expected iso, top, front or camera");
+  if (f.has("camera")) {
+    io::JsonFields c(f.raw("camera"), path, "camera");
+    Camera cam;
+    cam.eye = io::vec3(c.raw("eye"), path, "camera.eye");
+    cam.target = io::vec3(c.raw("target"), path, "camera.target");
+    if (c.has("up")) cam.up = io::vec3(c.raw("up"), path, "camera.up");
+    cam.fov_deg = c.number_or("fov_deg", cam.fov_deg, 1.0 + 1e-9, 170.0 - 1e-9);
+    c.finish();
+    if ((cam.eye - cam.target).norm() < 1e-9) f.fail("camera", "eye and target coincide");
+    s.camera = cam;
   }
+  if (f.has("background")) {
+    s.background = io::vec3(f.raw("background"), path, "background").cast<float>();
+    if (s.background.minCoeff() < 0 || s.background.maxCoeff() > 1) f.fail("background", "expected colours 0 to 1");
+  }
+  const auto file = [&](const char* k) { return f.has(k) ? resolve(path, f.string(k)) : std::string(); };
+  s.part = file("part");
+  s.skeleton = file("skeleton");
+  s.grasps = file("grasps");
+  s.gripper = file("gripper");
+  s.pile = file("pile");
+  s.pile_grasps = file("pile_grasps");
+  s.units = f.string_or("units", s.units);
+  s.part_alpha = f.number_or("part_alpha", s.part_alpha, 0.0, 1.0);
+  s.wireframe = f.boolean_or("wireframe", s.wireframe);
+  s.filter = f.string_or("filter", s.filter);
+  if (!is_filter_name(s.filter)) f.fail("filter", "expected all, feasible, stable, robust or top");
+  s.top_percent = f.number_or("top_percent", s.top_percent, 0.0, 100.0);
+  if (!(s.top_percent > 0)) f.fail("top_percent", "expected 0 < share <= 100");
+  s.colour_by = f.string_or("colour_by", s.colour_by);
+  if (!is_colour_by_name(s.colour_by)) f.fail("colour_by", "expected q, r or Q");
+  s.glyph_size = f.number_or("glyph_size", s.glyph_size, 0.0, 1e4);
+  if (!(s.glyph_size > 0 && s.glyph_size < 1e4)) f.fail("glyph_size", "expected mm > 0");
+  s.inspect = f.has("inspect") ? f.integer("inspect", kInspectBest, std::numeric_limits<int>::max()) : s.inspect;
+  s.candidates = int(f.has("candidates") ? f.integer("candidates", 0, 1000) : s.candidates);
+  s.grid = f.boolean_or("grid", s.grid);
+  s.legend = f.boolean_or("legend", s.legend);
+  f.string_or("units_note", "");
+  f.finish();
   return s;
 }
 

@@ -25,19 +25,6 @@
 
 namespace pinch::studio {
 
-namespace {
-std::vector<io::NominalGraspEntry> session_nominal(const nlohmann::json& j) {
-  std::vector<io::NominalGraspEntry> nom;
-  for (const auto& n : j.value("nominal", nlohmann::json::array())) {
-    auto v = [&](const char* k) {
-      const auto& a = n.at(k);
-      return Eigen::Vector3d(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
-    };
-    nom.push_back({n.at("name").get<std::string>(), v("point"), v("approach"), v("pinch")});
-  }
-  return nom;
-}
-}  // namespace
 
 StudioApp::StudioApp(render::GlContext& context, int width, int height)
     : context_(context), renderer_(context), width_(width), height_(height) {
@@ -75,12 +62,9 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     // the rest of the last session on this part (gripper, parameters, nominal grasps, view), as autosaved
     if (const std::string s = session_autosave_path(); std::filesystem::exists(s)) {
       try {
-        const nlohmann::json j = nlohmann::json::parse(io::read_file(s));
-        const core::GripperSpec g = io::parse_gripper(j.at("gripper").dump(), s + ": gripper");
-        const core::Params p = io::parse_params(j.at("params").dump(), s + ": params");
-        const auto nom = session_nominal(j);
-        gripper = g, params = p, nominal = nom;
-        apply_session_view(j);
+        const SessionFile session = parse_session(io::read_file(s), s);
+        gripper = session.gripper, params = session.params, nominal = session.nominal;
+        if (session.view) apply_session_view(*session.view);
         status += "; recovered the autosaved session " + s;
       } catch (const std::exception& e) {
         status += std::string("; the autosaved session is unreadable: ") + e.what();
@@ -149,14 +133,12 @@ void StudioApp::ui_file_browser() {
 }
 
 
-void StudioApp::apply_session_view(const nlohmann::json& j) {
-  if (!j.contains("view")) return;
-  const auto& v = j["view"];
-  scene.filter = v.value("filter", scene.filter);
-  scene.colour_by = v.value("colour_by", scene.colour_by);
-  scene.part_alpha = v.value("part_alpha", scene.part_alpha);
-  scene.wireframe = v.value("wireframe", scene.wireframe);
-  scene.top_percent = v.value("top_percent", scene.top_percent);
+void StudioApp::apply_session_view(const SessionView& v) {
+  scene.filter = v.filter;
+  scene.colour_by = v.colour_by;
+  scene.part_alpha = v.part_alpha;
+  scene.wireframe = v.wireframe;
+  scene.top_percent = v.top_percent;
 }
 
 std::string StudioApp::session_autosave_path() const {
@@ -201,36 +183,18 @@ bool StudioApp::save_session(const std::string& path) {
 
 bool StudioApp::load_session(const std::string& path) {
   try {
-    std::ifstream in(path);
-    if (!in) throw core::InputError(path, "", "cannot open the session file");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw core::InputError(path, "", std::string("not valid JSON: ") + e.what());
-    }
-    if (!j.is_object() || j.value("format", "") != "pinch-session") throw core::InputError(path, "format", "expected \"pinch-session\"");
-    if (j.value("version", 0) != 1) throw core::InputError(path, "version", "only version 1 is supported");
     // everything is checked before anything of the open session is replaced
-    auto need = [&](const char* k) -> const nlohmann::json& {
-      if (!j.contains(k) || !j[k].is_object()) throw core::InputError(path, k, "missing or not an object");
-      return j[k];
-    };
-    if (!need("part").contains("file") || !j["part"]["file"].is_string()) throw core::InputError(path, "part.file", "missing");
-    const core::Skeleton skel = io::parse_skeleton(need("skeleton").dump(), path + ": skeleton");
-    const core::GripperSpec g = io::parse_gripper(need("gripper").dump(), path + ": gripper");
-    const core::Params p = io::parse_params(need("params").dump(), path + ": params");
+    const SessionFile session = parse_session(io::read_file(path), path);
     std::optional<core::GraspSet> db;
-    if (j.contains("database"))
-      db = io::read_grasp_db((std::filesystem::path(path).parent_path() / j["database"].get<std::string>()).string());
-    const std::vector<io::NominalGraspEntry> nom = session_nominal(j);
-    if (!open_part(j["part"].at("file").get<std::string>(), j["part"].value("units", "auto"))) return false;
-    editor.reset(skel);
-    gripper = g;
-    params = p;
-    nominal = nom;
+    if (!session.database.empty())
+      db = io::read_grasp_db((std::filesystem::path(path).parent_path() / session.database).string());
+    if (!open_part(session.part_file, session.part_units)) return false;
+    editor.reset(session.skeleton);
+    gripper = session.gripper;
+    params = session.params;
+    nominal = session.nominal;
     data.database = std::move(db);
-    apply_session_view(j);
+    if (session.view) apply_session_view(*session.view);
     saved_revision_ = editor.revision();
     status = "session " + path;
     dirty_ = true;

@@ -15,6 +15,7 @@
 #include "orbit_camera.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "session_file.h"
 #include "skeleton_editor.h"
 
 namespace pinch::studio {
@@ -94,7 +95,7 @@ class StudioApp {
 
  private:
   nlohmann::json session_json() const;  ///< the session file's content without the grasp set
-  void apply_session_view(const nlohmann::json& j);
+  void apply_session_view(const SessionView& view);
   std::string autosaved_session_;
   void rebuild();
   void poll_worker();

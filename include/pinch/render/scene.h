@@ -41,6 +41,10 @@ struct Scene {
   bool grid = true, legend = true;
 };
 
+/// The names Scene::filter and Scene::colour_by take (the scene and studio-session readers check against them).
+bool is_filter_name(const std::string& name);
+bool is_colour_by_name(const std::string& name);
+
 /// Strict reader and atomic writer of {"format": "pinch-scene", "version": 1, ...}; paths in the file are taken
 /// relative to the file's folder. Throws InputError(path, field, why).
 Scene read_scene(const std::string& path);

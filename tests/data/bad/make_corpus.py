@@ -36,6 +36,11 @@ def variants(kind, good, ext=".json", optional=(), long_lists_allowed=()):
     write(kind, "wrong_format" + ext, json.dumps({**good, "format": "pinch-something-else"}))
     write(kind, "no_format" + ext, json.dumps({k: v for k, v in good.items() if k != "format"}))
     write(kind, "future_version" + ext, json.dumps({**good, "version": 99}))
+    # the header fields of the wrong type or beyond any integer: a refusal, not a library exception or an
+    # undefined float-to-int conversion (CI's fuzzer found both in the scene reader)
+    write(kind, "format_wrong_type" + ext, json.dumps({**good, "format": 3}))
+    write(kind, "version_wrong_type" + ext, json.dumps({**good, "version": "1"}))
+    write(kind, "version_huge" + ext, json.dumps({**good, "version": 1.5e76}))
     write(kind, "nul_bytes" + ext, text[:20] + "\0\0\0" + text[20:])
     write(kind, "deep_nesting" + ext, "[" * 20000 + "]" * 20000)
     for key, value in good.items():
@@ -85,6 +90,10 @@ variants("scene", scene, optional=("part", "size", "skeleton", "units"))
 write("scene", "missing_part_file.json", json.dumps({**scene, "part": "no/such/part.stl"}))
 write("scene", "huge_image.json", json.dumps({**scene, "size": [100000, 100000]}))
 write("scene", "unknown_filter.json", json.dumps({**scene, "filter": "sparkly"}))
+write("scene", "inspect_huge.json", json.dumps({**scene, "inspect": 1e30}))
+write("scene", "candidates_fraction.json", json.dumps({**scene, "candidates": 2.5}))
+write("scene", "camera_unknown_field.json", json.dumps({**scene, "view": "camera", "camera": {"eye": [0, 0, 100], "target": [0, 0, 0], "lens": 3}}))
+write("scene", "unknown_view.json", json.dumps({**scene, "view": "sideways"}))
 
 pile = {"format": "pinch-pile", "version": 1, "part": {"file": "../../../../assets/parts/conrod/conrod.stl", "sha256": ""},
         "seed": 1, "count": 2, "frame": "world",

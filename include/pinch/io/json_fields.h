@@ -1,5 +1,6 @@
 // Strict reading of one JSON object: typed fields, finite numbers, and an error for every unknown key.
 #pragma once
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -47,6 +48,12 @@ class JsonFields {
     if (!v.is_string()) fail(key, "expected a string");
     return v.get<std::string>();
   }
+  bool boolean(const std::string& key) {
+    const auto& v = raw(key);
+    if (!v.is_boolean()) fail(key, "expected true or false");
+    return v.get<bool>();
+  }
+  bool boolean_or(const std::string& key, bool fallback) { return has(key) ? boolean(key) : fallback; }
   std::string string_or(const std::string& key, const std::string& fallback) { return has(key) ? string(key) : fallback; }
   void expect(const std::string& key, const std::string& value) {
     if (string(key) != value) fail(key, "expected \"" + value + "\"");
