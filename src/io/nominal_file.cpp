@@ -15,8 +15,9 @@ Eigen::Isometry3d NominalGraspEntry::pose() const {
   return T;
 }
 
-std::vector<NominalGraspEntry> parse_nominal_grasps(const nlohmann::json& list, const std::string& file, const std::string& field,
-                                                     bool allow_empty) {
+namespace {
+std::vector<NominalGraspEntry> nominal_grasps(const nlohmann::json& list, const std::string& file, const std::string& field,
+                                              bool allow_empty) {
   if (!list.is_array() || list.size() < (allow_empty ? 0u : 1u) || list.size() > 10000)
     throw core::InputError(file, field, allow_empty ? "expected up to 10000 grasps" : "expected 1 to 10000 grasps");
   std::vector<NominalGraspEntry> out;
@@ -40,13 +41,20 @@ std::vector<NominalGraspEntry> parse_nominal_grasps(const nlohmann::json& list, 
   return out;
 }
 
+}  // namespace
+
+std::vector<NominalGraspEntry> parse_nominal_grasps(const std::string& array_text, const std::string& file, const std::string& field,
+                                                     bool allow_empty) {
+  return nominal_grasps(parse_json(array_text, file), file, field, allow_empty);
+}
+
 std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path) {
   const nlohmann::json j = parse_json(read_file(path), path);
   JsonFields f(j, path);
   f.expect_part_frame_header("pinch-nominal-grasps");
   f.string_or("part", "");
   f.string_or("conventions", "");
-  std::vector<NominalGraspEntry> out = parse_nominal_grasps(f.raw("grasps"), path, "grasps", false);
+  std::vector<NominalGraspEntry> out = nominal_grasps(f.raw("grasps"), path, "grasps", false);
   f.finish();
   return out;
 }

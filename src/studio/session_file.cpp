@@ -27,7 +27,7 @@ SessionFile parse_session(const std::string& text, const std::string& file) {
   s.skeleton = io::parse_skeleton(nested("skeleton"), file + ": skeleton");
   s.gripper = io::parse_gripper(nested("gripper"), file + ": gripper");
   s.params = io::parse_params(nested("params"), file + ": params");
-  if (f.has("nominal")) s.nominal = io::parse_nominal_grasps(f.raw("nominal"), file, "nominal", true);
+  if (f.has("nominal")) s.nominal = io::parse_nominal_grasps(f.raw("nominal").dump(), file, "nominal", true);
   if (f.has("view")) {
     io::JsonFields v(f.raw("view"), file, "view");
     SessionView view;

@@ -1,7 +1,6 @@
 // Nominal grasps {N}: hand-placed grasps written as grasp point, approach and pinching direction in the part frame.
 #pragma once
 #include <Eigen/Geometry>
-#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -19,9 +18,9 @@ struct NominalGraspEntry {
 /// Reads {"format":"pinch-nominal-grasps","version":1,"units":"mm","frame":"part","grasps":[...]}; checks that
 /// each approach and pinch is non-zero and perpendicular (within 1e-3 after normalising).
 std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path);
-/// A JSON array of such grasps (a nominal file's "grasps", a studio session's "nominal"), checked the same way;
-/// `field` names the array in errors.
-std::vector<NominalGraspEntry> parse_nominal_grasps(const nlohmann::json& list, const std::string& file, const std::string& field,
+/// The text of a JSON array of such grasps (a nominal file's "grasps", a studio session's "nominal"), checked the
+/// same way; `field` names the array in errors.
+std::vector<NominalGraspEntry> parse_nominal_grasps(const std::string& array_text, const std::string& file, const std::string& field,
                                                      bool allow_empty);
 void write_nominal_grasps(const std::string& path, const std::vector<NominalGraspEntry>& grasps, const std::string& part_file);
 
