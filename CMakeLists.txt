@@ -22,6 +22,9 @@ option(PINCH_FUZZ "Build the libFuzzer targets (configure with clang)" OFF)
 if(PINCH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # no coverage in the child-process runner: how often its pipe loop runs depends on timing (partial reads, the
+  # fuzzer's own SIGALRM interrupting poll), and timing in the coverage would make two runs of one seed differ
+  set_source_files_properties(src/io/child_process.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -1,15 +1,25 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each from a seed corpus (the
 # project's own valid files plus the bad-input corpus). Fails on any crash, leak, timeout or runaway memory; prints
-# the executions per target. Each target runs a fixed number of inputs from a fresh working corpus with a fixed seed
-# (1), so a run here repeats exactly what CI tried, whatever the machine's speed; SECONDS_PER_TARGET only caps a
-# slow machine. Usage: scripts/fuzz.sh [SCALE] [SECONDS_PER_TARGET] (defaults 1 and 120: about 20 s a target here;
-# SCALE multiplies the inputs, e.g. 10 for a longer search).
-# Needs a normal build in build/ (scripts/test.sh makes it) for the seed database, pile and scene.
+# the executions per target. Usage: scripts/fuzz.sh [SCALE] [SECONDS_PER_TARGET] [repeat|search]
+#   repeat (the default, what CI runs): each target runs a fixed number of inputs (about 20 s a target here, times
+#     SCALE) from a fresh working corpus with seed 1, and without the two things that make libFuzzer differ from run
+#     to run: the comparison-operand dictionary (it holds stack and heap addresses, which ASLR moves) and the
+#     re-reading of the corpus folder every second. So CI tries exactly the inputs a local run tried.
+#   search: the full libFuzzer (comparison dictionary on), seed 1 unless FUZZ_SEED is set: a stronger search that
+#     no two runs repeat; use it with a SCALE of 10 or more to look for new faults before they reach CI.
+# SECONDS_PER_TARGET (default 120) only caps a slow machine. Needs a normal build in build/ (scripts/test.sh makes
+# it) for the seed database, pile and scene.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scale=${1:-1}
 seconds=${2:-120}
+mode=${3:-repeat}
+case "$mode" in
+  repeat) mode_flags="-seed=1 -use_cmp=0 -reload=0" ;;
+  search) mode_flags="-seed=${FUZZ_SEED:-1}" ;;
+  *) echo "fuzz.sh: mode must be repeat or search, not '$mode'" >&2; exit 2 ;;
+esac
 # inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
 declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
   [pile]=16000 [grasp_db]=50000)
@@ -45,7 +55,9 @@ cp tests/data/bad/db/* "$seeds/grasp_db/"
 
 # leaks inside assimp's own error paths (its PLY reader on a bad number) are assimp's: tests/sanitizers/lsan.supp
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
-printf '%-10s %12s %10s\n' target executions exec/s
+# corpus: a fingerprint of the working corpus a target ended with (its files are named by their SHA-1); two
+# repeat-mode runs that tried the same inputs print the same fingerprints
+printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
 total=0
 for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   work=build-fuzz/corpus/$t
@@ -53,7 +65,7 @@ for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that
   timeout=20 && [ "$t" = mesh ] && timeout=150
   log=build-fuzz/fuzz_$t.log
-  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((inputs[$t] * scale)) -max_total_time="$seconds" -seed=1 -timeout=$timeout -rss_limit_mb=2048 \
+  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((inputs[$t] * scale)) -max_total_time="$seconds" $mode_flags -timeout=$timeout -rss_limit_mb=2048 \
       -max_len=1048576 -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
     echo "fuzz_$t failed; the input is in build-fuzz/crashes/:" >&2
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
@@ -61,7 +73,8 @@ for t in mesh skeleton gripper params nominal scene pile grasp_db; do
   fi
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
   rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
-  printf '%-10s %12s %10s\n' "$t" "$runs" "$rate"
+  corpus=$(ls "$work" | sort | sha1sum | cut -c1-12)
+  printf '%-10s %12s %10s %14s\n' "$t" "$runs" "$rate" "$corpus"
   total=$((total + runs))
 done
-echo "fuzz executions in all: $total (seed 1, scale $scale, no crash)"
+echo "fuzz executions in all: $total ($mode mode, scale $scale, no crash)"

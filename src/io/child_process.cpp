@@ -10,9 +10,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <new>
 
 // under libFuzzer or a sanitizer, a crash in the child would run the parent's death callback (libFuzzer's writes a
@@ -77,22 +78,42 @@ ChildResult run_in_child(const std::function<std::string()>& work, const ChildLi
   }
   ::close(fds[1]);
 
-  using clock = std::chrono::steady_clock;
-  const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(limits.seconds));
+  // The loop is plain C on purpose: how often it turns depends on timing (partial reads, signals), and in the
+  // fuzzing build a C++ inline function called here (std::string::append, std::chrono) may be the copy another
+  // file instrumented for coverage, which would put that timing into the fuzzer's coverage. One append at the end.
+  const auto now_ms = [] {
+    timespec t{};
+    ::clock_gettime(CLOCK_MONOTONIC, &t);
+    return static_cast<long long>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
+  };
+  const long long deadline = now_ms() + static_cast<long long>(limits.seconds * 1000.0);
   bool timed_out = false;
   char buffer[1 << 16];
+  char* answer = nullptr;
+  std::size_t answer_size = 0, answer_capacity = 0;
+  bool out_of_memory = false;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
+    const long long left = deadline - now_ms();
     if (left <= 0) { timed_out = true; break; }
     pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+    const int ready = ::poll(&p, 1, static_cast<int>(left < 1000 ? left : 1000));
     if (ready < 0 && errno == EINTR) continue;
     if (ready <= 0) continue;
     const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n <= 0) break;  // end of file: the child closed its end (finished or died)
-    result.output.append(buffer, static_cast<std::size_t>(n));
+    if (answer_size + static_cast<std::size_t>(n) > answer_capacity) {
+      const std::size_t grown = (answer_capacity ? 2 * answer_capacity : sizeof buffer) + static_cast<std::size_t>(n);
+      char* bigger = static_cast<char*>(std::realloc(answer, grown));
+      if (!bigger) { out_of_memory = true; break; }
+      answer = bigger, answer_capacity = grown;
+    }
+    std::memcpy(answer + answer_size, buffer, static_cast<std::size_t>(n));
+    answer_size += static_cast<std::size_t>(n);
   }
+  if (answer_size > 0 && !out_of_memory) result.output.assign(answer, answer_size);
+  std::free(answer);
+  if (out_of_memory) ::kill(pid, SIGKILL);
   ::close(fds[0]);
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
@@ -100,6 +121,8 @@ ChildResult run_in_child(const std::function<std::string()>& work, const ChildLi
   }
   if (timed_out) {
     result.outcome = ChildResult::Outcome::kTimedOut;
+  } else if (out_of_memory) {
+    result.outcome = ChildResult::Outcome::kOutOfMemory;  // this process could not hold the answer
   } else if (WIFSIGNALED(status)) {
     result.outcome = ChildResult::Outcome::kCrashed;
     result.signal = WTERMSIG(status);

@@ -13,7 +13,11 @@ namespace pinch::fuzz {
 
 /// Writes the input to this process's own file with the given extension (readers choose formats by it).
 inline std::string as_file(const std::uint8_t* data, std::size_t size, const std::string& extension) {
-  const std::string path = "/tmp/pinch-fuzz-" + std::to_string(getpid()) + extension;
+  // this process's own name, of one length whatever the pid, so that nothing a reader does with the path (its
+  // length, its characters) varies between two runs of the same inputs
+  char name[64];
+  std::snprintf(name, sizeof name, "/tmp/pinch-fuzz-%010d", static_cast<int>(getpid()));
+  const std::string path = name + extension;
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return path;
   std::fwrite(data, 1, size, f);
