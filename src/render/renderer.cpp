@@ -197,7 +197,9 @@ void Renderer::draw(const DrawList& list) {
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay.points.size()));
     glEnable(GL_DEPTH_TEST);
   }
-  glFinish();
+  // no glFinish here: the studio draws its UI after the scene, and llvmpipe then rasterises both in one go
+  // (a finish in between cost a second pass over the frame and OSMesa's copy to the buffer, ~1 ms a frame);
+  // read_pixels and finish wait for it, a window's buffer swap does
 }
 
 void Renderer::finish() const {

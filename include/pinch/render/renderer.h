@@ -16,7 +16,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
   /// Draws into the default framebuffer of the context's size: opaque meshes, lines, transparent meshes (no
-  /// depth writes), then labels and the overlay.
+  /// depth writes), then labels and the overlay. Returns once the commands are queued: read_pixels, finish or a
+  /// window's buffer swap waits for them.
   void draw(const DrawList& list);
   /// The framebuffer as RGBA8, top row first.
   Image read_pixels() const;
