@@ -139,7 +139,13 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   for (auto& t : pool) t.join();
   if (stop) throw Cancelled();
 
-  // concatenate per-position contacts in grid order: the database is the same whatever the thread count
+  // concatenate per-position contacts in grid order: the database is the same whatever the thread count. Reserved
+  // once and each position's list freed as it is copied, so the contacts are held about twice at the peak, not
+  // three times and more (growing by doubling kept the old and new arrays and every list: 312 MB on the scan-like
+  // con-rod, against 300 allowed)
+  std::size_t total_contacts = 0;
+  for (const auto& c : contacts_of) total_contacts += c.size();
+  set.contacts.reserve(total_contacts);
   std::size_t offset = 0;
   for (std::size_t w = 0; w < positions.size(); ++w) {
     const auto [s, i_d] = positions[w];
@@ -151,6 +157,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
       }
     set.contacts.insert(set.contacts.end(), contacts_of[w].begin(), contacts_of[w].end());
     offset += contacts_of[w].size();
+    std::vector<core::Contact>().swap(contacts_of[w]);
   }
   if (times) *times = total_times;
   return set;

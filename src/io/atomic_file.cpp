@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "pinch/core/error.h"
 
@@ -44,9 +43,17 @@ std::string read_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw core::InputError(path, "", "cannot open the file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  // sized once from the file's length (a string stream grows by doubling, then copies out: three times the file)
+  std::string bytes;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) bytes.reserve(static_cast<std::size_t>(size));
+  char buffer[1 << 16];
+  while (f) {
+    f.read(buffer, sizeof buffer);
+    bytes.append(buffer, static_cast<std::size_t>(f.gcount()));
+  }
+  if (f.bad()) throw core::InputError(path, "", "read error");
+  return bytes;
 }
 
 }  // namespace pinch::io

@@ -131,9 +131,10 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
   }
   // the user block: a line with the SHA-256 of everything after it, so a truncated or damaged file is refused
   // before libhdf5 parses it (libhdf5 can crash on corrupt metadata)
-  std::string bytes = read_file(out.temp_path());
-  if (bytes.size() < kUserBlock) throw core::InputError(path, "", "HDF5 wrote a file without its user block");
-  const std::string line = std::string(kChecksumTag) + sha256_hex(bytes.substr(kUserBlock)) + "\n";
+  std::error_code ec;
+  if (std::filesystem::file_size(out.temp_path(), ec) < kUserBlock || ec)
+    throw core::InputError(path, "", "HDF5 wrote a file without its user block");
+  const std::string line = std::string(kChecksumTag) + sha256_file(out.temp_path(), kUserBlock) + "\n";
   std::fstream f(out.temp_path(), std::ios::in | std::ios::out | std::ios::binary);
   f.write(line.data(), static_cast<std::streamsize>(line.size()));
   if (!f.flush()) throw core::InputError(path, "", "cannot write the checksum (disk full?)");
@@ -146,14 +147,21 @@ core::GraspSet read_grasp_db(const std::string& path) {
   {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
-    const std::string bytes = read_file(path);
+    // the user block and the HDF5 signature after it, then the hash streamed (the file is not held in memory)
+    std::string bytes(kUserBlock + 8, '\0');
+    {
+      std::ifstream f(path, std::ios::binary);
+      if (!f) throw core::InputError(path, "", "cannot open the file");
+      f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      bytes.resize(static_cast<std::size_t>(f.gcount()));
+    }
     const std::size_t tag = std::strlen(kChecksumTag);
     if (bytes.size() < kUserBlock || bytes.compare(0, tag, kChecksumTag) != 0) {
       if (bytes.compare(0, 8, std::string("\x89HDF\r\n\x1a\n", 8)) == 0)
         throw core::InputError(path, "", "an HDF5 file without Pinch's checksum (written by another tool or an older Pinch: regenerate it)");
       throw core::InputError(path, "", "not a pinch grasp database (no checksum line at the start)");
     }
-    if (bytes.compare(tag, 64, sha256_hex(bytes.substr(kUserBlock))) != 0)
+    if (bytes.compare(tag, 64, sha256_file(path, kUserBlock)) != 0)
       throw core::InputError(path, "sha256", "checksum mismatch: the file is truncated or damaged");
     if (bytes.compare(kUserBlock, 8, std::string("\x89HDF\r\n\x1a\n", 8)) != 0)
       throw core::InputError(path, "", "no HDF5 data after the checksum line");

@@ -7,6 +7,7 @@
 #include "pinch/core/error.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
+#include "pinch/io/sha256.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -125,4 +126,19 @@ TEST(GraspDb, FailedWriteLeavesThePreviousFile) {
   EXPECT_THROW(io::write_grasp_db(dir + "/no-such-folder/db.h5", bad), core::InputError);
   EXPECT_EQ(io::read_file(dir + "/db.h5"), before);
   for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "db.h5") << "no temporaries left";
+}
+
+// The streamed hash (databases are hashed from their user block on, without being held in memory) against the
+// whole-string hash of the same bytes, across the 1 MB pieces it reads in, and against the FIPS 180-2 "abc" value
+TEST(Sha256, StreamedFromAnOffsetEqualsTheHashOfTheTail) {
+  EXPECT_EQ(io::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  std::string bytes(3 * (1 << 20) + 12345, '\0');
+  std::uint32_t x = 12345;
+  for (char& c : bytes) c = static_cast<char>((x = x * 1664525u + 1013904223u) >> 24);
+  const std::string path = test::temp_dir() + "/bytes.bin";
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  for (std::size_t from : {std::size_t{0}, std::size_t{1}, std::size_t{512}, std::size_t{1} << 20, bytes.size() - 1, bytes.size()})
+    EXPECT_EQ(io::sha256_file(path, from), io::sha256_hex(bytes.substr(from))) << "from " << from;
+  EXPECT_EQ(io::read_file(path), bytes);
+  EXPECT_THROW(io::sha256_file(path + ".missing"), core::InputError);
 }
