@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -315,17 +314,22 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   return list;
 }
 
-bool is_filter_name(const std::string& n) { return n == "all" || n == "feasible" || n == "stable" || n == "robust" || n == "top"; }
-bool is_colour_by_name(const std::string& n) { return n == "q" || n == "r" || n == "Q"; }
+void read_display_fields(io::JsonFields& f, Scene& s) {
+  s.part_alpha = f.number_or("part_alpha", s.part_alpha, 0.0, 1.0);
+  s.wireframe = f.boolean_or("wireframe", s.wireframe);
+  s.filter = f.string_or("filter", s.filter);
+  if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust" && s.filter != "top")
+    f.fail("filter", "expected all, feasible, stable, robust or top");
+  s.top_percent = f.number_or("top_percent", s.top_percent, 0.0, 100.0);
+  if (!(s.top_percent > 0)) f.fail("top_percent", "expected 0 < share <= 100");
+  s.colour_by = f.string_or("colour_by", s.colour_by);
+  if (s.colour_by != "q" && s.colour_by != "r" && s.colour_by != "Q") f.fail("colour_by", "expected q, r or Q");
+}
 
 Scene read_scene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, "", "cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
   // every field through the strict reader: a wrong type or an out-of-range number is a refusal naming the field,
   // never an exception of the JSON library or a float-to-int overflow
-  const json j = io::parse_json(ss.str(), path);
+  const json j = io::parse_json(io::read_file(path), path);
   io::JsonFields f(j, path);
   f.expect("format", "pinch-scene");
   f.integer("version", 1, 1);
@@ -363,14 +367,7 @@ Scene read_scene(const std::string& path) {
   s.pile = file("pile");
   s.pile_grasps = file("pile_grasps");
   s.units = f.string_or("units", s.units);
-  s.part_alpha = f.number_or("part_alpha", s.part_alpha, 0.0, 1.0);
-  s.wireframe = f.boolean_or("wireframe", s.wireframe);
-  s.filter = f.string_or("filter", s.filter);
-  if (!is_filter_name(s.filter)) f.fail("filter", "expected all, feasible, stable, robust or top");
-  s.top_percent = f.number_or("top_percent", s.top_percent, 0.0, 100.0);
-  if (!(s.top_percent > 0)) f.fail("top_percent", "expected 0 < share <= 100");
-  s.colour_by = f.string_or("colour_by", s.colour_by);
-  if (!is_colour_by_name(s.colour_by)) f.fail("colour_by", "expected q, r or Q");
+  read_display_fields(f, s);
   s.glyph_size = f.number_or("glyph_size", s.glyph_size, 0.0, 1e4);
   if (!(s.glyph_size > 0 && s.glyph_size < 1e4)) f.fail("glyph_size", "expected mm > 0");
   s.inspect = f.has("inspect") ? f.integer("inspect", kInspectBest, std::numeric_limits<int>::max()) : s.inspect;

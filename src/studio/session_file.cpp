@@ -3,7 +3,6 @@
 
 #include "pinch/io/json_fields.h"
 #include "pinch/io/json_files.h"
-#include "pinch/render/scene.h"
 
 namespace pinch::studio {
 
@@ -30,15 +29,8 @@ SessionFile parse_session(const std::string& text, const std::string& file) {
   if (f.has("nominal")) s.nominal = io::parse_nominal_grasps(f.raw("nominal").dump(), file, "nominal", true);
   if (f.has("view")) {
     io::JsonFields v(f.raw("view"), file, "view");
-    SessionView view;
-    view.filter = v.string_or("filter", view.filter);
-    if (!render::is_filter_name(view.filter)) v.fail("filter", "expected all, feasible, stable, robust or top");
-    view.colour_by = v.string_or("colour_by", view.colour_by);
-    if (!render::is_colour_by_name(view.colour_by)) v.fail("colour_by", "expected q, r or Q");
-    view.part_alpha = v.number_or("part_alpha", view.part_alpha, 0.0, 1.0);
-    view.wireframe = v.boolean_or("wireframe", view.wireframe);
-    view.top_percent = v.number_or("top_percent", view.top_percent, 0.0, 100.0);
-    if (!(view.top_percent > 0)) v.fail("top_percent", "expected 0 < share <= 100");
+    render::Scene view;
+    render::read_display_fields(v, view);
     v.finish();
     s.view = view;
   }

@@ -9,15 +9,9 @@
 #include "pinch/core/params.h"
 #include "pinch/core/skeleton.h"
 #include "pinch/io/nominal_file.h"
+#include "pinch/render/scene.h"
 
 namespace pinch::studio {
-
-/// The display settings a session keeps (the rest of the scene follows from the part and the grasps).
-struct SessionView {
-  std::string filter = "robust", colour_by = "Q";
-  double part_alpha = 1.0, top_percent = 10.0;
-  bool wireframe = false;
-};
 
 struct SessionFile {
   std::string part_file, part_units = "auto";  ///< part.file as written (absolute), part.units
@@ -25,7 +19,9 @@ struct SessionFile {
   core::GripperSpec gripper;
   core::Params params;
   std::vector<io::NominalGraspEntry> nominal;  ///< part frame, mm
-  std::optional<SessionView> view;
+  /// The display settings a session keeps: only the fields render::read_display_fields reads are set (the rest of
+  /// the scene follows from the part and the grasps).
+  std::optional<render::Scene> view;
   std::string database;                        ///< the grasp database beside the session file, if saved with one
 };
 

@@ -133,7 +133,7 @@ void StudioApp::ui_file_browser() {
 }
 
 
-void StudioApp::apply_session_view(const SessionView& v) {
+void StudioApp::apply_session_view(const render::Scene& v) {
   scene.filter = v.filter;
   scene.colour_by = v.colour_by;
   scene.part_alpha = v.part_alpha;

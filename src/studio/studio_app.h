@@ -95,7 +95,7 @@ class StudioApp {
 
  private:
   nlohmann::json session_json() const;  ///< the session file's content without the grasp set
-  void apply_session_view(const SessionView& view);
+  void apply_session_view(const render::Scene& view);  ///< its display fields only
   std::string autosaved_session_;
   void rebuild();
   void poll_worker();

@@ -12,6 +12,10 @@
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/render/draw_list.h"
 
+namespace pinch::io {
+class JsonFields;
+}
+
 namespace pinch::render {
 
 constexpr long kInspectBest = -2;  ///< Scene::inspect: the grasp with the highest Q
@@ -41,9 +45,9 @@ struct Scene {
   bool grid = true, legend = true;
 };
 
-/// The names Scene::filter and Scene::colour_by take (the scene and studio-session readers check against them).
-bool is_filter_name(const std::string& name);
-bool is_colour_by_name(const std::string& name);
+/// Reads the display fields a studio session keeps too (filter, colour_by, part_alpha, wireframe, top_percent) from
+/// one JSON object into `scene`, each checked; absent ones keep the scene's values. Throws InputError naming the field.
+void read_display_fields(io::JsonFields& fields, Scene& scene);
 
 /// Strict reader and atomic writer of {"format": "pinch-scene", "version": 1, ...}; paths in the file are taken
 /// relative to the file's folder. Throws InputError(path, field, why).
