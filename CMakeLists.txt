@@ -63,13 +63,14 @@ pinch_module(collide
   DEPS pinch_core
   PRIVATE_DEPS fcl)
 pinch_module(geom
-  SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/part.cpp src/geom/cross_section.cpp
+  SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
   DEPS pinch_core pinch_io)
 # the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
 pinch_module(geom_cgal
-  SOURCES src/geom/conrod.cpp src/geom/conrod_csg.cpp src/geom/skeleton_suggestion.cpp
+  SOURCES src/geom/conrod.cpp src/geom/conrod_csg.cpp src/geom/skeleton_suggestion.cpp src/geom/mesh_repair.cpp
+          src/geom/part.cpp
   DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp

@@ -8,8 +8,7 @@
 
 namespace pinch::bin {
 
-ExperimentResult run_experiment(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& com,
-                                const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& generated,
+ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& generated,
                                 const std::vector<Eigen::Isometry3d>& nominal, const ExperimentSpec& spec,
                                 const std::function<void(std::size_t, std::size_t)>& progress) {
   ExperimentResult out;
@@ -20,9 +19,9 @@ ExperimentResult run_experiment(const core::Mesh& mesh, const core::Skeleton& sk
     for (int i; (i = next++) < spec.piles;) {
       core::PileSpec ps = spec.pile;
       ps.seed = spec.pile.seed + static_cast<unsigned>(i);
-      core::Pile pile = simulate_pile(mesh, skeleton, com, ps);
-      if (spec.measure_penetration) measure_penetration(mesh, pile);
-      const collide::SceneCollider scene(mesh, pile.poses, gripper, ps.walls);
+      core::Pile pile = simulate_pile(part.solid(), skeleton, part.report.centre_of_mass, ps);
+      if (spec.measure_penetration) measure_penetration(part.solid(), pile);
+      const collide::SceneCollider scene(part.mesh, pile.poses, gripper, ps.walls);
       PileOutcome& o = out.piles[i];
       o.seed = ps.seed;
       o.valid_generated = evaluate_pile(scene, pile, generated, spec.evaluate).valid_options();

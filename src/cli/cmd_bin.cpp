@@ -87,9 +87,9 @@ void add_pile(CLI::App& app) {
     const geom::Part part = geom::load_part(o->part, io::parse_units(o->units));
     const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const auto t0 = std::chrono::steady_clock::now();
-    core::Pile pile = bin::simulate_pile(part.mesh, skel, part.report.centre_of_mass, o->spec);
+    core::Pile pile = bin::simulate_pile(part.solid(), skel, part.report.centre_of_mass, o->spec);
     const double sim = seconds_since(t0);
-    bin::measure_penetration(part.mesh, pile);
+    bin::measure_penetration(part.solid(), pile);
     pile.part_file = part.file;
     pile.part_sha256 = part.sha256;
     io::write_pile(o->output, pile);
@@ -215,7 +215,7 @@ void add_experiment(CLI::App& app) {
     o->spec.measure_penetration = !o->no_penetration;
     Progress bar("experiment", "piles", !o->json);
     const auto t0 = std::chrono::steady_clock::now();
-    const bin::ExperimentResult r = bin::run_experiment(part.mesh, skel, part.report.centre_of_mass, gripper, poses_of(set),
+    const bin::ExperimentResult r = bin::run_experiment(part, skel, gripper, poses_of(set),
                                                         poses_of(nominal), o->spec,
                                                         [&bar](std::size_t d, std::size_t t) { bar.update(d, t); });
     const double secs = seconds_since(t0);

@@ -10,15 +10,19 @@
 namespace pinch::cli {
 
 void add_info(CLI::App& app) {
-  struct Opts { std::string part, units = "auto", skeleton; bool json = false; };
+  struct Opts { std::string part, units = "auto", skeleton; bool json = false, no_repair = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("info", "Report a part mesh: units, shells, closedness, volume, centre of mass, radii");
   sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE)")->required();
   sub->add_option("--units", o->units, "units of the file: mm, m, in or auto")->capture_default_str();
   sub->add_option("--skeleton", o->skeleton, "also report R, the mean surface distance to this skeleton");
+  sub->add_flag("--no-repair", o->no_repair, "keep the file's triangles as they are (only welded)");
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
-    const geom::Part p = geom::load_part(o->part, io::parse_units(o->units));
+    geom::LoadOptions lo;
+    lo.units = io::parse_units(o->units);
+    lo.repair.repair = !o->no_repair;
+    const geom::Part p = geom::load_part(o->part, lo);
     const auto& r = p.report;
     double R = -1.0;
     if (!o->skeleton.empty()) R = geom::mean_surface_distance(p.mesh, io::read_skeleton(o->skeleton));
@@ -32,17 +36,22 @@ void add_info(CLI::App& app) {
                        {"surface_area_mm2", r.surface_area}, {"volume_mm3", r.volume},
                        {"centre_of_mass_mm", {r.centre_of_mass.x(), r.centre_of_mass.y(), r.centre_of_mass.z()}},
                        {"mass_method", r.mass_method}, {"max_radius_mm", r.max_radius},
-                       {"mean_radius_com_mm", r.mean_radius_com}, {"warnings", p.warnings}};
+                       {"mean_radius_com_mm", r.mean_radius_com}, {"repair", nlohmann::json::parse(p.repair.to_json())},
+                       {"warnings", p.warnings}};
       if (R >= 0) j["average_radius_skeleton_mm"] = R;
       std::cout << j.dump(2) << "\n";
       return;
     }
-    for (const auto& w : p.warnings) std::cerr << "pinch: warning: " << p.file << ": " << w << "\n";
+    for (const auto& w : p.warnings)
+      if (w.rfind("repair: ", 0) != 0) std::cerr << "pinch: warning: " << p.file << ": " << w << "\n";
     const auto s = r.bounds.size();
     std::printf("part            %s\n", p.file.c_str());
     std::printf("sha256          %s\n", p.sha256.c_str());
     std::printf("units           %s%s (all figures below in mm)\n", io::units_name(p.units), p.units_guessed ? " (guessed)" : "");
     std::printf("triangles       %d (%d vertices, %d shell%s)\n", r.triangles, r.vertices, r.shells, r.shells == 1 ? "" : "s");
+    const auto lines = p.repair.lines();
+    std::printf("repair          %s\n", !p.repair.enabled ? "off (--no-repair)" : lines.empty() ? "nothing to repair" : "");
+    for (const auto& l : lines) std::printf("                %s\n", l.c_str());
     std::printf("closed          %s (%d boundary, %d non-manifold, %d inconsistent edges)\n", r.closed ? "yes" : "no",
                 r.boundary_edges, r.non_manifold_edges, r.inconsistent_edges);
     std::printf("bounding box    %.3f x %.3f x %.3f  from (%.3f, %.3f, %.3f)\n", s.x(), s.y(), s.z(), r.bounds.min.x(),

@@ -25,6 +25,12 @@ using Mcf = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
 
 Eigen::Vector3d to_eigen(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
+double solid_area(const core::Mesh& m) {
+  double a = 0;
+  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) a += core::face_area(m, t);
+  return a;
+}
+
 // A terminal branch shorter than this many local radii at its junction is a corner spur, not a limb.
 constexpr double kSpurRadii = 2.0;
 
@@ -183,17 +189,19 @@ Curve curve_skeleton(const SurfaceMesh& sm) {
 
 SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& options) {
   const MeshReport& r = part.report;
-  if (!r.closed)
+  if (!part.has_solid())
     throw core::InputError(part.file, "mesh",
                            "a suggested skeleton needs a closed mesh (" + std::to_string(r.boundary_edges) + " boundary, " +
-                               std::to_string(r.non_manifold_edges) + " non-manifold edges); draw the skeleton by hand");
+                               std::to_string(r.non_manifold_edges) + " non-manifold edges, and repair was off); draw the "
+                               "skeleton by hand");
+  const core::Mesh& solid = part.solid();
   if (!(r.volume > 0)) throw core::InputError(part.file, "mesh", "the mesh encloses no volume: no skeleton to suggest");
 
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vi;
-  vi.reserve(part.mesh.vertices.size());
-  for (const auto& p : part.mesh.vertices) vi.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
-  for (const auto& t : part.mesh.triangles)
+  vi.reserve(solid.vertices.size());
+  for (const auto& p : solid.vertices) vi.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
+  for (const auto& t : solid.triangles)
     if (sm.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) == SurfaceMesh::null_face())
       throw core::InputError(part.file, "mesh", "not a manifold surface CGAL can take: draw the skeleton by hand");
 
@@ -205,7 +213,7 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
   // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
-    const double edge = std::sqrt(r.surface_area / (0.433 * std::max(100, options.triangles)));
+    const double edge = std::sqrt(solid_area(solid) / (0.433 * std::max(100, options.triangles)));
     PMP::isotropic_remeshing(faces(sm), edge, sm, CGAL::parameters::number_of_iterations(3));
     sm.collect_garbage();
   }
@@ -252,7 +260,7 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
   double farthest = 0;
   std::vector<bool> outside(s.nodes.size(), false);
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
-    if (const auto q = move_inside(part.mesh, s.nodes[i])) {
+    if (const auto q = move_inside(solid, s.nodes[i])) {
       const double by = (*q - s.nodes[i]).norm();
       if (by > 0) ++moved, farthest = std::max(farthest, by);
       s.nodes[i] = *q;
@@ -293,7 +301,7 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
     for (std::size_t i = 0; i < c.points.size(); ++i)
       for (std::size_t j = i + 1; j < c.points.size(); ++j)
         if ((c.points[i] - c.points[j]).squaredNorm() > (c.points[a] - c.points[b]).squaredNorm()) a = i, b = j;
-    const auto pa = move_inside(part.mesh, c.points[a]), pb = move_inside(part.mesh, c.points[b]);
+    const auto pa = move_inside(solid, c.points[a]), pb = move_inside(solid, c.points[b]);
     if (!pa || !pb || (*pa - *pb).norm() < 1e-3 * r.bounds.diagonal())
       throw core::InputError(part.file, "mesh", "the curve skeleton is a point (a compact part): draw the skeleton by hand");
     merged.nodes = {*pa, *pb};

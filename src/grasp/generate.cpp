@@ -33,7 +33,7 @@ std::vector<std::string> check_skeleton(const geom::Part& part, const core::Skel
     const std::string field = "nodes[" + std::to_string(i) + "]";
     if ((n.array() < b.min.array() - slack).any() || (n.array() > b.max.array() + slack).any())
       throw core::InputError(skeleton_file, field, "outside the part's bounding box (is the skeleton for this part, in mm?)");
-    if (part.report.closed && !geom::is_inside(part.mesh, n))
+    if (part.has_solid() && !geom::is_inside(part.solid(), n))
       throw core::InputError(skeleton_file, field, "outside the part's solid: nodes must lie inside the material");
   }
   for (std::size_t i = 0; i < skeleton.segments.size(); ++i)

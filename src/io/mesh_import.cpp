@@ -262,7 +262,18 @@ struct Reader {
 }
 }  // namespace
 
-ImportedMesh import_mesh(const std::string& path, Units units) {
+Units guess_units(const Eigen::Vector3d& extent, double opening_mm) {
+  // millimetres first (the commonest CAD unit), then metres (robotics descriptions), then inches
+  for (Units u : {Units::kMillimetre, Units::kMetre, Units::kInch}) {
+    const Eigen::Vector3d mm = extent * scale_of(u);
+    if (mm.maxCoeff() >= kMinGuessedExtentMm && mm.maxCoeff() <= kMaxGuessedExtentMm && mm.minCoeff() <= opening_mm) return u;
+  }
+  // nothing a gripper could hold in any unit: the plain size rule
+  const double e = extent.maxCoeff();
+  return e < 1.0 ? Units::kMetre : e < kMinGuessedExtentMm ? Units::kInch : Units::kMillimetre;
+}
+
+ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
@@ -330,7 +341,6 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
   if (dropped) out.warnings.push_back(std::to_string(dropped) + " non-triangle primitives (lines or points) ignored");
   if (m.triangles.empty()) throw core::InputError(path, "triangles", "the file holds no triangles");
 
-  const double extent = core::bounds(m).size().maxCoeff();
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".dae") {
@@ -339,11 +349,12 @@ ImportedMesh import_mesh(const std::string& path, Units units) {
       out.warnings.push_back(std::string("--units ") + units_name(units) + " ignored: COLLADA files declare their own unit");
     units = Units::kMetre;
   } else if (units == Units::kAuto) {
-    units = extent < 1.0 ? Units::kMetre : extent < 20.0 ? Units::kInch : Units::kMillimetre;
+    units = guess_units(core::bounds(m).size(), opening_mm);
     out.units_guessed = true;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "units guessed as %s from the largest extent %.4g (use --units to choose)",
-                  units_name(units), extent);
+    const Eigen::Vector3d mm = core::bounds(m).size() * scale_of(units);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "units guessed as %s (%.4g x %.4g x %.4g mm; use --units to choose)",
+                  units_name(units), mm.x(), mm.y(), mm.z());
     out.warnings.emplace_back(buf);
   }
   out.units = units;

@@ -346,7 +346,7 @@ void StudioApp::make_pile(unsigned seed) {
     core::PileSpec spec;
     spec.seed = seed;
     PileResult r;
-    r.pile = bin::simulate_pile(part.mesh, skel, part.report.centre_of_mass, spec);
+    r.pile = bin::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
     r.pile.part_file = part.file;
     const collide::SceneCollider scene(part.mesh, r.pile.poses, gripper, r.pile.spec.walls);
     std::vector<Eigen::Isometry3d> g, n;

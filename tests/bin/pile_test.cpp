@@ -116,9 +116,9 @@ TEST(Experiment, SameResultsWithOneOrTwoThreads) {
   spec.measure_penetration = false;
   spec.threads = 1;
   const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  const auto a = bin::run_experiment(conrod().mesh, skeleton(), conrod().report.centre_of_mass, gripper, n, n, spec);
+  const auto a = bin::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
   spec.threads = 2;
-  const auto b = bin::run_experiment(conrod().mesh, skeleton(), conrod().report.centre_of_mass, gripper, n, n, spec);
+  const auto b = bin::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
   ASSERT_EQ(a.piles.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(a.piles[i].valid_generated, b.piles[i].valid_generated);

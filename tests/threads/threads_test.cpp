@@ -85,7 +85,7 @@ TEST(Threads, ExperimentGivesTheSameResultsOnOneOrTwoThreads) {
     spec.pile.count = 6;
     spec.threads = threads;
     spec.measure_penetration = false;
-    results.push_back(bin::run_experiment(part.mesh, skeleton(), part.report.centre_of_mass, gripper(), g, n, spec));
+    results.push_back(bin::run_experiment(part, skeleton(), gripper(), g, n, spec));
   }
   ASSERT_EQ(results[0].piles.size(), results[1].piles.size());
   for (std::size_t k = 0; k < results[0].piles.size(); ++k) {

@@ -9,6 +9,7 @@
 #include "pinch/core/mesh.h"
 #include "pinch/core/pile.h"
 #include "pinch/core/skeleton.h"
+#include "pinch/geom/part.h"
 
 namespace pinch::bin {
 
@@ -33,8 +34,8 @@ struct ExperimentResult {
 };
 
 /// Runs the experiment. `generated` and `nominal` are T_part_gripper grasp poses (best first).
-ExperimentResult run_experiment(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
-                                const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& generated,
+/// The pile is simulated and measured on the part's solid (its wrap when open), the gripper checked on its surface.
+ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& generated,
                                 const std::vector<Eigen::Isometry3d>& nominal, const ExperimentSpec& spec,
                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 

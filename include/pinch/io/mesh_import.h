@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "pinch/core/gripper.h"
 #include "pinch/core/mesh.h"
 
 namespace pinch::io {
@@ -21,10 +22,17 @@ struct ImportedMesh {
   std::vector<std::string> warnings;
 };
 
+/// Guessed units: a part's largest extent is kMinGuessedExtentMm to kMaxGuessedExtentMm and its smallest fits
+/// in `opening_mm` (the gripper can close on it somewhere). The first of mm, m and in that gives such a part wins;
+/// when none does, E < 1 is m, E < kMinGuessedExtentMm is in, else mm (E: the largest raw extent).
+constexpr double kMinGuessedExtentMm = 8.0;
+constexpr double kMaxGuessedExtentMm = 1000.0;
+Units guess_units(const Eigen::Vector3d& raw_extent, double opening_mm);
+
 /// Loads every triangle of every mesh in the file, node transforms applied. Lines and points are dropped
 /// with a warning. Throws core::InputError(path, field, why) for unreadable, empty or non-finite input.
-/// Auto units: the largest bounding-box extent E of the raw numbers picks m (E < 1), in (1 <= E < 20) or mm.
+/// Auto units: guess_units with the gripper's `opening_mm` (the default gripper's by default).
 /// COLLADA (.dae) files declare their unit, which assimp applies: their units are always the file's own.
-ImportedMesh import_mesh(const std::string& path, Units units);
+ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm = core::GripperSpec{}.max_opening);
 
 }  // namespace pinch::io

@@ -1,0 +1,59 @@
+// Repair on import: CGAL's polygon-soup repair, orientation, border stitching and hole filling, the count of
+// self-intersections, and an alpha-wrapped watertight stand-in for meshes that stay open or broken.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "pinch/core/mesh.h"
+
+namespace pinch::geom {
+
+struct RepairOptions {
+  bool repair = true;  ///< false (--no-repair): the file's triangles as they are, only welded and counted
+  /// A hole is filled when its boundary has at most this many edges and its bounding box's diagonal is at most
+  /// `max_hole_fraction` of the part's: pinholes, cracks and the cap a scan left open, not a missing side.
+  int max_hole_edges = 200;
+  double max_hole_fraction = 0.25;
+  /// Alpha wrapping of a mesh that stays open or non-manifold: 0 chooses alpha = diagonal / kWrapAlphaDivisor and
+  /// offset = alpha / kWrapOffsetDivisor (both in mm).
+  double wrap_alpha = 0.0;
+  double wrap_offset = 0.0;
+};
+constexpr double kWrapAlphaDivisor = 80.0;  ///< alpha as a share of the bounding-box diagonal
+constexpr double kWrapOffsetDivisor = 30.0;  ///< offset as a share of alpha (CGAL's own default ratio)
+
+/// Every change the repair made, and what it found; zero means nothing of that kind.
+struct RepairReport {
+  bool enabled = true;
+  int merged_vertices = 0;      ///< vertices joined (the weld at 1e-7 of the diagonal, then CGAL's exact merge)
+  int degenerate_faces = 0;     ///< faces with two equal corners, dropped
+  int duplicate_faces = 0;      ///< faces repeating another, in either winding, dropped
+  int reoriented_faces = 0;     ///< faces whose winding was reversed to agree with their neighbours
+  int split_vertices = 0;       ///< non-manifold vertices duplicated so that each fan is its own vertex
+  int stitched_edges = 0;       ///< pairs of coincident border edges joined
+  int holes_filled = 0;         ///< boundary cycles closed by triangulation
+  int fill_faces = 0;           ///< faces added to fill them
+  int holes_left = 0;           ///< boundary cycles too large to fill
+  int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex
+  bool wrapped = false;         ///< the mesh stayed open or broken: the solid is CGAL's alpha wrap of it
+  double wrap_alpha = 0.0, wrap_offset = 0.0;  ///< mm
+  double wrap_distance = 0.0;   ///< mm: largest vertex distance between the wrap and the surface, both ways
+  int wrap_triangles = 0;
+  /// One line per kind of repair made, e.g. "1,294 duplicate faces dropped"; empty when nothing was changed.
+  std::vector<std::string> lines() const;
+  bool changed() const;
+  /// A flat JSON object of every field above (recorded in grasp databases and printed by pinch info --json).
+  std::string to_json() const;
+};
+
+struct RepairResult {
+  core::Mesh surface;  ///< the repaired surface: where contacts are taken
+  core::Mesh solid;    ///< the closed stand-in when `report.wrapped`, else empty (the surface is the solid)
+  RepairReport report;
+};
+
+/// Repairs a welded mesh (mm, part frame). The surface's vertex and face order are kept when nothing is
+/// changed. Deterministic. Never throws for a mesh with at least one face.
+RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& options);
+
+}  // namespace pinch::geom

@@ -1,0 +1,209 @@
+// Repair on import with CGAL's Polygon Mesh Processing and 3D alpha wrapping (one of the few CGAL translation units).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/alpha_wrap_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "pinch/geom/mesh_report.h"
+#include "pinch/geom/mesh_repair.h"
+
+namespace pinch::geom {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using Polygon = std::vector<std::size_t>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+SurfaceMesh to_surface_mesh(const core::Mesh& m) {
+  SurfaceMesh sm;
+  for (const auto& v : m.vertices) sm.add_vertex(Point(v.x(), v.y(), v.z()));
+  for (const auto& t : m.triangles)
+    sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
+  return sm;
+}
+
+core::Mesh to_mesh(const SurfaceMesh& sm) {
+  core::Mesh m;
+  std::vector<int> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
+  for (auto v : sm.vertices()) {
+    index[v.idx()] = static_cast<int>(m.vertices.size());
+    const Point& p = sm.point(v);
+    m.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (auto f : sm.faces()) {
+    Eigen::Vector3i t;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm))
+      if (k < 3) t[k++] = index[v.idx()];
+    if (k == 3) m.triangles.push_back(t);
+  }
+  return m;
+}
+
+int count_self_intersections(const SurfaceMesh& sm) {
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  PMP::self_intersections(sm, std::back_inserter(pairs));
+  return static_cast<int>(pairs.size());
+}
+
+// true when triangle b lists the same three positions as a, in the same cyclic order
+bool same_winding(const std::array<Point, 3>& a, const std::array<Point, 3>& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a[0] == b[k] && a[1] == b[(k + 1) % 3] && a[2] == b[(k + 2) % 3]) return true;
+  return false;
+}
+
+std::array<Point, 3> corners(const std::vector<Point>& points, const Polygon& p) {
+  return {points[p[0]], points[p[1]], points[p[2]]};
+}
+
+// the soup repaired, oriented and made a mesh; stitched and its small holes filled
+SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& r) {
+  std::vector<Point> points;
+  for (const auto& v : m.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  std::vector<Polygon> polygons;
+  for (const auto& t : m.triangles) polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  r.merged_vertices += static_cast<int>(PMP::merge_duplicate_points_in_polygon_soup(points, polygons));
+  const std::size_t before = polygons.size();
+  PMP::repair_polygon_soup(points, polygons, CGAL::parameters::erase_all_duplicates(false).require_same_orientation(false));
+  r.duplicate_faces += static_cast<int>(before - polygons.size());  // exact duplicates are gone after the weld
+  // orientation: count the faces whose winding changed (orient_polygon_soup keeps the polygons' order; the
+  // corners it splits at non-manifold vertices are new points at the same positions)
+  std::vector<std::array<Point, 3>> windings;
+  for (const auto& p : polygons) windings.push_back(corners(points, p));
+  const std::size_t points_before = points.size();
+  PMP::orient_polygon_soup(points, polygons);
+  r.split_vertices += static_cast<int>(points.size() - points_before);
+  for (std::size_t i = 0; i < polygons.size() && i < windings.size(); ++i)
+    if (!same_winding(windings[i], corners(points, polygons[i]))) ++r.reoriented_faces;
+  SurfaceMesh sm;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+  r.stitched_edges += static_cast<int>(PMP::stitch_borders(sm));
+  // holes: every boundary cycle, smallest first so the order of filling does not depend on the file's order
+  std::vector<SurfaceMesh::Halfedge_index> cycles;
+  PMP::extract_boundary_cycles(sm, std::back_inserter(cycles));
+  K::Iso_cuboid_3 all = CGAL::bounding_box(points.begin(), points.end());
+  const double diagonal = std::sqrt(CGAL::squared_distance(all.min(), all.max()));
+  struct Hole { SurfaceMesh::Halfedge_index h; int edges; double extent; };
+  std::vector<Hole> holes;
+  for (auto h : cycles) {
+    int n = 0;
+    CGAL::Bbox_3 box;
+    for (auto e : CGAL::halfedges_around_face(h, sm)) ++n, box += sm.point(sm.target(e)).bbox();
+    const double ext = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                 CGAL::square(box.zmax() - box.zmin()));
+    holes.push_back({h, n, ext});
+  }
+  std::stable_sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.edges < b.edges; });
+  for (const Hole& h : holes) {
+    if (!o.repair || h.edges > o.max_hole_edges || h.extent > o.max_hole_fraction * diagonal) { ++r.holes_left; continue; }
+    std::vector<SurfaceMesh::Face_index> added;
+    PMP::triangulate_hole(sm, h.h, std::back_inserter(added));
+    if (added.empty()) { ++r.holes_left; continue; }
+    ++r.holes_filled;
+    r.fill_faces += static_cast<int>(added.size());
+  }
+  return sm;
+}
+
+double wrap_distance(const SurfaceMesh& wrap, const SurfaceMesh& surface) {
+  std::vector<Point> wrap_points(wrap.points().begin(), wrap.points().end());
+  std::vector<Point> surface_points(surface.points().begin(), surface.points().end());
+  return std::max(PMP::max_distance_to_triangle_mesh<CGAL::Sequential_tag>(wrap_points, surface),
+                  PMP::max_distance_to_triangle_mesh<CGAL::Sequential_tag>(surface_points, wrap));
+}
+}  // namespace
+
+RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
+  RepairResult out;
+  RepairReport& r = out.report;
+  r.enabled = o.repair;
+  const MeshReport topology = analyse_mesh(welded);
+  const bool sound = topology.closed;
+  SurfaceMesh sm;
+  if (sound || !o.repair) {
+    // a closed, consistently wound mesh is kept as it is (order included); so is any mesh with --no-repair
+    out.surface = welded;
+    sm = to_surface_mesh(welded);
+  } else {
+    sm = repaired(welded, o, r);
+    out.surface = to_mesh(sm);
+  }
+  r.self_intersections = count_self_intersections(sm);
+  if (!o.repair) return out;
+  const MeshReport after = analyse_mesh(out.surface);
+  if (after.closed && after.volume != 0.0) return out;
+  // still open or broken: alpha-wrap the surface as it now is
+  const double diagonal = core::bounds(out.surface).diagonal();
+  r.wrapped = true;
+  r.wrap_alpha = o.wrap_alpha > 0 ? o.wrap_alpha : diagonal / kWrapAlphaDivisor;
+  r.wrap_offset = o.wrap_offset > 0 ? o.wrap_offset : r.wrap_alpha / kWrapOffsetDivisor;
+  std::vector<Point> points;
+  for (const auto& v : out.surface.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  std::vector<std::array<std::size_t, 3>> faces;
+  for (const auto& t : out.surface.triangles) faces.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  SurfaceMesh wrap;
+  CGAL::alpha_wrap_3(points, faces, r.wrap_alpha, r.wrap_offset, wrap);
+  out.solid = to_mesh(wrap);
+  r.wrap_triangles = static_cast<int>(out.solid.triangles.size());
+  if (!out.solid.triangles.empty()) r.wrap_distance = wrap_distance(wrap, sm);
+  return out;
+}
+
+std::vector<std::string> RepairReport::lines() const {
+  std::vector<std::string> out;
+  auto add = [&](int n, const char* what) {
+    if (n > 0) out.push_back(std::to_string(n) + " " + what);
+  };
+  add(merged_vertices, "duplicate vertices merged");
+  add(degenerate_faces, "degenerate faces dropped");
+  add(duplicate_faces, "duplicate faces dropped (either winding)");
+  add(reoriented_faces, "faces reoriented to agree with their neighbours");
+  add(split_vertices, "non-manifold vertices split");
+  add(stitched_edges, "border edge pairs stitched");
+  if (holes_filled > 0) out.push_back(std::to_string(holes_filled) + " holes filled with " + std::to_string(fill_faces) + " faces");
+  add(holes_left, "holes too large to fill, left open");
+  add(self_intersections, "pairs of self-intersecting faces (reported, not changed)");
+  if (wrapped) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "still open or broken: alpha-wrapped (alpha %.3g mm, offset %.3g mm, %d triangles, "
+                  "%.3g mm from the surface) for the inside test, mass properties, suggestion and pile", wrap_alpha,
+                  wrap_offset, wrap_triangles, wrap_distance);
+    out.push_back(buf);
+  }
+  return out;
+}
+
+std::string RepairReport::to_json() const {
+  char buf[900];
+  std::snprintf(buf, sizeof buf,
+                "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
+                "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
+                "\"fill_faces\": %d, \"holes_left\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
+                "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
+                enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
+                split_vertices, stitched_edges, holes_filled, fill_faces, holes_left, self_intersections,
+                wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
+  return buf;
+}
+
+bool RepairReport::changed() const {
+  return merged_vertices || degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
+         holes_filled || wrapped;
+}
+
+}  // namespace pinch::geom
