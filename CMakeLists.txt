@@ -65,6 +65,7 @@ pinch_module(collide
 pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
+          src/geom/hex_nut.cpp src/geom/messy_variants.cpp
   DEPS pinch_core pinch_io)
 # the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
@@ -111,7 +112,7 @@ pinch_module(render
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)

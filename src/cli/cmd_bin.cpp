@@ -16,6 +16,7 @@
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
 #include "progress.h"
+#include "part_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -70,7 +71,7 @@ nlohmann::json rating_json(const bin::PileRating& r, const std::vector<std::stri
 }  // namespace
 
 void add_pile(CLI::App& app) {
-  struct Opts { std::string part, skeleton, output, units = "auto"; core::PileSpec spec; bool json = false; };
+  struct Opts { std::string part, skeleton, output; PartArgs part_args; core::PileSpec spec; bool json = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("pile", "Simulate a random pile with Bullet (parts dropped one at a time) and write it");
   sub->add_option("part", o->part, "part mesh")->required();
@@ -80,11 +81,11 @@ void add_pile(CLI::App& app) {
   sub->add_flag("--bin", o->spec.walls.present, "drop into a bin with walls (half width and height below)");
   sub->add_option("--bin-half-width", o->spec.walls.half_width, "mm")->capture_default_str();
   sub->add_option("--bin-height", o->spec.walls.height, "mm")->capture_default_str();
-  sub->add_option("--units", o->units, "units of the part file")->capture_default_str();
+  add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "pile JSON to write")->required();
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
-    const geom::Part part = geom::load_part(o->part, io::parse_units(o->units));
+    const geom::Part part = o->part_args.load(o->part);
     const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const auto t0 = std::chrono::steady_clock::now();
     core::Pile pile = bin::simulate_pile(part.solid(), skel, part.report.centre_of_mass, o->spec);
@@ -108,7 +109,8 @@ void add_pile(CLI::App& app) {
 
 void add_evaluate(CLI::App& app) {
   struct Opts {
-    std::string pile, grasps, nominal, gripper, units = "auto";
+    std::string pile, grasps, nominal, gripper;
+    PartArgs part_args;
     bin::EvaluateOptions eval;
     bool json = false;
   };
@@ -122,13 +124,13 @@ void add_evaluate(CLI::App& app) {
   sub->add_option("--lift-check", o->eval.lift_check, "mm; > 0 also eliminates pinned candidates (lifted this far, they hit a neighbour)");
   sub->add_option("--approach-path", o->eval.approach_path, "mm; > 0 also checks the gripper every 5 mm back along its approach");
   sub->add_option("--reach-cone", o->eval.reach_cone_deg, "deg; > 0 rejects approaches further than this from straight down");
-  sub->add_option("--units", o->units, "units of the pile's part file")->capture_default_str();
+  add_part_args(sub, o->part_args);
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
     const core::Pile pile = io::read_pile(o->pile);
     const io::GraspSelection set = io::read_grasp_selection(o->grasps);
     const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
-    const geom::Part part = geom::load_part(pile.part_file, io::parse_units(o->units));
+    const geom::Part part = o->part_args.load(pile.part_file, gripper.max_opening);
     if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
       throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
     const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);
@@ -173,7 +175,8 @@ void add_evaluate(CLI::App& app) {
 
 void add_experiment(CLI::App& app) {
   struct Opts {
-    std::string part, skeleton, grasps, nominal, gripper, csv, units = "auto", params;
+    std::string part, skeleton, grasps, nominal, gripper, csv, params;
+    PartArgs part_args;
     bin::ExperimentSpec spec;
     bool json = false, no_penetration = false;
   };
@@ -196,13 +199,13 @@ void add_experiment(CLI::App& app) {
   sub->add_flag("--no-penetration", o->no_penetration, "skip measuring interpenetration on the true meshes");
   sub->add_option("--threads,-j", o->spec.threads, "parallel piles (0: all cores); results do not depend on it");
   sub->add_option("--csv", o->csv, "per-pile CSV to write");
-  sub->add_option("--units", o->units, "units of the part file")->capture_default_str();
+  add_part_args(sub, o->part_args);
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
-    const geom::Part part = geom::load_part(o->part, io::parse_units(o->units));
-    const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const io::GraspSelection set = io::read_grasp_selection(o->grasps);
     const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
+    const geom::Part part = o->part_args.load(o->part, gripper.max_opening);
+    const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const auto nominal = io::read_nominal_grasps(o->nominal);
     const core::Params params = o->params.empty() ? core::Params{} : io::read_params(o->params);
     // {N} through the same contact and quality code as {G}, so their q is known

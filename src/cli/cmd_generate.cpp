@@ -10,6 +10,7 @@
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
 #include "progress.h"
+#include "part_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -29,7 +30,8 @@ void on_signal(int) { g_interrupted = true; }
 
 struct Opts {
   CLI::App* sub = nullptr;
-  std::string part, skeleton, gripper, params, output, units = "auto";
+  std::string part, skeleton, gripper, params, output;
+  PartArgs part_args;
   double delta_d = NAN, epsilon = NAN, alpha = NAN, mu = NAN, radius = NAN, delta_theta = NAN, delta_phi = NAN;
   std::string quality;
   int threads = 0;
@@ -64,7 +66,7 @@ void add_generate(CLI::App& app) {
   sub->add_option("--gripper,-g", o->gripper, "gripper JSON")->required();
   sub->add_option("--params,-p", o->params, "parameters JSON (defaults: Table I)");
   sub->add_option("--output,-o", o->output, "grasp database to write (HDF5)")->required();
-  sub->add_option("--units", o->units, "units of the part file: mm, m, in or auto")->capture_default_str();
+  add_part_args(sub, o->part_args);
   sub->add_option("--delta-d", o->delta_d, "translational step Δd, mm (3)");
   sub->add_option("--epsilon", o->epsilon, "soft-finger tolerance ε, mm (3)");
   sub->add_option("--alpha", o->alpha, "stability exponent α (2)");
@@ -78,9 +80,9 @@ void add_generate(CLI::App& app) {
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
     const core::Params params = resolve_params(*o);
-    const geom::Part part = geom::load_part(o->part, io::parse_units(o->units));
-    core::Skeleton skeleton = io::read_skeleton(o->skeleton);
     const core::GripperSpec gripper = io::read_gripper(o->gripper);
+    const geom::Part part = o->part_args.load(o->part, gripper.max_opening);
+    core::Skeleton skeleton = io::read_skeleton(o->skeleton);
     std::vector<std::string> warnings = part.warnings;
     for (auto& w : warnings) w = part.file + ": " + w;
     for (const auto& w : grasp::check_skeleton(part, skeleton, params, o->skeleton)) warnings.push_back(w);

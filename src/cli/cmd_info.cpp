@@ -5,24 +5,21 @@
 #include "pinch/geom/average_radius.h"
 #include "pinch/geom/part.h"
 #include "pinch/io/json_files.h"
+#include "part_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
 
 void add_info(CLI::App& app) {
-  struct Opts { std::string part, units = "auto", skeleton; bool json = false, no_repair = false; };
+  struct Opts { std::string part, skeleton; PartArgs part_args; bool json = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("info", "Report a part mesh: units, shells, closedness, volume, centre of mass, radii");
   sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE)")->required();
-  sub->add_option("--units", o->units, "units of the file: mm, m, in or auto")->capture_default_str();
+  add_part_args(sub, o->part_args);
   sub->add_option("--skeleton", o->skeleton, "also report R, the mean surface distance to this skeleton");
-  sub->add_flag("--no-repair", o->no_repair, "keep the file's triangles as they are (only welded)");
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
-    geom::LoadOptions lo;
-    lo.units = io::parse_units(o->units);
-    lo.repair.repair = !o->no_repair;
-    const geom::Part p = geom::load_part(o->part, lo);
+    const geom::Part p = o->part_args.load(o->part);
     const auto& r = p.report;
     double R = -1.0;
     if (!o->skeleton.empty()) R = geom::mean_surface_distance(p.mesh, io::read_skeleton(o->skeleton));

@@ -3,17 +3,18 @@
 
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/json_files.h"
+#include "part_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
 
 void add_suggest_skeleton(CLI::App& app) {
-  struct Opts { std::string part, units = "auto", out; geom::SuggestOptions suggest; };
+  struct Opts { std::string part, out; PartArgs part_args; geom::SuggestOptions suggest; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("suggest-skeleton",
                                      "Suggest a skeleton for a closed part (mean-curvature flow, straightened)");
   sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE)")->required();
-  sub->add_option("--units", o->units, "units of the file: mm, m, in or auto")->capture_default_str();
+  add_part_args(sub, o->part_args);
   sub->add_option("-o,--output", o->out, "skeleton JSON to write")->required();
   sub->add_option("--tolerance", o->suggest.tolerance,
                   "mm a straight segment may stray from the curve skeleton (0: half the median local radius)")
@@ -22,7 +23,7 @@ void add_suggest_skeleton(CLI::App& app) {
       ->check(CLI::Range(100, 10'000'000))
       ->capture_default_str();
   sub->callback([o] {
-    const geom::Part p = geom::load_part(o->part, io::parse_units(o->units));
+    const geom::Part p = o->part_args.load(o->part);
     for (const auto& w : p.warnings) std::cerr << "pinch: warning: " << p.file << ": " << w << "\n";
     const geom::SkeletonSuggestion s = geom::suggest_skeleton(p, o->suggest);
     for (const auto& w : s.warnings) std::cerr << "pinch: warning: " << o->out << ": " << w << "\n";

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_evaluate(app);
   pinch::cli::add_experiment(app);
   pinch::cli::add_make_conrod(app);
+  pinch::cli::add_make_test_parts(app);
   pinch::cli::add_render(app);
   pinch::cli::add_suggest_skeleton(app);
   try {

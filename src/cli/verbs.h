@@ -8,6 +8,7 @@ void add_info(CLI::App& app);
 void add_generate(CLI::App& app);
 void add_export(CLI::App& app);
 void add_make_conrod(CLI::App& app);
+void add_make_test_parts(CLI::App& app);
 void add_select(CLI::App& app);
 void add_pile(CLI::App& app);
 void add_evaluate(CLI::App& app);

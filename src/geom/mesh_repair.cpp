@@ -110,10 +110,14 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
   }
   std::stable_sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.edges < b.edges; });
   for (const Hole& h : holes) {
-    if (!o.repair || h.edges > o.max_hole_edges || h.extent > o.max_hole_fraction * diagonal) { ++r.holes_left; continue; }
+    auto left_open = [&] {
+      ++r.holes_left;
+      r.largest_hole_left = std::max(r.largest_hole_left, h.extent);
+    };
+    if (h.edges > o.max_hole_edges || h.extent > o.max_hole_fraction * diagonal) { left_open(); continue; }
     std::vector<SurfaceMesh::Face_index> added;
     PMP::triangulate_hole(sm, h.h, std::back_inserter(added));
-    if (added.empty()) { ++r.holes_left; continue; }
+    if (added.empty()) { left_open(); continue; }
     ++r.holes_filled;
     r.fill_faces += static_cast<int>(added.size());
   }
@@ -150,7 +154,8 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   // still open or broken: alpha-wrap the surface as it now is
   const double diagonal = core::bounds(out.surface).diagonal();
   r.wrapped = true;
-  r.wrap_alpha = o.wrap_alpha > 0 ? o.wrap_alpha : diagonal / kWrapAlphaDivisor;
+  r.wrap_alpha = o.wrap_alpha > 0 ? o.wrap_alpha
+                                   : std::min(diagonal, std::max(diagonal / kWrapAlphaDivisor, kWrapHoleFactor * r.largest_hole_left));
   r.wrap_offset = o.wrap_offset > 0 ? o.wrap_offset : r.wrap_alpha / kWrapOffsetDivisor;
   std::vector<Point> points;
   for (const auto& v : out.surface.vertices) points.emplace_back(v.x(), v.y(), v.z());
@@ -193,10 +198,10 @@ std::string RepairReport::to_json() const {
   std::snprintf(buf, sizeof buf,
                 "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
                 "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
-                "\"fill_faces\": %d, \"holes_left\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
+                "\"fill_faces\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"self_intersections\": %d, \"wrapped\": %s, "
                 "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
                 enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
-                split_vertices, stitched_edges, holes_filled, fill_faces, holes_left, self_intersections,
+                split_vertices, stitched_edges, holes_filled, fill_faces, holes_left, largest_hole_left, self_intersections,
                 wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
   return buf;
 }

@@ -11,15 +11,19 @@ namespace pinch::geom {
 struct RepairOptions {
   bool repair = true;  ///< false (--no-repair): the file's triangles as they are, only welded and counted
   /// A hole is filled when its boundary has at most this many edges and its bounding box's diagonal is at most
-  /// `max_hole_fraction` of the part's: pinholes, cracks and the cap a scan left open, not a missing side.
-  int max_hole_edges = 200;
-  double max_hole_fraction = 0.25;
-  /// Alpha wrapping of a mesh that stays open or non-manifold: 0 chooses alpha = diagonal / kWrapAlphaDivisor and
-  /// offset = alpha / kWrapOffsetDivisor (both in mm).
+  /// `max_hole_fraction` of the part's: pinholes, cracks, a cap a scan left open;
+  /// not a missing side, which the wrap then closes.
+  int max_hole_edges = 1000;
+  double max_hole_fraction = 0.5;
+  /// Alpha wrapping of a mesh that stays open or non-manifold, in mm. 0 chooses alpha = the larger of diagonal /
+  /// kWrapAlphaDivisor and kWrapHoleFactor times the largest hole left open (a smaller ball would enter the part
+  /// through the hole and wrap the sheet on both sides, a skin instead of a solid), at most the diagonal; and
+  /// offset = alpha / kWrapOffsetDivisor.
   double wrap_alpha = 0.0;
   double wrap_offset = 0.0;
 };
-constexpr double kWrapAlphaDivisor = 80.0;  ///< alpha as a share of the bounding-box diagonal
+constexpr double kWrapAlphaDivisor = 40.0;  ///< alpha as a share of the bounding-box diagonal
+constexpr double kWrapHoleFactor = 1.5;     ///< alpha at least this many times the largest open hole
 constexpr double kWrapOffsetDivisor = 30.0;  ///< offset as a share of alpha (CGAL's own default ratio)
 
 /// Every change the repair made, and what it found; zero means nothing of that kind.
@@ -34,6 +38,7 @@ struct RepairReport {
   int holes_filled = 0;         ///< boundary cycles closed by triangulation
   int fill_faces = 0;           ///< faces added to fill them
   int holes_left = 0;           ///< boundary cycles too large to fill
+  double largest_hole_left = 0.0;  ///< mm: bounding-box diagonal of the largest of them
   int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex
   bool wrapped = false;         ///< the mesh stayed open or broken: the solid is CGAL's alpha wrap of it
   double wrap_alpha = 0.0, wrap_offset = 0.0;  ///< mm

@@ -1,0 +1,31 @@
+// The shared part options: one place for their names, help and limits.
+#include "part_args.h"
+
+namespace pinch::cli {
+
+geom::LoadOptions PartArgs::options(double opening_mm) const {
+  geom::LoadOptions o;
+  o.units = io::parse_units(units);
+  o.opening_mm = opening_mm;
+  o.repair.repair = !no_repair;
+  o.repair.wrap_alpha = wrap_alpha;
+  o.repair.wrap_offset = wrap_offset;
+  return o;
+}
+
+geom::Part PartArgs::load(const std::string& path, double opening_mm) const {
+  return geom::load_part(path, options(opening_mm));
+}
+
+void add_part_args(CLI::App* sub, PartArgs& a) {
+  sub->add_option("--units", a.units, "units of the part file: mm, m, in or auto (guessed from its size and the gripper)")
+      ->capture_default_str();
+  sub->add_flag("--no-repair", a.no_repair, "keep the file's triangles as they are (welded only): no repair, no wrap");
+  sub->add_option("--wrap-alpha", a.wrap_alpha,
+                  "mm; alpha of the wrap that stands in for an open mesh's solid (0: chosen from the part's size)")
+      ->check(CLI::Range(0.0, 1e5));
+  sub->add_option("--wrap-offset", a.wrap_offset, "mm; offset of that wrap from the surface (0: alpha / 30)")
+      ->check(CLI::Range(0.0, 1e5));
+}
+
+}  // namespace pinch::cli

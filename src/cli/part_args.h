@@ -1,0 +1,22 @@
+// The options every verb that loads a part shares: units, repair on or off, and the alpha wrap's size.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "pinch/geom/part.h"
+
+namespace pinch::cli {
+
+struct PartArgs {
+  std::string units = "auto";
+  bool no_repair = false;
+  double wrap_alpha = 0.0, wrap_offset = 0.0;
+  /// The load options these arguments give; `opening_mm` is the gripper's, the cue for guessing units.
+  geom::LoadOptions options(double opening_mm = core::GripperSpec{}.max_opening) const;
+  geom::Part load(const std::string& path, double opening_mm = core::GripperSpec{}.max_opening) const;
+};
+
+/// Adds --units, --no-repair, --wrap-alpha and --wrap-offset to `sub`.
+void add_part_args(CLI::App* sub, PartArgs& args);
+
+}  // namespace pinch::cli
