@@ -28,11 +28,16 @@ void add_suggest_skeleton(CLI::App& app) {
     const geom::SkeletonSuggestion s = geom::suggest_skeleton(p, o->suggest);
     for (const auto& w : s.warnings) std::cerr << "pinch: warning: " << o->out << ": " << w << "\n";
     io::write_skeleton(o->out, s.skeleton);
-    std::printf("suggested %zu nodes, %zu segments, %.1f mm in all (tolerance %.2f mm, median radius %.2f mm)\n",
-                s.skeleton.nodes.size(), s.skeleton.segments.size(), s.skeleton.total_length(), s.tolerance,
-                s.median_radius);
-    std::printf("from a curve skeleton of %d vertices on %d triangles; %d corner spur%s pruned; wrote %s\n",
-                s.curve_vertices, s.remeshed_to, s.pruned_branches, s.pruned_branches == 1 ? "" : "s", o->out.c_str());
+    std::printf("suggested %zu nodes, %zu segments, %.1f mm in all", s.skeleton.nodes.size(), s.skeleton.segments.size(),
+                s.skeleton.total_length());
+    if (s.method == "principal axis") std::printf("\n");
+    else std::printf(" (tolerance %.2f mm, median radius %.2f mm)\n", s.tolerance, s.median_radius);
+    if (s.method == "principal axis")
+      std::printf("along a principal axis through the centre of mass; wrote %s\n", o->out.c_str());
+    else
+      std::printf("from a curve skeleton of %d vertices on %d triangles; %d corner spur%s pruned, %d straight-run node%s "
+                  "merged; wrote %s\n", s.curve_vertices, s.remeshed_to, s.pruned_branches, s.pruned_branches == 1 ? "" : "s",
+                  s.merged_nodes, s.merged_nodes == 1 ? "" : "s", o->out.c_str());
   });
 }
 

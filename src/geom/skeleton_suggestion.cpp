@@ -14,6 +14,7 @@
 
 #include "pinch/core/error.h"
 #include "pinch/geom/ray_chord.h"
+#include "pinch/geom/skeleton_refine.h"
 #include "pinch/geom/skeleton_suggestion.h"
 
 namespace pinch::geom {
@@ -195,6 +196,21 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
                                std::to_string(r.non_manifold_edges) + " non-manifold edges, and repair was off); draw the "
                                "skeleton by hand");
   const core::Mesh& solid = part.solid();
+  auto finish = [&](SkeletonSuggestion& out) {
+    out.skeleton.part_file = part.file;
+    out.skeleton.part_sha256 = part.sha256;
+    return out;
+  };
+  auto axes = [&](SkeletonSuggestion& out, const char* why) {
+    out.skeleton = principal_axes_skeleton(solid, r.centre_of_mass, options.delta_d);
+    out.method = "principal axis";
+    out.warnings.push_back(std::string(why) + ": the suggestion is one principal axis through the centre of mass");
+    return !out.skeleton.segments.empty();
+  };
+  if (principal_extents(solid, r.centre_of_mass)[0] <= options.opening_mm) {
+    SkeletonSuggestion out;
+    if (axes(out, "a compact part that fits between the fingers whole")) return finish(out);
+  }
   if (!(r.volume > 0)) throw core::InputError(part.file, "mesh", "the mesh encloses no volume: no skeleton to suggest");
 
   SurfaceMesh sm;
@@ -209,6 +225,7 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
   // always gives the same skeleton (it is per thread)
   CGAL::get_default_random() = CGAL::Random(0);
   SkeletonSuggestion out;
+  out.method = "mean-curvature flow";
   // MCF wants well-shaped triangles: CAD meshes have long slivers (a shaft is a few dozen of them) and scans have
   // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
   {
@@ -222,6 +239,7 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
   const Curve c = curve_skeleton(sm);
   out.curve_vertices = static_cast<int>(c.points.size());
   std::vector<Chain> chains = trace_chains(c);
+  if (chains.empty() && axes(out, "a compact part whose curve skeleton is a point")) return finish(out);
   if (chains.empty())
     throw core::InputError(part.file, "mesh",
                            "the curve skeleton is a single point (a compact, unelongated part): draw the skeleton by hand");
@@ -295,6 +313,8 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
     const int a = node_index(seg[0]), b = node_index(seg[1]);
     if (seen.insert(std::minmax(a, b)).second) merged.segments.push_back({a, b});
   }
+  out.merged_nodes = merge_straight_runs(merged, out.tolerance, options.max_turn);
+  if (merged.segments.empty() && axes(out, "a compact part whose curve skeleton folds into a point")) return finish(out);
   if (merged.segments.empty()) {
     // a compact part (a block, a cap) whose curve skeleton folds into one node: its longest span is the one segment
     std::size_t a = 0, b = 0;
@@ -308,10 +328,8 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
     merged.segments = {{0, 1}};
     out.warnings.push_back("a compact part: the suggestion is its longest curve-skeleton span, one segment");
   }
-  merged.part_file = part.file;
-  merged.part_sha256 = part.sha256;
   out.skeleton = std::move(merged);
-  return out;
+  return finish(out);
 }
 
 }  // namespace pinch::geom
