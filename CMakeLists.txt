@@ -65,7 +65,7 @@ pinch_module(collide
 pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
-          src/geom/hex_nut.cpp src/geom/messy_variants.cpp src/geom/skeleton_refine.cpp
+          src/geom/hex_nut.cpp src/geom/messy_variants.cpp src/geom/skeleton_refine.cpp src/geom/repair_report.cpp
   DEPS pinch_core pinch_io)
 # the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
@@ -75,7 +75,7 @@ pinch_module(geom_cgal
   DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp
   DEPS pinch_core pinch_geom pinch_io
   PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 

@@ -11,6 +11,7 @@
 #include "pinch/io/json_files.h"
 #include "progress.h"
 #include "part_args.h"
+#include "pinch/grasp/diagnosis.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -26,6 +27,11 @@ double peak_memory_mb() {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
 void on_signal(int) { g_interrupted = true; }
 
 struct Opts {
@@ -86,6 +92,13 @@ void add_generate(CLI::App& app) {
     std::vector<std::string> warnings = part.warnings;
     for (auto& w : warnings) w = part.file + ": " + w;
     for (const auto& w : grasp::check_skeleton(part, skeleton, params, o->skeleton)) warnings.push_back(w);
+    // before sampling: a part the gripper cannot close on anywhere is refused at once, with the units that would fit
+    if (const grasp::FitCheck fit = grasp::check_fit(part, skeleton, gripper, params); !fit.fits && std::isfinite(fit.narrowest))
+      throw core::InputError(o->part, "units",
+                             "the gripper (max_opening " + fmt(gripper.max_opening) + " mm) closes on the part nowhere along "
+                             "the skeleton: its narrowest section is " + fmt(fit.narrowest) + " mm wide (" +
+                             std::to_string(fit.poses) + " poses checked, with --units " + io::units_name(part.units) +
+                             ")" + (fit.advice.empty() ? std::string() : "; " + fit.advice));
     if (!o->json)
       for (const auto& w : warnings) std::cerr << "pinch: warning: " << w << "\n";
 
@@ -125,6 +138,8 @@ void add_generate(CLI::App& app) {
                              "the gripper closes on the part nowhere along the skeleton (" + std::to_string(n) +
                                  " samples: " + std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
                                  std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide)");
+    const std::string no_robust = grasp::explain_no_robust(set, params.rho);
+    if (!no_robust.empty()) warnings.push_back(o->output + ": " + no_robust);
     io::write_grasp_db(o->output, set);
 
     const auto& g = set.grid;
@@ -134,7 +149,8 @@ void add_generate(CLI::App& app) {
                        {"n_phi", g.n_phi}, {"average_radius_mm", g.average_radius}, {"delta_d_mm", g.delta_d},
                        {"delta_theta_rad", g.delta_theta}, {"delta_phi_rad", g.delta_phi}, {"feasible", feasible},
                        {"with_contacts", with_contacts}, {"stable_feasible", stable}, {"robust", robust},
-                       {"warnings", warnings}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
+                       {"warnings", warnings}, {"no_robust", no_robust},
+                       {"repair", nlohmann::json::parse(set.repair_json)}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
                        {"phases_seconds", {{"collision", times.collision}, {"slicing", times.slicing}, {"contacts", times.contacts},
                                            {"quality", times.quality}, {"robustness", times.robustness}}},
                        {"epsilon_fallbacks", times.epsilon_fallbacks}, {"peak_memory_mb", peak_memory_mb()},
@@ -166,6 +182,7 @@ void add_generate(CLI::App& app) {
                 set.count(core::GraspStatus::kTooWide) * pct);
     std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "stable and feasible (q > 0)", stable, stable * pct, 15378, 57.7);
     std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "robust", robust, robust * pct, 4284, 16.1);
+    if (!no_robust.empty()) std::printf("            %s\n", no_robust.c_str());
     std::printf("contacts    %zu in all\n", set.contacts.size());
     std::printf("time        %.2f s wall: sampling %.2f s wall, scoring %.2f s wall\n", seconds, seconds - quality_seconds,
                 quality_seconds);

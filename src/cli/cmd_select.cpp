@@ -7,6 +7,7 @@
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/sha256.h"
+#include "pinch/grasp/diagnosis.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -40,7 +41,9 @@ void add_select(CLI::App& app) {
     } catch (const std::logic_error&) {
       throw core::InputError("", "--top", "expected a share such as 10% (0 < share <= 100) or a positive count");
     }
-    if (chosen.empty()) throw core::InputError(o->db, "/grasps/quality/flags", "no robust grasp to select");
+    if (chosen.empty())
+      throw core::InputError(o->db, "/grasps/quality/flags", "no robust grasp to select (" +
+                                                              grasp::explain_no_robust(set, set.scores.rho) + ")");
     io::GraspSelection sel;
     sel.database = o->db;
     sel.database_sha256 = io::sha256_file(o->db);

@@ -61,6 +61,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   set.part_file = part.file;
   set.part_sha256 = part.sha256;
   set.part_units = io::units_name(part.units);
+  set.repair_json = part.repair.to_json();
   set.skeleton_json = io::skeleton_to_json(skeleton);
   set.gripper_json = io::gripper_to_json(gripper);
   set.params_json = io::params_to_json(used);

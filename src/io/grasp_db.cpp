@@ -46,6 +46,7 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
     w.attr_string("/inputs", "skeleton", set.skeleton_json);
     w.attr_string("/inputs", "gripper", set.gripper_json);
     w.attr_string("/inputs", "params", set.params_json);
+    if (!set.repair_json.empty()) w.attr_string("/inputs", "repair", set.repair_json);
     w.dataset("/inputs/centre_of_mass", H5T_NATIVE_DOUBLE, {3}, set.centre_of_mass.data());
     w.dataset("/inputs/max_radius", H5T_NATIVE_DOUBLE, {1}, &set.max_radius);
 
@@ -180,6 +181,7 @@ core::GraspSet read_grasp_db(const std::string& path) {
   set.skeleton_json = r.attr_string("/inputs", "skeleton");
   set.gripper_json = r.attr_string("/inputs", "gripper");
   set.params_json = r.attr_string("/inputs", "params");
+  if (r.has_attr("/inputs", "repair")) set.repair_json = r.attr_string("/inputs", "repair");
   if (r.dims("/inputs/centre_of_mass", 1, 3)[0] != 3) r.fail("/inputs/centre_of_mass", "expected 3 values");
   r.read("/inputs/centre_of_mass", H5T_NATIVE_DOUBLE, set.centre_of_mass.data());
   if (r.dims("/inputs/max_radius", 1, 1)[0] != 1) r.fail("/inputs/max_radius", "expected 1 value");

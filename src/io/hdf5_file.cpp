@@ -57,6 +57,10 @@ void Writer::dataset(const std::string& name, hid_t mem_type, const std::vector<
   if (!empty) check(H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
 }
 
+bool Reader::has_attr(const std::string& object, const std::string& name) const {
+  return H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
 std::string Reader::attr_string(const std::string& object, const std::string& name) const {
   if (H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) fail(object + "@" + name, "missing");
   Handle a(H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);

@@ -50,6 +50,7 @@ class Writer {
 class Reader {
  public:
   Reader(hid_t file, std::string path) : file_(file), path_(std::move(path)) {}
+  bool has_attr(const std::string& object, const std::string& name) const;
   std::string attr_string(const std::string& object, const std::string& name) const;
   double attr_double(const std::string& object, const std::string& name) const;
   long attr_int(const std::string& object, const std::string& name) const;

@@ -45,6 +45,7 @@ struct GraspSet {
   // provenance: enough to reproduce the run and to check it against other tools
   std::string part_file, part_sha256, part_units;
   std::string skeleton_json, gripper_json, params_json;  ///< the inputs exactly as used (R and Δθ, Δφ resolved)
+  std::string repair_json;  ///< what repair on import did to the part (geom::RepairReport::to_json)
   Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();  ///< part frame, mm
   double max_radius = 0.0;                                     ///< mm, torque scale of q
   std::string generator = "pinch";

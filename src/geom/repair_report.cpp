@@ -1,0 +1,50 @@
+// The repair report in words and as JSON (no CGAL here: the grasp database and the CLI print it).
+#include <cstdio>
+
+#include "pinch/geom/mesh_repair.h"
+
+namespace pinch::geom {
+
+std::vector<std::string> RepairReport::lines() const {
+  std::vector<std::string> out;
+  auto add = [&](int n, const char* what) {
+    if (n > 0) out.push_back(std::to_string(n) + " " + what);
+  };
+  add(merged_vertices, "duplicate vertices merged");
+  add(degenerate_faces, "degenerate faces dropped");
+  add(duplicate_faces, "duplicate faces dropped (either winding)");
+  add(reoriented_faces, "faces reoriented to agree with their neighbours");
+  add(split_vertices, "non-manifold vertices split");
+  add(stitched_edges, "border edge pairs stitched");
+  if (holes_filled > 0) out.push_back(std::to_string(holes_filled) + " holes filled with " + std::to_string(fill_faces) + " faces");
+  add(holes_left, "holes too large to fill, left open");
+  add(self_intersections, "pairs of self-intersecting faces (reported, not changed)");
+  if (wrapped) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "still open or broken: alpha-wrapped (alpha %.3g mm, offset %.3g mm, %d triangles, "
+                  "%.3g mm from the surface) for the inside test, mass properties, suggestion and pile", wrap_alpha,
+                  wrap_offset, wrap_triangles, wrap_distance);
+    out.push_back(buf);
+  }
+  return out;
+}
+
+std::string RepairReport::to_json() const {
+  char buf[900];
+  std::snprintf(buf, sizeof buf,
+                "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
+                "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
+                "\"fill_faces\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"self_intersections\": %d, \"wrapped\": %s, "
+                "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
+                enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
+                split_vertices, stitched_edges, holes_filled, fill_faces, holes_left, largest_hole_left, self_intersections,
+                wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
+  return buf;
+}
+
+bool RepairReport::changed() const {
+  return merged_vertices || degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
+         holes_filled || wrapped;
+}
+
+}  // namespace pinch::geom
