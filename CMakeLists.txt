@@ -71,7 +71,7 @@ pinch_module(geom
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
 pinch_module(geom_cgal
   SOURCES src/geom/conrod.cpp src/geom/conrod_csg.cpp src/geom/skeleton_suggestion.cpp src/geom/mesh_repair.cpp
-          src/geom/part.cpp
+          src/geom/mesh_queries.cpp src/geom/part.cpp
   DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)
 pinch_module(grasp
@@ -82,8 +82,8 @@ pinch_module(grasp
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pinch_module(bin
-  SOURCES src/bin/pile.cpp src/bin/hull_contact.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
-  DEPS pinch_core pinch_collide pinch_geom
+  SOURCES src/bin/pile.cpp src/bin/penetration_gauge.cpp src/bin/hull_contact.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
+  DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal
   PRIVATE_DEPS PkgConfig::BULLET)
 
 # render: OpenGL 3.3 core through a glad loader generated at build time (python3-glad, bundled Khronos spec, no

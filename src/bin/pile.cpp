@@ -12,7 +12,7 @@
 
 #include "hull_contact.h"
 #include "pinch/collide/scene_collider.h"
-#include "pinch/geom/cross_section.h"
+#include "penetration_gauge.h"
 
 namespace pinch::bin {
 
@@ -60,6 +60,9 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
 namespace {
 constexpr double kMetre = 1e-3;  // Bullet works in metres: its tolerances are tuned for bodies of 0.05 to 10 units
 constexpr double kMaxHullOverlap = 1.0;  // mm: deepest overlap of a resting part's hulls with the pile's or the ground
+// mm: deepest true-mesh interpenetration of a resting part with the pile. The hulls are reduced to 32 support
+// points, which cut the corners of round parts (a bolt's head) by more than kMaxHullOverlap.
+constexpr double kMaxMeshPenetration = 1.4;
 constexpr int kMaxDrops = 8;             // tries per part before a deeper overlap is accepted
 constexpr int kHullDirections = 32;      // support directions that define each convex piece's reduced hull
 constexpr double kStep = 1.0 / 120.0;    // s: Bullet time step (1/240 cost 2.6x the time for the same piles)
@@ -158,6 +161,20 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const double part_radius = core::bounds(mesh).diagonal() / 2;
+  const PenetrationGauge gauge(mesh);
+  const collide::PartModel model(mesh);
+  const Eigen::Isometry3d body_T_part(Eigen::Translation3d(-com));
+  std::vector<Eigen::Isometry3d> resting;  // world_T_part of the parts frozen so far
+  // the new part's deepest true-mesh interpenetration with the resting ones, mm
+  auto mesh_penetration = [&](const btRigidBody& body) {
+    std::vector<Eigen::Isometry3d> poses = resting;
+    poses.push_back(to_eigen(body.getWorldTransform()) * body_T_part);
+    const collide::SceneCollider scene(model, poses, core::GripperSpec{});
+    const int n = static_cast<int>(resting.size());
+    double d = 0.0;
+    for (int j : scene.parts_touching(n)) d = std::max(d, gauge.depth(scene, poses, j, n));
+    return d;
+  };
   double top = 0.0;
   std::vector<btRigidBody*> parts;
   int redrops = 0;
@@ -188,7 +205,8 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
       }
       // Bullet sometimes lets a falling part wedge deep into another's hulls (11 mm seen) and rest there. Such a
       // drop is thrown away and made again from the next random pose, so that resting hulls overlap by at most
-      // kMaxHullOverlap; after kMaxDrops tries the last one is kept (the true-mesh depth is reported either way).
+      // kMaxHullOverlap and true meshes by at most kMaxMeshPenetration; after kMaxDrops tries the last one is kept
+      // (the true-mesh depth is reported either way).
       struct Deepest : btCollisionWorld::ContactResultCallback {
         double depth = 0.0;
         btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
@@ -199,7 +217,8 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
       } deepest;
       world.contactTest(body.get(), deepest);
       world.removeRigidBody(body.get());
-      if (deepest.depth > kMaxHullOverlap * kMetre && attempt + 1 < kMaxDrops) {
+      if (attempt + 1 < kMaxDrops &&
+          (deepest.depth > kMaxHullOverlap * kMetre || (deepest.depth > 0 && mesh_penetration(*body) > kMaxMeshPenetration))) {
         ++redrops;
         continue;
       }
@@ -212,6 +231,7 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
       body->getAabb(lo, hi);
       top = std::max(top, hi.z() / kMetre);
       parts.push_back(body.get());
+      resting.push_back(to_eigen(body->getWorldTransform()) * body_T_part);
       states.push_back(std::move(state));
       bodies.push_back(std::move(body));
       break;
@@ -220,75 +240,21 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
   core::Pile pile;
   pile.spec = spec;
   pile.redrops = redrops;
-  const Eigen::Isometry3d body_T_part(Eigen::Translation3d(-com));
   for (auto* b : parts) pile.poses.push_back(to_eigen(b->getWorldTransform()) * body_T_part);
   for (auto& b : bodies) world.removeRigidBody(b.get());
   return pile;
 }
 
-namespace {
-// closest point on triangle (a, b, c) to p, by the regions of the triangle's Voronoi diagram
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-double distance_to_surface(const core::Mesh& m, const Eigen::Vector3d& p) {
-  double best = 1e300;
-  for (const auto& f : m.triangles)
-    best = std::min(best, (closest_on_triangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - p).squaredNorm());
-  return std::sqrt(best);
-}
-
-// the world-axis box around a part's box placed at `pose`
-Eigen::AlignedBox3d world_box(const Eigen::Isometry3d& pose, const core::Bounds& b) {
-  Eigen::AlignedBox3d out;
-  for (int c = 0; c < 8; ++c)
-    out.extend(pose * Eigen::Vector3d(c & 1 ? b.max.x() : b.min.x(), c & 2 ? b.max.y() : b.min.y(), c & 4 ? b.max.z() : b.min.z()));
-  return out;
-}
-}  // namespace
-
 void measure_penetration(const core::Mesh& mesh, core::Pile& pile) {
   const collide::SceneCollider scene(mesh, pile.poses, core::GripperSpec{});
-  const core::Bounds box = core::bounds(mesh);
+  const PenetrationGauge gauge(mesh);
   pile.max_penetration = 0.0;
   pile.touching_pairs = 0;
   for (int i = 0; i < static_cast<int>(pile.poses.size()); ++i)
     for (int j : scene.parts_touching(i)) {
       if (j <= i) continue;
       ++pile.touching_pairs;
-      // depth: the deepest vertex of either part inside the other, as its exact distance to that part's surface
-      for (const auto& [from, into] : {std::pair{i, j}, std::pair{j, i}}) {
-        const Eigen::Isometry3d into_T_from = pile.poses[into].inverse() * pile.poses[from];
-        // only vertices in the overlap of the two parts' world boxes can be inside the other part
-        const Eigen::AlignedBox3d overlap = world_box(pile.poses[i], box).intersection(world_box(pile.poses[j], box));
-        for (const auto& v : mesh.vertices) {
-          if (!overlap.contains(pile.poses[from] * v)) continue;
-          const Eigen::Vector3d p = into_T_from * v;
-          if ((p.array() < box.min.array()).any() || (p.array() > box.max.array()).any()) continue;
-          if (geom::is_inside(mesh, p)) {
-            const double d = distance_to_surface(mesh, p);
-            pile.max_penetration = std::max(pile.max_penetration, d);
-          }
-        }
-      }
+      pile.max_penetration = std::max(pile.max_penetration, gauge.depth(scene, pile.poses, i, j));
     }
 }
 

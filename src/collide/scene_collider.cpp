@@ -7,6 +7,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "part_bvh.h"
 
@@ -19,16 +20,25 @@ struct SceneCollider::Impl {
   std::array<std::shared_ptr<fcl::Boxd>, 3> boxes;
   std::array<core::GripperBox, 3> solids;
   std::vector<Eigen::Isometry3d> poses;
-  std::vector<Eigen::Vector3d> vertices;  // part vertices, part frame
   BinWalls walls;
 };
 
+struct PartModel::Impl {
+  std::shared_ptr<fcl::BVHModel<fcl::OBBd>> bvh;
+};
+
+PartModel::PartModel(const core::Mesh& part) : impl_(std::make_shared<Impl>()) { impl_->bvh = make_part_bvh(part); }
+PartModel::~PartModel() = default;
+
 SceneCollider::SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& poses,
                              const core::GripperSpec& gripper, const BinWalls& walls)
+    : SceneCollider(PartModel(part), poses, gripper, walls) {}
+
+SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Isometry3d>& poses,
+                             const core::GripperSpec& gripper, const BinWalls& walls)
     : impl_(new Impl) {
-  impl_->part = make_part_bvh(part);
+  impl_->part = model.impl_->bvh;
   impl_->poses = poses;
-  impl_->vertices = part.vertices;
   impl_->walls = walls;
   std::vector<fcl::CollisionObjectd*> raw;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -107,6 +117,21 @@ std::vector<int> SceneCollider::parts_touching(int index) const {
   });
   std::sort(all.hits.begin(), all.hits.end());
   return all.hits;
+}
+
+std::vector<std::array<int, 2>> SceneCollider::intersecting_triangles(int a, int b) const {
+  fcl::CollisionRequestd request(std::numeric_limits<int>::max() / 2, false);  // every pair, no contact geometry
+  fcl::CollisionResultd result;
+  fcl::collide(impl_->objects[a].get(), impl_->objects[b].get(), request, result);
+  std::vector<std::array<int, 2>> out;
+  out.reserve(result.numContacts());
+  for (std::size_t k = 0; k < result.numContacts(); ++k) {
+    const auto& c = result.getContact(k);
+    out.push_back({static_cast<int>(c.b1), static_cast<int>(c.b2)});  // mesh-mesh keeps the arguments' order
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace pinch::collide

@@ -2,6 +2,7 @@
 // the ground plane z = 0 and optional bin walls.
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -16,8 +17,20 @@ constexpr int kFree = -1, kGround = -2, kWall = -3;
 
 using core::BinWalls;
 
+/// A part mesh as FCL's bounding-volume hierarchy, built once and shared by every scene of that part.
+class PartModel {
+ public:
+  explicit PartModel(const core::Mesh& part);
+  ~PartModel();
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
 class SceneCollider {
  public:
+  /// As below, with the part's BVH built once elsewhere (a pile that is measured after every drop).
+  SceneCollider(const PartModel& part, const std::vector<Eigen::Isometry3d>& world_T_parts, const core::GripperSpec& gripper,
+                const BinWalls& walls = {});
   /// Every part is the same mesh at its own world pose (mm). Built once per pile; queries are const.
   SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& world_T_parts, const core::GripperSpec& gripper,
                 const BinWalls& walls = {});
@@ -32,6 +45,10 @@ class SceneCollider {
 
   /// Every other part whose true mesh intersects part `index` where it lies, in increasing order.
   std::vector<int> parts_touching(int index) const;
+
+  /// Every pair (triangle of part a, triangle of part b) whose true meshes intersect where the parts lie, found by
+  /// FCL's BVH traversal; sorted, so the order does not depend on the traversal.
+  std::vector<std::array<int, 2>> intersecting_triangles(int a, int b) const;
 
  private:
   struct Impl;

@@ -1,0 +1,70 @@
+// True-mesh interpenetration by flooding the vertices that the intersection curve cuts off.
+#include "penetration_gauge.h"
+
+#include <algorithm>
+
+namespace pinch::bin {
+
+PenetrationGauge::PenetrationGauge(const core::Mesh& mesh) : mesh_(mesh), queries_(mesh) {
+  const int nv = static_cast<int>(mesh.vertices.size()), nt = static_cast<int>(mesh.triangles.size());
+  first_.assign(nv + 1, 0);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++first_[t[k] + 1];
+  for (int v = 0; v < nv; ++v) first_[v + 1] += first_[v];
+  triangles_.resize(first_[nv]);
+  std::vector<int> fill(first_.begin(), first_.end() - 1);
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) triangles_[fill[mesh.triangles[t][k]]++] = t;
+}
+
+double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::vector<Eigen::Isometry3d>& poses, int a,
+                               int b) const {
+  const core::Mesh& mesh = mesh_;
+  const int nv = static_cast<int>(mesh.vertices.size()), nt = static_cast<int>(mesh.triangles.size());
+  const auto pairs = scene.intersecting_triangles(a, b);
+  double deepest = 0.0;
+  if (pairs.empty()) return deepest;
+  std::vector<char> cut(nt), seen(nv);
+  std::vector<int> stack, component;
+  // The surface of `from` crosses `into` only in the triangles that intersect it, so the vertices joined by the
+  // edges of the other triangles are all inside or all outside: one inside test per such component, flooded from
+  // the vertices of the cut triangles (a part is never wholly inside another in a settled pile).
+  for (int side = 0; side < 2; ++side) {
+    const int from = side ? b : a, into = side ? a : b;
+    const Eigen::Isometry3d into_T_from = poses[into].inverse() * poses[from];
+    std::fill(cut.begin(), cut.end(), 0);
+    for (const auto& p : pairs) cut[p[side]] = 1;
+    std::fill(seen.begin(), seen.end(), 0);
+    for (int t = 0; t < nt; ++t) {
+      if (!cut[t]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int v0 = mesh.triangles[t][k];
+        if (seen[v0]) continue;
+        component.assign(1, v0);
+        stack.assign(1, v0);
+        seen[v0] = 1;
+        while (!stack.empty()) {
+          const int v = stack.back();
+          stack.pop_back();
+          for (int e = first_[v]; e < first_[v + 1]; ++e) {
+            const int u = triangles_[e];
+            if (cut[u]) continue;
+            for (int c = 0; c < 3; ++c) {
+              const int w = mesh.triangles[u][c];
+              if (!seen[w]) seen[w] = 1, component.push_back(w), stack.push_back(w);
+            }
+          }
+        }
+        if (!queries_.inside(into_T_from * mesh.vertices[v0])) continue;
+        for (int w : component) {
+          const Eigen::Vector3d p = into_T_from * mesh.vertices[w];
+          if (w != v0 && !queries_.inside(p)) continue;  // a vertex on the surface, within rounding
+          deepest = std::max(deepest, queries_.distance(p));
+        }
+      }
+    }
+  }
+  return deepest;
+}
+
+}  // namespace pinch::bin
