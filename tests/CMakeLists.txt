@@ -11,15 +11,16 @@ target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io 
 
 set(PINCH_TESTS
   core/gripper_test.cpp
-  io/mesh_import_test.cpp io/child_process_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
+  io/mesh_import_test.cpp io/units_guess_test.cpp io/child_process_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
   geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp geom/skeleton_suggestion_test.cpp
+  geom/mesh_repair_test.cpp geom/skeleton_refine_test.cpp
   collide/gripper_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
-  bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp bin/hull_contact_test.cpp
+  bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp bin/hull_contact_test.cpp bin/penetration_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
   studio/studio_test.cpp studio/session_file_test.cpp
-  cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp)
+  cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)

@@ -94,11 +94,11 @@ void add_generate(CLI::App& app) {
     for (const auto& w : grasp::check_skeleton(part, skeleton, params, o->skeleton)) warnings.push_back(w);
     // before sampling: a part the gripper cannot close on anywhere is refused at once, with the units that would fit
     if (const grasp::FitCheck fit = grasp::check_fit(part, skeleton, gripper, params); !fit.fits && std::isfinite(fit.narrowest))
-      throw core::InputError(o->part, "units",
-                             "the gripper (max_opening " + fmt(gripper.max_opening) + " mm) closes on the part nowhere along "
-                             "the skeleton: its narrowest section is " + fmt(fit.narrowest) + " mm wide (" +
-                             std::to_string(fit.poses) + " poses checked, with --units " + io::units_name(part.units) +
-                             ")" + (fit.advice.empty() ? std::string() : "; " + fit.advice));
+      throw core::InputError(o->gripper, "max_opening",
+                             "the gripper closes on the part nowhere along the skeleton: the narrowest section is " +
+                             fmt(fit.narrowest) + " mm wide, the opening " + fmt(gripper.max_opening) + " mm (" +
+                             std::to_string(fit.poses) + " poses checked; " + o->part + " read in " +
+                             io::units_name(part.units) + ")" + (fit.advice.empty() ? std::string() : "; " + fit.advice));
     if (!o->json)
       for (const auto& w : warnings) std::cerr << "pinch: warning: " << w << "\n";
 

@@ -19,6 +19,14 @@ void add_suggest_skeleton(CLI::App& app) {
   sub->add_option("--tolerance", o->suggest.tolerance,
                   "mm a straight segment may stray from the curve skeleton (0: half the median local radius)")
       ->check(CLI::Range(0.0, 1e6));
+  sub->add_option("--delta-d", o->suggest.delta_d,
+                  "mm; the delta_d generation will use: a compact part's axis is a whole number of steps")
+      ->check(CLI::Range(0.01, 1e4))
+      ->capture_default_str();
+  sub->add_option("--opening", o->suggest.opening_mm,
+                  "mm; the gripper's opening: a part no larger fits between the fingers and gets a principal axis")
+      ->check(CLI::Range(0.0, 1e5))
+      ->capture_default_str();
   sub->add_option("--triangles", o->suggest.triangles, "remesh to about this many triangles first")
       ->check(CLI::Range(100, 10'000'000))
       ->capture_default_str();

@@ -43,7 +43,7 @@ std::string RepairReport::to_json() const {
 }
 
 bool RepairReport::changed() const {
-  return merged_vertices || degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
+  return degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
          holes_filled || wrapped;
 }
 

@@ -150,10 +150,88 @@ void straighten(const Curve& c, const Chain& ch, std::size_t i, std::size_t j, d
   straighten(c, ch, at, j, tol, keep);
 }
 
+// MCF's own edge collapse (collapse_short_edges) keeps its queue in a std::set of Polyhedron handles, ordered by
+// address: the heap's layout picks which short edge goes first, so two processes gave 10 and 11 nodes on one part.
+// This is the same collapse with the queue ordered by halfedge ids numbered in the mesh's list order (what MCF's
+// own compute_incident_angle numbers them by), so the same mesh gives the same skeleton in every process. The
+// meso-skeleton is reached through the low-level API's const accessor: the object itself is MCF's own, not const.
+std::size_t collapse_short_edges_in_order(Mcf& mcf) {
+  using Mesh = Mcf::Meso_skeleton;
+  using Edge = boost::graph_traits<Mesh>::edge_descriptor;
+  Mesh& tm = const_cast<Mesh&>(mcf.meso_skeleton());
+  int id = 0;
+  for (auto h : halfedges(tm)) h->id() = id++;  // collapse creates no halfedge, so these stay unique
+  const double min_sq = mcf.min_edge_length() * mcf.min_edge_length();
+  auto key = [&](Edge e) {
+    const auto h = halfedge(e, tm);
+    return std::min(h->id(), opposite(h, tm)->id());
+  };
+  auto should_collapse = [&](Edge e) {
+    const auto h = halfedge(e, tm);
+    const auto vi = source(h, tm), vj = target(h, tm);
+    if (vi->is_fixed && vj->is_fixed) return false;
+    return CGAL::squared_distance(vi->point(), vj->point()) < min_sq;
+  };
+  std::map<std::size_t, Edge> queue, blocked;
+  for (Edge e : edges(tm))
+    if (should_collapse(e)) queue.emplace(key(e), e);
+  std::size_t count = 0, before;
+  do {
+    before = count;
+    while (!queue.empty()) {
+      const Edge e = queue.begin()->second;
+      queue.erase(queue.begin());
+      if (!should_collapse(e)) continue;
+      if (!CGAL::Euler::does_satisfy_link_condition(e, tm)) {
+        blocked.emplace(key(e), e);
+        continue;
+      }
+      const auto h = halfedge(e, tm);
+      const auto vi = source(h, tm), vj = target(h, tm);
+      const K::Point_3 mid = CGAL::midpoint(vi->point(), vj->point());
+      // the edges the collapse removes leave both queues
+      for (auto g : {prev(h, tm), prev(opposite(h, tm), tm)}) {
+        queue.erase(key(edge(g, tm)));
+        blocked.erase(key(edge(g, tm)));
+      }
+      blocked.erase(key(e));
+      // as MCF: the target is kept, at the midpoint, with the removed vertex's input vertices, fixedness and pole
+      vj->point() = mid;
+      vj->vertices.insert(vj->vertices.end(), vi->vertices.begin(), vi->vertices.end());
+      if (vi->is_fixed) vj->is_fixed = true;
+      if (CGAL::squared_distance(vi->pole, mid) < CGAL::squared_distance(vj->pole, mid)) vj->pole = vi->pole;
+      const auto v = CGAL::Euler::collapse_edge(e, tm);
+      for (auto g : CGAL::halfedges_around_target(v, tm))
+        if (should_collapse(edge(g, tm))) queue.emplace(key(edge(g, tm)), edge(g, tm));
+      ++count;
+    }
+    if (count == before) break;
+    queue.swap(blocked);
+  } while (!queue.empty());
+  return count;
+}
+
+// MCF's contract_until_convergence with the ordered collapse above in place of its own
+void contract_until_convergence(Mcf& mcf, double original_area) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  double last_area = 0;
+  for (std::size_t iteration = 0;;) {
+    mcf.contract_geometry();
+    collapse_short_edges_in_order(mcf);
+    mcf.split_faces();
+    mcf.detect_degeneracies();
+    const double area = PMP::area(mcf.meso_skeleton());
+    if (std::abs(last_area - area) / original_area < mcf.area_variation_factor()) break;
+    last_area = area;
+    if (++iteration >= mcf.max_iterations()) break;
+  }
+}
+
 Curve curve_skeleton(const SurfaceMesh& sm) {
   Mcf::Skeleton skel;
   Mcf mcf(sm);
-  mcf(skel);
+  contract_until_convergence(mcf, CGAL::Polygon_mesh_processing::area(sm));
+  mcf.convert_to_skeleton(skel);
   Curve c;
   const auto n = boost::num_vertices(skel);
   c.points.resize(n);

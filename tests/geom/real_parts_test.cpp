@@ -17,7 +17,8 @@ struct Expected {
   double largest_extent_mm;
 };
 const Expected kParts[] = {
-    {"conrod_ariac.stl", io::Units::kMillimetre, 244, false, 161.5},
+    // SOURCES.md: 244 triangles, 6 boundary edges where the beam butts into the eye; repair fills that hole (4 faces)
+    {"conrod_ariac.stl", io::Units::kMillimetre, 248, true, 161.5},
     {"regulator_ariac.stl", io::Units::kMetre, 528, true, 115.0},
     {"bolt_m12_factory.obj", io::Units::kMetre, 23506, true, 32.0},
     {"gear_small_factory.obj", io::Units::kMetre, 20524, true, 22.0},
@@ -48,5 +49,15 @@ TEST(RealParts, LoadWithTheRightUnitsOrAClearWarning) {
     EXPECT_TRUE(says_units);
     EXPECT_EQ(says_open, !e.closed);
     if (!e.closed) EXPECT_NE(p.report.mass_method, "solid");
+    // as they come (--no-repair), the ARIAC con-rod is open, as SOURCES.md says
+    geom::LoadOptions raw;
+    raw.repair.repair = false;
+    const geom::Part q = geom::load_part(test::shared_path(std::string("parts/real/") + e.file), raw);
+    EXPECT_EQ(q.report.closed, std::string(e.file) != "conrod_ariac.stl");
+    if (std::string(e.file) == "conrod_ariac.stl") {
+      EXPECT_EQ(q.report.boundary_edges, 6);
+      EXPECT_EQ(p.repair.holes_filled, 1);
+      EXPECT_EQ(p.repair.fill_faces, 4);
+    }
   }
 }

@@ -1,6 +1,8 @@
 // Suggested skeletons: a bar gives its axis, the con-rod its big-end ring and beam, open meshes a clear refusal.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <filesystem>
 
 #include "pinch/core/error.h"
@@ -41,19 +43,22 @@ TEST(SkeletonSuggestion, TheConrodGetsItsRingAndBeamInsideTheSolid) {
   EXPECT_GT(y1 - y0, 120.0);
   core::Params params;
   EXPECT_NO_THROW(grasp::check_skeleton(p, k, params, "suggested"));  // every node inside the material
-  // Asked again, CGAL's MCF may place curve vertices differently (it orders its polyhedron's handles by address,
-  // so the heap's layout matters: 8.6 mm seen under AddressSanitizer), but the suggestion keeps its shape: the ring
-  // and every node of one within 5 % of the part's length (4 tolerances, 9.8 mm) of the other's segments
+  // asked again, with the heap laid out differently by everything this process did since: the same skeleton, bit
+  // for bit (MCF's edge collapse is run in mesh order, not in its handles' address order)
+  std::vector<std::unique_ptr<char[]>> clutter;
+  for (int k = 0; k < 1000; ++k) clutter.emplace_back(new char[64 + 37 * k]);
   const geom::SkeletonSuggestion again = geom::suggest_skeleton(p);
-  EXPECT_GE(again.skeleton.segments.size(), again.skeleton.nodes.size());
-  for (const auto& n : again.skeleton.nodes) EXPECT_LT(core::distance_to_skeleton(k, n), 4 * s.tolerance) << n.transpose();
-  for (const auto& n : k.nodes) EXPECT_LT(core::distance_to_skeleton(again.skeleton, n), 4 * s.tolerance) << n.transpose();
+  EXPECT_EQ(again.skeleton.nodes, k.nodes);
+  EXPECT_EQ(again.skeleton.segments, k.segments);
 }
 
 TEST(SkeletonSuggestion, AnOpenMeshIsRefusedNamingTheFileAndField) {
   core::Mesh m = test::box_mesh({0, 0, 0}, {60, 10, 10});
   m.triangles.pop_back();
-  const geom::Part open = geom::make_part(m, "open.stl");
+  geom::RepairOptions off;  // repaired, the missing face is filled and the box gets its axis (below)
+  off.repair = false;
+  EXPECT_GE(geom::suggest_skeleton(geom::make_part(m, "open.stl")).skeleton.segments.size(), 1u);
+  const geom::Part open = geom::make_part(m, "open.stl", off);
   try {
     geom::suggest_skeleton(open);
     FAIL() << "an open mesh was accepted";
@@ -66,7 +71,7 @@ TEST(SkeletonSuggestion, AnOpenMeshIsRefusedNamingTheFileAndField) {
 
 TEST(SkeletonSuggestion, EveryClosedRealPartGetsASkeletonGenerationAccepts) {
   if (!std::filesystem::exists(test::shared_path("parts/real/SOURCES.md"))) GTEST_SKIP() << "../shared/parts/real/ not present";
-  for (const char* f : {"regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj", "bracket_wrs.stl",
+  for (const char* f : {"conrod_ariac.stl", "regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj", "bracket_wrs.stl",
                         "housing_cap_wrs.stl", "shaft_d_wrs.stl", "plate_featuretype_trimesh.stl"}) {
     SCOPED_TRACE(f);
     const geom::Part p = geom::load_part(test::shared_path(std::string("parts/real/") + f), io::Units::kAuto);
@@ -76,7 +81,9 @@ TEST(SkeletonSuggestion, EveryClosedRealPartGetsASkeletonGenerationAccepts) {
     core::Params params;
     EXPECT_NO_THROW(grasp::check_skeleton(p, s.skeleton, params, "suggested"));
   }
-  // the open ARIAC con-rod: a refusal, not a crash
-  const geom::Part open = geom::load_part(test::shared_path("parts/real/conrod_ariac.stl"), io::Units::kAuto);
+  // the open ARIAC con-rod as it comes (--no-repair): a refusal, not a crash
+  geom::LoadOptions raw;
+  raw.repair.repair = false;
+  const geom::Part open = geom::load_part(test::shared_path("parts/real/conrod_ariac.stl"), raw);
   EXPECT_THROW(geom::suggest_skeleton(open), core::InputError);
 }

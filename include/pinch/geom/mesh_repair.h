@@ -46,6 +46,8 @@ struct RepairReport {
   int wrap_triangles = 0;
   /// One line per kind of repair made, e.g. "1,294 duplicate faces dropped"; empty when nothing was changed.
   std::vector<std::string> lines() const;
+  /// True when a face was dropped, turned or added, or the solid is a wrap. Merging vertices is not a change: an
+  /// STL stores every corner of every face, and welding them is how any mesh is read.
   bool changed() const;
   /// A flat JSON object of every field above (recorded in grasp databases and printed by pinch info --json).
   std::string to_json() const;

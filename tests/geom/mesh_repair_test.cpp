@@ -1,0 +1,166 @@
+// Repair on import on the project's own messy variants (make-test-parts): each kind of damage counted and undone,
+// a clean part left exactly as it was, and an open shell given a closed alpha-wrapped stand-in.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pinch/geom/conrod.h"
+#include "pinch/geom/hex_nut.h"
+#include "pinch/geom/mesh_repair.h"
+#include "pinch/geom/messy_variants.h"
+#include "pinch/geom/part.h"
+#include "pinch/geom/weld.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+const geom::MessyVariant& variant(const std::vector<geom::MessyVariant>& all, const std::string& name) {
+  for (const auto& v : all)
+    if (v.name == name) return v;
+  throw std::runtime_error("no variant " + name);
+}
+const std::vector<geom::MessyVariant>& nut_variants() {
+  static const auto v = geom::messy_variants(geom::make_hex_nut_mesh(), 1);
+  return v;
+}
+const std::vector<geom::MessyVariant>& conrod_variants() {
+  static const auto v = geom::messy_variants(geom::weld(geom::make_conrod_mesh({})).mesh, 1);
+  return v;
+}
+double volume_of(const core::Mesh& m) { return geom::make_part(m, "clean").report.volume; }
+}  // namespace
+
+TEST(MeshRepair, TheHexNutIsClosedAndHasItsAnalyticVolume) {
+  const geom::HexNutSpec s;
+  const geom::Part p = geom::make_part(geom::make_hex_nut_mesh(s), "nut");
+  EXPECT_TRUE(p.report.closed);
+  EXPECT_FALSE(p.repair.changed());
+  // hexagon area minus the 24-gon bore, times the thickness
+  const double hexagon = std::sqrt(3.0) / 2 * s.across_flats * s.across_flats;
+  const double bore = 0.5 * s.bore_segments * std::pow(s.bore / 2, 2) * std::sin(2 * M_PI / s.bore_segments);
+  EXPECT_NEAR(p.report.volume, (hexagon - bore) * s.thickness, 1e-9 * p.report.volume);
+  EXPECT_NEAR(p.report.bounds.size().x(), s.across_flats, 1e-9);
+  EXPECT_NEAR(p.report.bounds.size().y(), 2 * s.across_flats / std::sqrt(3.0), 1e-9);
+}
+
+TEST(MeshRepair, DoubledFacesAreDroppedAndTheVolumeIsWhole) {
+  for (const auto* set : {&nut_variants(), &conrod_variants()}) {
+    const auto& v = variant(*set, "doubled_faces");
+    const geom::Part p = geom::make_part(v.mesh, v.name);
+    EXPECT_TRUE(p.report.closed);
+    EXPECT_EQ(p.repair.duplicate_faces, static_cast<int>(v.mesh.triangles.size() / 2));
+    EXPECT_NEAR(p.report.volume, volume_of(variant(*set, "unshared_vertices").mesh), 1e-6 * p.report.volume);
+  }
+}
+
+TEST(MeshRepair, ShuffledWindingIsReorientedOutwards) {
+  const double clean = volume_of(geom::make_hex_nut_mesh());
+  for (const auto* set : {&nut_variants(), &conrod_variants()}) {
+    const auto& v = variant(*set, "shuffled_winding");
+    const geom::Part p = geom::make_part(v.mesh, v.name);
+    EXPECT_TRUE(p.report.closed);
+    EXPECT_EQ(p.report.inconsistent_edges, 0);
+    EXPECT_GT(p.repair.reoriented_faces, 0);
+    EXPECT_GT(p.report.volume, 0.0);
+    if (set == &nut_variants()) EXPECT_NEAR(p.report.volume, clean, 1e-9 * clean);
+    // without repair the winding stays inconsistent and the part is open to every later step
+    geom::RepairOptions off;
+    off.repair = false;
+    const geom::Part raw = geom::make_part(v.mesh, v.name, off);
+    EXPECT_FALSE(raw.report.closed);
+    EXPECT_GT(raw.report.inconsistent_edges, 0);
+    EXPECT_FALSE(raw.repair.enabled);
+    EXPECT_FALSE(raw.has_solid());
+  }
+}
+
+TEST(MeshRepair, PunchedHolesAreFilled) {
+  const auto& v = variant(conrod_variants(), "punched_holes");
+  const geom::Part p = geom::make_part(v.mesh, v.name);
+  EXPECT_TRUE(p.report.closed);
+  EXPECT_GE(p.repair.holes_filled, 1);
+  EXPECT_GT(p.repair.fill_faces, 0);
+  EXPECT_FALSE(p.repair.wrapped);
+  const double clean = volume_of(geom::weld(geom::make_conrod_mesh({})).mesh);
+  EXPECT_NEAR(p.report.volume, clean, 0.01 * clean);  // the fills are flat where faces were
+}
+
+TEST(MeshRepair, AClosedPartIsKeptExactlyAsItWas) {
+  const core::Mesh m = geom::weld(geom::make_conrod_mesh({})).mesh;
+  const geom::Part p = geom::make_part(m, "clean");
+  geom::RepairOptions off;
+  off.repair = false;
+  const geom::Part q = geom::make_part(m, "clean", off);
+  ASSERT_EQ(p.mesh.vertices.size(), q.mesh.vertices.size());
+  ASSERT_EQ(p.mesh.triangles.size(), q.mesh.triangles.size());
+  for (std::size_t i = 0; i < p.mesh.triangles.size(); ++i) ASSERT_EQ(p.mesh.triangles[i], q.mesh.triangles[i]);
+  for (std::size_t i = 0; i < p.mesh.vertices.size(); ++i) ASSERT_EQ(p.mesh.vertices[i], q.mesh.vertices[i]);
+  EXPECT_FALSE(p.repair.changed());
+  EXPECT_EQ(p.repair.self_intersections, 0);  // corefinement makes a clean solid
+}
+
+TEST(MeshRepair, SelfIntersectionsAreCountedNotChanged) {
+  // two closed boxes that overlap: each face of one crossing the other is a self-intersecting pair
+  core::Mesh m = test::box_mesh({0, 0, 0}, {10, 10, 10});
+  const core::Mesh b = test::box_mesh({5, 5, 5}, {10, 10, 10});
+  const int base = static_cast<int>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) m.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  const geom::Part p = geom::make_part(m, "boxes");
+  EXPECT_GT(p.repair.self_intersections, 0);
+  EXPECT_EQ(p.mesh.triangles.size(), 24u);
+  EXPECT_TRUE(p.report.closed);
+}
+
+TEST(MeshRepair, AnOpenShellGetsAClosedWrapNearItsSurface) {
+  // a dome: the upper half of a sphere of radius 20 mm, open at its rim, as a depth camera sees a part
+  core::Mesh dome;
+  const int rings = 12, sectors = 32;
+  const double r = 20;
+  dome.vertices.emplace_back(0, 0, r);
+  for (int i = 1; i <= rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      const double a = M_PI / 2 * i / rings, b = 2 * M_PI * j / sectors;
+      dome.vertices.emplace_back(r * std::sin(a) * std::cos(b), r * std::sin(a) * std::sin(b), r * std::cos(a));
+    }
+  auto at = [&](int i, int j) { return i == 0 ? 0 : 1 + (i - 1) * sectors + (j % sectors); };
+  for (int j = 0; j < sectors; ++j) dome.triangles.emplace_back(0, at(1, j), at(1, j + 1));
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      dome.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      dome.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  geom::RepairOptions o;
+  o.max_hole_fraction = 0.1;  // the rim is the whole opening: too large to fill, so the wrap must close it
+  const geom::Part p = geom::make_part(dome, "dome", o);
+  EXPECT_FALSE(p.report.closed);
+  ASSERT_TRUE(p.repair.wrapped);
+  EXPECT_EQ(p.repair.holes_left, 1);
+  EXPECT_NEAR(p.repair.largest_hole_left, 2 * r * std::sqrt(2.0), 0.1);  // the rim's box diagonal
+  // alpha reaches past the rim, but not past the part's own size
+  EXPECT_DOUBLE_EQ(p.repair.wrap_alpha, std::min(p.report.bounds.diagonal(), geom::kWrapHoleFactor * p.repair.largest_hole_left));
+  EXPECT_TRUE(p.has_solid());
+  const geom::MeshReport w = geom::analyse_mesh(p.wrap);
+  EXPECT_TRUE(w.closed);
+  // the wrap closes the dome: at least the half ball's volume, and the centre of mass inside its box
+  EXPECT_GT(p.report.volume, 2.0 / 3.0 * M_PI * r * r * r * 0.9);
+  EXPECT_EQ(p.report.mass_method, "solid (alpha wrap)");
+  EXPECT_TRUE((p.report.centre_of_mass.array() >= p.report.bounds.min.array() - 1.0).all());
+  EXPECT_TRUE((p.report.centre_of_mass.array() <= p.report.bounds.max.array() + 1.0).all());
+  EXPECT_GT(p.repair.wrap_distance, 0.0);
+  EXPECT_LT(p.repair.wrap_distance, p.repair.wrap_alpha + 2 * p.repair.wrap_offset);
+  // contacts stay on the real surface: the part's mesh is the dome itself
+  EXPECT_EQ(p.mesh.triangles.size(), dome.triangles.size());
+}
+
+TEST(MeshRepair, TheReportReadsAsJsonAndLines) {
+  const auto& v = variant(nut_variants(), "doubled_faces");
+  const geom::Part p = geom::make_part(v.mesh, v.name);
+  const std::string j = p.repair.to_json();
+  EXPECT_NE(j.find("\"duplicate_faces\": 120"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"wrapped\": false"), std::string::npos) << j;
+  bool said = false;
+  for (const auto& l : p.repair.lines()) said |= l == "120 duplicate faces dropped (either winding)";
+  EXPECT_TRUE(said);
+}
