@@ -47,6 +47,7 @@ void add_info(CLI::App& app) {
     std::printf("units           %s%s (all figures below in mm)\n", io::units_name(p.units), p.units_guessed ? " (guessed)" : "");
     std::printf("triangles       %d (%d vertices, %d shell%s)\n", r.triangles, r.vertices, r.shells, r.shells == 1 ? "" : "s");
     const auto lines = p.repair.lines();
+    std::printf("welded          %d duplicate vertices merged\n", p.repair.merged_vertices);
     std::printf("repair          %s\n", !p.repair.enabled ? "off (--no-repair)" : lines.empty() ? "nothing to repair" : "");
     for (const auto& l : lines) std::printf("                %s\n", l.c_str());
     std::printf("closed          %s (%d boundary, %d non-manifold, %d inconsistent edges)\n", r.closed ? "yes" : "no",

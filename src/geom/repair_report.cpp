@@ -10,7 +10,6 @@ std::vector<std::string> RepairReport::lines() const {
   auto add = [&](int n, const char* what) {
     if (n > 0) out.push_back(std::to_string(n) + " " + what);
   };
-  add(merged_vertices, "duplicate vertices merged");
   add(degenerate_faces, "degenerate faces dropped");
   add(duplicate_faces, "duplicate faces dropped (either winding)");
   add(reoriented_faces, "faces reoriented to agree with their neighbours");

@@ -1,6 +1,6 @@
 // Any part a user brings (#13): the project's messy variants of the hex nut and the con-rod, and every part of
-// ../shared/parts/real, through info -> suggest-skeleton -> generate -> select -> pile -> evaluate with a coarse
-// delta_d. Each reaches a non-empty online set {G}, or is refused in one line saying why.
+// ../shared/parts/real, through info -> suggest-skeleton -> generate -> select -> pile -> evaluate with Table I's
+// parameters (piles of 12 parts to stay fast). Each reaches a non-empty online set {G}, or is refused in one line saying why.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,8 +33,8 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
       files.push_back(test::shared_path(std::string("parts/real/") + f));
   // the parts that truly cannot give a set, and the word their one-line refusal must hold
   const std::map<std::string, std::string> refusals = {
-      {"regulator_ariac", "max_opening"},  // a 70 mm block: the 50 mm gripper closes on it nowhere
-      {"hex_nut_cut_open", "0 robust"}};   // the nut's whole top face cut away: a 45 mm^3 shell of a nut
+      {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them
+      {"hex_nut_cut_open", "0 robust"}};  // the nut's whole top face cut away: a shell of a nut
   int reached = 0;
   for (const std::string& part : files) {
     const std::string name = std::filesystem::path(part).stem().string(), base = dir + "/" + name;
@@ -43,10 +43,11 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
     const auto info = json_of(out);
     EXPECT_GT(info["volume_mm3"].get<double>(), 0.0);
     EXPECT_TRUE(info["closed"].get<bool>() || info["repair"]["wrapped"].get<bool>()) << out;
-    int rc = test::run(pinch + " suggest-skeleton " + part + " --delta-d 4 -o " + base + ".skel.json", &out);
+    const std::string dd = "3";  // Table I's delta_d: the few positions along d of a small part are what is at stake
+    int rc = test::run(pinch + " suggest-skeleton " + part + " --delta-d " + dd + " -o " + base + ".skel.json", &out);
     ASSERT_EQ(rc, 0) << out;
-    rc = test::run(pinch + " generate " + part + " -s " + base + ".skel.json -g " + gripper + " --delta-d 4 -o " + base +
-                       ".h5 --json", &out);
+    rc = test::run(pinch + " generate " + part + " -s " + base + ".skel.json -g " + gripper + " --delta-d " + dd + " -o " +
+                       base + ".h5 --json", &out);
     if (rc == 0) rc = test::run(pinch + " select " + base + ".h5 -o " + base + ".top.json", &out);
     if (rc != 0) {
       ASSERT_TRUE(refusals.count(name)) << out;

@@ -44,7 +44,8 @@ struct RepairReport {
   double wrap_alpha = 0.0, wrap_offset = 0.0;  ///< mm
   double wrap_distance = 0.0;   ///< mm: largest vertex distance between the wrap and the surface, both ways
   int wrap_triangles = 0;
-  /// One line per kind of repair made, e.g. "1,294 duplicate faces dropped"; empty when nothing was changed.
+  /// One line per kind of repair made, e.g. "1294 duplicate faces dropped"; empty when nothing was changed (merged
+  /// vertices are not listed: see changed()).
   std::vector<std::string> lines() const;
   /// True when a face was dropped, turned or added, or the solid is a wrap. Merging vertices is not a change: an
   /// STL stores every corner of every face, and welding them is how any mesh is read.
