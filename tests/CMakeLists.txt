@@ -37,5 +37,5 @@ target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin pi
 gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp bench/render_bench.cpp
-  bench/studio_bench.cpp)
+  bench/studio_bench.cpp bench/real_part_bench.cpp)
 target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_studio pinch_render pinch_bin benchmark::benchmark)

@@ -125,6 +125,9 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   const std::optional<geom::Part>& part = d.part;
   const std::optional<core::Pile>& pile = d.pile;
   const core::GripperSpec gs = d.gripper ? *d.gripper : core::GripperSpec{};
+  // glyphs, nodes, contacts and the grid are sized for parts of about kDrawnPartDiagonal and shrink with smaller
+  // ones, so that a 12 mm nut is not hidden under 12 mm glyphs
+  const double k = part ? std::min(1.0, part->report.bounds.diagonal() / kDrawnPartDiagonal) : 1.0;
 
   if (part && !pile) {
     MeshBatch m = mesh_batch(part->mesh);
@@ -137,13 +140,13 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
 
   if (d.skeleton) {
     const core::Skeleton& sk = *d.skeleton;
-    const double w = 1.2;
+    const double w = 1.2 * k;
     for (const auto& seg : sk.segments) {
       cubes.instance_poses.push_back(bar(sk.nodes[seg[0]], sk.nodes[seg[1]], w));
       cubes.instance_colours.push_back({0.85f, 0.2f, 0.15f, 1.0f});
     }
     for (const auto& n : sk.nodes) {
-      cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(n)), 3.0));
+      cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(n)), 3.0 * k));
       cubes.instance_colours.push_back({0.55f, 0.05f, 0.05f, 1.0f});
       box.extend(n);
     }
@@ -204,7 +207,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     const bool as_lines = glyphs.size() > kSolidGlyphLimit;
     for (const auto& g : glyphs) {
       const double t = std::clamp(std::isfinite(g.value) ? g.value / vmax : 0.0, 0.0, 1.0);
-      const double len = s.glyph_size * (0.25 + 0.75 * t), width = std::max(0.4, len * 0.08);
+      const double len = s.glyph_size * k * (0.25 + 0.75 * t), width = std::max(0.4 * k, len * 0.08);
       const Eigen::Vector3d p = g.pose.translation(), x = g.pose.linear().col(0), z = g.pose.linear().col(2);
       const Eigen::Vector3f c = quality_colour(t);
       const Eigen::Vector4f rgba(c.x(), c.y(), c.z(), 1.0f);
@@ -237,10 +240,10 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
           }
       }
       for (const auto& [p, n] : contacts) {
-        cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0));
+        cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0 * k));
         cubes.instance_colours.push_back({0.1f, 0.8f, 0.2f, 1.0f});
         list.lines.points.push_back(p.cast<float>());
-        list.lines.points.push_back((p - n * 8.0).cast<float>());
+        list.lines.points.push_back((p - n * 8.0 * k).cast<float>());
         list.lines.colours.insert(list.lines.colours.end(), 2, {0.1f, 0.6f, 0.1f, 1.0f});
       }
     }
@@ -292,12 +295,14 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   }
 
   if (s.grid) {
-    // a 10 mm ground grid under the scene (world z = 0 for piles, the part's lowest point otherwise)
+    // a ground grid under the scene (world z = 0 for piles, the part's lowest point otherwise): 10 mm lines, or 5,
+    // 2 or 1 mm under a small part
+    const double step = 10.0 * k >= 10.0 ? 10.0 : 10.0 * k >= 5.0 ? 5.0 : 10.0 * k >= 2.0 ? 2.0 : 1.0;
     const double z = pile ? 0.0 : (box.isEmpty() ? 0.0 : box.min().z());
-    const double ext = box.isEmpty() ? 100.0 : std::ceil(box.diagonal().head<2>().norm() * 0.75 / 10.0) * 10.0;
+    const double ext = box.isEmpty() ? 100.0 : std::ceil(box.diagonal().head<2>().norm() * 0.75 / step) * step;
     const Eigen::Vector3d c = box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center());
-    const double cx = std::round(c.x() / 10) * 10, cy = std::round(c.y() / 10) * 10;
-    for (double t = -ext; t <= ext + 1e-9; t += 10.0) {
+    const double cx = std::round(c.x() / step) * step, cy = std::round(c.y() / step) * step;
+    for (double t = -ext; t <= ext + 1e-9; t += step) {
       const Eigen::Vector4f col = std::abs(t) < 1e-9 ? Eigen::Vector4f(0.55f, 0.55f, 0.6f, 1.0f) : Eigen::Vector4f(0.82f, 0.82f, 0.85f, 1.0f);
       for (const auto& [a, b] : {std::pair{Eigen::Vector3d(cx + t, cy - ext, z), Eigen::Vector3d(cx + t, cy + ext, z)},
                                  std::pair{Eigen::Vector3d(cx - ext, cy + t, z), Eigen::Vector3d(cx + ext, cy + t, z)}}) {

@@ -44,6 +44,43 @@ void OrbitCamera::fit(const Eigen::AlignedBox3d& box, double aspect) {
   distance = radius / std::sin(std::min(half, std::atan(std::tan(half) * aspect))) * 0.8;
 }
 
+void OrbitCamera::fit_into(const std::vector<Eigen::Vector3d>& points, int w, int h, const Eigen::AlignedBox2d& free,
+                           double margin) {
+  if (points.empty() || w <= 0 || h <= 0 || free.isEmpty()) return;
+  Eigen::AlignedBox3d box;
+  for (const auto& p : points) box.extend(p);
+  const Eigen::Vector3d c = box.center();
+  // the view's axes (they do not depend on target or distance)
+  target = c;
+  distance = 1.0;
+  const render::Camera cam = camera();
+  const Eigen::Vector3d f = (cam.target - cam.eye).normalized(), s = f.cross(cam.up).normalized(), u = s.cross(f);
+  const double t = std::tan(fov_deg * kDeg / 2), aspect = double(w) / h;
+  // the free area in normalised device coordinates, shrunk by the margin
+  const Eigen::Vector2d lo(2 * free.min().x() / w - 1, 1 - 2 * free.max().y() / h), hi(2 * free.max().x() / w - 1, 1 - 2 * free.min().y() / h);
+  const Eigen::Vector2d mid = (lo + hi) / 2, half = (hi - lo) / 2 * (1 - margin);
+  // the eye on the ray through the free area's centre; the smallest distance that shows every point inside it
+  auto fits = [&](double D) {
+    const Eigen::Vector3d eye = c - f * D - s * (mid.x() * t * aspect * D) - u * (mid.y() * t * D);
+    for (const auto& p : points) {
+      const Eigen::Vector3d d = p - eye;
+      const double depth = f.dot(d);
+      if (depth <= 1e-6) return false;
+      const double x = s.dot(d) / (depth * t * aspect), y = u.dot(d) / (depth * t);
+      if (std::abs(x - mid.x()) > half.x() || std::abs(y - mid.y()) > half.y()) return false;
+    }
+    return true;
+  };
+  double near = 1e-3, far = std::max(1.0, box.diagonal().norm()) * 1e3;
+  if (!fits(far)) return;
+  for (int k = 0; k < 60; ++k) {
+    const double m = std::sqrt(near * far);
+    (fits(m) ? far : near) = m;
+  }
+  distance = far;
+  target = c - s * (mid.x() * t * aspect * far) - u * (mid.y() * t * far);
+}
+
 void OrbitCamera::standard(const char* view) {
   if (!std::strcmp(view, "top")) yaw = -90.0, pitch = 89.99;
   else if (!std::strcmp(view, "front")) yaw = -90.0, pitch = 0.0;

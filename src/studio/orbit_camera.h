@@ -1,6 +1,7 @@
 // The studio viewport's camera: orbit about a target, pan, zoom, fit and the standard views (world z up, mm).
 #pragma once
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "pinch/render/draw_list.h"
 
@@ -18,6 +19,10 @@ struct OrbitCamera {
   void zoom(double wheel_steps);
   /// Frames the box; view "iso", "top" or "front" also sets the direction.
   void fit(const Eigen::AlignedBox3d& box, double aspect);
+  /// Frames the points in the current direction so that every one shows inside `free` (pixels from the top left of
+  /// a width x height viewport: the area the panels leave), centred there, with `margin` of it to spare.
+  void fit_into(const std::vector<Eigen::Vector3d>& points, int width, int height, const Eigen::AlignedBox2d& free,
+                double margin = 0.05);
   void standard(const char* view);
   /// The world ray under a pixel (origin, unit direction).
   std::pair<Eigen::Vector3d, Eigen::Vector3d> ray(double px, double py, int width, int height) const;

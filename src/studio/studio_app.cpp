@@ -44,9 +44,7 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     scene.units = units;
     data.database.reset();
     editor.reset(core::Skeleton{});
-    Eigen::AlignedBox3d box;
-    for (const auto& v : data.part->mesh.vertices) box.extend(v);
-    camera.fit(box, double(width_) / height_);
+    fit_view({Eigen::Isometry3d::Identity()});
     remember(path);
     status = "opened " + path + " (" + std::to_string(data.part->mesh.triangles.size()) + " triangles)";
     dirty_ = true;
@@ -255,12 +253,29 @@ void StudioApp::generate() {
   }
 }
 
+void StudioApp::fit_view(const std::vector<Eigen::Isometry3d>& poses) {
+  if (!data.part) return;
+  // at most about 4,000 points of the part's surface at each pose
+  const auto& v = data.part->mesh.vertices;
+  const std::size_t stride = std::max<std::size_t>(1, v.size() * poses.size() / 4000);
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t i = 0; i < v.size() * poses.size(); i += stride) points.push_back(poses[i / v.size()] * v[i % v.size()]);
+  camera.fit_into(points, width_, height_, free_viewport());
+}
+
+Eigen::AlignedBox2d StudioApp::free_viewport() const {
+  // the area the default panels leave: the parameter and skeleton panels on the left, the inspector on the right,
+  // the menu bar and the status line; a window too narrow for that uses its whole width
+  Eigen::AlignedBox2d free(Eigen::Vector2d(kLeftPanelsRight, kMenuHeight),
+                           Eigen::Vector2d(width_ - kRightPanelWidth - 16, height_ - kStatusHeight));
+  if (free.sizes().x() < 0.4 * width_) free = Eigen::AlignedBox2d(Eigen::Vector2d(0, kMenuHeight), Eigen::Vector2d(width_, height_ - kStatusHeight));
+  return free;
+}
+
 void StudioApp::set_view(const char* view) {
   camera.standard(view);
   if (data.part) {
-    Eigen::AlignedBox3d box;
-    for (const auto& v : data.part->mesh.vertices) box.extend(v);
-    camera.fit(box, double(width_) / height_);
+    fit_view({Eigen::Isometry3d::Identity()});
   }
 }
 
@@ -394,11 +409,8 @@ void StudioApp::poll_pile() {
   if (!pile_job_.valid() || pile_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   try {
     pile_ = pile_job_.get();
-    Eigen::AlignedBox3d box;  // frame the whole pile
-    for (const auto& T : pile_->pile.poses)
-      for (const auto& v : data.part->mesh.vertices) box.extend(T * v);
     camera.standard("iso");
-    camera.fit(box, double(width_) / height_);
+    fit_view(pile_->pile.poses);  // frame the whole pile
     status = "pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
              std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)";
     show_pile = true;
@@ -511,14 +523,33 @@ void StudioApp::ui_menu() {
 }
 
 void StudioApp::ui_inspector() {
-  ImGui::SetNextWindowPos(ImVec2(float(width_) - 330, 28), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 330), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(float(width_ - kRightPanelWidth - 10), kMenuHeight), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kRightPanelWidth, 330), ImGuiCond_FirstUseEver);
   ImGui::Begin("Inspect and piles");
   int m = mode == Mode::kSkeleton ? 0 : 1;
   ImGui::RadioButton("click adds nodes", &m, 0);
   ImGui::SameLine();
   ImGui::RadioButton("click inspects", &m, 1);
   mode = m == 0 ? Mode::kSkeleton : Mode::kInspect;
+  // the pile's controls come first and are always drawn (disabled when they cannot act), so they stay where they
+  // are while the inspected grasp and {N} below them grow
+  int seed = static_cast<int>(pile_seed);
+  ImGui::InputInt("pile seed", &seed);
+  pile_seed = static_cast<unsigned>(std::max(1, seed));
+  const bool busy = pile_job_.valid();
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button("Make pile and rate {G}, {N}")) make_pile(pile_seed);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!pile_);
+  if (ImGui::Button("next")) make_pile(pile_seed + 1);
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(!pile_);
+  if (ImGui::Checkbox("show the pile", &show_pile)) dirty_ = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextUnformatted(busy ? "simulating ..." : "");
+  ImGui::Separator();
   if (data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(data.database->samples.size())) {
     const auto& g = data.database->samples[scene.inspect];
     const auto& sc = data.database->scores;
@@ -546,26 +577,27 @@ void StudioApp::ui_inspector() {
   ImGui::InputText("##nominal", nominal_path_, sizeof nominal_path_);
   ImGui::SameLine();
   if (ImGui::Button("Save {N}")) save_nominal(nominal_path_);
-  ImGui::Separator();
-  int seed = static_cast<int>(pile_seed);
-  ImGui::InputInt("pile seed", &seed);
-  pile_seed = static_cast<unsigned>(std::max(1, seed));
-  const bool busy = pile_job_.valid();
-  if (!busy && ImGui::Button("Make pile and rate {G}, {N}")) make_pile(pile_seed);
-  if (!busy && pile_) {
-    ImGui::SameLine();
-    if (ImGui::Button("next")) make_pile(pile_seed + 1);
-  }
-  if (busy) ImGui::TextUnformatted("simulating ...");
-  if (pile_ && ImGui::Checkbox("show the pile", &show_pile)) dirty_ = true;
   ImGui::End();
 }
 
 void StudioApp::ui_panels() {
   ui_inspector();
-  ImGui::SetNextWindowPos(ImVec2(8, 28), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(300, 330), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(8, kMenuHeight), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 330), ImGuiCond_FirstUseEver);
   ImGui::Begin("Parameters");
+  ui_part_line();
+  // Generate (or Cancel) and its progress first, each always one row, so neither moves as the panel grows
+  if (worker_.running()) {
+    if (ImGui::Button("Cancel", ImVec2(-1, 0))) worker_.cancel();
+    char rate[64] = "";
+    if (worker_.samples_per_second() > 0) std::snprintf(rate, sizeof rate, "%s, %.0f samples/s", worker_.stage(), worker_.samples_per_second());
+    ImGui::ProgressBar(float(worker_.progress()), ImVec2(-1, 0), rate[0] ? rate : worker_.stage());
+  } else {
+    ImGui::BeginDisabled(!data.part || editor.skeleton().segments.empty());
+    if (ImGui::Button("Generate (Ctrl+G)", ImVec2(-1, 0))) generate();
+    ImGui::EndDisabled();
+    ImGui::ProgressBar(0.0f, ImVec2(-1, 0), data.database ? "done" : "not generated");
+  }
   bool changed = false;
   float dd = float(params.delta_d), eps = float(params.epsilon), alpha = float(params.alpha), mu = float(params.mu);
   changed |= ImGui::SliderFloat("delta d (mm)", &dd, 0.5f, 20.0f, "%.2f");
@@ -593,13 +625,6 @@ void StudioApp::ui_panels() {
     } catch (const std::exception& e) {
       ImGui::TextWrapped("%s", e.what());
     }
-  }
-  if (worker_.running()) {
-    ImGui::ProgressBar(float(worker_.progress()), ImVec2(-1, 0), worker_.stage());
-    if (worker_.samples_per_second() > 0) ImGui::Text("%.0f samples/s", worker_.samples_per_second());
-    if (ImGui::Button("Cancel")) worker_.cancel();
-  } else if (ImGui::Button("Generate", ImVec2(-1, 0))) {
-    generate();
   }
   const char* filters[] = {"all", "feasible", "stable", "robust", "top"};
   int f = 3;
@@ -646,7 +671,7 @@ void StudioApp::ui_panels() {
   ImGui::End();
 
   ImGui::SetNextWindowPos(ImVec2(8, 366), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(300, 200), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 200), ImGuiCond_FirstUseEver);
   ImGui::Begin("Skeleton");
   const auto& sk = editor.skeleton();
   ImGui::Text("%zu nodes, %zu segments, %.1f mm", sk.nodes.size(), sk.segments.size(), sk.total_length());
@@ -749,6 +774,7 @@ void StudioApp::frame() {
   }
   ui_menu();
   ui_panels();
+  ui_empty_view();
   ui_file_browser();
   if (quit_prompt_) {
     ImGui::OpenPopup("Unsaved changes");

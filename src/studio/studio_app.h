@@ -20,6 +20,9 @@
 
 namespace pinch::studio {
 
+/// The default panel layout (pixels): one source for where the panels open and for the free viewport Fit frames.
+constexpr float kMenuHeight = 28, kStatusHeight = 28, kLeftPanelsRight = 316, kRightPanelWidth = 320;
+
 class StudioApp {
  public:
   StudioApp(render::GlContext& context, int width, int height);
@@ -129,6 +132,12 @@ class StudioApp {
   char nominal_path_[512] = "nominal.json";
   void poll_pile();
   void ui_inspector();
+  /// Frames the part at each of `poses` (world_T_part) inside the free viewport, in the camera's direction.
+  void fit_view(const std::vector<Eigen::Isometry3d>& poses);
+  Eigen::AlignedBox2d free_viewport() const;
+  void ui_part_line();    ///< size in mm, units (one click to change), repairs
+  void ui_empty_view();   ///< why the view is empty, in words
+  std::string empty_view_reason() const;
   std::future<PileResult> pile_job_;
   std::future<geom::SkeletonSuggestion> suggest_job_;
   void poll_suggestion();

@@ -22,6 +22,10 @@ constexpr long kInspectBest = -2;  ///< Scene::inspect: the grasp with the highe
 /// More glyphs than this are drawn as 1-pixel line T's instead of solid bars (the studio's "all samples" view).
 constexpr std::size_t kSolidGlyphLimit = 4000;
 
+/// mm: glyphs, skeleton nodes, contacts and the grid have their nominal sizes on parts with at least this bounding-box
+/// diagonal, and shrink in proportion on smaller ones.
+constexpr double kDrawnPartDiagonal = 150.0;
+
 struct Scene {
   int width = 1280, height = 720;             ///< pixels
   std::string view = "iso";                   ///< iso | top | front | camera (use `camera`)
@@ -35,7 +39,8 @@ struct Scene {
   std::string filter = "robust";              ///< all | feasible | stable | robust | top (database only)
   double top_percent = 10.0;                  ///< filter "top": this share of the robust grasps, best by Q
   std::string colour_by = "Q";                ///< q | r | Q, normalised by the shown maximum
-  double glyph_size = 12.0;                   ///< mm: stem and bar length of the best glyph (scaled by Q̂)
+  double glyph_size = 12.0;                   ///< mm: stem and bar length of the best glyph (scaled by Q̂) on a part of
+                                              ///< kDrawnPartDiagonal or more; in proportion on smaller parts
   long inspect = -1;                          ///< sample index (database) or grasp index (set): gripper, section, contacts
 
   std::string gripper;                        ///< gripper JSON (default: the one recorded in the grasps file)
