@@ -91,7 +91,8 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       double x = 0, y = 0, z = 0;
       if (cmd == "click-world") {
         if (!(ss >> x >> y >> z)) { fail("expected x y z (mm)"); continue; }
-        const Eigen::Vector2d p = app.project({x, y, z});
+        // ImGui floors the mouse position: half a pixel more makes that the nearest pixel, not the one up and left
+        const Eigen::Vector2d p = app.project({x, y, z}) + Eigen::Vector2d(0.5, 0.5);
         click(p.x(), p.y(), 0);
       } else if (cmd == "click") {
         if (!(ss >> x >> y)) { fail("expected x y (pixels)"); continue; }
@@ -104,7 +105,8 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       // shift + left-drag from one world point's pixel to another's, in 8 steps
       Eigen::Vector3d a, b;
       if (!(ss >> a.x() >> a.y() >> a.z() >> b.x() >> b.y() >> b.z())) { fail("expected x0 y0 z0 x1 y1 z1 (mm)"); continue; }
-      const Eigen::Vector2d pa = app.project(a), pb = app.project(b);
+      const Eigen::Vector2d half(0.5, 0.5);  // as for click-world
+      const Eigen::Vector2d pa = app.project(a) + half, pb = app.project(b) + half;
       io.KeyShift = true;
       io.MousePos = ImVec2(float(pa.x()), float(pa.y()));
       studio::headless_frame(app, w, h);
