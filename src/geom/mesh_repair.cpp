@@ -109,6 +109,7 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
     holes.push_back({h, n, ext});
   }
   std::stable_sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.edges < b.edges; });
+  const int crossings_before = holes.empty() ? 0 : count_self_intersections(sm);
   for (const Hole& h : holes) {
     auto left_open = [&] {
       ++r.holes_left;
@@ -121,6 +122,7 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
     ++r.holes_filled;
     r.fill_faces += static_cast<int>(added.size());
   }
+  if (r.holes_filled > 0) r.fill_self_intersections = std::max(0, count_self_intersections(sm) - crossings_before);
   return sm;
 }
 

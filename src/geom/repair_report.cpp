@@ -17,6 +17,7 @@ std::vector<std::string> RepairReport::lines() const {
   add(stitched_edges, "border edge pairs stitched");
   if (holes_filled > 0) out.push_back(std::to_string(holes_filled) + " holes filled with " + std::to_string(fill_faces) + " faces");
   add(holes_left, "holes too large to fill, left open");
+  add(fill_self_intersections, "face pairs where the fills cross the surface");
   add(self_intersections, "pairs of self-intersecting faces (reported, not changed)");
   if (wrapped) {
     char buf[200];
@@ -33,10 +34,10 @@ std::string RepairReport::to_json() const {
   std::snprintf(buf, sizeof buf,
                 "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
                 "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
-                "\"fill_faces\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"self_intersections\": %d, \"wrapped\": %s, "
+                "\"fill_faces\": %d, \"fill_self_intersections\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"self_intersections\": %d, \"wrapped\": %s, "
                 "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
                 enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
-                split_vertices, stitched_edges, holes_filled, fill_faces, holes_left, largest_hole_left, self_intersections,
+                split_vertices, stitched_edges, holes_filled, fill_faces, fill_self_intersections, holes_left, largest_hole_left, self_intersections,
                 wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
   return buf;
 }

@@ -37,6 +37,9 @@ struct RepairReport {
   int stitched_edges = 0;       ///< pairs of coincident border edges joined
   int holes_filled = 0;         ///< boundary cycles closed by triangulation
   int fill_faces = 0;           ///< faces added to fill them
+  /// face pairs the fills made cross: a cut face's outline and its bores, each filled on its own, overlap. The
+  /// solid is still right for the inside test (the overlaps cancel), but the suggested skeleton may suffer.
+  int fill_self_intersections = 0;
   int holes_left = 0;           ///< boundary cycles too large to fill
   double largest_hole_left = 0.0;  ///< mm: bounding-box diagonal of the largest of them
   int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex
