@@ -28,7 +28,8 @@ add_dependencies(pinch_tests pinch pinch-studio)
 target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/bin)
 # the hull-contact test compares with Bullet's own separating-axis test
 target_link_libraries(pinch_tests PRIVATE PkgConfig::BULLET)
-gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# 1200 s: the any-part loop runs 23 parts end to end, three times slower under AddressSanitizer
+gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)
 add_executable(pinch_thread_tests threads/threads_test.cpp ${PROJECT_SOURCE_DIR}/src/studio/generation_worker.cpp)
