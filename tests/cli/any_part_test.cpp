@@ -35,6 +35,15 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
   const std::map<std::string, std::string> refusals = {
       {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them
       {"hex_nut_cut_open", "0 robust"}};  // the nut's whole top face cut away: a shell of a nut
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // under sanitizers (three times slower) every kind of damage on the nut and three real parts: each repair path,
+  // the wrap, the principal axis and MCF still run, in a fifth of the time
+  std::erase_if(files, [](const std::string& f) {
+    const std::string n = std::filesystem::path(f).stem().string();
+    return n.rfind("conrod_", 0) == 0 ? n != "conrod_ariac" : n.rfind("hex_nut", 0) != 0 && n != "gear_small_factory" &&
+                                                                  n != "bolt_m12_factory";
+  });
+#endif
   int reached = 0;
   for (const std::string& part : files) {
     const std::string name = std::filesystem::path(part).stem().string(), base = dir + "/" + name;
