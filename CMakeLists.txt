@@ -74,6 +74,10 @@ pinch_module(geom_cgal
           src/geom/mesh_queries.cpp src/geom/part.cpp
   DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)
+# CGAL's templates take most of a sanitized build's time at -O2; -O1 is what sanitizers are usually run at
+if(PINCH_SANITIZE OR PINCH_FUZZ)
+  target_compile_options(pinch_geom_cgal PRIVATE -O1)
+endif()
 pinch_module(grasp
   SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp
   DEPS pinch_core pinch_geom pinch_io

@@ -4,7 +4,7 @@ add_custom_target(pinch_fuzzers)
 foreach(t ${PINCH_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fuzz_${t} PRIVATE pinch_geom pinch_io)
+  target_link_libraries(fuzz_${t} PRIVATE pinch_geom_cgal pinch_geom pinch_io)  # geom_cgal: load_part repairs
   add_dependencies(pinch_fuzzers fuzz_${t})
 endforeach()
 target_link_libraries(fuzz_scene PRIVATE pinch_render)
