@@ -151,7 +151,8 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   }
   r.self_intersections = count_self_intersections(sm);
   if (!o.repair) return out;
-  const MeshReport after = analyse_mesh(out.surface);
+  // a surface kept as it was needs no second analysis
+  const MeshReport after = sound ? topology : analyse_mesh(out.surface);
   if (after.closed && after.volume != 0.0) return out;
   // still open or broken: alpha-wrap the surface as it now is
   const double diagonal = core::bounds(out.surface).diagonal();
