@@ -5,6 +5,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <cmath>
 #include <memory>
@@ -16,9 +17,81 @@
 
 namespace pinch::bin {
 
+namespace {
+struct Piece { Eigen::Vector3d a, b; };  // a stretch of skeleton, part frame, mm
+
+std::vector<std::array<Eigen::Vector3d, 2>> pieces_ends(const std::vector<Piece>& pieces) {
+  std::vector<std::array<Eigen::Vector3d, 2>> ends;
+  for (const auto& p : pieces) ends.push_back({p.a, p.b});
+  return ends;
+}
+
+// volume of the convex hull of a cloud, mm^3 (0 for a flat or tiny cloud)
+double hull_volume(const std::vector<Eigen::Vector3d>& cloud) {
+  btConvexHullComputer hull;
+  hull.compute(&cloud[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(cloud.size()), 0, 0);
+  double volume = 0.0;
+  for (int f = 0; f < hull.faces.size(); ++f) {
+    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
+    const btVector3 o = hull.vertices[first->getSourceVertex()];
+    for (const auto* e = first->getNextEdgeOfFace(); e->getTargetVertex() != first->getSourceVertex();
+         e = e->getNextEdgeOfFace()) {
+      const btVector3 b = hull.vertices[e->getSourceVertex()], c = hull.vertices[e->getTargetVertex()];
+      volume += o.dot(b.cross(c)) / 6.0;
+    }
+  }
+  return std::abs(volume);
+}
+}  // namespace
+
+void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces) {
+  const int n = static_cast<int>(clouds.size());
+  if (n <= max_pieces) return;
+  // two pieces are neighbours when they share an end (a node, or a cut within a segment): only neighbours merge,
+  // so a merged hull never bridges a bore or the gap between two limbs
+  std::vector<std::vector<char>> touching(n, std::vector<char>(n, 0));
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (const auto& p : ends[i])
+        for (const auto& q : ends[j]) touching[i][j] = touching[j][i] |= (p - q).norm() < 1e-9;
+  std::vector<double> volume(n);
+  for (int i = 0; i < n; ++i) volume[i] = hull_volume(clouds[i]);
+  std::vector<char> alive(n, 1);
+  // the price of merging two: the volume their joint hull adds beyond their own (what the merge fills in)
+  std::vector<std::vector<double>> price(n, std::vector<double>(n, 0.0));
+  auto joint = [&](int i, int j) {
+    std::vector<Eigen::Vector3d> both = clouds[i];
+    both.insert(both.end(), clouds[j].begin(), clouds[j].end());
+    return both;
+  };
+  auto reprice = [&](int i, int j) { price[i][j] = price[j][i] = hull_volume(joint(i, j)) - volume[i] - volume[j]; };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (touching[i][j]) reprice(i, j);
+  for (int left = n; left > max_pieces; --left) {
+    int bi = -1, bj = -1;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (alive[i] && alive[j] && touching[i][j] && (bi < 0 || price[i][j] < price[bi][bj])) bi = i, bj = j;
+    if (bi < 0) break;  // what is left has no neighbours (a skeleton in several pieces)
+    clouds[bi] = joint(bi, bj);
+    clouds[bj].clear();
+    alive[bj] = 0;
+    volume[bi] = hull_volume(clouds[bi]);
+    for (int k = 0; k < n; ++k) {
+      touching[bi][k] = touching[k][bi] |= touching[bj][k];
+      touching[bj][k] = touching[k][bj] = 0;
+    }
+    touching[bi][bi] = 0;
+    for (int k = 0; k < n; ++k)
+      if (alive[k] && touching[bi][k]) reprice(bi, k);
+  }
+  clouds.erase(std::remove_if(clouds.begin(), clouds.end(), [](const auto& c) { return c.empty(); }), clouds.end());
+}
+
 std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skel,
-                                                                 double max_piece_length) {
-  struct Piece { Eigen::Vector3d a, b; };
+                                                                 double max_piece_length, int max_pieces) {
   std::vector<Piece> pieces;
   for (int i = 0; i < static_cast<int>(skel.segments.size()); ++i) {
     const Eigen::Vector3d a = skel.nodes[skel.segments[i][0]], b = skel.nodes[skel.segments[i][1]];
@@ -53,6 +126,7 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
     for (std::size_t p = 0; p < pieces.size(); ++p)
       if (dist[p] <= nearest + 3.0) out[p].push_back(v);
   }
+  merge_adjacent_pieces(out, pieces_ends(pieces), max_pieces);
   out.erase(std::remove_if(out.begin(), out.end(), [](const auto& c) { return c.size() < 9; }), out.end());
   return out;
 }

@@ -5,6 +5,7 @@
 #include "pinch/bin/pile.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/geom/part.h"
+#include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
@@ -54,6 +55,48 @@ TEST(Pile, ConvexPiecesCoverTheSolid) {
       }
   EXPECT_GT(inside, 5000);
   EXPECT_EQ(uncovered, 0) << "of " << inside << " grid points inside the part";
+}
+
+TEST(Pile, ManyPiecesMergeAlongStraightRunsBeforeCorners) {
+  // an L: three 10 mm boxes in a row along x, then a 20 mm arm along y from the row's end. Merging two boxes of
+  // the row adds no volume to their hulls; merging across the corner fills a triangle, so it comes last
+  auto box = [](Eigen::Vector3d lo, Eigen::Vector3d hi) {
+    std::vector<Eigen::Vector3d> c;
+    for (int k = 0; k < 8; ++k) c.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    return c;
+  };
+  std::vector<std::vector<Eigen::Vector3d>> clouds = {
+      box({0, -1, -1}, {10, 1, 1}), box({10, -1, -1}, {20, 1, 1}), box({20, -1, -1}, {30, 1, 1}), box({29, 0, -1}, {31, 20, 1})};
+  const std::vector<std::array<Eigen::Vector3d, 2>> ends = {
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0)}, {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(20, 0, 0)},
+      {Eigen::Vector3d(20, 0, 0), Eigen::Vector3d(30, 0, 0)}, {Eigen::Vector3d(30, 0, 0), Eigen::Vector3d(30, 20, 0)}};
+  auto merged = clouds;
+  bin::merge_adjacent_pieces(merged, ends, 2);
+  ASSERT_EQ(merged.size(), 2u);
+  EXPECT_EQ(merged[0].size(), 24u);  // the row, one hull
+  EXPECT_EQ(merged[1], clouds[3]);   // the arm, untouched
+  auto one = clouds;
+  bin::merge_adjacent_pieces(one, ends, 1);
+  EXPECT_EQ(one.size(), 1u);
+  auto kept = clouds;
+  bin::merge_adjacent_pieces(kept, ends, 4);  // at the cap already: nothing changes
+  EXPECT_EQ(kept, clouds);
+  // pieces that share no end never merge, whatever the cap
+  auto apart = clouds;
+  const std::vector<std::array<Eigen::Vector3d, 2>> far = {
+      {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)}, {Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(3, 0, 0)},
+      {Eigen::Vector3d(4, 0, 0), Eigen::Vector3d(5, 0, 0)}, {Eigen::Vector3d(6, 0, 0), Eigen::Vector3d(7, 0, 0)}};
+  bin::merge_adjacent_pieces(apart, far, 1);
+  EXPECT_EQ(apart.size(), 4u);
+}
+
+TEST(Pile, ASkeletonOfManySegmentsGetsAtMostTheCapOfPieces) {
+  const std::string path = test::shared_path("parts/real/bracket_wrs.stl");
+  const geom::Part bracket = geom::load_part(path, io::Units::kMetre);
+  const core::Skeleton skel = geom::suggest_skeleton(bracket).skeleton;
+  ASSERT_GT(skel.segments.size(), 20u);
+  const auto pieces = bin::skeleton_convex_pieces(bracket.solid(), skel);
+  EXPECT_EQ(pieces.size(), static_cast<std::size_t>(bin::kMaxConvexPieces));
 }
 
 TEST(Pile, RestingPartsBarelyInterpenetrate) {

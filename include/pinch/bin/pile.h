@@ -1,6 +1,7 @@
 // Random piles: parts dropped one at a time from seeded random poses and settled by Bullet (paper §IV, Fig. 8 (a)).
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -10,13 +11,26 @@
 
 namespace pinch::bin {
 
-/// Convex pieces for the physics: the part's surface (vertices and points every 3 mm) split by nearest skeleton segment, segments cut into
-/// pieces of at most `max_piece_length` mm, each piece's convex hull. Why: the skeleton already says how the part
-/// decomposes into roughly convex limbs, so no general decomposition is needed and bores stay open between limbs.
-std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,
-                                                                 double max_piece_length = 30.0);
+/// Convex pieces a part has at most in the physics (the con-rod has 7, so its piles are not changed by the cap).
+inline constexpr int kMaxConvexPieces = 8;
 
-/// Simulates the pile (Bullet, fixed 1/240 s steps, single-threaded: the same seed gives the same pile). Parts drop one
+/// Convex pieces for the physics: the part's surface (vertices and points every 3 mm) split by nearest skeleton
+/// segment, segments cut into pieces of at most `max_piece_length` mm, each piece's convex hull. Why: the skeleton
+/// already says how the part decomposes into roughly convex limbs, so no general decomposition is needed and bores
+/// stay open between limbs. A skeleton of many short segments (a suggested one on a bracket: 35) would give as many
+/// hulls, and a pile's contact tests grow with the square of that count, so neighbouring pieces are merged until at
+/// most `max_pieces` are left (merge_adjacent_pieces).
+std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,
+                                                                 double max_piece_length = 30.0,
+                                                                 int max_pieces = kMaxConvexPieces);
+
+/// Merges neighbouring clouds (those whose pieces share an end; `ends` are each cloud's two skeleton ends, mm) until at
+/// most `max_pieces` are left, each time the pair whose joint hull adds the least volume beyond their own hulls (so
+/// straight runs merge first and corners last). Ties go to the lowest indices: the result is deterministic.
+void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces);
+
+/// Simulates the pile (Bullet, fixed 1/120 s steps, single-threaded: the same seed gives the same pile). Parts drop one
 /// at a time; each settles and is then frozen; a drop that rests with hulls overlapping by over 1 mm is made again.
 /// `centre_of_mass` is the part's, in the part frame. Penetration is left for measure_penetration.
 core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
