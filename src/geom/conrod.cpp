@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "pinch/geom/mesh_repair.h"
 #include "pinch/geom/sdf_mesher.h"
 
 namespace pinch::geom {
@@ -44,7 +45,12 @@ double shank(const ConrodSpec& s, const Eigen::Vector3d& p) {
   const double rx = (hw - s.flange_width) - std::abs(p.x());
   const double rz = std::abs(p.z()) - s.web_half_thickness;
   const double ry = std::min(p.y() - yr0, yr1 - p.y());
-  const double pocket_inside = std::min({rx, rz, ry});  // > 0 inside the pocket
+  // > 0 inside the pocket. The pocket's own edges are rounded too (a box shrunk by the fillet, then grown by it): left
+  // sharp they are creases of the zero set, where the mesher's projection folds triangles into each other
+  const double qx = kPocketFillet - rx, qy = kPocketFillet - ry, qz = kPocketFillet - rz;
+  const double pocket_inside =
+      kPocketFillet - std::min(std::max({qx, qy, qz}), 0.0) -
+      std::sqrt(std::pow(std::max(qx, 0.0), 2) + std::pow(std::max(qy, 0.0), 2) + std::pow(std::max(qz, 0.0), 2));
   return smooth_max(outer, pocket_inside, kPocketFillet);
 }
 
@@ -84,7 +90,7 @@ core::Mesh make_scanned_conrod_mesh(const ConrodSpec& spec, const ScanEffects& s
     for (const auto& w : waves) noise += amp * std::sin(w.k.dot(p) + w.phase);
     return conrod_sdf(spec, q) + noise;
   };
-  return mesh_sdf(f, mesh_lo(spec), mesh_hi(spec), spec.mesh_spacing);
+  return mesh_sdf(f, mesh_lo(spec), mesh_hi(spec), spec.mesh_spacing, self_intersecting_faces);
 }
 
 core::Skeleton conrod_skeleton(const ConrodSpec& s) {

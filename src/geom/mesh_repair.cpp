@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "pinch/geom/mesh_report.h"
 #include "pinch/geom/mesh_repair.h"
@@ -59,6 +60,23 @@ int count_self_intersections(const SurfaceMesh& sm) {
   PMP::self_intersections(sm, std::back_inserter(pairs));
   return static_cast<int>(pairs.size());
 }
+
+}  // namespace
+
+std::vector<int> self_intersecting_faces(const core::Mesh& mesh) {
+  const SurfaceMesh sm = to_surface_mesh(mesh);
+  if (sm.number_of_faces() != mesh.triangles.size())
+    throw std::invalid_argument("self_intersecting_faces: the mesh is not a manifold surface");
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  PMP::self_intersections(sm, std::back_inserter(pairs));
+  std::vector<int> faces;
+  for (const auto& [a, b] : pairs) faces.insert(faces.end(), {static_cast<int>(a.idx()), static_cast<int>(b.idx())});
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
+namespace {
 
 // true when triangle b lists the same three positions as a, in the same cyclic order
 bool same_winding(const std::array<Point, 3>& a, const std::array<Point, 3>& b) {

@@ -9,7 +9,7 @@
 namespace pinch::geom {
 
 core::Mesh mesh_sdf(const std::function<double(const Eigen::Vector3d&)>& f, const Eigen::Vector3d& lo,
-                    const Eigen::Vector3d& hi, double h) {
+                    const Eigen::Vector3d& hi, double h, const CrossingFaces& crossing_faces) {
   const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / h)) + 1;
   const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / h)) + 1;
   const int nz = static_cast<int>(std::ceil((hi.z() - lo.z()) / h)) + 1;
@@ -75,6 +75,7 @@ core::Mesh mesh_sdf(const std::function<double(const Eigen::Vector3d&)>& f, cons
       }
   // move each vertex onto the zero set along the gradient: the linear interpolation is only first-order accurate
   const double g = 1e-4 * h;
+  const std::vector<Eigen::Vector3d> on_grid_edges = mesh.vertices;
   for (auto& v : mesh.vertices) {
     const Eigen::Vector3d start = v;
     for (int it = 0; it < 3; ++it) {
@@ -89,6 +90,18 @@ core::Mesh mesh_sdf(const std::function<double(const Eigen::Vector3d&)>& f, cons
     // never move further than a third of a cell: keeps thin triangles from folding over
     if ((v - start).norm() > h / 3.0) v = start + (v - start).normalized() * (h / 3.0);
   }
+  // the marching surface never crosses itself, but the moves can make it cross where the zero set bends sharply
+  // within a cell (strong noise): the corners of every face found crossing go back to their grid-edge positions
+  if (crossing_faces)
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int t : crossing_faces(mesh))
+        for (int c = 0; c < 3; ++c) {
+          const int v = mesh.triangles[t][c];
+          moved |= mesh.vertices[v] != on_grid_edges[v];
+          mesh.vertices[v] = on_grid_edges[v];
+        }
+    }
   return mesh;
 }
 

@@ -54,8 +54,14 @@ std::string last_line(const std::string& s) {
 
 TEST(EdgeCases, AMillionTriangleMeshLoadsAndGenerates) {
   const std::string dir = test::temp_dir();
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // under the sanitizers (ten times slower) 172,800 triangles: the same paths, the size is what Release checks
+  const core::Mesh m = fine_box({100, 20, 20}, 120);
+  ASSERT_GE(m.triangles.size(), 170'000u);
+#else
   const core::Mesh m = fine_box({100, 20, 20}, 289);  // 1,002,252 triangles
   ASSERT_GE(m.triangles.size(), 1'000'000u);
+#endif
   io::write_stl(dir + "/million.stl", m, "1M-triangle box");
   std::string out;
   ASSERT_EQ(run("info --units mm --json " + dir + "/million.stl", &out), 0) << out;

@@ -100,6 +100,19 @@ TEST(MeshRepair, AClosedPartIsKeptExactlyAsItWas) {
   EXPECT_EQ(p.repair.self_intersections, 0);  // corefinement makes a clean solid
 }
 
+TEST(MeshRepair, TheBundledScanLikeConrodDoesNotCrossItself) {
+  // the scan-like generator's I-beam pockets once had sharp inner edges, where the mesher folded faces into each
+  // other (66 crossing pairs); the bundled file and a fresh one from the generator are both clean
+  const geom::Part bundled = geom::load_part(test::source_path("assets/parts/conrod/conrod_scan.stl"), io::Units::kMillimetre);
+  EXPECT_EQ(bundled.repair.self_intersections, 0);
+  EXPECT_FALSE(bundled.repair.changed());
+  geom::ScanEffects other;
+  other.seed = 11;
+  other.noise_amplitude = 0.5;  // strong enough that the projection alone makes faces cross
+  const geom::Part fresh = geom::make_part(geom::weld(geom::make_scanned_conrod_mesh({}, other)).mesh, "scan, seed 11");
+  EXPECT_EQ(fresh.repair.self_intersections, 0);
+}
+
 TEST(MeshRepair, SelfIntersectionsAreCountedNotChanged) {
   // two closed boxes that overlap: each face of one crossing the other is a self-intersecting pair
   core::Mesh m = test::box_mesh({0, 0, 0}, {10, 10, 10});

@@ -55,13 +55,14 @@ TEST(ConrodQuality, BestGraspsLieNearTheCentreOfMass) {
   EXPECT_EQ(best.size(), static_cast<std::size_t>(std::floor(0.1 * n_all)));
 }
 
-TEST(ConrodQuality, SupportMethodMatchesQhullOnEveryGrasp) {
+TEST(ConrodQuality, SupportMethodMatchesQhullOnTheConrodsGrasps) {
   const auto& s = scored_conrod();
-  // every one; under the sanitizers (ten times slower) every fifth, the rest is the same code
+  // every fourth grasp with contacts, thousands of them spread over every segment and angle (all of them took five
+  // minutes of the suite for no other path); under the sanitizers (ten times slower) every twentieth
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  constexpr std::size_t kEvery = 5;
+  constexpr std::size_t kEvery = 20;
 #else
-  constexpr std::size_t kEvery = 1;
+  constexpr std::size_t kEvery = 4;
 #endif
   std::vector<std::size_t> todo;
   for (std::size_t i = 0, n = 0; i < s.samples.size(); ++i)

@@ -63,6 +63,10 @@ struct RepairResult {
   RepairReport report;
 };
 
+/// The faces that cross another face other than at a shared edge or vertex (CGAL's self_intersections), sorted,
+/// each once. Throws std::invalid_argument unless every face fits a manifold surface (as a marching mesh does).
+std::vector<int> self_intersecting_faces(const core::Mesh& mesh);
+
 /// Repairs a welded mesh (mm, part frame). The surface's vertex and face order are kept when nothing is
 /// changed. Deterministic. Never throws for a mesh with at least one face.
 RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& options);
