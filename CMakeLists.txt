@@ -17,6 +17,13 @@ if(PINCH_SANITIZE)
   add_compile_options(-fsanitize=${PINCH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${PINCH_SANITIZE})
 endif()
+# what the code may ask of its build (gcc and clang name their sanitizers differently, so the build says it once)
+if(PINCH_SANITIZE MATCHES "address" OR PINCH_FUZZ)
+  add_compile_definitions(PINCH_ADDRESS_SANITIZED=1)
+endif()
+if(PINCH_SANITIZE MATCHES "thread")
+  add_compile_definitions(PINCH_THREAD_SANITIZED=1)
+endif()
 # libFuzzer targets (clang only; tests/fuzz): the libraries they read with are instrumented for coverage, ASan, UBSan
 option(PINCH_FUZZ "Build the libFuzzer targets (configure with clang)" OFF)
 if(PINCH_FUZZ)
@@ -86,7 +93,7 @@ pinch_module(grasp
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pinch_module(bin
-  SOURCES src/bin/pile.cpp src/bin/penetration_gauge.cpp src/bin/hull_contact.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
+  SOURCES src/bin/pile.cpp src/bin/convex_pieces.cpp src/bin/penetration_gauge.cpp src/bin/hull_contact.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
   DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal
   PRIVATE_DEPS PkgConfig::BULLET)
 

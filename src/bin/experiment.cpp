@@ -2,6 +2,7 @@
 #include "pinch/bin/experiment.h"
 
 #include <atomic>
+#include <memory>
 #include <thread>
 
 #include "pinch/bin/pile.h"
@@ -13,15 +14,21 @@ ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& sk
                                 const std::function<void(std::size_t, std::size_t)>& progress) {
   ExperimentResult out;
   out.piles.resize(spec.piles);
+  // built once for all piles: the solid's hulls, BVH and gauge, and the surface's BVH for the gripper when the part
+  // has a separate solid (a wrap)
+  const PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  const std::unique_ptr<collide::PartModel> own_surface =
+      &part.solid() != &part.mesh ? std::make_unique<collide::PartModel>(part.mesh) : nullptr;
+  const collide::PartModel& surface = own_surface ? *own_surface : model.part_model();
   std::atomic<int> next{0};
   std::atomic<std::size_t> done{0};
   auto worker = [&] {
     for (int i; (i = next++) < spec.piles;) {
       core::PileSpec ps = spec.pile;
       ps.seed = spec.pile.seed + static_cast<unsigned>(i);
-      core::Pile pile = simulate_pile(part.solid(), skeleton, part.report.centre_of_mass, ps);
-      if (spec.measure_penetration) measure_penetration(part.solid(), pile);
-      const collide::SceneCollider scene(part.mesh, pile.poses, gripper, ps.walls);
+      core::Pile pile = simulate_pile(model, ps);
+      if (spec.measure_penetration) measure_penetration(model, pile);
+      const collide::SceneCollider scene(surface, pile.poses, gripper, ps.walls);
       PileOutcome& o = out.piles[i];
       o.seed = ps.seed;
       o.valid_generated = evaluate_pile(scene, pile, generated, spec.evaluate).valid_options();

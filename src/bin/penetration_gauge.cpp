@@ -27,22 +27,24 @@ double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::v
   std::vector<char> cut(nt), seen(nv);
   std::vector<int> stack, component;
   // The surface of `from` crosses `into` only in the triangles that intersect it, so the vertices joined by the
-  // edges of the other triangles are all inside or all outside: one inside test per such component, flooded from
-  // the vertices of the cut triangles (a part is never wholly inside another in a settled pile).
+  // edges of the other triangles are all inside or all outside. Only the vertices of the cut triangles are tested
+  // one by one; from each that lies inside, the component it belongs to (cut off by the intersection, so small) is
+  // flooded and measured. The components outside are never flooded: one of them is the rest of the part.
   for (int side = 0; side < 2; ++side) {
     const int from = side ? b : a, into = side ? a : b;
     const Eigen::Isometry3d into_T_from = poses[into].inverse() * poses[from];
     std::fill(cut.begin(), cut.end(), 0);
     for (const auto& p : pairs) cut[p[side]] = 1;
     std::fill(seen.begin(), seen.end(), 0);
-    for (int t = 0; t < nt; ++t) {
-      if (!cut[t]) continue;
+    for (const auto& p : pairs) {
+      const int t = p[side];
       for (int k = 0; k < 3; ++k) {
         const int v0 = mesh.triangles[t][k];
         if (seen[v0]) continue;
+        seen[v0] = 1;
+        if (!queries_.inside(into_T_from * mesh.vertices[v0])) continue;
         component.assign(1, v0);
         stack.assign(1, v0);
-        seen[v0] = 1;
         while (!stack.empty()) {
           const int v = stack.back();
           stack.pop_back();
@@ -55,11 +57,10 @@ double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::v
             }
           }
         }
-        if (!queries_.inside(into_T_from * mesh.vertices[v0])) continue;
         for (int w : component) {
-          const Eigen::Vector3d p = into_T_from * mesh.vertices[w];
-          if (w != v0 && !queries_.inside(p)) continue;  // a vertex on the surface, within rounding
-          deepest = std::max(deepest, queries_.distance(p));
+          const Eigen::Vector3d q = into_T_from * mesh.vertices[w];
+          if (w != v0 && !queries_.inside(q)) continue;  // a vertex on the surface, within rounding
+          deepest = std::max(deepest, queries_.distance(q));
         }
       }
     }

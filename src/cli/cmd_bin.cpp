@@ -88,9 +88,10 @@ void add_pile(CLI::App& app) {
     const geom::Part part = o->part_args.load(o->part);
     const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const auto t0 = std::chrono::steady_clock::now();
-    core::Pile pile = bin::simulate_pile(part.solid(), skel, part.report.centre_of_mass, o->spec);
+    const bin::PileModel model(part.solid(), skel, part.report.centre_of_mass);
+    core::Pile pile = bin::simulate_pile(model, o->spec);
     const double sim = seconds_since(t0);
-    bin::measure_penetration(part.solid(), pile);
+    bin::measure_penetration(model, pile);
     pile.part_file = part.file;
     pile.part_sha256 = part.sha256;
     io::write_pile(o->output, pile);

@@ -19,17 +19,13 @@
 #include "child_process.h"
 #include "pinch/core/error.h"
 
-#if defined(__SANITIZE_THREAD__)
+#if defined(PINCH_THREAD_SANITIZED)
 #define PINCH_THREAD_SANITIZED_BUILD 1
-#elif defined(__has_feature)
-#define PINCH_THREAD_SANITIZED_BUILD __has_feature(thread_sanitizer)
 #else
 #define PINCH_THREAD_SANITIZED_BUILD 0
 #endif
-#if defined(__SANITIZE_ADDRESS__) || PINCH_THREAD_SANITIZED_BUILD
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
 #define PINCH_SANITIZED_BUILD 1
-#elif defined(__has_feature)
-#define PINCH_SANITIZED_BUILD __has_feature(address_sanitizer)
 #else
 #define PINCH_SANITIZED_BUILD 0
 #endif

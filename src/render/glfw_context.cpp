@@ -7,7 +7,7 @@
 
 #include "pinch/render/gl_context.h"
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PINCH_ADDRESS_SANITIZED)
 #include <atomic>
 #endif
 
@@ -17,7 +17,7 @@ namespace {
 // A process that opened libGL's driver through GLFW is not leak-checked at exit: the driver keeps allocations for
 // the process's life in a library that is unloaded before exit, where LeakSanitizer cannot name (or suppress) it.
 // Address and UB checks stay on.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PINCH_ADDRESS_SANITIZED)
 std::atomic<bool> opened_gl_driver{false};
 #endif
 
@@ -30,7 +30,7 @@ std::string glfw_error() {
 class GlfwContext final : public GlContext {
  public:
   GlfwContext(int w, int h, const std::string& title, bool visible) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PINCH_ADDRESS_SANITIZED)
     opened_gl_driver = true;
 #endif
     if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (" + glfw_error() + "); is DISPLAY set?");
@@ -79,6 +79,6 @@ std::unique_ptr<GlContext> make_glfw_context(int width, int height, const std::s
 
 }  // namespace pinch::render
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PINCH_ADDRESS_SANITIZED)
 extern "C" int __lsan_is_turned_off() { return pinch::render::opened_gl_driver.load() ? 1 : 0; }
 #endif

@@ -35,7 +35,7 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
   const std::map<std::string, std::string> refusals = {
       {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them
       {"hex_nut_cut_open", "0 robust"}};  // the nut's whole top face cut away: a shell of a nut
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
   // under sanitizers (three times slower) every kind of damage on the nut and three real parts: each repair path,
   // the wrap, the principal axis and MCF still run, in a fifth of the time
   std::erase_if(files, [](const std::string& f) {

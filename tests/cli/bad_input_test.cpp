@@ -61,7 +61,7 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
       ASSERT_FALSE(args.empty()) << "no command for corpus folder " << kind;
       // a hang or runaway allocation fails the test instead of the machine: 120 s and 4 GB of address space
       std::string output;
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
       const std::string limit = "";  // sanitizers reserve terabytes of address space for their shadow memory
 #else
       const std::string limit = "ulimit -v 4000000; ";

@@ -54,7 +54,7 @@ std::string last_line(const std::string& s) {
 
 TEST(EdgeCases, AMillionTriangleMeshLoadsAndGenerates) {
   const std::string dir = test::temp_dir();
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
   // under the sanitizers (ten times slower) 172,800 triangles: the same paths, the size is what Release checks
   const core::Mesh m = fine_box({100, 20, 20}, 120);
   ASSERT_GE(m.triangles.size(), 170'000u);

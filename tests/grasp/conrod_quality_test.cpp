@@ -59,7 +59,7 @@ TEST(ConrodQuality, SupportMethodMatchesQhullOnTheConrodsGrasps) {
   const auto& s = scored_conrod();
   // every fourth grasp with contacts, thousands of them spread over every segment and angle (all of them took five
   // minutes of the suite for no other path); under the sanitizers (ten times slower) every twentieth
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
   constexpr std::size_t kEvery = 20;
 #else
   constexpr std::size_t kEvery = 4;

@@ -58,7 +58,7 @@ TEST(ChildProcess, AHangIsKilledAtTheDeadline) {
 }
 
 TEST(ChildProcess, RunawayMemoryStopsAtTheLimit) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
   GTEST_SKIP() << "a sanitizer's shadow memory does not fit under an address-space limit";
 #endif
   io::ChildLimits limits;

@@ -2,9 +2,11 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "pinch/collide/scene_collider.h"
 #include "pinch/core/pile.h"
 #include "pinch/core/mesh.h"
 #include "pinch/core/skeleton.h"
@@ -30,13 +32,32 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
 void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
                            const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces);
 
-/// Simulates the pile (Bullet, fixed 1/120 s steps, single-threaded: the same seed gives the same pile). Parts drop one
-/// at a time; each settles and is then frozen; a drop that rests with hulls overlapping by over 1 mm is made again.
-/// `centre_of_mass` is the part's, in the part frame. Penetration is left for measure_penetration.
-core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
-                   const core::PileSpec& spec);
+/// What every pile of one part needs of it, built once: the convex pieces' reduced hulls, the part's FCL BVH and
+/// the true-mesh penetration gauge. Read-only afterwards, so an experiment's piles share one from any thread.
+/// Keeps a reference to `solid` (mm, part frame, closed), which must outlive it.
+class PileModel {
+ public:
+  PileModel(const core::Mesh& solid, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass);
+  ~PileModel();
+  PileModel(const PileModel&) = delete;
+  PileModel& operator=(const PileModel&) = delete;
+  /// The solid's BVH, for scenes of the pile's parts (the gripper's checks, when the solid is the surface).
+  const collide::PartModel& part_model() const;
 
-/// Deepest penetration (mm) of any part's vertices into another part, and the number of intersecting pairs.
+  struct Impl;
+  const std::unique_ptr<Impl> impl_;
+};
+
+/// Simulates the pile (Bullet, fixed 1/120 s steps, single-threaded: the same seed gives the same pile). Parts drop
+/// one at a time; each settles and is then frozen; a drop that rests with hulls overlapping by over 1 mm, or true
+/// meshes by over 1.4 mm, is made again. Penetration is left for measure_penetration.
+core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec);
+/// The same, building the model for this one pile. `centre_of_mass` is the part's, in the part frame.
+core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
+                         const core::PileSpec& spec);
+
+/// Deepest true-mesh interpenetration (mm) of any two parts, and the number of intersecting pairs.
+void measure_penetration(const PileModel& model, core::Pile& pile);
 void measure_penetration(const core::Mesh& mesh, core::Pile& pile);
 
 }  // namespace pinch::bin

@@ -1,0 +1,126 @@
+// Convex pieces of a part for the physics, from its skeleton: the surface split by nearest segment, then merged.
+#include "pinch/bin/pile.h"
+
+#include <LinearMath/btConvexHullComputer.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace pinch::bin {
+
+namespace {
+struct Piece { Eigen::Vector3d a, b; };  // a stretch of skeleton, part frame, mm
+
+std::vector<std::array<Eigen::Vector3d, 2>> pieces_ends(const std::vector<Piece>& pieces) {
+  std::vector<std::array<Eigen::Vector3d, 2>> ends;
+  for (const auto& p : pieces) ends.push_back({p.a, p.b});
+  return ends;
+}
+
+// volume of the convex hull of a cloud, mm^3 (0 for a flat or tiny cloud)
+double hull_volume(const std::vector<Eigen::Vector3d>& cloud) {
+  btConvexHullComputer hull;
+  hull.compute(&cloud[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(cloud.size()), 0, 0);
+  double volume = 0.0;
+  for (int f = 0; f < hull.faces.size(); ++f) {
+    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
+    const btVector3 o = hull.vertices[first->getSourceVertex()];
+    for (const auto* e = first->getNextEdgeOfFace(); e->getTargetVertex() != first->getSourceVertex();
+         e = e->getNextEdgeOfFace()) {
+      const btVector3 b = hull.vertices[e->getSourceVertex()], c = hull.vertices[e->getTargetVertex()];
+      volume += o.dot(b.cross(c)) / 6.0;
+    }
+  }
+  return std::abs(volume);
+}
+}  // namespace
+
+void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces) {
+  const int n = static_cast<int>(clouds.size());
+  if (n <= max_pieces) return;
+  // two pieces are neighbours when they share an end (a node, or a cut within a segment): only neighbours merge,
+  // so a merged hull never bridges a bore or the gap between two limbs
+  std::vector<std::vector<char>> touching(n, std::vector<char>(n, 0));
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (const auto& p : ends[i])
+        for (const auto& q : ends[j]) touching[i][j] = touching[j][i] |= (p - q).norm() < 1e-9;
+  std::vector<double> volume(n);
+  for (int i = 0; i < n; ++i) volume[i] = hull_volume(clouds[i]);
+  std::vector<char> alive(n, 1);
+  // the price of merging two: the volume their joint hull adds beyond their own (what the merge fills in)
+  std::vector<std::vector<double>> price(n, std::vector<double>(n, 0.0));
+  auto joint = [&](int i, int j) {
+    std::vector<Eigen::Vector3d> both = clouds[i];
+    both.insert(both.end(), clouds[j].begin(), clouds[j].end());
+    return both;
+  };
+  auto reprice = [&](int i, int j) { price[i][j] = price[j][i] = hull_volume(joint(i, j)) - volume[i] - volume[j]; };
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (touching[i][j]) reprice(i, j);
+  for (int left = n; left > max_pieces; --left) {
+    int bi = -1, bj = -1;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (alive[i] && alive[j] && touching[i][j] && (bi < 0 || price[i][j] < price[bi][bj])) bi = i, bj = j;
+    if (bi < 0) break;  // what is left has no neighbours (a skeleton in several pieces)
+    clouds[bi] = joint(bi, bj);
+    clouds[bj].clear();
+    alive[bj] = 0;
+    volume[bi] = hull_volume(clouds[bi]);
+    for (int k = 0; k < n; ++k) {
+      touching[bi][k] = touching[k][bi] |= touching[bj][k];
+      touching[bj][k] = touching[k][bj] = 0;
+    }
+    touching[bi][bi] = 0;
+    for (int k = 0; k < n; ++k)
+      if (alive[k] && touching[bi][k]) reprice(bi, k);
+  }
+  clouds.erase(std::remove_if(clouds.begin(), clouds.end(), [](const auto& c) { return c.empty(); }), clouds.end());
+}
+
+std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skel,
+                                                                 double max_piece_length, int max_pieces) {
+  std::vector<Piece> pieces;
+  for (int i = 0; i < static_cast<int>(skel.segments.size()); ++i) {
+    const Eigen::Vector3d a = skel.nodes[skel.segments[i][0]], b = skel.nodes[skel.segments[i][1]];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_piece_length)));
+    for (int k = 0; k < n; ++k) pieces.push_back({a + (b - a) * (double(k) / n), a + (b - a) * (double(k + 1) / n)});
+  }
+  // the surface sampled every 3 mm or closer, not only its vertices: a CAD mesh has none along a flat shank
+  std::vector<Eigen::Vector3d> samples = mesh.vertices;
+  for (const auto& f : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[f[0]], b = mesh.vertices[f[1]], c = mesh.vertices[f[2]];
+    const int n = static_cast<int>(std::ceil(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}) / 3.0));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) samples.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
+  }
+  // each piece's cloud holds its own stretch of skeleton too: the surface samples nearest to a piece may be two
+  // separate sheets (the outside of the big end and its bore), and the hull of those alone leaves the wall between
+  // them uncovered; with the skeleton inside, the hull reaches from the surface in to the skeleton
+  std::vector<std::vector<Eigen::Vector3d>> out(pieces.size());
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (int k = 0; k <= 4; ++k) out[p].push_back(pieces[p].a + (pieces[p].b - pieces[p].a) * (k / 4.0));
+  // a sample joins its nearest piece and every piece within 3 mm (the sample spacing) of that distance: the
+  // pieces overlap a little, so no sliver between two pieces' samples is left out of both hulls
+  std::vector<double> dist(pieces.size());
+  for (const auto& v : samples) {
+    double nearest = 1e300;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const Eigen::Vector3d ab = pieces[p].b - pieces[p].a;
+      const double t = std::clamp((v - pieces[p].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      dist[p] = (pieces[p].a + t * ab - v).norm();
+      nearest = std::min(nearest, dist[p]);
+    }
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+      if (dist[p] <= nearest + 3.0) out[p].push_back(v);
+  }
+  merge_adjacent_pieces(out, pieces_ends(pieces), max_pieces);
+  out.erase(std::remove_if(out.begin(), out.end(), [](const auto& c) { return c.size() < 9; }), out.end());
+  return out;
+}
+
+}  // namespace pinch::bin
