@@ -55,8 +55,9 @@ function(pinch_module name)
 endfunction()
 
 pinch_module(core
-  SOURCES src/core/mesh.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp
-  DEPS Eigen3::Eigen)
+  SOURCES src/core/mesh.cpp src/core/parallel.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp
+  DEPS Eigen3::Eigen
+  PRIVATE_DEPS Threads::Threads)
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
           src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each from a seed corpus (the
+# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ (or PINCH_FUZZ_BUILD) and runs each from a seed corpus (the
 # project's own valid files plus the bad-input corpus). Fails on any crash, leak, timeout or runaway memory; prints
 # the executions per target. Usage: scripts/fuzz.sh [SCALE] [SECONDS_PER_TARGET] [repeat|search]
 #   repeat (the default, what CI runs): each target runs a fixed number of inputs (about 20 s a target here, times
@@ -23,11 +23,17 @@ esac
 # inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
 declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
   [pile]=16000 [grasp_db]=50000)
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON \
-  -DPINCH_BUILD_TESTS=OFF >/dev/null
-cmake --build build-fuzz -j 2 --target pinch_fuzzers
+# PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
+# sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
+# the fuzzers get a folder of their own, without the tests
+build=${PINCH_FUZZ_BUILD:-build-fuzz}
+if [ -z "${PINCH_FUZZ_BUILD:-}" ]; then
+  CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON \
+    -DPINCH_BUILD_TESTS=OFF >/dev/null
+fi
+cmake --build "$build" -j 2 --target pinch_fuzzers
 
-seeds=build-fuzz/seeds
+seeds=$build/seeds
 rm -rf "$seeds" && mkdir -p "$seeds"
 for t in mesh skeleton gripper params nominal scene pile grasp_db; do mkdir -p "$seeds/$t"; done
 conrod=assets/parts/conrod
@@ -44,7 +50,7 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 ./build/pinch generate "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" -g assets/grippers/parallel_jaw_50.json \
   --delta-d 12 -o "$seeds/grasp_db/conrod.h5" >/dev/null
 ./build/pinch pile "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --count 3 --seed 1 -o "$seeds/pile/pile.json" >/dev/null
-./build/pinch render --part "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --size 64x48 -o build-fuzz/seed.png \
+./build/pinch render --part "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --size 64x48 -o $build/seed.png \
   --save-scene "$seeds/scene/scene.json" >/dev/null
 # the scene names its files by absolute path; made relative, the seed (and so every input tried) is the same
 # whatever folder the clone is in
@@ -60,14 +66,14 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressi
 printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
 total=0
 for t in mesh skeleton gripper params nominal scene pile grasp_db; do
-  work=build-fuzz/corpus/$t
-  rm -rf "$work" && mkdir -p "$work" build-fuzz/crashes
+  work=$build/corpus/$t
+  rm -rf "$work" && mkdir -p "$work" $build/crashes
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that
   timeout=20 && [ "$t" = mesh ] && timeout=150
-  log=build-fuzz/fuzz_$t.log
-  if ! ./build-fuzz/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((inputs[$t] * scale)) -max_total_time="$seconds" $mode_flags -timeout=$timeout -rss_limit_mb=2048 \
-      -max_len=1048576 -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
-    echo "fuzz_$t failed; the input is in build-fuzz/crashes/:" >&2
+  log=$build/fuzz_$t.log
+  if ! "$build"/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((inputs[$t] * scale)) -max_total_time="$seconds" $mode_flags -timeout=$timeout -rss_limit_mb=2048 \
+      -max_len=1048576 -artifact_prefix=$build/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
+    echo "fuzz_$t failed; the input is in $build/crashes/:" >&2
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
     exit 1
   fi

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite from a clean clone: installs dependencies, then
 #   1. builds (Release, Ninja) and runs every test with ctest;
-#   2. builds again with AddressSanitizer + UBSan (build-asan/) and runs every test there too;
+#   2. builds again with clang, AddressSanitizer + UBSan and libFuzzer's coverage (build-asan/), and runs every
+#      test there too;
 #   3. builds the threaded paths with ThreadSanitizer (build-tsan/) and runs them;
-#   4. builds the libFuzzer targets with clang (build-fuzz/) and fuzzes each input type for 20 s.
+#   4. builds the libFuzzer targets in build-asan/ (the libraries are compiled once for stages 2 and 4) and fuzzes
+#      each input type for about 20 s.
 # PINCH_QUICK=1 stops after step 1 (for a quick check while working).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +27,9 @@ run_ctest build
 [ "${PINCH_QUICK:-0}" = 1 ] && exit 0
 
 echo "== 2/4 the test suite under AddressSanitizer and UBSan"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_SANITIZE=address,undefined
+# clang with -DPINCH_FUZZ=ON: ASan, UBSan and libFuzzer's coverage hooks, so that stage 4 links its fuzzers against
+# these same libraries instead of compiling them a third time (the hooks cost the tests little)
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON
 cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests pinch_thread_tests
 # leaks inside Mesa's llvmpipe, LLVM and X11 are theirs, not ours (tests/sanitizers/lsan.supp)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
@@ -40,4 +44,4 @@ cmake --build build-tsan -j 2 --target pinch_thread_tests
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ./build-tsan/tests/pinch_thread_tests
 
 echo "== 4/4 fuzzing every input type"
-bash scripts/fuzz.sh
+PINCH_FUZZ_BUILD=build-asan bash scripts/fuzz.sh

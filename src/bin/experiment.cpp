@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "pinch/bin/pile.h"
+#include "pinch/core/parallel.h"
 
 namespace pinch::bin {
 
@@ -39,12 +40,7 @@ ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& sk
       if (progress) progress(d, spec.piles);
     }
   };
-  int threads = spec.threads > 0 ? spec.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, spec.piles));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  core::run_workers(spec.threads, static_cast<std::size_t>(std::max(spec.piles, 0)), worker);
   std::vector<double> g, n;
   for (const auto& o : out.piles) {
     g.push_back(o.valid_generated);

@@ -9,6 +9,7 @@
 
 #include "pinch/collide/gripper_collider.h"
 #include "pinch/core/error.h"
+#include "pinch/core/parallel.h"
 #include "pinch/geom/average_radius.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/grasp/contacts.h"
@@ -132,12 +133,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
     total_times.slicing += local.slicing;
     total_times.contacts += local.contacts;
   };
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(positions.size())));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  core::run_workers(options.threads, positions.size(), worker);
   if (stop) throw Cancelled();
 
   // concatenate per-position contacts in grid order: the database is the same whatever the thread count. Reserved

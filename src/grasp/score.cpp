@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <thread>
 
+#include "pinch/core/parallel.h"
 #include "pinch/grasp/quality.h"
 #include "pinch/grasp/robustness.h"
 
@@ -51,12 +52,7 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
     }
     quality_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
   };
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, threads);
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  core::run_workers(options.threads, todo.size(), worker);
   if (stop) throw Cancelled();
   const auto t1 = Clock::now();
   score_robustness(set.grid, set.samples, params.rho, params.alpha, s);

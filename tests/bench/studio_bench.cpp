@@ -39,6 +39,39 @@ static void BM_StudioFrameAllSamples(benchmark::State& state) {
 }
 BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Issue #13's figure: a part with over 140,000 samples, every one shown, while orbiting. The CAD con-rod at
+// delta_d = 1.3 mm has about as many samples as the power drill of the issue (140,556) with Table I's.
+static void BM_StudioFrame140kSamples(benchmark::State& state) {
+  auto ctx = render::make_osmesa_context(1280, 720);
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  studio::StudioApp app(*ctx, 1280, 720);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
+  app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
+  core::Params params;
+  params.delta_d = 1.3;
+  core::GraspSet set = grasp::generate_grasps(*app.data.part, app.editor.skeleton(),
+                                              io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
+  grasp::score_grasps(set, params);
+  state.counters["samples"] = static_cast<double>(set.samples.size());
+  app.data.database = std::move(set);
+  app.scene.filter = "all";
+  app.touch();
+  auto frame = [&] {
+    studio::headless_frame(app, 1280, 720);
+    app.finish();
+  };
+  frame();
+  for (auto _ : state) {
+    app.camera.orbit(2.0, 0.0);
+    frame();
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+}
+BENCHMARK(BM_StudioFrame140kSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // UI latency while generation runs: frames drawn (robust glyphs of the previous set shown) while the worker
 // generates and scores the con-rod with Table I's parameters on the other core
 static void BM_StudioFrameWhileGenerating(benchmark::State& state) {
