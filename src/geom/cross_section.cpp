@@ -1,4 +1,4 @@
-// Triangle-plane slicing, segment clipping, near-triangle queries and parity inside tests.
+// Triangle-plane slicing, segment clipping and near-triangle queries.
 #include "pinch/geom/cross_section.h"
 
 #include <algorithm>
@@ -66,34 +66,6 @@ std::vector<int> triangles_near(const core::Mesh& mesh, const Eigen::Vector3d& c
     if ((c - centre).norm() <= radius + r) out.push_back(t);
   }
   return out;
-}
-
-static int crossings(const core::Mesh& mesh, const Eigen::Vector3d& p, const Eigen::Vector3d& dir) {
-  int count = 0;
-  for (const auto& f : mesh.triangles) {
-    // Möller-Trumbore
-    const Eigen::Vector3d e1 = mesh.vertices[f[1]] - mesh.vertices[f[0]], e2 = mesh.vertices[f[2]] - mesh.vertices[f[0]];
-    const Eigen::Vector3d h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-14) continue;
-    const Eigen::Vector3d s = p - mesh.vertices[f[0]];
-    const double u = s.dot(h) / det;
-    if (u < 0.0 || u > 1.0) continue;
-    const Eigen::Vector3d qv = s.cross(e1);
-    const double v = dir.dot(qv) / det;
-    if (v < 0.0 || u + v > 1.0) continue;
-    if (e2.dot(qv) / det > 0.0) ++count;
-  }
-  return count;
-}
-
-bool is_inside(const core::Mesh& mesh, const Eigen::Vector3d& p) {
-  static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.8017, 0.4512, 0.3921).normalized(),
-                                          Eigen::Vector3d(-0.3127, 0.8841, -0.3471).normalized(),
-                                          Eigen::Vector3d(0.2213, -0.4179, 0.8812).normalized()};
-  int votes = 0;
-  for (const auto& d : dirs) votes += crossings(mesh, p, d) % 2;
-  return votes >= 2;
 }
 
 }  // namespace pinch::geom

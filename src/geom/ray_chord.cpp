@@ -1,7 +1,8 @@
-// Ray-mesh chords by Möller–Trumbore over every triangle (clicks and node repair: a few rays, no BVH needed).
+// Ray-mesh chords by the shared ray-triangle test over every triangle (clicks and node repair: a few rays, no BVH needed).
 #include "pinch/geom/ray_chord.h"
 
-#include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
+#include "pinch/geom/ray.h"
 
 #include <Eigen/Geometry>
 
@@ -13,18 +14,8 @@ namespace pinch::geom {
 std::optional<Eigen::Vector3d> chord_midpoint(const core::Mesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
   std::vector<double> hits;
   for (const auto& f : mesh.triangles) {
-    const Eigen::Vector3d a = mesh.vertices[f[0]], e1 = mesh.vertices[f[1]] - a, e2 = mesh.vertices[f[2]] - a;
-    const Eigen::Vector3d p = d.cross(e2);
-    const double det = e1.dot(p);
-    if (std::abs(det) < 1e-14) continue;
-    const Eigen::Vector3d s = o - a;
-    const double u = s.dot(p) / det;
-    if (u < 0 || u > 1) continue;
-    const Eigen::Vector3d q = s.cross(e1);
-    const double v = d.dot(q) / det;
-    if (v < 0 || u + v > 1) continue;
-    const double t = e2.dot(q) / det;
-    if (t > 0) hits.push_back(t);
+    const auto t = ray_triangle(o, d, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
+    if (t && *t > 0) hits.push_back(*t);
   }
   if (hits.empty()) return std::nullopt;
   std::sort(hits.begin(), hits.end());

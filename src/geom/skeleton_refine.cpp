@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
 
 namespace pinch::geom {
 

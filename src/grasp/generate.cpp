@@ -12,6 +12,7 @@
 #include "pinch/core/parallel.h"
 #include "pinch/geom/average_radius.h"
 #include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
 #include "pinch/grasp/contacts.h"
 #include "pinch/grasp/sampling_grid.h"
 #include "pinch/io/json_files.h"

@@ -6,7 +6,7 @@
 
 #include "penetration_gauge.h"
 #include "pinch/bin/pile.h"
-#include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/json_files.h"

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "pinch/geom/conrod.h"
-#include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/json_files.h"

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
 #include "support/test_paths.h"
 
 using namespace pinch;

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "pinch/core/error.h"
-#include "pinch/geom/cross_section.h"
+#include "pinch/geom/inside.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/grasp/generate.h"
 #include "support/test_paths.h"

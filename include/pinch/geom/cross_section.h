@@ -24,8 +24,4 @@ bool clip_to_box(Eigen::Vector2d& a, Eigen::Vector2d& b, double x0, double x1, d
 /// Triangles that may touch the ball of `radius` about `centre` (conservative: by each triangle's bounding sphere).
 std::vector<int> triangles_near(const core::Mesh& mesh, const Eigen::Vector3d& centre, double radius);
 
-/// Point-in-solid by ray parity, voted over three fixed skew directions so that open meshes and rays through
-/// edges still give a sensible answer.
-bool is_inside(const core::Mesh& mesh, const Eigen::Vector3d& p);
-
 }  // namespace pinch::geom
