@@ -93,8 +93,8 @@ pinch_module(grasp
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
-pinch_module(bin
-  SOURCES src/bin/pile.cpp src/bin/convex_pieces.cpp src/bin/penetration_gauge.cpp src/bin/hull_contact.cpp src/bin/evaluate.cpp src/bin/statistics.cpp src/bin/experiment.cpp
+pinch_module(bin_picking
+  SOURCES src/bin_picking/pile.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/experiment.cpp
   DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal
   PRIVATE_DEPS PkgConfig::BULLET)
 
@@ -120,13 +120,13 @@ pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
           src/render/renderer.cpp src/render/scene.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
   DEPS pinch_core pinch_geom pinch_io
-  PRIVATE_DEPS pinch_bin pinch_grasp pinch_collide pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS pinch_bin_picking pinch_grasp pinch_collide pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_bin.cpp src/cli/cmd_render.cpp
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
-target_link_libraries(pinch PRIVATE pinch_render pinch_bin pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 # pinch-studio: Dear ImGui (Debian's libimgui-dev) with the backend sources Debian ships, compiled here against

@@ -19,10 +19,10 @@ set(PINCH_TESTS
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp
   bin/evaluate_test.cpp bin/statistics_test.cpp bin/pile_test.cpp bin/hull_contact_test.cpp bin/penetration_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
-  studio/studio_test.cpp studio/session_file_test.cpp
+  studio/studio_test.cpp studio/session_file_test.cpp studio/inspect_filter_test.cpp
   cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
-target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin pinch_collide GTest::gtest_main)
+target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin_picking pinch_collide GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)
 # the io module's child-process runner and the bin module's hull contacts are tested directly
 target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/bin)
@@ -34,9 +34,9 @@ gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)
 add_executable(pinch_thread_tests threads/threads_test.cpp ${PROJECT_SOURCE_DIR}/src/studio/generation_worker.cpp)
 target_include_directories(pinch_thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)
-target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin pinch_grasp pinch_io GTest::gtest_main Threads::Threads)
+target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin_picking pinch_grasp pinch_io GTest::gtest_main Threads::Threads)
 gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_bench.cpp bench/render_bench.cpp
+add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_picking_bench.cpp bench/render_bench.cpp
   bench/studio_bench.cpp bench/real_part_bench.cpp)
-target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_studio pinch_render pinch_bin benchmark::benchmark)
+target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_studio pinch_render pinch_bin_picking benchmark::benchmark)

@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "pinch/bin/evaluate.h"
+#include "pinch/bin_picking/evaluate.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/error.h"
 #include "pinch/core/gripper.h"
@@ -268,9 +268,9 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
       const collide::SceneCollider scene(part->mesh, pile->poses, gs, pile->spec.walls);
       std::vector<Eigen::Isometry3d> poses;
       for (const auto& g : set.grasps) poses.push_back(g.pose);
-      bin::EvaluateOptions eo;
+      bin_picking::EvaluateOptions eo;
       eo.candidates = s.candidates;
-      const bin::PileRating rating = bin::evaluate_pile(scene, *pile, poses, eo);
+      const bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, *pile, poses, eo);
       for (const auto& c : rating.all) rank[c.part] = -1;
       for (std::size_t k = 0; k < rating.ranked.size(); ++k) {
         const auto& c = rating.ranked[k];

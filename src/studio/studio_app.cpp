@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/error.h"
 #include "pinch/grasp/generate.h"
@@ -300,12 +300,18 @@ void StudioApp::inspect_at(double x, double y) {
   const auto& sc = db.scores;
   long best = -1;
   double bd = 10.0;
+  std::vector<bool> top;  // filter "top": the rule the scene draws by (`pinch select --top P%`)
+  if (scene.filter == "top" && sc.present()) {
+    top.assign(db.samples.size(), false);
+    for (std::size_t i : grasp::top_by_quality(db, scene.top_percent)) top[i] = true;
+  }
   for (std::size_t i = 0; i < db.samples.size(); ++i) {
     const bool feasible = db.samples[i].status == core::GraspStatus::kContacts;
     const std::uint8_t f = sc.present() ? sc.flags[i] : 0;
     const bool shown = scene.filter == "all" || (scene.filter == "feasible" && feasible) ||
                        (scene.filter == "stable" && (f & core::GraspScores::kStable)) ||
-                       (scene.filter == "robust" && (f & core::GraspScores::kRobust));
+                       (scene.filter == "robust" && (f & core::GraspScores::kRobust)) ||
+                       (scene.filter == "top" && !top.empty() && top[i]);
     if (!shown) continue;
     const double d = (project(db.samples[i].pose.translation()) - Eigen::Vector2d(x, y)).norm();
     if (d < bd) bd = d, best = static_cast<long>(i);
@@ -361,14 +367,14 @@ void StudioApp::make_pile(unsigned seed) {
     core::PileSpec spec;
     spec.seed = seed;
     PileResult r;
-    r.pile = bin::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
+    r.pile = bin_picking::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
     r.pile.part_file = part.file;
     const collide::SceneCollider scene(part.mesh, r.pile.poses, gripper, r.pile.spec.walls);
     std::vector<Eigen::Isometry3d> g, n;
     for (const auto& x : top.grasps) g.push_back(x.pose);
     for (const auto& x : nominal) n.push_back(x.pose());
-    r.valid_g = bin::evaluate_pile(scene, r.pile, g).valid_options();
-    r.valid_n = n.empty() ? 0 : bin::evaluate_pile(scene, r.pile, n).valid_options();
+    r.valid_g = bin_picking::evaluate_pile(scene, r.pile, g).valid_options();
+    r.valid_n = n.empty() ? 0 : bin_picking::evaluate_pile(scene, r.pile, n).valid_options();
     r.g = g.size();
     r.n = n.size();
     r.top = std::move(top);

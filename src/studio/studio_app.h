@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "generation_worker.h"
-#include "pinch/bin/evaluate.h"
+#include "pinch/bin_picking/evaluate.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/nominal_file.h"
 #include "orbit_camera.h"

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/grasp/generate.h"
@@ -39,10 +39,10 @@ static void BM_MeasurePenetrationRealPile(benchmark::State& state) {
   const RealPart* g = real_part(0);
   if (!g) return state.SkipWithError("../shared/parts/real not present");
   core::PileSpec spec;
-  const core::Pile pile = bin::simulate_pile(g->part.solid(), g->skeleton, g->part.report.centre_of_mass, spec);
+  const core::Pile pile = bin_picking::simulate_pile(g->part.solid(), g->skeleton, g->part.report.centre_of_mass, spec);
   for (auto _ : state) {
     core::Pile p = pile;
-    bin::measure_penetration(g->part.solid(), p);
+    bin_picking::measure_penetration(g->part.solid(), p);
     benchmark::DoNotOptimize(p.max_penetration);
   }
   state.counters["triangles"] = static_cast<double>(g->part.solid().triangles.size());
@@ -55,8 +55,8 @@ static void BM_PileRealPart(benchmark::State& state) {
   if (!g) return state.SkipWithError("../shared/parts/real not present");
   core::PileSpec spec;
   for (auto _ : state) {
-    core::Pile p = bin::simulate_pile(g->part.solid(), g->skeleton, g->part.report.centre_of_mass, spec);
-    bin::measure_penetration(g->part.solid(), p);
+    core::Pile p = bin_picking::simulate_pile(g->part.solid(), g->skeleton, g->part.report.centre_of_mass, spec);
+    bin_picking::measure_penetration(g->part.solid(), p);
     benchmark::DoNotOptimize(p.max_penetration);
   }
   state.SetLabel(kParts[state.range(0)]);

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "generation_worker.h"
-#include "pinch/bin/experiment.h"
+#include "pinch/bin_picking/experiment.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
@@ -78,14 +78,14 @@ TEST(Threads, ExperimentGivesTheSameResultsOnOneOrTwoThreads) {
   for (std::size_t i = 0; i < s.samples.size() && g.size() < 40; ++i)
     if (s.scores.flags[i] & core::GraspScores::kRobust) g.push_back(s.samples[i].pose);
   for (const auto& e : io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"))) n.push_back(e.pose());
-  std::vector<bin::ExperimentResult> results;
+  std::vector<bin_picking::ExperimentResult> results;
   for (int threads : {1, 2}) {
-    bin::ExperimentSpec spec;
+    bin_picking::ExperimentSpec spec;
     spec.piles = 3;
     spec.pile.count = 6;
     spec.threads = threads;
     spec.measure_penetration = false;
-    results.push_back(bin::run_experiment(part, skeleton(), gripper(), g, n, spec));
+    results.push_back(bin_picking::run_experiment(part, skeleton(), gripper(), g, n, spec));
   }
   ASSERT_EQ(results[0].piles.size(), results[1].piles.size());
   for (std::size_t k = 0; k < results[0].piles.size(); ++k) {

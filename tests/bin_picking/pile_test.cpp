@@ -1,8 +1,8 @@
 // Bullet piles: the same seed gives the same pile, parts come to rest on the ground, the convex pieces cover the part.
 #include <gtest/gtest.h>
 
-#include "pinch/bin/experiment.h"
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/experiment.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
@@ -25,7 +25,7 @@ const core::Skeleton& skeleton() {
 }  // namespace
 
 TEST(Pile, ConvexPiecesCoverTheSolid) {
-  const auto pieces = bin::skeleton_convex_pieces(conrod().mesh, skeleton());
+  const auto pieces = bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton());
   ASSERT_EQ(pieces.size(), 7u);  // shank in 3, three chords, the crown
   // each piece's hull as its support values in 300 directions (a polytope that contains the hull): a point of
   // the solid outside all of them is uncovered. Without the skeleton in each cloud the big end's wall was.
@@ -71,22 +71,22 @@ TEST(Pile, ManyPiecesMergeAlongStraightRunsBeforeCorners) {
       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0)}, {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(20, 0, 0)},
       {Eigen::Vector3d(20, 0, 0), Eigen::Vector3d(30, 0, 0)}, {Eigen::Vector3d(30, 0, 0), Eigen::Vector3d(30, 20, 0)}};
   auto merged = clouds;
-  bin::merge_adjacent_pieces(merged, ends, 2);
+  bin_picking::merge_adjacent_pieces(merged, ends, 2);
   ASSERT_EQ(merged.size(), 2u);
   EXPECT_EQ(merged[0].size(), 24u);  // the row, one hull
   EXPECT_EQ(merged[1], clouds[3]);   // the arm, untouched
   auto one = clouds;
-  bin::merge_adjacent_pieces(one, ends, 1);
+  bin_picking::merge_adjacent_pieces(one, ends, 1);
   EXPECT_EQ(one.size(), 1u);
   auto kept = clouds;
-  bin::merge_adjacent_pieces(kept, ends, 4);  // at the cap already: nothing changes
+  bin_picking::merge_adjacent_pieces(kept, ends, 4);  // at the cap already: nothing changes
   EXPECT_EQ(kept, clouds);
   // pieces that share no end never merge, whatever the cap
   auto apart = clouds;
   const std::vector<std::array<Eigen::Vector3d, 2>> far = {
       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)}, {Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(3, 0, 0)},
       {Eigen::Vector3d(4, 0, 0), Eigen::Vector3d(5, 0, 0)}, {Eigen::Vector3d(6, 0, 0), Eigen::Vector3d(7, 0, 0)}};
-  bin::merge_adjacent_pieces(apart, far, 1);
+  bin_picking::merge_adjacent_pieces(apart, far, 1);
   EXPECT_EQ(apart.size(), 4u);
 }
 
@@ -95,8 +95,8 @@ TEST(Pile, ASkeletonOfManySegmentsGetsAtMostTheCapOfPieces) {
   const geom::Part bracket = geom::load_part(path, io::Units::kMetre);
   const core::Skeleton skel = geom::suggest_skeleton(bracket).skeleton;
   ASSERT_GT(skel.segments.size(), 20u);
-  const auto pieces = bin::skeleton_convex_pieces(bracket.solid(), skel);
-  EXPECT_EQ(pieces.size(), static_cast<std::size_t>(bin::kMaxConvexPieces));
+  const auto pieces = bin_picking::skeleton_convex_pieces(bracket.solid(), skel);
+  EXPECT_EQ(pieces.size(), static_cast<std::size_t>(bin_picking::kMaxConvexPieces));
 }
 
 TEST(Pile, RestingPartsBarelyInterpenetrate) {
@@ -104,8 +104,8 @@ TEST(Pile, RestingPartsBarelyInterpenetrate) {
   // (GJK contacts let them rest up to 6 mm inside each other)
   core::PileSpec spec;
   spec.seed = 1;
-  core::Pile p = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
-  bin::measure_penetration(conrod().mesh, p);
+  core::Pile p = bin_picking::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  bin_picking::measure_penetration(conrod().mesh, p);
   EXPECT_GT(p.touching_pairs, 5) << "a pile, not parts lying apart";
   EXPECT_LT(p.max_penetration, 1.5);
 }
@@ -114,12 +114,12 @@ TEST(Pile, SameSeedSamePileAndPartsRestOnTheGround) {
   core::PileSpec spec;
   spec.count = 6;
   spec.seed = 3;
-  const core::Pile a = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
-  const core::Pile b = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  const core::Pile a = bin_picking::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  const core::Pile b = bin_picking::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
   ASSERT_EQ(a.poses.size(), 6u);
   for (std::size_t i = 0; i < a.poses.size(); ++i) EXPECT_TRUE(a.poses[i].matrix() == b.poses[i].matrix()) << i;
   spec.seed = 4;
-  const core::Pile c = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  const core::Pile c = bin_picking::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
   EXPECT_FALSE(a.poses[0].matrix() == c.poses[0].matrix());
   // at rest: nothing below the ground beyond the collision margin, and the first part lies flat-ish on it
   for (const auto& T : a.poses) {
@@ -136,8 +136,8 @@ TEST(Pile, SameSeedSamePileAndPartsRestOnTheGround) {
 TEST(Pile, FileRoundTripAndPenetrationReport) {
   core::PileSpec spec;
   spec.count = 5;
-  core::Pile p = bin::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
-  bin::measure_penetration(conrod().mesh, p);
+  core::Pile p = bin_picking::simulate_pile(conrod().mesh, skeleton(), conrod().report.centre_of_mass, spec);
+  bin_picking::measure_penetration(conrod().mesh, p);
   EXPECT_LT(p.max_penetration, 1.5) << "convex pieces cover the part; deeper means the physics went wrong";
   const std::string path = test::temp_dir() + "/pile.json";
   io::write_pile(path, p);
@@ -152,16 +152,16 @@ TEST(Experiment, SameResultsWithOneOrTwoThreads) {
   const auto nominal = io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"));
   std::vector<Eigen::Isometry3d> n;
   for (const auto& g : nominal) n.push_back(g.pose());
-  bin::ExperimentSpec spec;
+  bin_picking::ExperimentSpec spec;
   spec.piles = 3;
   spec.pile.count = 6;
   spec.evaluate.candidates = 4;
   spec.measure_penetration = false;
   spec.threads = 1;
   const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  const auto a = bin::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
+  const auto a = bin_picking::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
   spec.threads = 2;
-  const auto b = bin::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
+  const auto b = bin_picking::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
   ASSERT_EQ(a.piles.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(a.piles[i].valid_generated, b.piles[i].valid_generated);

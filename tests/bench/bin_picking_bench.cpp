@@ -1,8 +1,8 @@
 // Benchmarks of the online stage: one 25-part pile simulation, and one pile evaluation with {G} and {N} on one core.
 #include <benchmark/benchmark.h>
 
-#include "pinch/bin/evaluate.h"
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/evaluate.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
@@ -31,7 +31,7 @@ static void BM_SimulatePile25(benchmark::State& state) {
   unsigned seed = 1;
   for (auto _ : state) {
     spec.seed = seed++;
-    benchmark::DoNotOptimize(bin::simulate_pile(f.part.mesh, f.skeleton, f.part.report.centre_of_mass, spec));
+    benchmark::DoNotOptimize(bin_picking::simulate_pile(f.part.mesh, f.skeleton, f.part.report.centre_of_mass, spec));
   }
 }
 BENCHMARK(BM_SimulatePile25)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
@@ -46,11 +46,11 @@ static void BM_EvaluatePile(benchmark::State& state) {
     if (g.size() < static_cast<std::size_t>(state.range(0))) g.push_back(set.samples[i].pose);
   for (const auto& e : io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"))) n.push_back(e.pose());
   core::PileSpec spec;
-  const core::Pile pile = bin::simulate_pile(f.part.mesh, f.skeleton, f.part.report.centre_of_mass, spec);
+  const core::Pile pile = bin_picking::simulate_pile(f.part.mesh, f.skeleton, f.part.report.centre_of_mass, spec);
   const collide::SceneCollider scene(f.part.mesh, pile.poses, f.gripper);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(bin::evaluate_pile(scene, pile, g));
-    benchmark::DoNotOptimize(bin::evaluate_pile(scene, pile, n));
+    benchmark::DoNotOptimize(bin_picking::evaluate_pile(scene, pile, g));
+    benchmark::DoNotOptimize(bin_picking::evaluate_pile(scene, pile, n));
   }
   state.counters["grasps"] = static_cast<double>(g.size() + n.size());
 }

@@ -7,7 +7,7 @@
 #include "pinch/core/mesh.h"
 #include "pinch/geom/mesh_queries.h"
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 /// Built once per part mesh (closed: the part's solid); depth() is const and cheap: FCL finds the intersecting
 /// triangle pairs, and only the vertices the intersection cuts off are tested (BVH queries, not every vertex).
@@ -24,4 +24,4 @@ class PenetrationGauge {
   std::vector<int> first_, triangles_;  // vertex v's triangles are triangles_[first_[v] .. first_[v + 1])
 };
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -1,14 +1,14 @@
 // Piles simulated and rated in parallel, one pile per work item, outcomes in pile order.
-#include "pinch/bin/experiment.h"
+#include "pinch/bin_picking/experiment.h"
 
 #include <atomic>
 #include <memory>
 #include <thread>
 
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/core/parallel.h"
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& generated,
                                 const std::vector<Eigen::Isometry3d>& nominal, const ExperimentSpec& spec,
@@ -50,4 +50,4 @@ ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& sk
   return out;
 }
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

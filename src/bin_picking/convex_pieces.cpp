@@ -1,5 +1,5 @@
 // Convex pieces of a part for the physics, from its skeleton: the surface split by nearest segment, then merged.
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/pile.h"
 
 #include <LinearMath/btConvexHullComputer.h>
 
@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 namespace {
 struct Piece { Eigen::Vector3d a, b; };  // a stretch of skeleton, part frame, mm
@@ -123,4 +123,4 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
   return out;
 }
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -1,5 +1,5 @@
 // Bullet pile simulation with compound convex-hull shapes built from the skeleton.
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/pile.h"
 
 #include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
@@ -15,7 +15,7 @@
 #include "pinch/collide/scene_collider.h"
 #include "penetration_gauge.h"
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 namespace {
 constexpr double kMetre = 1e-3;  // Bullet works in metres: its tolerances are tuned for bodies of 0.05 to 10 units
@@ -254,4 +254,4 @@ void measure_penetration(const PileModel& model, core::Pile& pile) {
 const collide::PartModel& PileModel::part_model() const { return impl_->part; }
 
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -1,11 +1,11 @@
 // Student's t tail through the regularised incomplete beta function.
-#include "pinch/bin/statistics.h"
+#include "pinch/bin_picking/statistics.h"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 namespace {
 // continued fraction of I_x(a, b) (converges fast for x < (a + 1) / (a + b + 2)), modified Lentz
@@ -74,4 +74,4 @@ PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double
   return r;
 }
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -1,10 +1,10 @@
 // Tally of collision-free grasps per candidate, elimination and rating.
-#include "pinch/bin/evaluate.h"
+#include "pinch/bin_picking/evaluate.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options) {
@@ -43,4 +43,4 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
   return out;
 }
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

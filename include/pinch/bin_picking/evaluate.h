@@ -6,7 +6,7 @@
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/pile.h"
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 struct CandidateRating {
   int part = 0;                    ///< index in the pile's order of addition
@@ -37,4 +37,4 @@ struct PileRating {
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

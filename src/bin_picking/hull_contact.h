@@ -12,7 +12,7 @@
 
 class btConvexPolyhedron;
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 /// A hull's vertices, face normals and edges (each with the normals of its two faces), in its local frame.
 struct HullFeatures {
@@ -52,4 +52,4 @@ class HullHullCreateFunc : public btCollisionAlgorithmCreateFunc {
   std::unordered_map<const btConvexPolyhedron*, HullFeatures> cache_;
 };
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -13,8 +13,8 @@
 
 #include "hull_contact.h"
 
-using pinch::bin::find_separating_axis;
-using pinch::bin::hull_features;
+using pinch::bin_picking::find_separating_axis;
+using pinch::bin_picking::hull_features;
 
 namespace {
 struct NoContacts : btDiscreteCollisionDetectorInterface::Result {

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "penetration_gauge.h"
-#include "pinch/bin/pile.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
@@ -57,7 +57,7 @@ TEST(Penetration, TwoBoxesPushedTogetherByAKnownDepth) {
   const Eigen::Isometry3d B(Eigen::Translation3d(17, 3, 2));
   const std::vector<Eigen::Isometry3d> poses{A, B};
   const collide::SceneCollider scene(box, poses, core::GripperSpec{});
-  const bin::PenetrationGauge gauge(box);
+  const bin_picking::PenetrationGauge gauge(box);
   const double d = gauge.depth(scene, poses, 0, 1);
   EXPECT_NEAR(d, 2.0, 1e-9);
   EXPECT_NEAR(d, brute_force_depth(box, A, B), 1e-9);
@@ -81,8 +81,8 @@ TEST(Penetration, EqualsTheBruteForceDepthOnPiles) {
     core::PileSpec spec;
     spec.count = 12;
     spec.seed = 3;
-    core::Pile pile = bin::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
-    bin::measure_penetration(part.solid(), pile);
+    core::Pile pile = bin_picking::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
+    bin_picking::measure_penetration(part.solid(), pile);
     const collide::SceneCollider scene(part.solid(), pile.poses, core::GripperSpec{});
     double worst = 0;
     int pairs = 0;

@@ -2,7 +2,7 @@
 #pragma once
 #include <vector>
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 struct PairedTTest {
   double mean_a = 0, sd_a = 0, mean_b = 0, sd_b = 0;  ///< per-set mean and sample standard deviation
@@ -19,4 +19,4 @@ PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double
 /// Regularised incomplete beta I_x(a, b), 0 <= x <= 1, a, b > 0.
 double incomplete_beta(double x, double a, double b);
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -17,7 +17,7 @@
 #include <map>
 #include <new>
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 namespace {
 Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -271,4 +271,4 @@ const HullFeatures& HullHullCreateFunc::features(const btConvexPolyhedron* hull)
   return it->second;
 }
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

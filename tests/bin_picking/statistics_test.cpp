@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pinch/bin/statistics.h"
+#include "pinch/bin_picking/statistics.h"
 
 using namespace pinch::bin;
 

@@ -11,7 +11,7 @@
 #include "pinch/core/mesh.h"
 #include "pinch/core/skeleton.h"
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 /// Convex pieces a part has at most in the physics (the con-rod has 7, so its piles are not changed by the cap).
 inline constexpr int kMaxConvexPieces = 8;
@@ -60,4 +60,4 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
 void measure_penetration(const PileModel& model, core::Pile& pile);
 void measure_penetration(const core::Mesh& mesh, core::Pile& pile);
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -3,15 +3,15 @@
 #include <functional>
 #include <vector>
 
-#include "pinch/bin/evaluate.h"
-#include "pinch/bin/statistics.h"
+#include "pinch/bin_picking/evaluate.h"
+#include "pinch/bin_picking/statistics.h"
 #include "pinch/core/gripper.h"
 #include "pinch/core/mesh.h"
 #include "pinch/core/pile.h"
 #include "pinch/core/skeleton.h"
 #include "pinch/geom/part.h"
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 struct ExperimentSpec {
   int piles = 100;
@@ -39,4 +39,4 @@ ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& sk
                                 const std::vector<Eigen::Isometry3d>& nominal, const ExperimentSpec& spec,
                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

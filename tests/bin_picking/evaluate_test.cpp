@@ -1,7 +1,7 @@
 // Candidate rating on a hand-built pile where every grasp's blocker is known from the dimensions.
 #include <gtest/gtest.h>
 
-#include "pinch/bin/evaluate.h"
+#include "pinch/bin_picking/evaluate.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -47,7 +47,7 @@ TEST(Evaluate, HandBuiltPile) {
   EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[1], 0), collide::kGround);
   EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[2], 0), collide::kFree);
 
-  const bin::PileRating r = bin::evaluate_pile(scene, pile, grasps, {2, 0.0});
+  const bin_picking::PileRating r = bin_picking::evaluate_pile(scene, pile, grasps, {2, 0.0});
   ASSERT_EQ(r.valid_options(), 2);
   EXPECT_EQ(r.ranked[0].part, 1) << "a tie goes to the part added later (nearer the top)";
   for (const auto& c : r.all) {
@@ -57,9 +57,9 @@ TEST(Evaluate, HandBuiltPile) {
     EXPECT_EQ(c.blocked_by[0], 1 - c.part);
   }
   // only the last candidate considered
-  EXPECT_EQ(bin::evaluate_pile(scene, pile, grasps, {1, 0.0}).all.size(), 1u);
+  EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, {1, 0.0}).all.size(), 1u);
   // without G2 nothing is free: both eliminated
-  EXPECT_EQ(bin::evaluate_pile(scene, pile, {grasps[0], grasps[1]}, {2, 0.0}).valid_options(), 0);
+  EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, {grasps[0], grasps[1]}, {2, 0.0}).valid_options(), 0);
 }
 
 TEST(Evaluate, WallsAndPinnedParts) {
@@ -75,8 +75,8 @@ TEST(Evaluate, WallsAndPinnedParts) {
   // lifted 5 mm, part 0 hits part 2 resting on it; part 2 is free to go
   EXPECT_NE(scene.part_blocker(0, at(0, 0, 10)), collide::kFree);
   EXPECT_EQ(scene.part_blocker(2, at(0, 15, 20)), collide::kFree);
-  bin::EvaluateOptions o{3, 5.0};
-  const auto r = bin::evaluate_pile(scene, pile, {top_down(40)}, o);
+  bin_picking::EvaluateOptions o{3, 5.0};
+  const auto r = bin_picking::evaluate_pile(scene, pile, {top_down(40)}, o);
   for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part != 2) << "part " << c.part;
 }
 
@@ -87,16 +87,16 @@ TEST(Evaluate, ApproachPathAndReachCone) {
   pile.poses = {at(0, 0, 5), at(0, 0, 150)};
   const collide::SceneCollider scene(bar, pile.poses, core::GripperSpec{});
   const std::vector<Eigen::Isometry3d> grasps = {top_down(16)};
-  bin::EvaluateOptions o{2, 0.0};
-  EXPECT_EQ(bin::evaluate_pile(scene, pile, grasps, o).all[0].free_grasps.size(), 1u);
+  bin_picking::EvaluateOptions o{2, 0.0};
+  EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, o).all[0].free_grasps.size(), 1u);
   o.approach_path = 100.0;
-  EXPECT_EQ(bin::evaluate_pile(scene, pile, grasps, o).all[0].blocked_by[0], 1);
+  EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, o).all[0].blocked_by[0], 1);
   // straight down passes any cone; from the side fails a 45 degree cone
   o = {2, 0.0};
   o.reach_cone_deg = 45.0;
   Eigen::Isometry3d tilted = top_down(16);
   tilted.linear() = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitY()).toRotationMatrix() * tilted.linear();
-  const auto r = bin::evaluate_pile(scene, pile, {top_down(16), tilted}, o);
+  const auto r = bin_picking::evaluate_pile(scene, pile, {top_down(16), tilted}, o);
   EXPECT_EQ(r.all[0].blocked_by[0], collide::kFree);
-  EXPECT_EQ(r.all[0].blocked_by[1], bin::kUnreachable);
+  EXPECT_EQ(r.all[0].blocked_by[1], bin_picking::kUnreachable);
 }

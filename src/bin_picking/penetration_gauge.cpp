@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-namespace pinch::bin {
+namespace pinch::bin_picking {
 
 PenetrationGauge::PenetrationGauge(const core::Mesh& mesh) : mesh_(mesh), queries_(mesh) {
   const int nv = static_cast<int>(mesh.vertices.size()), nt = static_cast<int>(mesh.triangles.size());
@@ -68,4 +68,4 @@ double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::v
   return deepest;
 }
 
-}  // namespace pinch::bin
+}  // namespace pinch::bin_picking

@@ -1,0 +1,91 @@
+// pinch evaluate: rates the candidates of a pile by their collision-free grasps ({G}, and {N} if given).
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pinch/bin_picking/experiment.h"
+#include "pinch/bin_picking/pile.h"
+#include "pinch/core/error.h"
+#include "pinch/geom/part.h"
+#include "pinch/grasp/single_grasp.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/nominal_file.h"
+#include "pinch/io/pile_file.h"
+#include "grasp_sets.h"
+#include "part_args.h"
+#include "progress.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+void add_evaluate(CLI::App& app) {
+  struct Opts {
+    std::string pile, grasps, nominal, gripper;
+    PartArgs part_args;
+    bin_picking::EvaluateOptions eval;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("evaluate", "Rate a pile's candidates by their collision-free grasps (paper §III)");
+  sub->add_option("pile", o->pile, "pile JSON")->required();
+  sub->add_option("--grasps", o->grasps, "grasp set JSON from pinch select")->required();
+  sub->add_option("--nominal", o->nominal, "also rate the nominal grasps {N} of this file");
+  sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
+  sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
+  sub->add_option("--lift-check", o->eval.lift_check, "mm; > 0 also eliminates pinned candidates (lifted this far, they hit a neighbour)");
+  sub->add_option("--approach-path", o->eval.approach_path, "mm; > 0 also checks the gripper every 5 mm back along its approach");
+  sub->add_option("--reach-cone", o->eval.reach_cone_deg, "deg; > 0 rejects approaches further than this from straight down");
+  add_part_args(sub, o->part_args);
+  sub->add_flag("--json", o->json, "machine-readable output");
+  sub->callback([o] {
+    const core::Pile pile = io::read_pile(o->pile);
+    const io::GraspSelection set = io::read_grasp_selection(o->grasps);
+    const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
+    const geom::Part part = o->part_args.load(pile.part_file, gripper.max_opening);
+    if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
+      throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
+    const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);
+    const bin_picking::EvaluateOptions& eo = o->eval;
+    const auto t0 = std::chrono::steady_clock::now();
+    const bin_picking::PileRating rg = bin_picking::evaluate_pile(scene, pile, poses_of(set), eo);
+    const double tg = seconds_since(t0);
+    std::vector<std::string> gnames;
+    for (std::size_t i = 0; i < set.grasps.size(); ++i) gnames.push_back("G" + std::to_string(i));
+    nlohmann::json j{{"pile", o->pile}, {"candidates", eo.candidates}, {"generated", {{"grasps", set.grasps.size()},
+                     {"valid_options", rg.valid_options()}, {"ranking", rating_json(rg, gnames)}, {"blocked", blame_json(rg)},
+                     {"seconds", tg}}}};
+    std::vector<io::NominalGraspEntry> nominal;
+    bin_picking::PileRating rn;
+    if (!o->nominal.empty()) {
+      nominal = io::read_nominal_grasps(o->nominal);
+      rn = bin_picking::evaluate_pile(scene, pile, poses_of(nominal), eo);
+      std::vector<std::string> names;
+      for (const auto& n : nominal) names.push_back(n.name);
+      j["nominal"] = {{"grasps", nominal.size()}, {"valid_options", rn.valid_options()}, {"ranking", rating_json(rn, names)},
+                      {"blocked", blame_json(rn)}};
+    }
+    if (o->json) {
+      std::cout << j.dump(2) << "\n";
+      return;
+    }
+    std::printf("pile %s: %zu parts, candidates = the last %d\n", o->pile.c_str(), pile.poses.size(), eo.candidates);
+    std::printf("{G} %zu grasps: %d valid picking options (%.2f ms); blocked: %s\n", set.grasps.size(), rg.valid_options(),
+                1e3 * tg, blame_json(rg).dump().c_str());
+    for (std::size_t k = 0; k < rg.ranked.size(); ++k)
+      std::printf("  #%zu part %2d  %3zu free  best G%d (Q %.3f)\n", k + 1, rg.ranked[k].part, rg.ranked[k].free_grasps.size(),
+                  rg.ranked[k].best, set.grasps[rg.ranked[k].best].Q);
+    if (!o->nominal.empty()) {
+      std::printf("{N} %zu grasps: %d valid picking options; blocked: %s\n", nominal.size(), rn.valid_options(),
+                  blame_json(rn).dump().c_str());
+      for (std::size_t k = 0; k < rn.ranked.size(); ++k)
+        std::printf("  #%zu part %2d  %3zu free  best %s\n", k + 1, rn.ranked[k].part, rn.ranked[k].free_grasps.size(),
+                    nominal[rn.ranked[k].best].name.c_str());
+    }
+  });
+}
+
+}  // namespace pinch::cli

@@ -1,0 +1,112 @@
+// pinch experiment: the paper's many-pile experiment, {G} against {N} with a paired t-test.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pinch/bin_picking/experiment.h"
+#include "pinch/bin_picking/pile.h"
+#include "pinch/core/error.h"
+#include "pinch/geom/part.h"
+#include "pinch/grasp/single_grasp.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/nominal_file.h"
+#include "pinch/io/pile_file.h"
+#include "grasp_sets.h"
+#include "part_args.h"
+#include "progress.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+void add_experiment(CLI::App& app) {
+  struct Opts {
+    std::string part, skeleton, grasps, nominal, gripper, csv, params;
+    PartArgs part_args;
+    bin_picking::ExperimentSpec spec;
+    bool json = false, no_penetration = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("experiment", "The paper's experiment: P piles, {G} against {N}, paired t-test (Tables III-IV)");
+  sub->add_option("part", o->part, "part mesh")->required();
+  sub->add_option("--skeleton,-s", o->skeleton, "skeleton JSON")->required();
+  sub->add_option("--grasps", o->grasps, "grasp set {G} from pinch select")->required();
+  sub->add_option("--nominal", o->nominal, "nominal grasps {N}")->required();
+  sub->add_option("--gripper", o->gripper, "gripper JSON (default: the grasp set's)");
+  sub->add_option("--params,-p", o->params, "parameters JSON, for the q of the nominal grasps (defaults: Table I)");
+  sub->add_option("--piles", o->spec.piles, "piles")->check(CLI::Range(2, 100000))->capture_default_str();
+  sub->add_option("--count,-n", o->spec.pile.count, "parts per pile")->check(CLI::Range(1, 500))->capture_default_str();
+  sub->add_option("--candidates,-k", o->spec.evaluate.candidates, "candidates per pile")->capture_default_str();
+  sub->add_option("--seed", o->spec.pile.seed, "seed of the first pile; pile i uses seed + i")->capture_default_str();
+  sub->add_flag("--bin", o->spec.pile.walls.present, "piles in a bin with walls");
+  sub->add_option("--lift-check", o->spec.evaluate.lift_check, "mm; > 0 eliminates pinned candidates (beyond the paper)");
+  sub->add_option("--approach-path", o->spec.evaluate.approach_path, "mm; > 0 checks the approach path too (beyond the paper)");
+  sub->add_option("--reach-cone", o->spec.evaluate.reach_cone_deg, "deg; > 0 limits approach directions (beyond the paper)");
+  sub->add_flag("--no-penetration", o->no_penetration, "skip measuring interpenetration on the true meshes");
+  sub->add_option("--threads,-j", o->spec.threads, "parallel piles (0: all cores); results do not depend on it");
+  sub->add_option("--csv", o->csv, "per-pile CSV to write");
+  add_part_args(sub, o->part_args);
+  sub->add_flag("--json", o->json, "machine-readable output");
+  sub->callback([o] {
+    const io::GraspSelection set = io::read_grasp_selection(o->grasps);
+    const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
+    const geom::Part part = o->part_args.load(o->part, gripper.max_opening);
+    const core::Skeleton skel = io::read_skeleton(o->skeleton);
+    const auto nominal = io::read_nominal_grasps(o->nominal);
+    const core::Params params = o->params.empty() ? core::Params{} : io::read_params(o->params);
+    // {N} through the same contact and quality code as {G}, so their q is known
+    nlohmann::json nominal_q = nlohmann::json::array();
+    for (const auto& n : nominal) {
+      const auto e = grasp::evaluate_grasp(part, gripper, params, n.pose());
+      nominal_q.push_back({{"name", n.name}, {"status", core::to_string(e.status)}, {"q", e.quality.q},
+                           {"q_reason", grasp::to_string(e.quality.reason)}, {"contacts", e.contacts.size()}});
+    }
+    o->spec.measure_penetration = !o->no_penetration;
+    Progress bar("experiment", "piles", !o->json);
+    const auto t0 = std::chrono::steady_clock::now();
+    const bin_picking::ExperimentResult r = bin_picking::run_experiment(part, skel, gripper, poses_of(set),
+                                                        poses_of(nominal), o->spec,
+                                                        [&bar](std::size_t d, std::size_t t) { bar.update(d, t); });
+    const double secs = seconds_since(t0);
+    bar.finish();
+    double worst = 0.0;
+    for (const auto& p : r.piles) worst = std::max(worst, p.max_penetration);
+    if (!o->csv.empty()) {
+      std::ostringstream s;
+      s << "# pinch experiment: part " << part.file << " (sha256 " << part.sha256 << "), grasps " << o->grasps << " ("
+        << set.grasps.size() << "), nominal " << o->nominal << " (" << nominal.size() << "), parts " << o->spec.pile.count
+        << ", candidates " << o->spec.evaluate.candidates << ", lift_check " << o->spec.evaluate.lift_check << " mm, approach_path "
+        << o->spec.evaluate.approach_path << " mm, reach_cone " << o->spec.evaluate.reach_cone_deg << " deg\n";
+      s << "pile,seed,valid_generated,valid_nominal,max_penetration_mm,touching_pairs\n";
+      for (std::size_t i = 0; i < r.piles.size(); ++i)
+        s << i << ',' << r.piles[i].seed << ',' << r.piles[i].valid_generated << ',' << r.piles[i].valid_nominal << ','
+          << r.piles[i].max_penetration << ',' << r.piles[i].touching_pairs << '\n';
+      io::write_file_atomically(o->csv, s.str());
+    }
+    const auto& t = r.test;
+    if (o->json) {
+      std::cout << nlohmann::json{{"piles", r.piles.size()}, {"parts", o->spec.pile.count}, {"candidates", o->spec.evaluate.candidates},
+                                  {"generated", {{"grasps", set.grasps.size()}, {"mean", t.mean_a}, {"sd", t.sd_a}}},
+                                  {"nominal", {{"grasps", nominal.size()}, {"mean", t.mean_b}, {"sd", t.sd_b}, {"q", nominal_q}}},
+                                  {"t", t.t}, {"df", t.df}, {"p_two_sided", t.p_two_sided}, {"max_penetration_mm", worst},
+                                  {"seconds", secs}, {"paper", {{"generated_mean", 8}, {"nominal_mean", 5}, {"p", 7.55e-25}}}}
+                       .dump(2) << "\n";
+      return;
+    }
+    std::printf("experiment  %zu piles x %d parts, candidates = last %d, seeds %u..%u, %.1f s\n", r.piles.size(),
+                o->spec.pile.count, o->spec.evaluate.candidates, o->spec.pile.seed,
+                o->spec.pile.seed + static_cast<unsigned>(r.piles.size()) - 1, secs);
+    std::printf("nominal q   ");
+    for (const auto& n : nominal_q) std::printf("%s %.4f  ", n["name"].get<std::string>().c_str(), n["q"].get<double>());
+    std::printf("\n%-34s %10s %10s\n", "valid picking options per pile", "ours", "paper");
+    std::printf("%-34s %6.2f ± %-5.2f %6d\n", ("{G} (" + std::to_string(set.grasps.size()) + " grasps)").c_str(), t.mean_a, t.sd_a, 8);
+    std::printf("%-34s %6.2f ± %-5.2f %6d\n", ("{N} (" + std::to_string(nominal.size()) + " grasps)").c_str(), t.mean_b, t.sd_b, 5);
+    std::printf("paired t-test: t = %.3f, df = %d, two-sided p = %.3g   (paper: p = 7.55e-25)\n", t.t, t.df, t.p_two_sided);
+    std::printf("deepest interpenetration over all piles: %.2f mm\n", worst);
+  });
+}
+
+}  // namespace pinch::cli

@@ -1,0 +1,56 @@
+// The pile verbs' shared pieces: grasp poses, the recorded gripper, ratings as JSON.
+#include "grasp_sets.h"
+
+#include "pinch/core/error.h"
+#include "pinch/collide/scene_collider.h"
+#include "pinch/io/json_files.h"
+
+namespace pinch::cli {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<Eigen::Isometry3d> poses_of(const io::GraspSelection& s) {
+  std::vector<Eigen::Isometry3d> out;
+  for (const auto& g : s.grasps) out.push_back(g.pose);
+  return out;
+}
+
+std::vector<Eigen::Isometry3d> poses_of(const std::vector<io::NominalGraspEntry>& n) {
+  std::vector<Eigen::Isometry3d> out;
+  for (const auto& g : n) out.push_back(g.pose());
+  return out;
+}
+
+core::GripperSpec gripper_of(const io::GraspSelection& s, const std::string& path, const std::string& override_path) {
+  if (!override_path.empty()) return io::read_gripper(override_path);
+  if (s.gripper_json.empty() || s.gripper_json == "{}") throw core::InputError(path, "gripper", "missing: pass --gripper");
+  return io::parse_gripper(s.gripper_json, path + " (gripper)");
+}
+
+nlohmann::json blame_json(const bin_picking::PileRating& r) {
+  std::size_t free = 0, ground = 0, wall = 0, unreachable = 0, parts = 0;
+  for (const auto& c : r.all)
+    for (int b : c.blocked_by) {
+      if (b == collide::kFree) ++free;
+      else if (b == collide::kGround) ++ground;
+      else if (b == collide::kWall) ++wall;
+      else if (b == bin_picking::kUnreachable) ++unreachable;
+      else ++parts;
+    }
+  return {{"free", free}, {"ground", ground}, {"wall", wall}, {"unreachable", unreachable}, {"other_parts", parts}};
+}
+
+nlohmann::json rating_json(const bin_picking::PileRating& r, const std::vector<std::string>& names) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.ranked.size(); ++k) {
+    const auto& c = r.ranked[k];
+    list.push_back({{"rank", k + 1}, {"part", c.part}, {"free_grasps", c.free_grasps.size()}, {"best_grasp", c.best},
+                    {"best_name", c.best >= 0 && c.best < static_cast<int>(names.size()) ? names[c.best] : ""},
+                    {"free", c.free_grasps}});
+  }
+  return list;
+}
+
+}  // namespace pinch::cli
