@@ -6,7 +6,7 @@
 
 #include "pinch/bin_picking/statistics.h"
 
-using namespace pinch::bin;
+using namespace pinch::bin_picking;
 
 TEST(Statistics, IncompleteBetaClosedForms) {
   for (double x : {0.01, 0.3, 0.77})

@@ -21,8 +21,7 @@ TEST(StudioInspect, AClickOnAShownGlyphInspectsItUnderEveryFilter) {
     ImGui_ImplOpenGL3_Init("#version 330 core");
     app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
     app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
-    core::Params params;
-    params.delta_d = 6.0;
+    const core::Params params;  // Table I's: coarser steps leave the con-rod without robust grasps, and "top" empty
     core::GraspSet set = grasp::generate_grasps(*app.data.part, app.editor.skeleton(),
                                                 io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
     grasp::score_grasps(set, params);
