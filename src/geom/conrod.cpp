@@ -48,9 +48,8 @@ double shank(const ConrodSpec& s, const Eigen::Vector3d& p) {
   // > 0 inside the pocket. The pocket's own edges are rounded too (a box shrunk by the fillet, then grown by it): left
   // sharp they are creases of the zero set, where the mesher's projection folds triangles into each other
   const double qx = kPocketFillet - rx, qy = kPocketFillet - ry, qz = kPocketFillet - rz;
-  const double pocket_inside =
-      kPocketFillet - std::min(std::max({qx, qy, qz}), 0.0) -
-      std::sqrt(std::pow(std::max(qx, 0.0), 2) + std::pow(std::max(qy, 0.0), 2) + std::pow(std::max(qz, 0.0), 2));
+  const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0), oz = std::max(qz, 0.0);
+  const double pocket_inside = kPocketFillet - std::min(std::max({qx, qy, qz}), 0.0) - std::sqrt(ox * ox + oy * oy + oz * oz);
   return smooth_max(outer, pocket_inside, kPocketFillet);
 }
 

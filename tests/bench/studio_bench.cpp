@@ -7,69 +7,34 @@
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
 #include "studio_app.h"
+#include "support/headless_studio.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
 
-static void BM_StudioFrameAllSamples(benchmark::State& state) {
-  auto ctx = render::make_osmesa_context(1280, 720);
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  studio::StudioApp app(*ctx, 1280, 720);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
-  app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
-  core::GraspSet set = grasp::generate_grasps(*app.data.part, app.editor.skeleton(),
-                                              io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
-  grasp::score_grasps(set, core::Params{});
-  app.data.database = std::move(set);
-  app.scene.filter = "all";
-  app.touch();
+// every sample shown as a T glyph, the view moving every frame as while orbiting; `delta_d` sets the sample count
+static void studio_frame_all_samples(benchmark::State& state, double delta_d) {
+  test::HeadlessStudio studio(1280, 720);
+  core::Params params;
+  params.delta_d = delta_d;
+  state.counters["samples"] = static_cast<double>(studio.generate(params));
+  studio.app->scene.filter = "all";
   auto frame = [&] {
-    studio::headless_frame(app, 1280, 720);
-    app.finish();  // glFinish: the frame is drawn (a window would swap here; reading pixels back is not part of it)
+    studio.frame();
+    studio.app->finish();  // glFinish: the frame is drawn (a window would swap here; reading pixels back is not part of it)
   };
   frame();  // builds the draw list once
   for (auto _ : state) {
-    app.camera.orbit(2.0, 0.0);  // the view moves every frame, as while orbiting
+    studio.app->camera.orbit(2.0, 0.0);
     frame();
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui::DestroyContext();
 }
+static void BM_StudioFrameAllSamples(benchmark::State& state) { studio_frame_all_samples(state, 3.0); }
 BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Issue #13's figure: a part with over 140,000 samples, every one shown, while orbiting. The CAD con-rod at
-// delta_d = 1.3 mm has about as many samples as the power drill of the issue (140,556) with Table I's.
-static void BM_StudioFrame140kSamples(benchmark::State& state) {
-  auto ctx = render::make_osmesa_context(1280, 720);
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  studio::StudioApp app(*ctx, 1280, 720);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
-  app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
-  core::Params params;
-  params.delta_d = 1.3;
-  core::GraspSet set = grasp::generate_grasps(*app.data.part, app.editor.skeleton(),
-                                              io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
-  grasp::score_grasps(set, params);
-  state.counters["samples"] = static_cast<double>(set.samples.size());
-  app.data.database = std::move(set);
-  app.scene.filter = "all";
-  app.touch();
-  auto frame = [&] {
-    studio::headless_frame(app, 1280, 720);
-    app.finish();
-  };
-  frame();
-  for (auto _ : state) {
-    app.camera.orbit(2.0, 0.0);
-    frame();
-  }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui::DestroyContext();
-}
+// Issue #13's figure: over 140,000 samples, every one shown. The CAD con-rod at delta_d = 1.3 mm has about as many
+// as the power drill of the issue (140,556) with Table I's.
+static void BM_StudioFrame140kSamples(benchmark::State& state) { studio_frame_all_samples(state, 1.3); }
 BENCHMARK(BM_StudioFrame140kSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // UI latency while generation runs: frames drawn (robust glyphs of the previous set shown) while the worker

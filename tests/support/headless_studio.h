@@ -1,0 +1,47 @@
+// A pinch-studio app drawn headless (OSMesa, ImGui) on the con-rod with its skeleton and a scored grasp database.
+#pragma once
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <memory>
+
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/io/json_files.h"
+#include "studio_app.h"
+#include "support/test_paths.h"
+
+namespace pinch::test {
+
+/// The contexts are made and torn down in the order ImGui and OpenGL need; `app` is ready to draw.
+struct HeadlessStudio {
+  std::unique_ptr<render::GlContext> ctx;
+  std::unique_ptr<studio::StudioApp> app;
+  int width, height;
+
+  HeadlessStudio(int w, int h) : ctx(render::make_osmesa_context(w, h)), width(w), height(h) {
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    app = std::make_unique<studio::StudioApp>(*ctx, w, h);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    app->open_part(source_path("assets/parts/conrod/conrod.stl"), "mm");
+    app->editor.reset(io::read_skeleton(source_path("assets/parts/conrod/skeleton.json")));
+  }
+  /// Generates and scores the con-rod with `params` into the app's database; returns its sample count.
+  std::size_t generate(const core::Params& params) {
+    core::GraspSet set = grasp::generate_grasps(*app->data.part, app->editor.skeleton(),
+                                                io::read_gripper(source_path("assets/grippers/parallel_jaw_50.json")), params);
+    grasp::score_grasps(set, params);
+    app->data.database = std::move(set);
+    app->touch();
+    return app->data.database->samples.size();
+  }
+  void frame() { studio::headless_frame(*app, width, height); }
+  ~HeadlessStudio() {
+    ImGui_ImplOpenGL3_Shutdown();
+    app.reset();
+    ImGui::DestroyContext();
+  }
+};
+
+}  // namespace pinch::test
