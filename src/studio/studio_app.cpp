@@ -795,9 +795,11 @@ void StudioApp::frame() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (dirty_ || built_revision_ != editor.revision()) rebuild();
+  const bool rebuilt = dirty_ || built_revision_ != editor.revision();
+  if (rebuilt) rebuild();
   list_.camera = camera.camera();
-  renderer_.draw(list_);
+  renderer_.draw(list_, rebuilt || !drawn_once_);
+  drawn_once_ = true;
 }
 
 void headless_frame(StudioApp& app, int w, int h) {

@@ -55,13 +55,15 @@ static void BM_PileRealPart(benchmark::State& state) {
   if (!g) return state.SkipWithError("../shared/parts/real not present");
   core::PileSpec spec;
   for (auto _ : state) {
-    core::Pile p = bin_picking::simulate_pile(g->part.solid(), g->skeleton, g->part.report.centre_of_mass, spec);
-    bin_picking::measure_penetration(g->part.solid(), p);
+    const bin_picking::PileModel model(g->part.solid(), g->skeleton, g->part.report.centre_of_mass);
+    core::Pile p = bin_picking::simulate_pile(model, spec);
+    bin_picking::measure_penetration(model, p);
     benchmark::DoNotOptimize(p.max_penetration);
+    state.counters["deepest_mm"] = p.max_penetration;
   }
   state.SetLabel(kParts[state.range(0)]);
 }
-BENCHMARK(BM_PileRealPart)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_PileRealPart)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 // generation and scoring with the suggested skeleton and Table I's parameters, on 2 threads
 static void BM_GenerateRealPart(benchmark::State& state) {

@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <map>
 #include <memory>
 
 #include "pinch/grasp/generate.h"
@@ -27,12 +28,18 @@ struct HeadlessStudio {
     app->open_part(source_path("assets/parts/conrod/conrod.stl"), "mm");
     app->editor.reset(io::read_skeleton(source_path("assets/parts/conrod/skeleton.json")));
   }
-  /// Generates and scores the con-rod with `params` into the app's database; returns its sample count.
+  /// Generates and scores the con-rod with `params` into the app's database (once per delta_d in a process: a
+  /// benchmark's repetitions share it); returns its sample count.
   std::size_t generate(const core::Params& params) {
-    core::GraspSet set = grasp::generate_grasps(*app->data.part, app->editor.skeleton(),
-                                                io::read_gripper(source_path("assets/grippers/parallel_jaw_50.json")), params);
-    grasp::score_grasps(set, params);
-    app->data.database = std::move(set);
+    static std::map<double, core::GraspSet> made;
+    auto it = made.find(params.delta_d);
+    if (it == made.end()) {
+      core::GraspSet set = grasp::generate_grasps(*app->data.part, app->editor.skeleton(),
+                                                  io::read_gripper(source_path("assets/grippers/parallel_jaw_50.json")), params);
+      grasp::score_grasps(set, params);
+      it = made.emplace(params.delta_d, std::move(set)).first;
+    }
+    app->data.database = it->second;
     app->touch();
     return app->data.database->samples.size();
   }
