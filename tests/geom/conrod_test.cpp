@@ -8,6 +8,7 @@
 #include "pinch/geom/part.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/json_files.h"
+#include "pinch/io/mesh_import.h"
 #include "pinch/io/sha256.h"
 #include "support/test_paths.h"
 
@@ -17,8 +18,22 @@ TEST(Conrod, BundledFilesAreWhatTheGeneratorMakes) {
   const std::string dir = test::temp_dir();
   std::string out;
   ASSERT_EQ(test::run(test::pinch_binary() + " make-conrod -o " + dir, &out), 0) << out;
-  for (const std::string f : {"conrod_scan.stl", "nominal.json"})
-    EXPECT_EQ(io::sha256_file(dir + "/" + f), io::sha256_file(test::source_path("assets/parts/conrod/" + f))) << f;
+  EXPECT_EQ(io::sha256_file(dir + "/nominal.json"), io::sha256_file(test::source_path("assets/parts/conrod/nominal.json")));
+  // the scan-like part byte for byte from this compiler (gcc made the bundled file); another compiler's libm may
+  // round a noise term differently in the last bit, so there the same triangles with corners within 1e-6 mm
+  if (io::sha256_file(dir + "/conrod_scan.stl") != io::sha256_file(test::source_path("assets/parts/conrod/conrod_scan.stl"))) {
+#if defined(__clang__)
+    const core::Mesh made = io::import_mesh(dir + "/conrod_scan.stl", io::Units::kMillimetre).mesh;
+    const core::Mesh kept = io::import_mesh(test::source_path("assets/parts/conrod/conrod_scan.stl"), io::Units::kMillimetre).mesh;
+    ASSERT_EQ(made.triangles.size(), kept.triangles.size());
+    ASSERT_EQ(made.vertices.size(), kept.vertices.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < made.vertices.size(); ++i) worst = std::max(worst, (made.vertices[i] - kept.vertices[i]).norm());
+    EXPECT_LT(worst, 1e-6) << "mm";
+#else
+    ADD_FAILURE() << "conrod_scan.stl is not what the generator makes";
+#endif
+  }
   // the CAD part: CGAL's corefinement may triangulate one near-degenerate spot (where the shank's flat side meets a
   // vertex of the small end's circle) differently from run to run (3 of 2,772 triangles seen), so the rebuilt file
   // is compared as a solid: the same vertices, triangle count, volume and area
