@@ -3,7 +3,6 @@
 
 #include <glad/gl.h>
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -72,9 +71,6 @@ void load_gl(GlContext& context) {
 
 struct Renderer::Gl {
   GLuint mesh = 0, line = 0, overlay = 0, vao = 0, buffers[4] = {};
-  GLuint line_points = 0, line_colours = 0;  // the lines of the last list drawn with its geometry, kept for the next
-  std::size_t line_count = 0;
-  bool lines_opaque = false;
 };
 
 Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(context) {
@@ -85,15 +81,11 @@ Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(c
   gl_->overlay = program("overlay.vert", "flat.frag");
   glGenVertexArrays(1, &gl_->vao);
   glGenBuffers(4, gl_->buffers);
-  glGenBuffers(1, &gl_->line_points);
-  glGenBuffers(1, &gl_->line_colours);
 }
 
 Renderer::~Renderer() {
   load_gl(context_);
   glDeleteBuffers(4, gl_->buffers);
-  glDeleteBuffers(1, &gl_->line_points);
-  glDeleteBuffers(1, &gl_->line_colours);
   glDeleteVertexArrays(1, &gl_->vao);
   glDeleteProgram(gl_->mesh);
   glDeleteProgram(gl_->line);
@@ -105,7 +97,7 @@ Eigen::Vector2d Renderer::project(const DrawList& list, const Eigen::Vector3d& w
   return {(c.x() / c.w() * 0.5 + 0.5) * w, (0.5 - c.y() / c.w() * 0.5) * h};
 }
 
-void Renderer::draw(const DrawList& list, bool lines_changed) {
+void Renderer::draw(const DrawList& list) {
   load_gl(context_);
   const int w = context_.width(), h = context_.height();
   glViewport(0, 0, w, h);
@@ -171,28 +163,16 @@ void Renderer::draw(const DrawList& list, bool lines_changed) {
   glDisable(GL_BLEND);  // opaque instances: blending them changes nothing and costs llvmpipe a read per fragment
   draw_meshes(false);
   glEnable(GL_BLEND);
-  // a studio frame with every sample shown holds half a million line points (16 MB): uploaded once per list, not
-  // once per frame
-  if (lines_changed || gl_->line_count != list.lines.points.size()) {
-    upload(gl_->line_points, list.lines.points);
-    upload(gl_->line_colours, list.lines.colours);
-    gl_->line_count = list.lines.points.size();
-    gl_->lines_opaque = std::all_of(list.lines.colours.begin(), list.lines.colours.end(),
-                                    [](const Eigen::Vector4f& c) { return c.w() >= 1.0f; });
-  }
   if (!list.lines.points.empty()) {
     glUseProgram(gl_->line);
     glUniformMatrix4fv(glGetUniformLocation(gl_->line, "view_projection"), 1, GL_FALSE, vp.data());
-    glBindBuffer(GL_ARRAY_BUFFER, gl_->line_points);
+    upload(b[0], list.lines.points);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glBindBuffer(GL_ARRAY_BUFFER, gl_->line_colours);
+    upload(b[1], list.lines.colours);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    // opaque lines (glyphs) drawn without blending: llvmpipe then writes each fragment without reading the pixel
-    if (gl_->lines_opaque) glDisable(GL_BLEND);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(list.lines.points.size()));
-    glEnable(GL_BLEND);
   }
   glDepthMask(GL_FALSE);
   draw_meshes(true);

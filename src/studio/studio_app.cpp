@@ -795,11 +795,9 @@ void StudioApp::frame() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  const bool rebuilt = dirty_ || built_revision_ != editor.revision();
-  if (rebuilt) rebuild();
+  if (dirty_ || built_revision_ != editor.revision()) rebuild();
   list_.camera = camera.camera();
-  renderer_.draw(list_, rebuilt || !drawn_once_);
-  drawn_once_ = true;
+  renderer_.draw(list_);
 }
 
 void headless_frame(StudioApp& app, int w, int h) {

@@ -110,7 +110,6 @@ class StudioApp {
   render::DrawList list_;
   int width_, height_;
   int built_revision_ = -1;
-  bool drawn_once_ = false;  // the renderer holds no lines of ours before the first frame
   int autosaved_revision_ = -1;
   int saved_revision_ = 0;
   bool quit_prompt_ = false;

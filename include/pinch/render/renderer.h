@@ -17,9 +17,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   /// Draws into the default framebuffer of the context's size: opaque meshes, lines, transparent meshes (no
   /// depth writes), then labels and the overlay. Returns once the commands are queued: read_pixels, finish or a
-  /// window's buffer swap waits for them. `lines_changed` false: the list's lines are those of the last list
-  /// drawn (the studio redrawing the same list from another view), so the buffers already holding them are used.
-  void draw(const DrawList& list, bool lines_changed = true);
+  /// window's buffer swap waits for them.
+  void draw(const DrawList& list);
   /// The framebuffer as RGBA8, top row first.
   Image read_pixels() const;
   /// Waits until the GPU (llvmpipe) has finished every command so far: the end of a frame, for timing.
