@@ -165,7 +165,10 @@ core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec) {
   for (int i = 0; i < spec.count; ++i) {
     for (int attempt = 0;; ++attempt) {
       const double r = spec.drop_radius * std::sqrt(uni(rng)), a = 2 * M_PI * uni(rng);
-      const Eigen::Quaterniond q = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized();
+      // one draw per declarator, in the order gcc evaluated the constructor's arguments (right to left): any compiler
+      // then makes the same piles
+      const double qz = gauss(rng), qy = gauss(rng), qx = gauss(rng), qw = gauss(rng);
+      const Eigen::Quaterniond q = Eigen::Quaterniond(qw, qx, qy, qz).normalized();
       btTransform at;
       at.setOrigin(btVector3(r * std::cos(a), r * std::sin(a), top + spec.drop_clearance + part_radius) * kMetre);
       at.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));

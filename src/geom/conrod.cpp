@@ -74,7 +74,10 @@ core::Mesh make_scanned_conrod_mesh(const ConrodSpec& spec, const ScanEffects& s
   struct Wave { Eigen::Vector3d k; double phase; };
   std::vector<Wave> waves;
   for (int i = 0; i < 6; ++i) {
-    Eigen::Vector3d dir(uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5);
+    // one draw per statement: the order in which a call's arguments are evaluated is the compiler's (gcc goes right
+    // to left, clang left to right), and the bundled file was made with gcc's
+    const double dz = uni(rng) - 0.5, dy = uni(rng) - 0.5, dx = uni(rng) - 0.5;
+    Eigen::Vector3d dir(dx, dy, dz);
     dir.normalize();
     const double wavelength = 3.0 + 9.0 * uni(rng);
     waves.push_back({dir * (2.0 * M_PI / wavelength), 2.0 * M_PI * uni(rng)});

@@ -58,8 +58,11 @@ std::vector<MessyVariant> messy_variants(const core::Mesh& clean, unsigned seed)
   std::uniform_real_distribution<double> jitter(-1e-9 * b.diagonal(), 1e-9 * b.diagonal());
   for (const auto& t : clean.triangles) {
     const int base = static_cast<int>(unshared.vertices.size());
-    for (int k = 0; k < 3; ++k)
-      unshared.vertices.push_back(clean.vertices[t[k]] + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng)));
+    for (int k = 0; k < 3; ++k) {
+      // one draw per declarator (argument order is the compiler's); the order gcc used, right to left
+      const double jz = jitter(rng), jy = jitter(rng), jx = jitter(rng);
+      unshared.vertices.push_back(clean.vertices[t[k]] + Eigen::Vector3d(jx, jy, jz));
+    }
     unshared.triangles.emplace_back(base, base + 1, base + 2);
   }
   out.push_back({"unshared_vertices", unshared, "mm", "every face with its own three vertices, moved by up to 1e-9 of the diagonal"});
