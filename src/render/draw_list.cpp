@@ -4,6 +4,7 @@
 #include <stb/stb_easy_font.h>
 
 #include <cmath>
+#include <string>
 
 namespace pinch::render {
 
@@ -72,6 +73,23 @@ MeshBatch unit_cube() {
       }
     }
   return m;
+}
+
+DrawList thin_glyphs(const DrawList& list, std::size_t max_glyphs) {
+  const std::size_t glyphs = list.glyph_lines.points.size() / 4;
+  if (glyphs <= max_glyphs || max_glyphs == 0) return list;
+  const std::size_t stride = (glyphs + max_glyphs - 1) / max_glyphs;
+  DrawList thin = list;
+  thin.glyph_lines = {};
+  for (std::size_t g = 0; g < glyphs; g += stride) {
+    thin.glyph_lines.points.insert(thin.glyph_lines.points.end(), list.glyph_lines.points.begin() + 4 * g,
+                                   list.glyph_lines.points.begin() + 4 * g + 4);
+    thin.glyph_lines.colours.insert(thin.glyph_lines.colours.end(), list.glyph_lines.colours.begin() + 4 * g,
+                                    list.glyph_lines.colours.begin() + 4 * g + 4);
+  }
+  thin.overlay.text(12, 12, "view moving: 1 in " + std::to_string(stride) + " of " + std::to_string(glyphs) + " glyphs",
+                    {0.15f, 0.15f, 0.2f, 1.0f}, 1.5f);
+  return thin;
 }
 
 }  // namespace pinch::render

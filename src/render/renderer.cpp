@@ -163,16 +163,17 @@ void Renderer::draw(const DrawList& list) {
   glDisable(GL_BLEND);  // opaque instances: blending them changes nothing and costs llvmpipe a read per fragment
   draw_meshes(false);
   glEnable(GL_BLEND);
-  if (!list.lines.points.empty()) {
+  for (const LineBatch* lines : {&list.glyph_lines, &list.lines}) {
+    if (lines->points.empty()) continue;
     glUseProgram(gl_->line);
     glUniformMatrix4fv(glGetUniformLocation(gl_->line, "view_projection"), 1, GL_FALSE, vp.data());
-    upload(b[0], list.lines.points);
+    upload(b[0], lines->points);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    upload(b[1], list.lines.colours);
+    upload(b[1], lines->colours);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(list.lines.points.size()));
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines->points.size()));
   }
   glDepthMask(GL_FALSE);
   draw_meshes(true);

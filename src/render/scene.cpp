@@ -214,8 +214,8 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
       // T glyph (Fig. 6): the bar along the pinching direction at the grasp point, the stem back along -a
       if (as_lines) {
         for (const Eigen::Vector3d& q : {Eigen::Vector3d(p - x * len / 2), Eigen::Vector3d(p + x * len / 2), Eigen::Vector3d(p - z * len), p})
-          list.lines.points.push_back(q.cast<float>());
-        list.lines.colours.insert(list.lines.colours.end(), 4, rgba);
+          list.glyph_lines.points.push_back(q.cast<float>());
+        list.glyph_lines.colours.insert(list.glyph_lines.colours.end(), 4, rgba);
       } else {
         cubes.instance_poses.push_back(bar(p - x * len / 2, p + x * len / 2, width));
         cubes.instance_colours.push_back(rgba);

@@ -483,6 +483,7 @@ void StudioApp::rebuild() {
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
   }
+  moving_list_.reset();
   built_revision_ = editor.revision();
   dirty_ = false;
 }
@@ -796,8 +797,19 @@ void StudioApp::frame() {
     ImGui::EndPopup();
   }
   if (dirty_ || built_revision_ != editor.revision()) rebuild();
-  list_.camera = camera.camera();
-  renderer_.draw(list_);
+  const render::Camera view = camera.camera();
+  const bool moving = last_camera_ && (view.eye != last_camera_->eye || view.target != last_camera_->target ||
+                                       view.up != last_camera_->up || view.fov_deg != last_camera_->fov_deg);
+  last_camera_ = view;
+  list_.camera = view;  // node picking projects through it
+  render::DrawList* shown = &list_;
+  if (moving && list_.glyph_lines.points.size() / 4 > render::kGlyphsWhileMoving) {
+    if (!moving_list_) moving_list_ = render::thin_glyphs(list_, render::kGlyphsWhileMoving);
+    shown = &*moving_list_;
+  }
+  shown->camera = view;
+  drawn_glyphs_ = shown->glyph_lines.points.size() / 4;
+  renderer_.draw(*shown);
 }
 
 void headless_frame(StudioApp& app, int w, int h) {

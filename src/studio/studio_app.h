@@ -61,6 +61,9 @@ class StudioApp {
   /// What a left click in the viewport does.
   enum class Mode { kSkeleton, kInspect };
   Mode mode = Mode::kSkeleton;
+  /// Line glyphs the last frame drew: all of them while the view rests, at most render::kGlyphsWhileMoving while
+  /// it moves.
+  std::size_t drawn_glyphs() const { return drawn_glyphs_; }
   /// Inspect mode: the shown glyph nearest the click (within 10 px), or nothing.
   void inspect_at(double x, double y);
   void inspect_best();
@@ -108,6 +111,9 @@ class StudioApp {
   render::GlContext& context_;
   render::Renderer renderer_;
   render::DrawList list_;
+  std::optional<render::DrawList> moving_list_;  ///< list_ with its line glyphs thinned, drawn while the view moves
+  std::optional<render::Camera> last_camera_;     ///< the previous frame's: a different one means the view moves
+  std::size_t drawn_glyphs_ = 0;
   int width_, height_;
   int built_revision_ = -1;
   int autosaved_revision_ = -1;

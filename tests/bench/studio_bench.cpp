@@ -12,8 +12,9 @@
 
 using namespace pinch;
 
-// every sample shown as a T glyph, the view moving every frame as while orbiting; `delta_d` sets the sample count
-static void studio_frame_all_samples(benchmark::State& state, double delta_d) {
+// every sample shown as a T glyph, the view moving every frame as while orbiting (or resting, `orbit` false);
+// `delta_d` sets the sample count
+static void studio_frame_all_samples(benchmark::State& state, double delta_d, bool orbit = true) {
   test::HeadlessStudio studio(1280, 720);
   core::Params params;
   params.delta_d = delta_d;
@@ -25,9 +26,10 @@ static void studio_frame_all_samples(benchmark::State& state, double delta_d) {
   };
   frame();  // builds the draw list once
   for (auto _ : state) {
-    studio.app->camera.orbit(2.0, 0.0);
+    if (orbit) studio.app->camera.orbit(2.0, 0.0);
     frame();
   }
+  state.counters["drawn"] = static_cast<double>(studio.app->drawn_glyphs());
 }
 static void BM_StudioFrameAllSamples(benchmark::State& state) { studio_frame_all_samples(state, 3.0); }
 BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -36,6 +38,9 @@ BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime(
 // as the power drill of the issue (140,556) with Table I's.
 static void BM_StudioFrame140kSamples(benchmark::State& state) { studio_frame_all_samples(state, 1.3); }
 BENCHMARK(BM_StudioFrame140kSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
+// the same view at rest: every one of the 146,970 glyphs drawn
+static void BM_StudioFrame140kSamplesStill(benchmark::State& state) { studio_frame_all_samples(state, 1.3, false); }
+BENCHMARK(BM_StudioFrame140kSamplesStill)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // UI latency while generation runs: frames drawn (robust glyphs of the previous set shown) while the worker
 // generates and scores the con-rod with Table I's parameters on the other core

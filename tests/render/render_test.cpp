@@ -130,7 +130,7 @@ TEST(Render, ThousandsOfGlyphsBecomeLineTsAndAFewStaySolid) {
     const DrawList l = build_draw_list(s, d);
     std::size_t instances = 0;
     for (const auto& m : l.meshes) instances += m.instance_poses.size();
-    return std::pair{instances, l.lines.points.size()};
+    return std::pair{instances, l.glyph_lines.points.size()};
   };
   const auto [few_solid, few_lines] = count(10);
   EXPECT_EQ(few_solid, 20u);
@@ -138,4 +138,29 @@ TEST(Render, ThousandsOfGlyphsBecomeLineTsAndAFewStaySolid) {
   const auto [many_solid, many_lines] = count(kSolidGlyphLimit + 1);
   EXPECT_EQ(many_solid, 0u);
   EXPECT_EQ(many_lines, 4 * (kSolidGlyphLimit + 1));
+}
+
+TEST(Render, ThinnedGlyphsAreEveryKthWithTheOtherLayersUntouched) {
+  DrawList l = top_view();
+  for (int g = 0; g < 10; ++g)
+    for (int p = 0; p < 4; ++p) {
+      l.glyph_lines.points.emplace_back(float(g), float(p), 0.0f);
+      l.glyph_lines.colours.emplace_back(0.1f * float(g), 0.0f, 0.0f, 1.0f);
+    }
+  l.lines.points = {{0, 0, 0}, {1, 1, 1}};
+  l.lines.colours = {{0, 0, 0, 1}, {0, 0, 0, 1}};
+  l.meshes.push_back(cube_at({0, 0, 0}, 1.0, {1, 0, 0, 1}));
+  const DrawList t = thin_glyphs(l, 3);  // stride 4: glyphs 0, 4 and 8
+  ASSERT_EQ(t.glyph_lines.points.size(), 12u);
+  for (int k = 0; k < 3; ++k)
+    for (int p = 0; p < 4; ++p) {
+      EXPECT_EQ(t.glyph_lines.points[4 * k + p], l.glyph_lines.points[16 * k + p]);
+      EXPECT_EQ(t.glyph_lines.colours[4 * k + p], l.glyph_lines.colours[16 * k + p]);
+    }
+  EXPECT_EQ(t.lines.points, l.lines.points);
+  EXPECT_EQ(t.meshes.size(), 1u);
+  EXPECT_GT(t.overlay.points.size(), l.overlay.points.size());  // it says that it thinned
+  const DrawList same = thin_glyphs(l, 10);
+  EXPECT_EQ(same.glyph_lines.points, l.glyph_lines.points);
+  EXPECT_EQ(same.overlay.points.size(), l.overlay.points.size());
 }

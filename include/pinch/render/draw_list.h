@@ -40,12 +40,21 @@ struct DrawList {
   Camera camera;
   Eigen::Vector3f background{1.0f, 1.0f, 1.0f};
   std::vector<MeshBatch> meshes;
-  LineBatch lines;
+  LineBatch lines;        ///< skeleton sections, contact normals, the grid
+  LineBatch glyph_lines;  ///< T glyphs drawn as lines (many of them): four points a glyph, bar then stem
   Overlay overlay;
   /// Text anchored at world points (numbers of picking options): placed in the overlay at their projections.
   struct Label { Eigen::Vector3d at; std::string text; Eigen::Vector4f colour; };
   std::vector<Label> labels;
 };
+
+/// While the view moves, the studio draws at most this many line glyphs: every k-th, so that orbiting 140,000
+/// samples stays above 30 fps on llvmpipe, whose cost grows with the number of segments; a still view draws them all.
+constexpr std::size_t kGlyphsWhileMoving = 40000;
+
+/// The list with every k-th line glyph, k the smallest stride that keeps at most `max_glyphs`, and a note in the
+/// overlay saying so; every other layer as it is. The list itself when it has no more than `max_glyphs`.
+DrawList thin_glyphs(const DrawList& list, std::size_t max_glyphs);
 
 /// A unit cube [-0.5, 0.5]^3 as 12 flat triangles: the building block of boxes and glyphs.
 MeshBatch unit_cube();

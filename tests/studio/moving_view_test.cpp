@@ -1,0 +1,38 @@
+// While the view moves the studio draws a thinned set of line glyphs; at rest it draws every one.
+#include <gtest/gtest.h>
+
+#include "support/headless_studio.h"
+
+using namespace pinch;
+
+TEST(StudioMovingView, OrbitingDrawsEveryKthGlyphAndARestingViewDrawsThemAll) {
+  test::HeadlessStudio studio(640, 400);
+  studio::StudioApp& app = *studio.app;
+  const std::size_t one = studio.generate(core::Params{});
+  // four copies of Table I's set: more glyphs than the moving view's budget, without a fine (slow) generation
+  core::GraspSet& set = *app.data.database;
+  const core::GraspSet copy = set;
+  for (int k = 0; k < 3; ++k) {
+    set.samples.insert(set.samples.end(), copy.samples.begin(), copy.samples.end());
+    for (auto* v : {&set.scores.q, &set.scores.r, &set.scores.Q})
+      v->insert(v->end(), v->begin(), v->begin() + static_cast<long>(one));
+    set.scores.flags.insert(set.scores.flags.end(), copy.scores.flags.begin(), copy.scores.flags.end());
+    set.scores.reason.insert(set.scores.reason.end(), copy.scores.reason.begin(), copy.scores.reason.end());
+  }
+  const std::size_t all = set.samples.size();
+  ASSERT_GT(all, render::kGlyphsWhileMoving);
+  app.scene.filter = "all";
+  app.touch();
+  studio.frame();
+  EXPECT_EQ(app.drawn_glyphs(), all);  // the first frame: nothing moved yet
+  app.camera.orbit(5.0, 0.0);
+  studio.frame();
+  const std::size_t stride = (all + render::kGlyphsWhileMoving - 1) / render::kGlyphsWhileMoving;
+  EXPECT_EQ(app.drawn_glyphs(), (all + stride - 1) / stride);
+  EXPECT_LE(app.drawn_glyphs(), render::kGlyphsWhileMoving);
+  app.camera.zoom(1.0);
+  studio.frame();
+  EXPECT_LE(app.drawn_glyphs(), render::kGlyphsWhileMoving);
+  studio.frame();  // the view rests
+  EXPECT_EQ(app.drawn_glyphs(), all);
+}
