@@ -71,6 +71,9 @@ void load_gl(GlContext& context) {
 
 struct Renderer::Gl {
   GLuint mesh = 0, line = 0, overlay = 0, vao = 0, buffers[4] = {};
+  GLuint kept = 0, kept_colour = 0, kept_depth = 0;  ///< draw_kept's framebuffer and its render buffers
+  int kept_width = 0, kept_height = 0;
+  bool kept_drawn = false;
 };
 
 Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(context) {
@@ -85,6 +88,11 @@ Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(c
 
 Renderer::~Renderer() {
   load_gl(context_);
+  if (gl_->kept) {
+    glDeleteFramebuffers(1, &gl_->kept);
+    glDeleteRenderbuffers(1, &gl_->kept_colour);
+    glDeleteRenderbuffers(1, &gl_->kept_depth);
+  }
   glDeleteBuffers(4, gl_->buffers);
   glDeleteVertexArrays(1, &gl_->vao);
   glDeleteProgram(gl_->mesh);
@@ -201,6 +209,38 @@ void Renderer::draw(const DrawList& list) {
   // no glFinish here: the studio draws its UI after the scene, and llvmpipe then rasterises both in one go
   // (a finish in between cost a second pass over the frame and OSMesa's copy to the buffer, ~1 ms a frame);
   // read_pixels and finish wait for it, a window's buffer swap does
+}
+
+void Renderer::draw_kept(const DrawList& list, bool redraw) {
+  load_gl(context_);
+  const int w = context_.width(), h = context_.height();
+  Gl& g = *gl_;
+  if (!g.kept || g.kept_width != w || g.kept_height != h) {
+    if (!g.kept) {
+      glGenFramebuffers(1, &g.kept);
+      glGenRenderbuffers(1, &g.kept_colour);
+      glGenRenderbuffers(1, &g.kept_depth);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, g.kept_colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, g.kept_depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.kept);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.kept_colour);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.kept_depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error(std::string(context_.name()) + ": cannot make an off-screen framebuffer");
+    g.kept_width = w, g.kept_height = h, g.kept_drawn = false;
+  }
+  if (redraw || !g.kept_drawn) {
+    glBindFramebuffer(GL_FRAMEBUFFER, g.kept);
+    draw(list);
+    g.kept_drawn = true;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.kept);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void Renderer::finish() const {

@@ -796,7 +796,8 @@ void StudioApp::frame() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (dirty_ || built_revision_ != editor.revision()) rebuild();
+  const bool rebuilt = dirty_ || built_revision_ != editor.revision();
+  if (rebuilt) rebuild();
   const render::Camera view = camera.camera();
   const bool moving = last_camera_ && (view.eye != last_camera_->eye || view.target != last_camera_->target ||
                                        view.up != last_camera_->up || view.fov_deg != last_camera_->fov_deg);
@@ -808,8 +809,11 @@ void StudioApp::frame() {
     shown = &*moving_list_;
   }
   shown->camera = view;
+  // the scene is drawn again only when it changed: a resting view keeps its image and only the UI is redrawn
+  const bool redraw = rebuilt || moving || shown != last_shown_ || !last_shown_;
+  last_shown_ = shown;
   drawn_glyphs_ = shown->glyph_lines.points.size() / 4;
-  renderer_.draw(*shown);
+  renderer_.draw_kept(*shown, redraw);
 }
 
 void headless_frame(StudioApp& app, int w, int h) {

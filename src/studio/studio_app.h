@@ -114,6 +114,7 @@ class StudioApp {
   std::optional<render::DrawList> moving_list_;  ///< list_ with its line glyphs thinned, drawn while the view moves
   std::optional<render::Camera> last_camera_;     ///< the previous frame's: a different one means the view moves
   std::size_t drawn_glyphs_ = 0;
+  const render::DrawList* last_shown_ = nullptr;  ///< the list the kept scene image was drawn from
   int width_, height_;
   int built_revision_ = -1;
   int autosaved_revision_ = -1;

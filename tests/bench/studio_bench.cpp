@@ -12,9 +12,11 @@
 
 using namespace pinch;
 
-// every sample shown as a T glyph, the view moving every frame as while orbiting (or resting, `orbit` false);
-// `delta_d` sets the sample count
-static void studio_frame_all_samples(benchmark::State& state, double delta_d, bool orbit = true) {
+// every sample shown as a T glyph, the view moving every frame as while orbiting, resting (the kept scene image and
+// the UI), or resting with the scene rebuilt and drawn every frame (a view option changed); `delta_d` sets the
+// sample count
+enum class View { kOrbiting, kResting, kRedrawn };
+static void studio_frame_all_samples(benchmark::State& state, double delta_d, View view = View::kOrbiting) {
   test::HeadlessStudio studio(1280, 720);
   core::Params params;
   params.delta_d = delta_d;
@@ -26,7 +28,8 @@ static void studio_frame_all_samples(benchmark::State& state, double delta_d, bo
   };
   frame();  // builds the draw list once
   for (auto _ : state) {
-    if (orbit) studio.app->camera.orbit(2.0, 0.0);
+    if (view == View::kOrbiting) studio.app->camera.orbit(2.0, 0.0);
+    if (view == View::kRedrawn) studio.app->touch();
     frame();
   }
   state.counters["drawn"] = static_cast<double>(studio.app->drawn_glyphs());
@@ -38,9 +41,11 @@ BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime(
 // as the power drill of the issue (140,556) with Table I's.
 static void BM_StudioFrame140kSamples(benchmark::State& state) { studio_frame_all_samples(state, 1.3); }
 BENCHMARK(BM_StudioFrame140kSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
-// the same view at rest: every one of the 146,970 glyphs drawn
-static void BM_StudioFrame140kSamplesStill(benchmark::State& state) { studio_frame_all_samples(state, 1.3, false); }
-BENCHMARK(BM_StudioFrame140kSamplesStill)->Unit(benchmark::kMillisecond)->UseRealTime();
+// the same view at rest: all 146,970 glyphs in the kept image; and drawn again every frame, as when it comes to rest
+static void BM_StudioFrame140kSamplesResting(benchmark::State& state) { studio_frame_all_samples(state, 1.3, View::kResting); }
+BENCHMARK(BM_StudioFrame140kSamplesResting)->Unit(benchmark::kMillisecond)->UseRealTime();
+static void BM_StudioFrame140kSamplesRedrawn(benchmark::State& state) { studio_frame_all_samples(state, 1.3, View::kRedrawn); }
+BENCHMARK(BM_StudioFrame140kSamplesRedrawn)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // UI latency while generation runs: frames drawn (robust glyphs of the previous set shown) while the worker
 // generates and scores the con-rod with Table I's parameters on the other core

@@ -164,3 +164,23 @@ TEST(Render, ThinnedGlyphsAreEveryKthWithTheOtherLayersUntouched) {
   EXPECT_EQ(same.glyph_lines.points, l.glyph_lines.points);
   EXPECT_EQ(same.overlay.points.size(), l.overlay.points.size());
 }
+
+TEST(Render, AKeptSceneIsTheDrawnOneAndStaysUntilRedrawn) {
+  DrawList red = top_view(), green = top_view();
+  red.meshes.push_back(cube_at({0, 0, 0}, 20.0, {1, 0, 0, 1}));
+  green.meshes.push_back(cube_at({10, 0, 0}, 20.0, {0, 1, 0, 1}));
+  auto ctx = make_osmesa_context(160, 120);
+  Renderer r(*ctx);
+  r.draw(red);
+  const Image direct = r.read_pixels();
+  r.draw_kept(red, true);
+  EXPECT_EQ(r.read_pixels().rgba, direct.rgba);
+  r.draw_kept(green, false);  // not redrawn: the red scene's image again
+  EXPECT_EQ(r.read_pixels().rgba, direct.rgba);
+  r.draw_kept(green, true);
+  r.draw(green);
+  const Image green_direct = r.read_pixels();
+  r.draw_kept(green, false);
+  EXPECT_EQ(r.read_pixels().rgba, green_direct.rgba);
+  EXPECT_NE(green_direct.rgba, direct.rgba);
+}

@@ -36,3 +36,17 @@ TEST(StudioMovingView, OrbitingDrawsEveryKthGlyphAndARestingViewDrawsThemAll) {
   studio.frame();  // the view rests
   EXPECT_EQ(app.drawn_glyphs(), all);
 }
+
+TEST(StudioMovingView, AFrameThatChangesNothingShowsWhatARedrawShows) {
+  test::HeadlessStudio studio(320, 200);
+  studio.generate(core::Params{});
+  for (int k = 0; k < 3; ++k) studio.frame();  // ImGui lays its windows out over the first frames
+  const render::Image kept = studio.app->screenshot();
+  studio.app->touch();  // the scene is built and drawn again
+  studio.frame();
+  const render::Image redrawn = studio.app->screenshot();
+  EXPECT_EQ(kept.rgba, redrawn.rgba);
+  studio.app->camera.orbit(30.0, 0.0);
+  studio.frame();
+  EXPECT_NE(studio.app->screenshot().rgba, redrawn.rgba);
+}

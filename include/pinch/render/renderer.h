@@ -19,6 +19,10 @@ class Renderer {
   /// depth writes), then labels and the overlay. Returns once the commands are queued: read_pixels, finish or a
   /// window's buffer swap waits for them.
   void draw(const DrawList& list);
+  /// The same image through an off-screen framebuffer kept between calls, then copied to the default one; with
+  /// `redraw` false only the copy is made. A studio whose scene did not change draws just its UI over it, so a
+  /// resting view of 140,000 glyphs costs a copy, not a redraw.
+  void draw_kept(const DrawList& list, bool redraw);
   /// The framebuffer as RGBA8, top row first.
   Image read_pixels() const;
   /// Waits until the GPU (llvmpipe) has finished every command so far: the end of a frame, for timing.
