@@ -87,7 +87,7 @@ if(PINCH_SANITIZE OR PINCH_FUZZ)
   target_compile_options(pinch_geom_cgal PRIVATE -O1)
 endif()
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/select.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp
   DEPS pinch_core pinch_geom pinch_io
   PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 
@@ -120,7 +120,7 @@ pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
           src/render/renderer.cpp src/render/scene.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
   DEPS pinch_core pinch_geom pinch_io
-  PRIVATE_DEPS pinch_bin_picking pinch_grasp pinch_collide pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
@@ -141,7 +141,7 @@ target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVAT
 add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
   src/studio/generation_worker.cpp src/studio/session_file.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
-target_link_libraries(pinch_studio PUBLIC pinch_render pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(pinch_studio PUBLIC pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 add_executable(pinch-studio src/studio/main.cpp)
 target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)

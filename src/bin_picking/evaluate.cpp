@@ -43,4 +43,19 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
   return out;
 }
 
+core::PileOptions rate_for_display(const core::Mesh& part, const core::Pile& pile, const core::GripperSpec& gripper,
+                                   const std::vector<Eigen::Isometry3d>& grasps, int candidates) {
+  const collide::SceneCollider scene(part, pile.poses, gripper, pile.spec.walls);
+  EvaluateOptions eo;
+  eo.candidates = candidates;
+  const PileRating rating = evaluate_pile(scene, pile, grasps, eo);
+  core::PileOptions shown;
+  shown.rank.assign(pile.poses.size(), 0);
+  for (const auto& c : rating.all) shown.rank[c.part] = -1;
+  for (std::size_t k = 0; k < rating.ranked.size(); ++k) shown.rank[rating.ranked[k].part] = static_cast<int>(k) + 1;
+  if (!rating.ranked.empty() && rating.ranked[0].best >= 0)
+    shown.first_gripper = pile.poses[rating.ranked[0].part] * grasps[rating.ranked[0].best];
+  return shown;
+}
+
 }  // namespace pinch::bin_picking

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "pinch/bin_picking/evaluate.h"
 #include "pinch/core/error.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
@@ -67,7 +68,14 @@ void add_render(CLI::App& app) {
     if (s.part.empty() && s.pile.empty() && s.grasps.empty() && s.skeleton.empty())
       throw core::InputError("", "scene", "nothing to draw: give a scene file, --part, --pile, --grasps or --skeleton");
     const auto t0 = std::chrono::steady_clock::now();
-    const render::DrawList list = render::build_draw_list(s);
+    render::SceneData data = render::load_scene_data(s);
+    if (data.pile && data.pile_selection) {
+      std::vector<Eigen::Isometry3d> poses;
+      for (const auto& g : data.pile_selection->grasps) poses.push_back(g.pose);
+      data.pile_options = bin_picking::rate_for_display(data.part->mesh, *data.pile,
+                                                        data.gripper ? *data.gripper : core::GripperSpec{}, poses, s.candidates);
+    }
+    const render::DrawList list = render::build_draw_list(s, data);
     auto ctx = render::make_osmesa_context(s.width, s.height);
     render::Renderer renderer(*ctx);
     renderer.draw(list);

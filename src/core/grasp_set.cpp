@@ -1,6 +1,9 @@
 // Counting helpers and the stated conventions of a grasp set.
 #include "pinch/core/grasp_set.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace pinch::core {
 
 const char* const kGraspConventions =
@@ -46,6 +49,27 @@ std::size_t GraspSet::feasible() const {
   std::size_t n = 0;
   for (const auto& g : samples) n += is_feasible(g.status);
   return n;
+}
+
+static std::vector<std::size_t> ranked_by_quality(const GraspSet& set) {
+  std::vector<std::size_t> robust;
+  for (std::size_t i = 0; i < set.samples.size(); ++i)
+    if (set.scores.flags[i] & GraspScores::kRobust) robust.push_back(i);
+  std::stable_sort(robust.begin(), robust.end(), [&](std::size_t a, std::size_t b) { return set.scores.Q[a] > set.scores.Q[b]; });
+  return robust;
+}
+
+std::vector<std::size_t> top_count_by_quality(const GraspSet& set, std::size_t count) {
+  std::vector<std::size_t> r = ranked_by_quality(set);
+  if (r.size() > count) r.resize(count);
+  return r;
+}
+
+std::vector<std::size_t> top_by_quality(const GraspSet& set, double percent) {
+  std::vector<std::size_t> r = ranked_by_quality(set);
+  const std::size_t keep = std::max<std::size_t>(r.empty() ? 0 : 1, static_cast<std::size_t>(std::floor(percent / 100.0 * r.size() + 1e-9)));
+  if (r.size() > keep) r.resize(keep);
+  return r;
 }
 
 }  // namespace pinch::core

@@ -9,13 +9,10 @@
 #include <limits>
 #include <sstream>
 
-#include "pinch/bin_picking/evaluate.h"
-#include "pinch/collide/scene_collider.h"
 #include "pinch/core/error.h"
 #include "pinch/core/gripper.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/geom/part.h"
-#include "pinch/grasp/select.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
@@ -165,7 +162,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
       if (s.filter == "top") {
         top.assign(set.samples.size(), false);
         if (sc.present())
-          for (std::size_t i : grasp::top_by_quality(set, s.top_percent)) top[i] = true;
+          for (std::size_t i : core::top_by_quality(set, s.top_percent)) top[i] = true;
       }
       for (std::size_t i = 0; i < set.samples.size(); ++i) {
         const bool feasible = set.samples[i].status == core::GraspStatus::kContacts;
@@ -262,26 +259,21 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   }
 
   if (pile) {
-    std::vector<int> rank(pile->poses.size(), 0);  // 0: not a candidate, -1: eliminated, k: k-th option
-    if (d.pile_selection) {
-      const io::GraspSelection& set = *d.pile_selection;
-      const collide::SceneCollider scene(part->mesh, pile->poses, gs, pile->spec.walls);
-      std::vector<Eigen::Isometry3d> poses;
-      for (const auto& g : set.grasps) poses.push_back(g.pose);
-      bin_picking::EvaluateOptions eo;
-      eo.candidates = s.candidates;
-      const bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, *pile, poses, eo);
-      for (const auto& c : rating.all) rank[c.part] = -1;
-      for (std::size_t k = 0; k < rating.ranked.size(); ++k) {
-        const auto& c = rating.ranked[k];
-        rank[c.part] = static_cast<int>(k) + 1;
-        const Eigen::Vector3d centre = pile->poses[c.part] * part->report.centre_of_mass;
-        list.labels.push_back({centre + Eigen::Vector3d(0, 0, 25), std::to_string(k + 1), ink});
-        if (k == 0 && c.best >= 0) {
-          for (const auto& solid : core::open_gripper_solids(gs))
-            add_box(cubes, pile->poses[c.part] * set.grasps[c.best].pose, solid, {0.3f, 0.5f, 0.9f, 0.4f});
-        }
-      }
+    // 0: not a candidate, -1: eliminated, k: k-th option (rated before rendering, see SceneData::pile_options)
+    std::vector<int> rank(pile->poses.size(), 0);
+    if (d.pile_options) {
+      if (d.pile_options->rank.size() != pile->poses.size())
+        throw core::InputError(s.pile, "pile_grasps", "the rating is of another pile");
+      rank = d.pile_options->rank;
+      std::vector<std::pair<int, std::size_t>> options;  // labels in option order: the first drawn under the others
+      for (std::size_t i = 0; i < rank.size(); ++i)
+        if (rank[i] > 0) options.emplace_back(rank[i], i);
+      std::sort(options.begin(), options.end());
+      for (const auto& [k, i] : options)
+        list.labels.push_back({pile->poses[i] * part->report.centre_of_mass + Eigen::Vector3d(0, 0, 25), std::to_string(k), ink});
+      if (d.pile_options->first_gripper)
+        for (const auto& solid : core::open_gripper_solids(gs))
+          add_box(cubes, *d.pile_options->first_gripper, solid, {0.3f, 0.5f, 0.9f, 0.4f});
     }
     MeshBatch m = mesh_batch(part->mesh);
     for (std::size_t i = 0; i < pile->poses.size(); ++i) {

@@ -363,7 +363,7 @@ void StudioApp::make_pile(unsigned seed) {
   top.rule = "top 10% by Q";
   status = "simulating pile " + std::to_string(seed);
   pile_job_ = std::async(std::launch::async, [part = *data.part, skel = editor.skeleton(), gripper = gripper, nominal = nominal,
-                                              top = std::move(top), seed] {
+                                              top = std::move(top), seed, candidates = scene.candidates] {
     core::PileSpec spec;
     spec.seed = seed;
     PileResult r;
@@ -377,6 +377,7 @@ void StudioApp::make_pile(unsigned seed) {
     r.valid_n = n.empty() ? 0 : bin_picking::evaluate_pile(scene, r.pile, n).valid_options();
     r.g = g.size();
     r.n = n.size();
+    r.shown = bin_picking::rate_for_display(part.mesh, r.pile, gripper, g, candidates);
     r.top = std::move(top);
     return r;
   });
@@ -473,6 +474,7 @@ void StudioApp::rebuild() {
       pd.part = data.part;
       pd.pile = pile_->pile;
       pd.pile_selection = pile_->top;
+      pd.pile_options = pile_->shown;
       pd.gripper = gripper;
       render::Scene ps = scene;
       ps.inspect = -1;

@@ -77,7 +77,14 @@ class StudioApp {
   void wait_for_pile();
   bool show_pile = false;
   unsigned pile_seed = 1;
-  struct PileResult { core::Pile pile; int valid_g = 0, valid_n = 0; std::size_t g = 0, n = 0; io::GraspSelection top; };
+  /// `shown`: the pile rated with `top` as its view draws it, computed once in the job, not per view change.
+  struct PileResult {
+    core::Pile pile;
+    int valid_g = 0, valid_n = 0;
+    std::size_t g = 0, n = 0;
+    io::GraspSelection top;
+    core::PileOptions shown;
+  };
 
   render::Scene scene;          ///< view options, exactly what `pinch render` takes
   render::SceneData data;       ///< what is shown: the loaded part, the edited skeleton, the latest grasp set

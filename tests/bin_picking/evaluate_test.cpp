@@ -62,6 +62,29 @@ TEST(Evaluate, HandBuiltPile) {
   EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, {grasps[0], grasps[1]}, {2, 0.0}).valid_options(), 0);
 }
 
+TEST(Evaluate, TheRatingAsShownNumbersOptionsAndMarksEliminatedCandidates) {
+  // three bars in a row 10 mm apart: on each, G0's inner finger reaches down into the middle bar or from it into an
+  // outer one; G1 is free on all three: a three-way tie, ranked later part first
+  const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
+  core::Pile pile;
+  pile.poses = {at(0, 0, 5), at(0, 30, 5), at(0, 60, 5)};
+  const core::GripperSpec g;
+  const std::vector<Eigen::Isometry3d> grasps = {top_down(12), top_down(16)};
+  const collide::SceneCollider scene(bar, pile.poses, g);
+  const bin_picking::PileRating r = bin_picking::evaluate_pile(scene, pile, grasps, {3, 0.0});
+  const core::PileOptions shown = bin_picking::rate_for_display(bar, pile, g, grasps, 3);
+  EXPECT_EQ(shown.rank, (std::vector<int>{3, 2, 1}));
+  for (std::size_t k = 0; k < r.ranked.size(); ++k) EXPECT_EQ(shown.rank[r.ranked[k].part], int(k) + 1);
+  ASSERT_TRUE(shown.first_gripper);
+  EXPECT_TRUE(shown.first_gripper->isApprox(pile.poses[r.ranked[0].part] * grasps[r.ranked[0].best]));
+  // two candidates only (the last two added): the first part is not a candidate, 0
+  EXPECT_EQ(bin_picking::rate_for_display(bar, pile, g, grasps, 2).rank[0], 0);
+  // with G0 alone every candidate is blocked: all eliminated, -1, and no gripper shown
+  const core::PileOptions none = bin_picking::rate_for_display(bar, pile, g, {grasps[0]}, 3);
+  EXPECT_EQ(none.rank, (std::vector<int>{-1, -1, -1}));
+  EXPECT_FALSE(none.first_gripper);
+}
+
 TEST(Evaluate, WallsAndPinnedParts) {
   const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
   core::Pile pile;

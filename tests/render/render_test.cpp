@@ -1,9 +1,12 @@
 // Golden-free renderer checks: clear colour, triangle orientation, a glyph's position and size, depth ordering.
 #include <gtest/gtest.h>
 
+#include "pinch/core/error.h"
+#include "pinch/geom/part.h"
 #include "pinch/render/colour_map.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "support/test_paths.h"
 
 using namespace pinch::render;
 
@@ -183,4 +186,29 @@ TEST(Render, AKeptSceneIsTheDrawnOneAndStaysUntilRedrawn) {
   r.draw_kept(green, false);
   EXPECT_EQ(r.read_pixels().rgba, green_direct.rgba);
   EXPECT_NE(green_direct.rgba, direct.rgba);
+}
+
+TEST(Render, ARatedPileShowsItsOptionsNumberedAndTheFirstOptionsGripper) {
+  SceneData d;
+  d.part = pinch::geom::make_part(pinch::test::box_mesh({0, 0, 0}, {60, 20, 10}), "bar");
+  d.pile.emplace();
+  for (double y : {0.0, 30.0, 60.0}) d.pile->poses.push_back(Eigen::Isometry3d(Eigen::Translation3d(0, y, 5)));
+  Scene s;
+  s.grid = s.legend = false;
+  const DrawList plain = build_draw_list(s, d);
+  EXPECT_TRUE(plain.labels.empty());
+  d.pile_options = pinch::core::PileOptions{{2, -1, 1}, d.pile->poses[2]};
+  const DrawList rated = build_draw_list(s, d);
+  ASSERT_EQ(rated.labels.size(), 2u);
+  EXPECT_EQ(rated.labels[0].text, "1");  // option order, whatever the pile order
+  EXPECT_TRUE(rated.labels[0].at.isApprox(Eigen::Vector3d(0, 60, 30)));
+  EXPECT_EQ(rated.labels[1].text, "2");
+  const MeshBatch& parts = rated.meshes.front();
+  ASSERT_EQ(parts.instance_colours.size(), 3u);
+  EXPECT_TRUE(parts.instance_colours[1].head<3>().isApprox(Eigen::Vector3f(0.85f, 0.45f, 0.4f)));  // eliminated
+  EXPECT_TRUE(parts.instance_colours[2].head<3>().isApprox(quality_colour(0.95)));                // the first option
+  // the open gripper's solids join the instanced cubes
+  EXPECT_EQ(rated.meshes.size(), plain.meshes.size() + 1);
+  d.pile_options->rank.pop_back();
+  EXPECT_THROW(build_draw_list(s, d), pinch::core::InputError);
 }

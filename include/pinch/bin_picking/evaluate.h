@@ -37,4 +37,9 @@ struct PileRating {
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
 
+/// The rating of `pile` for `grasps` (T_part_gripper, best first) with the paper's evaluation over the last
+/// `candidates` parts, as the scene shows it: `pinch render --pile-grasps` and the studio's pile view.
+core::PileOptions rate_for_display(const core::Mesh& part, const core::Pile& pile, const core::GripperSpec& gripper,
+                                   const std::vector<Eigen::Isometry3d>& grasps, int candidates);
+
 }  // namespace pinch::bin_picking

@@ -59,6 +59,13 @@ struct GraspSet {
   std::size_t feasible() const;
 };
 
+/// Robust samples ranked by Q (best first; ties by grid order), then the first floor(percent/100 · robust) of them
+/// (at least one when any is robust): the set {G} of `pinch select --top P%` and the studio's "top" filter.
+/// Returns flat sample indices. Needs a scored set.
+std::vector<std::size_t> top_by_quality(const GraspSet& set, double percent);
+/// The same, a fixed count instead of a share.
+std::vector<std::size_t> top_count_by_quality(const GraspSet& set, std::size_t count);
+
 /// The conventions written into every database and export, in words.
 extern const char* const kGraspConventions;
 

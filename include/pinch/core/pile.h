@@ -1,6 +1,7 @@
 // A random pile of identical parts: how it was made and where each part came to rest (world frame, z up, mm).
 #pragma once
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,14 @@ struct Pile {
   double max_penetration = 0.0;          ///< mm, deepest vertex of one part inside another (true meshes)
   int touching_pairs = 0;                ///< pairs of parts whose true meshes intersect (contact or penetration)
   int redrops = 0;                       ///< drops thrown away because the part came to rest overlapping the pile
+};
+
+/// A rated pile as a scene shows it, computed before rendering (the renderer does not evaluate piles): per part in
+/// pile order, 0 (not a candidate), -1 (a candidate whose grasps all collide) or k > 0 (the k-th valid picking
+/// option); and the open gripper at the first option's best grasp, world frame.
+struct PileOptions {
+  std::vector<int> rank;
+  std::optional<Eigen::Isometry3d> first_gripper;
 };
 
 }  // namespace pinch::core

@@ -45,7 +45,8 @@ struct Scene {
 
   std::string gripper;                        ///< gripper JSON (default: the one recorded in the grasps file)
   std::string pile;                           ///< pile JSON: every part at its pose, candidates coloured
-  std::string pile_grasps;                    ///< grasp set to rate the pile with: options numbered by rating
+  std::string pile_grasps;                    ///< grasp set to rate the pile with: options numbered by rating (the
+                                              ///< caller rates it into SceneData::pile_options)
   int candidates = 15;
   bool grid = true, legend = true;
 };
@@ -68,6 +69,7 @@ struct SceneData {
   std::optional<io::GraspSelection> selection;
   std::optional<core::Pile> pile;
   std::optional<io::GraspSelection> pile_selection;
+  std::optional<core::PileOptions> pile_options;  ///< the pile rated with pile_selection (bin_picking::rate_for_display)
   std::optional<core::GripperSpec> gripper;  ///< default: the one recorded with the grasps
 };
 /// Loads every file the scene names. Throws InputError naming the file and field.
