@@ -1,4 +1,5 @@
 // The studio's state and UI: one ImGui frame at a time over the 3-D viewport, the same in a window and headless.
+// Defined in studio_app.cpp (the frame and viewport), studio_files.cpp, studio_jobs.cpp and studio_panels.cpp.
 #pragma once
 #include <optional>
 #include <string>

@@ -1,0 +1,229 @@
+// pinch-studio's files: opening parts and skeletons, the session file and its autosave, recent files, the file browser.
+#include "studio_app.h"
+
+#include <imgui.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "pinch/core/error.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_db.h"
+#include "pinch/io/json_files.h"
+
+namespace pinch::studio {
+
+bool StudioApp::open_part(const std::string& path, const std::string& units) {
+  try {
+    data.part = geom::load_part(path, io::parse_units(units));
+    scene.part = path;
+    scene.units = units;
+    data.database.reset();
+    editor.reset(core::Skeleton{});
+    fit_view({Eigen::Isometry3d::Identity()});
+    remember(path);
+    status = "opened " + path + " (" + std::to_string(data.part->mesh.triangles.size()) + " triangles)";
+    dirty_ = true;
+    const std::string autosave = autosave_path();
+    if (std::filesystem::exists(autosave)) {
+      try {
+        editor.reset(io::read_skeleton(autosave));
+        status += "; recovered the autosaved skeleton " + autosave;
+      } catch (const std::exception& e) {
+        status += std::string("; the autosaved skeleton is unreadable: ") + e.what();
+      }
+    }
+    // the rest of the last session on this part (gripper, parameters, nominal grasps, view), as autosaved
+    if (const std::string s = session_autosave_path(); std::filesystem::exists(s)) {
+      try {
+        const SessionFile session = parse_session(io::read_file(s), s);
+        gripper = session.gripper, params = session.params, nominal = session.nominal;
+        if (session.view) apply_session_view(*session.view);
+        status += "; recovered the autosaved session " + s;
+      } catch (const std::exception& e) {
+        status += std::string("; the autosaved session is unreadable: ") + e.what();
+      }
+    }
+    autosaved_revision_ = editor.revision();
+    autosaved_session_ = data.part ? session_json().dump() : "";
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+std::string StudioApp::state_dir() const {
+  if (const char* d = std::getenv("PINCH_STATE_DIR")) return d;
+  if (const char* home = std::getenv("HOME")) return (std::filesystem::path(home) / ".local/state/pinch").string();
+  return (std::filesystem::temp_directory_path() / "pinch").string();
+}
+
+std::string StudioApp::autosave_path() const {
+  if (!data.part) return "";
+  return (std::filesystem::path(state_dir()) / ("skeleton-" + data.part->sha256.substr(0, 16) + ".json")).string();
+}
+
+void StudioApp::remember(const std::string& part) {
+  const std::string abs = std::filesystem::absolute(part).lexically_normal().string();
+  recent.erase(std::remove(recent.begin(), recent.end(), abs), recent.end());
+  recent.insert(recent.begin(), abs);
+  if (recent.size() > 8) recent.resize(8);
+  try {
+    std::filesystem::create_directories(state_dir());
+    std::string text;
+    for (const auto& r : recent) text += r + "\n";
+    io::write_file_atomically((std::filesystem::path(state_dir()) / "recent.txt").string(), text);
+  } catch (const std::exception&) {
+    // a read-only home loses the list, nothing else
+  }
+}
+
+void StudioApp::ui_file_browser() {
+  if (!browser_open_) return;
+  ImGui::SetNextWindowSize(ImVec2(460, 360), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Open part", &browser_open_)) return ImGui::End();
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::absolute(browser_dir_, ec).lexically_normal();
+  ImGui::TextWrapped("%s", here.string().c_str());
+  if (ImGui::Selectable("..")) browser_dir_ = here.parent_path().string();
+  std::vector<std::filesystem::directory_entry> entries;
+  for (const auto& e : std::filesystem::directory_iterator(here, std::filesystem::directory_options::skip_permission_denied, ec))
+    entries.push_back(e);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(!a.is_directory(), a.path().filename()) < std::make_pair(!b.is_directory(), b.path().filename());
+  });
+  for (const auto& e : entries) {
+    const std::string name = e.path().filename().string();
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (e.is_directory()) {
+      if (ImGui::Selectable((name + "/").c_str())) browser_dir_ = e.path().string();
+    } else if (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".dae") {
+      if (ImGui::Selectable(name.c_str()) && open_part(e.path().string())) browser_open_ = false;
+    }
+  }
+  ImGui::End();
+}
+
+void StudioApp::apply_session_view(const render::Scene& v) {
+  scene.filter = v.filter;
+  scene.colour_by = v.colour_by;
+  scene.part_alpha = v.part_alpha;
+  scene.wireframe = v.wireframe;
+  scene.top_percent = v.top_percent;
+}
+
+std::string StudioApp::session_autosave_path() const {
+  if (!data.part) return "";
+  return (std::filesystem::path(state_dir()) / ("session-" + data.part->sha256.substr(0, 16) + ".json")).string();
+}
+
+nlohmann::json StudioApp::session_json() const {
+  nlohmann::json j{{"format", "pinch-session"}, {"version", 1}, {"units", "mm"}, {"frame", "part"},
+                     {"part", {{"file", std::filesystem::absolute(scene.part).string()}, {"units", scene.units},
+                               {"sha256", data.part->sha256}}},
+                     {"skeleton", nlohmann::json::parse(io::skeleton_to_json(editor.skeleton()))},
+                     {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
+                     {"params", nlohmann::json::parse(io::params_to_json(params))},
+                     {"view", {{"filter", scene.filter}, {"colour_by", scene.colour_by}, {"part_alpha", scene.part_alpha},
+                               {"wireframe", scene.wireframe}, {"top_percent", scene.top_percent}}}};
+    j["nominal"] = nlohmann::json::array();
+    for (const auto& n : nominal)
+      j["nominal"].push_back({{"name", n.name}, {"point", {n.point.x(), n.point.y(), n.point.z()}},
+                              {"approach", {n.approach.x(), n.approach.y(), n.approach.z()}},
+                              {"pinch", {n.pinch.x(), n.pinch.y(), n.pinch.z()}}});
+  return j;
+}
+
+bool StudioApp::save_session(const std::string& path) {
+  try {
+    if (!data.part) throw std::runtime_error("no part to save a session of");
+    nlohmann::json j = session_json();
+    if (data.database) {
+      io::write_grasp_db(path + ".h5", *data.database);
+      j["database"] = std::filesystem::path(path + ".h5").filename().string();
+    }
+    io::write_file_atomically(path, j.dump(1) + "\n");
+    saved_revision_ = editor.revision();
+    status = "saved session " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+bool StudioApp::load_session(const std::string& path) {
+  try {
+    // everything is checked before anything of the open session is replaced
+    const SessionFile session = parse_session(io::read_file(path), path);
+    std::optional<core::GraspSet> db;
+    if (!session.database.empty())
+      db = io::read_grasp_db((std::filesystem::path(path).parent_path() / session.database).string());
+    if (!open_part(session.part_file, session.part_units)) return false;
+    editor.reset(session.skeleton);
+    gripper = session.gripper;
+    params = session.params;
+    nominal = session.nominal;
+    data.database = std::move(db);
+    if (session.view) apply_session_view(*session.view);
+    saved_revision_ = editor.revision();
+    status = "session " + path;
+    dirty_ = true;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+void StudioApp::request_quit() {
+  if (unsaved()) quit_prompt_ = true;
+  else quit = true;
+}
+
+bool StudioApp::open_skeleton(const std::string& path) {
+  try {
+    editor.reset(io::read_skeleton(path));
+    skeleton_path = path;
+    saved_revision_ = editor.revision();
+    status = "skeleton " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+bool StudioApp::save_skeleton(const std::string& path) {
+  try {
+    core::Skeleton s = editor.skeleton();
+    if (data.part) s.part_file = data.part->file, s.part_sha256 = data.part->sha256;
+    io::write_skeleton(path, s);
+    skeleton_path = path;
+    saved_revision_ = editor.revision();
+    status = "saved " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+bool StudioApp::save_nominal(const std::string& path) {
+  try {
+    io::write_nominal_grasps(path, nominal, data.part ? data.part->file : "");
+    status = "saved " + path;
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+}  // namespace pinch::studio

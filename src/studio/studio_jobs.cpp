@@ -1,0 +1,138 @@
+// pinch-studio's background jobs: generation (streamed), skeleton suggestion and piles, started and collected per frame.
+#include "studio_app.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pinch/bin_picking/pile.h"
+#include "pinch/collide/scene_collider.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/select.h"
+
+namespace pinch::studio {
+
+void StudioApp::generate() {
+  if (!data.part) return void(status = "error: no part");
+  try {
+    grasp::check_skeleton(*data.part, editor.skeleton(), params, "skeleton");
+    if (editor.skeleton().segments.empty()) throw std::runtime_error("the skeleton has no segment: click on the part to add nodes");
+    worker_.start(*data.part, editor.skeleton(), gripper, params);
+    // the old set steps aside while the new one streams in as preview glyphs; a cancelled run brings it back
+    if (data.database) previous_database_ = std::move(data.database);
+    data.database.reset();
+    scene.inspect = -1;
+    preview_version_ = 0;
+    status = "generating";
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+  }
+}
+
+void StudioApp::make_pile(unsigned seed) {
+  if (!data.part || !data.database || !data.database->scores.present())
+    return void(status = "error: a pile needs a part and a generated grasp set");
+  if (editor.skeleton().segments.empty()) return void(status = "error: a pile needs the skeleton (its convex pieces)");
+  pile_seed = seed;
+  io::GraspSelection top;
+  for (std::size_t i : grasp::top_by_quality(*data.database, 10.0)) {
+    const auto& g = data.database->samples[i];
+    const auto& sc = data.database->scores;
+    top.grasps.push_back({g.index, g.pose, sc.q[i], sc.r[i], sc.Q[i]});
+  }
+  top.gripper_json = data.database->gripper_json;
+  top.rule = "top 10% by Q";
+  status = "simulating pile " + std::to_string(seed);
+  pile_job_ = std::async(std::launch::async, [part = *data.part, skel = editor.skeleton(), gripper = gripper, nominal = nominal,
+                                              top = std::move(top), seed, candidates = scene.candidates] {
+    core::PileSpec spec;
+    spec.seed = seed;
+    PileResult r;
+    r.pile = bin_picking::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
+    r.pile.part_file = part.file;
+    const collide::SceneCollider scene(part.mesh, r.pile.poses, gripper, r.pile.spec.walls);
+    std::vector<Eigen::Isometry3d> g, n;
+    for (const auto& x : top.grasps) g.push_back(x.pose);
+    for (const auto& x : nominal) n.push_back(x.pose());
+    r.valid_g = bin_picking::evaluate_pile(scene, r.pile, g).valid_options();
+    r.valid_n = n.empty() ? 0 : bin_picking::evaluate_pile(scene, r.pile, n).valid_options();
+    r.g = g.size();
+    r.n = n.size();
+    r.shown = bin_picking::rate_for_display(part.mesh, r.pile, gripper, g, candidates);
+    r.top = std::move(top);
+    return r;
+  });
+}
+
+void StudioApp::suggest_skeleton() {
+  if (!data.part) return void(status = "error: no part");
+  if (suggest_job_.valid()) return;  // one at a time
+  status = "suggesting a skeleton (mean-curvature flow)";
+  suggest_job_ = std::async(std::launch::async, [part = *data.part] { return geom::suggest_skeleton(part); });
+}
+
+void StudioApp::wait_for_suggestion() {
+  if (suggest_job_.valid()) suggest_job_.wait();
+  poll_suggestion();
+}
+
+void StudioApp::poll_suggestion() {
+  if (!suggest_job_.valid() || suggest_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    const geom::SkeletonSuggestion s = suggest_job_.get();
+    editor.replace(s.skeleton);
+    status = "suggested " + std::to_string(s.skeleton.segments.size()) + " segments (Ctrl+Z undoes)";
+    for (const auto& w : s.warnings) status += "; " + w;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+  }
+}
+
+void StudioApp::wait_for_pile() {
+  if (pile_job_.valid()) pile_job_.wait();
+  poll_pile();
+}
+
+void StudioApp::poll_pile() {
+  if (!pile_job_.valid() || pile_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    pile_ = pile_job_.get();
+    camera.standard("iso");
+    fit_view(pile_->pile.poses);  // frame the whole pile
+    status = "pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
+             std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)";
+    show_pile = true;
+  } catch (const std::exception& e) {
+    status = std::string("error: pile: ") + e.what();
+  }
+  dirty_ = true;
+}
+
+void StudioApp::poll_worker() {
+  // streamed glyphs: at most ten rebuilds a second, so drawing them never slows the UI down
+  const auto now = std::chrono::steady_clock::now();
+  if (worker_.running() && now - preview_shown_ > std::chrono::milliseconds(100) &&
+      worker_.take_preview(preview_, preview_version_)) {
+    preview_shown_ = now;
+    data.selection = preview_;
+    dirty_ = true;
+  }
+  if (auto r = worker_.take_result()) {
+    data.selection.reset();
+    previous_database_.reset();
+    data.database = std::move(*r);
+    const auto& sc = data.database->scores;
+    status = "generated " + std::to_string(data.database->samples.size()) + " samples: " +
+             std::to_string(data.database->feasible()) + " feasible, " + std::to_string(sc.count(core::GraspScores::kStable)) +
+             " stable, " + std::to_string(sc.count(core::GraspScores::kRobust)) + " robust";
+    dirty_ = true;
+  }
+  if (std::string e = worker_.take_error(); !e.empty()) {
+    status = "error: " + e;
+    data.selection.reset();
+    if (previous_database_) data.database = std::move(previous_database_);
+    previous_database_.reset();
+    dirty_ = true;
+  }
+}
+
+}  // namespace pinch::studio

@@ -1,0 +1,234 @@
+// pinch-studio's menus and panels (ImGui): parameters, gripper, view, inspector and piles, the status line.
+#include "studio_app.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/select.h"
+
+namespace pinch::studio {
+
+void StudioApp::ui_menu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open part...", "Ctrl+O")) browser_open_ = true;
+    ImGui::InputText("part", open_path_, sizeof open_path_);
+    if (ImGui::MenuItem("Open the part at this path")) open_part(open_path_);
+    if (ImGui::BeginMenu("Recent parts", !recent.empty())) {
+      for (const auto& r : recent)
+        if (ImGui::MenuItem(r.c_str())) {
+          open_part(r);
+          break;
+        }
+      ImGui::EndMenu();
+    }
+    ImGui::InputText("skeleton", save_path_, sizeof save_path_);
+    if (ImGui::MenuItem("Load skeleton")) open_skeleton(save_path_);
+    if (ImGui::MenuItem("Save skeleton", "Ctrl+S")) save_skeleton(save_path_);
+    ImGui::InputText("session", session_path_, sizeof session_path_);
+    if (ImGui::MenuItem("Save session")) save_session(session_path_);
+    if (ImGui::MenuItem("Load session")) load_session(session_path_);
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, editor.can_undo())) editor.undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, editor.can_redo())) editor.redo();
+    if (ImGui::MenuItem("End chain", "Esc")) editor.end_chain();
+    if (ImGui::MenuItem("Delete node", "Del", false, editor.active() >= 0)) editor.delete_node(editor.active());
+    if (ImGui::MenuItem("Suggest a skeleton", "Ctrl+K", false, data.part && !suggest_job_.valid())) suggest_skeleton();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Fit to part", "F")) set_view("keep");
+    if (ImGui::MenuItem("Iso", "1")) set_view("iso");
+    if (ImGui::MenuItem("Top", "2")) set_view("top");
+    if (ImGui::MenuItem("Front", "3")) set_view("front");
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void StudioApp::ui_inspector() {
+  ImGui::SetNextWindowPos(ImVec2(float(width_ - kRightPanelWidth - 10), kMenuHeight), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kRightPanelWidth, 330), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Inspect and piles");
+  int m = mode == Mode::kSkeleton ? 0 : 1;
+  ImGui::RadioButton("click adds nodes", &m, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("click inspects", &m, 1);
+  mode = m == 0 ? Mode::kSkeleton : Mode::kInspect;
+  // the pile's controls come first and are always drawn (disabled when they cannot act), so they stay where they
+  // are while the inspected grasp and {N} below them grow
+  int seed = static_cast<int>(pile_seed);
+  ImGui::InputInt("pile seed", &seed);
+  pile_seed = static_cast<unsigned>(std::max(1, seed));
+  const bool busy = pile_job_.valid();
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button("Make pile and rate {G}, {N}")) make_pile(pile_seed);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!pile_);
+  if (ImGui::Button("next")) make_pile(pile_seed + 1);
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(!pile_);
+  if (ImGui::Checkbox("show the pile", &show_pile)) dirty_ = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextUnformatted(busy ? "simulating ..." : "");
+  ImGui::Separator();
+  if (data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(data.database->samples.size())) {
+    const auto& g = data.database->samples[scene.inspect];
+    const auto& sc = data.database->scores;
+    static const char* names[] = {"contacts", "collision", "too wide", "empty", "one-sided"};
+    ImGui::Text("sample %ld: segment %d, d %d, theta %d, phi %d", scene.inspect, g.index.segment, g.index.i_d, g.index.i_theta,
+                g.index.i_phi);
+    ImGui::Text("status %s, %u contacts", names[static_cast<int>(g.status)], g.contact_count);
+    if (sc.present()) ImGui::Text("q %.4g  r %.4g  Q %.4g", sc.q[scene.inspect], sc.r[scene.inspect], sc.Q[scene.inspect]);
+    if (ImGui::Button("Add as nominal grasp")) add_nominal();
+  }
+  if (data.database && ImGui::Button("Inspect the best grasp")) inspect_best();
+  ImGui::Separator();
+  ImGui::Text("nominal grasps {N}: %zu", nominal.size());
+  for (std::size_t i = 0; i < nominal.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Text("%s at (%.1f, %.1f, %.1f)", nominal[i].name.c_str(), nominal[i].point.x(), nominal[i].point.y(), nominal[i].point.z());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) {
+      nominal.erase(nominal.begin() + static_cast<long>(i));
+      ImGui::PopID();
+      break;
+    }
+    ImGui::PopID();
+  }
+  ImGui::InputText("##nominal", nominal_path_, sizeof nominal_path_);
+  ImGui::SameLine();
+  if (ImGui::Button("Save {N}")) save_nominal(nominal_path_);
+  ImGui::End();
+}
+
+void StudioApp::ui_panels() {
+  ui_inspector();
+  ImGui::SetNextWindowPos(ImVec2(8, kMenuHeight), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 330), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Parameters");
+  ui_part_line();
+  // Generate (or Cancel) and its progress first, each always one row, so neither moves as the panel grows
+  if (worker_.running()) {
+    if (ImGui::Button("Cancel", ImVec2(-1, 0))) worker_.cancel();
+    char rate[64] = "";
+    if (worker_.samples_per_second() > 0) std::snprintf(rate, sizeof rate, "%s, %.0f samples/s", worker_.stage(), worker_.samples_per_second());
+    ImGui::ProgressBar(float(worker_.progress()), ImVec2(-1, 0), rate[0] ? rate : worker_.stage());
+  } else {
+    ImGui::BeginDisabled(!data.part || editor.skeleton().segments.empty());
+    if (ImGui::Button("Generate (Ctrl+G)", ImVec2(-1, 0))) generate();
+    ImGui::EndDisabled();
+    ImGui::ProgressBar(0.0f, ImVec2(-1, 0), data.database ? "done" : "not generated");
+  }
+  bool changed = false;
+  float dd = float(params.delta_d), eps = float(params.epsilon), alpha = float(params.alpha), mu = float(params.mu);
+  changed |= ImGui::SliderFloat("delta d (mm)", &dd, 0.5f, 20.0f, "%.2f");
+  changed |= ImGui::SliderFloat("epsilon (mm)", &eps, 0.1f, 10.0f, "%.2f");
+  changed |= ImGui::SliderFloat("alpha", &alpha, 0.0f, 5.0f, "%.2f");
+  changed |= ImGui::SliderFloat("mu", &mu, 0.05f, 1.5f, "%.2f");
+  if (changed) params.delta_d = dd, params.epsilon = eps, params.alpha = alpha, params.mu = mu;
+  int rho[3] = {params.rho[0], params.rho[1], params.rho[2]};
+  if (ImGui::InputInt3("rho (d, theta, phi)", rho))
+    for (int k = 0; k < 3; ++k) params.rho[k] = std::clamp(rho[k] | 1, 1, 9);  // odd sizes: a centred neighbourhood
+  if (ImGui::TreeNode("Gripper (mm)")) {
+    float g[5] = {float(gripper.max_opening), float(gripper.finger_length), float(gripper.finger_width),
+                  float(gripper.finger_thickness), float(gripper.insertion_depth)};
+    const char* names[5] = {"opening", "finger length", "finger width", "finger thickness", "insertion depth"};
+    for (int k = 0; k < 5; ++k) ImGui::SliderFloat(names[k], &g[k], k == 4 ? 0.0f : 1.0f, k == 1 ? 300.0f : 150.0f, "%.1f");
+    gripper.max_opening = g[0], gripper.finger_length = g[1], gripper.finger_width = g[2], gripper.finger_thickness = g[3];
+    gripper.insertion_depth = std::min<double>(g[4], gripper.pad_length);
+    ImGui::TreePop();
+  }
+  if (data.part && !editor.skeleton().segments.empty()) {
+    try {
+      const core::GridShape g = grasp::plan_grid(*data.part, editor.skeleton(), params);
+      ImGui::Text("R %.2f mm, dtheta = dphi = %.3f rad", g.average_radius, g.delta_theta);
+      ImGui::Text("%zu samples (%d x %d per position)", g.total, g.n_theta, g.n_phi);
+    } catch (const std::exception& e) {
+      ImGui::TextWrapped("%s", e.what());
+    }
+  }
+  const char* filters[] = {"all", "feasible", "stable", "robust", "top"};
+  int f = 3;
+  for (int k = 0; k < 5; ++k) f = scene.filter == filters[k] ? k : f;
+  if (ImGui::Combo("show", &f, filters, 5)) scene.filter = filters[f], dirty_ = true;
+  if (scene.filter == "top") {
+    float t = float(scene.top_percent);
+    if (ImGui::SliderFloat("top %", &t, 1.0f, 100.0f, "%.0f %%")) scene.top_percent = t, dirty_ = true;
+  }
+  const char* colours[] = {"q", "r", "Q"};
+  int c = 2;
+  for (int k = 0; k < 3; ++k) c = scene.colour_by == colours[k] ? k : c;
+  if (ImGui::Combo("colour by", &c, colours, 3)) scene.colour_by = colours[c], dirty_ = true;
+  if (data.database) {
+    const auto& db = *data.database;
+    const auto& sc = db.scores;
+    const double n = double(db.samples.size());
+    if (ImGui::BeginTable("table2", 3, ImGuiTableFlags_Borders)) {
+      auto row = [&](const char* name, std::size_t k) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(name);
+        ImGui::TableNextColumn();
+        ImGui::Text("%zu", k);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f %%", 100.0 * double(k) / std::max(1.0, n));
+      };
+      row("samples", db.samples.size());
+      row("feasible", db.feasible());
+      row("stable", sc.count(core::GraspScores::kStable));
+      row("robust", sc.count(core::GraspScores::kRobust));
+      ImGui::EndTable();
+    }
+    std::vector<float> hist(20, 0.0f);
+    double qmax = 0;
+    for (std::size_t i = 0; i < sc.Q.size(); ++i) qmax = std::max(qmax, sc.Q[i]);
+    for (std::size_t i = 0; i < sc.Q.size(); ++i)
+      if (sc.flags[i] & core::GraspScores::kRobust) hist[std::min<std::size_t>(19, std::size_t(sc.Q[i] / std::max(qmax, 1e-300) * 20))] += 1;
+    ImGui::PlotHistogram("Q of robust", hist.data(), 20, 0, nullptr, 0.0f, FLT_MAX, ImVec2(0, 50));
+  }
+  float a = float(scene.part_alpha);
+  if (ImGui::SliderFloat("part opacity", &a, 0.05f, 1.0f)) scene.part_alpha = a, dirty_ = true;
+  if (ImGui::Checkbox("wireframe", &scene.wireframe)) dirty_ = true;
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(8, 366), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 200), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Skeleton");
+  const auto& sk = editor.skeleton();
+  ImGui::Text("%zu nodes, %zu segments, %.1f mm", sk.nodes.size(), sk.segments.size(), sk.total_length());
+  ImGui::BeginDisabled(!data.part || suggest_job_.valid());
+  if (ImGui::Button("Suggest a skeleton (Ctrl+K)")) suggest_skeleton();
+  ImGui::EndDisabled();
+  if (editor.active() >= 0) {
+    Eigen::Vector3f p = sk.nodes[editor.active()].cast<float>();
+    ImGui::Text("node %d (mm, part frame)", editor.active());
+    if (ImGui::InputFloat3("##node", p.data(), "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
+      editor.move_node(editor.active(), p.cast<double>(), true);
+    if (ImGui::Button("Delete node (Del)")) editor.delete_node(editor.active());
+  }
+  for (std::size_t i = 0; i < sk.segments.size(); ++i) {
+    const int n = static_cast<int>(std::floor(sk.length(static_cast<int>(i)) / params.delta_d)) + 1;
+    ImGui::Text("s%zu: %d-%d  %.1f mm  %d positions", i, sk.segments[i][0], sk.segments[i][1], sk.length(static_cast<int>(i)), n);
+  }
+  ImGui::End();
+
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - 24));
+  ImGui::SetNextWindowSize(ImVec2(vp->Size.x, 24));
+  ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::TextUnformatted(status.c_str());
+  ImGui::End();
+}
+
+}  // namespace pinch::studio
