@@ -69,7 +69,9 @@ rows += [
     (f"100-pile experiment end to end (scan-like part{'' if int(piles) == 100 else f', {piles} piles scaled'})", f"{experiment_s:.0f} s", "<= 60 s", experiment_s <= 60),
     ("headless 1280x720 frame, con-rod + robust glyphs", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
     ("studio frame, all samples shown, orbiting", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps)", ">= 60 fps", ms('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),
-    ("studio frame, 140k samples shown, orbiting (#13)", f"{ms('BM_StudioFrame140kSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamples/real_time'):.0f} fps, {runs['BM_StudioFrame140kSamples/real_time']['samples']:,.0f} samples)", ">= 30 fps", ms('BM_StudioFrame140kSamples/real_time') <= 1000 / 30),
+    ("studio frame, 140k samples shown, orbiting (#13)", f"{ms('BM_StudioFrame140kSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamples/real_time'):.0f} fps, {runs['BM_StudioFrame140kSamples/real_time']['drawn']:,.0f} of {runs['BM_StudioFrame140kSamples/real_time']['samples']:,.0f} glyphs while moving)", ">= 30 fps", ms('BM_StudioFrame140kSamples/real_time') <= 1000 / 30),
+    ("studio frame, 140k samples shown, view resting (kept scene image + UI)", f"{ms('BM_StudioFrame140kSamplesResting/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamplesResting/real_time'):.0f} fps, all {runs['BM_StudioFrame140kSamplesResting/real_time']['drawn']:,.0f})", ">= 30 fps", ms('BM_StudioFrame140kSamplesResting/real_time') <= 1000 / 30),
+    ("studio frame, 140k samples rebuilt and drawn every frame (a view option changed)", f"{ms('BM_StudioFrame140kSamplesRedrawn/real_time'):.1f} ms", "-", True),
     ("studio frame while generation runs (UI latency)", f"{ms('BM_StudioFrameWhileGenerating/iterations:100/real_time'):.1f} ms", "-", True),
 ]
 print("| figure | measured | target | met |")

@@ -14,6 +14,7 @@ namespace pinch::cli {
 void add_render(CLI::App& app) {
   struct Opts {
     std::string scene_file, output, size, save_scene, inspect;
+    std::string filter = render::name(render::Scene{}.filter), colour_by = render::name(render::Scene{}.colour_by);
     render::Scene scene;
   };
   auto o = std::make_shared<Opts>();
@@ -25,9 +26,9 @@ void add_render(CLI::App& app) {
   sub->add_option("--units", o->scene.units, "units of the part file")->capture_default_str();
   sub->add_option("--skeleton,-s", o->scene.skeleton, "skeleton JSON");
   sub->add_option("--grasps", o->scene.grasps, "grasp database (.h5) or grasp set (.json), drawn as T glyphs");
-  sub->add_option("--filter", o->scene.filter, "all | feasible | stable | robust | top (database)")->capture_default_str();
+  sub->add_option("--filter", o->filter, "all | feasible | stable | robust | top (database)")->capture_default_str();
   sub->add_option("--top", o->scene.top_percent, "filter top: this share (%) of the robust grasps by Q")->capture_default_str();
-  sub->add_option("--colour-by", o->scene.colour_by, "q | r | Q")->capture_default_str();
+  sub->add_option("--colour-by", o->colour_by, "q | r | Q")->capture_default_str();
   sub->add_option("--inspect", o->inspect, "sample or grasp index, or \"best\": the gripper there, its cross-section and contacts");
   sub->add_option("--pile", o->scene.pile, "pile JSON");
   sub->add_option("--pile-grasps", o->scene.pile_grasps, "grasp set to rate the pile with; options numbered by rating");
@@ -36,6 +37,12 @@ void add_render(CLI::App& app) {
   sub->add_flag("--wireframe", o->scene.wireframe, "draw the part's triangle edges");
   sub->add_option("--save-scene", o->save_scene, "also write the scene as JSON, to render again or open in the studio");
   sub->callback([o, sub] {
+    const auto filter = render::parse_glyph_filter(o->filter);
+    if (!filter) throw core::InputError("", "--filter", render::expected_glyph_filters());
+    o->scene.filter = *filter;
+    const auto colour_by = render::parse_colour_by(o->colour_by);
+    if (!colour_by) throw core::InputError("", "--colour-by", render::expected_colour_by());
+    o->scene.colour_by = *colour_by;
     if (!o->inspect.empty()) {
       if (o->inspect == "best") o->scene.inspect = render::kInspectBest;
       else if (std::regex_match(o->inspect, std::regex(R"(\d{1,9})"))) o->scene.inspect = std::stol(o->inspect);

@@ -158,25 +158,9 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     if (d.database) {
       const core::GraspSet& set = *d.database;
       const auto& sc = set.scores;
-      std::vector<bool> top;  // filter "top": the same rule as `pinch select --top P%`
-      if (s.filter == "top") {
-        top.assign(set.samples.size(), false);
-        if (sc.present())
-          for (std::size_t i : core::top_by_quality(set, s.top_percent)) top[i] = true;
-      }
-      for (std::size_t i = 0; i < set.samples.size(); ++i) {
-        const bool feasible = set.samples[i].status == core::GraspStatus::kContacts;
-        const bool stable = sc.present() && (sc.flags[i] & core::GraspScores::kStable);
-        const bool robust = sc.present() && (sc.flags[i] & core::GraspScores::kRobust);
-        bool show = s.filter == "all" || (s.filter == "feasible" && feasible) || (s.filter == "stable" && stable) ||
-                    (s.filter == "robust" && robust) || (s.filter == "top" && top[i]);
-        if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust" && s.filter != "top")
-          throw core::InputError("scene", "filter", "expected all, feasible, stable, robust or top");
-        if (!show) continue;
-        double v = 1.0;
-        if (sc.present()) v = s.colour_by == "q" ? sc.q[i] : s.colour_by == "r" ? sc.r[i] : sc.Q[i];
-        glyphs.push_back({set.samples[i].pose, v});
-      }
+      const std::vector<bool> shown = shown_samples(set, s.filter, s.top_percent);
+      for (std::size_t i = 0; i < set.samples.size(); ++i)
+        if (shown[i]) glyphs.push_back({set.samples[i].pose, sc.present() ? measure(sc, i, s.colour_by) : 1.0});
       long pick = s.inspect;
       if (pick == kInspectBest && sc.present())
         pick = static_cast<long>(std::max_element(sc.Q.begin(), sc.Q.end()) - sc.Q.begin());
@@ -189,7 +173,8 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
       }
     } else {
       const io::GraspSelection& set = *d.selection;
-      for (const auto& g : set.grasps) glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : g.Q});
+      for (const auto& g : set.grasps)
+        glyphs.push_back({g.pose, s.colour_by == ColourBy::kStability ? g.q : s.colour_by == ColourBy::kRobustness ? g.r : g.Q});
       const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
       if (pick >= 0) {
         if (pick >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
@@ -253,7 +238,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
       std::ostringstream top;
       top.precision(3);
       top << vmax;
-      list.overlay.text(x0 - 30, y0 - 22, s.colour_by + " " + top.str(), ink, 1.5f);
+      list.overlay.text(x0 - 30, y0 - 22, name(s.colour_by) + (" " + top.str()), ink, 1.5f);
       list.overlay.text(x0 + 24, y0 + h - 10, "0", ink, 1.5f);
     }
   }
@@ -314,13 +299,14 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
 void read_display_fields(io::JsonFields& f, Scene& s) {
   s.part_alpha = f.number_or("part_alpha", s.part_alpha, 0.0, 1.0);
   s.wireframe = f.boolean_or("wireframe", s.wireframe);
-  s.filter = f.string_or("filter", s.filter);
-  if (s.filter != "all" && s.filter != "feasible" && s.filter != "stable" && s.filter != "robust" && s.filter != "top")
-    f.fail("filter", "expected all, feasible, stable, robust or top");
+  const auto filter = parse_glyph_filter(f.string_or("filter", name(s.filter)));
+  if (!filter) f.fail("filter", expected_glyph_filters());
+  s.filter = *filter;
   s.top_percent = f.number_or("top_percent", s.top_percent, 0.0, 100.0);
   if (!(s.top_percent > 0)) f.fail("top_percent", "expected 0 < share <= 100");
-  s.colour_by = f.string_or("colour_by", s.colour_by);
-  if (s.colour_by != "q" && s.colour_by != "r" && s.colour_by != "Q") f.fail("colour_by", "expected q, r or Q");
+  const auto colour_by = parse_colour_by(f.string_or("colour_by", name(s.colour_by)));
+  if (!colour_by) f.fail("colour_by", expected_colour_by());
+  s.colour_by = *colour_by;
 }
 
 Scene read_scene(const std::string& path) {
@@ -379,8 +365,8 @@ Scene read_scene(const std::string& path) {
 void write_scene(const std::string& path, const Scene& s) {
   json j{{"format", "pinch-scene"}, {"version", 1}, {"units_note", "mm, world frame z up; part frame = world unless in a pile"},
          {"size", {s.width, s.height}}, {"view", s.view}, {"background", {s.background.x(), s.background.y(), s.background.z()}},
-         {"units", s.units}, {"part_alpha", s.part_alpha}, {"wireframe", s.wireframe}, {"filter", s.filter}, {"top_percent", s.top_percent},
-         {"colour_by", s.colour_by}, {"glyph_size", s.glyph_size}, {"inspect", s.inspect}, {"candidates", s.candidates},
+         {"units", s.units}, {"part_alpha", s.part_alpha}, {"wireframe", s.wireframe}, {"filter", name(s.filter)}, {"top_percent", s.top_percent},
+         {"colour_by", name(s.colour_by)}, {"glyph_size", s.glyph_size}, {"inspect", s.inspect}, {"candidates", s.candidates},
          {"grid", s.grid}, {"legend", s.legend}};
   for (const auto& [k, v] : {std::pair{"part", s.part}, {"skeleton", s.skeleton}, {"grasps", s.grasps}, {"gripper", s.gripper},
                              {"pile", s.pile}, {"pile_grasps", s.pile_grasps}})

@@ -142,7 +142,11 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       else if (name == "mu") app.params.mu = v;
       else fail("unknown parameter " + name);
     } else if (cmd == "filter") {
-      ss >> app.scene.filter;
+      std::string f;
+      ss >> f;
+      const auto filter = render::parse_glyph_filter(f);
+      if (!filter) fail("filter: " + render::expected_glyph_filters());
+      else app.scene.filter = *filter;
       app.touch();
     } else if (cmd == "generate") {
       app.generate();

@@ -38,10 +38,11 @@ std::string StudioApp::empty_view_reason() const {
   if (!data.database || show_pile) return "";
   const auto& db = *data.database;
   const auto& sc = db.scores;
-  if (scene.filter == "robust" || scene.filter == "top") return grasp::explain_no_robust(db, params.rho);
-  if (scene.filter == "stable" && sc.present() && sc.count(core::GraspScores::kStable) == 0)
+  using render::GlyphFilter;
+  if (scene.filter == GlyphFilter::kRobust || scene.filter == GlyphFilter::kTop) return grasp::explain_no_robust(db, params.rho);
+  if (scene.filter == GlyphFilter::kStable && sc.present() && sc.count(core::GraspScores::kStable) == 0)
     return "0 stable: no grasp has q > 0";
-  if (scene.filter == "feasible" && db.feasible() == 0) return "0 feasible: every sample collides or is too wide";
+  if (scene.filter == GlyphFilter::kFeasible && db.feasible() == 0) return "0 feasible: every sample collides or is too wide";
   return "";
 }
 

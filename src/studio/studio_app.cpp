@@ -73,19 +73,9 @@ void StudioApp::inspect_at(double x, double y) {
   const auto& sc = db.scores;
   long best = -1;
   double bd = 10.0;
-  std::vector<bool> top;  // filter "top": the rule the scene draws by (`pinch select --top P%`)
-  if (scene.filter == "top" && sc.present()) {
-    top.assign(db.samples.size(), false);
-    for (std::size_t i : grasp::top_by_quality(db, scene.top_percent)) top[i] = true;
-  }
+  const std::vector<bool> shown = render::shown_samples(db, scene.filter, scene.top_percent);  // the scene's rule
   for (std::size_t i = 0; i < db.samples.size(); ++i) {
-    const bool feasible = db.samples[i].status == core::GraspStatus::kContacts;
-    const std::uint8_t f = sc.present() ? sc.flags[i] : 0;
-    const bool shown = scene.filter == "all" || (scene.filter == "feasible" && feasible) ||
-                       (scene.filter == "stable" && (f & core::GraspScores::kStable)) ||
-                       (scene.filter == "robust" && (f & core::GraspScores::kRobust)) ||
-                       (scene.filter == "top" && !top.empty() && top[i]);
-    if (!shown) continue;
+    if (!shown[i]) continue;
     const double d = (project(db.samples[i].pose.translation()) - Eigen::Vector2d(x, y)).norm();
     if (d < bd) bd = d, best = static_cast<long>(i);
   }

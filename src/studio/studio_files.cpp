@@ -130,7 +130,7 @@ nlohmann::json StudioApp::session_json() const {
                      {"skeleton", nlohmann::json::parse(io::skeleton_to_json(editor.skeleton()))},
                      {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
                      {"params", nlohmann::json::parse(io::params_to_json(params))},
-                     {"view", {{"filter", scene.filter}, {"colour_by", scene.colour_by}, {"part_alpha", scene.part_alpha},
+                     {"view", {{"filter", render::name(scene.filter)}, {"colour_by", render::name(scene.colour_by)}, {"part_alpha", scene.part_alpha},
                                {"wireframe", scene.wireframe}, {"top_percent", scene.top_percent}}}};
     j["nominal"] = nlohmann::json::array();
     for (const auto& n : nominal)

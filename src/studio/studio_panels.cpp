@@ -158,18 +158,16 @@ void StudioApp::ui_panels() {
       ImGui::TextWrapped("%s", e.what());
     }
   }
-  const char* filters[] = {"all", "feasible", "stable", "robust", "top"};
-  int f = 3;
-  for (int k = 0; k < 5; ++k) f = scene.filter == filters[k] ? k : f;
-  if (ImGui::Combo("show", &f, filters, 5)) scene.filter = filters[f], dirty_ = true;
-  if (scene.filter == "top") {
+  int f = static_cast<int>(scene.filter);
+  if (ImGui::Combo("show", &f, render::kGlyphFilterNames.data(), int(render::kGlyphFilterNames.size())))
+    scene.filter = static_cast<render::GlyphFilter>(f), dirty_ = true;
+  if (scene.filter == render::GlyphFilter::kTop) {
     float t = float(scene.top_percent);
     if (ImGui::SliderFloat("top %", &t, 1.0f, 100.0f, "%.0f %%")) scene.top_percent = t, dirty_ = true;
   }
-  const char* colours[] = {"q", "r", "Q"};
-  int c = 2;
-  for (int k = 0; k < 3; ++k) c = scene.colour_by == colours[k] ? k : c;
-  if (ImGui::Combo("colour by", &c, colours, 3)) scene.colour_by = colours[c], dirty_ = true;
+  int c = static_cast<int>(scene.colour_by);
+  if (ImGui::Combo("colour by", &c, render::kColourByNames.data(), int(render::kColourByNames.size())))
+    scene.colour_by = static_cast<render::ColourBy>(c), dirty_ = true;
   if (data.database) {
     const auto& db = *data.database;
     const auto& sc = db.scores;

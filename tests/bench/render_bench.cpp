@@ -33,7 +33,7 @@ void render_frames(benchmark::State& state, const std::string& filter) {
   s.units = "mm";
   s.skeleton = test::source_path("assets/parts/conrod/skeleton.json");
   s.grasps = conrod_db();
-  s.filter = filter;
+  s.filter = *render::parse_glyph_filter(filter);
   s.part_alpha = 0.35;
   const render::DrawList list = render::build_draw_list(s);
   auto ctx = render::make_osmesa_context(1280, 720);

@@ -21,7 +21,7 @@ static void studio_frame_all_samples(benchmark::State& state, double delta_d, Vi
   core::Params params;
   params.delta_d = delta_d;
   state.counters["samples"] = static_cast<double>(studio.generate(params));
-  studio.app->scene.filter = "all";
+  studio.app->scene.filter = render::GlyphFilter::kAll;
   auto frame = [&] {
     studio.frame();
     studio.app->finish();  // glFinish: the frame is drawn (a window would swap here; reading pixels back is not part of it)

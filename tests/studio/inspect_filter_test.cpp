@@ -16,9 +16,9 @@ TEST(StudioInspect, AClickOnAShownGlyphInspectsItUnderEveryFilter) {
   ASSERT_FALSE(top.empty());
   const std::size_t best = top.front();
   studio.frame();
-  for (const char* filter : {"all", "feasible", "stable", "robust", "top"}) {
+  for (const char* filter : render::kGlyphFilterNames) {
     SCOPED_TRACE(filter);
-    app.scene.filter = filter;
+    app.scene.filter = *render::parse_glyph_filter(filter);
     app.scene.top_percent = 10.0;
     const Eigen::Vector2d px = app.project(app.data.database->samples[best].pose.translation());
     app.inspect_at(px.x(), px.y());
@@ -26,7 +26,7 @@ TEST(StudioInspect, AClickOnAShownGlyphInspectsItUnderEveryFilter) {
     // the glyph picked lies where the click was (another glyph at the same pixel may win; it is shown too)
     const Eigen::Vector2d at = app.project(app.data.database->samples[app.scene.inspect].pose.translation());
     EXPECT_LT((at - px).norm(), 10.0);
-    if (std::string(filter) == "top")
+    if (app.scene.filter == render::GlyphFilter::kTop)
       EXPECT_NE(std::find(top.begin(), top.end(), static_cast<std::size_t>(app.scene.inspect)), top.end());
   }
 }

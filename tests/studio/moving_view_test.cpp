@@ -21,7 +21,7 @@ TEST(StudioMovingView, OrbitingDrawsEveryKthGlyphAndARestingViewDrawsThemAll) {
   }
   const std::size_t all = set.samples.size();
   ASSERT_GT(all, render::kGlyphsWhileMoving);
-  app.scene.filter = "all";
+  app.scene.filter = render::GlyphFilter::kAll;
   app.touch();
   studio.frame();
   EXPECT_EQ(app.drawn_glyphs(), all);  // the first frame: nothing moved yet

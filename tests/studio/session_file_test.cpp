@@ -48,8 +48,8 @@ TEST(SessionFile, ReadsBackWhatItHolds) {
   ASSERT_EQ(s.nominal.size(), 1u);
   EXPECT_DOUBLE_EQ(s.nominal[0].approach.z(), 1.0) << "normalised as in a nominal file";
   ASSERT_TRUE(s.view.has_value());
-  EXPECT_EQ(s.view->filter, "top");
-  EXPECT_EQ(s.view->colour_by, "r");
+  EXPECT_EQ(s.view->filter, render::GlyphFilter::kTop);
+  EXPECT_EQ(s.view->colour_by, render::ColourBy::kRobustness);
   EXPECT_DOUBLE_EQ(s.view->part_alpha, 0.4);
   EXPECT_TRUE(s.view->wireframe);
   EXPECT_DOUBLE_EQ(s.view->top_percent, 5.0);

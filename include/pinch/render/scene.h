@@ -11,6 +11,7 @@
 #include "pinch/geom/part.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/render/draw_list.h"
+#include "pinch/render/view_options.h"
 
 namespace pinch::io {
 class JsonFields;
@@ -36,9 +37,9 @@ struct Scene {
   bool wireframe = false;
   std::string skeleton;                       ///< skeleton JSON: segments and nodes
   std::string grasps;                         ///< grasp database (.h5) or grasp set (.json): T glyphs
-  std::string filter = "robust";              ///< all | feasible | stable | robust | top (database only)
+  GlyphFilter filter = GlyphFilter::kRobust;  ///< which samples of a database (a set: every grasp)
   double top_percent = 10.0;                  ///< filter "top": this share of the robust grasps, best by Q
-  std::string colour_by = "Q";                ///< q | r | Q, normalised by the shown maximum
+  ColourBy colour_by = ColourBy::kQuality;    ///< q | r | Q, normalised by the shown maximum
   double glyph_size = 12.0;                   ///< mm: stem and bar length of the best glyph (scaled by Q̂) on a part of
                                               ///< kDrawnPartDiagonal or more; in proportion on smaller parts
   long inspect = -1;                          ///< sample index (database) or grasp index (set): gripper, section, contacts
