@@ -18,21 +18,28 @@ std::vector<std::array<Eigen::Vector3d, 2>> pieces_ends(const std::vector<Piece>
   return ends;
 }
 
-// volume of the convex hull of a cloud, mm^3 (0 for a flat or tiny cloud)
-double hull_volume(const std::vector<Eigen::Vector3d>& cloud) {
+// the convex hull of a cloud: its volume, mm^3 (0 for a flat or tiny cloud), and the cloud's points that are its
+// vertices, which stand for the cloud in every later hull (the hull of a union is the hull of its parts' vertices)
+struct Hull {
+  double volume = 0.0;
+  std::vector<Eigen::Vector3d> vertices;
+};
+Hull hull_of(const std::vector<Eigen::Vector3d>& cloud) {
   btConvexHullComputer hull;
   hull.compute(&cloud[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(cloud.size()), 0, 0);
-  double volume = 0.0;
+  Hull h;
   for (int f = 0; f < hull.faces.size(); ++f) {
     const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
     const btVector3 o = hull.vertices[first->getSourceVertex()];
     for (const auto* e = first->getNextEdgeOfFace(); e->getTargetVertex() != first->getSourceVertex();
          e = e->getNextEdgeOfFace()) {
       const btVector3 b = hull.vertices[e->getSourceVertex()], c = hull.vertices[e->getTargetVertex()];
-      volume += o.dot(b.cross(c)) / 6.0;
+      h.volume += o.dot(b.cross(c)) / 6.0;
     }
   }
-  return std::abs(volume);
+  h.volume = std::abs(h.volume);
+  for (int k = 0; k < hull.original_vertex_index.size(); ++k) h.vertices.push_back(cloud[hull.original_vertex_index[k]]);
+  return h;
 }
 }  // namespace
 
@@ -47,17 +54,19 @@ void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
     for (int j = i + 1; j < n; ++j)
       for (const auto& p : ends[i])
         for (const auto& q : ends[j]) touching[i][j] = touching[j][i] |= (p - q).norm() < 1e-9;
-  std::vector<double> volume(n);
-  for (int i = 0; i < n; ++i) volume[i] = hull_volume(clouds[i]);
+  // prices are hulls of the pieces' hull vertices, not of their dense clouds: the same hulls, at a fraction of
+  // the points (the dense hulls had taken half of a 25-part pile's time)
+  std::vector<Hull> hulls(n);
+  for (int i = 0; i < n; ++i) hulls[i] = hull_of(clouds[i]);
   std::vector<char> alive(n, 1);
   // the price of merging two: the volume their joint hull adds beyond their own (what the merge fills in)
   std::vector<std::vector<double>> price(n, std::vector<double>(n, 0.0));
   auto joint = [&](int i, int j) {
-    std::vector<Eigen::Vector3d> both = clouds[i];
-    both.insert(both.end(), clouds[j].begin(), clouds[j].end());
-    return both;
+    std::vector<Eigen::Vector3d> both = hulls[i].vertices;
+    both.insert(both.end(), hulls[j].vertices.begin(), hulls[j].vertices.end());
+    return hull_of(both);
   };
-  auto reprice = [&](int i, int j) { price[i][j] = price[j][i] = hull_volume(joint(i, j)) - volume[i] - volume[j]; };
+  auto reprice = [&](int i, int j) { price[i][j] = price[j][i] = joint(i, j).volume - hulls[i].volume - hulls[j].volume; };
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (touching[i][j]) reprice(i, j);
@@ -67,10 +76,10 @@ void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
       for (int j = i + 1; j < n; ++j)
         if (alive[i] && alive[j] && touching[i][j] && (bi < 0 || price[i][j] < price[bi][bj])) bi = i, bj = j;
     if (bi < 0) break;  // what is left has no neighbours (a skeleton in several pieces)
-    clouds[bi] = joint(bi, bj);
+    hulls[bi] = joint(bi, bj);
+    clouds[bi].insert(clouds[bi].end(), clouds[bj].begin(), clouds[bj].end());
     clouds[bj].clear();
     alive[bj] = 0;
-    volume[bi] = hull_volume(clouds[bi]);
     for (int k = 0; k < n; ++k) {
       touching[bi][k] = touching[k][bi] |= touching[bj][k];
       touching[bj][k] = touching[k][bj] = 0;
