@@ -33,6 +33,11 @@ TEST(Window, GlfwWindowDrawsWhatOsmesaDraws) {
     render::Renderer r(*ctx);
     r.draw(list);
     window = r.read_pixels();
+    // the studio's path: through the kept off-screen image, drawn, then only copied again
+    r.draw_kept(list, true);
+    EXPECT_EQ(r.read_pixels().rgba, window.rgba);
+    r.draw_kept(render::DrawList{}, false);
+    EXPECT_EQ(r.read_pixels().rgba, window.rgba);
   }
   const render::ImageDiff d = render::compare_images(window, off, 8);
   ASSERT_TRUE(d.same_size);
