@@ -3,6 +3,8 @@
 
 #include <stb/stb_easy_font.h>
 
+#include "pinch/render/colour_map.h"
+
 #include <cmath>
 #include <string>
 
@@ -88,7 +90,7 @@ DrawList thin_glyphs(const DrawList& list, std::size_t max_glyphs) {
                                     list.glyph_lines.colours.begin() + 4 * g + 4);
   }
   thin.overlay.text(12, 12, "view moving: 1 in " + std::to_string(stride) + " of " + std::to_string(glyphs) + " glyphs",
-                    {0.15f, 0.15f, 0.2f, 1.0f}, 1.5f);
+                    colours::kInk, 1.5f);
   return thin;
 }
 

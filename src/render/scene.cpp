@@ -118,7 +118,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   list.background = s.background;
   Eigen::AlignedBox3d box;
   MeshBatch cubes = unit_cube();
-  const Eigen::Vector4f ink(0.15f, 0.15f, 0.2f, 1.0f);
+  const Eigen::Vector4f ink = colours::kInk;
   const std::optional<geom::Part>& part = d.part;
   const std::optional<core::Pile>& pile = d.pile;
   const core::GripperSpec gs = d.gripper ? *d.gripper : core::GripperSpec{};
@@ -129,7 +129,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   if (part && !pile) {
     MeshBatch m = mesh_batch(part->mesh);
     m.instance_poses.push_back(Eigen::Matrix4f::Identity());
-    m.instance_colours.push_back({0.72f, 0.74f, 0.78f, float(std::clamp(s.part_alpha, 0.05, 1.0))});
+    m.instance_colours.push_back({colours::kPart.x(), colours::kPart.y(), colours::kPart.z(), float(std::clamp(s.part_alpha, 0.05, 1.0))});
     m.wireframe_overlay = s.wireframe;
     list.meshes.push_back(std::move(m));
     for (const auto& v : part->mesh.vertices) box.extend(v);
@@ -140,11 +140,11 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     const double w = 1.2 * k;
     for (const auto& seg : sk.segments) {
       cubes.instance_poses.push_back(bar(sk.nodes[seg[0]], sk.nodes[seg[1]], w));
-      cubes.instance_colours.push_back({0.85f, 0.2f, 0.15f, 1.0f});
+      cubes.instance_colours.push_back(colours::kSkeletonSegment);
     }
     for (const auto& n : sk.nodes) {
       cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(n)), 3.0 * k));
-      cubes.instance_colours.push_back({0.55f, 0.05f, 0.05f, 1.0f});
+      cubes.instance_colours.push_back(colours::kSkeletonNode);
       box.extend(n);
     }
   }
@@ -208,7 +208,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     }
     if (inspected) {
       for (const auto& solid : core::open_gripper_solids(gs))
-        add_box(cubes, *inspected, solid, {0.3f, 0.5f, 0.9f, 0.35f});
+        add_box(cubes, *inspected, solid, colours::kGripper);
       if (part) {
         // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
         // within the gripper's reach, as in Fig. 5
@@ -218,15 +218,15 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
         for (const auto& seg : section)
           for (const auto& q : {seg.a, seg.b}) {
             list.lines.points.push_back((*inspected * Eigen::Vector3d(q.x(), 0, q.y())).cast<float>());
-            list.lines.colours.push_back({0.9f, 0.45f, 0.0f, 1.0f});
+            list.lines.colours.push_back(colours::kSection);
           }
       }
       for (const auto& [p, n] : contacts) {
         cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0 * k));
-        cubes.instance_colours.push_back({0.1f, 0.8f, 0.2f, 1.0f});
+        cubes.instance_colours.push_back(colours::kContact);
         list.lines.points.push_back(p.cast<float>());
         list.lines.points.push_back((p - n * 8.0 * k).cast<float>());
-        list.lines.colours.insert(list.lines.colours.end(), 2, {0.1f, 0.6f, 0.1f, 1.0f});
+        list.lines.colours.insert(list.lines.colours.end(), 2, colours::kContactNormal);
       }
     }
     if (s.legend) {
@@ -258,13 +258,13 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
         list.labels.push_back({pile->poses[i] * part->report.centre_of_mass + Eigen::Vector3d(0, 0, 25), std::to_string(k), ink});
       if (d.pile_options->first_gripper)
         for (const auto& solid : core::open_gripper_solids(gs))
-          add_box(cubes, *d.pile_options->first_gripper, solid, {0.3f, 0.5f, 0.9f, 0.4f});
+          add_box(cubes, *d.pile_options->first_gripper, solid, colours::kGripper);
     }
     MeshBatch m = mesh_batch(part->mesh);
     for (std::size_t i = 0; i < pile->poses.size(); ++i) {
       m.instance_poses.push_back(to_matrix(pile->poses[i]));
       const Eigen::Vector3f c = rank[i] > 0 ? quality_colour(0.35 + 0.6 * (1.0 - (rank[i] - 1) / 15.0))
-                                : rank[i] < 0 ? Eigen::Vector3f(0.85f, 0.45f, 0.4f) : Eigen::Vector3f(0.7f, 0.7f, 0.72f);
+                                : rank[i] < 0 ? colours::kEliminated : colours::kNotCandidate;
       m.instance_colours.push_back({c.x(), c.y(), c.z(), 1.0f});
       for (const auto& v : part->mesh.vertices) box.extend(pile->poses[i] * v);
     }
@@ -280,7 +280,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
     const Eigen::Vector3d c = box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center());
     const double cx = std::round(c.x() / step) * step, cy = std::round(c.y() / step) * step;
     for (double t = -ext; t <= ext + 1e-9; t += step) {
-      const Eigen::Vector4f col = std::abs(t) < 1e-9 ? Eigen::Vector4f(0.55f, 0.55f, 0.6f, 1.0f) : Eigen::Vector4f(0.82f, 0.82f, 0.85f, 1.0f);
+      const Eigen::Vector4f col = std::abs(t) < 1e-9 ? colours::kGridAxis : colours::kGridLine;
       for (const auto& [a, b] : {std::pair{Eigen::Vector3d(cx + t, cy - ext, z), Eigen::Vector3d(cx + t, cy + ext, z)},
                                  std::pair{Eigen::Vector3d(cx - ext, cy + t, z), Eigen::Vector3d(cx + ext, cy + t, z)}}) {
         list.lines.points.push_back(a.cast<float>());

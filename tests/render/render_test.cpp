@@ -205,7 +205,7 @@ TEST(Render, ARatedPileShowsItsOptionsNumberedAndTheFirstOptionsGripper) {
   EXPECT_EQ(rated.labels[1].text, "2");
   const MeshBatch& parts = rated.meshes.front();
   ASSERT_EQ(parts.instance_colours.size(), 3u);
-  EXPECT_TRUE(parts.instance_colours[1].head<3>().isApprox(Eigen::Vector3f(0.85f, 0.45f, 0.4f)));  // eliminated
+  EXPECT_TRUE(parts.instance_colours[1].head<3>().isApprox(colours::kEliminated));  // eliminated
   EXPECT_TRUE(parts.instance_colours[2].head<3>().isApprox(quality_colour(0.95)));                // the first option
   // the open gripper's solids join the instanced cubes
   EXPECT_EQ(rated.meshes.size(), plain.meshes.size() + 1);
