@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pinch/core/grasp.h"
+#include "pinch/core/params.h"
 
 namespace pinch::core {
 
@@ -36,7 +37,7 @@ struct GraspScores {
   double mu = 0.5, torque_scale = 1.0, alpha = 2.0;
   int cone_edges = 8;
   std::array<int, 3> rho{3, 3, 3};
-  std::string method = "qhull";         ///< how q was computed
+  std::string method = Params{}.quality_method;  ///< how q was computed (score_grasps sets it from the Params)
   bool present() const { return !q.empty(); }
   std::size_t count(std::uint8_t flag) const;
 };
