@@ -238,11 +238,19 @@ void StudioApp::frame() {
     shown = &*moving_list_;
   }
   shown->camera = view;
-  // the scene is drawn again only when it changed: a resting view keeps its image and only the UI is redrawn
-  const bool redraw = rebuilt || moving || shown != last_shown_ || !last_shown_;
-  last_shown_ = shown;
   drawn_glyphs_ = shown->glyph_lines.points.size() / 4;
-  renderer_.draw_kept(*shown, redraw);
+  if (moving) {
+    // straight to the window: a moving view is drawn anew every frame, and the kept image's extra pass and copy
+    // would only add to it
+    renderer_.draw(*shown);
+    kept_fresh_ = false;
+  } else {
+    // at rest the scene is drawn again only when it changed; otherwise its kept image is copied and only the UI
+    // is drawn over it
+    renderer_.draw_kept(*shown, rebuilt || !kept_fresh_ || shown != last_shown_);
+    kept_fresh_ = true;
+  }
+  last_shown_ = shown;
 }
 
 void headless_frame(StudioApp& app, int w, int h) {

@@ -122,7 +122,8 @@ class StudioApp {
   std::optional<render::DrawList> moving_list_;  ///< list_ with its line glyphs thinned, drawn while the view moves
   std::optional<render::Camera> last_camera_;     ///< the previous frame's: a different one means the view moves
   std::size_t drawn_glyphs_ = 0;
-  const render::DrawList* last_shown_ = nullptr;  ///< the list the kept scene image was drawn from
+  const render::DrawList* last_shown_ = nullptr;  ///< the list the last frame drew
+  bool kept_fresh_ = false;                       ///< the renderer's kept image shows last_shown_ as it is
   int width_, height_;
   int built_revision_ = -1;
   int autosaved_revision_ = -1;

@@ -48,5 +48,12 @@ TEST(StudioMovingView, AFrameThatChangesNothingShowsWhatARedrawShows) {
   EXPECT_EQ(kept.rgba, redrawn.rgba);
   studio.app->camera.orbit(30.0, 0.0);
   studio.frame();
-  EXPECT_NE(studio.app->screenshot().rgba, redrawn.rgba);
+  const render::Image moved = studio.app->screenshot();
+  EXPECT_NE(moved.rgba, redrawn.rgba);
+  // the first resting frame after a move keeps the new view, not the image kept from before the move
+  studio.frame();
+  EXPECT_EQ(studio.app->screenshot().rgba, moved.rgba);
+  studio.app->touch();
+  studio.frame();
+  EXPECT_EQ(studio.app->screenshot().rgba, moved.rgba);
 }
