@@ -15,15 +15,16 @@ ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& sk
                                 const std::function<void(std::size_t, std::size_t)>& progress) {
   ExperimentResult out;
   out.piles.resize(spec.piles);
-  // built once for all piles: the solid's hulls, BVH and gauge, and the surface's BVH for the gripper when the part
-  // has a separate solid (a wrap)
-  const PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
-  const std::unique_ptr<collide::PartModel> own_surface =
-      &part.solid() != &part.mesh ? std::make_unique<collide::PartModel>(part.mesh) : nullptr;
-  const collide::PartModel& surface = own_surface ? *own_surface : model.part_model();
   std::atomic<int> next{0};
   std::atomic<std::size_t> done{0};
   auto worker = [&] {
+    // built once per worker for all its piles: the solid's hulls, BVH and gauge, and the surface's BVH for the
+    // gripper when the part has a separate solid (a wrap). Not shared between workers: every FCL collision object
+    // made on a BVH rewrites the BVH's local box, so two threads making them on one BVH race
+    const PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+    const std::unique_ptr<collide::PartModel> own_surface =
+        &part.solid() != &part.mesh ? std::make_unique<collide::PartModel>(part.mesh) : nullptr;
+    const collide::PartModel& surface = own_surface ? *own_surface : model.part_model();
     for (int i; (i = next++) < spec.piles;) {
       core::PileSpec ps = spec.pile;
       ps.seed = spec.pile.seed + static_cast<unsigned>(i);

@@ -76,6 +76,8 @@ TEST(Cli, BadInputGivesOneLineNamingTheFileAndNonZeroExit) {
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --delta-d nan", "--delta-d"},
       {"export " + dir + "/garbage.stl -o " + dir + "/x.json", "garbage.stl: not a pinch grasp database"},
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --units mm --delta-d 0.01", "delta_d: the grid has"},
+      {"render --part " + kConrod + " --units mm --filter sparkly -o " + dir + "/o.png", "--filter: expected all, feasible"},
+      {"render --part " + kConrod + " --units mm --colour-by quality -o " + dir + "/o.png", "--colour-by: expected q, r or Q"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.args);
@@ -85,6 +87,7 @@ TEST(Cli, BadInputGivesOneLineNamingTheFileAndNonZeroExit) {
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/o.h5")) << "no output from a failed run";
+  EXPECT_FALSE(std::filesystem::exists(dir + "/o.png"));
 }
 
 TEST(Cli, InterruptedGenerateLeavesThePreviousDatabase) {

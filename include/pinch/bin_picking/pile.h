@@ -33,7 +33,8 @@ void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
                            const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces);
 
 /// What every pile of one part needs of it, built once: the convex pieces' reduced hulls, the part's FCL BVH and
-/// the true-mesh penetration gauge. Read-only afterwards, so an experiment's piles share one from any thread.
+/// the true-mesh penetration gauge. One thread at a time: every scene made from it makes FCL collision objects on
+/// its BVH, which rewrite the BVH's local box (an experiment builds one per worker).
 /// Keeps a reference to `solid` (mm, part frame, closed), which must outlive it.
 class PileModel {
  public:

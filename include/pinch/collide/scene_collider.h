@@ -17,7 +17,8 @@ constexpr int kFree = -1, kGround = -2, kWall = -3;
 
 using core::BinWalls;
 
-/// A part mesh as FCL's bounding-volume hierarchy, built once and shared by every scene of that part.
+/// A part mesh as FCL's bounding-volume hierarchy, built once and shared by every scene of that part made on one
+/// thread (FCL's collision objects rewrite the BVH's local box as they are made).
 class PartModel {
  public:
   explicit PartModel(const core::Mesh& part);
