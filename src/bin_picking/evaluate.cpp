@@ -48,7 +48,10 @@ core::PileOptions rate_for_display(const core::Mesh& part, const core::Pile& pil
   const collide::SceneCollider scene(part, pile.poses, gripper, pile.spec.walls);
   EvaluateOptions eo;
   eo.candidates = candidates;
-  const PileRating rating = evaluate_pile(scene, pile, grasps, eo);
+  return shown_options(evaluate_pile(scene, pile, grasps, eo), pile, grasps);
+}
+
+core::PileOptions shown_options(const PileRating& rating, const core::Pile& pile, const std::vector<Eigen::Isometry3d>& grasps) {
   core::PileOptions shown;
   shown.rank.assign(pile.poses.size(), 0);
   for (const auto& c : rating.all) shown.rank[c.part] = -1;

@@ -53,11 +53,14 @@ void StudioApp::make_pile(unsigned seed) {
     std::vector<Eigen::Isometry3d> g, n;
     for (const auto& x : top.grasps) g.push_back(x.pose);
     for (const auto& x : nominal) n.push_back(x.pose());
-    r.valid_g = bin_picking::evaluate_pile(scene, r.pile, g).valid_options();
+    bin_picking::EvaluateOptions eo;
+    eo.candidates = candidates;
+    const bin_picking::PileRating rated = bin_picking::evaluate_pile(scene, r.pile, g, eo);
+    r.valid_g = rated.valid_options();
     r.valid_n = n.empty() ? 0 : bin_picking::evaluate_pile(scene, r.pile, n).valid_options();
     r.g = g.size();
     r.n = n.size();
-    r.shown = bin_picking::rate_for_display(part.mesh, r.pile, gripper, g, candidates);
+    r.shown = bin_picking::shown_options(rated, r.pile, g);  // the view shows this rating, not another
     r.top = std::move(top);
     return r;
   });

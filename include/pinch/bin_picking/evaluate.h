@@ -37,8 +37,12 @@ struct PileRating {
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
 
+/// A rating as a scene shows it: options numbered, eliminated candidates marked, the first option's gripper
+/// (`grasps` are the rated set's T_part_gripper poses).
+core::PileOptions shown_options(const PileRating& rating, const core::Pile& pile, const std::vector<Eigen::Isometry3d>& grasps);
+
 /// The rating of `pile` for `grasps` (T_part_gripper, best first) with the paper's evaluation over the last
-/// `candidates` parts, as the scene shows it: `pinch render --pile-grasps` and the studio's pile view.
+/// `candidates` parts, as the scene shows it: `pinch render --pile-grasps`.
 core::PileOptions rate_for_display(const core::Mesh& part, const core::Pile& pile, const core::GripperSpec& gripper,
                                    const std::vector<Eigen::Isometry3d>& grasps, int candidates);
 

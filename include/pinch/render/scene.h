@@ -70,7 +70,7 @@ struct SceneData {
   std::optional<io::GraspSelection> selection;
   std::optional<core::Pile> pile;
   std::optional<io::GraspSelection> pile_selection;
-  std::optional<core::PileOptions> pile_options;  ///< the pile rated with pile_selection (bin_picking::rate_for_display)
+  std::optional<core::PileOptions> pile_options;  ///< the pile rated with pile_selection (bin_picking::shown_options)
   std::optional<core::GripperSpec> gripper;  ///< default: the one recorded with the grasps
 };
 /// Loads every file the scene names. Throws InputError naming the file and field.
