@@ -10,7 +10,7 @@ target_compile_definitions(pinch_test_support PUBLIC
 target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io GTest::gtest)
 
 set(PINCH_TESTS
-  core/gripper_test.cpp
+  core/gripper_test.cpp core/param_table_test.cpp
   io/mesh_import_test.cpp io/units_guess_test.cpp io/child_process_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
   geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp geom/skeleton_suggestion_test.cpp
   geom/mesh_repair_test.cpp geom/skeleton_refine_test.cpp

@@ -1,6 +1,8 @@
 // pinch export: a grasp database as JSON or CSV for people and scripts (same fields as the HDF5 file).
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
+
+#include "pinch/core/param_table.h"
 #include <sstream>
 
 #include "pinch/core/error.h"
@@ -26,7 +28,7 @@ std::string to_json(const core::GraspSet& set) {
                {"n_d", set.grid.n_d}};
   const auto& sc = set.scores;
   if (sc.present())
-    j["quality"] = {{"method", sc.method}, {"mu", sc.mu}, {"cone_edges", sc.cone_edges}, {"torque_scale", sc.torque_scale},
+    j["quality"] = {{"method", core::to_string(sc.method)}, {"mu", sc.mu}, {"cone_edges", sc.cone_edges}, {"torque_scale", sc.torque_scale},
                     {"alpha", sc.alpha}, {"rho", sc.rho}};
   auto& list = j["grasps"] = nlohmann::json::array();
   for (std::size_t i = 0; i < set.samples.size(); ++i) {

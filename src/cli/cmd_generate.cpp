@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pinch/core/error.h"
+#include "pinch/core/param_table.h"
+#include "pinch/core/short_number.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/grasp_db.h"
@@ -27,18 +29,14 @@ double peak_memory_mb() {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string fmt(double v) { return core::short_number(v, 3); }
 void on_signal(int) { g_interrupted = true; }
 
 struct Opts {
   CLI::App* sub = nullptr;
   std::string part, skeleton, gripper, params, output;
   PartArgs part_args;
-  double delta_d = NAN, epsilon = NAN, alpha = NAN, mu = NAN, radius = NAN, delta_theta = NAN, delta_phi = NAN;
+  std::array<double, core::kRealParams.size()> flags{};  ///< one per row of the parameter table
   std::string quality;
   int threads = 0;
   bool json = false;
@@ -46,19 +44,14 @@ struct Opts {
 
 core::Params resolve_params(const Opts& o) {
   core::Params p = o.params.empty() ? core::Params{} : io::read_params(o.params);
-  auto take = [&o](double flag, double& field, const char* name, double lo) {
-    if (o.sub->count(name) == 0) return;
-    if (!(flag >= lo) || !std::isfinite(flag)) throw core::InputError("", name, "must be a finite number >= " + std::to_string(lo));
-    field = flag;
-  };
-  take(o.delta_d, p.delta_d, "--delta-d", 0.01);
-  take(o.epsilon, p.epsilon, "--epsilon", 0.0);
-  take(o.alpha, p.alpha, "--alpha", 0.0);
-  take(o.mu, p.mu, "--mu", 0.0);
-  take(o.radius, p.average_radius, "--radius", 0.01);
-  take(o.delta_theta, p.delta_theta, "--delta-theta", 1e-3);
-  take(o.delta_phi, p.delta_phi, "--delta-phi", 1e-3);
-  if (!o.quality.empty()) p.quality_method = o.quality;
+  for (std::size_t k = 0; k < core::kRealParams.size(); ++k) {
+    const core::RealParam& r = core::kRealParams[k];
+    if (o.sub->count(r.flag) == 0) continue;
+    // a flag is a value, never "derive it": NaN is refused even where a file's null means that
+    if (const auto why = core::why_not(r, o.flags[k], false)) throw core::InputError("", r.flag, *why);
+    p.*r.field = o.flags[k];
+  }
+  if (!o.quality.empty()) p.quality_method = *core::parse_quality_method(o.quality);
   return p;
 }
 }  // namespace
@@ -73,13 +66,8 @@ void add_generate(CLI::App& app) {
   sub->add_option("--params,-p", o->params, "parameters JSON (defaults: Table I)");
   sub->add_option("--output,-o", o->output, "grasp database to write (HDF5)")->required();
   add_part_args(sub, o->part_args);
-  sub->add_option("--delta-d", o->delta_d, "translational step Δd, mm (3)");
-  sub->add_option("--epsilon", o->epsilon, "soft-finger tolerance ε, mm (3)");
-  sub->add_option("--alpha", o->alpha, "stability exponent α (2)");
-  sub->add_option("--mu", o->mu, "friction coefficient μ (0.5)");
-  sub->add_option("--radius", o->radius, "average radius R for Δθ = Δφ = Δd/R, mm (default: mean surface distance to the skeleton)");
-  sub->add_option("--delta-theta", o->delta_theta, "axial step Δθ, rad (overrides Δd/R)");
-  sub->add_option("--delta-phi", o->delta_phi, "approach step Δφ, rad (overrides Δd/R)");
+  for (std::size_t k = 0; k < core::kRealParams.size(); ++k)
+    sub->add_option(core::kRealParams[k].flag, o->flags[k], core::help_with_default(core::kRealParams[k]));
   sub->add_option("--quality", o->quality, "epsilon method: support (exact, fast; default) or qhull (full-hull reference)")
       ->check(CLI::IsMember({"support", "qhull"}));
   sub->add_option("--threads,-j", o->threads, "worker threads (0: all cores); results do not depend on it");

@@ -6,17 +6,14 @@
 #include <cstdio>
 #include <limits>
 
+#include "pinch/core/short_number.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/grasp/sampling_grid.h"
 
 namespace pinch::grasp {
 
 namespace {
-std::string mm(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string mm(double v) { return core::short_number(v, 3); }
 
 double scale_to_mm(io::Units u) {
   return u == io::Units::kMetre ? 1000.0 : u == io::Units::kInch ? 25.4 : 1.0;

@@ -42,7 +42,7 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
       QualityModel local = model;
       local.tangent_reference = g.pose.linear().col(2);  // the approach direction a
       const auto wrenches = contact_wrenches(set.contacts.data() + g.contact_begin, g.contact_count, local);
-      const Quality q = params.quality_method == "qhull" ? epsilon_qhull(wrenches) : epsilon_support(wrenches);
+      const Quality q = params.quality_method == core::QualityMethod::kQhull ? epsilon_qhull(wrenches) : epsilon_support(wrenches);
       s.q[i] = q.q;
       s.reason[i] = static_cast<std::uint8_t>(q.reason);
       if (q.q > 0.0) s.flags[i] |= core::GraspScores::kStable;

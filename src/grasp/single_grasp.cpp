@@ -24,7 +24,7 @@ SingleGrasp evaluate_grasp(const geom::Part& part, const core::GripperSpec& grip
   }
   QualityModel m{params.mu, params.cone_edges, part.report.max_radius, part.report.centre_of_mass, pose.linear().col(2)};
   const auto w = contact_wrenches(out.contacts.data(), out.contacts.size(), m);
-  out.quality = params.quality_method == "qhull" ? epsilon_qhull(w) : epsilon_support(w);
+  out.quality = params.quality_method == core::QualityMethod::kQhull ? epsilon_qhull(w) : epsilon_support(w);
   return out;
 }
 

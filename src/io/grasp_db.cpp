@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "hdf5_file.h"
+#include "pinch/core/param_table.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/sha256.h"
 
@@ -113,7 +114,7 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
                     "wrench (f, (c - com) x f / torque_scale); q = distance from the origin to the nearest hull facet, "
                     "0 when not force closure. r = 1 / sample std of q over rho (theta wraps, no crossing between "
                     "segments), robust = all of rho feasible and stable; Q = (q/max q)^alpha (r/max r) over the robust set");
-      w.attr_string("/grasps/quality", "method", sc.method);
+      w.attr_string("/grasps/quality", "method", std::string(core::to_string(sc.method)));
       w.attr_double("/grasps/quality", "mu", sc.mu);
       w.attr_int("/grasps/quality", "cone_edges", sc.cone_edges);
       w.attr_double("/grasps/quality", "torque_scale", sc.torque_scale);
@@ -275,7 +276,10 @@ core::GraspSet read_grasp_db(const std::string& path) {
   }
   if (H5Lexists(file, "/grasps/quality", H5P_DEFAULT) > 0) {
     auto& sc = set.scores;
-    sc.method = r.attr_string("/grasps/quality", "method");
+    const std::string method = r.attr_string("/grasps/quality", "method");
+    const auto parsed = core::parse_quality_method(method);
+    if (!parsed) r.fail("/grasps/quality/method", std::string("expected ") + core::kQualityMethodNames);
+    sc.method = *parsed;
     sc.mu = r.attr_double("/grasps/quality", "mu");
     sc.cone_edges = static_cast<int>(r.attr_int("/grasps/quality", "cone_edges"));
     sc.torque_scale = r.attr_double("/grasps/quality", "torque_scale");

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "pinch/core/param_table.h"
 #include "pinch/io/json_fields.h"
 #include "pinch/io/atomic_file.h"
 
@@ -103,25 +104,21 @@ core::Params parse_params(const std::string& text, const std::string& file) {
   f.expect("format", "pinch-params");
   f.integer("version", 1, 1);
   core::Params p;
-  p.delta_d = f.number_or("delta_d", p.delta_d, 0.01, 1e4);
-  p.epsilon = f.number_or("epsilon", p.epsilon, 0.0, 1e4);
-  if (f.has("rho")) {
-    const json& r = f.raw("rho");
-    if (!r.is_array() || r.size() != 3) f.fail("rho", "expected [n_d, n_theta, n_phi]");
+  for (const core::RealParam& r : core::kRealParams) p.*r.field = f.number_or(r.key, p.*r.field, r.lo, r.hi);
+  if (f.has(core::kRho.key)) {
+    const json& r = f.raw(core::kRho.key);
+    if (!r.is_array() || r.size() != 3) f.fail(core::kRho.key, "expected [n_d, n_theta, n_phi]");
     for (int k = 0; k < 3; ++k) {
-      if (!r[k].is_number_integer() || r[k].get<long>() < 1 || r[k].get<long>() > 99 || r[k].get<long>() % 2 == 0)
-        f.fail("rho", "each size must be an odd integer from 1 to 99");
+      if (!r[k].is_number_integer()) f.fail(core::kRho.key, "each size " + *core::why_not(core::kRho, 0));
+      if (const auto why = core::why_not(core::kRho, r[k].get<long>())) f.fail(core::kRho.key, "each size " + *why);
       p.rho[k] = r[k].get<int>();
     }
   }
-  p.alpha = f.number_or("alpha", p.alpha, 0.0, 100.0);
-  p.mu = f.number_or("mu", p.mu, 0.0, 10.0);
-  if (f.has("cone_edges")) p.cone_edges = static_cast<int>(f.integer("cone_edges", 3, 64));
-  p.quality_method = f.string_or("quality_method", p.quality_method);
-  if (p.quality_method != "support" && p.quality_method != "qhull") f.fail("quality_method", "expected \"support\" or \"qhull\"");
-  p.average_radius = f.number_or("average_radius", p.average_radius, 0.01, 1e5);
-  p.delta_theta = f.number_or("delta_theta", p.delta_theta, 1e-3, M_PI);
-  p.delta_phi = f.number_or("delta_phi", p.delta_phi, 1e-3, M_PI);
+  if (f.has(core::kConeEdges.key))
+    p.cone_edges = static_cast<int>(f.integer(core::kConeEdges.key, core::kConeEdges.lo, core::kConeEdges.hi));
+  const auto method = core::parse_quality_method(f.string_or("quality_method", std::string(core::to_string(p.quality_method))));
+  if (!method) f.fail("quality_method", std::string("expected ") + core::kQualityMethodNames);
+  p.quality_method = *method;
   f.finish();
   return p;
 }
@@ -131,7 +128,7 @@ static json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(
 std::string params_to_json(const core::Params& p) {
   json j{{"format", "pinch-params"}, {"version", 1}, {"delta_d", p.delta_d}, {"epsilon", p.epsilon},
          {"rho", {p.rho[0], p.rho[1], p.rho[2]}}, {"alpha", p.alpha}, {"mu", p.mu}, {"cone_edges", p.cone_edges},
-         {"quality_method", p.quality_method}, {"average_radius", finite_or_null(p.average_radius)}, {"delta_theta", finite_or_null(p.delta_theta)},
+         {"quality_method", core::to_string(p.quality_method)}, {"average_radius", finite_or_null(p.average_radius)}, {"delta_theta", finite_or_null(p.delta_theta)},
          {"delta_phi", finite_or_null(p.delta_phi)}};
   return j.dump(2) + "\n";
 }

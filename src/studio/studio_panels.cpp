@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pinch/core/param_table.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/select.h"
 
@@ -130,16 +131,19 @@ void StudioApp::ui_panels() {
     ImGui::EndDisabled();
     ImGui::ProgressBar(0.0f, ImVec2(-1, 0), data.database ? "done" : "not generated");
   }
-  bool changed = false;
-  float dd = float(params.delta_d), eps = float(params.epsilon), alpha = float(params.alpha), mu = float(params.mu);
-  changed |= ImGui::SliderFloat("delta d (mm)", &dd, 0.5f, 20.0f, "%.2f");
-  changed |= ImGui::SliderFloat("epsilon (mm)", &eps, 0.1f, 10.0f, "%.2f");
-  changed |= ImGui::SliderFloat("alpha", &alpha, 0.0f, 5.0f, "%.2f");
-  changed |= ImGui::SliderFloat("mu", &mu, 0.05f, 1.5f, "%.2f");
-  if (changed) params.delta_d = dd, params.epsilon = eps, params.alpha = alpha, params.mu = mu;
+  // the parameter table's rows that are always a number; the derived ones (R, Δθ, Δφ) are shown below as text
+  for (const core::RealParam& r : core::kRealParams) {
+    if (r.derived) continue;
+    double& v = params.*r.field;
+    const std::string label = *r.unit ? std::string(r.label) + " (" + r.unit + ")" : std::string(r.label);
+    // a drag's step follows the value, so that 0.01 mm and 100 mm are both a short drag away
+    ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &v, float(std::max(0.01, 0.01 * v)), &r.lo, &r.hi, "%.3g",
+                      ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", core::help_with_default(r).c_str());
+  }
   int rho[3] = {params.rho[0], params.rho[1], params.rho[2]};
-  if (ImGui::InputInt3("rho (d, theta, phi)", rho))
-    for (int k = 0; k < 3; ++k) params.rho[k] = std::clamp(rho[k] | 1, 1, 9);  // odd sizes: a centred neighbourhood
+  if (ImGui::InputInt3(core::kRho.label, rho))
+    for (int k = 0; k < 3; ++k) params.rho[k] = std::clamp(rho[k] | 1, core::kRho.lo, core::kRho.hi);  // odd: centred
   if (ImGui::TreeNode("Gripper (mm)")) {
     float g[5] = {float(gripper.max_opening), float(gripper.finger_length), float(gripper.finger_width),
                   float(gripper.finger_thickness), float(gripper.insertion_depth)};

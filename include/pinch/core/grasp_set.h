@@ -34,10 +34,11 @@ struct GraspScores {
   std::vector<double> q, r, Q;          ///< per sample; r and Q are 0 unless robust
   std::vector<std::uint8_t> reason;     ///< grasp::QualityReason per sample
   std::vector<std::uint8_t> flags;      ///< bit set of the constants above
-  double mu = 0.5, torque_scale = 1.0, alpha = 2.0;
-  int cone_edges = 8;
-  std::array<int, 3> rho{3, 3, 3};
-  std::string method = Params{}.quality_method;  ///< how q was computed (score_grasps sets it from the Params)
+  // the model q and Q were computed with (score_grasps copies them from the Params); defaults are the Params'
+  double mu = Params{}.mu, torque_scale = 1.0, alpha = Params{}.alpha;
+  int cone_edges = Params{}.cone_edges;
+  std::array<int, 3> rho = Params{}.rho;
+  QualityMethod method = Params{}.quality_method;
   bool present() const { return !q.empty(); }
   std::size_t count(std::uint8_t flag) const;
 };

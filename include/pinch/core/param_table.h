@@ -1,0 +1,65 @@
+// The one table of generation parameters: name, unit, limits and help, read by the JSON reader, the CLI and the studio.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "pinch/core/params.h"
+
+namespace pinch::core {
+
+/// A real-valued parameter of Params. Its default is the member's initialiser in params.h, nowhere else.
+struct RealParam {
+  const char* key;    ///< JSON field of pinch-params
+  const char* flag;   ///< command-line flag of pinch generate
+  const char* label;  ///< studio widget label
+  const char* unit;   ///< "mm", "rad" or "" (dimensionless)
+  double lo, hi;      ///< inclusive limits, everywhere
+  bool derived;       ///< NaN is allowed and means "derived from the part" (R, and Δθ, Δφ from Δd/R)
+  const char* help;
+  double Params::*field;
+};
+
+inline constexpr std::array<RealParam, 7> kRealParams{{
+    {"delta_d", "--delta-d", "delta d", "mm", 0.01, 1e4, false, "translational step Δd along each segment",
+     &Params::delta_d},
+    {"epsilon", "--epsilon", "epsilon", "mm", 0.0, 1e4, false, "soft-finger tolerance ε", &Params::epsilon},
+    {"alpha", "--alpha", "alpha", "", 0.0, 100.0, false, "stability exponent α in Q = q̂^α·r̂", &Params::alpha},
+    {"mu", "--mu", "mu", "", 0.0, 10.0, false, "Coulomb friction coefficient μ", &Params::mu},
+    {"average_radius", "--radius", "R", "mm", 0.01, 1e5, true,
+     "average radius R for Δθ = Δφ = Δd/R (default: mean surface distance to the skeleton)", &Params::average_radius},
+    {"delta_theta", "--delta-theta", "delta theta", "rad", 1e-3, 3.141592653589793, true,
+     "axial step Δθ (default: Δd/R)", &Params::delta_theta},
+    {"delta_phi", "--delta-phi", "delta phi", "rad", 1e-3, 3.141592653589793, true, "approach step Δφ (default: Δd/R)",
+     &Params::delta_phi},
+}};
+
+/// An integer parameter; `odd` ones are neighbourhood sizes, centred on the grasp.
+struct IntParam {
+  const char* key;
+  const char* flag;
+  const char* label;
+  int lo, hi;
+  bool odd;
+  const char* help;
+};
+inline constexpr IntParam kConeEdges{"cone_edges", "--cone-edges", "cone edges", 3, 64, false,
+                                     "edges of each contact's friction pyramid"};
+inline constexpr IntParam kRho{"rho", "--rho", "rho (d, theta, phi)", 1, 99, true,
+                               "robustness region ρ: samples in d, θ and φ"};
+
+/// Why `v` is not a value of `p` ("must be a number from 0 to 10"), or nothing when it is one. NaN is one only
+/// for a derived parameter, and only where `allow_derived` (a file's null; a command-line value must be a number).
+std::optional<std::string> why_not(const RealParam& p, double v, bool allow_derived = true);
+std::optional<std::string> why_not(const IntParam& p, long v);
+/// The help line with the unit and the default, for --help and tooltips.
+std::string help_with_default(const RealParam& p);
+std::string help_with_default(const IntParam& p);
+const RealParam* find_real_param(std::string_view key);
+
+std::string_view to_string(QualityMethod m);
+std::optional<QualityMethod> parse_quality_method(std::string_view name);
+inline constexpr const char* kQualityMethodNames = "\"support\" or \"qhull\"";
+
+}  // namespace pinch::core
