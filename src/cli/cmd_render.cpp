@@ -14,7 +14,8 @@ namespace pinch::cli {
 void add_render(CLI::App& app) {
   struct Opts {
     std::string scene_file, output, size, save_scene, inspect;
-    std::string filter = render::name(render::Scene{}.filter), colour_by = render::name(render::Scene{}.colour_by);
+    std::string filter = render::name(render::Scene{}.filter), colour_by = render::name(render::Scene{}.colour_by),
+                view = render::name(render::Scene{}.view);
     render::Scene scene;
   };
   auto o = std::make_shared<Opts>();
@@ -32,7 +33,7 @@ void add_render(CLI::App& app) {
   sub->add_option("--inspect", o->inspect, "sample or grasp index, or \"best\": the gripper there, its cross-section and contacts");
   sub->add_option("--pile", o->scene.pile, "pile JSON");
   sub->add_option("--pile-grasps", o->scene.pile_grasps, "grasp set to rate the pile with; options numbered by rating");
-  sub->add_option("--view", o->scene.view, "iso | top | front")->capture_default_str();
+  sub->add_option("--view", o->view, "iso | top | front")->capture_default_str();
   sub->add_option("--alpha", o->scene.part_alpha, "part opacity, 0 to 1")->capture_default_str();
   sub->add_flag("--wireframe", o->scene.wireframe, "draw the part's triangle edges");
   sub->add_option("--save-scene", o->save_scene, "also write the scene as JSON, to render again or open in the studio");
@@ -43,6 +44,10 @@ void add_render(CLI::App& app) {
     const auto colour_by = render::parse_colour_by(o->colour_by);
     if (!colour_by) throw core::InputError("", "--colour-by", render::expected_colour_by());
     o->scene.colour_by = *colour_by;
+    const auto view = render::parse_view_direction(o->view);
+    if (!view || *view == render::ViewDirection::kCamera)  // a camera comes from a scene file, not from this flag
+      throw core::InputError("", "--view", "expected iso, top or front");
+    o->scene.view = *view;
     if (!o->inspect.empty()) {
       if (o->inspect == "best") o->scene.inspect = render::kInspectBest;
       else if (std::regex_match(o->inspect, std::regex(R"(\d{1,9})"))) o->scene.inspect = std::stol(o->inspect);

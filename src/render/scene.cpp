@@ -66,15 +66,14 @@ void add_box(MeshBatch& cubes, const Eigen::Isometry3d& T, const core::GripperBo
   cubes.instance_colours.push_back(c);
 }
 
-Camera standard_view(const std::string& view, const Eigen::AlignedBox3d& box, double aspect, const std::string& file) {
+Camera standard_view(ViewDirection view, const Eigen::AlignedBox3d& box, double aspect) {
   Camera cam;
   const Eigen::Vector3d centre = box.center();
   const double radius = std::max(1.0, box.diagonal().norm() / 2);
   Eigen::Vector3d dir;
-  if (view == "iso") dir = Eigen::Vector3d(1, -1, 0.8).normalized(), cam.up = Eigen::Vector3d::UnitZ();
-  else if (view == "top") dir = Eigen::Vector3d::UnitZ(), cam.up = Eigen::Vector3d::UnitY();
-  else if (view == "front") dir = -Eigen::Vector3d::UnitY(), cam.up = Eigen::Vector3d::UnitZ();
-  else throw core::InputError(file, "view", "expected iso, top, front or camera, got \"" + view + "\"");
+  if (view == ViewDirection::kTop) dir = Eigen::Vector3d::UnitZ(), cam.up = Eigen::Vector3d::UnitY();
+  else if (view == ViewDirection::kFront) dir = -Eigen::Vector3d::UnitY(), cam.up = Eigen::Vector3d::UnitZ();
+  else dir = Eigen::Vector3d(1, -1, 0.8).normalized(), cam.up = Eigen::Vector3d::UnitZ();
   const double half = cam.fov_deg * M_PI / 360.0;
   const double fit = radius / std::sin(std::min(half, std::atan(std::tan(half) * aspect)));
   cam.target = centre;
@@ -292,7 +291,7 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   }
   if (!cubes.instance_poses.empty()) list.meshes.push_back(std::move(cubes));
   if (box.isEmpty()) box.extend(Eigen::Vector3d(-50, -50, -50)), box.extend(Eigen::Vector3d(50, 50, 50));
-  list.camera = s.view == "camera" ? (s.camera ? *s.camera : Camera{}) : standard_view(s.view, box, double(s.width) / s.height, "scene");
+  list.camera = s.view == ViewDirection::kCamera ? (s.camera ? *s.camera : Camera{}) : standard_view(s.view, box, double(s.width) / s.height);
   return list;
 }
 
@@ -325,8 +324,9 @@ Scene read_scene(const std::string& path) {
     if (w < 1 || h < 1 || w > 8192 || h > 8192) f.fail("size", "1 to 8192 pixels each way");
     s.width = int(w), s.height = int(h);
   }
-  s.view = f.string_or("view", s.view);
-  if (s.view != "iso" && s.view != "top" && s.view != "front" && s.view != "camera") f.fail("view", "expected iso, top, front or camera");
+  const auto view = parse_view_direction(f.string_or("view", name(s.view)));
+  if (!view) f.fail("view", expected_view_directions());
+  s.view = *view;
   if (f.has("camera")) {
     io::JsonFields c(f.raw("camera"), path, "camera");
     Camera cam;
@@ -364,7 +364,7 @@ Scene read_scene(const std::string& path) {
 
 void write_scene(const std::string& path, const Scene& s) {
   json j{{"format", "pinch-scene"}, {"version", 1}, {"units_note", "mm, world frame z up; part frame = world unless in a pile"},
-         {"size", {s.width, s.height}}, {"view", s.view}, {"background", {s.background.x(), s.background.y(), s.background.z()}},
+         {"size", {s.width, s.height}}, {"view", name(s.view)}, {"background", {s.background.x(), s.background.y(), s.background.z()}},
          {"units", s.units}, {"part_alpha", s.part_alpha}, {"wireframe", s.wireframe}, {"filter", name(s.filter)}, {"top_percent", s.top_percent},
          {"colour_by", name(s.colour_by)}, {"glyph_size", s.glyph_size}, {"inspect", s.inspect}, {"candidates", s.candidates},
          {"grid", s.grid}, {"legend", s.legend}};

@@ -24,6 +24,10 @@ std::optional<GlyphFilter> parse_glyph_filter(const std::string& text) { return 
 std::optional<ColourBy> parse_colour_by(const std::string& text) { return parse<ColourBy>(kColourByNames, text); }
 std::string expected_glyph_filters() { return expected(kGlyphFilterNames); }
 std::string expected_colour_by() { return expected(kColourByNames); }
+std::optional<ViewDirection> parse_view_direction(const std::string& text) {
+  return parse<ViewDirection>(kViewDirectionNames, text);
+}
+std::string expected_view_directions() { return expected(kViewDirectionNames); }
 
 std::vector<bool> shown_samples(const core::GraspSet& set, GlyphFilter filter, double top_percent) {
   const std::size_t n = set.samples.size();

@@ -81,10 +81,11 @@ void OrbitCamera::fit_into(const std::vector<Eigen::Vector3d>& points, int w, in
   target = c - s * (mid.x() * t * aspect * far) - u * (mid.y() * t * far);
 }
 
-void OrbitCamera::standard(const char* view) {
-  if (!std::strcmp(view, "top")) yaw = -90.0, pitch = 89.99;
-  else if (!std::strcmp(view, "front")) yaw = -90.0, pitch = 0.0;
-  else if (!std::strcmp(view, "iso")) yaw = -45.0, pitch = 35.0;  // anything else keeps the direction (fit only)
+void OrbitCamera::standard(render::ViewDirection view) {
+  using render::ViewDirection;
+  if (view == ViewDirection::kTop) yaw = -90.0, pitch = 89.99;
+  else if (view == ViewDirection::kFront) yaw = -90.0, pitch = 0.0;
+  else if (view == ViewDirection::kIso) yaw = -45.0, pitch = 35.0;  // kCamera keeps the direction
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> OrbitCamera::ray(double px, double py, int w, int h) const {

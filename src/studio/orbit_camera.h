@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "pinch/render/draw_list.h"
+#include "pinch/render/view_options.h"
 
 namespace pinch::studio {
 
@@ -23,7 +24,7 @@ struct OrbitCamera {
   /// a width x height viewport: the area the panels leave), centred there, with `margin` of it to spare.
   void fit_into(const std::vector<Eigen::Vector3d>& points, int width, int height, const Eigen::AlignedBox2d& free,
                 double margin = 0.05);
-  void standard(const char* view);
+  void standard(render::ViewDirection view);
   /// The world ray under a pixel (origin, unit direction).
   std::pair<Eigen::Vector3d, Eigen::Vector3d> ray(double px, double py, int width, int height) const;
 };

@@ -7,11 +7,11 @@
 namespace pinch::studio {
 
 void StudioApp::ui_part_line() {
-  if (!data.part) {
+  if (!doc.data.part) {
     ImGui::TextUnformatted("no part: File > Open part (Ctrl+O)");
     return;
   }
-  const geom::Part& p = *data.part;
+  const geom::Part& p = *doc.data.part;
   const Eigen::Vector3d s = p.report.bounds.size();
   ImGui::Text("%.4g x %.4g x %.4g mm", s.x(), s.y(), s.z());
   // the unit is one click: the part is read again in the one chosen
@@ -35,11 +35,11 @@ void StudioApp::ui_part_line() {
 }
 
 std::string StudioApp::empty_view_reason() const {
-  if (!data.database || show_pile) return "";
-  const auto& db = *data.database;
+  if (!doc.data.database || show_pile) return "";
+  const auto& db = *doc.data.database;
   const auto& sc = db.scores;
   using render::GlyphFilter;
-  if (scene.filter == GlyphFilter::kRobust || scene.filter == GlyphFilter::kTop) return grasp::explain_no_robust(db, params.rho);
+  if (scene.filter == GlyphFilter::kRobust || scene.filter == GlyphFilter::kTop) return grasp::explain_no_robust(db, doc.params.rho);
   if (scene.filter == GlyphFilter::kStable && sc.present() && sc.count(core::GraspScores::kStable) == 0)
     return "0 stable: no grasp has q > 0";
   if (scene.filter == GlyphFilter::kFeasible && db.feasible() == 0) return "0 feasible: every sample collides or is too wide";

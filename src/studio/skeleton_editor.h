@@ -31,6 +31,7 @@ class SkeletonEditor {
   int active() const { return active_; }
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
+  std::size_t undo_depth() const { return undo_.size(); }  ///< the document's history counts the editor's steps
   int revision() const { return revision_; }  ///< bumps on every change, to rebuild views and autosave
 
  private:

@@ -1,5 +1,6 @@
 // pinch-studio's frame: viewport interaction, inspection and {N}, the draw list and the kept scene image.
 #include "studio_app.h"
+#include "commands.h"
 
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -27,9 +28,9 @@ StudioApp::StudioApp(render::GlContext& context, int width, int height)
 StudioApp::~StudioApp() = default;
 
 void StudioApp::fit_view(const std::vector<Eigen::Isometry3d>& poses) {
-  if (!data.part) return;
+  if (!doc.data.part) return;
   // at most about 4,000 points of the part's surface at each pose
-  const auto& v = data.part->mesh.vertices;
+  const auto& v = doc.data.part->mesh.vertices;
   const std::size_t stride = std::max<std::size_t>(1, v.size() * poses.size() / 4000);
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < v.size() * poses.size(); i += stride) points.push_back(poses[i / v.size()] * v[i % v.size()]);
@@ -45,9 +46,9 @@ Eigen::AlignedBox2d StudioApp::free_viewport() const {
   return free;
 }
 
-void StudioApp::set_view(const char* view) {
+void StudioApp::set_view(render::ViewDirection view) {
   camera.standard(view);
-  if (data.part) {
+  if (doc.data.part) {
     fit_view({Eigen::Isometry3d::Identity()});
   }
 }
@@ -59,7 +60,7 @@ Eigen::Vector2d StudioApp::project(const Eigen::Vector3d& world) const {
 }
 
 int StudioApp::node_under(double x, double y) const {
-  const auto& nodes = editor.skeleton().nodes;
+  const auto& nodes = doc.editor.skeleton().nodes;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const Eigen::Vector2d p = render::Renderer::project(list_, nodes[i], width_, height_);
     if ((p - Eigen::Vector2d(x, y)).norm() < 8.0) return static_cast<int>(i);
@@ -68,8 +69,8 @@ int StudioApp::node_under(double x, double y) const {
 }
 
 void StudioApp::inspect_at(double x, double y) {
-  if (!data.database) return;
-  const auto& db = *data.database;
+  if (!doc.data.database) return;
+  const auto& db = *doc.data.database;
   const auto& sc = db.scores;
   long best = -1;
   double bd = 10.0;
@@ -84,54 +85,56 @@ void StudioApp::inspect_at(double x, double y) {
 }
 
 void StudioApp::inspect_best() {
-  if (!data.database || !data.database->scores.present()) return;
+  if (!doc.data.database || !doc.data.database->scores.present()) return;
   // by Q; when nothing is robust (Q = 0 everywhere), by stability q
-  const auto& sc = data.database->scores;
+  const auto& sc = doc.data.database->scores;
   const auto& v = *std::max_element(sc.Q.begin(), sc.Q.end()) > 0 ? sc.Q : sc.q;
   scene.inspect = static_cast<long>(std::max_element(v.begin(), v.end()) - v.begin());
   dirty_ = true;
 }
 
 bool StudioApp::add_nominal() {
-  if (!data.database || scene.inspect < 0) return status = "error: inspect a grasp first", false;
-  const Eigen::Isometry3d& T = data.database->samples[scene.inspect].pose;
-  nominal.push_back({"N" + std::to_string(nominal.size() + 1), T.translation(), T.linear().col(2), T.linear().col(0)});
-  status = "nominal grasp " + nominal.back().name + " = sample " + std::to_string(scene.inspect);
+  if (!doc.data.database || scene.inspect < 0) return status = "error: inspect a grasp first", false;
+  const Eigen::Isometry3d& T = doc.data.database->samples[scene.inspect].pose;
+  doc.edit([&] {
+    doc.nominal.push_back({"N" + std::to_string(doc.nominal.size() + 1), T.translation(), T.linear().col(2), T.linear().col(0)});
+  });
+  status = "nominal grasp " + doc.nominal.back().name + " = sample " + std::to_string(scene.inspect);
   return true;
 }
 
 void StudioApp::click_viewport(double x, double y) {
-  if (!data.part) return;
+  if (!doc.data.part) return;
   if (mode == Mode::kInspect) return inspect_at(x, y);
   const int node = node_under(x, y);
-  if (node >= 0) return editor.click_node(node);
+  if (node >= 0) return doc.editor.click_node(node);
   const auto [o, d] = camera.ray(x, y, width_, height_);
-  if (const auto p = chord_midpoint(data.part->mesh, o, d)) editor.add_node(*p);
-  else editor.end_chain();  // a click beside the part ends the chain
+  if (const auto p = chord_midpoint(doc.data.part->mesh, o, d)) doc.editor.add_node(*p);
+  else doc.editor.end_chain();  // a click beside the part ends the chain
 }
 
 void StudioApp::rebuild() {
-  data.skeleton = editor.skeleton();
+  doc.data.skeleton = doc.editor.skeleton();
   try {
     if (show_pile && pile_) {
       // the pile view: the same scene layers `pinch render --pile --pile-grasps` draws
       render::SceneData pd;
-      pd.part = data.part;
+      pd.part = doc.data.part;
       pd.pile = pile_->pile;
       pd.pile_selection = pile_->top;
       pd.pile_options = pile_->shown;
-      pd.gripper = gripper;
+      pd.gripper = doc.gripper;
       render::Scene ps = scene;
       ps.inspect = -1;
       list_ = render::build_draw_list(ps, pd);
     } else {
-      list_ = render::build_draw_list(scene, data);
+      list_ = render::build_draw_list(scene, doc.data);
     }
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
   }
   moving_list_.reset();
-  built_revision_ = editor.revision();
+  built_revision_ = doc.editor.revision();
   dirty_ = false;
 }
 
@@ -139,21 +142,21 @@ void StudioApp::frame() {
   poll_worker();
   poll_pile();
   poll_suggestion();
-  if (data.part && editor.revision() != autosaved_revision_) {
+  if (doc.data.part && doc.editor.revision() != autosaved_revision_) {
     try {
       std::filesystem::create_directories(std::filesystem::path(autosave_path()).parent_path());
-      core::Skeleton s = editor.skeleton();
-      s.part_file = data.part->file, s.part_sha256 = data.part->sha256;
+      core::Skeleton s = doc.editor.skeleton();
+      s.part_file = doc.data.part->file, s.part_sha256 = doc.data.part->sha256;
       io::write_skeleton(autosave_path(), s);  // written to a temporary file, then renamed
     } catch (const std::exception& e) {
       status = std::string("error: autosave: ") + e.what();
     }
-    autosaved_revision_ = editor.revision();
+    autosaved_revision_ = doc.editor.revision();
   }
   // the session's settings whenever they changed (a few kB of JSON compared each frame; the grasp set is not
   // autosaved: it is regenerated from them)
-  if (data.part) {
-    std::string now = session_json().dump();
+  if (doc.data.part) {
+    std::string now = doc.session_json(scene).dump();
     if (now != autosaved_session_) {
       try {
         io::write_file_atomically(session_autosave_path(), now + "\n");
@@ -172,16 +175,16 @@ void StudioApp::frame() {
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       click_viewport(io.MousePos.x, io.MousePos.y);
     }
-    if (drag_node_ >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && data.part) {
+    if (drag_node_ >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && doc.data.part) {
       const auto [o, d] = camera.ray(io.MousePos.x, io.MousePos.y, width_, height_);
-      if (const auto p = chord_midpoint(data.part->mesh, o, d)) {
-        editor.move_node(drag_node_, *p, !drag_started_);
+      if (const auto p = chord_midpoint(doc.data.part->mesh, o, d)) {
+        doc.editor.move_node(drag_node_, *p, !drag_started_);
         drag_started_ = true;
       }
     }
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_node_ = -1;
     // inspect mode: hovering over a glyph inspects it
-    if (mode == Mode::kInspect && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && data.database) {
+    if (mode == Mode::kInspect && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && doc.data.database) {
       const long before = scene.inspect;
       inspect_at(io.MousePos.x, io.MousePos.y);
       if (scene.inspect < 0) scene.inspect = before;
@@ -192,21 +195,7 @@ void StudioApp::frame() {
     if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
   }
   if (!io.WantCaptureKeyboard) {
-    // ImGui 1.86 indexes keys by the platform's codes; GLFW's letters and digits are their ASCII capitals
-    auto pressed = [](int key) { return ImGui::IsKeyPressed(key); };
-    if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Z))) editor.undo();
-    if (io.KeyCtrl && pressed(ImGui::GetKeyIndex(ImGuiKey_Y))) editor.redo();
-    if (io.KeyCtrl && pressed('S')) save_skeleton(save_path_);
-    if (io.KeyCtrl && pressed('Q')) request_quit();
-    if (io.KeyCtrl && pressed('O')) browser_open_ = true;
-    if (io.KeyCtrl && pressed('G')) generate();
-    if (io.KeyCtrl && pressed('K')) suggest_skeleton();
-    if (pressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) editor.end_chain();
-    if (pressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && editor.active() >= 0) editor.delete_node(editor.active());
-    if (!io.KeyCtrl && pressed('F')) set_view("keep");
-    if (pressed('1')) set_view("iso");
-    if (pressed('2')) set_view("top");
-    if (pressed('3')) set_view("front");
+    run_pressed_shortcuts(*this);
   }
   ui_menu();
   ui_panels();
@@ -225,7 +214,7 @@ void StudioApp::frame() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  const bool rebuilt = dirty_ || built_revision_ != editor.revision();
+  const bool rebuilt = dirty_ || built_revision_ != doc.editor.revision();
   if (rebuilt) rebuild();
   const render::Camera view = camera.camera();
   const bool moving = last_camera_ && (view.eye != last_camera_->eye || view.target != last_camera_->target ||

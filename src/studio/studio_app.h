@@ -10,12 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "generation_worker.h"
+#include "job.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/nominal_file.h"
 #include "orbit_camera.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "document.h"
 #include "session_file.h"
 #include "skeleton_editor.h"
 
@@ -37,7 +39,8 @@ class StudioApp {
   void suggest_skeleton();
   void wait_for_suggestion();
   void wait_for_generation() { worker_.wait(); poll_worker(); }
-  void set_view(const char* view);
+  /// A standard view direction, or kCamera: the current one; either way fitted to the part.
+  void set_view(render::ViewDirection view);
   /// A click in the viewport (pixels from the top left): places a node, or picks an existing one.
   void click_viewport(double x, double y);
   /// Draws one frame: the scene, then the UI (ImGui::NewFrame must have been called by the host).
@@ -50,7 +53,7 @@ class StudioApp {
   bool save_session(const std::string& path);
   bool load_session(const std::string& path);
   /// Changes since the skeleton or session was last saved (the quit prompt asks about them).
-  bool unsaved() const { return editor.revision() != saved_revision_; }
+  bool unsaved() const { return doc.editor.revision() != saved_revision_; }
   /// The framebuffer with the UI, after ImGui has drawn into it.
   render::Image screenshot() const { return renderer_.read_pixels(); }
   /// Blocks until the frame is drawn (a window's swap does this; headless timing needs it).
@@ -58,6 +61,11 @@ class StudioApp {
   /// Where a world point shows in the viewport, pixels from the top left.
   Eigen::Vector2d project(const Eigen::Vector3d& world) const;
   bool generating() const { return worker_.running(); }
+  bool suggesting() const { return suggest_job_.running(); }
+  void open_file_browser() { browser_open_ = true; }
+  /// The paths the File menu's fields hold: where its load and save commands read and write.
+  const char* skeleton_file() const { return save_path_; }
+  const char* session_file() const { return session_path_; }
 
   /// What a left click in the viewport does.
   enum class Mode { kSkeleton, kInspect };
@@ -71,7 +79,6 @@ class StudioApp {
   /// The inspected grasp joins the nominal grasps {N}.
   bool add_nominal();
   bool save_nominal(const std::string& path);
-  std::vector<io::NominalGraspEntry> nominal;
 
   /// Piles: simulated on a worker thread, then rated with {G} (top 10 % of the generated set) and {N}.
   void make_pile(unsigned seed);
@@ -87,12 +94,9 @@ class StudioApp {
     core::PileOptions shown;
   };
 
+  Document doc;                 ///< part, skeleton, gripper, parameters, {N}, grasp set: what a session saves
   render::Scene scene;          ///< view options, exactly what `pinch render` takes
-  render::SceneData data;       ///< what is shown: the loaded part, the edited skeleton, the latest grasp set
-  core::Params params;
-  core::GripperSpec gripper;
   OrbitCamera camera;
-  SkeletonEditor editor;
   std::string status = "open a part: File > Open, or pinch-studio PART";
   std::string skeleton_path = "skeleton.json";
   bool quit = false;
@@ -108,12 +112,12 @@ class StudioApp {
   std::vector<std::string> recent;
 
  private:
-  nlohmann::json session_json() const;  ///< the session file's content without the grasp set
   void apply_session_view(const render::Scene& view);  ///< its display fields only
   std::string autosaved_session_;
   void rebuild();
   void poll_worker();
   void ui_menu();
+  void track_edit();  ///< after a settings widget: its use from grab to release is one undo step
   void ui_panels();
   int node_under(double x, double y) const;
   render::GlContext& context_;
@@ -154,8 +158,8 @@ class StudioApp {
   void ui_part_line();    ///< size in mm, units (one click to change), repairs
   void ui_empty_view();   ///< why the view is empty, in words
   std::string empty_view_reason() const;
-  std::future<PileResult> pile_job_;
-  std::future<geom::SkeletonSuggestion> suggest_job_;
+  Job<PileResult> pile_job_;
+  Job<geom::SkeletonSuggestion> suggest_job_;
   void poll_suggestion();
   std::optional<PileResult> pile_;
 };

@@ -19,19 +19,19 @@ namespace pinch::studio {
 
 bool StudioApp::open_part(const std::string& path, const std::string& units) {
   try {
-    data.part = geom::load_part(path, io::parse_units(units));
+    doc.data.part = geom::load_part(path, io::parse_units(units));
     scene.part = path;
     scene.units = units;
-    data.database.reset();
-    editor.reset(core::Skeleton{});
+    doc.data.database.reset();
+    doc.editor.reset(core::Skeleton{});
     fit_view({Eigen::Isometry3d::Identity()});
     remember(path);
-    status = "opened " + path + " (" + std::to_string(data.part->mesh.triangles.size()) + " triangles)";
+    status = "opened " + path + " (" + std::to_string(doc.data.part->mesh.triangles.size()) + " triangles)";
     dirty_ = true;
     const std::string autosave = autosave_path();
     if (std::filesystem::exists(autosave)) {
       try {
-        editor.reset(io::read_skeleton(autosave));
+        doc.editor.reset(io::read_skeleton(autosave));
         status += "; recovered the autosaved skeleton " + autosave;
       } catch (const std::exception& e) {
         status += std::string("; the autosaved skeleton is unreadable: ") + e.what();
@@ -41,15 +41,16 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     if (const std::string s = session_autosave_path(); std::filesystem::exists(s)) {
       try {
         const SessionFile session = parse_session(io::read_file(s), s);
-        gripper = session.gripper, params = session.params, nominal = session.nominal;
+        doc.gripper = session.gripper, doc.params = session.params, doc.nominal = session.nominal;
         if (session.view) apply_session_view(*session.view);
         status += "; recovered the autosaved session " + s;
       } catch (const std::exception& e) {
         status += std::string("; the autosaved session is unreadable: ") + e.what();
       }
     }
-    autosaved_revision_ = editor.revision();
-    autosaved_session_ = data.part ? session_json().dump() : "";
+    doc.reset_history();
+    autosaved_revision_ = doc.editor.revision();
+    autosaved_session_ = doc.data.part ? doc.session_json(scene).dump() : "";
     return true;
   } catch (const std::exception& e) {
     status = std::string("error: ") + e.what();
@@ -64,8 +65,8 @@ std::string StudioApp::state_dir() const {
 }
 
 std::string StudioApp::autosave_path() const {
-  if (!data.part) return "";
-  return (std::filesystem::path(state_dir()) / ("skeleton-" + data.part->sha256.substr(0, 16) + ".json")).string();
+  if (!doc.data.part) return "";
+  return (std::filesystem::path(state_dir()) / ("skeleton-" + doc.data.part->sha256.substr(0, 16) + ".json")).string();
 }
 
 void StudioApp::remember(const std::string& part) {
@@ -119,37 +120,20 @@ void StudioApp::apply_session_view(const render::Scene& v) {
 }
 
 std::string StudioApp::session_autosave_path() const {
-  if (!data.part) return "";
-  return (std::filesystem::path(state_dir()) / ("session-" + data.part->sha256.substr(0, 16) + ".json")).string();
-}
-
-nlohmann::json StudioApp::session_json() const {
-  nlohmann::json j{{"format", "pinch-session"}, {"version", 1}, {"units", "mm"}, {"frame", "part"},
-                     {"part", {{"file", std::filesystem::absolute(scene.part).string()}, {"units", scene.units},
-                               {"sha256", data.part->sha256}}},
-                     {"skeleton", nlohmann::json::parse(io::skeleton_to_json(editor.skeleton()))},
-                     {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
-                     {"params", nlohmann::json::parse(io::params_to_json(params))},
-                     {"view", {{"filter", render::name(scene.filter)}, {"colour_by", render::name(scene.colour_by)}, {"part_alpha", scene.part_alpha},
-                               {"wireframe", scene.wireframe}, {"top_percent", scene.top_percent}}}};
-    j["nominal"] = nlohmann::json::array();
-    for (const auto& n : nominal)
-      j["nominal"].push_back({{"name", n.name}, {"point", {n.point.x(), n.point.y(), n.point.z()}},
-                              {"approach", {n.approach.x(), n.approach.y(), n.approach.z()}},
-                              {"pinch", {n.pinch.x(), n.pinch.y(), n.pinch.z()}}});
-  return j;
+  if (!doc.data.part) return "";
+  return (std::filesystem::path(state_dir()) / ("session-" + doc.data.part->sha256.substr(0, 16) + ".json")).string();
 }
 
 bool StudioApp::save_session(const std::string& path) {
   try {
-    if (!data.part) throw std::runtime_error("no part to save a session of");
-    nlohmann::json j = session_json();
-    if (data.database) {
-      io::write_grasp_db(path + ".h5", *data.database);
+    if (!doc.data.part) throw std::runtime_error("no part to save a session of");
+    nlohmann::json j = doc.session_json(scene);
+    if (doc.data.database) {
+      io::write_grasp_db(path + ".h5", *doc.data.database);
       j["database"] = std::filesystem::path(path + ".h5").filename().string();
     }
     io::write_file_atomically(path, j.dump(1) + "\n");
-    saved_revision_ = editor.revision();
+    saved_revision_ = doc.editor.revision();
     status = "saved session " + path;
     return true;
   } catch (const std::exception& e) {
@@ -166,13 +150,14 @@ bool StudioApp::load_session(const std::string& path) {
     if (!session.database.empty())
       db = io::read_grasp_db((std::filesystem::path(path).parent_path() / session.database).string());
     if (!open_part(session.part_file, session.part_units)) return false;
-    editor.reset(session.skeleton);
-    gripper = session.gripper;
-    params = session.params;
-    nominal = session.nominal;
-    data.database = std::move(db);
+    doc.editor.reset(session.skeleton);
+    doc.gripper = session.gripper;
+    doc.params = session.params;
+    doc.nominal = session.nominal;
+    doc.reset_history();
+    doc.data.database = std::move(db);
     if (session.view) apply_session_view(*session.view);
-    saved_revision_ = editor.revision();
+    saved_revision_ = doc.editor.revision();
     status = "session " + path;
     dirty_ = true;
     return true;
@@ -189,9 +174,10 @@ void StudioApp::request_quit() {
 
 bool StudioApp::open_skeleton(const std::string& path) {
   try {
-    editor.reset(io::read_skeleton(path));
+    doc.editor.reset(io::read_skeleton(path));
+    doc.reset_history();
     skeleton_path = path;
-    saved_revision_ = editor.revision();
+    saved_revision_ = doc.editor.revision();
     status = "skeleton " + path;
     return true;
   } catch (const std::exception& e) {
@@ -202,11 +188,11 @@ bool StudioApp::open_skeleton(const std::string& path) {
 
 bool StudioApp::save_skeleton(const std::string& path) {
   try {
-    core::Skeleton s = editor.skeleton();
-    if (data.part) s.part_file = data.part->file, s.part_sha256 = data.part->sha256;
+    core::Skeleton s = doc.editor.skeleton();
+    if (doc.data.part) s.part_file = doc.data.part->file, s.part_sha256 = doc.data.part->sha256;
     io::write_skeleton(path, s);
     skeleton_path = path;
-    saved_revision_ = editor.revision();
+    saved_revision_ = doc.editor.revision();
     status = "saved " + path;
     return true;
   } catch (const std::exception& e) {
@@ -217,7 +203,7 @@ bool StudioApp::save_skeleton(const std::string& path) {
 
 bool StudioApp::save_nominal(const std::string& path) {
   try {
-    io::write_nominal_grasps(path, nominal, data.part ? data.part->file : "");
+    io::write_nominal_grasps(path, doc.nominal, doc.data.part ? doc.data.part->file : "");
     status = "saved " + path;
     return true;
   } catch (const std::exception& e) {

@@ -12,14 +12,14 @@
 namespace pinch::studio {
 
 void StudioApp::generate() {
-  if (!data.part) return void(status = "error: no part");
+  if (!doc.data.part) return void(status = "error: no part");
   try {
-    grasp::check_skeleton(*data.part, editor.skeleton(), params, "skeleton");
-    if (editor.skeleton().segments.empty()) throw std::runtime_error("the skeleton has no segment: click on the part to add nodes");
-    worker_.start(*data.part, editor.skeleton(), gripper, params);
+    grasp::check_skeleton(*doc.data.part, doc.editor.skeleton(), doc.params, "skeleton");
+    if (doc.editor.skeleton().segments.empty()) throw std::runtime_error("the skeleton has no segment: click on the part to add nodes");
+    worker_.start(*doc.data.part, doc.editor.skeleton(), doc.gripper, doc.params);
     // the old set steps aside while the new one streams in as preview glyphs; a cancelled run brings it back
-    if (data.database) previous_database_ = std::move(data.database);
-    data.database.reset();
+    if (doc.data.database) previous_database_ = std::move(doc.data.database);
+    doc.data.database.reset();
     scene.inspect = -1;
     preview_version_ = 0;
     status = "generating";
@@ -29,26 +29,28 @@ void StudioApp::generate() {
 }
 
 void StudioApp::make_pile(unsigned seed) {
-  if (!data.part || !data.database || !data.database->scores.present())
+  if (!doc.data.part || !doc.data.database || !doc.data.database->scores.present())
     return void(status = "error: a pile needs a part and a generated grasp set");
-  if (editor.skeleton().segments.empty()) return void(status = "error: a pile needs the skeleton (its convex pieces)");
+  if (doc.editor.skeleton().segments.empty()) return void(status = "error: a pile needs the skeleton (its convex pieces)");
   pile_seed = seed;
   io::GraspSelection top;
-  for (std::size_t i : grasp::top_by_quality(*data.database, 10.0)) {
-    const auto& g = data.database->samples[i];
-    const auto& sc = data.database->scores;
+  for (std::size_t i : grasp::top_by_quality(*doc.data.database, 10.0)) {
+    const auto& g = doc.data.database->samples[i];
+    const auto& sc = doc.data.database->scores;
     top.grasps.push_back({g.index, g.pose, sc.q[i], sc.r[i], sc.Q[i]});
   }
-  top.gripper_json = data.database->gripper_json;
+  top.gripper_json = doc.data.database->gripper_json;
   top.rule = "top 10% by Q";
   status = "simulating pile " + std::to_string(seed);
-  pile_job_ = std::async(std::launch::async, [part = *data.part, skel = editor.skeleton(), gripper = gripper, nominal = nominal,
-                                              top = std::move(top), seed, candidates = scene.candidates] {
+  pile_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, nominal = doc.nominal,
+                   top = std::move(top), seed, candidates = scene.candidates](JobControl& control) {
+    control.stage = "simulating the pile";
     core::PileSpec spec;
     spec.seed = seed;
     PileResult r;
     r.pile = bin_picking::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
     r.pile.part_file = part.file;
+    control.progress = 0.8, control.stage = "rating its candidates";
     const collide::SceneCollider scene(part.mesh, r.pile.poses, gripper, r.pile.spec.walls);
     std::vector<Eigen::Isometry3d> g, n;
     for (const auto& x : top.grasps) g.push_back(x.pose);
@@ -67,22 +69,30 @@ void StudioApp::make_pile(unsigned seed) {
 }
 
 void StudioApp::suggest_skeleton() {
-  if (!data.part) return void(status = "error: no part");
-  if (suggest_job_.valid()) return;  // one at a time
-  status = "suggesting a skeleton (mean-curvature flow)";
-  suggest_job_ = std::async(std::launch::async, [part = *data.part] { return geom::suggest_skeleton(part); });
+  if (!doc.data.part) return void(status = "error: no part");
+  if (suggest_job_.start([part = *doc.data.part](JobControl& control) {
+        control.stage = "mean-curvature flow";
+        return geom::suggest_skeleton(part);
+      }))
+    status = "suggesting a skeleton (mean-curvature flow)";
 }
 
 void StudioApp::wait_for_suggestion() {
-  if (suggest_job_.valid()) suggest_job_.wait();
+  suggest_job_.wait();
   poll_suggestion();
 }
 
 void StudioApp::poll_suggestion() {
-  if (!suggest_job_.valid() || suggest_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  if (!suggest_job_.ready()) return;
+  const bool cancelled = suggest_job_.cancel_requested();
   try {
-    const geom::SkeletonSuggestion s = suggest_job_.get();
-    editor.replace(s.skeleton);
+    const auto taken = suggest_job_.take();
+    if (!taken) {
+      if (cancelled) status = "skeleton suggestion cancelled";
+      return;
+    }
+    const geom::SkeletonSuggestion& s = *taken;
+    doc.editor.replace(s.skeleton);
     status = "suggested " + std::to_string(s.skeleton.segments.size()) + " segments (Ctrl+Z undoes)";
     for (const auto& w : s.warnings) status += "; " + w;
   } catch (const std::exception& e) {
@@ -91,15 +101,17 @@ void StudioApp::poll_suggestion() {
 }
 
 void StudioApp::wait_for_pile() {
-  if (pile_job_.valid()) pile_job_.wait();
+  pile_job_.wait();
   poll_pile();
 }
 
 void StudioApp::poll_pile() {
-  if (!pile_job_.valid() || pile_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  if (!pile_job_.ready()) return;
   try {
-    pile_ = pile_job_.get();
-    camera.standard("iso");
+    auto taken = pile_job_.take();
+    if (!taken) return void(status = "pile " + std::to_string(pile_seed) + " cancelled");
+    pile_ = std::move(taken);
+    camera.standard(render::ViewDirection::kIso);
     fit_view(pile_->pile.poses);  // frame the whole pile
     status = "pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
              std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)";
@@ -116,23 +128,23 @@ void StudioApp::poll_worker() {
   if (worker_.running() && now - preview_shown_ > std::chrono::milliseconds(100) &&
       worker_.take_preview(preview_, preview_version_)) {
     preview_shown_ = now;
-    data.selection = preview_;
+    doc.data.selection = preview_;
     dirty_ = true;
   }
   if (auto r = worker_.take_result()) {
-    data.selection.reset();
+    doc.data.selection.reset();
     previous_database_.reset();
-    data.database = std::move(*r);
-    const auto& sc = data.database->scores;
-    status = "generated " + std::to_string(data.database->samples.size()) + " samples: " +
-             std::to_string(data.database->feasible()) + " feasible, " + std::to_string(sc.count(core::GraspScores::kStable)) +
+    doc.data.database = std::move(*r);
+    const auto& sc = doc.data.database->scores;
+    status = "generated " + std::to_string(doc.data.database->samples.size()) + " samples: " +
+             std::to_string(doc.data.database->feasible()) + " feasible, " + std::to_string(sc.count(core::GraspScores::kStable)) +
              " stable, " + std::to_string(sc.count(core::GraspScores::kRobust)) + " robust";
     dirty_ = true;
   }
   if (std::string e = worker_.take_error(); !e.empty()) {
     status = "error: " + e;
-    data.selection.reset();
-    if (previous_database_) data.database = std::move(previous_database_);
+    doc.data.selection.reset();
+    if (previous_database_) doc.data.database = std::move(previous_database_);
     previous_database_.reset();
     dirty_ = true;
   }

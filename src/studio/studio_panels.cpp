@@ -1,5 +1,6 @@
 // pinch-studio's menus and panels (ImGui): parameters, gripper, view, inspector and piles, the status line.
 #include "studio_app.h"
+#include "commands.h"
 
 #include <imgui.h>
 
@@ -14,10 +15,16 @@
 
 namespace pinch::studio {
 
+void StudioApp::track_edit() {
+  // one undo step per widget use: from when it is grabbed to when it is let go
+  if (ImGui::IsItemActivated()) doc.begin_edit();
+  if (ImGui::IsItemDeactivated()) doc.end_edit();
+}
+
 void StudioApp::ui_menu() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open part...", "Ctrl+O")) browser_open_ = true;
+    menu_item(*this, "open");
     ImGui::InputText("part", open_path_, sizeof open_path_);
     if (ImGui::MenuItem("Open the part at this path")) open_part(open_path_);
     if (ImGui::BeginMenu("Recent parts", !recent.empty())) {
@@ -29,29 +36,19 @@ void StudioApp::ui_menu() {
       ImGui::EndMenu();
     }
     ImGui::InputText("skeleton", save_path_, sizeof save_path_);
-    if (ImGui::MenuItem("Load skeleton")) open_skeleton(save_path_);
-    if (ImGui::MenuItem("Save skeleton", "Ctrl+S")) save_skeleton(save_path_);
+    menu_item(*this, "load-skeleton");
+    menu_item(*this, "save-skeleton");
     ImGui::InputText("session", session_path_, sizeof session_path_);
-    if (ImGui::MenuItem("Save session")) save_session(session_path_);
-    if (ImGui::MenuItem("Load session")) load_session(session_path_);
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
+    menu_item(*this, "save-session");
+    menu_item(*this, "load-session");
+    menu_item(*this, "quit");
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, editor.can_undo())) editor.undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, editor.can_redo())) editor.redo();
-    if (ImGui::MenuItem("End chain", "Esc")) editor.end_chain();
-    if (ImGui::MenuItem("Delete node", "Del", false, editor.active() >= 0)) editor.delete_node(editor.active());
-    if (ImGui::MenuItem("Suggest a skeleton", "Ctrl+K", false, data.part && !suggest_job_.valid())) suggest_skeleton();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Fit to part", "F")) set_view("keep");
-    if (ImGui::MenuItem("Iso", "1")) set_view("iso");
-    if (ImGui::MenuItem("Top", "2")) set_view("top");
-    if (ImGui::MenuItem("Front", "3")) set_view("front");
-    ImGui::EndMenu();
-  }
+  for (const char* menu : {"Edit", "View"})
+    if (ImGui::BeginMenu(menu)) {
+      menu_items(*this, menu);
+      ImGui::EndMenu();
+    }
   ImGui::EndMainMenuBar();
 }
 
@@ -69,7 +66,7 @@ void StudioApp::ui_inspector() {
   int seed = static_cast<int>(pile_seed);
   ImGui::InputInt("pile seed", &seed);
   pile_seed = static_cast<unsigned>(std::max(1, seed));
-  const bool busy = pile_job_.valid();
+  const bool busy = pile_job_.running();
   ImGui::BeginDisabled(busy);
   if (ImGui::Button("Make pile and rate {G}, {N}")) make_pile(pile_seed);
   ImGui::SameLine();
@@ -81,11 +78,12 @@ void StudioApp::ui_inspector() {
   if (ImGui::Checkbox("show the pile", &show_pile)) dirty_ = true;
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextUnformatted(busy ? "simulating ..." : "");
+  if (busy && ImGui::SmallButton("cancel pile")) pile_job_.cancel();
+  ImGui::ProgressBar(busy ? float(pile_job_.progress()) : 0.0f, ImVec2(-1, 0), busy ? pile_job_.stage() : "");
   ImGui::Separator();
-  if (data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(data.database->samples.size())) {
-    const auto& g = data.database->samples[scene.inspect];
-    const auto& sc = data.database->scores;
+  if (doc.data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(doc.data.database->samples.size())) {
+    const auto& g = doc.data.database->samples[scene.inspect];
+    const auto& sc = doc.data.database->scores;
     static const char* names[] = {"contacts", "collision", "too wide", "empty", "one-sided"};
     ImGui::Text("sample %ld: segment %d, d %d, theta %d, phi %d", scene.inspect, g.index.segment, g.index.i_d, g.index.i_theta,
                 g.index.i_phi);
@@ -93,15 +91,15 @@ void StudioApp::ui_inspector() {
     if (sc.present()) ImGui::Text("q %.4g  r %.4g  Q %.4g", sc.q[scene.inspect], sc.r[scene.inspect], sc.Q[scene.inspect]);
     if (ImGui::Button("Add as nominal grasp")) add_nominal();
   }
-  if (data.database && ImGui::Button("Inspect the best grasp")) inspect_best();
+  if (doc.data.database && ImGui::Button("Inspect the best grasp")) inspect_best();
   ImGui::Separator();
-  ImGui::Text("nominal grasps {N}: %zu", nominal.size());
-  for (std::size_t i = 0; i < nominal.size(); ++i) {
+  ImGui::Text("nominal grasps {N}: %zu", doc.nominal.size());
+  for (std::size_t i = 0; i < doc.nominal.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
-    ImGui::Text("%s at (%.1f, %.1f, %.1f)", nominal[i].name.c_str(), nominal[i].point.x(), nominal[i].point.y(), nominal[i].point.z());
+    ImGui::Text("%s at (%.1f, %.1f, %.1f)", doc.nominal[i].name.c_str(), doc.nominal[i].point.x(), doc.nominal[i].point.y(), doc.nominal[i].point.z());
     ImGui::SameLine();
     if (ImGui::SmallButton("remove")) {
-      nominal.erase(nominal.begin() + static_cast<long>(i));
+      doc.edit([&] { doc.nominal.erase(doc.nominal.begin() + static_cast<long>(i)); });
       ImGui::PopID();
       break;
     }
@@ -126,36 +124,41 @@ void StudioApp::ui_panels() {
     if (worker_.samples_per_second() > 0) std::snprintf(rate, sizeof rate, "%s, %.0f samples/s", worker_.stage(), worker_.samples_per_second());
     ImGui::ProgressBar(float(worker_.progress()), ImVec2(-1, 0), rate[0] ? rate : worker_.stage());
   } else {
-    ImGui::BeginDisabled(!data.part || editor.skeleton().segments.empty());
-    if (ImGui::Button("Generate (Ctrl+G)", ImVec2(-1, 0))) generate();
+    ImGui::BeginDisabled(!doc.data.part || doc.editor.skeleton().segments.empty());
+    if (ImGui::Button(with_shortcut("generate").c_str(), ImVec2(-1, 0))) generate();
     ImGui::EndDisabled();
-    ImGui::ProgressBar(0.0f, ImVec2(-1, 0), data.database ? "done" : "not generated");
+    ImGui::ProgressBar(0.0f, ImVec2(-1, 0), doc.data.database ? "done" : "not generated");
   }
   // the parameter table's rows that are always a number; the derived ones (R, Δθ, Δφ) are shown below as text
   for (const core::RealParam& r : core::kRealParams) {
     if (r.derived) continue;
-    double& v = params.*r.field;
+    double& v = doc.params.*r.field;
     const std::string label = *r.unit ? std::string(r.label) + " (" + r.unit + ")" : std::string(r.label);
     // a drag's step follows the value, so that 0.01 mm and 100 mm are both a short drag away
     ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &v, float(std::max(0.01, 0.01 * v)), &r.lo, &r.hi, "%.3g",
                       ImGuiSliderFlags_AlwaysClamp);
+    track_edit();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", core::help_with_default(r).c_str());
   }
-  int rho[3] = {params.rho[0], params.rho[1], params.rho[2]};
+  int rho[3] = {doc.params.rho[0], doc.params.rho[1], doc.params.rho[2]};
   if (ImGui::InputInt3(core::kRho.label, rho))
-    for (int k = 0; k < 3; ++k) params.rho[k] = std::clamp(rho[k] | 1, core::kRho.lo, core::kRho.hi);  // odd: centred
+    for (int k = 0; k < 3; ++k) doc.params.rho[k] = std::clamp(rho[k] | 1, core::kRho.lo, core::kRho.hi);  // odd: centred
+  track_edit();
   if (ImGui::TreeNode("Gripper (mm)")) {
-    float g[5] = {float(gripper.max_opening), float(gripper.finger_length), float(gripper.finger_width),
-                  float(gripper.finger_thickness), float(gripper.insertion_depth)};
+    float g[5] = {float(doc.gripper.max_opening), float(doc.gripper.finger_length), float(doc.gripper.finger_width),
+                  float(doc.gripper.finger_thickness), float(doc.gripper.insertion_depth)};
     const char* names[5] = {"opening", "finger length", "finger width", "finger thickness", "insertion depth"};
-    for (int k = 0; k < 5; ++k) ImGui::SliderFloat(names[k], &g[k], k == 4 ? 0.0f : 1.0f, k == 1 ? 300.0f : 150.0f, "%.1f");
-    gripper.max_opening = g[0], gripper.finger_length = g[1], gripper.finger_width = g[2], gripper.finger_thickness = g[3];
-    gripper.insertion_depth = std::min<double>(g[4], gripper.pad_length);
+    for (int k = 0; k < 5; ++k) {
+      ImGui::SliderFloat(names[k], &g[k], k == 4 ? 0.0f : 1.0f, k == 1 ? 300.0f : 150.0f, "%.1f");
+      track_edit();
+    }
+    doc.gripper.max_opening = g[0], doc.gripper.finger_length = g[1], doc.gripper.finger_width = g[2], doc.gripper.finger_thickness = g[3];
+    doc.gripper.insertion_depth = std::min<double>(g[4], doc.gripper.pad_length);
     ImGui::TreePop();
   }
-  if (data.part && !editor.skeleton().segments.empty()) {
+  if (doc.data.part && !doc.editor.skeleton().segments.empty()) {
     try {
-      const core::GridShape g = grasp::plan_grid(*data.part, editor.skeleton(), params);
+      const core::GridShape g = grasp::plan_grid(*doc.data.part, doc.editor.skeleton(), doc.params);
       ImGui::Text("R %.2f mm, dtheta = dphi = %.3f rad", g.average_radius, g.delta_theta);
       ImGui::Text("%zu samples (%d x %d per position)", g.total, g.n_theta, g.n_phi);
     } catch (const std::exception& e) {
@@ -172,8 +175,8 @@ void StudioApp::ui_panels() {
   int c = static_cast<int>(scene.colour_by);
   if (ImGui::Combo("colour by", &c, render::kColourByNames.data(), int(render::kColourByNames.size())))
     scene.colour_by = static_cast<render::ColourBy>(c), dirty_ = true;
-  if (data.database) {
-    const auto& db = *data.database;
+  if (doc.data.database) {
+    const auto& db = *doc.data.database;
     const auto& sc = db.scores;
     const double n = double(db.samples.size());
     if (ImGui::BeginTable("table2", 3, ImGuiTableFlags_Borders)) {
@@ -207,20 +210,26 @@ void StudioApp::ui_panels() {
   ImGui::SetNextWindowPos(ImVec2(8, 366), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 200), ImGuiCond_FirstUseEver);
   ImGui::Begin("Skeleton");
-  const auto& sk = editor.skeleton();
+  const auto& sk = doc.editor.skeleton();
   ImGui::Text("%zu nodes, %zu segments, %.1f mm", sk.nodes.size(), sk.segments.size(), sk.total_length());
-  ImGui::BeginDisabled(!data.part || suggest_job_.valid());
-  if (ImGui::Button("Suggest a skeleton (Ctrl+K)")) suggest_skeleton();
-  ImGui::EndDisabled();
-  if (editor.active() >= 0) {
-    Eigen::Vector3f p = sk.nodes[editor.active()].cast<float>();
-    ImGui::Text("node %d (mm, part frame)", editor.active());
+  if (suggest_job_.running()) {
+    if (ImGui::Button("Cancel the suggestion")) suggest_job_.cancel();
+    ImGui::SameLine();
+    ImGui::TextUnformatted(suggest_job_.stage());
+  } else {
+    ImGui::BeginDisabled(!find_command("suggest")->enabled(*this));
+    if (ImGui::Button(with_shortcut("suggest").c_str())) suggest_skeleton();
+    ImGui::EndDisabled();
+  }
+  if (doc.editor.active() >= 0) {
+    Eigen::Vector3f p = sk.nodes[doc.editor.active()].cast<float>();
+    ImGui::Text("node %d (mm, part frame)", doc.editor.active());
     if (ImGui::InputFloat3("##node", p.data(), "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
-      editor.move_node(editor.active(), p.cast<double>(), true);
-    if (ImGui::Button("Delete node (Del)")) editor.delete_node(editor.active());
+      doc.editor.move_node(doc.editor.active(), p.cast<double>(), true);
+    if (ImGui::Button(with_shortcut("delete-node").c_str())) find_command("delete-node")->run(*this);
   }
   for (std::size_t i = 0; i < sk.segments.size(); ++i) {
-    const int n = static_cast<int>(std::floor(sk.length(static_cast<int>(i)) / params.delta_d)) + 1;
+    const int n = static_cast<int>(std::floor(sk.length(static_cast<int>(i)) / doc.params.delta_d)) + 1;
     ImGui::Text("s%zu: %d-%d  %.1f mm  %d positions", i, sk.segments[i][0], sk.segments[i][1], sk.length(static_cast<int>(i)), n);
   }
   ImGui::End();

@@ -56,8 +56,8 @@ static void BM_StudioFrameWhileGenerating(benchmark::State& state) {
   studio::StudioApp app(*ctx, 1280, 720);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
-  app.gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  app.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
+  app.doc.gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  app.doc.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
   auto frame = [&] {
     studio::headless_frame(app, 1280, 720);
     benchmark::DoNotOptimize(app.screenshot());

@@ -65,7 +65,7 @@ TEST(Screenshot, ConrodSeeThroughWithSkeletonIso) {
 
 TEST(Screenshot, ConrodWireframeTop) {
   render::Scene s = conrod_scene();
-  s.view = "top";
+  s.view = render::ViewDirection::kTop;
   s.wireframe = true;
   s.skeleton.clear();
   check_screenshot("conrod_wireframe_top", s);
@@ -75,7 +75,7 @@ TEST(Screenshot, ComparisonCatchesAChangedCamera) {
   // the check itself: the same scene seen from the front is far from the iso reference
   render::Scene s = conrod_scene();
   s.part_alpha = 0.35;
-  s.view = "front";
+  s.view = render::ViewDirection::kFront;
   const render::DrawList list = render::build_draw_list(s);
   auto ctx = render::make_osmesa_context(s.width, s.height);
   render::Renderer r(*ctx);
@@ -89,7 +89,7 @@ TEST(Screenshot, ComparisonCatchesAChangedCamera) {
 
 TEST(Screenshot, SceneFileRoundTrip) {
   render::Scene s = conrod_scene();
-  s.view = "camera";
+  s.view = render::ViewDirection::kCamera;
   s.camera = render::Camera{{200, -150, 120}, {0, 60, 0}, {0, 0, 1}, 40};
   s.part_alpha = 0.5;
   const std::string path = test::temp_dir() + "/scene.json";
@@ -101,7 +101,7 @@ TEST(Screenshot, SceneFileRoundTrip) {
   ASSERT_TRUE(t.camera.has_value());
   EXPECT_NEAR((t.camera->eye - s.camera->eye).norm(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(t.part_alpha, 0.5);
-  EXPECT_EQ(t.view, "camera");
+  EXPECT_EQ(t.view, render::ViewDirection::kCamera);
 }
 
 TEST(Screenshot, RenderCommandWritesAPngAndRefusesBadInput) {
@@ -139,7 +139,7 @@ TEST(Screenshot, GraspFilesAreDrawnAsGlyphsSizedByQuality) {
   render::Scene s;
   s.width = 400;
   s.height = 200;
-  s.view = "top";
+  s.view = render::ViewDirection::kTop;
   s.grasps = path;
   s.grid = false;
   s.legend = false;

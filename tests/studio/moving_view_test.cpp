@@ -10,7 +10,7 @@ TEST(StudioMovingView, OrbitingDrawsEveryKthGlyphAndARestingViewDrawsThemAll) {
   studio::StudioApp& app = *studio.app;
   const std::size_t one = studio.generate(core::Params{});
   // four copies of Table I's set: more glyphs than the moving view's budget, without a fine (slow) generation
-  core::GraspSet& set = *app.data.database;
+  core::GraspSet& set = *app.doc.data.database;
   const core::GraspSet copy = set;
   for (int k = 0; k < 3; ++k) {
     set.samples.insert(set.samples.end(), copy.samples.begin(), copy.samples.end());

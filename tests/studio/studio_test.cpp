@@ -38,7 +38,7 @@ TEST(Studio, PickingRayPassesThroughTheProjectedPoint) {
   studio::OrbitCamera cam;
   cam.target = {10, 50, 0};
   cam.distance = 300;
-  for (const char* view : {"iso", "top", "front"}) {
+  for (const auto view : {render::ViewDirection::kIso, render::ViewDirection::kTop, render::ViewDirection::kFront}) {
     cam.standard(view);
     render::DrawList l;
     l.camera = cam.camera();
@@ -46,7 +46,7 @@ TEST(Studio, PickingRayPassesThroughTheProjectedPoint) {
     const Eigen::Vector2d px = render::Renderer::project(l, x, 800, 500);
     const auto [o, d] = cam.ray(px.x(), px.y(), 800, 500);
     const Eigen::Vector3d closest = o + d * (x - o).dot(d);
-    EXPECT_NEAR((closest - x).norm(), 0.0, 1e-6) << view;
+    EXPECT_NEAR((closest - x).norm(), 0.0, 1e-6) << render::name(view);
   }
 }
 

@@ -26,7 +26,7 @@ struct HeadlessStudio {
     app = std::make_unique<studio::StudioApp>(*ctx, w, h);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     app->open_part(source_path("assets/parts/conrod/conrod.stl"), "mm");
-    app->editor.reset(io::read_skeleton(source_path("assets/parts/conrod/skeleton.json")));
+    app->doc.editor.reset(io::read_skeleton(source_path("assets/parts/conrod/skeleton.json")));
   }
   /// Generates and scores the con-rod with `params` into the app's database (once per delta_d in a process: a
   /// benchmark's repetitions share it); returns its sample count.
@@ -34,14 +34,14 @@ struct HeadlessStudio {
     static std::map<double, core::GraspSet> made;
     auto it = made.find(params.delta_d);
     if (it == made.end()) {
-      core::GraspSet set = grasp::generate_grasps(*app->data.part, app->editor.skeleton(),
+      core::GraspSet set = grasp::generate_grasps(*app->doc.data.part, app->doc.editor.skeleton(),
                                                   io::read_gripper(source_path("assets/grippers/parallel_jaw_50.json")), params);
       grasp::score_grasps(set, params);
       it = made.emplace(params.delta_d, std::move(set)).first;
     }
-    app->data.database = it->second;
+    app->doc.data.database = it->second;
     app->touch();
-    return app->data.database->samples.size();
+    return app->doc.data.database->samples.size();
   }
   void frame() { studio::headless_frame(*app, width, height); }
   ~HeadlessStudio() {

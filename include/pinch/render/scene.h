@@ -29,7 +29,7 @@ constexpr double kDrawnPartDiagonal = 150.0;
 
 struct Scene {
   int width = 1280, height = 720;             ///< pixels
-  std::string view = "iso";                   ///< iso | top | front | camera (use `camera`)
+  ViewDirection view = ViewDirection::kIso;  ///< kCamera: use `camera`
   std::optional<Camera> camera;               ///< world frame, mm
   Eigen::Vector3f background{1.0f, 1.0f, 1.0f};
   std::string part, units = "auto";           ///< the part mesh, drawn at the world origin (part frame = world)

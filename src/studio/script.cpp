@@ -1,0 +1,280 @@
+// The studio script's command table: each command a line over the studio's public operations (script.h).
+#include "script.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "commands.h"
+#include "pinch/core/param_table.h"
+#include "pinch/io/json_files.h"
+#include "pinch/render/gl_context.h"
+#include "pinch/render/image.h"
+#include "studio_app.h"
+
+namespace pinch::studio {
+
+namespace {
+
+/// One running script: the app, its frame size, and the line's error, if any.
+struct Script {
+  StudioApp& app;
+  int w, h;
+  std::string error;
+  void frame() { headless_frame(app, w, h); }
+  bool fail(const std::string& why) { return error = why, false; }
+  bool ok_unless_error() { return app.status.rfind("error", 0) == 0 ? fail(app.status) : true; }
+  void click(double x, double y, int button) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(float(x), float(y));
+    frame();
+    io.MouseDown[button] = true;
+    frame();
+    io.MouseDown[button] = false;
+    frame();
+  }
+  /// A world point's pixel: ImGui floors the mouse position, so half a pixel more makes that the nearest pixel.
+  Eigen::Vector2d pixel(const Eigen::Vector3d& p) const { return app.project(p) + Eigen::Vector2d(0.5, 0.5); }
+};
+
+using Args = std::istringstream;
+struct ScriptCommand {
+  const char* name;
+  const char* usage;
+  bool (*run)(Script&, Args&);
+};
+
+std::string word(Args& a) {
+  std::string s;
+  a >> s;
+  return s;
+}
+
+const ScriptCommand kScriptCommands[] = {
+    {"open", "PART [UNITS]", [](Script& s, Args& a) {
+       const std::string p = word(a), units = word(a);
+       return s.app.open_part(p, units.empty() ? "auto" : units) || s.fail(s.app.status);
+     }},
+    {"skeleton", "FILE", [](Script& s, Args& a) { return s.app.open_skeleton(word(a)) || s.fail(s.app.status); }},
+    {"gripper", "FILE", [](Script& s, Args& a) {
+       try {
+         const core::GripperSpec g = io::read_gripper(word(a));
+         s.app.doc.edit([&] { s.app.doc.gripper = g; });
+         return true;
+       } catch (const std::exception& e) {
+         return s.fail(e.what());
+       }
+     }},
+    {"save-skeleton", "FILE", [](Script& s, Args& a) { return s.app.save_skeleton(word(a)) || s.fail(s.app.status); }},
+    {"view", "iso|top|front|camera", [](Script& s, Args& a) {
+       const auto v = render::parse_view_direction(word(a));
+       if (!v) return s.fail("view: " + render::expected_view_directions());
+       s.app.set_view(*v);
+       return true;
+     }},
+    {"click", "X Y (pixels)", [](Script& s, Args& a) {
+       double x, y;
+       if (!(a >> x >> y)) return s.fail("expected x y (pixels)");
+       s.click(x, y, 0);
+       return true;
+     }},
+    {"click-world", "X Y Z (mm)", [](Script& s, Args& a) {
+       Eigen::Vector3d p;
+       if (!(a >> p.x() >> p.y() >> p.z())) return s.fail("expected x y z (mm)");
+       const Eigen::Vector2d px = s.pixel(p);
+       s.click(px.x(), px.y(), 0);
+       return true;
+     }},
+    {"orbit", "DX DY (pixels)", [](Script& s, Args& a) {
+       double x, y;
+       if (!(a >> x >> y)) return s.fail("expected dx dy (pixels)");
+       s.app.camera.orbit(x, y);
+       return true;
+     }},
+    {"drag-world", "X0 Y0 Z0 X1 Y1 Z1 (mm)", [](Script& s, Args& a) {
+       // shift + left-drag from one world point's pixel to another's, in 8 steps
+       Eigen::Vector3d p0, p1;
+       if (!(a >> p0.x() >> p0.y() >> p0.z() >> p1.x() >> p1.y() >> p1.z())) return s.fail("expected x0 y0 z0 x1 y1 z1 (mm)");
+       ImGuiIO& io = ImGui::GetIO();
+       const Eigen::Vector2d pa = s.pixel(p0), pb = s.pixel(p1);
+       io.KeyShift = true;
+       io.MousePos = ImVec2(float(pa.x()), float(pa.y()));
+       s.frame();
+       io.MouseDown[0] = true;
+       for (int k = 0; k <= 8; ++k) {
+         const Eigen::Vector2d p = pa + (pb - pa) * (k / 8.0);
+         io.MousePos = ImVec2(float(p.x()), float(p.y()));
+         s.frame();
+       }
+       io.MouseDown[0] = false;
+       s.frame();
+       io.KeyShift = false;
+       return true;
+     }},
+    {"key", "KEY [ctrl] (a letter or digit, esc, del)", [](Script& s, Args& a) {
+       const std::string k = word(a), mod = word(a);
+       const int code = k == "esc" ? ImGui::GetKeyIndex(ImGuiKey_Escape)
+                        : k == "del" ? ImGui::GetKeyIndex(ImGuiKey_Delete)
+                                     : (k.size() == 1 ? std::toupper(k[0]) : -1);
+       if (code < 0) return s.fail("unknown key " + k);
+       ImGuiIO& io = ImGui::GetIO();
+       io.KeyCtrl = mod == "ctrl";
+       io.KeysDown[code] = true;  // held for a frame, as a person does
+       s.frame();
+       io.KeysDown[code] = false;
+       s.frame();
+       io.KeyCtrl = false;
+       return true;
+     }},
+    {"run", "COMMAND (a menu command: undo, redo, fit, ...)", [](Script& s, Args& a) {
+       const std::string id = word(a);
+       const Command* c = find_command(id);
+       if (!c) return s.fail("unknown menu command " + id);
+       if (!c->enabled(s.app)) return s.fail(id + " is not available now");
+       c->run(s.app);
+       return true;
+     }},
+    {"set", "PARAMETER VALUE (a row of the parameter table)", [](Script& s, Args& a) {
+       const std::string name = word(a);
+       double v = 0;
+       if (!(a >> v)) return s.fail("expected a name and a number");
+       const core::RealParam* r = core::find_real_param(name);
+       if (!r) return s.fail("unknown parameter " + name);
+       if (const auto why = core::why_not(*r, v, false)) return s.fail(name + ": " + *why);
+       s.app.doc.edit([&] { s.app.doc.params.*r->field = v; });
+       return true;
+     }},
+    {"filter", "all|feasible|stable|robust|top", [](Script& s, Args& a) {
+       const auto f = render::parse_glyph_filter(word(a));
+       if (!f) return s.fail("filter: " + render::expected_glyph_filters());
+       s.app.scene.filter = *f;
+       s.app.touch();
+       return true;
+     }},
+    {"generate", "", [](Script& s, Args&) {
+       s.app.generate();
+       s.frame();
+       s.app.wait_for_generation();
+       return s.ok_unless_error();
+     }},
+    {"wait", "(for the jobs a key or button started)", [](Script& s, Args&) {
+       s.app.wait_for_suggestion();
+       s.app.wait_for_generation();
+       s.app.wait_for_pile();
+       s.frame();
+       return true;
+     }},
+    {"suggest", "", [](Script& s, Args&) {
+       s.app.suggest_skeleton();
+       s.app.wait_for_suggestion();
+       return s.ok_unless_error();
+     }},
+    {"mode", "inspect|skeleton", [](Script& s, Args& a) {
+       const std::string m = word(a);
+       if (m == "inspect") s.app.mode = StudioApp::Mode::kInspect;
+       else if (m == "skeleton") s.app.mode = StudioApp::Mode::kSkeleton;
+       else return s.fail("expected inspect or skeleton");
+       return true;
+     }},
+    {"inspect-best", "", [](Script& s, Args&) { return s.app.inspect_best(), true; }},
+    {"add-nominal", "", [](Script& s, Args&) { return s.app.add_nominal() || s.fail(s.app.status); }},
+    {"save-nominal", "FILE", [](Script& s, Args& a) { return s.app.save_nominal(word(a)) || s.fail(s.app.status); }},
+    {"pile", "[SEED]", [](Script& s, Args& a) {
+       unsigned seed = 1;
+       a >> seed;
+       s.app.make_pile(seed);
+       s.app.wait_for_pile();
+       return s.ok_unless_error();
+     }},
+    {"show-pile", "on|off", [](Script& s, Args& a) {
+       s.app.show_pile = word(a) != "off";
+       s.app.touch();
+       return true;
+     }},
+    {"open-recent", "K", [](Script& s, Args& a) {
+       std::size_t k = 0;
+       a >> k;
+       if (k >= s.app.recent.size()) return s.fail("no recent part " + std::to_string(k));
+       return s.app.open_part(s.app.recent[k]) || s.fail(s.app.status);
+     }},
+    {"save-session", "FILE", [](Script& s, Args& a) { return s.app.save_session(word(a)) || s.fail(s.app.status); }},
+    {"load-session", "FILE", [](Script& s, Args& a) { return s.app.load_session(word(a)) || s.fail(s.app.status); }},
+    {"kill", "(as a user's kill -9: tests check that the autosave survives it)", [](Script&, Args&) {
+       std::fflush(stdout);
+       std::raise(SIGKILL);
+       return true;
+     }},
+    {"frames", "[N]", [](Script& s, Args& a) {
+       int n = 1;
+       a >> n;
+       for (int k = 0; k < n; ++k) s.frame();
+       return true;
+     }},
+    {"screenshot", "FILE.png", [](Script& s, Args& a) {
+       const std::string p = word(a);
+       s.frame();
+       s.frame();
+       render::write_png(p, s.app.screenshot());
+       std::printf("screenshot  %s\n", p.c_str());
+       return true;
+     }},
+};
+
+void map_keys(ImGuiIO& io) {
+  // the key codes GLFW's backend would map, so scripts press the same keys as a user
+  io.KeyMap[ImGuiKey_Escape] = GLFW_KEY_ESCAPE;
+  io.KeyMap[ImGuiKey_Enter] = GLFW_KEY_ENTER;
+  io.KeyMap[ImGuiKey_Tab] = GLFW_KEY_TAB;
+  io.KeyMap[ImGuiKey_Backspace] = GLFW_KEY_BACKSPACE;
+  io.KeyMap[ImGuiKey_Delete] = GLFW_KEY_DELETE;
+  for (auto [key, code] : {std::pair{ImGuiKey_A, 'A'}, {ImGuiKey_C, 'C'}, {ImGuiKey_V, 'V'}, {ImGuiKey_X, 'X'},
+                           {ImGuiKey_Y, 'Y'}, {ImGuiKey_Z, 'Z'}})
+    io.KeyMap[key] = code;
+}
+
+}  // namespace
+
+int run_script(const std::string& path, int w, int h, const core::GripperSpec& gripper) {
+  std::ifstream in(path);
+  if (!in) return std::fprintf(stderr, "pinch-studio: error: %s: cannot open the script\n", path.c_str()), 2;
+  auto ctx = render::make_osmesa_context(w, h);
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini: the same script, the same layout
+  ImGui::StyleColorsLight();
+  StudioApp app(*ctx, w, h);
+  app.doc.gripper = gripper;
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  map_keys(ImGui::GetIO());
+  Script script{app, w, h, {}};
+  script.frame();
+  std::string line, shown;
+  int number = 0, status = 0;
+  while (status == 0 && std::getline(in, line)) {
+    if (app.status != shown) std::printf("status      %s\n", (shown = app.status).c_str());
+    ++number;
+    Args args(line);
+    std::string name;
+    if (!(args >> name) || name[0] == '#') continue;
+    const ScriptCommand* command = nullptr;
+    for (const ScriptCommand& c : kScriptCommands)
+      if (name == c.name) command = &c;
+    if (!command) script.error = "unknown command " + name;
+    else command->run(script, args);
+    if (!script.error.empty()) {
+      std::fprintf(stderr, "pinch-studio: error: %s: line %d: %s\n", path.c_str(), number, script.error.c_str());
+      status = 2;
+    }
+  }
+  if (app.status != shown) std::printf("status      %s\n", app.status.c_str());
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  return status;
+}
+
+}  // namespace pinch::studio
