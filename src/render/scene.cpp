@@ -1,4 +1,4 @@
-// Scene files and the geometry each layer contributes: part, skeleton, T glyphs, gripper, contacts, pile, grid.
+// Scene files (pinch-scene), the data a scene loads, and the draw list its layers (scene_layers.h) build.
 #include "pinch/render/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -20,51 +20,12 @@
 #include "pinch/io/json_files.h"
 #include "pinch/io/pile_file.h"
 #include "pinch/render/colour_map.h"
+#include "scene_layers.h"
 
 namespace pinch::render {
 namespace {
 
 using nlohmann::json;
-
-Eigen::Matrix4f to_matrix(const Eigen::Isometry3d& T, double scale = 1.0) {
-  Eigen::Matrix4d m = T.matrix();
-  m.block<3, 3>(0, 0) *= scale;
-  return m.cast<float>();
-}
-
-MeshBatch mesh_batch(const core::Mesh& mesh) {
-  MeshBatch b;
-  for (const auto& f : mesh.triangles) {
-    const Eigen::Vector3d a = mesh.vertices[f[0]], c1 = mesh.vertices[f[1]], c2 = mesh.vertices[f[2]];
-    const Eigen::Vector3d n = (c1 - a).cross(c2 - a).normalized();
-    for (const auto& v : {a, c1, c2}) {
-      b.positions.push_back(v.cast<float>());
-      b.normals.push_back(n.cast<float>());
-    }
-  }
-  return b;
-}
-
-// a box from `from` to `to` of square cross-section `width`, as a pose of the unit cube
-Eigen::Matrix4f bar(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double width) {
-  const Eigen::Vector3d axis = to - from;
-  const Eigen::Vector3d z = axis.normalized();
-  const Eigen::Vector3d x = (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(z).normalized();
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<3, 1>(0, 0) = x * width;
-  m.block<3, 1>(0, 1) = z.cross(x) * width;
-  m.block<3, 1>(0, 2) = axis;
-  m.block<3, 1>(0, 3) = (from + to) / 2;
-  return m.cast<float>();
-}
-
-void add_box(MeshBatch& cubes, const Eigen::Isometry3d& T, const core::GripperBox& box, const Eigen::Vector4f& c) {
-  Eigen::Isometry3d B = T * Eigen::Translation3d(box.centre);
-  Eigen::Matrix4d m = B.matrix();
-  for (int k = 0; k < 3; ++k) m.block<3, 1>(0, k) *= 2 * box.half_extent[k];
-  cubes.instance_poses.push_back(m.cast<float>());
-  cubes.instance_colours.push_back(c);
-}
 
 Camera standard_view(ViewDirection view, const Eigen::AlignedBox3d& box, double aspect) {
   Camera cam;
@@ -117,178 +78,15 @@ DrawList build_draw_list(const Scene& s, const SceneData& d) {
   list.background = s.background;
   Eigen::AlignedBox3d box;
   MeshBatch cubes = unit_cube();
-  const Eigen::Vector4f ink = colours::kInk;
-  const std::optional<geom::Part>& part = d.part;
-  const std::optional<core::Pile>& pile = d.pile;
-  const core::GripperSpec gs = d.gripper ? *d.gripper : core::GripperSpec{};
   // glyphs, nodes, contacts and the grid are sized for parts of about kDrawnPartDiagonal and shrink with smaller
   // ones, so that a 12 mm nut is not hidden under 12 mm glyphs
-  const double k = part ? std::min(1.0, part->report.bounds.diagonal() / kDrawnPartDiagonal) : 1.0;
-
-  if (part && !pile) {
-    MeshBatch m = mesh_batch(part->mesh);
-    m.instance_poses.push_back(Eigen::Matrix4f::Identity());
-    m.instance_colours.push_back({colours::kPart.x(), colours::kPart.y(), colours::kPart.z(), float(std::clamp(s.part_alpha, 0.05, 1.0))});
-    m.wireframe_overlay = s.wireframe;
-    list.meshes.push_back(std::move(m));
-    for (const auto& v : part->mesh.vertices) box.extend(v);
-  }
-
-  if (d.skeleton) {
-    const core::Skeleton& sk = *d.skeleton;
-    const double w = 1.2 * k;
-    for (const auto& seg : sk.segments) {
-      cubes.instance_poses.push_back(bar(sk.nodes[seg[0]], sk.nodes[seg[1]], w));
-      cubes.instance_colours.push_back(colours::kSkeletonSegment);
-    }
-    for (const auto& n : sk.nodes) {
-      cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(n)), 3.0 * k));
-      cubes.instance_colours.push_back(colours::kSkeletonNode);
-      box.extend(n);
-    }
-  }
-
-  if (d.database || d.selection) {
-    // glyphs: (pose, value) of every shown grasp; contacts of the inspected one
-    struct Glyph { Eigen::Isometry3d pose; double value; };
-    std::vector<Glyph> glyphs;
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
-    std::optional<Eigen::Isometry3d> inspected;
-    if (d.database) {
-      const core::GraspSet& set = *d.database;
-      const auto& sc = set.scores;
-      const std::vector<bool> shown = shown_samples(set, s.filter, s.top_percent);
-      for (std::size_t i = 0; i < set.samples.size(); ++i)
-        if (shown[i]) glyphs.push_back({set.samples[i].pose, sc.present() ? measure(sc, i, s.colour_by) : 1.0});
-      long pick = s.inspect;
-      if (pick == kInspectBest && sc.present())
-        pick = static_cast<long>(std::max_element(sc.Q.begin(), sc.Q.end()) - sc.Q.begin());
-      if (pick >= 0) {
-        if (pick >= static_cast<long>(set.samples.size())) throw core::InputError(s.grasps, "inspect", "no such sample");
-        const auto& g = set.samples[pick];
-        inspected = g.pose;
-        for (std::uint32_t c = 0; c < g.contact_count; ++c)
-          contacts.emplace_back(set.contacts[g.contact_begin + c].point, set.contacts[g.contact_begin + c].normal);
-      }
-    } else {
-      const io::GraspSelection& set = *d.selection;
-      for (const auto& g : set.grasps)
-        glyphs.push_back({g.pose, s.colour_by == ColourBy::kStability ? g.q : s.colour_by == ColourBy::kRobustness ? g.r : g.Q});
-      const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
-      if (pick >= 0) {
-        if (pick >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
-        inspected = set.grasps[pick].pose;
-      }
-    }
-    double vmax = 0.0;
-    for (const auto& g : glyphs) vmax = std::max(vmax, std::isfinite(g.value) ? g.value : 0.0);
-    if (vmax <= 0) vmax = 1.0;
-    // thousands of glyphs (every sample shown) are drawn as lines: 4 vertices a glyph instead of 72, which keeps
-    // the studio interactive on llvmpipe; fewer are solid bars, as in the paper's figures
-    const bool as_lines = glyphs.size() > kSolidGlyphLimit;
-    for (const auto& g : glyphs) {
-      const double t = std::clamp(std::isfinite(g.value) ? g.value / vmax : 0.0, 0.0, 1.0);
-      const double len = s.glyph_size * k * (0.25 + 0.75 * t), width = std::max(0.4 * k, len * 0.08);
-      const Eigen::Vector3d p = g.pose.translation(), x = g.pose.linear().col(0), z = g.pose.linear().col(2);
-      const Eigen::Vector3f c = quality_colour(t);
-      const Eigen::Vector4f rgba(c.x(), c.y(), c.z(), 1.0f);
-      // T glyph (Fig. 6): the bar along the pinching direction at the grasp point, the stem back along -a
-      if (as_lines) {
-        for (const Eigen::Vector3d& q : {Eigen::Vector3d(p - x * len / 2), Eigen::Vector3d(p + x * len / 2), Eigen::Vector3d(p - z * len), p})
-          list.glyph_lines.points.push_back(q.cast<float>());
-        list.glyph_lines.colours.insert(list.glyph_lines.colours.end(), 4, rgba);
-      } else {
-        cubes.instance_poses.push_back(bar(p - x * len / 2, p + x * len / 2, width));
-        cubes.instance_colours.push_back(rgba);
-        cubes.instance_poses.push_back(bar(p - z * len, p, width));
-        cubes.instance_colours.push_back(rgba);
-      }
-      box.extend(p);
-    }
-    if (inspected) {
-      for (const auto& solid : core::open_gripper_solids(gs))
-        add_box(cubes, *inspected, solid, colours::kGripper);
-      if (part) {
-        // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
-        // within the gripper's reach, as in Fig. 5
-        const double reach = std::max(gs.max_opening, gs.finger_length + gs.insertion_depth);
-        std::vector<geom::SectionSegment> section;
-        geom::slice_plane(part->mesh, geom::triangles_near(part->mesh, inspected->translation(), reach), *inspected, section);
-        for (const auto& seg : section)
-          for (const auto& q : {seg.a, seg.b}) {
-            list.lines.points.push_back((*inspected * Eigen::Vector3d(q.x(), 0, q.y())).cast<float>());
-            list.lines.colours.push_back(colours::kSection);
-          }
-      }
-      for (const auto& [p, n] : contacts) {
-        cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0 * k));
-        cubes.instance_colours.push_back(colours::kContact);
-        list.lines.points.push_back(p.cast<float>());
-        list.lines.points.push_back((p - n * 8.0 * k).cast<float>());
-        list.lines.colours.insert(list.lines.colours.end(), 2, colours::kContactNormal);
-      }
-    }
-    if (s.legend) {
-      const float x0 = float(s.width) - 60, y0 = 40, h = 200;
-      for (int k = 0; k < 50; ++k) {
-        const Eigen::Vector3f c = quality_colour(1.0 - k / 49.0);
-        list.overlay.rect(x0, y0 + h * k / 50, x0 + 20, y0 + h * (k + 1) / 50 + 0.5f, {c.x(), c.y(), c.z(), 1.0f});
-      }
-      std::ostringstream top;
-      top.precision(3);
-      top << vmax;
-      list.overlay.text(x0 - 30, y0 - 22, name(s.colour_by) + (" " + top.str()), ink, 1.5f);
-      list.overlay.text(x0 + 24, y0 + h - 10, "0", ink, 1.5f);
-    }
-  }
-
-  if (pile) {
-    // 0: not a candidate, -1: eliminated, k: k-th option (rated before rendering, see SceneData::pile_options)
-    std::vector<int> rank(pile->poses.size(), 0);
-    if (d.pile_options) {
-      if (d.pile_options->rank.size() != pile->poses.size())
-        throw core::InputError(s.pile, "pile_grasps", "the rating is of another pile");
-      rank = d.pile_options->rank;
-      std::vector<std::pair<int, std::size_t>> options;  // labels in option order: the first drawn under the others
-      for (std::size_t i = 0; i < rank.size(); ++i)
-        if (rank[i] > 0) options.emplace_back(rank[i], i);
-      std::sort(options.begin(), options.end());
-      for (const auto& [k, i] : options)
-        list.labels.push_back({pile->poses[i] * part->report.centre_of_mass + Eigen::Vector3d(0, 0, 25), std::to_string(k), ink});
-      if (d.pile_options->first_gripper)
-        for (const auto& solid : core::open_gripper_solids(gs))
-          add_box(cubes, *d.pile_options->first_gripper, solid, colours::kGripper);
-    }
-    MeshBatch m = mesh_batch(part->mesh);
-    for (std::size_t i = 0; i < pile->poses.size(); ++i) {
-      m.instance_poses.push_back(to_matrix(pile->poses[i]));
-      const Eigen::Vector3f c = rank[i] > 0 ? quality_colour(0.35 + 0.6 * (1.0 - (rank[i] - 1) / 15.0))
-                                : rank[i] < 0 ? colours::kEliminated : colours::kNotCandidate;
-      m.instance_colours.push_back({c.x(), c.y(), c.z(), 1.0f});
-      for (const auto& v : part->mesh.vertices) box.extend(pile->poses[i] * v);
-    }
-    list.meshes.push_back(std::move(m));
-  }
-
-  if (s.grid) {
-    // a ground grid under the scene (world z = 0 for piles, the part's lowest point otherwise): 10 mm lines, or 5,
-    // 2 or 1 mm under a small part
-    const double step = 10.0 * k >= 10.0 ? 10.0 : 10.0 * k >= 5.0 ? 5.0 : 10.0 * k >= 2.0 ? 2.0 : 1.0;
-    const double z = pile ? 0.0 : (box.isEmpty() ? 0.0 : box.min().z());
-    const double ext = box.isEmpty() ? 100.0 : std::ceil(box.diagonal().head<2>().norm() * 0.75 / step) * step;
-    const Eigen::Vector3d c = box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center());
-    const double cx = std::round(c.x() / step) * step, cy = std::round(c.y() / step) * step;
-    for (double t = -ext; t <= ext + 1e-9; t += step) {
-      const Eigen::Vector4f col = std::abs(t) < 1e-9 ? colours::kGridAxis : colours::kGridLine;
-      for (const auto& [a, b] : {std::pair{Eigen::Vector3d(cx + t, cy - ext, z), Eigen::Vector3d(cx + t, cy + ext, z)},
-                                 std::pair{Eigen::Vector3d(cx - ext, cy + t, z), Eigen::Vector3d(cx + ext, cy + t, z)}}) {
-        list.lines.points.push_back(a.cast<float>());
-        list.lines.points.push_back(b.cast<float>());
-        list.lines.colours.push_back(col);
-        list.lines.colours.push_back(col);
-      }
-    }
-  }
+  const double k = d.part ? std::min(1.0, d.part->report.bounds.diagonal() / kDrawnPartDiagonal) : 1.0;
+  LayerTarget t{list, cubes, box, k, d.gripper ? *d.gripper : core::GripperSpec{}};
+  add_part_layer(s, d, t);
+  add_skeleton_layer(d, t);
+  add_glyph_layer(s, d, t);
+  add_pile_layer(s, d, t);
+  if (s.grid) add_grid_layer(d, t);
   if (!cubes.instance_poses.empty()) list.meshes.push_back(std::move(cubes));
   if (box.isEmpty()) box.extend(Eigen::Vector3d(-50, -50, -50)), box.extend(Eigen::Vector3d(50, 50, 50));
   list.camera = s.view == ViewDirection::kCamera ? (s.camera ? *s.camera : Camera{}) : standard_view(s.view, box, double(s.width) / s.height);
