@@ -118,7 +118,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
-          src/render/renderer.cpp src/render/scene.cpp src/render/scene_layers.cpp src/render/glyph_geometry.cpp src/render/view_options.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
+          src/render/renderer.cpp src/render/gl_targets.cpp src/render/scene.cpp src/render/scene_layers.cpp src/render/glyph_geometry.cpp src/render/view_options.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
   DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io
   PRIVATE_DEPS pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 

@@ -5,7 +5,8 @@ namespace pinch::render {
 
 void add_glyph_lines(LineBatch& lines, const Eigen::Isometry3d& pose, double length, const Eigen::Vector4f& colour) {
   const Eigen::Vector3d p = pose.translation(), x = pose.linear().col(0), z = pose.linear().col(2);
-  for (const Eigen::Vector3d& q : {Eigen::Vector3d(p - x * length / 2), Eigen::Vector3d(p + x * length / 2),
+  const double half_bar = TGlyph::kBarLength * length / 2;
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(p - x * half_bar), Eigen::Vector3d(p + x * half_bar),
                                    Eigen::Vector3d(p - z * length), p})
     lines.points.push_back(q.cast<float>());
   lines.colours.insert(lines.colours.end(), 4, colour);
@@ -13,7 +14,8 @@ void add_glyph_lines(LineBatch& lines, const Eigen::Isometry3d& pose, double len
 
 void add_glyph_bars(MeshBatch& cubes, const Eigen::Isometry3d& pose, double length, double width, const Eigen::Vector4f& colour) {
   const Eigen::Vector3d p = pose.translation(), x = pose.linear().col(0), z = pose.linear().col(2);
-  cubes.instance_poses.push_back(bar(p - x * length / 2, p + x * length / 2, width));
+  const double half_bar = TGlyph::kBarLength * length / 2;
+  cubes.instance_poses.push_back(bar(p - x * half_bar, p + x * half_bar, width * TGlyph::kBarWidth));
   cubes.instance_colours.push_back(colour);
   cubes.instance_poses.push_back(bar(p - z * length, p, width));
   cubes.instance_colours.push_back(colour);

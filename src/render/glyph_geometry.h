@@ -11,8 +11,11 @@ namespace pinch::render {
 /// the gripper frame), both `length` long; `t` in [0, 1] is the grasp's measure over the shown set's largest.
 struct TGlyph {
   static constexpr double kShortest = 0.25;  ///< the length of a glyph of measure 0, as a share of the best one's
-  static constexpr double kWidthShare = 0.08;  ///< a solid glyph's bar width, as a share of its length
-  static constexpr double kThinnest = 0.4;     ///< mm at full scale: solid bars never get thinner than this
+  static constexpr double kWidthShare = 0.1;  ///< a solid glyph's stem width, as a share of its length
+  static constexpr double kThinnest = 0.5;    ///< mm at full scale: solid stems never get thinner than this
+  /// The cross-bar (its length and width as shares of the stem's) is thicker than the stem, so that a T reads as a T
+  /// among many at the default zoom.
+  static constexpr double kBarLength = 1.0, kBarWidth = 1.6;
   /// Length (mm) of a glyph of measure t, for the scene's glyph size and the part's size factor k (scene.h).
   static double length(double t, double glyph_size, double k) { return glyph_size * k * (kShortest + (1.0 - kShortest) * t); }
   static double width(double length, double k) { return std::max(kThinnest * k, length * kWidthShare); }

@@ -1,7 +1,9 @@
-// The OpenGL 3.3 core renderer: three programs (instanced meshes, lines, overlay) and one draw per batch.
+// The OpenGL 3.3 core renderer: instanced meshes with an overhead shadow map, lines and the overlay, multisampled.
 #include "pinch/render/renderer.h"
 
 #include <glad/gl.h>
+
+#include "gl_targets.h"
 
 #include <stdexcept>
 #include <string>
@@ -12,11 +14,16 @@ const char* shader_source(const char* name);  // generated from shaders/ at buil
 
 namespace {
 
-GLuint compile(GLenum type, const char* file) {
+// `defines` go right after the source's #version line
+GLuint compile(GLenum type, const char* file, const std::string& defines = "") {
   const char* src = shader_source(file);
   if (!src) throw std::runtime_error(std::string("shader ") + file + " is not built in");
+  const std::string text(src);
+  const std::size_t eol = text.find('\n', text.find("#version"));
+  const std::string full = text.substr(0, eol + 1) + defines + text.substr(eol + 1);
+  const char* source = full.c_str();
   const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &src, nullptr);
+  glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -28,8 +35,9 @@ GLuint compile(GLenum type, const char* file) {
   return s;
 }
 
-GLuint program(const char* vert, const char* frag) {
-  const GLuint p = glCreateProgram(), v = compile(GL_VERTEX_SHADER, vert), f = compile(GL_FRAGMENT_SHADER, frag);
+GLuint program(const char* vert, const char* frag, const std::string& defines = "") {
+  const GLuint p = glCreateProgram(), v = compile(GL_VERTEX_SHADER, vert, defines),
+               f = compile(GL_FRAGMENT_SHADER, frag, defines);
   glAttachShader(p, v);
   glAttachShader(p, f);
   glLinkProgram(p);
@@ -70,9 +78,11 @@ void load_gl(GlContext& context) {
 }  // namespace
 
 struct Renderer::Gl {
-  GLuint mesh = 0, line = 0, overlay = 0, vao = 0, buffers[4] = {};
-  GLuint kept = 0, kept_colour = 0, kept_depth = 0;  ///< draw_kept's framebuffer and its render buffers
-  int kept_width = 0, kept_height = 0;
+  GLuint mesh = 0, shadowed = 0, line = 0, overlay = 0, depth = 0, vao = 0, buffers[4] = {};
+  ColourDepthTarget kept;          ///< draw_kept's image
+  ColourDepthTarget multisampled;  ///< where a full-quality frame is drawn before it is resolved
+  ShadowMap shadow;
+  int samples = 0;  ///< multisampling's samples a pixel, 0 where the context offers none
   bool kept_drawn = false;
 };
 
@@ -80,24 +90,24 @@ Renderer::Renderer(GlContext& context) : gl_(std::make_unique<Gl>()), context_(c
   load_gl(context_);
   if (!GLAD_GL_VERSION_3_3) throw std::runtime_error(std::string(context_.name()) + ": OpenGL 3.3 core is not available");
   gl_->mesh = program("mesh.vert", "mesh.frag");
+  // batches that receive shadows get their own program: the shadow lookups cost llvmpipe even where skipped
+  gl_->shadowed = program("mesh.vert", "mesh.frag", "#define SHADOWS 1\n");
+  gl_->depth = program("mesh.vert", "depth.frag");
   gl_->line = program("line.vert", "flat.frag");
   gl_->overlay = program("overlay.vert", "flat.frag");
   glGenVertexArrays(1, &gl_->vao);
   glGenBuffers(4, gl_->buffers);
+  gl_->samples = multisample_count();
 }
 
 Renderer::~Renderer() {
   load_gl(context_);
-  if (gl_->kept) {
-    glDeleteFramebuffers(1, &gl_->kept);
-    glDeleteRenderbuffers(1, &gl_->kept_colour);
-    glDeleteRenderbuffers(1, &gl_->kept_depth);
-  }
+  gl_->kept.release();
+  gl_->multisampled.release();
+  gl_->shadow.release();
   glDeleteBuffers(4, gl_->buffers);
   glDeleteVertexArrays(1, &gl_->vao);
-  glDeleteProgram(gl_->mesh);
-  glDeleteProgram(gl_->line);
-  glDeleteProgram(gl_->overlay);
+  for (GLuint p : {gl_->mesh, gl_->shadowed, gl_->depth, gl_->line, gl_->overlay}) glDeleteProgram(p);
 }
 
 Eigen::Vector2d Renderer::project(const DrawList& list, const Eigen::Vector3d& world, int w, int h) {
@@ -105,9 +115,108 @@ Eigen::Vector2d Renderer::project(const DrawList& list, const Eigen::Vector3d& w
   return {(c.x() / c.w() * 0.5 + 0.5) * w, (0.5 - c.y() / c.w() * 0.5) * h};
 }
 
-void Renderer::draw(const DrawList& list) {
+namespace {
+
+// Instances of every batch whose colour is opaque (or not) and that `wanted` admits, with `program` bound and its
+// uniforms set; `per_batch` sets a batch's own uniforms.
+template <class Wanted, class PerBatch>
+void draw_batches(const DrawList& list, GLuint program, const GLuint* b, bool transparent, Wanted wanted, PerBatch per_batch) {
+  glUseProgram(program);
+  for (const auto& m : list.meshes) {
+    if (!wanted(m)) continue;
+    std::vector<Eigen::Matrix4f> poses;
+    std::vector<Eigen::Vector4f> colours;
+    for (std::size_t i = 0; i < m.instance_poses.size(); ++i)
+      if ((m.instance_colours[i].w() < 1.0f) == transparent) {
+        poses.push_back(m.instance_poses[i]);
+        colours.push_back(m.instance_colours[i]);
+      }
+    if (poses.empty() || m.positions.empty()) continue;
+    upload(b[0], m.positions);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttribDivisor(0, 0);
+    upload(b[1], m.normals);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttribDivisor(1, 0);
+    upload(b[2], poses);
+    for (int c = 0; c < 4; ++c) {
+      glEnableVertexAttribArray(2 + c);
+      glVertexAttribPointer(2 + c, 4, GL_FLOAT, GL_FALSE, sizeof(Eigen::Matrix4f), reinterpret_cast<void*>(c * 4 * sizeof(float)));
+      glVertexAttribDivisor(2 + c, 1);
+    }
+    upload(b[3], colours);
+    glEnableVertexAttribArray(6);
+    glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttribDivisor(6, 1);
+    per_batch(m, static_cast<GLsizei>(m.positions.size()), static_cast<GLsizei>(poses.size()));
+    for (int a = 2; a <= 6; ++a) glVertexAttribDivisor(a, 0), glDisableVertexAttribArray(a);
+  }
+}
+
+// The overhead light's orthographic view of every caster and receiver: a box around them seen from above, a little
+// from the front so that a shadow shows beside what casts it in the standard views.
+Eigen::Matrix4f light_view_projection(const DrawList& list) {
+  Eigen::AlignedBox3f box;
+  for (const auto& m : list.meshes) {
+    if (!m.casts_shadow && !m.receives_shadow) continue;
+    Eigen::AlignedBox3f local;
+    for (const auto& p : m.positions) local.extend(p);
+    if (local.isEmpty()) continue;
+    for (const auto& T : m.instance_poses)
+      for (int c = 0; c < 8; ++c) box.extend((T * local.corner(Eigen::AlignedBox3f::CornerType(c)).homogeneous()).head<3>());
+  }
+  const Eigen::Vector3f centre = box.center();
+  const float radius = std::max(1.0f, box.diagonal().norm() / 2);
+  const Eigen::Vector3f to_light = Eigen::Vector3f(0.15f, -0.25f, 1.0f).normalized();
+  const Eigen::Vector3f z = to_light, x = Eigen::Vector3f::UnitY().cross(z).normalized(), y = z.cross(x);
+  Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
+  view.block<1, 3>(0, 0) = x.transpose(), view.block<1, 3>(1, 0) = y.transpose(), view.block<1, 3>(2, 0) = z.transpose();
+  view.block<3, 1>(0, 3) = -view.block<3, 3>(0, 0) * (centre + to_light * 2 * radius);
+  Eigen::Matrix4f ortho = Eigen::Matrix4f::Identity();  // x, y in [-radius, radius]; depth from radius to 3 radius
+  ortho(0, 0) = ortho(1, 1) = 1.0f / radius;
+  ortho(2, 2) = -1.0f / radius, ortho(2, 3) = -2.0f;
+  return ortho * view;
+}
+
+bool has_receiver(const DrawList& list) {
+  for (const auto& m : list.meshes)
+    if (m.receives_shadow && !m.instance_poses.empty()) return true;
+  return false;
+}
+
+}  // namespace
+
+void Renderer::draw(const DrawList& list, Quality quality) {
   load_gl(context_);
   const int w = context_.width(), h = context_.height();
+  GLint target = 0;  // the default framebuffer, or draw_kept's
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  GLuint* b = gl_->buffers;
+  glBindVertexArray(gl_->vao);
+  const bool full = quality == Quality::kFull, shadows = full && has_receiver(list);
+  const Eigen::Matrix4f light_vp = shadows ? light_view_projection(list) : Eigen::Matrix4f::Identity();
+  if (shadows) {
+    gl_->shadow.ensure(kShadowMapSize, context_.name());
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->shadow.framebuffer());
+    glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);  // slope-scaled: no shadow acne on surfaces nearly along the light
+    for (bool transparent : {false, true})
+      draw_batches(list, gl_->depth, b, transparent, [](const MeshBatch& m) { return m.casts_shadow; },
+                   [&](const MeshBatch&, GLsizei n, GLsizei instances) {
+                     glUniformMatrix4fv(glGetUniformLocation(gl_->depth, "view_projection"), 1, GL_FALSE, light_vp.data());
+                     glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
+                   });
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+  const bool antialias = full && gl_->samples > 0;
+  if (antialias) gl_->multisampled.ensure(w, h, gl_->samples, context_.name());
+  glBindFramebuffer(GL_FRAMEBUFFER, antialias ? gl_->multisampled.framebuffer() : GLuint(target));
   glViewport(0, 0, w, h);
   glClearColor(list.background.x(), list.background.y(), list.background.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -115,61 +224,41 @@ void Renderer::draw(const DrawList& list) {
   glDepthFunc(GL_LESS);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glBindVertexArray(gl_->vao);
   const Eigen::Matrix4f vp = view_projection(list, w, h).cast<float>(), view = list.camera.view().cast<float>();
-  GLuint* b = gl_->buffers;
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadows ? gl_->shadow.texture() : 0);
 
-  auto draw_meshes = [&](bool transparent) {
-    glUseProgram(gl_->mesh);
-    glUniformMatrix4fv(glGetUniformLocation(gl_->mesh, "view_projection"), 1, GL_FALSE, vp.data());
-    glUniformMatrix4fv(glGetUniformLocation(gl_->mesh, "view"), 1, GL_FALSE, view.data());
-    for (const auto& m : list.meshes) {
-      std::vector<Eigen::Matrix4f> poses;
-      std::vector<Eigen::Vector4f> colours;
-      for (std::size_t i = 0; i < m.instance_poses.size(); ++i)
-        if ((m.instance_colours[i].w() < 1.0f) == transparent) {
-          poses.push_back(m.instance_poses[i]);
-          colours.push_back(m.instance_colours[i]);
-        }
-      if (poses.empty() || m.positions.empty()) continue;
-      upload(b[0], m.positions);
-      glEnableVertexAttribArray(0);
-      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-      glVertexAttribDivisor(0, 0);
-      upload(b[1], m.normals);
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-      glVertexAttribDivisor(1, 0);
-      upload(b[2], poses);
-      for (int c = 0; c < 4; ++c) {
-        glEnableVertexAttribArray(2 + c);
-        glVertexAttribPointer(2 + c, 4, GL_FLOAT, GL_FALSE, sizeof(Eigen::Matrix4f), reinterpret_cast<void*>(c * 4 * sizeof(float)));
-        glVertexAttribDivisor(2 + c, 1);
-      }
-      upload(b[3], colours);
-      glEnableVertexAttribArray(6);
-      glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-      glVertexAttribDivisor(6, 1);
-      const GLsizei n = static_cast<GLsizei>(m.positions.size());
-      glUniform1f(glGetUniformLocation(gl_->mesh, "edge_darkening"), 0.0f);
+  auto draw_meshes = [&](bool transparent, bool shadowed) {
+    const GLuint p = shadowed ? gl_->shadowed : gl_->mesh;
+    glUseProgram(p);
+    glUniformMatrix4fv(glGetUniformLocation(p, "view_projection"), 1, GL_FALSE, vp.data());
+    glUniformMatrix4fv(glGetUniformLocation(p, "view"), 1, GL_FALSE, view.data());
+    glUniformMatrix4fv(glGetUniformLocation(p, "light_view_projection"), 1, GL_FALSE, light_vp.data());
+    glUniform1i(glGetUniformLocation(p, "shadow_map"), 0);
+    glUniform1f(glGetUniformLocation(p, "shadow_radius"), kShadowSoftness);
+    glUniform1f(glGetUniformLocation(p, "shadow_strength"), kShadowStrength);
+    auto wanted = [&](const MeshBatch& m) { return (shadows && m.receives_shadow) == shadowed; };
+    draw_batches(list, p, b, transparent, wanted, [&](const MeshBatch& m, GLsizei n, GLsizei instances) {
+      glUniform1f(glGetUniformLocation(p, "edge_darkening"), 0.0f);
+      glUniform1f(glGetUniformLocation(p, "lit"), m.lit ? 1.0f : 0.0f);
       if (m.wireframe_overlay) {
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
       }
-      glDrawArraysInstanced(GL_TRIANGLES, 0, n, static_cast<GLsizei>(poses.size()));
+      glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
       glDisable(GL_POLYGON_OFFSET_FILL);
       if (m.wireframe_overlay) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glUniform1f(glGetUniformLocation(gl_->mesh, "edge_darkening"), 0.45f);
-        glDrawArraysInstanced(GL_TRIANGLES, 0, n, static_cast<GLsizei>(poses.size()));
+        glUniform1f(glGetUniformLocation(p, "edge_darkening"), 0.45f);
+        glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
       }
-      for (int a = 2; a <= 6; ++a) glVertexAttribDivisor(a, 0), glDisableVertexAttribArray(a);
-    }
+    });
   };
 
   glDisable(GL_BLEND);  // opaque instances: blending them changes nothing and costs llvmpipe a read per fragment
-  draw_meshes(false);
+  draw_meshes(false, false);
+  if (shadows) draw_meshes(false, true);
   glEnable(GL_BLEND);
   for (const LineBatch* lines : {&list.glyph_lines, &list.lines}) {
     if (lines->points.empty()) continue;
@@ -184,7 +273,8 @@ void Renderer::draw(const DrawList& list) {
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines->points.size()));
   }
   glDepthMask(GL_FALSE);
-  draw_meshes(true);
+  draw_meshes(true, false);
+  if (shadows) draw_meshes(true, true);
   glDepthMask(GL_TRUE);
 
   Overlay overlay = list.overlay;
@@ -206,6 +296,12 @@ void Renderer::draw(const DrawList& list) {
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay.points.size()));
     glEnable(GL_DEPTH_TEST);
   }
+  if (antialias) {  // the samples of each pixel averaged into the target
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->multisampled.framebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
   // no glFinish here: the studio draws its UI after the scene, and llvmpipe then rasterises both in one go
   // (a finish in between cost a second pass over the frame and OSMesa's copy to the buffer, ~1 ms a frame);
   // read_pixels and finish wait for it, a window's buffer swap does
@@ -215,29 +311,13 @@ void Renderer::draw_kept(const DrawList& list, bool redraw) {
   load_gl(context_);
   const int w = context_.width(), h = context_.height();
   Gl& g = *gl_;
-  if (!g.kept || g.kept_width != w || g.kept_height != h) {
-    if (!g.kept) {
-      glGenFramebuffers(1, &g.kept);
-      glGenRenderbuffers(1, &g.kept_colour);
-      glGenRenderbuffers(1, &g.kept_depth);
-    }
-    glBindRenderbuffer(GL_RENDERBUFFER, g.kept_colour);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, g.kept_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, g.kept);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.kept_colour);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.kept_depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error(std::string(context_.name()) + ": cannot make an off-screen framebuffer");
-    g.kept_width = w, g.kept_height = h, g.kept_drawn = false;
-  }
+  if (g.kept.ensure(w, h, 0, context_.name())) g.kept_drawn = false;
   if (redraw || !g.kept_drawn) {
-    glBindFramebuffer(GL_FRAMEBUFFER, g.kept);
-    draw(list);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.kept.framebuffer());
+    draw(list, Quality::kFull);
     g.kept_drawn = true;
   }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.kept);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.kept.framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -161,6 +161,7 @@ void add_pile_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
         add_box(t.cubes, *d.pile_options->first_gripper, solid, colours::kGripper);
   }
   MeshBatch m = mesh_batch(part->mesh);
+  m.receives_shadow = true;  // parts lying on parts: the shadows show which is on top
   for (std::size_t i = 0; i < pile->poses.size(); ++i) {
     m.instance_poses.push_back(to_matrix(pile->poses[i]));
     const Eigen::Vector3f c = rank[i] > 0 ? quality_colour(0.35 + 0.6 * (1.0 - (rank[i] - 1) / 15.0))
@@ -171,6 +172,17 @@ void add_pile_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
   t.list.meshes.push_back(std::move(m));
 }
 
+namespace {
+// an upward rectangle [x0, x1] x [y0, y1] at height z, two triangles; nothing if it is empty
+void add_quad(MeshBatch& m, double x0, double y0, double x1, double y1, double z) {
+  if (!(x1 > x0 && y1 > y0)) return;
+  for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}}) {
+    m.positions.emplace_back(float(x), float(y), float(z));
+    m.normals.emplace_back(0.0f, 0.0f, 1.0f);
+  }
+}
+}  // namespace
+
 void add_grid_layer(const SceneData& d, LayerTarget& t) {
   const auto& pile = d.pile;
   // a ground grid under the scene (world z = 0 for piles, the part's lowest point otherwise): 10 mm lines, or 5,
@@ -180,6 +192,26 @@ void add_grid_layer(const SceneData& d, LayerTarget& t) {
   const double ext = t.box.isEmpty() ? 100.0 : std::ceil(t.box.diagonal().head<2>().norm() * 0.75 / step) * step;
   const Eigen::Vector3d c = t.box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(t.box.center());
   const double cx = std::round(c.x() / step) * step, cy = std::round(c.y() / step) * step;
+  // the ground the grid lies on: unshaded, a little below the lines so that they stay on top. Only the square
+  // under the scene, widened by how far a shadow of the overhead light can reach, receives shadows: the shadow
+  // lookups are most of a frame's cost on llvmpipe, and the rest of the ground needs none
+  const double gz = z - 0.3 * t.k, reach = t.box.isEmpty() ? 0.0 : 0.5 * t.box.sizes().z() + 0.05 * t.box.diagonal().norm();
+  const double x0 = cx - ext, y0 = cy - ext, x1 = cx + ext, y1 = cy + ext;
+  const bool any = !t.box.isEmpty();
+  const double ix0 = any ? std::max(x0, t.box.min().x() - reach) : x0, iy0 = any ? std::max(y0, t.box.min().y() - reach) : y0;
+  const double ix1 = any ? std::min(x1, t.box.max().x() + reach) : x0, iy1 = any ? std::min(y1, t.box.max().y() + reach) : y0;
+  MeshBatch shadowed, plain;
+  add_quad(shadowed, ix0, iy0, ix1, iy1, gz);
+  add_quad(plain, x0, y0, x1, iy0, gz);  // the strips around it
+  add_quad(plain, x0, iy1, x1, y1, gz);
+  add_quad(plain, x0, iy0, ix0, iy1, gz);
+  add_quad(plain, ix1, iy0, x1, iy1, gz);
+  for (MeshBatch* g : {&shadowed, &plain}) {
+    g->instance_poses.push_back(Eigen::Matrix4f::Identity());
+    g->instance_colours.push_back(colours::kGround);
+    g->lit = false, g->casts_shadow = false, g->receives_shadow = g == &shadowed;
+    t.list.meshes.push_back(std::move(*g));
+  }
   for (double u = -ext; u <= ext + 1e-9; u += step) {
     const Eigen::Vector4f col = std::abs(u) < 1e-9 ? colours::kGridAxis : colours::kGridLine;
     for (const auto& [a, b] : {std::pair{Eigen::Vector3d(cx + u, cy - ext, z), Eigen::Vector3d(cx + u, cy + ext, z)},

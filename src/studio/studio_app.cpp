@@ -229,9 +229,9 @@ void StudioApp::frame() {
   shown->camera = view;
   drawn_glyphs_ = shown->glyph_lines.points.size() / 4;
   if (moving) {
-    // straight to the window: a moving view is drawn anew every frame, and the kept image's extra pass and copy
-    // would only add to it
-    renderer_.draw(*shown);
+    // straight to the window, without multisampling and shadows: a moving view is drawn anew every frame, and the
+    // kept image's extra pass and copy would only add to it; the first frame at rest draws the full image
+    renderer_.draw(*shown, render::Renderer::Quality::kFast);
     kept_fresh_ = false;
   } else {
     // at rest the scene is drawn again only when it changed; otherwise its kept image is copied and only the UI

@@ -48,12 +48,14 @@ TEST(StudioMovingView, AFrameThatChangesNothingShowsWhatARedrawShows) {
   EXPECT_EQ(kept.rgba, redrawn.rgba);
   studio.app->camera.orbit(30.0, 0.0);
   studio.frame();
-  const render::Image moved = studio.app->screenshot();
-  EXPECT_NE(moved.rgba, redrawn.rgba);
-  // the first resting frame after a move keeps the new view, not the image kept from before the move
+  const render::Image moving = studio.app->screenshot();  // drawn fast: no multisampling, no shadows
+  EXPECT_NE(moving.rgba, redrawn.rgba);
+  // the first resting frame after a move draws the new view in full, not the image kept from before the move
   studio.frame();
-  EXPECT_EQ(studio.app->screenshot().rgba, moved.rgba);
+  const render::Image rested = studio.app->screenshot();
+  EXPECT_NE(rested.rgba, redrawn.rgba);
+  EXPECT_NE(rested.rgba, moving.rgba) << "a view at rest is drawn in full quality";
   studio.app->touch();
   studio.frame();
-  EXPECT_EQ(studio.app->screenshot().rgba, moved.rgba);
+  EXPECT_EQ(studio.app->screenshot().rgba, rested.rgba);
 }

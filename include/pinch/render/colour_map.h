@@ -21,6 +21,7 @@ inline const Eigen::Vector3f kEliminated{0.85f, 0.45f, 0.4f};          ///< a pi
 inline const Eigen::Vector3f kNotCandidate{0.7f, 0.7f, 0.72f};
 inline const Eigen::Vector4f kGridAxis{0.55f, 0.55f, 0.6f, 1.0f};
 inline const Eigen::Vector4f kGridLine{0.82f, 0.82f, 0.85f, 1.0f};
+inline const Eigen::Vector4f kGround{0.96f, 0.96f, 0.97f, 1.0f};       ///< under the grid; shows shadows
 inline const Eigen::Vector4f kInk{0.15f, 0.15f, 0.2f, 1.0f};           ///< labels and legend text
 }  // namespace colours
 

@@ -20,6 +20,9 @@ struct MeshBatch {
   std::vector<Eigen::Matrix4f> instance_poses;      ///< world_T_mesh
   std::vector<Eigen::Vector4f> instance_colours;    ///< RGBA; alpha < 1 draws in the transparent pass
   bool wireframe_overlay = false;                    ///< draw the triangle edges over the shading
+  bool casts_shadow = true;      ///< into the overhead light's shadow map (when the list has a receiver)
+  bool receives_shadow = false;  ///< darkened where a caster lies between it and the overhead light
+  bool lit = true;               ///< false: unshaded, its colour as it is (the ground)
 };
 
 struct LineBatch {

@@ -8,8 +8,17 @@
 
 namespace pinch::render {
 
+/// The overhead light's shadow: its map's size in texels, its soft edge's radius as a share of the map's width,
+/// and how much a full shadow darkens (0.45: to 55 %).
+constexpr int kShadowMapSize = 1024;
+constexpr float kShadowSoftness = 0.005f;
+constexpr float kShadowStrength = 0.45f;
+
 class Renderer {
  public:
+  /// kFull: multisampled (4 samples where the context offers them) and with the overhead light's soft shadows on
+  /// the batches that receive them; kFast: neither, for the studio's frames while the view moves.
+  enum class Quality { kFast, kFull };
   /// Loads GL through the context's get-proc-address and compiles the shaders. Throws std::runtime_error.
   explicit Renderer(GlContext& context);
   ~Renderer();
@@ -18,8 +27,8 @@ class Renderer {
   /// Draws into the default framebuffer of the context's size: opaque meshes, lines, transparent meshes (no
   /// depth writes), then labels and the overlay. Returns once the commands are queued: read_pixels, finish or a
   /// window's buffer swap waits for them.
-  void draw(const DrawList& list);
-  /// The same image through an off-screen framebuffer kept between calls, then copied to the default one; with
+  void draw(const DrawList& list, Quality quality = Quality::kFull);
+  /// The same image (full quality) through an off-screen framebuffer kept between calls, then copied to the default one; with
   /// `redraw` false only the copy is made. A studio whose scene did not change draws just its UI over it, so a
   /// resting view of 140,000 glyphs costs a copy, not a redraw.
   void draw_kept(const DrawList& list, bool redraw);

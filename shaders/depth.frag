@@ -1,0 +1,3 @@
+// The shadow pass: depth only.
+#version 330 core
+void main() {}
