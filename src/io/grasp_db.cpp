@@ -41,22 +41,19 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
     w.attr_string("/", "generator", set.generator);
 
     w.group("/inputs");
-    w.attr_string("/inputs", "part_file", set.part_file);
-    w.attr_string("/inputs", "part_sha256", set.part_sha256);
-    w.attr_string("/inputs", "part_units", set.part_units);
-    w.attr_string("/inputs", "skeleton", set.skeleton_json);
-    w.attr_string("/inputs", "gripper", set.gripper_json);
-    w.attr_string("/inputs", "params", set.params_json);
+    for (const auto& [name, value] : {std::pair{"part_file", &set.part_file}, {"part_sha256", &set.part_sha256},
+                                      {"part_units", &set.part_units}, {"skeleton", &set.skeleton_json},
+                                      {"gripper", &set.gripper_json}, {"params", &set.params_json}})
+      w.attr_string("/inputs", name, *value);
     if (!set.repair_json.empty()) w.attr_string("/inputs", "repair", set.repair_json);
     w.dataset("/inputs/centre_of_mass", H5T_NATIVE_DOUBLE, {3}, set.centre_of_mass.data());
     w.dataset("/inputs/max_radius", H5T_NATIVE_DOUBLE, {1}, &set.max_radius);
 
     const auto& g = set.grid;
     w.group("/grid");
-    w.attr_double("/grid", "delta_d", g.delta_d);
-    w.attr_double("/grid", "delta_theta", g.delta_theta);
-    w.attr_double("/grid", "delta_phi", g.delta_phi);
-    w.attr_double("/grid", "average_radius", g.average_radius);
+    for (const auto& [name, value] : {std::pair{"delta_d", g.delta_d}, {"delta_theta", g.delta_theta},
+                                      {"delta_phi", g.delta_phi}, {"average_radius", g.average_radius}})
+      w.attr_double("/grid", name, value);
     w.attr_int("/grid", "n_theta", g.n_theta);
     w.attr_int("/grid", "n_phi", g.n_phi);
     std::vector<std::int32_t> n_d(g.n_d.begin(), g.n_d.end());

@@ -77,23 +77,23 @@ std::string Reader::attr_string(const std::string& object, const std::string& na
   return s;
 }
 
-double Reader::attr_double(const std::string& object, const std::string& name) const {
+void Reader::attr_scalar(const std::string& object, const std::string& name, hid_t type, void* value, const char* what) const {
   if (H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) fail(object + "@" + name, "missing");
   Handle a(H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   Handle space(H5Aget_space(a), H5Sclose);
-  if (H5Sget_simple_extent_npoints(space) != 1) fail(object + "@" + name, "expected one number");
+  if (H5Sget_simple_extent_npoints(space) != 1) fail(object + "@" + name, std::string("expected one ") + what);
+  if (H5Aread(a, type, value) < 0) fail(object + "@" + name, std::string("not ") + (what[0] == 'i' ? "an " : "a ") + what);
+}
+
+double Reader::attr_double(const std::string& object, const std::string& name) const {
   double v = 0.0;
-  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail(object + "@" + name, "not a number");
+  attr_scalar(object, name, H5T_NATIVE_DOUBLE, &v, "number");
   return v;
 }
 
 long Reader::attr_int(const std::string& object, const std::string& name) const {
-  if (H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) fail(object + "@" + name, "missing");
-  Handle a(H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  Handle space(H5Aget_space(a), H5Sclose);
-  if (H5Sget_simple_extent_npoints(space) != 1) fail(object + "@" + name, "expected one integer");
   long v = 0;
-  if (H5Aread(a, H5T_NATIVE_LONG, &v) < 0) fail(object + "@" + name, "not an integer");
+  attr_scalar(object, name, H5T_NATIVE_LONG, &v, "integer");
   return v;
 }
 

@@ -54,6 +54,8 @@ class Reader {
   std::string attr_string(const std::string& object, const std::string& name) const;
   double attr_double(const std::string& object, const std::string& name) const;
   long attr_int(const std::string& object, const std::string& name) const;
+  /// One scalar attribute of `type` into `value`; `what` ("number", "integer") names it in errors.
+  void attr_scalar(const std::string& object, const std::string& name, hid_t type, void* value, const char* what) const;
   /// Dimensions of a dataset; fails unless its rank is `rank` and every size is at most `max_elems` in total.
   std::vector<hsize_t> dims(const std::string& name, int rank, hsize_t max_elems) const;
   void read(const std::string& name, hid_t mem_type, void* out) const;

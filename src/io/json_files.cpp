@@ -66,8 +66,7 @@ std::string skeleton_to_json(const core::Skeleton& s) {
 core::GripperSpec parse_gripper(const std::string& text, const std::string& file) {
   const json j = parse_json(text, file);
   JsonFields f(j, file);
-  f.expect("format", "pinch-gripper");
-  f.integer("version", 1, 1);
+  f.expect_header("pinch-gripper");
   if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
   core::GripperSpec g;
   g.name = f.string_or("name", g.name);
@@ -101,8 +100,7 @@ std::string gripper_to_json(const core::GripperSpec& g) {
 core::Params parse_params(const std::string& text, const std::string& file) {
   const json j = parse_json(text, file);
   JsonFields f(j, file);
-  f.expect("format", "pinch-params");
-  f.integer("version", 1, 1);
+  f.expect_header("pinch-params");
   core::Params p;
   for (const core::RealParam& r : core::kRealParams) p.*r.field = f.number_or(r.key, p.*r.field, r.lo, r.hi);
   if (f.has(core::kRho.key)) {

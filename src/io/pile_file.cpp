@@ -28,8 +28,7 @@ void write_pile(const std::string& path, const core::Pile& p) {
 core::Pile read_pile(const std::string& path) {
   const nlohmann::json j = parse_json(read_file(path), path);
   JsonFields f(j, path);
-  f.expect("format", "pinch-pile");
-  f.integer("version", 1, 1);
+  f.expect_header("pinch-pile");
   if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
   f.string_or("frame", "");
   if (f.string_or("quaternion_order", "w x y z") != "w x y z") f.fail("quaternion_order", "only \"w x y z\" is supported");

@@ -14,6 +14,17 @@ const char* shader_source(const char* name);  // generated from shaders/ at buil
 
 namespace {
 
+// a compiled shader or linked program, or its log in an exception naming `what`
+template <class Query, class Log>
+void check_built(GLuint object, GLenum status, Query query, Log log, const std::string& what) {
+  GLint ok = 0;
+  query(object, status, &ok);
+  if (ok) return;
+  char text[2048];
+  log(object, sizeof text, nullptr, text);
+  throw std::runtime_error(what + ": " + text);
+}
+
 // `defines` go right after the source's #version line
 GLuint compile(GLenum type, const char* file, const std::string& defines = "") {
   const char* src = shader_source(file);
@@ -25,13 +36,7 @@ GLuint compile(GLenum type, const char* file, const std::string& defines = "") {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("shaders/") + file + ": " + log);
-  }
+  check_built(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, std::string("shaders/") + file);
   return s;
 }
 
@@ -43,13 +48,7 @@ GLuint program(const char* vert, const char* frag, const std::string& defines = 
   glLinkProgram(p);
   glDeleteShader(v);
   glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("shaders ") + vert + " + " + frag + ": " + log);
-  }
+  check_built(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, std::string("shaders ") + vert + " + " + frag);
   return p;
 }
 

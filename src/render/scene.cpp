@@ -111,8 +111,7 @@ Scene read_scene(const std::string& path) {
   // never an exception of the JSON library or a float-to-int overflow
   const json j = io::parse_json(io::read_file(path), path);
   io::JsonFields f(j, path);
-  f.expect("format", "pinch-scene");
-  f.integer("version", 1, 1);
+  f.expect_header("pinch-scene");
   Scene s;
   if (f.has("size")) {
     const auto& z = f.raw("size");

@@ -58,10 +58,14 @@ class JsonFields {
   void expect(const std::string& key, const std::string& value) {
     if (string(key) != value) fail(key, "expected \"" + value + "\"");
   }
-  /// The header of a part-frame file: its format name, version 1, units "mm" and frame "part" (both optional).
-  void expect_part_frame_header(const std::string& format) {
+  /// The header of every Pinch file: its format name and version 1.
+  void expect_header(const std::string& format) {
     expect("format", format);
     integer("version", 1, 1);
+  }
+  /// The header of a part-frame file: its format name, version 1, units "mm" and frame "part" (both optional).
+  void expect_part_frame_header(const std::string& format) {
+    expect_header(format);
     if (string_or("units", "mm") != "mm") fail("units", "only \"mm\" is supported");
     if (string_or("frame", "part") != "part") fail("frame", "only \"part\" is supported");
   }
