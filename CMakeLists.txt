@@ -94,7 +94,7 @@ pinch_module(grasp
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pinch_module(bin_picking
-  SOURCES src/bin_picking/pile.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/experiment.cpp
+  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/experiment.cpp
   DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal
   PRIVATE_DEPS PkgConfig::BULLET)
 

@@ -14,11 +14,12 @@
 #include "hull_contact.h"
 #include "pinch/collide/scene_collider.h"
 #include "penetration_gauge.h"
+#include "physics_world.h"
+#include "pile_model_impl.h"
 
 namespace pinch::bin_picking {
 
 namespace {
-constexpr double kMetre = 1e-3;  // Bullet works in metres: its tolerances are tuned for bodies of 0.05 to 10 units
 constexpr double kMaxHullOverlap = 1.0;  // mm: deepest overlap of a resting part's hulls with the pile's or the ground
 // mm: deepest true-mesh interpenetration of a resting part with the pile. The hulls are reduced to 32 support
 // points, which cut the corners of round parts (a bolt's head) by more than kMaxHullOverlap.
@@ -28,26 +29,8 @@ constexpr int kHullDirections = 32;      // support directions that define each 
 constexpr double kStep = 1.0 / 120.0;    // s: Bullet time step (1/240 cost 2.6x the time for the same piles)
 constexpr int kCalmSteps = 12;           // steps (0.1 s) a new part must stay slow before it is frozen
 
-Eigen::Isometry3d to_eigen(const btTransform& t) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  const btQuaternion q = t.getRotation();
-  // Debian's Bullet is single precision: normalise in double so the pose is a rotation to 1e-16
-  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  const btVector3 p = t.getOrigin();
-  T.translation() = Eigen::Vector3d(p.x(), p.y(), p.z()) / kMetre;
-  return T;
-}
 }  // namespace
 
-struct PileModel::Impl {
-  const core::Mesh& solid;
-  Eigen::Vector3d centre_of_mass;
-  double part_radius = 0.0;                      // mm: half the bounding-box diagonal
-  std::vector<std::vector<btVector3>> hulls;     // each convex piece's reduced hull, m, body frame (at the COM)
-  collide::PartModel part;
-  PenetrationGauge gauge;
-  Impl(const core::Mesh& m, const Eigen::Vector3d& com) : solid(m), centre_of_mass(com), part(m), gauge(m) {}
-};
 
 PileModel::PileModel(const core::Mesh& solid, const core::Skeleton& skeleton, const Eigen::Vector3d& com)
     : impl_(std::make_unique<Impl>(solid, com)) {
@@ -84,60 +67,11 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
 
 core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec) {
   const PileModel::Impl& m = *model.impl_;
-  HullHullCreateFunc hull_hull;  // outlives the dispatcher that points to it
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  // hull pairs by the separating-axis test with Gauss-map pruning (hull_contact.h): Bullet's answers, at a third of
-  // the pile's time; contactTest below (the redrop check) still uses Bullet's own test
-  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, &hull_hull);
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, -9.81));
-  // hull against hull by separating axes and clipping, not GJK/EPA: Debian's single-precision GJK misses some
-  // deep overlaps of these flat-sided hulls (a point 5 mm inside a hull reported as no contact), and parts then
-  // come to rest up to 6 mm inside each other
-  world.getDispatchInfo().m_enableSatConvex = true;
-  
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btDefaultMotionState>> states;
-  // Bullet's default collision margin is 4 cm: far too thick for parts of a few centimetres
-  constexpr double kMargin = 0.0005;
-  auto add_static = [&](btCollisionShape* shape, const btTransform& at) {
-    shape->setMargin(kMargin);
-    shapes.emplace_back(shape);
-    states.emplace_back(new btDefaultMotionState(at));
-    bodies.emplace_back(new btRigidBody(btRigidBody::btRigidBodyConstructionInfo(0, states.back().get(), shape)));
-    bodies.back()->setFriction(0.6);
-    world.addRigidBody(bodies.back().get());
-  };
-  btTransform identity;
-  identity.setIdentity();
-  add_static(new btStaticPlaneShape(btVector3(0, 0, 1), 0), identity);
-  if (spec.walls.present) {
-    const double w = spec.walls.half_width * kMetre, h = spec.walls.height * kMetre, t = 0.01;
-    for (int k = 0; k < 4; ++k) {
-      btTransform at;
-      at.setIdentity();
-      const double s = (k % 2 ? 1 : -1) * (w + t);
-      at.setOrigin(k < 2 ? btVector3(s, 0, h / 2) : btVector3(0, s, h / 2));
-      add_static(new btBoxShape(k < 2 ? btVector3(t, w + 2 * t, h / 2) : btVector3(w + 2 * t, t, h / 2)), at);
-    }
-  }
-
-  // the part as a compound of convex hulls, in a body frame at its centre of mass (axes as the part frame)
-  auto* compound = new btCompoundShape();
-  std::vector<std::unique_ptr<btConvexHullShape>> hulls;
-  for (const auto& points : m.hulls) {
-    auto hull = std::make_unique<btConvexHullShape>(&points[0].getX(), points.size(), sizeof(btVector3));
-    hull->initializePolyhedralFeatures();
-    hull->setMargin(kMargin);
-    compound->addChildShape(identity, hull.get());
-    hulls.push_back(std::move(hull));
-  }
-  compound->setMargin(kMargin);
-  shapes.emplace_back(compound);
+  PhysicsWorld physics(m, spec.walls);
+  btDiscreteDynamicsWorld& world = physics.world;
+  btCompoundShape* compound = physics.part_shape;
+  auto& states = physics.states;
+  auto& bodies = physics.bodies;
   const btScalar mass = 0.3;  // kg; only ratios matter here
   btVector3 inertia;
   compound->calculateLocalInertia(mass, inertia);
@@ -228,7 +162,6 @@ core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec) {
   pile.spec = spec;
   pile.redrops = redrops;
   for (auto* b : parts) pile.poses.push_back(to_eigen(b->getWorldTransform()) * body_T_part);
-  for (auto& b : bodies) world.removeRigidBody(b.get());
   return pile;
 }
 

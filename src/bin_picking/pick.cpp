@@ -1,0 +1,249 @@
+// Simulated picks in Bullet (pick.h): approach checked against the pile, fingers closed by force-limited motors,
+// lift and hold by a driven palm, the pile dynamic around the part.
+#include "pinch/bin_picking/pick.h"
+
+#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+#include <BulletDynamics/ConstraintSolver/btSliderConstraint.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics_world.h"
+#include "pinch/collide/scene_collider.h"
+
+namespace pinch::bin_picking {
+
+namespace {
+
+// mm³ of a closed mesh, by signed tetrahedra from the origin
+double volume(const core::Mesh& m) {
+  double v6 = 0.0;
+  for (const auto& t : m.triangles) v6 += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]]));
+  return std::abs(v6) / 6.0;
+}
+
+constexpr double kSqueezeWhileHeld = 10.0;  // N: the most each finger pushes once the grip joint holds the part
+
+double angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
+
+// the deepest contact (m, positive inside) between two bodies in the world's current manifolds, or a negative gap
+double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const btCollisionObject* b) {
+  double deepest = -1.0;
+  btDispatcher* d = world.getDispatcher();
+  for (int i = 0; i < d->getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d->getManifoldByIndexInternal(i);
+    if (!((m->getBody0() == a && m->getBody1() == b) || (m->getBody0() == b && m->getBody1() == a))) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) deepest = std::max(deepest, -double(m->getContactPoint(k).getDistance()));
+  }
+  return deepest;
+}
+
+}  // namespace
+
+PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every) {
+  const PileModel::Impl& m = *model.impl_;
+  PickResult result;
+  result.mass = spec.density * volume(m.solid) * 1e-9;
+  const auto solids = core::open_gripper_solids(gripper);
+
+  // the approach: the open gripper every approach_step mm from the stand-off in, the grasped part included
+  {
+    const collide::SceneCollider scene(m.part, pile.poses, gripper, pile.spec.walls);
+    const Eigen::Vector3d back = -world_T_gripper.linear().col(2);
+    for (double s = spec.standoff; s >= 0.0; s -= spec.approach_step) {
+      const Eigen::Isometry3d at = Eigen::Translation3d(back * s) * world_T_gripper;
+      if (const int hit = scene.blocker(at, -1); hit != collide::kFree) {
+        result.outcome = PickOutcome::kCollidedOnApproach;
+        result.blocker = hit;
+        return result;
+      }
+    }
+  }
+
+  PhysicsWorld physics(m, pile.spec.walls);
+  btDiscreteDynamicsWorld& world = physics.world;
+  const Eigen::Isometry3d part_T_body(Eigen::Translation3d(m.centre_of_mass));
+  btVector3 inertia;
+  physics.part_shape->calculateLocalInertia(btScalar(result.mass), inertia);
+  std::vector<btRigidBody*> parts;
+  for (const auto& pose : pile.poses) {
+    physics.states.emplace_back(new btDefaultMotionState(to_bullet(pose * part_T_body)));
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(result.mass), physics.states.back().get(), physics.part_shape, inertia);
+    info.m_friction = btScalar(spec.mu);  // against other parts Bullet multiplies the two: μ² between parts
+    info.m_restitution = 0.0;
+    physics.bodies.emplace_back(new btRigidBody(info));
+    parts.push_back(physics.bodies.back().get());
+    world.addRigidBody(parts.back());
+    // the pile lies still until something touches it: Bullet wakes a sleeping body on contact
+    parts.back()->setActivationState(ISLAND_SLEEPING);
+  }
+  btRigidBody* target = parts[part];
+  target->activate(true);
+
+  // the palm is driven (kinematic); each finger is a body on a slider along the pinching direction, pushed by a
+  // motor at the closing speed with at most finger_force
+  auto box = [](const core::GripperBox& b) {
+    auto* s = new btBoxShape(btVector3(b.half_extent.x(), b.half_extent.y(), b.half_extent.z()) * btScalar(kMetre));
+    s->initializePolyhedralFeatures();  // face contacts by clipping (the whole pad), as the part's hulls have
+    return s;
+  };
+  Eigen::Isometry3d world_T_palm = world_T_gripper * Eigen::Translation3d(solids[2].centre);
+  btRigidBody* palm = physics.add_static(box(solids[2]), to_bullet(world_T_palm), 1.0);
+  palm->setCollisionFlags(palm->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  palm->setActivationState(DISABLE_DEACTIVATION);
+  std::array<btRigidBody*, 2> fingers{};
+  std::array<btSliderConstraint*, 2> sliders{};
+  for (int f = 0; f < 2; ++f) {
+    btCollisionShape* shape = box(solids[f]);
+    shape->setMargin(kMargin);
+    physics.shapes.emplace_back(shape);
+    btVector3 finger_inertia;
+    shape->calculateLocalInertia(btScalar(spec.finger_mass), finger_inertia);
+    physics.states.emplace_back(new btDefaultMotionState(to_bullet(world_T_gripper * Eigen::Translation3d(solids[f].centre))));
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(spec.finger_mass), physics.states.back().get(), shape, finger_inertia);
+    info.m_friction = 0.0;  // the pads' friction is the grip joint's (below), not the contacts'
+    physics.bodies.emplace_back(new btRigidBody(info));
+    fingers[f] = physics.bodies.back().get();
+    fingers[f]->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(fingers[f]);
+    // the slider's axis is its frames' x: the gripper's pinching direction, in the palm's and the finger's frame
+    btTransform in_palm = to_bullet(Eigen::Isometry3d(Eigen::Translation3d(solids[f].centre - solids[2].centre)));
+    btTransform in_finger;
+    in_finger.setIdentity();
+    auto* s = sliders[f] = new btSliderConstraint(*palm, *fingers[f], in_palm, in_finger, true);
+    physics.constraints.emplace_back(s);
+    const double travel = 0.5 * gripper.max_opening * kMetre, sign = f == 0 ? 1.0 : -1.0;  // finger 1 is at -x
+    s->setLowerLinLimit(btScalar(f == 0 ? 0.0 : -travel));
+    s->setUpperLinLimit(btScalar(f == 0 ? travel : 0.0));
+    s->setLowerAngLimit(0);
+    s->setUpperAngLimit(0);
+    s->setPoweredLinMotor(true);
+    s->setTargetLinMotorVelocity(btScalar(sign * spec.closing_speed * kMetre));
+    s->setMaxLinMotorForce(btScalar(spec.finger_force));
+    world.addConstraint(s, true);
+  }
+
+  double time = 0.0;
+  int step_count = 0;
+  auto record = [&](bool always) {
+    if (frame_every <= 0 || (!always && step_count % frame_every)) return;
+    PickFrame frame;
+    frame.time = time;
+    const Eigen::Isometry3d body_T_part = part_T_body.inverse();
+    for (btRigidBody* b : parts) frame.parts.push_back(to_eigen(b->getWorldTransform()) * body_T_part);
+    frame.gripper = {to_eigen(fingers[0]->getWorldTransform()), to_eigen(fingers[1]->getWorldTransform()),
+                     to_eigen(palm->getWorldTransform())};
+    result.frames.push_back(std::move(frame));
+  };
+  auto step = [&] {
+    world.stepSimulation(btScalar(spec.time_step), 0);
+    time += spec.time_step;
+    ++step_count;
+    record(false);
+  };
+  auto part_pose = [&](int i) { return to_eigen(parts[i]->getWorldTransform()) * part_T_body.inverse(); };
+  auto grip = [&] { return sliders[0]->getLinearPos() - sliders[1]->getLinearPos(); };  // m the fingers closed
+  record(true);
+
+  // closing: until both fingers have stopped (the motors stall against the part) or reached the middle
+  const double close_limit = gripper.max_opening / spec.closing_speed + 0.5;
+  int still = 0;
+  double last_grip = 0.0;
+  while (time < close_limit && still < 12) {
+    step();
+    const double g = grip();
+    still = std::abs(g - last_grip) < 0.01 * spec.closing_speed * kMetre * spec.time_step ? still + 1 : 0;
+    last_grip = g;
+  }
+  result.grip_width = gripper.max_opening - grip() / kMetre;
+  record(true);
+  const Eigen::Isometry3d palm_T_part_gripped = world_T_palm.inverse() * part_pose(part);
+  const double touch = 0.5 * kMetre;
+  if (contact_depth(world, fingers[0], target) < -touch || contact_depth(world, fingers[1], target) < -touch) {
+    result.outcome = PickOutcome::kMissed;
+    return result;
+  }
+
+  // The grip: Bullet's contacts between stiff fingers and a part squeezed at 40 N creep (a held box slid out at
+  // any μ), so the pads' friction is a joint between palm and part at the grip centre whose motors hold the part
+  // still against the fingers with at most what Coulomb friction at the two pads gives: 2μF of force and, about
+  // the pinching axis, the soft-finger torque 2μF·r (r = 2/3 of the pad's half size). The contacts keep the
+  // normal forces. Once the part has slid off the pads the joint lets go.
+  const double pad_half = 0.5 * std::min(gripper.pad_length, gripper.finger_width);
+  const double force = 2.0 * spec.mu * spec.finger_force, torsion = force * (2.0 / 3.0) * pad_half * kMetre;
+  const double tilt = 2.0 * spec.finger_force * pad_half * kMetre;  // turning the part against the pads' faces
+  const Eigen::Isometry3d palm_T_grip = world_T_palm.inverse() * world_T_gripper;
+  const Eigen::Isometry3d body_T_grip = to_eigen(target->getWorldTransform()).inverse() * world_T_gripper;
+  auto* joint = new btGeneric6DofSpring2Constraint(*palm, *target, to_bullet(palm_T_grip), to_bullet(body_T_grip));
+  physics.constraints.emplace_back(joint);
+  btGeneric6DofSpring2Constraint& grip_joint = *joint;
+  for (int k = 0; k < 6; ++k) {
+    grip_joint.setLimit(k, 1, 0);  // lower above upper: free, only the motors act
+    grip_joint.enableMotor(k, true);
+    grip_joint.setTargetVelocity(k, 0);
+    grip_joint.setMaxMotorForce(k, btScalar(k < 3 ? force : k == 3 ? torsion : tilt));
+  }
+  world.addConstraint(&grip_joint, true);
+  // the fingers now only keep the part between them: squeezed at full force, the stiff contacts' small errors push
+  // the part along the pads with a good share of that force, which the joint would have to fight
+  for (btSliderConstraint* s : sliders) s->setMaxLinMotorForce(btScalar(std::min(spec.finger_force, kSqueezeWhileHeld)));
+  bool gripping = true;
+  double turned_when_lost = 0.0;  // deg the part had turned against the fingers when it slid off the pads
+  auto let_go_if_off_the_pads = [&] {
+    if (!gripping) return;
+    const Eigen::Isometry3d now = world_T_palm.inverse() * to_eigen(target->getWorldTransform()) * body_T_grip;
+    if ((now.translation() - palm_T_grip.translation()).norm() > pad_half) {  // mm
+      world.removeConstraint(&grip_joint);
+      gripping = false;
+      turned_when_lost = angle_deg(palm_T_part_gripped.linear().transpose() * (world_T_palm.inverse() * part_pose(part)).linear());
+    }
+  };
+
+  // neighbours lying on the part when the lift starts: their centre higher, touching it
+  std::vector<int> on_top;
+  for (int i = 0; i < static_cast<int>(parts.size()); ++i)
+    if (i != part && contact_depth(world, parts[i], target) > -touch &&
+        parts[i]->getWorldTransform().getOrigin().z() > target->getWorldTransform().getOrigin().z())
+      on_top.push_back(i);
+  std::vector<double> z0;
+  for (int i = 0; i < static_cast<int>(parts.size()); ++i) z0.push_back(part_pose(i).translation().z());
+
+  // lift straight up, then hold still
+  const int lift_steps = static_cast<int>(std::lround(spec.lift_height / spec.lift_speed / spec.time_step));
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * (spec.lift_height / lift_steps);
+  for (int k = 0; k < lift_steps; ++k) {
+    world_T_palm = Eigen::Translation3d(up) * world_T_palm;
+    palm->getMotionState()->setWorldTransform(to_bullet(world_T_palm));
+    step();
+    let_go_if_off_the_pads();
+  }
+  record(true);
+  const int hold_steps = static_cast<int>(std::lround(spec.hold_time / spec.time_step));
+  for (int k = 0; k < hold_steps; ++k) step(), let_go_if_off_the_pads();
+  record(true);
+  const Eigen::Isometry3d drift = palm_T_part_gripped.inverse() * (world_T_palm.inverse() * part_pose(part));
+  result.hold_slip = drift.translation().norm();
+  result.hold_rotation = angle_deg(drift.linear());
+  result.lifted = part_pose(part).translation().z() - z0[part];
+
+  const double half_lift = 0.5 * spec.lift_height;
+  for (int i = 0; i < static_cast<int>(parts.size()); ++i)
+    if (i != part && part_pose(i).translation().z() - z0[i] > half_lift) {
+      result.outcome = PickOutcome::kDraggedNeighbour;
+      result.neighbour_lifted = i;
+      return result;
+    }
+  if (result.lifted < half_lift) {
+    // left behind: held down by a neighbour, or slid or turned out of the fingers
+    const double turned = gripping ? result.hold_rotation : turned_when_lost;
+    result.outcome = !on_top.empty() ? PickOutcome::kPinned
+                     : turned > spec.hold_rotation ? PickOutcome::kRotatedOut : PickOutcome::kSlipped;
+    return result;
+  }
+  if (result.hold_rotation > spec.hold_rotation) result.outcome = PickOutcome::kRotatedOut;
+  else if (result.hold_slip > spec.hold_slip) result.outcome = PickOutcome::kSlipped;
+  return result;
+}
+
+}  // namespace pinch::bin_picking

@@ -1,0 +1,90 @@
+// Simulated picks, analytic cases: a steel box held or slipping as 2μF compares with its weight, a long bar gripped
+// far from its centre of mass turning out, and an approach through a neighbour failing before any physics.
+#include <gtest/gtest.h>
+
+#include "pinch/bin_picking/pick.h"
+#include "pinch/collide/scene_collider.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+// a box part in its own frame (centred at the origin) with a one-segment skeleton along x
+struct BoxPart {
+  core::Mesh mesh;
+  core::Skeleton skeleton;
+  Eigen::Vector3d size;
+  explicit BoxPart(const Eigen::Vector3d& s) : mesh(test::box_mesh(Eigen::Vector3d::Zero(), s)), size(s) {
+    skeleton.nodes = {{-0.4 * s.x(), 0, 0}, {0.4 * s.x(), 0, 0}};
+    skeleton.segments = {{0, 1}};
+  }
+};
+// lying on the ground at (x, y)
+Eigen::Isometry3d on_ground(const BoxPart& b, double x = 0, double y = 0) {
+  return Eigen::Isometry3d(Eigen::Translation3d(x, y, b.size.z() / 2));
+}
+// straight down onto the point, pinching along world y
+Eigen::Isometry3d top_down(const Eigen::Vector3d& at) {
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d::UnitY();
+  R.col(2) = -Eigen::Vector3d::UnitZ();
+  R.col(1) = R.col(2).cross(R.col(0));
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = at;
+  return T;
+}
+bin_picking::PickResult pick_box(const BoxPart& box, const Eigen::Vector3d& at, const bin_picking::PickSpec& spec) {
+  const bin_picking::PileModel model(box.mesh, box.skeleton, Eigen::Vector3d::Zero());
+  core::Pile pile;
+  pile.poses = {on_ground(box)};
+  return bin_picking::simulate_pick(model, pile, 0, top_down(at), core::GripperSpec{}, spec);
+}
+}  // namespace
+
+TEST(Pick, ABoxGraspedAcrossTwoFacesWithMuHalfIsLiftedAndHeld) {
+  const BoxPart box({60, 30, 30});
+  const bin_picking::PickSpec spec;  // μ = 0.5, 40 N a finger: 2μF = 40 N against a weight of 4.2 N
+  const auto r = pick_box(box, {0, 0, 15}, spec);
+  EXPECT_EQ(r.outcome, bin_picking::PickOutcome::kSuccess) << name(r.outcome);
+  EXPECT_NEAR(r.mass, 7850 * 60 * 30 * 30 * 1e-9, 1e-6);
+  EXPECT_NEAR(r.lifted, spec.lift_height, 5.0);
+  EXPECT_LT(r.hold_slip, 1.0);
+  EXPECT_NEAR(r.grip_width, 30.0, 1.5) << "the pads stop on the box's faces";
+}
+
+TEST(Pick, WithLittleFrictionTheBoxSlipsBelowItsWeightOverTwoMuAndHoldsAboveIt) {
+  const BoxPart box({60, 30, 30});
+  bin_picking::PickSpec spec;
+  spec.mu = 0.05;
+  const double weight = 7850 * 60 * 30 * 30 * 1e-9 * 9.81, threshold = weight / (2 * spec.mu);  // 41.6 N
+  spec.finger_force = 0.5 * threshold;
+  const auto slips = pick_box(box, {0, 0, 15}, spec);
+  EXPECT_EQ(slips.outcome, bin_picking::PickOutcome::kSlipped) << name(slips.outcome);
+  EXPECT_LT(slips.lifted, 50.0);
+  spec.finger_force = 2.0 * threshold;
+  const auto holds = pick_box(box, {0, 0, 15}, spec);
+  EXPECT_EQ(holds.outcome, bin_picking::PickOutcome::kSuccess) << name(holds.outcome);
+}
+
+TEST(Pick, ALongBarGraspedFarFromItsCentreOfMassRotatesOut) {
+  const BoxPart bar({240, 20, 20});
+  const auto near = pick_box(bar, {0, 0, 10}, {});
+  EXPECT_EQ(near.outcome, bin_picking::PickOutcome::kSuccess) << name(near.outcome);
+  const auto far = pick_box(bar, {100, 0, 10}, {});
+  EXPECT_EQ(far.outcome, bin_picking::PickOutcome::kRotatedOut) << name(far.outcome);
+  EXPECT_GT(far.hold_rotation, 5.0);
+}
+
+TEST(Pick, AnApproachThroughANeighbourFailsOnTheApproach) {
+  const BoxPart box({60, 30, 30});
+  const bin_picking::PileModel model(box.mesh, box.skeleton, Eigen::Vector3d::Zero());
+  core::Pile pile;
+  pile.poses = {on_ground(box), on_ground(box, 0, 40)};  // the neighbour stands where finger 2 comes down
+  const auto r = bin_picking::simulate_pick(model, pile, 0, top_down({0, 0, 15}), core::GripperSpec{}, {});
+  EXPECT_EQ(r.outcome, bin_picking::PickOutcome::kCollidedOnApproach) << name(r.outcome);
+  EXPECT_EQ(r.blocker, 1);
+  pile.poses[1] = on_ground(box, 0, 70);  // moved clear: the same grasp succeeds
+  EXPECT_EQ(bin_picking::simulate_pick(model, pile, 0, top_down({0, 0, 15}), core::GripperSpec{}, {}).outcome,
+            bin_picking::PickOutcome::kSuccess);
+}
