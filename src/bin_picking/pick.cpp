@@ -48,8 +48,10 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
   const auto solids = core::open_gripper_solids(gripper);
 
   // the approach: the open gripper every approach_step mm from the stand-off in, the grasped part included
+  std::vector<int> neighbours;
   {
     const collide::SceneCollider scene(m.part, pile.poses, gripper, pile.spec.walls);
+    neighbours = scene.parts_touching(part);
     const Eigen::Vector3d back = -world_T_gripper.linear().col(2);
     for (double s = spec.standoff; s >= 0.0; s -= spec.approach_step) {
       const Eigen::Isometry3d at = Eigen::Translation3d(back * s) * world_T_gripper;
@@ -66,10 +68,17 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
   const Eigen::Isometry3d part_T_body(Eigen::Translation3d(m.centre_of_mass));
   btVector3 inertia;
   physics.part_shape->calculateLocalInertia(btScalar(result.mass), inertia);
+  // the part and the parts that touch it are dynamic; the rest of the pile lies still as it came to rest, as in the
+  // pile's simulation (a whole dynamic pile is one island that costs every hull pair each step)
+  std::vector<bool> moves(pile.poses.size(), false);
+  moves[part] = true;
+  for (int j : neighbours) moves[j] = true;
   std::vector<btRigidBody*> parts;
-  for (const auto& pose : pile.poses) {
-    physics.states.emplace_back(new btDefaultMotionState(to_bullet(pose * part_T_body)));
-    btRigidBody::btRigidBodyConstructionInfo info(btScalar(result.mass), physics.states.back().get(), physics.part_shape, inertia);
+  for (std::size_t i = 0; i < pile.poses.size(); ++i) {
+    const btTransform at = to_bullet(pile.poses[i] * part_T_body);
+    const btScalar mass = moves[i] ? btScalar(result.mass) : 0;
+    physics.states.emplace_back(new btDefaultMotionState(at));
+    btRigidBody::btRigidBodyConstructionInfo info(mass, physics.states.back().get(), physics.part_shape, moves[i] ? inertia : btVector3(0, 0, 0));
     info.m_friction = btScalar(spec.mu);  // against other parts Bullet multiplies the two: μ² between parts
     info.m_restitution = 0.0;
     physics.bodies.emplace_back(new btRigidBody(info));
@@ -102,7 +111,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     shape->calculateLocalInertia(btScalar(spec.finger_mass), finger_inertia);
     physics.states.emplace_back(new btDefaultMotionState(to_bullet(world_T_gripper * Eigen::Translation3d(solids[f].centre))));
     btRigidBody::btRigidBodyConstructionInfo info(btScalar(spec.finger_mass), physics.states.back().get(), shape, finger_inertia);
-    info.m_friction = 0.0;  // the pads' friction is the grip joint's (below), not the contacts'
+    info.m_friction = 1.0;  // Bullet multiplies the two: μ against the part while closing
     physics.bodies.emplace_back(new btRigidBody(info));
     fingers[f] = physics.bodies.back().get();
     fingers[f]->setActivationState(DISABLE_DEACTIVATION);
@@ -185,6 +194,13 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     grip_joint.setMaxMotorForce(k, btScalar(k < 3 ? force : k == 3 ? torsion : tilt));
   }
   world.addConstraint(&grip_joint, true);
+  // from now on the pads' friction is the joint's alone, not also the contacts'
+  for (btRigidBody* f : fingers) f->setFriction(0);
+  for (int i = 0; i < world.getDispatcher()->getNumManifolds(); ++i) {
+    btPersistentManifold* mf = world.getDispatcher()->getManifoldByIndexInternal(i);
+    if (mf->getBody0() == fingers[0] || mf->getBody0() == fingers[1] || mf->getBody1() == fingers[0] || mf->getBody1() == fingers[1])
+      for (int k = 0; k < mf->getNumContacts(); ++k) mf->getContactPoint(k).m_combinedFriction = 0;
+  }
   // the fingers now only keep the part between them: squeezed at full force, the stiff contacts' small errors push
   // the part along the pads with a good share of that force, which the joint would have to fight
   for (btSliderConstraint* s : sliders) s->setMaxLinMotorForce(btScalar(std::min(spec.finger_force, kSqueezeWhileHeld)));

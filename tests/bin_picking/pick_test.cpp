@@ -1,10 +1,19 @@
 // Simulated picks, analytic cases: a steel box held or slipping as 2μF compares with its weight, a long bar gripped
-// far from its centre of mass turning out, and an approach through a neighbour failing before any physics.
+// far from its centre of mass turning out, an approach through a neighbour failing before any physics; and on the
+// con-rod, grasps with q = 0 failing more often than the top 10 % by Q.
 #include <gtest/gtest.h>
 
 #include "pinch/bin_picking/pick.h"
 #include "pinch/collide/scene_collider.h"
 #include "support/test_paths.h"
+#include "pinch/bin_picking/evaluate.h"
+#include "pinch/geom/part.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/grasp/select.h"
+#include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/pile_file.h"
 
 using namespace pinch;
 
@@ -87,4 +96,42 @@ TEST(Pick, AnApproachThroughANeighbourFailsOnTheApproach) {
   pile.poses[1] = on_ground(box, 0, 70);  // moved clear: the same grasp succeeds
   EXPECT_EQ(bin_picking::simulate_pick(model, pile, 0, top_down({0, 0, 15}), core::GripperSpec{}, {}).outcome,
             bin_picking::PickOutcome::kSuccess);
+}
+
+TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercent) {
+  // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 30 picks a group
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::Params params;
+  core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params);
+  grasp::score_grasps(set, params);
+  std::vector<Eigen::Isometry3d> top, zero;
+  for (std::size_t i : grasp::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
+  for (std::size_t i = 0; i < set.samples.size(); ++i)
+    if (set.samples[i].status == core::GraspStatus::kContacts && set.scores.q[i] == 0.0) zero.push_back(set.samples[i].pose);
+  ASSERT_GT(top.size(), 10u);
+  ASSERT_GT(zero.size(), 10u);
+  const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  auto success_rate = [&](const std::vector<Eigen::Isometry3d>& grasps, int& tried) {
+    int succeeded = 0;
+    tried = 0;
+    for (unsigned seed : {1u, 2u}) {
+      core::PileSpec spec;
+      spec.seed = seed;
+      const core::Pile pile = bin_picking::simulate_pile(model, spec);
+      const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
+      for (const auto& option : bin_picking::evaluate_pile(scene, pile, grasps).ranked)
+        for (std::size_t k = 0; k < option.free_grasps.size() && tried < 15 * static_cast<int>(seed); k += 3, ++tried)
+          succeeded += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[option.free_grasps[k]],
+                                                  gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
+    }
+    return tried ? double(succeeded) / tried : 0.0;
+  };
+  int n_top = 0, n_zero = 0;
+  const double top_rate = success_rate(top, n_top), zero_rate = success_rate(zero, n_zero);
+  std::printf("top 10 %% by Q: %.2f of %d picks succeeded; q = 0: %.2f of %d\n", top_rate, n_top, zero_rate, n_zero);
+  ASSERT_GE(n_top, 10);
+  ASSERT_GE(n_zero, 10);
+  EXPECT_GT(top_rate, zero_rate);
 }

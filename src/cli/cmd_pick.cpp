@@ -1,0 +1,142 @@
+// pinch pick: simulates picking a pile's best option (or every free grasp of every option) in Bullet.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "pinch/bin_picking/pick.h"
+#include "pinch/bin_picking/pile.h"
+#include "pinch/core/error.h"
+#include "pinch/core/short_number.h"
+#include "pinch/geom/part.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/grasp_selection_file.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/nominal_file.h"
+#include "pinch/io/pile_file.h"
+#include "grasp_sets.h"
+#include "part_args.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+namespace {
+
+// the pick's physical parameters as flags: one row each, with the default from PickSpec
+struct PhysicsFlag {
+  const char* flag;
+  double bin_picking::PickSpec::*field;
+  double lo, hi;
+  const char* help;
+};
+constexpr PhysicsFlag kPhysicsFlags[] = {
+    {"--density", &bin_picking::PickSpec::density, 10, 30000, "kg/m³ of the part (default steel)"},
+    {"--mu", &bin_picking::PickSpec::mu, 0, 5, "friction between part and fingers (as q's model)"},
+    {"--finger-force", &bin_picking::PickSpec::finger_force, 0.1, 5000, "N: each finger's force limit"},
+    {"--closing-speed", &bin_picking::PickSpec::closing_speed, 1, 1000, "mm/s of each finger"},
+    {"--lift-speed", &bin_picking::PickSpec::lift_speed, 1, 2000, "mm/s, straight up"},
+    {"--lift-height", &bin_picking::PickSpec::lift_height, 1, 1000, "mm"},
+    {"--hold-time", &bin_picking::PickSpec::hold_time, 0, 60, "s, still after the lift"},
+    {"--standoff", &bin_picking::PickSpec::standoff, 0, 1000, "mm back along the approach where it starts"},
+    {"--time-step", &bin_picking::PickSpec::time_step, 1e-4, 0.02, "s, Bullet's fixed step"},
+};
+
+nlohmann::json spec_json(const bin_picking::PickSpec& s) {
+  return {{"density_kg_m3", s.density}, {"mu", s.mu}, {"mu_between_parts", s.mu * s.mu}, {"finger_force_N", s.finger_force},
+          {"closing_speed_mm_s", s.closing_speed}, {"lift_speed_mm_s", s.lift_speed}, {"lift_height_mm", s.lift_height},
+          {"hold_time_s", s.hold_time}, {"standoff_mm", s.standoff}, {"approach_step_mm", s.approach_step},
+          {"time_step_s", s.time_step}, {"hold_slip_mm", s.hold_slip}, {"hold_rotation_deg", s.hold_rotation},
+          {"finger_mass_kg", s.finger_mass}, {"engine", "Bullet, fingers on force-limited slider motors, pad friction as a "
+                                                       "joint limited to 2 mu F and the soft-finger torque"}};
+}
+
+}  // namespace
+
+void add_pick(CLI::App& app) {
+  struct Opts {
+    std::string pile, skeleton, grasps, nominal, gripper, output;
+    PartArgs part_args;
+    bin_picking::EvaluateOptions eval;
+    bin_picking::PickSpec spec;
+    std::array<double, std::size(kPhysicsFlags)> physics{};
+    bool all = false, json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("pick", "Simulate picks of a pile's best option in Bullet: approach, close, lift, hold (beyond the paper)");
+  sub->add_option("pile", o->pile, "pile JSON from pinch pile")->required();
+  sub->add_option("--skeleton,-s", o->skeleton, "the part's skeleton JSON (its convex pieces, as in pinch pile)")->required();
+  sub->add_option("--grasps", o->grasps, "grasp set {G} from pinch select")->required();
+  sub->add_option("--nominal", o->nominal, "also pick with the nominal grasps {N} of this file");
+  sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
+  sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
+  sub->add_flag("--all", o->all, "pick with every free grasp of every candidate, each from the pile as it lies");
+  for (std::size_t k = 0; k < std::size(kPhysicsFlags); ++k) {
+    const PhysicsFlag& f = kPhysicsFlags[k];
+    o->physics[k] = o->spec.*f.field;
+    sub->add_option(f.flag, o->physics[k], std::string(f.help) + " (default " + core::short_number(o->spec.*f.field) + ")");
+  }
+  add_part_args(sub, o->part_args);
+  sub->add_option("--output,-o", o->output, "picks JSON to write");
+  sub->add_flag("--json", o->json, "machine-readable summary");
+  sub->callback([o, sub] {
+    for (std::size_t k = 0; k < std::size(kPhysicsFlags); ++k) {
+      const PhysicsFlag& f = kPhysicsFlags[k];
+      if (!(o->physics[k] >= f.lo && o->physics[k] <= f.hi))
+        throw core::InputError("", f.flag, "must be a number from " + core::short_number(f.lo) + " to " + core::short_number(f.hi));
+      o->spec.*f.field = o->physics[k];
+    }
+    (void)sub;
+    const core::Pile pile = io::read_pile(o->pile);
+    const io::GraspSelection set = io::read_grasp_selection(o->grasps);
+    const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
+    const geom::Part part = o->part_args.load(pile.part_file, gripper.max_opening);
+    if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
+      throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
+    const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
+    const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+    const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);
+
+    nlohmann::json picks = nlohmann::json::array();
+    int tried = 0, succeeded = 0;
+    auto pick_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps, const io::GraspSelection* scores) {
+      const bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, pile, grasps, o->eval);
+      for (const auto& option : rating.ranked) {
+        for (int g : option.free_grasps) {
+          const Eigen::Isometry3d world_T_gripper = pile.poses[option.part] * grasps[g];
+          const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, option.part, world_T_gripper, gripper, o->spec);
+          nlohmann::json p{{"set", name}, {"part", option.part}, {"grasp", g}, {"outcome", bin_picking::name(r.outcome)},
+                           {"lifted_mm", r.lifted}, {"hold_slip_mm", r.hold_slip}, {"hold_rotation_deg", r.hold_rotation},
+                           {"grip_width_mm", r.grip_width}, {"mass_kg", r.mass}};
+          if (scores) p["q"] = scores->grasps[g].q, p["r"] = scores->grasps[g].r, p["Q"] = scores->grasps[g].Q;
+          if (r.outcome == bin_picking::PickOutcome::kCollidedOnApproach) p["blocker"] = r.blocker;
+          if (r.outcome == bin_picking::PickOutcome::kDraggedNeighbour) p["neighbour"] = r.neighbour_lifted;
+          picks.push_back(p);
+          ++tried;
+          succeeded += r.outcome == bin_picking::PickOutcome::kSuccess;
+          if (!o->json)
+            std::printf("pick        %s: part %d with grasp %d: %s (lifted %.1f mm, moved %.2f mm and %.2f deg against the fingers)\n",
+                        name, option.part, g, std::string(bin_picking::name(r.outcome)).c_str(), r.lifted, r.hold_slip, r.hold_rotation);
+          if (!o->all) return;
+        }
+      }
+      if (rating.ranked.empty() && !o->json) std::printf("pick        %s: no valid picking option in this pile\n", name);
+    };
+    pick_with("G", poses_of(set), &set);
+    if (!o->nominal.empty()) pick_with("N", poses_of(io::read_nominal_grasps(o->nominal)), nullptr);
+
+    const nlohmann::json out{{"format", "pinch-picks"}, {"version", 1}, {"units", "mm"},
+                             {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
+                             {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->eval.candidates},
+                             {"all", o->all}, {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
+                             {"physics", spec_json(o->spec)}, {"picks", picks}};
+    if (!o->output.empty()) io::write_file_atomically(o->output, out.dump(1) + "\n");
+    if (o->json) {
+      std::cout << nlohmann::json{{"picks", tried}, {"succeeded", succeeded}, {"output", o->output}}.dump(2) << "\n";
+      return;
+    }
+    std::printf("picks       %d tried, %d succeeded\n", tried, succeeded);
+    if (!o->output.empty()) std::printf("wrote       %s\n", o->output.c_str());
+  });
+}
+
+}  // namespace pinch::cli

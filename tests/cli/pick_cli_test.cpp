@@ -1,0 +1,46 @@
+// pinch pick as a user runs it: the best option of a pile picked, the picks file with every physical parameter, the
+// same bytes on a second run, and bad values refused in one line before anything is written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "pinch/bin_picking/pick.h"
+#include "pinch/io/atomic_file.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
+  const std::string dir = test::temp_dir(), pinch = test::pinch_binary();
+  const std::string part = test::source_path("assets/parts/conrod/conrod.stl"), skel = test::source_path("assets/parts/conrod/skeleton.json");
+  std::string out;
+  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " +
+                          test::source_path("assets/grippers/parallel_jaw_50.json") + " -o " + dir + "/g.h5", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --seed 2 -o " + dir + "/pile.json", &out), 0) << out;
+  const std::string pick = pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --nominal " +
+                           test::source_path("assets/parts/conrod/nominal.json");
+  ASSERT_EQ(test::run(pick + " -o " + dir + "/picks.json", &out), 0) << out;
+  const auto j = nlohmann::json::parse(io::read_file(dir + "/picks.json"));
+  EXPECT_EQ(j["format"], "pinch-picks");
+  EXPECT_EQ(j["physics"]["density_kg_m3"], 7850.0);
+  EXPECT_EQ(j["physics"]["mu"], 0.5);
+  EXPECT_EQ(j["physics"]["finger_force_N"], 40.0);
+  ASSERT_GE(j["picks"].size(), 1u);
+  EXPECT_EQ(j["picks"][0]["set"], "G");
+  const std::string outcome = j["picks"][0]["outcome"];
+  EXPECT_NE(std::find(bin_picking::kPickOutcomeNames.begin(), bin_picking::kPickOutcomeNames.end(), outcome),
+            bin_picking::kPickOutcomeNames.end()) << outcome;
+  EXPECT_NE(out.find("pick        G: part "), std::string::npos) << out;
+  // deterministic: the same inputs, the same file
+  ASSERT_EQ(test::run(pick + " -o " + dir + "/again.json", &out), 0) << out;
+  EXPECT_EQ(io::read_file(dir + "/picks.json"), io::read_file(dir + "/again.json"));
+  for (const std::string bad : {"--mu -1", "--finger-force 0", "--time-step nan"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_NE(test::run(pick + " " + bad + " -o " + dir + "/bad.json", &out), 0);
+    EXPECT_NE(out.find(bad.substr(0, bad.find(' ')) + ": must be a number from"), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad.json"));
+  }
+}
