@@ -42,12 +42,11 @@ void add_evaluate(CLI::App& app) {
   add_part_args(sub, o->part_args);
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
-    const core::Pile pile = io::read_pile(o->pile);
-    const io::GraspSelection set = io::read_grasp_selection(o->grasps);
-    const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
-    const geom::Part part = o->part_args.load(pile.part_file, gripper.max_opening);
-    if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
-      throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
+    const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
+    const core::Pile& pile = in.pile;
+    const io::GraspSelection& set = in.set;
+    const core::GripperSpec& gripper = in.gripper;
+    const geom::Part& part = in.part;
     const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);
     const bin_picking::EvaluateOptions& eo = o->eval;
     const auto t0 = std::chrono::steady_clock::now();

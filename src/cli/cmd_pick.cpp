@@ -78,20 +78,18 @@ void add_pick(CLI::App& app) {
   add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "picks JSON to write");
   sub->add_flag("--json", o->json, "machine-readable summary");
-  sub->callback([o, sub] {
+  sub->callback([o] {
     for (std::size_t k = 0; k < std::size(kPhysicsFlags); ++k) {
       const PhysicsFlag& f = kPhysicsFlags[k];
       if (!(o->physics[k] >= f.lo && o->physics[k] <= f.hi))
         throw core::InputError("", f.flag, "must be a number from " + core::short_number(f.lo) + " to " + core::short_number(f.hi));
       o->spec.*f.field = o->physics[k];
     }
-    (void)sub;
-    const core::Pile pile = io::read_pile(o->pile);
-    const io::GraspSelection set = io::read_grasp_selection(o->grasps);
-    const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
-    const geom::Part part = o->part_args.load(pile.part_file, gripper.max_opening);
-    if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
-      throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
+    const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
+    const core::Pile& pile = in.pile;
+    const io::GraspSelection& set = in.set;
+    const core::GripperSpec& gripper = in.gripper;
+    const geom::Part& part = in.part;
     const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
     const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
     const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);

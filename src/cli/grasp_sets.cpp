@@ -2,6 +2,9 @@
 #include "grasp_sets.h"
 
 #include "pinch/core/error.h"
+#include "pinch/io/pile_file.h"
+
+#include "pinch/core/error.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/io/json_files.h"
 
@@ -51,6 +54,16 @@ nlohmann::json rating_json(const bin_picking::PileRating& r, const std::vector<s
                     {"free", c.free_grasps}});
   }
   return list;
+}
+
+RatedPileInputs load_rated_pile_inputs(const std::string& pile_path, const std::string& grasps_path,
+                                       const std::string& gripper_override, const PartArgs& part_args) {
+  RatedPileInputs in{io::read_pile(pile_path), io::read_grasp_selection(grasps_path), {}, {}};
+  in.gripper = gripper_of(in.set, grasps_path, gripper_override);
+  in.part = part_args.load(in.pile.part_file, in.gripper.max_opening);
+  if (!in.pile.part_sha256.empty() && in.pile.part_sha256 != in.part.sha256)
+    throw core::InputError(pile_path, "part.sha256", "the part file changed since the pile was made");
+  return in;
 }
 
 }  // namespace pinch::cli

@@ -9,6 +9,9 @@
 #include "pinch/core/gripper.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/nominal_file.h"
+#include "pinch/geom/part.h"
+#include "pinch/core/pile.h"
+#include "part_args.h"
 
 namespace pinch::cli {
 
@@ -18,6 +21,16 @@ std::vector<Eigen::Isometry3d> poses_of(const io::GraspSelection& s);
 std::vector<Eigen::Isometry3d> poses_of(const std::vector<io::NominalGraspEntry>& n);
 /// The gripper recorded in the set at `path`, or the file `override_path` names when given.
 core::GripperSpec gripper_of(const io::GraspSelection& s, const std::string& path, const std::string& override_path);
+/// A pile with the grasp set it is rated with, the set's gripper (or the override) and the pile's part, checked to be
+/// the file the pile was made of.
+struct RatedPileInputs {
+  core::Pile pile;
+  io::GraspSelection set;
+  core::GripperSpec gripper;
+  geom::Part part;
+};
+RatedPileInputs load_rated_pile_inputs(const std::string& pile_path, const std::string& grasps_path,
+                                       const std::string& gripper_override, const PartArgs& part_args);
 /// Why the grasps of every candidate were blocked, summed over the candidates (the blame for each rejection).
 nlohmann::json blame_json(const bin_picking::PileRating& r);
 /// The ranked candidates with their free grasps; `names` are the grasps' names, by index.
