@@ -13,7 +13,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
 ./build/tests/pinch_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json \
-  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame' \
+  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25' \
   >"$out/bench.json" 2>/dev/null
 # qhull is slow: one run of it, for the speed-up column
 ./build/tests/pinch_bench --benchmark_filter='BM_EpsilonQhull' --benchmark_format=json >"$out/qhull.json" 2>/dev/null
@@ -67,7 +67,8 @@ rows += [
     ("evaluate one pile, 15 candidates x (428 + 6) grasps, one core", f"{ms('BM_EvaluatePile/428/real_time'):.1f} ms", "<= 10 ms", ms('BM_EvaluatePile/428/real_time') <= 10),
     ("simulate one 25-part pile (CAD con-rod)", f"{ms('BM_SimulatePile25/iterations:3/real_time') / 1000:.2f} s", "<= 0.5 s", ms('BM_SimulatePile25/iterations:3/real_time') <= 500),
     (f"100-pile experiment end to end (scan-like part{'' if int(piles) == 100 else f', {piles} piles scaled'})", f"{experiment_s:.0f} s", "<= 60 s", experiment_s <= 60),
-    ("headless 1280x720 frame, con-rod + robust glyphs", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
+    ("one simulated pick, 25-part CAD con-rod pile, one core (#15)", f"{ms('BM_PickConrodPile25/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/iterations:5/real_time') <= 100),
+    ("headless 1280x720 frame, con-rod + robust glyphs (multisampled, shadows)", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
     ("studio frame, all samples shown, orbiting", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps)", ">= 60 fps", ms('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),
     ("studio frame, 140k samples shown, orbiting (#13)", f"{ms('BM_StudioFrame140kSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamples/real_time'):.0f} fps, {runs['BM_StudioFrame140kSamples/real_time']['drawn']:,.0f} of {runs['BM_StudioFrame140kSamples/real_time']['samples']:,.0f} glyphs while moving)", ">= 30 fps", ms('BM_StudioFrame140kSamples/real_time') <= 1000 / 30),
     ("studio frame, 140k samples shown, view resting (kept scene image + UI)", f"{ms('BM_StudioFrame140kSamplesResting/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamplesResting/real_time'):.0f} fps, all {runs['BM_StudioFrame140kSamplesResting/real_time']['drawn']:,.0f})", ">= 30 fps", ms('BM_StudioFrame140kSamplesResting/real_time') <= 1000 / 30),
