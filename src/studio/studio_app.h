@@ -118,6 +118,12 @@ class StudioApp {
   void poll_worker();
   void ui_menu();
   void track_edit();  ///< after a settings widget: its use from grab to release is one undo step
+  // one function a panel (studio_panels.cpp): ui_panels calls them
+  void ui_parameters();         ///< the Parameters window: part line, Generate, parameters, gripper, view
+  void ui_parameter_widgets();  ///< the parameter table's widgets, ρ and the gripper's dimensions
+  void ui_view_options();       ///< filter, colour, Table II and the histogram of Q, opacity, wireframe
+  void ui_skeleton();           ///< the Skeleton window
+  void ui_status();             ///< the status line
   void ui_panels();
   int node_under(double x, double y) const;
   render::GlContext& context_;

@@ -113,6 +113,12 @@ void StudioApp::ui_inspector() {
 
 void StudioApp::ui_panels() {
   ui_inspector();
+  ui_parameters();
+  ui_skeleton();
+  ui_status();
+}
+
+void StudioApp::ui_parameters() {
   ImGui::SetNextWindowPos(ImVec2(8, kMenuHeight), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 330), ImGuiCond_FirstUseEver);
   ImGui::Begin("Parameters");
@@ -129,6 +135,21 @@ void StudioApp::ui_panels() {
     ImGui::EndDisabled();
     ImGui::ProgressBar(0.0f, ImVec2(-1, 0), doc.data.database ? "done" : "not generated");
   }
+  ui_parameter_widgets();
+  if (doc.data.part && !doc.editor.skeleton().segments.empty()) {
+    try {
+      const core::GridShape g = grasp::plan_grid(*doc.data.part, doc.editor.skeleton(), doc.params);
+      ImGui::Text("R %.2f mm, dtheta = dphi = %.3f rad", g.average_radius, g.delta_theta);
+      ImGui::Text("%zu samples (%d x %d per position)", g.total, g.n_theta, g.n_phi);
+    } catch (const std::exception& e) {
+      ImGui::TextWrapped("%s", e.what());
+    }
+  }
+  ui_view_options();
+  ImGui::End();
+}
+
+void StudioApp::ui_parameter_widgets() {
   // the parameter table's rows that are always a number; the derived ones (R, Δθ, Δφ) are shown below as text
   for (const core::RealParam& r : core::kRealParams) {
     if (r.derived) continue;
@@ -156,15 +177,9 @@ void StudioApp::ui_panels() {
     doc.gripper.insertion_depth = std::min<double>(g[4], doc.gripper.pad_length);
     ImGui::TreePop();
   }
-  if (doc.data.part && !doc.editor.skeleton().segments.empty()) {
-    try {
-      const core::GridShape g = grasp::plan_grid(*doc.data.part, doc.editor.skeleton(), doc.params);
-      ImGui::Text("R %.2f mm, dtheta = dphi = %.3f rad", g.average_radius, g.delta_theta);
-      ImGui::Text("%zu samples (%d x %d per position)", g.total, g.n_theta, g.n_phi);
-    } catch (const std::exception& e) {
-      ImGui::TextWrapped("%s", e.what());
-    }
-  }
+}
+
+void StudioApp::ui_view_options() {
   int f = static_cast<int>(scene.filter);
   if (ImGui::Combo("show", &f, render::kGlyphFilterNames.data(), int(render::kGlyphFilterNames.size())))
     scene.filter = static_cast<render::GlyphFilter>(f), dirty_ = true;
@@ -205,8 +220,9 @@ void StudioApp::ui_panels() {
   float a = float(scene.part_alpha);
   if (ImGui::SliderFloat("part opacity", &a, 0.05f, 1.0f)) scene.part_alpha = a, dirty_ = true;
   if (ImGui::Checkbox("wireframe", &scene.wireframe)) dirty_ = true;
-  ImGui::End();
+}
 
+void StudioApp::ui_skeleton() {
   ImGui::SetNextWindowPos(ImVec2(8, 366), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(kLeftPanelsRight - 16, 200), ImGuiCond_FirstUseEver);
   ImGui::Begin("Skeleton");
@@ -233,7 +249,9 @@ void StudioApp::ui_panels() {
     ImGui::Text("s%zu: %d-%d  %.1f mm  %d positions", i, sk.segments[i][0], sk.segments[i][1], sk.length(static_cast<int>(i)), n);
   }
   ImGui::End();
+}
 
+void StudioApp::ui_status() {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - 24));
   ImGui::SetNextWindowSize(ImVec2(vp->Size.x, 24));
