@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "pinch/core/gripper_dimensions.h"
 #include "pinch/core/param_table.h"
 #include "pinch/io/json_fields.h"
 #include "pinch/io/atomic_file.h"
@@ -70,16 +71,7 @@ core::GripperSpec parse_gripper(const std::string& text, const std::string& file
   if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
   core::GripperSpec g;
   g.name = f.string_or("name", g.name);
-  const double big = 1e4;
-  g.max_opening = f.number("max_opening", 0.1, big);
-  g.finger_length = f.number("finger_length", 0.1, big);
-  g.finger_width = f.number("finger_width", 0.1, big);
-  g.finger_thickness = f.number("finger_thickness", 0.1, big);
-  g.pad_length = f.number("pad_length", 0.1, big);
-  g.insertion_depth = f.number("insertion_depth", 0.0, big);
-  g.palm_width = f.number("palm_width", 0.1, big);
-  g.palm_depth = f.number("palm_depth", 0.1, big);
-  g.palm_height = f.number("palm_height", 0.1, big);
+  for (const core::GripperDimension& d : core::kGripperDimensions) g.*d.field = f.number(d.key, d.lo, d.hi);
   f.finish();
   if (g.pad_length > g.finger_length) f.fail("pad_length", "longer than finger_length");
   if (g.insertion_depth > g.finger_length) f.fail("insertion_depth", "deeper than finger_length");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pinch/core/gripper_dimensions.h"
 #include "pinch/core/param_table.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/select.h"
@@ -166,15 +167,12 @@ void StudioApp::ui_parameter_widgets() {
     for (int k = 0; k < 3; ++k) doc.params.rho[k] = std::clamp(rho[k] | 1, core::kRho.lo, core::kRho.hi);  // odd: centred
   track_edit();
   if (ImGui::TreeNode("Gripper (mm)")) {
-    float g[5] = {float(doc.gripper.max_opening), float(doc.gripper.finger_length), float(doc.gripper.finger_width),
-                  float(doc.gripper.finger_thickness), float(doc.gripper.insertion_depth)};
-    const char* names[5] = {"opening", "finger length", "finger width", "finger thickness", "insertion depth"};
-    for (int k = 0; k < 5; ++k) {
-      ImGui::SliderFloat(names[k], &g[k], k == 4 ? 0.0f : 1.0f, k == 1 ? 300.0f : 150.0f, "%.1f");
+    for (const core::GripperDimension& d : core::kGripperDimensions) {
+      ImGui::DragScalar(d.label, ImGuiDataType_Double, &(doc.gripper.*d.field), 0.1f, &d.lo, &d.hi, "%.1f",
+                        ImGuiSliderFlags_AlwaysClamp);
       track_edit();
     }
-    doc.gripper.max_opening = g[0], doc.gripper.finger_length = g[1], doc.gripper.finger_width = g[2], doc.gripper.finger_thickness = g[3];
-    doc.gripper.insertion_depth = std::min<double>(g[4], doc.gripper.pad_length);
+    doc.gripper.insertion_depth = std::min(doc.gripper.insertion_depth, doc.gripper.pad_length);
     ImGui::TreePop();
   }
 }
