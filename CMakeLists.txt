@@ -124,7 +124,7 @@ pinch_module(render
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)

@@ -15,6 +15,7 @@
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
 #include "grasp_sets.h"
+#include "pick_frames.h"
 #include "part_args.h"
 #include "verbs.h"
 
@@ -54,7 +55,7 @@ nlohmann::json spec_json(const bin_picking::PickSpec& s) {
 
 void add_pick(CLI::App& app) {
   struct Opts {
-    std::string pile, skeleton, grasps, nominal, gripper, output;
+    std::string pile, skeleton, grasps, nominal, gripper, output, frames;
     PartArgs part_args;
     bin_picking::EvaluateOptions eval;
     bin_picking::PickSpec spec;
@@ -77,6 +78,7 @@ void add_pick(CLI::App& app) {
   }
   add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "picks JSON to write");
+  sub->add_option("--frames", o->frames, "also write each pick as PNG images (0.1 s apart, 960x540) into this folder: G_0_000.png, ...");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
     for (std::size_t k = 0; k < std::size(kPhysicsFlags); ++k) {
@@ -101,7 +103,10 @@ void add_pick(CLI::App& app) {
       for (const auto& option : rating.ranked) {
         for (int g : option.free_grasps) {
           const Eigen::Isometry3d world_T_gripper = pile.poses[option.part] * grasps[g];
-          const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, option.part, world_T_gripper, gripper, o->spec);
+          const int every = o->frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / o->spec.time_step));
+          const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, option.part, world_T_gripper, gripper, o->spec, every);
+          if (!o->frames.empty())
+            write_pick_frames(o->frames, std::string(name) + "_" + std::to_string(tried), part, pile, option.part, gripper, r, 960, 540);
           nlohmann::json p{{"set", name}, {"part", option.part}, {"grasp", g}, {"outcome", bin_picking::name(r.outcome)},
                            {"lifted_mm", r.lifted}, {"hold_slip_mm", r.hold_slip}, {"hold_rotation_deg", r.hold_rotation},
                            {"grip_width_mm", r.grip_width}, {"mass_kg", r.mass}};

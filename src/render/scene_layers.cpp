@@ -156,9 +156,14 @@ void add_pile_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
     std::sort(options.begin(), options.end());
     for (const auto& [k, i] : options)
       t.list.labels.push_back({pile->poses[i] * part->report.centre_of_mass + Eigen::Vector3d(0, 0, 25), std::to_string(k), ink});
-    if (d.pile_options->first_gripper)
+    if (d.pile_options->first_gripper && !d.gripper_solids)
       for (const auto& solid : core::open_gripper_solids(t.gripper))
         add_box(t.cubes, *d.pile_options->first_gripper, solid, colours::kGripper);
+  }
+  if (d.gripper_solids) {
+    const auto solids = core::open_gripper_solids(t.gripper);
+    for (int k = 0; k < 3; ++k)
+      add_box(t.cubes, (*d.gripper_solids)[k], core::GripperBox{Eigen::Vector3d::Zero(), solids[k].half_extent}, colours::kGripper);
   }
   MeshBatch m = mesh_batch(part->mesh);
   m.receives_shadow = true;  // parts lying on parts: the shadows show which is on top

@@ -7,6 +7,7 @@
 
 #include "pinch/bin_picking/pick.h"
 #include "pinch/io/atomic_file.h"
+#include "pinch/render/image.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -43,4 +44,26 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
     EXPECT_FALSE(std::filesystem::exists(dir + "/bad.json"));
   }
+}
+
+TEST(PickCli, FramesAreOneImageATenthOfASecondWithTheGripperWhereThePickHadIt) {
+  const std::string dir = test::temp_dir(), pinch = test::pinch_binary();
+  const std::string part = test::source_path("assets/parts/conrod/conrod.stl"), skel = test::source_path("assets/parts/conrod/skeleton.json");
+  std::string out;
+  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " +
+                          test::source_path("assets/grippers/parallel_jaw_50.json") + " -o " + dir + "/g.h5", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --count 8 -o " + dir + "/pile.json", &out), 0) << out;
+  // a short lift and hold: fewer frames
+  ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir +
+                          "/top.json --lift-height 20 --hold-time 0.2 --frames " + dir + "/frames", &out), 0) << out;
+  std::vector<std::string> pngs;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/frames")) pngs.push_back(e.path().filename().string());
+  std::sort(pngs.begin(), pngs.end());
+  ASSERT_GE(pngs.size(), 5u);
+  EXPECT_EQ(pngs.front(), "G_0_000.png");
+  const render::Image first = render::read_png(dir + "/frames/" + pngs.front()), last = render::read_png(dir + "/frames/" + pngs.back());
+  EXPECT_EQ(first.width, 960);
+  EXPECT_EQ(first.height, 540);
+  EXPECT_NE(first.rgba, last.rgba) << "the gripper and the part moved";
 }

@@ -1,6 +1,7 @@
 // A scene to render: plain data naming the files and view options, saved as JSON; the studio and `pinch render`
 // both turn it into a DrawList with build_draw_list, so they show literally the same scenes.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 
@@ -72,6 +73,9 @@ struct SceneData {
   std::optional<io::GraspSelection> pile_selection;
   std::optional<core::PileOptions> pile_options;  ///< the pile rated with pile_selection (bin_picking::shown_options)
   std::optional<core::GripperSpec> gripper;  ///< default: the one recorded with the grasps
+  /// A gripper in motion (a simulated pick): world_T_solid of its three solids in core::open_gripper_solids' order,
+  /// each drawn about its own centre; with a pile, drawn instead of the first option's open gripper.
+  std::optional<std::array<Eigen::Isometry3d, 3>> gripper_solids;
 };
 /// Loads every file the scene names. Throws InputError naming the file and field.
 SceneData load_scene_data(const Scene& scene);
