@@ -12,14 +12,23 @@
 
 using namespace pinch;
 
-TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
-  const std::string dir = test::temp_dir(), pinch = test::pinch_binary();
-  const std::string part = test::source_path("assets/parts/conrod/conrod.stl"), skel = test::source_path("assets/parts/conrod/skeleton.json");
+namespace {
+const std::string kSkeleton = test::source_path("assets/parts/conrod/skeleton.json");
+// the CAD con-rod's top 10 % in DIR/top.json and a pile of `count` parts of it in DIR/pile.json
+void make_pile_and_set(const std::string& dir, const std::string& pile_args) {
+  const std::string pinch = test::pinch_binary(), part = test::source_path("assets/parts/conrod/conrod.stl");
   std::string out;
-  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " +
+  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + kSkeleton + " -g " +
                           test::source_path("assets/grippers/parallel_jaw_50.json") + " -o " + dir + "/g.h5", &out), 0) << out;
   ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
-  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --seed 2 -o " + dir + "/pile.json", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + kSkeleton + " " + pile_args + " -o " + dir + "/pile.json", &out), 0) << out;
+}
+}  // namespace
+
+TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
+  const std::string dir = test::temp_dir(), pinch = test::pinch_binary(), skel = kSkeleton;
+  make_pile_and_set(dir, "--seed 2");
+  std::string out;
   const std::string pick = pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --nominal " +
                            test::source_path("assets/parts/conrod/nominal.json");
   ASSERT_EQ(test::run(pick + " -o " + dir + "/picks.json", &out), 0) << out;
@@ -47,13 +56,9 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
 }
 
 TEST(PickCli, FramesAreOneImageATenthOfASecondWithTheGripperWhereThePickHadIt) {
-  const std::string dir = test::temp_dir(), pinch = test::pinch_binary();
-  const std::string part = test::source_path("assets/parts/conrod/conrod.stl"), skel = test::source_path("assets/parts/conrod/skeleton.json");
+  const std::string dir = test::temp_dir(), pinch = test::pinch_binary(), skel = kSkeleton;
+  make_pile_and_set(dir, "--count 8");
   std::string out;
-  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " +
-                          test::source_path("assets/grippers/parallel_jaw_50.json") + " -o " + dir + "/g.h5", &out), 0) << out;
-  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
-  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --count 8 -o " + dir + "/pile.json", &out), 0) << out;
   // a short lift and hold: fewer frames
   ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir +
                           "/top.json --lift-height 20 --hold-time 0.2 --frames " + dir + "/frames", &out), 0) << out;
