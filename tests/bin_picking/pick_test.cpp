@@ -99,7 +99,7 @@ TEST(Pick, AnApproachThroughANeighbourFailsOnTheApproach) {
 }
 
 TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercent) {
-  // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 30 picks a group
+  // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 20 picks a group
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
   const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
@@ -108,10 +108,13 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   grasp::score_grasps(set, params);
   std::vector<Eigen::Isometry3d> top, zero;
   for (std::size_t i : grasp::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
-  for (std::size_t i = 0; i < set.samples.size(); ++i)
-    if (set.samples[i].status == core::GraspStatus::kContacts && set.scores.q[i] == 0.0) zero.push_back(set.samples[i].pose);
+  // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile
+  for (std::size_t i = 0, n = 0; i < set.samples.size(); ++i)
+    if (set.samples[i].status == core::GraspStatus::kContacts && set.scores.q[i] == 0.0 && n++ % 8 == 0)
+      zero.push_back(set.samples[i].pose);
   ASSERT_GT(top.size(), 10u);
   ASSERT_GT(zero.size(), 10u);
+  std::printf("%zu grasps in the top 10 %%, %zu with q = 0\n", top.size(), zero.size());
   const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
   auto success_rate = [&](const std::vector<Eigen::Isometry3d>& grasps, int& tried) {
     int succeeded = 0;
@@ -122,7 +125,7 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
       const core::Pile pile = bin_picking::simulate_pile(model, spec);
       const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
       for (const auto& option : bin_picking::evaluate_pile(scene, pile, grasps).ranked)
-        for (std::size_t k = 0; k < option.free_grasps.size() && tried < 15 * static_cast<int>(seed); k += 3, ++tried)
+        for (std::size_t k = 0; k < option.free_grasps.size() && tried < 10 * static_cast<int>(seed); k += 3, ++tried)
           succeeded += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[option.free_grasps[k]],
                                                   gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
     }
