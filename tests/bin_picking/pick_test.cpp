@@ -108,7 +108,8 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   grasp::score_grasps(set, params);
   std::vector<Eigen::Isometry3d> top, zero;
   for (std::size_t i : grasp::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
-  // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile
+  // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile;
+  // under the sanitizers (ten to fifty times slower here) one pile and 8 picks a group (see kPicks)
   for (std::size_t i = 0, n = 0; i < set.samples.size(); ++i)
     if (set.samples[i].status == core::GraspStatus::kContacts && set.scores.q[i] == 0.0 && n++ % 8 == 0)
       zero.push_back(set.samples[i].pose);
@@ -116,16 +117,21 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   ASSERT_GT(zero.size(), 10u);
   std::printf("%zu grasps in the top 10 %%, %zu with q = 0\n", top.size(), zero.size());
   const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+  constexpr int kPiles = 1, kPicks = 8;
+#else
+  constexpr int kPiles = 2, kPicks = 10;
+#endif
   auto success_rate = [&](const std::vector<Eigen::Isometry3d>& grasps, int& tried) {
     int succeeded = 0;
     tried = 0;
-    for (unsigned seed : {1u, 2u}) {
+    for (unsigned seed = 1; seed <= kPiles; ++seed) {
       core::PileSpec spec;
       spec.seed = seed;
       const core::Pile pile = bin_picking::simulate_pile(model, spec);
       const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
       for (const auto& option : bin_picking::evaluate_pile(scene, pile, grasps).ranked)
-        for (std::size_t k = 0; k < option.free_grasps.size() && tried < 10 * static_cast<int>(seed); k += 3, ++tried)
+        for (std::size_t k = 0; k < option.free_grasps.size() && tried < kPicks * static_cast<int>(seed); k += 3, ++tried)
           succeeded += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[option.free_grasps[k]],
                                                   gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
     }
@@ -134,7 +140,7 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   int n_top = 0, n_zero = 0;
   const double top_rate = success_rate(top, n_top), zero_rate = success_rate(zero, n_zero);
   std::printf("top 10 %% by Q: %.2f of %d picks succeeded; q = 0: %.2f of %d\n", top_rate, n_top, zero_rate, n_zero);
-  ASSERT_GE(n_top, 10);
-  ASSERT_GE(n_zero, 10);
+  ASSERT_GE(n_top, kPicks);
+  ASSERT_GE(n_zero, kPicks);
   EXPECT_GT(top_rate, zero_rate);
 }

@@ -14,12 +14,13 @@ using namespace pinch;
 
 namespace {
 const std::string kSkeleton = test::source_path("assets/parts/conrod/skeleton.json");
-// the CAD con-rod's top 10 % in DIR/top.json and a pile of `count` parts of it in DIR/pile.json
+// the CAD con-rod's top 10 % (Δd 4 mm: under half the samples of Table I's 3 mm) in DIR/top.json and a pile of it
+// in DIR/pile.json
 void make_pile_and_set(const std::string& dir, const std::string& pile_args) {
   const std::string pinch = test::pinch_binary(), part = test::source_path("assets/parts/conrod/conrod.stl");
   std::string out;
   ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + kSkeleton + " -g " +
-                          test::source_path("assets/grippers/parallel_jaw_50.json") + " -o " + dir + "/g.h5", &out), 0) << out;
+                          test::source_path("assets/grippers/parallel_jaw_50.json") + " --delta-d 4 -o " + dir + "/g.h5", &out), 0) << out;
   ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
   ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + kSkeleton + " " + pile_args + " -o " + dir + "/pile.json", &out), 0) << out;
 }
@@ -57,7 +58,7 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
 
 TEST(PickCli, FramesAreOneImageATenthOfASecondWithTheGripperWhereThePickHadIt) {
   const std::string dir = test::temp_dir(), pinch = test::pinch_binary(), skel = kSkeleton;
-  make_pile_and_set(dir, "--count 8");
+  make_pile_and_set(dir, "--seed 2");
   std::string out;
   // a short lift and hold: fewer frames
   ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir +
