@@ -99,6 +99,11 @@ TEST(Pick, AnApproachThroughANeighbourFailsOnTheApproach) {
 }
 
 TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercent) {
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+  // a statistic over tens of picks: 15 minutes under ASan, where the analytic cases above and the pick CLI test
+  // already run every line of the pick; it runs in the suite's first (Release) stage
+  GTEST_SKIP() << "statistical: run in the Release stage";
+#endif
   // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 20 picks a group
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
@@ -108,8 +113,7 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   grasp::score_grasps(set, params);
   std::vector<Eigen::Isometry3d> top, zero;
   for (std::size_t i : grasp::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
-  // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile;
-  // under the sanitizers (ten to fifty times slower here) one pile and 8 picks a group (see kPicks)
+  // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile
   for (std::size_t i = 0, n = 0; i < set.samples.size(); ++i)
     if (set.samples[i].status == core::GraspStatus::kContacts && set.scores.q[i] == 0.0 && n++ % 8 == 0)
       zero.push_back(set.samples[i].pose);
@@ -117,11 +121,7 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   ASSERT_GT(zero.size(), 10u);
   std::printf("%zu grasps in the top 10 %%, %zu with q = 0\n", top.size(), zero.size());
   const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
-#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
-  constexpr int kPiles = 1, kPicks = 8;
-#else
   constexpr int kPiles = 2, kPicks = 10;
-#endif
   auto success_rate = [&](const std::vector<Eigen::Isometry3d>& grasps, int& tried) {
     int succeeded = 0;
     tried = 0;

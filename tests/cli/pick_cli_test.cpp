@@ -1,5 +1,5 @@
 // pinch pick as a user runs it: the best option of a pile picked, the picks file with every physical parameter, the
-// same bytes on a second run, and bad values refused in one line before anything is written.
+// same bytes on a second run (which writes its frames), and bad values refused in one line before anything is written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -44,9 +44,21 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   EXPECT_NE(std::find(bin_picking::kPickOutcomeNames.begin(), bin_picking::kPickOutcomeNames.end(), outcome),
             bin_picking::kPickOutcomeNames.end()) << outcome;
   EXPECT_NE(out.find("pick        G: part "), std::string::npos) << out;
-  // deterministic: the same inputs, the same file
-  ASSERT_EQ(test::run(pick + " -o " + dir + "/again.json", &out), 0) << out;
-  EXPECT_EQ(io::read_file(dir + "/picks.json"), io::read_file(dir + "/again.json"));
+  // deterministic, and the frames only watch: a short pick twice, once writing its frames, gives the same file
+  const std::string short_pick = pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir +
+                                 "/top.json --lift-height 20 --hold-time 0.2";
+  ASSERT_EQ(test::run(short_pick + " -o " + dir + "/a.json", &out), 0) << out;
+  ASSERT_EQ(test::run(short_pick + " --frames " + dir + "/frames -o " + dir + "/b.json", &out), 0) << out;
+  EXPECT_EQ(io::read_file(dir + "/a.json"), io::read_file(dir + "/b.json"));
+  std::vector<std::string> pngs;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/frames")) pngs.push_back(e.path().filename().string());
+  std::sort(pngs.begin(), pngs.end());
+  ASSERT_GE(pngs.size(), 5u) << "0.1 s apart over closing, a 0.2 s lift and a 0.2 s hold";
+  EXPECT_EQ(pngs.front(), "G_0_000.png");
+  const render::Image first = render::read_png(dir + "/frames/" + pngs.front()), last = render::read_png(dir + "/frames/" + pngs.back());
+  EXPECT_EQ(first.width, 960);
+  EXPECT_EQ(first.height, 540);
+  EXPECT_NE(first.rgba, last.rgba) << "the gripper and the part moved";
   for (const std::string bad : {"--mu -1", "--finger-force 0", "--time-step nan"}) {
     SCOPED_TRACE(bad);
     EXPECT_NE(test::run(pick + " " + bad + " -o " + dir + "/bad.json", &out), 0);
@@ -56,20 +68,3 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   }
 }
 
-TEST(PickCli, FramesAreOneImageATenthOfASecondWithTheGripperWhereThePickHadIt) {
-  const std::string dir = test::temp_dir(), pinch = test::pinch_binary(), skel = kSkeleton;
-  make_pile_and_set(dir, "--seed 2");
-  std::string out;
-  // a short lift and hold: fewer frames
-  ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir +
-                          "/top.json --lift-height 20 --hold-time 0.2 --frames " + dir + "/frames", &out), 0) << out;
-  std::vector<std::string> pngs;
-  for (const auto& e : std::filesystem::directory_iterator(dir + "/frames")) pngs.push_back(e.path().filename().string());
-  std::sort(pngs.begin(), pngs.end());
-  ASSERT_GE(pngs.size(), 5u);
-  EXPECT_EQ(pngs.front(), "G_0_000.png");
-  const render::Image first = render::read_png(dir + "/frames/" + pngs.front()), last = render::read_png(dir + "/frames/" + pngs.back());
-  EXPECT_EQ(first.width, 960);
-  EXPECT_EQ(first.height, 540);
-  EXPECT_NE(first.rgba, last.rgba) << "the gripper and the part moved";
-}
