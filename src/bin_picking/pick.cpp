@@ -15,13 +15,6 @@ namespace pinch::bin_picking {
 
 namespace {
 
-// mm³ of a closed mesh, by signed tetrahedra from the origin
-double volume(const core::Mesh& m) {
-  double v6 = 0.0;
-  for (const auto& t : m.triangles) v6 += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]]));
-  return std::abs(v6) / 6.0;
-}
-
 constexpr double kSqueezeWhileHeld = 10.0;  // N: the most each finger pushes once the grip joint holds the part
 
 double angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
@@ -44,7 +37,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every) {
   const PileModel::Impl& m = *model.impl_;
   PickResult result;
-  result.mass = spec.density * volume(m.solid) * 1e-9;
+  result.mass = spec.density * m.volume * 1e-9;
   const auto solids = core::open_gripper_solids(gripper);
 
   // the approach: the open gripper every approach_step mm from the stand-off in, the grasped part included

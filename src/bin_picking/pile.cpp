@@ -35,6 +35,9 @@ constexpr int kCalmSteps = 12;           // steps (0.1 s) a new part must stay s
 PileModel::PileModel(const core::Mesh& solid, const core::Skeleton& skeleton, const Eigen::Vector3d& com)
     : impl_(std::make_unique<Impl>(solid, com)) {
   impl_->part_radius = core::bounds(solid).diagonal() / 2;
+  double volume6 = 0.0;
+  for (const auto& t : solid.triangles) volume6 += solid.vertices[t[0]].dot(solid.vertices[t[1]].cross(solid.vertices[t[2]]));
+  impl_->volume = std::abs(volume6) / 6.0;
   for (const auto& piece : skeleton_convex_pieces(solid, skeleton)) {
     std::vector<double> coords;
     coords.reserve(piece.size() * 3);

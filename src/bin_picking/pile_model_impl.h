@@ -13,6 +13,7 @@ struct PileModel::Impl {
   const core::Mesh& solid;
   Eigen::Vector3d centre_of_mass;
   double part_radius = 0.0;                      // mm: half the bounding-box diagonal
+  double volume = 0.0;                           // mm³ of the solid, by signed tetrahedra (a pick's mass)
   std::vector<std::vector<btVector3>> hulls;     // each convex piece's reduced hull, m, body frame (at the COM)
   collide::PartModel part;
   PenetrationGauge gauge;

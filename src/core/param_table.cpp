@@ -31,15 +31,6 @@ std::string help_with_default(const RealParam& p) {
   return h + "; " + number(p.lo) + " to " + number(p.hi);
 }
 
-std::string help_with_default(const IntParam& p) {
-  const Params d;
-  const std::string def = &p == &kConeEdges ? std::to_string(d.cone_edges)
-                                            : std::to_string(d.rho[0]) + "," + std::to_string(d.rho[1]) + "," +
-                                                  std::to_string(d.rho[2]);
-  return std::string(p.help) + " (default " + def + "); " + (p.odd ? "odd, " : "") + std::to_string(p.lo) + " to " +
-         std::to_string(p.hi);
-}
-
 const RealParam* find_real_param(std::string_view key) {
   for (const RealParam& p : kRealParams)
     if (key == p.key) return &p;

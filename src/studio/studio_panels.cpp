@@ -165,6 +165,7 @@ void StudioApp::ui_parameter_widgets() {
   int rho[3] = {doc.params.rho[0], doc.params.rho[1], doc.params.rho[2]};
   if (ImGui::InputInt3(core::kRho.label, rho))
     for (int k = 0; k < 3; ++k) doc.params.rho[k] = std::clamp(rho[k] | 1, core::kRho.lo, core::kRho.hi);  // odd: centred
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", core::kRho.help);
   track_edit();
   if (ImGui::TreeNode("Gripper (mm)")) {
     for (const core::GripperDimension& d : core::kGripperDimensions) {

@@ -5,25 +5,13 @@
 #include <set>
 
 #include "pinch/render/renderer.h"
+#include "support/render_fixtures.h"
 
 using namespace pinch::render;
 
 namespace {
-DrawList top_view() {
-  DrawList l;
-  l.background = {1, 1, 1};
-  l.camera.eye = {0, 0, 100};
-  l.camera.target = {0, 0, 0};
-  l.camera.up = {0, 1, 0};
-  l.camera.fov_deg = 60;
-  return l;
-}
-Image render(const DrawList& l, Renderer::Quality q) {
-  auto ctx = make_osmesa_context(160, 120);
-  Renderer r(*ctx);
-  r.draw(l, q);
-  return r.read_pixels();
-}
+DrawList top_view() { return pinch::test::top_view({1, 1, 1}); }
+Image render(const DrawList& l, Renderer::Quality q) { return pinch::test::render_headless(l, 160, 120, q); }
 // a black triangle with a slanted edge: aliased, its edge pixels are either black or white
 DrawList slanted_triangle() {
   DrawList l = top_view();

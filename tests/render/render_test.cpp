@@ -6,27 +6,14 @@
 #include "pinch/render/colour_map.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "support/render_fixtures.h"
 #include "support/test_paths.h"
 
 using namespace pinch::render;
 
 namespace {
-// a camera straight down the -z axis: world +x to the right, +y up in the image
-DrawList top_view() {
-  DrawList l;
-  l.background = {0.2f, 0.4f, 0.6f};
-  l.camera.eye = {0, 0, 100};
-  l.camera.target = {0, 0, 0};
-  l.camera.up = {0, 1, 0};
-  l.camera.fov_deg = 60;
-  return l;
-}
-Image render(const DrawList& l, int w = 160, int h = 120) {
-  auto ctx = make_osmesa_context(w, h);
-  Renderer r(*ctx);
-  r.draw(l);
-  return r.read_pixels();
-}
+DrawList top_view() { return pinch::test::top_view({0.2f, 0.4f, 0.6f}); }
+Image render(const DrawList& l, int w = 160, int h = 120) { return pinch::test::render_headless(l, w, h); }
 MeshBatch cube_at(const Eigen::Vector3d& c, double size, const Eigen::Vector4f& colour) {
   MeshBatch m = unit_cube();
   Eigen::Matrix4f T = Eigen::Matrix4f::Identity();

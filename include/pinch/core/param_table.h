@@ -35,19 +35,17 @@ inline constexpr std::array<RealParam, 7> kRealParams{{
      &Params::delta_phi},
 }};
 
-/// An integer parameter; `odd` ones are neighbourhood sizes, centred on the grasp.
+/// An integer parameter (read from parameter files and set in the studio; neither has a flag of pinch generate);
+/// `odd` ones are neighbourhood sizes, centred on the grasp.
 struct IntParam {
   const char* key;
-  const char* flag;
   const char* label;
   int lo, hi;
   bool odd;
   const char* help;
 };
-inline constexpr IntParam kConeEdges{"cone_edges", "--cone-edges", "cone edges", 3, 64, false,
-                                     "edges of each contact's friction pyramid"};
-inline constexpr IntParam kRho{"rho", "--rho", "rho (d, theta, phi)", 1, 99, true,
-                               "robustness region ρ: samples in d, θ and φ"};
+inline constexpr IntParam kConeEdges{"cone_edges", "cone edges", 3, 64, false, "edges of each contact's friction pyramid"};
+inline constexpr IntParam kRho{"rho", "rho (d, theta, phi)", 1, 99, true, "robustness region ρ: samples in d, θ and φ"};
 
 /// Why `v` is not a value of `p` ("must be a number from 0 to 10"), or nothing when it is one. NaN is one only
 /// for a derived parameter, and only where `allow_derived` (a file's null; a command-line value must be a number).
@@ -55,7 +53,6 @@ std::optional<std::string> why_not(const RealParam& p, double v, bool allow_deri
 std::optional<std::string> why_not(const IntParam& p, long v);
 /// The help line with the unit and the default, for --help and tooltips.
 std::string help_with_default(const RealParam& p);
-std::string help_with_default(const IntParam& p);
 const RealParam* find_real_param(std::string_view key);
 
 std::string_view to_string(QualityMethod m);
