@@ -94,7 +94,7 @@ pinch_module(grasp
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pinch_module(bin_picking
-  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/experiment.cpp
+  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/clear.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/prediction_statistics.cpp src/bin_picking/experiment.cpp src/bin_picking/pick_experiment.cpp
   DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal
   PRIVATE_DEPS PkgConfig::BULLET)
 
@@ -124,7 +124,7 @@ pinch_module(render
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_clear.cpp src/cli/physics_flags.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/experiment_picks.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)

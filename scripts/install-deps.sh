@@ -14,6 +14,7 @@ PKGS=(
   libqhull-dev           # grasp: reference epsilon hull (libqhull_r)
   libcgal-dev            # geom: constructive solid geometry of the bundled con-rod
   libbullet-dev          # bin: physically simulated random piles
+  libboost-dev           # bin: Boost.Math distributions for the pick experiment's tests and intervals
   libssl-dev             # io: SHA-256 content hashes of inputs
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   libosmesa6-dev         # render: headless off-screen GL 3.3 core context

@@ -5,7 +5,7 @@
 #include <memory>
 #include <thread>
 
-#include "pinch/bin_picking/pile.h"
+#include "experiment_worker.h"
 #include "pinch/core/parallel.h"
 
 namespace pinch::bin_picking {
@@ -18,21 +18,12 @@ ExperimentResult run_experiment(const geom::Part& part, const core::Skeleton& sk
   std::atomic<int> next{0};
   std::atomic<std::size_t> done{0};
   auto worker = [&] {
-    // built once per worker for all its piles: the solid's hulls, BVH and gauge, and the surface's BVH for the
-    // gripper when the part has a separate solid (a wrap). Not shared between workers: every FCL collision object
-    // made on a BVH rewrites the BVH's local box, so two threads making them on one BVH race
-    const PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
-    const std::unique_ptr<collide::PartModel> own_surface =
-        &part.solid() != &part.mesh ? std::make_unique<collide::PartModel>(part.mesh) : nullptr;
-    const collide::PartModel& surface = own_surface ? *own_surface : model.part_model();
+    const ExperimentWorker w(part, skeleton);
     for (int i; (i = next++) < spec.piles;) {
-      core::PileSpec ps = spec.pile;
-      ps.seed = spec.pile.seed + static_cast<unsigned>(i);
-      core::Pile pile = simulate_pile(model, ps);
-      if (spec.measure_penetration) measure_penetration(model, pile);
-      const collide::SceneCollider scene(surface, pile.poses, gripper, ps.walls);
+      const core::Pile pile = w.pile(spec.pile, i, spec.measure_penetration);
+      const collide::SceneCollider scene(w.surface(), pile.poses, gripper, spec.pile.walls);
       PileOutcome& o = out.piles[i];
-      o.seed = ps.seed;
+      o.seed = pile.spec.seed;
       o.valid_generated = evaluate_pile(scene, pile, generated, spec.evaluate).valid_options();
       o.valid_nominal = evaluate_pile(scene, pile, nominal, spec.evaluate).valid_options();
       o.max_penetration = pile.max_penetration;

@@ -16,6 +16,10 @@ namespace pinch::bin_picking {
 namespace {
 
 constexpr double kSqueezeWhileHeld = 10.0;  // N: the most each finger pushes once the grip joint holds the part
+// after the pick, the moving parts are at rest once every one is slower than this (mm/s, and a tenth of it in rad/s)
+// for this many steps in a row
+constexpr double kRestSpeed = 5.0;
+constexpr int kRestSteps = 12;
 
 double angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
 
@@ -34,7 +38,7 @@ double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const 
 }  // namespace
 
 PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every) {
+                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
   const PileModel::Impl& m = *model.impl_;
   PickResult result;
   result.mass = spec.density * m.volume * 1e-9;
@@ -51,6 +55,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
       if (const int hit = scene.blocker(at, -1); hit != collide::kFree) {
         result.outcome = PickOutcome::kCollidedOnApproach;
         result.blocker = hit;
+        if (settle) result.after = pile.poses;  // nothing was touched
         return result;
       }
     }
@@ -138,120 +143,174 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
                      to_eigen(palm->getWorldTransform())};
     result.frames.push_back(std::move(frame));
   };
+  const double touch = 0.5 * kMetre;
+  const double linear = kRestSpeed * kMetre, angular = kRestSpeed / 10.0;  // m/s; rad/s about a 10 mm lever
+  // a neighbour at rest that touches neither the part nor a finger is put to sleep, as Bullet would after 2 s (and
+  // a body that moves onto it wakes it): most of a pick's cost is neighbours lying still on the pile
+  std::vector<int> resting_steps(parts.size(), 0);
+  auto sleep_resting_neighbours = [&] {
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      btRigidBody* b = parts[i];
+      if (!moves[i] || static_cast<int>(i) == part || !b->isActive()) continue;
+      const bool slow = b->getLinearVelocity().length() < linear && b->getAngularVelocity().length() < angular;
+      resting_steps[i] = slow ? resting_steps[i] + 1 : 0;
+      if (resting_steps[i] < kRestSteps) continue;
+      resting_steps[i] = 0;
+      if (contact_depth(world, b, target) > -touch || contact_depth(world, b, fingers[0]) > -touch ||
+          contact_depth(world, b, fingers[1]) > -touch)
+        continue;
+      b->setActivationState(ISLAND_SLEEPING);
+      b->setLinearVelocity(btVector3(0, 0, 0));
+      b->setAngularVelocity(btVector3(0, 0, 0));
+    }
+  };
   auto step = [&] {
     world.stepSimulation(btScalar(spec.time_step), 0);
     time += spec.time_step;
     ++step_count;
+    sleep_resting_neighbours();
     record(false);
   };
   auto part_pose = [&](int i) { return to_eigen(parts[i]->getWorldTransform()) * part_T_body.inverse(); };
   auto grip = [&] { return sliders[0]->getLinearPos() - sliders[1]->getLinearPos(); };  // m the fingers closed
   record(true);
 
-  // closing: until both fingers have stopped (the motors stall against the part) or reached the middle
-  const double close_limit = gripper.max_opening / spec.closing_speed + 0.5;
-  int still = 0;
-  double last_grip = 0.0;
-  while (time < close_limit && still < 12) {
-    step();
-    const double g = grip();
-    still = std::abs(g - last_grip) < 0.01 * spec.closing_speed * kMetre * spec.time_step ? still + 1 : 0;
-    last_grip = g;
-  }
-  result.grip_width = gripper.max_opening - grip() / kMetre;
-  record(true);
-  const Eigen::Isometry3d palm_T_part_gripped = world_T_palm.inverse() * part_pose(part);
-  const double touch = 0.5 * kMetre;
-  if (contact_depth(world, fingers[0], target) < -touch || contact_depth(world, fingers[1], target) < -touch) {
-    result.outcome = PickOutcome::kMissed;
-    return result;
-  }
-
-  // The grip: Bullet's contacts between stiff fingers and a part squeezed at 40 N creep (a held box slid out at
-  // any μ), so the pads' friction is a joint between palm and part at the grip centre whose motors hold the part
-  // still against the fingers with at most what Coulomb friction at the two pads gives: 2μF of force and, about
-  // the pinching axis, the soft-finger torque 2μF·r (r = 2/3 of the pad's half size). The contacts keep the
-  // normal forces. Once the part has slid off the pads the joint lets go.
-  const double pad_half = 0.5 * std::min(gripper.pad_length, gripper.finger_width);
-  const double force = 2.0 * spec.mu * spec.finger_force, torsion = force * (2.0 / 3.0) * pad_half * kMetre;
-  const double tilt = 2.0 * spec.finger_force * pad_half * kMetre;  // turning the part against the pads' faces
-  const Eigen::Isometry3d palm_T_grip = world_T_palm.inverse() * world_T_gripper;
-  const Eigen::Isometry3d body_T_grip = to_eigen(target->getWorldTransform()).inverse() * world_T_gripper;
-  auto* joint = new btGeneric6DofSpring2Constraint(*palm, *target, to_bullet(palm_T_grip), to_bullet(body_T_grip));
-  physics.constraints.emplace_back(joint);
-  btGeneric6DofSpring2Constraint& grip_joint = *joint;
-  for (int k = 0; k < 6; ++k) {
-    grip_joint.setLimit(k, 1, 0);  // lower above upper: free, only the motors act
-    grip_joint.enableMotor(k, true);
-    grip_joint.setTargetVelocity(k, 0);
-    grip_joint.setMaxMotorForce(k, btScalar(k < 3 ? force : k == 3 ? torsion : tilt));
-  }
-  world.addConstraint(&grip_joint, true);
-  // from now on the pads' friction is the joint's alone, not also the contacts'
-  for (btRigidBody* f : fingers) f->setFriction(0);
-  for (int i = 0; i < world.getDispatcher()->getNumManifolds(); ++i) {
-    btPersistentManifold* mf = world.getDispatcher()->getManifoldByIndexInternal(i);
-    if (mf->getBody0() == fingers[0] || mf->getBody0() == fingers[1] || mf->getBody1() == fingers[0] || mf->getBody1() == fingers[1])
-      for (int k = 0; k < mf->getNumContacts(); ++k) mf->getContactPoint(k).m_combinedFriction = 0;
-  }
-  // the fingers now only keep the part between them: squeezed at full force, the stiff contacts' small errors push
-  // the part along the pads with a good share of that force, which the joint would have to fight
-  for (btSliderConstraint* s : sliders) s->setMaxLinMotorForce(btScalar(std::min(spec.finger_force, kSqueezeWhileHeld)));
-  bool gripping = true;
-  double turned_when_lost = 0.0;  // deg the part had turned against the fingers when it slid off the pads
-  auto let_go_if_off_the_pads = [&] {
-    if (!gripping) return;
-    const Eigen::Isometry3d now = world_T_palm.inverse() * to_eigen(target->getWorldTransform()) * body_T_grip;
-    if ((now.translation() - palm_T_grip.translation()).norm() > pad_half) {  // mm
-      world.removeConstraint(&grip_joint);
-      gripping = false;
-      turned_when_lost = angle_deg(palm_T_part_gripped.linear().transpose() * (world_T_palm.inverse() * part_pose(part)).linear());
+  bool gripping = false;
+  btGeneric6DofSpring2Constraint* grip_joint_ptr = nullptr;
+  // the pick's phases; each failure ends them with its reason
+  auto pick_phases = [&] {
+    // closing: until both fingers have stopped (the motors stall against the part) or reached the middle
+    const double close_limit = gripper.max_opening / spec.closing_speed + 0.5;
+    int still = 0;
+    double last_grip = 0.0;
+    while (time < close_limit && still < 12) {
+      step();
+      const double g = grip();
+      still = std::abs(g - last_grip) < 0.01 * spec.closing_speed * kMetre * spec.time_step ? still + 1 : 0;
+      last_grip = g;
     }
+    result.grip_width = gripper.max_opening - grip() / kMetre;
+    record(true);
+    const Eigen::Isometry3d palm_T_part_gripped = world_T_palm.inverse() * part_pose(part);
+    if (contact_depth(world, fingers[0], target) < -touch || contact_depth(world, fingers[1], target) < -touch) {
+      result.outcome = PickOutcome::kMissed;
+      return;
+    }
+
+    // The grip: Bullet's contacts between stiff fingers and a part squeezed at 40 N creep (a held box slid out at
+    // any μ), so the pads' friction is a joint between palm and part at the grip centre whose motors hold the part
+    // still against the fingers with at most what Coulomb friction at the two pads gives: 2μF of force and, about
+    // the pinching axis, the soft-finger torque 2μF·r (r = 2/3 of the pad's half size). The contacts keep the
+    // normal forces. Once the part has slid off the pads the joint lets go.
+    const double pad_half = 0.5 * std::min(gripper.pad_length, gripper.finger_width);
+    const double force = 2.0 * spec.mu * spec.finger_force, torsion = force * (2.0 / 3.0) * pad_half * kMetre;
+    const double tilt = 2.0 * spec.finger_force * pad_half * kMetre;  // turning the part against the pads' faces
+    const Eigen::Isometry3d palm_T_grip = world_T_palm.inverse() * world_T_gripper;
+    const Eigen::Isometry3d body_T_grip = to_eigen(target->getWorldTransform()).inverse() * world_T_gripper;
+    auto* joint = new btGeneric6DofSpring2Constraint(*palm, *target, to_bullet(palm_T_grip), to_bullet(body_T_grip));
+    physics.constraints.emplace_back(joint);
+    btGeneric6DofSpring2Constraint& grip_joint = *joint;
+    grip_joint_ptr = joint;
+    for (int k = 0; k < 6; ++k) {
+      grip_joint.setLimit(k, 1, 0);  // lower above upper: free, only the motors act
+      grip_joint.enableMotor(k, true);
+      grip_joint.setTargetVelocity(k, 0);
+      grip_joint.setMaxMotorForce(k, btScalar(k < 3 ? force : k == 3 ? torsion : tilt));
+    }
+    world.addConstraint(&grip_joint, true);
+    // from now on the pads' friction is the joint's alone, not also the contacts'
+    for (btRigidBody* f : fingers) f->setFriction(0);
+    for (int i = 0; i < world.getDispatcher()->getNumManifolds(); ++i) {
+      btPersistentManifold* mf = world.getDispatcher()->getManifoldByIndexInternal(i);
+      if (mf->getBody0() == fingers[0] || mf->getBody0() == fingers[1] || mf->getBody1() == fingers[0] || mf->getBody1() == fingers[1])
+        for (int k = 0; k < mf->getNumContacts(); ++k) mf->getContactPoint(k).m_combinedFriction = 0;
+    }
+    // the fingers now only keep the part between them: squeezed at full force, the stiff contacts' small errors push
+    // the part along the pads with a good share of that force, which the joint would have to fight
+    for (btSliderConstraint* s : sliders) s->setMaxLinMotorForce(btScalar(std::min(spec.finger_force, kSqueezeWhileHeld)));
+    gripping = true;
+    double turned_when_lost = 0.0;  // deg the part had turned against the fingers when it slid off the pads
+    auto let_go_if_off_the_pads = [&] {
+      if (!gripping) return;
+      const Eigen::Isometry3d now = world_T_palm.inverse() * to_eigen(target->getWorldTransform()) * body_T_grip;
+      if ((now.translation() - palm_T_grip.translation()).norm() > pad_half) {  // mm
+        world.removeConstraint(&grip_joint);
+        gripping = false;
+        turned_when_lost = angle_deg(palm_T_part_gripped.linear().transpose() * (world_T_palm.inverse() * part_pose(part)).linear());
+      }
+    };
+
+    // neighbours lying on the part when the lift starts: their centre higher, touching it
+    std::vector<int> on_top;
+    for (int i = 0; i < static_cast<int>(parts.size()); ++i)
+      if (i != part && contact_depth(world, parts[i], target) > -touch &&
+          parts[i]->getWorldTransform().getOrigin().z() > target->getWorldTransform().getOrigin().z())
+        on_top.push_back(i);
+    std::vector<double> z0;
+    for (int i = 0; i < static_cast<int>(parts.size()); ++i) z0.push_back(part_pose(i).translation().z());
+
+    // lift straight up, then hold still
+    const int lift_steps = static_cast<int>(std::lround(spec.lift_height / spec.lift_speed / spec.time_step));
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * (spec.lift_height / lift_steps);
+    for (int k = 0; k < lift_steps; ++k) {
+      world_T_palm = Eigen::Translation3d(up) * world_T_palm;
+      palm->getMotionState()->setWorldTransform(to_bullet(world_T_palm));
+      step();
+      let_go_if_off_the_pads();
+    }
+    record(true);
+    const int hold_steps = static_cast<int>(std::lround(spec.hold_time / spec.time_step));
+    for (int k = 0; k < hold_steps; ++k) step(), let_go_if_off_the_pads();
+    record(true);
+    // judged from the grip, not over the hold alone: a part that swung round in the fingers during the lift and
+    // then hangs still has turned out of the grasp that was planned (the bar "rotates out")
+    const Eigen::Isometry3d drift = palm_T_part_gripped.inverse() * (world_T_palm.inverse() * part_pose(part));
+    result.hold_slip = drift.translation().norm();
+    result.hold_rotation = angle_deg(drift.linear());
+    result.lifted = part_pose(part).translation().z() - z0[part];
+
+    const double half_lift = 0.5 * spec.lift_height;
+    for (int i = 0; i < static_cast<int>(parts.size()); ++i)
+      if (i != part && part_pose(i).translation().z() - z0[i] > half_lift) {
+        result.outcome = PickOutcome::kDraggedNeighbour;
+        result.neighbour_lifted = i;
+        return;
+      }
+    if (result.lifted < half_lift) {
+      // left behind: held down by a neighbour, or slid or turned out of the fingers
+      const double turned = gripping ? result.hold_rotation : turned_when_lost;
+      result.outcome = !on_top.empty() ? PickOutcome::kPinned
+                       : turned > spec.hold_rotation ? PickOutcome::kRotatedOut : PickOutcome::kSlipped;
+      return;
+    }
+    if (result.hold_rotation > spec.hold_rotation) result.outcome = PickOutcome::kRotatedOut;
+    else if (result.hold_slip > spec.hold_slip) result.outcome = PickOutcome::kSlipped;
   };
-
-  // neighbours lying on the part when the lift starts: their centre higher, touching it
-  std::vector<int> on_top;
-  for (int i = 0; i < static_cast<int>(parts.size()); ++i)
-    if (i != part && contact_depth(world, parts[i], target) > -touch &&
-        parts[i]->getWorldTransform().getOrigin().z() > target->getWorldTransform().getOrigin().z())
-      on_top.push_back(i);
-  std::vector<double> z0;
-  for (int i = 0; i < static_cast<int>(parts.size()); ++i) z0.push_back(part_pose(i).translation().z());
-
-  // lift straight up, then hold still
-  const int lift_steps = static_cast<int>(std::lround(spec.lift_height / spec.lift_speed / spec.time_step));
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * (spec.lift_height / lift_steps);
-  for (int k = 0; k < lift_steps; ++k) {
-    world_T_palm = Eigen::Translation3d(up) * world_T_palm;
-    palm->getMotionState()->setWorldTransform(to_bullet(world_T_palm));
-    step();
-    let_go_if_off_the_pads();
-  }
-  record(true);
-  const int hold_steps = static_cast<int>(std::lround(spec.hold_time / spec.time_step));
-  for (int k = 0; k < hold_steps; ++k) step(), let_go_if_off_the_pads();
-  record(true);
-  const Eigen::Isometry3d drift = palm_T_part_gripped.inverse() * (world_T_palm.inverse() * part_pose(part));
-  result.hold_slip = drift.translation().norm();
-  result.hold_rotation = angle_deg(drift.linear());
-  result.lifted = part_pose(part).translation().z() - z0[part];
-
-  const double half_lift = 0.5 * spec.lift_height;
-  for (int i = 0; i < static_cast<int>(parts.size()); ++i)
-    if (i != part && part_pose(i).translation().z() - z0[i] > half_lift) {
-      result.outcome = PickOutcome::kDraggedNeighbour;
-      result.neighbour_lifted = i;
-      return result;
+  pick_phases();
+  if (settle) {
+    // the gripper lets go (or carries the part away) and the moving parts come to rest where they fall
+    if (gripping) world.removeConstraint(grip_joint_ptr);
+    for (btSliderConstraint* s : sliders) world.removeConstraint(s);
+    for (btRigidBody* f : fingers) world.removeRigidBody(f);
+    world.removeRigidBody(palm);
+    const bool carried = result.outcome == PickOutcome::kSuccess;
+    if (carried) world.removeRigidBody(target);
+    // a part held still for the hold has fallen asleep in Bullet's eyes, and would stay in the air
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      if (moves[i]) parts[i]->activate(true);
+    int resting = 0;
+    for (double t = 0.0; t < spec.settle_time && resting < kRestSteps; t += spec.time_step) {
+      step();
+      bool all_resting = true;
+      for (std::size_t i = 0; i < parts.size(); ++i)
+        if (moves[i] && !(carried && static_cast<int>(i) == part) &&
+            (parts[i]->getLinearVelocity().length() > linear || parts[i]->getAngularVelocity().length() > angular))
+          all_resting = false;
+      resting = all_resting ? resting + 1 : 0;
     }
-  if (result.lifted < half_lift) {
-    // left behind: held down by a neighbour, or slid or turned out of the fingers
-    const double turned = gripping ? result.hold_rotation : turned_when_lost;
-    result.outcome = !on_top.empty() ? PickOutcome::kPinned
-                     : turned > spec.hold_rotation ? PickOutcome::kRotatedOut : PickOutcome::kSlipped;
-    return result;
+    record(true);
+    for (int i = 0; i < static_cast<int>(parts.size()); ++i) result.after.push_back(part_pose(i));
   }
-  if (result.hold_rotation > spec.hold_rotation) result.outcome = PickOutcome::kRotatedOut;
-  else if (result.hold_slip > spec.hold_slip) result.outcome = PickOutcome::kSlipped;
   return result;
 }
 

@@ -15,7 +15,9 @@
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
+#include "experiment_picks.h"
 #include "grasp_sets.h"
+#include "physics_flags.h"
 #include "part_args.h"
 #include "progress.h"
 #include "verbs.h"
@@ -27,7 +29,9 @@ void add_experiment(CLI::App& app) {
     std::string part, skeleton, grasps, nominal, gripper, csv, params;
     PartArgs part_args;
     bin_picking::ExperimentSpec spec;
-    bool json = false, no_penetration = false;
+    bool json = false, no_penetration = false, picks = false;
+    PickExperimentArgs pick;
+    std::unique_ptr<PhysicsFlags> physics;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("experiment", "The paper's experiment: P piles, {G} against {N}, paired t-test (Tables III-IV)");
@@ -48,6 +52,17 @@ void add_experiment(CLI::App& app) {
   sub->add_flag("--no-penetration", o->no_penetration, "skip measuring interpenetration on the true meshes");
   sub->add_option("--threads,-j", o->spec.threads, "parallel piles (0: all cores); results do not depend on it");
   sub->add_option("--csv", o->csv, "per-pile CSV to write");
+  sub->add_flag("--picks", o->picks, "also pick in Bullet: best options, every {G} option, the prediction set's grasps, cleared bins, "
+                "each check's column (the three checks then set their columns, default 5 mm, 100 mm, 60 deg; beyond the paper)");
+  sub->add_option("--picks-per-pile", o->pick.spec.picks_per_pile, "--picks: prediction-set grasps picked per pile")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
+  sub->add_option("--clear-piles", o->pick.spec.clear_piles, "--picks: the first this many piles are also cleared with {G} and {N}")
+      ->check(CLI::Range(0, 100000))->capture_default_str();
+  sub->add_option("--max-failures", o->pick.spec.max_failures_in_a_row, "--picks: clearing stops after this many failed picks in a row")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  sub->add_option("--predict-grasps", o->pick.predict_path, "--picks: the set whose q, r and Q are tested against pick success (default {G})");
+  sub->add_option("--trials-csv", o->pick.trials_csv, "--picks: CSV of the prediction set's picks");
+  o->physics = std::make_unique<PhysicsFlags>(sub);
   add_part_args(sub, o->part_args);
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
@@ -65,6 +80,21 @@ void add_experiment(CLI::App& app) {
                            {"q_reason", grasp::to_string(e.quality.reason)}, {"contacts", e.contacts.size()}});
     }
     o->spec.measure_penetration = !o->no_penetration;
+    if (o->picks) {
+      PickExperimentArgs& a = o->pick;
+      a.spec.pick = o->physics->spec();
+      a.spec.piles = o->spec;
+      const double settings[] = {o->spec.evaluate.lift_check, o->spec.evaluate.approach_path, o->spec.evaluate.reach_cone_deg};
+      for (int c = 0; c < 3; ++c)
+        if (settings[c] > 0.0) a.spec.checks[c] = settings[c];
+      a.spec.piles.evaluate = bin_picking::EvaluateOptions{};  // the paper's; each check gets its own column
+      a.spec.piles.evaluate.candidates = o->spec.evaluate.candidates;
+      a.grasps_path = o->grasps, a.nominal_path = o->nominal, a.csv = o->csv, a.json = o->json;
+      if (a.predict_path.empty()) a.predict_path = o->grasps;
+      const io::GraspSelection predict = a.predict_path == o->grasps ? set : io::read_grasp_selection(a.predict_path);
+      run_pick_experiment_verb(part, skel, gripper, set, nominal, predict, a);
+      return;
+    }
     Progress bar("experiment", "piles", !o->json);
     const auto t0 = std::chrono::steady_clock::now();
     const bin_picking::ExperimentResult r = bin_picking::run_experiment(part, skel, gripper, poses_of(set),

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pinch/bin_picking/pick.h"
+#include "pinch/bin_picking/pick_param_table.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/error.h"
 #include "pinch/core/short_number.h"
@@ -15,51 +16,19 @@
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
 #include "grasp_sets.h"
+#include "physics_flags.h"
 #include "pick_frames.h"
 #include "part_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
 
-namespace {
-
-// the pick's physical parameters as flags: one row each, with the default from PickSpec
-struct PhysicsFlag {
-  const char* flag;
-  double bin_picking::PickSpec::*field;
-  double lo, hi;
-  const char* help;
-};
-constexpr PhysicsFlag kPhysicsFlags[] = {
-    {"--density", &bin_picking::PickSpec::density, 10, 30000, "kg/m³ of the part (default steel)"},
-    {"--mu", &bin_picking::PickSpec::mu, 0, 5, "friction between part and fingers (as q's model)"},
-    {"--finger-force", &bin_picking::PickSpec::finger_force, 0.1, 5000, "N: each finger's force limit"},
-    {"--closing-speed", &bin_picking::PickSpec::closing_speed, 1, 1000, "mm/s of each finger"},
-    {"--lift-speed", &bin_picking::PickSpec::lift_speed, 1, 2000, "mm/s, straight up"},
-    {"--lift-height", &bin_picking::PickSpec::lift_height, 1, 1000, "mm"},
-    {"--hold-time", &bin_picking::PickSpec::hold_time, 0, 60, "s, still after the lift"},
-    {"--standoff", &bin_picking::PickSpec::standoff, 0, 1000, "mm back along the approach where it starts"},
-    {"--time-step", &bin_picking::PickSpec::time_step, 1e-4, 0.02, "s, Bullet's fixed step"},
-};
-
-nlohmann::json spec_json(const bin_picking::PickSpec& s) {
-  return {{"density_kg_m3", s.density}, {"mu", s.mu}, {"mu_between_parts", s.mu * s.mu}, {"finger_force_N", s.finger_force},
-          {"closing_speed_mm_s", s.closing_speed}, {"lift_speed_mm_s", s.lift_speed}, {"lift_height_mm", s.lift_height},
-          {"hold_time_s", s.hold_time}, {"standoff_mm", s.standoff}, {"approach_step_mm", s.approach_step},
-          {"time_step_s", s.time_step}, {"hold_slip_mm", s.hold_slip}, {"hold_rotation_deg", s.hold_rotation},
-          {"finger_mass_kg", s.finger_mass}, {"engine", "Bullet, fingers on force-limited slider motors, pad friction as a "
-                                                       "joint limited to 2 mu F and the soft-finger torque"}};
-}
-
-}  // namespace
-
 void add_pick(CLI::App& app) {
   struct Opts {
     std::string pile, skeleton, grasps, nominal, gripper, output, frames;
     PartArgs part_args;
     bin_picking::EvaluateOptions eval;
-    bin_picking::PickSpec spec;
-    std::array<double, std::size(kPhysicsFlags)> physics{};
+    std::unique_ptr<PhysicsFlags> physics;
     bool all = false, json = false;
   };
   auto o = std::make_shared<Opts>();
@@ -71,22 +40,13 @@ void add_pick(CLI::App& app) {
   sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
   sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
   sub->add_flag("--all", o->all, "pick with every free grasp of every candidate, each from the pile as it lies");
-  for (std::size_t k = 0; k < std::size(kPhysicsFlags); ++k) {
-    const PhysicsFlag& f = kPhysicsFlags[k];
-    o->physics[k] = o->spec.*f.field;
-    sub->add_option(f.flag, o->physics[k], std::string(f.help) + " (default " + core::short_number(o->spec.*f.field) + ")");
-  }
+  o->physics = std::make_unique<PhysicsFlags>(sub);
   add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "picks JSON to write");
   sub->add_option("--frames", o->frames, "also write each pick as PNG images (0.1 s apart, 960x540) into this folder: G_0_000.png, ...");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
-    for (std::size_t k = 0; k < std::size(kPhysicsFlags); ++k) {
-      const PhysicsFlag& f = kPhysicsFlags[k];
-      if (!(o->physics[k] >= f.lo && o->physics[k] <= f.hi))
-        throw core::InputError("", f.flag, "must be a number from " + core::short_number(f.lo) + " to " + core::short_number(f.hi));
-      o->spec.*f.field = o->physics[k];
-    }
+    const bin_picking::PickSpec spec = o->physics->spec();
     const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
     const core::Pile& pile = in.pile;
     const io::GraspSelection& set = in.set;
@@ -103,8 +63,8 @@ void add_pick(CLI::App& app) {
       for (const auto& option : rating.ranked) {
         for (int g : option.free_grasps) {
           const Eigen::Isometry3d world_T_gripper = pile.poses[option.part] * grasps[g];
-          const int every = o->frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / o->spec.time_step));
-          const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, option.part, world_T_gripper, gripper, o->spec, every);
+          const int every = o->frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / spec.time_step));
+          const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, option.part, world_T_gripper, gripper, spec, every);
           if (!o->frames.empty())
             write_pick_frames(o->frames, std::string(name) + "_" + std::to_string(tried), part, pile, option.part, gripper, r, 960, 540);
           nlohmann::json p{{"set", name}, {"part", option.part}, {"grasp", g}, {"outcome", bin_picking::name(r.outcome)},
@@ -131,7 +91,7 @@ void add_pick(CLI::App& app) {
                              {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
                              {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->eval.candidates},
                              {"all", o->all}, {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
-                             {"physics", spec_json(o->spec)}, {"picks", picks}};
+                             {"physics", bin_picking::pick_spec_json(spec)}, {"picks", picks}};
     if (!o->output.empty()) io::write_file_atomically(o->output, out.dump(1) + "\n");
     if (o->json) {
       std::cout << nlohmann::json{{"picks", tried}, {"succeeded", succeeded}, {"output", o->output}}.dump(2) << "\n";

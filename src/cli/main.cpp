@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_pile(app);
   pinch::cli::add_evaluate(app);
   pinch::cli::add_pick(app);
+  pinch::cli::add_clear(app);
   pinch::cli::add_experiment(app);
   pinch::cli::add_make_conrod(app);
   pinch::cli::add_make_test_parts(app);

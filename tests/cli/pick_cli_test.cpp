@@ -1,10 +1,11 @@
-// pinch pick as a user runs it: the best option of a pile picked, the picks file with every physical parameter, the
-// same bytes on a second run (which writes its frames), and bad values refused in one line before anything is written.
+// pinch pick, clear and experiment --picks as a user runs them: the picks file with every physical parameter, the
+// same bytes on a second run (which writes its frames) or on two threads, and bad values refused before anything is written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/render/image.h"
@@ -14,14 +15,14 @@ using namespace pinch;
 
 namespace {
 const std::string kSkeleton = test::source_path("assets/parts/conrod/skeleton.json");
-// the CAD con-rod's top 10 % (Δd 4 mm: under half the samples of Table I's 3 mm) in DIR/top.json and a pile of it
+// the CAD con-rod's top 10 % (or `top`; Δd 4 mm: under half the samples of Table I's 3 mm) in DIR/top.json and a pile of it
 // in DIR/pile.json
-void make_pile_and_set(const std::string& dir, const std::string& pile_args) {
+void make_pile_and_set(const std::string& dir, const std::string& pile_args, const std::string& top = "10%") {
   const std::string pinch = test::pinch_binary(), part = test::source_path("assets/parts/conrod/conrod.stl");
   std::string out;
   ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + kSkeleton + " -g " +
                           test::source_path("assets/grippers/parallel_jaw_50.json") + " --delta-d 4 -o " + dir + "/g.h5", &out), 0) << out;
-  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top " + top + " -o " + dir + "/top.json", &out), 0) << out;
   ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + kSkeleton + " " + pile_args + " -o " + dir + "/pile.json", &out), 0) << out;
 }
 }  // namespace
@@ -68,3 +69,46 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   }
 }
 
+
+TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThreads) {
+  const std::string dir = test::temp_dir(), pinch = test::pinch_binary(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  const std::string nominal = test::source_path("assets/parts/conrod/nominal.json");
+  make_pile_and_set(dir, "--seed 5 --count 8", "50%");
+  std::string out;
+  const std::string quick = " --lift-height 20 --hold-time 0.2";  // short picks: this runs under the sanitizers too
+  const std::string clear = pinch + " clear " + dir + "/pile.json --units mm -s " + kSkeleton + " --grasps " + dir + "/top.json --nominal " + nominal + quick;
+  ASSERT_EQ(test::run(clear + " -o " + dir + "/clear.json", &out), 0) << out;
+  const auto j = nlohmann::json::parse(io::read_file(dir + "/clear.json"));
+  EXPECT_EQ(j["format"], "pinch-clear");
+  EXPECT_EQ(j["physics"]["lift_height_mm"], 20.0);
+  for (const char* set : {"G", "N"}) {
+    SCOPED_TRACE(set);
+    const auto& s = j["sets"][set];
+    EXPECT_EQ(s["parts"], 8);
+    int attempts = 0, successes = 0;
+    for (const auto& a : s["attempts"]) attempts += 1, successes += a["outcome"] == "success";
+    int by_outcome = 0;
+    for (const auto& [name, count] : s["outcomes"].items()) by_outcome += count.get<int>();
+    EXPECT_EQ(by_outcome, attempts);
+    EXPECT_EQ(s["cleared"], successes);
+    EXPECT_NEAR(s["cleared_share"].get<double>(), successes / 8.0, 1e-12);
+    EXPECT_NE(std::find(bin_picking::kClearStopNames.begin(), bin_picking::kClearStopNames.end(), s["stop"].get<std::string>()),
+              bin_picking::kClearStopNames.end());
+  }
+  EXPECT_NE(out.find("clear       G: "), std::string::npos) << out;
+  EXPECT_NE(test::run(clear + " --max-failures 0 -o " + dir + "/bad.json", &out), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.json"));
+
+  const std::string experiment = pinch + " experiment " + part + " --units mm -s " + kSkeleton + " --grasps " + dir + "/top.json --nominal " +
+                                 nominal + " --piles 2 --count 8 --seed 5 --picks --picks-per-pile 4 --clear-piles 1" + quick;
+  ASSERT_EQ(test::run(experiment + " -j 1 --csv " + dir + "/a.csv --trials-csv " + dir + "/ta.csv --json", &out), 0) << out;
+  const auto s = nlohmann::json::parse(out);
+  EXPECT_EQ(s["piles"], 2);
+  EXPECT_GE(s["prediction"]["trials"].get<int>(), 2);
+  EXPECT_EQ(s["clearance"]["piles"], 1);
+  for (const char* key : {"lift_check", "approach_path", "reach_cone"}) EXPECT_TRUE(s["checks"].contains(key)) << key;
+  ASSERT_EQ(test::run(experiment + " -j 2 --csv " + dir + "/b.csv --trials-csv " + dir + "/tb.csv", &out), 0) << out;
+  EXPECT_EQ(io::read_file(dir + "/a.csv"), io::read_file(dir + "/b.csv"));
+  EXPECT_EQ(io::read_file(dir + "/ta.csv"), io::read_file(dir + "/tb.csv"));
+  EXPECT_NE(out.find("ROC AUC"), std::string::npos) << out;
+}

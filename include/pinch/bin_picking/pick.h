@@ -28,6 +28,7 @@ struct PickSpec {
   double hold_slip = 5.0;         ///< mm: the most the part may move against the fingers, from grip to end of hold
   double hold_rotation = 5.0;     ///< deg: the most it may turn against them over the same time
   double finger_mass = 0.1;       ///< kg of each finger (the palm is driven, massless)
+  double settle_time = 2.0;       ///< s: when asked, the most the pile is left to come to rest after the pick
 };
 
 /// What happened. Every failure has its reason.
@@ -62,12 +63,16 @@ struct PickResult {
   double grip_width = 0.0;      ///< mm between the finger pads when they stopped
   int neighbour_lifted = -1;    ///< kDraggedNeighbour: the part that came up with it
   std::vector<PickFrame> frames;  ///< when asked for: every `frame_every` steps
+  /// when asked to settle: world_T_part of every part once the gripper has let go (or, on success, carried the part
+  /// off: its entry is where it is held) and the parts that moved have come to rest
+  std::vector<Eigen::Isometry3d> after;
 };
 
 /// Picks part `part` of `pile` with the gripper at `world_T_gripper` (the grasp: gripper frame x = pinching
 /// direction, z = approach, origin at the grasp point; world frame, mm). Deterministic. `frame_every` > 0 records
-/// the poses every that many steps (and at the end of each phase).
+/// the poses every that many steps (and at the end of each phase). `settle`: afterwards the gripper lets go and the
+/// pile is left to come to rest (PickResult::after).
 PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0);
+                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
 
 }  // namespace pinch::bin_picking

@@ -20,3 +20,29 @@ PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double
 double incomplete_beta(double x, double a, double b);
 
 }  // namespace pinch::bin_picking
+
+namespace pinch::bin_picking {
+
+/// A figure with its two-sided 95 % confidence interval.
+struct Estimate {
+  double value = 0.0, lo = 0.0, hi = 0.0;
+  int n = 0;  ///< observations behind it
+};
+
+/// Area under the ROC curve of `score` for telling `success` from failure: the chance that a random success scores
+/// above a random failure, ties counting half (Mann-Whitney). CI from DeLong's variance (normal, clipped to
+/// [0, 1]). Without a success or without a failure the AUC is undefined: value NaN.
+Estimate roc_auc(const std::vector<double>& score, const std::vector<bool>& success);
+
+/// Spearman's rank correlation of x and y (midranks for ties), CI by Fisher's z with the variance 1.06 / (n - 3)
+/// (Fieller, Hartley and Pearson). Fewer than 4 pairs, or a constant x or y: value NaN.
+Estimate spearman_rho(const std::vector<double>& x, const std::vector<double>& y);
+
+/// Exact McNemar test of paired successes: of the pairs where exactly one side succeeded, a_only had only a succeed
+/// and b_only only b; two-sided p from the binomial(a_only + b_only, ½).
+double mcnemar_exact_p(int a_only, int b_only);
+
+/// Wilson's 95 % interval of a share k of n.
+Estimate wilson_share(int k, int n);
+
+}  // namespace pinch::bin_picking

@@ -1,0 +1,47 @@
+// Clearing a bin (beyond the paper): the best option picked again and again, the pile settling after each pick.
+#pragma once
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "pinch/bin_picking/evaluate.h"
+#include "pinch/bin_picking/pick.h"
+
+namespace pinch::bin_picking {
+
+struct ClearSpec {
+  EvaluateOptions evaluate;       ///< how each try's options are rated (candidates: the last K parts still there)
+  PickSpec pick;
+  int max_failures_in_a_row = 5;  ///< a cell would call for help after this many failed picks in a row
+  int max_attempts = 0;           ///< picks at most; 0: twice the pile's parts
+};
+
+enum class ClearStop { kEmpty, kNoOption, kFailuresInARow, kAttemptLimit };
+inline constexpr std::array<std::string_view, 4> kClearStopNames{"empty", "no_option", "failures_in_a_row", "attempt_limit"};
+inline std::string_view name(ClearStop s) { return kClearStopNames[static_cast<int>(s)]; }
+
+struct ClearAttempt {
+  int part = 0;   ///< index in the original pile
+  int grasp = 0;  ///< index into the grasp set
+  int left = 0;   ///< parts in the bin before this pick
+  PickOutcome outcome = PickOutcome::kSuccess;
+};
+
+struct ClearResult {
+  int parts = 0, cleared = 0;
+  ClearStop stop = ClearStop::kEmpty;
+  std::vector<ClearAttempt> attempts;
+  std::array<int, kPickOutcomeNames.size()> outcomes{};  ///< attempts by outcome
+  std::vector<Eigen::Isometry3d> left;                   ///< world_T_part of the parts left, at rest, in pile order
+  std::vector<int> left_index;                           ///< their indices in the original pile
+  double cleared_share() const { return parts ? double(cleared) / parts : 0.0; }
+};
+
+/// Picks `pile` empty with `grasps` (T_part_gripper, best first): each time the first valid option's first free
+/// grasp that has not failed on that part before; a success takes the part out, and after every pick the pile is left
+/// to come to rest. Stops when the bin is empty, no option is left, or at the spec's limits. `surface` is the part's
+/// surface for the gripper's checks (as in evaluate_pile). Deterministic.
+ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface, const core::Pile& pile,
+                      const std::vector<Eigen::Isometry3d>& grasps, const core::GripperSpec& gripper, const ClearSpec& spec);
+
+}  // namespace pinch::bin_picking

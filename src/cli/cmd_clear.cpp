@@ -1,0 +1,90 @@
+// pinch clear: picks a pile's best option again and again, the pile settling after each pick, until the bin is empty.
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "pinch/bin_picking/clear.h"
+#include "pinch/bin_picking/pick_param_table.h"
+#include "pinch/bin_picking/pile.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/json_files.h"
+#include "pinch/io/grasp_selection_file.h"
+#include "grasp_sets.h"
+#include "part_args.h"
+#include "physics_flags.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+namespace {
+nlohmann::json clear_json(const bin_picking::ClearResult& r) {
+  nlohmann::json outcomes, attempts = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.outcomes.size(); ++k) outcomes[std::string(bin_picking::kPickOutcomeNames[k])] = r.outcomes[k];
+  for (const auto& a : r.attempts)
+    attempts.push_back({{"part", a.part}, {"grasp", a.grasp}, {"parts_left", a.left}, {"outcome", bin_picking::name(a.outcome)}});
+  return {{"parts", r.parts}, {"cleared", r.cleared}, {"cleared_share", r.cleared_share()}, {"stop", bin_picking::name(r.stop)},
+          {"outcomes", outcomes}, {"attempts", attempts}};
+}
+
+}  // namespace
+
+void add_clear(CLI::App& app) {
+  struct Opts {
+    std::string pile, skeleton, grasps, nominal, gripper, output;
+    PartArgs part_args;
+    bin_picking::ClearSpec spec;
+    std::unique_ptr<PhysicsFlags> physics;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("clear", "Clear a pile: pick the best option, let the pile settle, again until empty or stuck (beyond the paper)");
+  sub->add_option("pile", o->pile, "pile JSON from pinch pile")->required();
+  sub->add_option("--skeleton,-s", o->skeleton, "the part's skeleton JSON (its convex pieces, as in pinch pile)")->required();
+  sub->add_option("--grasps", o->grasps, "grasp set {G} from pinch select")->required();
+  sub->add_option("--nominal", o->nominal, "also clear the same pile with the nominal grasps {N} of this file");
+  sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
+  sub->add_option("--candidates,-k", o->spec.evaluate.candidates, "the last K parts still in the bin are candidates")->capture_default_str();
+  sub->add_option("--max-failures", o->spec.max_failures_in_a_row, "stop after this many failed picks in a row")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  sub->add_option("--max-attempts", o->spec.max_attempts, "stop after this many picks (0: twice the parts)")
+      ->check(CLI::Range(0, 100000))->capture_default_str();
+  o->physics = std::make_unique<PhysicsFlags>(sub);
+  add_part_args(sub, o->part_args);
+  sub->add_option("--output,-o", o->output, "clearing JSON to write");
+  sub->add_flag("--json", o->json, "machine-readable summary");
+  sub->callback([o] {
+    o->spec.pick = o->physics->spec();
+    const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
+    const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
+    const bin_picking::PileModel model(in.part.solid(), skeleton, in.part.report.centre_of_mass);
+    const std::unique_ptr<collide::PartModel> own_surface =
+        &in.part.solid() != &in.part.mesh ? std::make_unique<collide::PartModel>(in.part.mesh) : nullptr;
+    const collide::PartModel& surface = own_surface ? *own_surface : model.part_model();
+    nlohmann::json sets;
+    auto clear_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps) {
+      const bin_picking::ClearResult r = bin_picking::clear_bin(model, surface, in.pile, grasps, in.gripper, o->spec);
+      sets[name] = clear_json(r);
+      if (o->json) return;
+      std::printf("clear       %s: %d of %d parts (%.0f %%) in %zu picks, stopped: %s\n", name, r.cleared, r.parts,
+                  100.0 * r.cleared_share(), r.attempts.size(), std::string(bin_picking::name(r.stop)).c_str());
+      std::printf("            failures:");
+      int failures = 0;
+      for (std::size_t k = 1; k < r.outcomes.size(); ++k)
+        if (r.outcomes[k]) std::printf(" %s %d", std::string(bin_picking::kPickOutcomeNames[k]).c_str(), r.outcomes[k]), failures += r.outcomes[k];
+      std::printf("%s\n", failures ? "" : " none");
+    };
+    clear_with("G", poses_of(in.set));
+    if (!o->nominal.empty()) clear_with("N", poses_of(io::read_nominal_grasps(o->nominal)));
+    const nlohmann::json out{{"format", "pinch-clear"}, {"version", 1}, {"units", "mm"},
+                             {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
+                             {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->spec.evaluate.candidates},
+                             {"max_failures_in_a_row", o->spec.max_failures_in_a_row}, {"max_attempts", o->spec.max_attempts},
+                             {"gripper", nlohmann::json::parse(io::gripper_to_json(in.gripper))},
+                             {"physics", bin_picking::pick_spec_json(o->spec.pick)}, {"sets", sets}};
+    if (!o->output.empty()) io::write_file_atomically(o->output, out.dump(1) + "\n");
+    if (o->json) std::cout << nlohmann::json{{"sets", sets}, {"output", o->output}}.dump(2) << "\n";
+    else if (!o->output.empty()) std::printf("wrote       %s\n", o->output.c_str());
+  });
+}
+
+}  // namespace pinch::cli
