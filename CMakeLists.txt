@@ -138,7 +138,7 @@ target_compile_definitions(pinch_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER
 set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h")
 target_link_libraries(pinch_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW pinch_glad)
 target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVATE /usr/include/imgui/backends)
-add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/studio_files.cpp src/studio/studio_jobs.cpp src/studio/studio_panels.cpp src/studio/document.cpp src/studio/commands.cpp src/studio/script.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
+add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/studio_files.cpp src/studio/studio_jobs.cpp src/studio/studio_pick.cpp src/studio/studio_panels.cpp src/studio/document.cpp src/studio/commands.cpp src/studio/script.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
   src/studio/generation_worker.cpp src/studio/session_file.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
 target_link_libraries(pinch_studio PUBLIC pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -167,6 +168,7 @@ const ScriptCommand kScriptCommands[] = {
        s.app.wait_for_suggestion();
        s.app.wait_for_generation();
        s.app.wait_for_pile();
+       s.app.wait_for_pick();
        s.frame();
        return true;
      }},
@@ -191,6 +193,19 @@ const ScriptCommand kScriptCommands[] = {
        s.app.make_pile(seed);
        s.app.wait_for_pile();
        return s.ok_unless_error();
+     }},
+    {"pick", "(the pile's best option, in Bullet; then played from its start)", [](Script& s, Args&) {
+       s.app.pick_best();
+       s.app.wait_for_pick();
+       return s.ok_unless_error();
+     }},
+    {"pick-time", "SECONDS (the pick's clock: the frame shown, playing stopped)", [](Script& s, Args& a) {
+       double t = 0.0;
+       if (!(a >> t) || !std::isfinite(t)) return s.fail("expected a time in seconds");
+       s.app.pick_playing = false;
+       s.app.show_pick_at(t);
+       s.app.touch();
+       return true;
      }},
     {"show-pile", "on|off", [](Script& s, Args& a) {
        s.app.show_pile = word(a) != "off";

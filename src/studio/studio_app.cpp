@@ -13,6 +13,7 @@
 #include "pinch/grasp/select.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/json_files.h"
+#include "pinch/render/colour_map.h"
 
 namespace pinch::studio {
 
@@ -124,9 +125,25 @@ void StudioApp::rebuild() {
       pd.pile_selection = pile_->top;
       pd.pile_options = pile_->shown;
       pd.gripper = doc.gripper;
+      const bool picking = pick_ && pick_frame_ < pick_->result.frames.size();
+      if (picking) {
+        // a pick being played: the parts and the gripper's solids where the frame has them, the open gripper not
+        const bin_picking::PickFrame& f = pick_->result.frames[pick_frame_];
+        pd.pile->poses = f.parts;
+        pd.gripper_solids = f.gripper;
+        pd.pile_options->first_gripper.reset();
+      }
       render::Scene ps = scene;
       ps.inspect = -1;
       list_ = render::build_draw_list(ps, pd);
+      if (picking) {
+        const bin_picking::PickFrame& f = pick_->result.frames[pick_frame_];
+        char text[96];
+        const bool last = pick_frame_ + 1 == pick_->result.frames.size();
+        std::snprintf(text, sizeof text, "t = %.2f s%s%s", f.time, last ? "  " : "", last ? std::string(bin_picking::name(pick_->result.outcome)).c_str() : "");
+        const Eigen::AlignedBox2d free = free_viewport();
+        list_.overlay.text(float(free.min().x() + 16), float(free.min().y() + 16), text, render::colours::kInk, 2.0f);
+      }
     } else {
       list_ = render::build_draw_list(scene, doc.data);
     }
@@ -141,6 +158,8 @@ void StudioApp::rebuild() {
 void StudioApp::frame() {
   poll_worker();
   poll_pile();
+  poll_pick();
+  advance_pick(ImGui::GetIO().DeltaTime);
   poll_suggestion();
   if (doc.data.part && doc.editor.revision() != autosaved_revision_) {
     try {

@@ -11,6 +11,7 @@
 
 #include "generation_worker.h"
 #include "job.h"
+#include "pinch/bin_picking/pick.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/io/nominal_file.h"
@@ -92,7 +93,26 @@ class StudioApp {
     std::size_t g = 0, n = 0;
     io::GraspSelection top;
     core::PileOptions shown;
+    int best_part = -1;                 ///< the first option, or -1
+    Eigen::Isometry3d best_grasp;       ///< its best free grasp: world_T_gripper
   };
+
+  /// Picks (beyond the paper): the pile's best option picked in Bullet on a worker thread, then played back in the
+  /// pile view: the approach, the fingers closing, the lift and the hold, with the outcome and its reason.
+  void pick_best();
+  void wait_for_pick();
+  struct PickPlayback {
+    bin_picking::PickResult result;
+    int part = -1;
+    bin_picking::PickSpec spec;
+  };
+  const std::optional<PickPlayback>& pick() const { return pick_; }
+  /// The frame shown: the last one at or before `time` (s, the pick's clock; the approach is negative).
+  void show_pick_at(double time);
+  std::size_t pick_frame() const { return pick_frame_; }
+  bool pick_playing = false;
+  /// The outcome in words: what happened, the figures that decided it and their tolerances.
+  std::string pick_summary() const;
 
   Document doc;                 ///< part, skeleton, gripper, parameters, {N}, grasp set: what a session saves
   render::Scene scene;          ///< view options, exactly what `pinch render` takes
@@ -165,6 +185,13 @@ class StudioApp {
   void ui_empty_view();   ///< why the view is empty, in words
   std::string empty_view_reason() const;
   Job<PileResult> pile_job_;
+  Job<PickPlayback> pick_job_;
+  std::optional<PickPlayback> pick_;
+  std::size_t pick_frame_ = 0;
+  double pick_time_ = 0.0;
+  void poll_pick();
+  void advance_pick(double seconds);  ///< while playing: the clock moves on by the frame's time
+  void ui_pick();                     ///< the pick's controls in the pile panel
   Job<geom::SkeletonSuggestion> suggest_job_;
   void poll_suggestion();
   std::optional<PileResult> pile_;

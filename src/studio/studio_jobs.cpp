@@ -63,6 +63,10 @@ void StudioApp::make_pile(unsigned seed) {
     r.g = g.size();
     r.n = n.size();
     r.shown = bin_picking::shown_options(rated, r.pile, g);  // the view shows this rating, not another
+    if (!rated.ranked.empty()) {
+      r.best_part = rated.ranked[0].part;
+      r.best_grasp = r.pile.poses[r.best_part] * g[rated.ranked[0].best];
+    }
     r.top = std::move(top);
     return r;
   });
@@ -111,6 +115,8 @@ void StudioApp::poll_pile() {
     auto taken = pile_job_.take();
     if (!taken) return void(status = "pile " + std::to_string(pile_seed) + " cancelled");
     pile_ = std::move(taken);
+    pick_.reset();  // a pick belongs to the pile it was made in
+    pick_playing = false;
     camera.standard(render::ViewDirection::kIso);
     fit_view(pile_->pile.poses);  // frame the whole pile
     status = "pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +

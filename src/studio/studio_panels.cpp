@@ -81,6 +81,7 @@ void StudioApp::ui_inspector() {
   ImGui::SameLine();
   if (busy && ImGui::SmallButton("cancel pile")) pile_job_.cancel();
   ImGui::ProgressBar(busy ? float(pile_job_.progress()) : 0.0f, ImVec2(-1, 0), busy ? pile_job_.stage() : "");
+  ui_pick();
   ImGui::Separator();
   if (doc.data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(doc.data.database->samples.size())) {
     const auto& g = doc.data.database->samples[scene.inspect];

@@ -24,6 +24,7 @@ struct PickSpec {
   double hold_time = 1.0;         ///< s, still, after the lift
   double standoff = 100.0;        ///< mm: the approach starts this far back along -a
   double approach_step = 2.0;     ///< mm between the approach path's collision checks
+  double approach_speed = 100.0;  ///< mm/s: only how recorded frames show the approach (it is checked, not simulated)
   double time_step = 1.0 / 240.0; ///< s: Bullet's fixed step
   double hold_slip = 5.0;         ///< mm: the most the part may move against the fingers, from grip to end of hold
   double hold_rotation = 5.0;     ///< deg: the most it may turn against them over the same time

@@ -25,6 +25,7 @@ inline constexpr PickParam kPickParams[] = {
     {"hold_time_s", "--hold-time", &PickSpec::hold_time, 0, 60, "s, still after the lift"},
     {"standoff_mm", "--standoff", &PickSpec::standoff, 0, 1000, "mm back along the approach where it starts"},
     {"time_step_s", "--time-step", &PickSpec::time_step, 1e-4, 0.02, "s, Bullet's fixed step"},
+    {"approach_speed_mm_s", nullptr, &PickSpec::approach_speed, 1, 2000, "mm/s the recorded frames show the approach at"},
     {"approach_step_mm", nullptr, &PickSpec::approach_step, 0.1, 50, "mm between the approach's collision checks"},
     {"hold_slip_mm", nullptr, &PickSpec::hold_slip, 0, 1000, "mm the part may move against the fingers"},
     {"hold_rotation_deg", nullptr, &PickSpec::hold_rotation, 0, 180, "deg the part may turn against the fingers"},

@@ -1,0 +1,40 @@
+// A pick played in the studio: the pile's best option picked as `pinch pick` picks it (same part, same outcome),
+// and the frames shown move from the approach to the end.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "pinch/io/atomic_file.h"
+#include "pinch/render/image.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+TEST(StudioPick, ThePilesBestOptionIsPickedAsTheCommandLinePicksItAndPlayedFromTheApproach) {
+  const std::string dir = test::temp_dir(), part = test::source_path("assets/parts/conrod/conrod.stl");
+  const std::string gripper = test::source_path("assets/grippers/parallel_jaw_50.json");
+  const std::string skel = test::source_path("assets/parts/conrod/skeleton.json");
+  std::ofstream(dir + "/s.txt") << "open " << part << " mm\ngripper " << gripper << "\nskeleton " << skel << "\n"
+                                << "generate\npile 1\npick\npick-time -0.5\nscreenshot " << dir << "/approach.png\n"
+                                << "pick-time 100\nscreenshot " << dir << "/end.png\n";
+  std::string out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + dir + "/s.txt --size 800x500", &out), 0) << out;
+  const std::size_t at = out.find("pick: part ");
+  ASSERT_NE(at, std::string::npos) << out;
+
+  const std::string pinch = test::pinch_binary();
+  std::string cli;
+  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " + gripper + " -o " + dir + "/g.h5", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --seed 1 -o " + dir + "/pile.json", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json -o " + dir + "/picks.json", &cli), 0) << cli;
+  const auto p = nlohmann::json::parse(io::read_file(dir + "/picks.json"))["picks"][0];
+  const std::string expected = "pick: part " + std::to_string(p["part"].get<int>()) + " " + p["outcome"].get<std::string>() + ":";
+  EXPECT_EQ(out.substr(at, expected.size()), expected) << out;
+
+  const render::Image approach = render::read_png(dir + "/approach.png"), end = render::read_png(dir + "/end.png");
+  ASSERT_EQ(approach.width, 800);
+  const render::ImageDiff d = render::compare_images(approach, end, 8);
+  EXPECT_GT(d.differing_fraction, 0.002) << "the gripper moved from the approach to the end";
+}
