@@ -66,6 +66,15 @@ pinch_module(io
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_include_directories(pinch_io PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(pinch_io PRIVATE ${HDF5_C_DEFINITIONS})
+# robot hands as their makers describe them (#16): URDF through urdfdom, SDF through sdformat, our own xacro expander
+find_package(urdfdom REQUIRED)
+find_package(sdformat12 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+pinch_module(describe
+  SOURCES src/describe/xacro_expression.cpp src/describe/xacro.cpp src/describe/urdf_reader.cpp src/describe/sdf_reader.cpp
+          src/describe/gripper_description.cpp
+  DEPS pinch_core
+  PRIVATE_DEPS urdfdom::urdfdom_model sdformat12::sdformat12 tinyxml2::tinyxml2)
 pinch_module(collide
   SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp
   DEPS pinch_core
@@ -124,9 +133,9 @@ pinch_module(render
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
-  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_clear.cpp src/cli/physics_flags.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/experiment_picks.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
+  src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_clear.cpp src/cli/cmd_describe_gripper.cpp src/cli/physics_flags.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/experiment_picks.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
-target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 # pinch-studio: Dear ImGui (Debian's libimgui-dev) with the backend sources Debian ships, compiled here against

@@ -22,7 +22,7 @@ case "$mode" in
 esac
 # inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
 declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
-  [pile]=16000 [grasp_db]=50000)
+  [pile]=16000 [grasp_db]=50000 [description]=20000)
 # PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
 # sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
 # the fuzzers get a folder of their own, without the tests
@@ -35,7 +35,7 @@ cmake --build "$build" -j 2 --target pinch_fuzzers
 
 seeds=$build/seeds
 rm -rf "$seeds" && mkdir -p "$seeds"
-for t in mesh skeleton gripper params nominal scene pile grasp_db; do mkdir -p "$seeds/$t"; done
+for t in mesh skeleton gripper params nominal scene pile grasp_db description; do mkdir -p "$seeds/$t"; done
 conrod=assets/parts/conrod
 cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
@@ -58,6 +58,15 @@ sed -i "s#\"$PWD/#\"#g" "$seeds/scene/scene.json"
 # and every hand-made bad file of the same kind
 for t in skeleton gripper params nominal scene pile; do cp tests/data/bad/$t/* "$seeds/$t/"; done
 cp tests/data/bad/db/* "$seeds/grasp_db/"
+# descriptions: the first byte picks the reader (0 URDF, 1 xacro, 2 SDF); the real hands of ../shared and the bad ones
+real=../shared/grippers/real
+{ printf '\x01'; cat "$real/franka_hand/robots/hand.xacro"; } >"$seeds/description/franka.xacro.bin"
+{ printf '\x01'; cat "$real/robotiq_2f_85/urdf/robotiq_arg2f_85_model_macro.xacro"; } >"$seeds/description/robotiq.xacro.bin"
+{ printf '\x02'; cat "$real/schunk_wsg_50/sdf/schunk_wsg_50_with_tip.sdf"; } >"$seeds/description/wsg.sdf.bin"
+for f in tests/data/bad/description/*; do
+  case "$f" in *.urdf) k='\x00' ;; *.xacro) k='\x01' ;; *) k='\x02' ;; esac
+  { printf "$k"; cat "$f"; } >"$seeds/description/$(basename "$f").bin"
+done
 
 # leaks inside assimp's own error paths (its PLY reader on a bad number) are assimp's: tests/sanitizers/lsan.supp
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
@@ -65,7 +74,7 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressi
 # repeat-mode runs that tried the same inputs print the same fingerprints
 printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
 total=0
-for t in mesh skeleton gripper params nominal scene pile grasp_db; do
+for t in mesh skeleton gripper params nominal scene pile grasp_db description; do
   work=$build/corpus/$t
   rm -rf "$work" && mkdir -p "$work" $build/crashes
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that

@@ -15,6 +15,7 @@ PKGS=(
   libcgal-dev            # geom: constructive solid geometry of the bundled con-rod
   libbullet-dev          # bin: physically simulated random piles
   libboost-dev           # bin: Boost.Math distributions for the pick experiment's tests and intervals
+  liburdfdom-dev libsdformat-dev libtinyxml2-dev  # describe: URDF, SDF, and XML for our xacro expander
   libssl-dev             # io: SHA-256 content hashes of inputs
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   libosmesa6-dev         # render: headless off-screen GL 3.3 core context

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Measures every performance target of issue #7 on this machine and prints them as one Markdown table:
 # benchmark medians (Google Benchmark, 3 repetitions), pinch generate's wall time and peak memory, and the
-# 100-pile experiment end to end. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick]
+# 100-pile experiment and the 100-pile pick experiment end to end. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick]
 # (--quick: 10 piles instead of 100, and the figure scaled to 100).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +29,13 @@ start=$(date +%s.%N)
   --nominal "$conrod/nominal.json" --piles "$piles" --seed 1 --no-penetration >"$out/experiment.txt"
 end=$(date +%s.%N)
 echo "$start $end $piles" >"$out/experiment_time"
+# the pick experiment (#15) on the CAD con-rod: one clearing in five piles, as in the 100-pile run
+./build/pinch select "$out/conrod.h5" --top 10% -o "$out/cad_top10.json" >/dev/null
+start=$(date +%s.%N)
+./build/pinch experiment "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --grasps "$out/cad_top10.json" \
+  --nominal "$conrod/nominal.json" --piles "$piles" --seed 1 --picks --clear-piles $((piles / 5)) --json >"$out/picks.json"
+end=$(date +%s.%N)
+echo "$start $end $piles" >"$out/picks_time"
 
 python3 - "$out" <<'EOF'
 import json, sys
@@ -45,6 +52,9 @@ def ms(name):
 gen = {p: json.load(open(f"{out}/{p}.json")) for p in ("conrod", "conrod_scan")}
 start, end, piles = open(f"{out}/experiment_time").read().split()
 experiment_s = (float(end) - float(start)) * 100 / int(piles)
+start, end, _ = open(f"{out}/picks_time").read().split()
+picks_s = (float(end) - float(start)) * 100 / int(piles)
+picks = json.load(open(f"{out}/picks.json"))
 eps = runs["BM_EpsilonSupport/real_time"]
 grasps = eps["grasps"]
 support_ms = ms("BM_EpsilonSupport/real_time") / grasps
@@ -68,6 +78,7 @@ rows += [
     ("simulate one 25-part pile (CAD con-rod)", f"{ms('BM_SimulatePile25/iterations:3/real_time') / 1000:.2f} s", "<= 0.5 s", ms('BM_SimulatePile25/iterations:3/real_time') <= 500),
     (f"100-pile experiment end to end (scan-like part{'' if int(piles) == 100 else f', {piles} piles scaled'})", f"{experiment_s:.0f} s", "<= 60 s", experiment_s <= 60),
     ("one simulated pick, 25-part CAD con-rod pile, one core (#15)", f"{ms('BM_PickConrodPile25/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/iterations:5/real_time') <= 100),
+    (f"100-pile pick experiment, CAD con-rod, 2 cores (#15{'' if int(piles) == 100 else f'; {piles} piles scaled'})", f"{picks_s:.0f} s, {picks['picks']} picks, {picks['prediction']['trials']} behind the AUCs", "<= 300 s, >= 2,000", picks_s <= 300 and picks['prediction']['trials'] * 100 / int(piles) >= 2000),
     ("headless 1280x720 frame, con-rod + robust glyphs (multisampled, shadows)", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
     ("studio frame, all samples shown, orbiting", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps)", ">= 60 fps", ms('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),
     ("studio frame, 140k samples shown, orbiting (#13)", f"{ms('BM_StudioFrame140kSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamples/real_time'):.0f} fps, {runs['BM_StudioFrame140kSamples/real_time']['drawn']:,.0f} of {runs['BM_StudioFrame140kSamples/real_time']['samples']:,.0f} glyphs while moving)", ">= 30 fps", ms('BM_StudioFrame140kSamples/real_time') <= 1000 / 30),

@@ -117,8 +117,8 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
   return out;
 }
 
-PickExperimentSummary summarize(const PickExperimentResult& r, const std::vector<double>& q, const std::vector<double>& rr,
-                                const std::vector<double>& Q) {
+PickExperimentSummary summarize(const PickExperimentResult& r,
+                                const std::vector<std::pair<std::string, std::vector<double>>>& scores) {
   PickExperimentSummary s;
   int g_options = 0, g_held = 0, n_options = 0, n_held = 0, picks = 0, held = 0;
   std::vector<double> clear_g, clear_n;
@@ -146,17 +146,19 @@ PickExperimentSummary summarize(const PickExperimentResult& r, const std::vector
   s.option_success = wilson_share(held, picks);
   for (std::size_t c = 0; c < s.checks.size(); ++c) s.checks[c].best = wilson_share(best_held[c], best_options[c]);
   if (clear_g.size() >= 2) s.clearance = paired_t_test(clear_g, clear_n);
-  std::vector<double> tq, tr, tQ, won;
+  std::vector<double> won;
   std::vector<bool> success;
   for (const GraspTrial& t : r.trials) {
-    tq.push_back(q[t.grasp]), tr.push_back(rr[t.grasp]), tQ.push_back(Q[t.grasp]);
     success.push_back(t.outcome == PickOutcome::kSuccess);
     won.push_back(success.back() ? 1.0 : 0.0);
     ++s.trial_outcomes[static_cast<int>(t.outcome)];
   }
   s.trial_success = wilson_share(s.trial_outcomes[0], static_cast<int>(r.trials.size()));
-  s.auc_q = roc_auc(tq, success), s.auc_r = roc_auc(tr, success), s.auc_Q = roc_auc(tQ, success);
-  s.rho_q = spearman_rho(tq, won), s.rho_r = spearman_rho(tr, won), s.rho_Q = spearman_rho(tQ, won);
+  for (const auto& [name, score] : scores) {
+    std::vector<double> x;
+    for (const GraspTrial& t : r.trials) x.push_back(score[t.grasp]);
+    s.predictors.push_back({name, roc_auc(x, success), spearman_rho(x, won)});
+  }
   return s;
 }
 

@@ -55,9 +55,16 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
       [&bar](std::size_t d, std::size_t t) { bar.update(d, t); });
   const double secs = seconds_since(t0);
   bar.finish();
-  std::vector<double> q, rr, Q;
-  for (const auto& g : predict.grasps) q.push_back(g.q), rr.push_back(g.r), Q.push_back(g.Q);
-  const bin_picking::PickExperimentSummary s = bin_picking::summarize(r, q, rr, Q);
+  // q, r and Q, and for comparison how near the pinching line passes the centre of mass (gravity's lever about
+  // it, which neither q nor r models), negated so that higher predicts success
+  std::vector<double> q, rr, Q, near;
+  for (const auto& g : predict.grasps) {
+    q.push_back(g.q), rr.push_back(g.r), Q.push_back(g.Q);
+    const Eigen::Vector3d x = g.pose.linear().col(0), c = part.report.centre_of_mass - g.pose.translation();
+    near.push_back(-(c - c.dot(x) * x).norm());
+  }
+  const bin_picking::PickExperimentSummary s =
+      bin_picking::summarize(r, {{"q", q}, {"r", rr}, {"Q", Q}, {"-lever", near}});
   std::vector<double> og, on;
   std::size_t picks = 0;
   for (const auto& p : r.piles) {
@@ -89,10 +96,10 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   }
   if (!a.trials_csv.empty()) {
     std::ostringstream c;
-    c << head << "pile,part,grasp,q,r,Q,outcome\n";
+    c << head << "pile,part,grasp,q,r,Q,lever_mm,outcome\n";
     for (const auto& t : r.trials)
       c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
-        << bin_picking::name(t.outcome) << '\n';
+        << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << '\n';
     io::write_file_atomically(a.trials_csv, c.str());
   }
   nlohmann::json outcomes, checks = nlohmann::json::object();
@@ -103,6 +110,8 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
         {"setting", a.spec.checks[c]}, {"options_removed", k.removed}, {"removed_held", k.removed_succeeded},
         {"options_kept", k.kept}, {"kept_held", k.kept_succeeded}, {"best_option_success", estimate_json(k.best)}};
   }
+  nlohmann::json auc, rho;
+  for (const auto& p : s.predictors) auc[p.name] = estimate_json(p.auc), rho[p.name] = estimate_json(p.rho);
   if (a.json) {
     std::cout << nlohmann::json{
         {"piles", r.piles.size()}, {"picks", picks}, {"seconds", secs},
@@ -113,8 +122,7 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
                        {"nominal_mean", s.clearance.mean_b}, {"nominal_sd", s.clearance.sd_b}, {"p_two_sided", s.clearance.p_two_sided}}},
         {"option_success", estimate_json(s.option_success)},
         {"prediction", {{"trials", r.trials.size()}, {"success", estimate_json(s.trial_success)}, {"outcomes", outcomes},
-                        {"auc", {{"q", estimate_json(s.auc_q)}, {"r", estimate_json(s.auc_r)}, {"Q", estimate_json(s.auc_Q)}}},
-                        {"spearman", {{"q", estimate_json(s.rho_q)}, {"r", estimate_json(s.rho_r)}, {"Q", estimate_json(s.rho_Q)}}}}},
+                        {"auc", auc}, {"spearman", rho}}},
         {"checks", checks}}.dump(2) << "\n";
     return;
   }
@@ -135,9 +143,9 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   std::printf("every {G} option's best grasp held            %s\n", shown(s.option_success, true).c_str());
   std::printf("prediction set: %zu picks, held %s\n", r.trials.size(), shown(s.trial_success, true).c_str());
   std::printf("  %-6s %-28s %-28s\n", "", "ROC AUC [95 % CI]", "Spearman rho [95 % CI]");
-  std::printf("  %-6s %-28s %-28s\n", "q", shown(s.auc_q, false).c_str(), shown(s.rho_q, false).c_str());
-  std::printf("  %-6s %-28s %-28s\n", "r", shown(s.auc_r, false).c_str(), shown(s.rho_r, false).c_str());
-  std::printf("  %-6s %-28s %-28s\n", "Q", shown(s.auc_Q, false).c_str(), shown(s.rho_Q, false).c_str());
+  for (const auto& p : s.predictors)
+    std::printf("  %-6s %-28s %-28s\n", p.name.c_str(), shown(p.auc, false).c_str(), shown(p.rho, false).c_str());
+  std::printf("  (-lever: minus the distance from the centre of mass to the pinching line, mm; not a Pinch score)\n");
   std::printf("  outcomes:");
   for (std::size_t k = 0; k < s.trial_outcomes.size(); ++k)
     if (s.trial_outcomes[k]) std::printf(" %s %d", std::string(bin_picking::kPickOutcomeNames[k]).c_str(), s.trial_outcomes[k]);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_make_test_parts(app);
   pinch::cli::add_render(app);
   pinch::cli::add_suggest_skeleton(app);
+  pinch::cli::add_describe_gripper(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

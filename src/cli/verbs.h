@@ -17,5 +17,6 @@ void add_clear(CLI::App& app);
 void add_experiment(CLI::App& app);
 void add_render(CLI::App& app);
 void add_suggest_skeleton(CLI::App& app);
+void add_describe_gripper(CLI::App& app);
 
 }  // namespace pinch::cli

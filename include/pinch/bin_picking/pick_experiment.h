@@ -3,6 +3,8 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -68,15 +70,19 @@ struct PickExperimentSummary {
   int generated_only = 0, nominal_only = 0;     ///< piles where only that set's best pick held (both had options)
   double mcnemar_p = 1.0;
   PairedTTest clearance;                        ///< cleared share per cleared pile, {G} against {N}
-  Estimate auc_q, auc_r, auc_Q, rho_q, rho_r, rho_Q;
+  struct Predictor {
+    std::string name;
+    Estimate auc, rho;  ///< of the score against success over the trials
+  };
+  std::vector<Predictor> predictors;  ///< in the order the scores were given
   Estimate trial_success;
   std::array<int, kPickOutcomeNames.size()> trial_outcomes{};
   struct Check { int removed = 0, removed_succeeded = 0, kept = 0, kept_succeeded = 0; Estimate best; };
   std::array<Check, 3> checks;
   Estimate option_success;                      ///< over every {G} option's best-grasp pick
 };
-/// `q`, `r`, `Q` are the prediction set's scores by grasp index.
-PickExperimentSummary summarize(const PickExperimentResult& r, const std::vector<double>& q, const std::vector<double>& rr,
-                                const std::vector<double>& Q);
+/// `scores`: each a name and the prediction set's score by grasp index (higher predicting success).
+PickExperimentSummary summarize(const PickExperimentResult& r,
+                                const std::vector<std::pair<std::string, std::vector<double>>>& scores);
 
 }  // namespace pinch::bin_picking

@@ -1,0 +1,1 @@
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="r"><xacro:finger side="left"/></robot>
