@@ -20,6 +20,8 @@ constexpr double kSqueezeWhileHeld = 10.0;  // N: the most each finger pushes on
 // for this many steps in a row
 constexpr double kRestSpeed = 5.0;
 constexpr int kRestSteps = 12;
+constexpr double kDecideTime = 0.25;  // s a pick runs on after the part broke the hold tolerances: how it failed
+constexpr double kDraggedRise = 10.0;  // mm a neighbour must rise at least to count as dragged up with the part
 
 double angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
 
@@ -241,14 +243,12 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     // the part along the pads with a good share of that force, which the joint would have to fight
     for (btSliderConstraint* s : sliders) s->setMaxLinMotorForce(btScalar(std::min(spec.finger_force, kSqueezeWhileHeld)));
     gripping = true;
-    double turned_when_lost = 0.0;  // deg the part had turned against the fingers when it slid off the pads
     auto let_go_if_off_the_pads = [&] {
       if (!gripping) return;
       const Eigen::Isometry3d now = world_T_palm.inverse() * to_eigen(target->getWorldTransform()) * body_T_grip;
       if ((now.translation() - palm_T_grip.translation()).norm() > pad_half) {  // mm
         world.removeConstraint(&grip_joint);
         gripping = false;
-        turned_when_lost = angle_deg(palm_T_part_gripped.linear().transpose() * (world_T_palm.inverse() * part_pose(part)).linear());
       }
     };
 
@@ -261,42 +261,60 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     std::vector<double> z0;
     for (int i = 0; i < static_cast<int>(parts.size()); ++i) z0.push_back(part_pose(i).translation().z());
 
-    // lift straight up, then hold still
+    // lift straight up, then hold still. Held means the part never moved against the fingers by more than the
+    // tolerances from the grip on (a part that swung round during the lift and then hangs still has turned out of
+    // the grasp that was planned: the bar "rotates out"). Once it has, the pick has failed; it runs on
+    // kDecideTime to show how (falling out, staying behind), not to the end of the hold
     const int lift_steps = static_cast<int>(std::lround(spec.lift_height / spec.lift_speed / spec.time_step));
+    const int hold_steps = static_cast<int>(std::lround(spec.hold_time / spec.time_step));
+    const int decide_steps = static_cast<int>(std::lround(kDecideTime / spec.time_step));
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * (spec.lift_height / lift_steps);
-    for (int k = 0; k < lift_steps; ++k) {
-      world_T_palm = Eigen::Translation3d(up) * world_T_palm;
-      palm->getMotionState()->setWorldTransform(to_bullet(world_T_palm));
+    const double palm_z0 = world_T_palm.translation().z();
+    // how far the part moved against the fingers: the turn, and the slide of its point at the grasp centre (not of
+    // its origin, which a turn about the grasp would swing far)
+    const Eigen::Vector3d grip_in_part = palm_T_part_gripped.inverse() * palm_T_grip.translation();
+    struct Drift {
+      double slip, rotation;
+    };
+    auto drift = [&] {
+      const Eigen::Isometry3d now = world_T_palm.inverse() * part_pose(part);
+      return Drift{(now * grip_in_part - palm_T_grip.translation()).norm(),
+                   angle_deg(palm_T_part_gripped.linear().transpose() * now.linear())};
+    };
+    bool broken = false, by_rotation = false;
+    for (int k = 0, after = 0; k < lift_steps + hold_steps; ++k) {
+      if (k < lift_steps) {
+        world_T_palm = Eigen::Translation3d(up) * world_T_palm;
+        palm->getMotionState()->setWorldTransform(to_bullet(world_T_palm));
+      }
       step();
       let_go_if_off_the_pads();
+      if (k + 1 == lift_steps) record(true);
+      const Drift d = drift();
+      if (!broken && (d.slip > spec.hold_slip || d.rotation > spec.hold_rotation)) {
+        broken = true;
+        by_rotation = d.rotation > spec.hold_rotation;
+      }
+      if (broken && ++after >= decide_steps) break;
     }
     record(true);
-    const int hold_steps = static_cast<int>(std::lround(spec.hold_time / spec.time_step));
-    for (int k = 0; k < hold_steps; ++k) step(), let_go_if_off_the_pads();
-    record(true);
-    // judged from the grip, not over the hold alone: a part that swung round in the fingers during the lift and
-    // then hangs still has turned out of the grasp that was planned (the bar "rotates out")
-    const Eigen::Isometry3d drift = palm_T_part_gripped.inverse() * (world_T_palm.inverse() * part_pose(part));
-    result.hold_slip = drift.translation().norm();
-    result.hold_rotation = angle_deg(drift.linear());
+    const Drift d = drift();
+    result.hold_slip = d.slip;
+    result.hold_rotation = d.rotation;
     result.lifted = part_pose(part).translation().z() - z0[part];
+    if (!broken) return;  // held: success
 
-    const double half_lift = 0.5 * spec.lift_height;
+    const double palm_rise = world_T_palm.translation().z() - palm_z0;
     for (int i = 0; i < static_cast<int>(parts.size()); ++i)
-      if (i != part && part_pose(i).translation().z() - z0[i] > half_lift) {
+      if (i != part && part_pose(i).translation().z() - z0[i] > std::max(0.5 * palm_rise, kDraggedRise)) {
         result.outcome = PickOutcome::kDraggedNeighbour;
         result.neighbour_lifted = i;
         return;
       }
-    if (result.lifted < half_lift) {
-      // left behind: held down by a neighbour, or slid or turned out of the fingers
-      const double turned = gripping ? result.hold_rotation : turned_when_lost;
-      result.outcome = !on_top.empty() ? PickOutcome::kPinned
-                       : turned > spec.hold_rotation ? PickOutcome::kRotatedOut : PickOutcome::kSlipped;
-      return;
-    }
-    if (result.hold_rotation > spec.hold_rotation) result.outcome = PickOutcome::kRotatedOut;
-    else if (result.hold_slip > spec.hold_slip) result.outcome = PickOutcome::kSlipped;
+    // what broke first: the part turned; or it slid, with a neighbour on it and left behind by the fingers (pinned)
+    if (by_rotation) result.outcome = PickOutcome::kRotatedOut;
+    else if (!on_top.empty() && result.lifted < 0.5 * palm_rise) result.outcome = PickOutcome::kPinned;
+    else result.outcome = PickOutcome::kSlipped;
   };
   pick_phases();
   if (settle) {
