@@ -30,6 +30,7 @@ void add_pick(CLI::App& app) {
     bin_picking::EvaluateOptions eval;
     std::unique_ptr<PhysicsFlags> physics;
     bool all = false, json = false;
+    int part = -1, grasp = -1;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("pick", "Simulate picks of a pile's best option in Bullet: approach, close, lift, hold (beyond the paper)");
@@ -40,6 +41,10 @@ void add_pick(CLI::App& app) {
   sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
   sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
   sub->add_flag("--all", o->all, "pick with every free grasp of every candidate, each from the pile as it lies");
+  sub->add_option("--part", o->part, "pick this part of the pile (index in the pile file) with {G}'s first free grasp on it")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--grasp", o->grasp, "with --part: this grasp of {G} (index in the set, best first), free or not (the approach is still checked)")
+      ->check(CLI::NonNegativeNumber);
   o->physics = std::make_unique<PhysicsFlags>(sub);
   add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "picks JSON to write");
@@ -58,8 +63,23 @@ void add_pick(CLI::App& app) {
 
     nlohmann::json picks = nlohmann::json::array();
     int tried = 0, succeeded = 0;
+    if (o->grasp >= 0 && o->part < 0) throw core::InputError("", "--grasp", "needs --part");
+    if (o->part >= static_cast<int>(pile.poses.size()))
+      throw core::InputError(o->pile, "--part", "the pile has " + std::to_string(pile.poses.size()) + " parts");
+    if (o->grasp >= static_cast<int>(set.grasps.size()))
+      throw core::InputError(o->grasps, "--grasp", "the set has " + std::to_string(set.grasps.size()) + " grasps");
     auto pick_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps, const io::GraspSelection* scores) {
-      const bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, pile, grasps, o->eval);
+      bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, pile, grasps, o->eval);
+      if (o->part >= 0) {
+        // one part, as the user asked: its rating (or none), and the grasp given even if it is blocked
+        bin_picking::CandidateRating c;
+        c.part = o->part;
+        for (const auto& r : rating.all)
+          if (r.part == o->part) c = r;
+        if (o->grasp >= 0 && scores) c.free_grasps = {o->grasp};  // a grasp of {G}; {N} takes its first free one
+        rating.ranked.clear();
+        if (!c.free_grasps.empty()) rating.ranked.push_back(c);
+      }
       for (const auto& option : rating.ranked) {
         for (int g : option.free_grasps) {
           const Eigen::Isometry3d world_T_gripper = pile.poses[option.part] * grasps[g];
@@ -89,7 +109,7 @@ void add_pick(CLI::App& app) {
 
     const nlohmann::json out{{"format", "pinch-picks"}, {"version", 1}, {"units", "mm"},
                              {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
-                             {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->eval.candidates},
+                             {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->eval.candidates}, {"part_asked", o->part}, {"grasp_asked", o->grasp},
                              {"all", o->all}, {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
                              {"physics", bin_picking::pick_spec_json(spec)}, {"picks", picks}};
     if (!o->output.empty()) io::write_file_atomically(o->output, out.dump(1) + "\n");

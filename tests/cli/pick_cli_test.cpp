@@ -60,6 +60,16 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   EXPECT_EQ(first.width, 960);
   EXPECT_EQ(first.height, 540);
   EXPECT_NE(first.rgba, last.rgba) << "the gripper and the part moved";
+  // one part with one grasp, as asked, free or not (the approach is checked all the same)
+  ASSERT_EQ(test::run(short_pick + " --part 0 --grasp 0 -o " + dir + "/one.json", &out), 0) << out;
+  const auto one = nlohmann::json::parse(io::read_file(dir + "/one.json"));
+  ASSERT_EQ(one["picks"].size(), 1u);
+  EXPECT_EQ(one["picks"][0]["part"], 0);
+  EXPECT_EQ(one["picks"][0]["grasp"], 0);
+  EXPECT_NE(test::run(short_pick + " --grasp 0 -o " + dir + "/bad.json", &out), 0);
+  EXPECT_NE(out.find("--grasp: needs --part"), std::string::npos) << out;
+  EXPECT_NE(test::run(short_pick + " --part 999 -o " + dir + "/bad.json", &out), 0);
+  EXPECT_NE(out.find("--part: the pile has"), std::string::npos) << out;
   for (const std::string bad : {"--mu -1", "--finger-force 0", "--time-step nan"}) {
     SCOPED_TRACE(bad);
     EXPECT_NE(test::run(pick + " " + bad + " -o " + dir + "/bad.json", &out), 0);
