@@ -28,6 +28,7 @@ std::string command_for(const std::string& kind, const std::string& file, const 
   if (kind == "scene") return "render " + file + " -o " + out;
   if (kind == "pile") return "evaluate " + file + " --units mm --grasps " + fixtures + "/set.json";
   if (kind == "db") return "select " + file + " --top 10% -o " + out;
+  if (kind == "description") return "describe-gripper " + file;
   return "";
 }
 }  // namespace
@@ -89,5 +90,5 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
   for (const auto& [kind, n] : tried) total += n, std::printf("bad %-8s %3d files refused\n", kind.c_str(), n);
   std::printf("bad inputs in all: %d\n", total);
   EXPECT_GE(total, 200);
-  EXPECT_EQ(tried.size(), 8u);
+  EXPECT_EQ(tried.size(), 9u);
 }
