@@ -302,8 +302,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     result.hold_slip = d.slip;
     result.hold_rotation = d.rotation;
     result.lifted = part_pose(part).translation().z() - z0[part];
-    if (!broken) return;  // held: success
-
+    // held, and alone: a neighbour that rose with it (more than half the palm's rise) fails the pick either way
     const double palm_rise = world_T_palm.translation().z() - palm_z0;
     for (int i = 0; i < static_cast<int>(parts.size()); ++i)
       if (i != part && part_pose(i).translation().z() - z0[i] > std::max(0.5 * palm_rise, kDraggedRise)) {
@@ -311,6 +310,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
         result.neighbour_lifted = i;
         return;
       }
+    if (!broken) return;  // held: success
     // what broke first: the part turned; or it slid, with a neighbour on it and left behind by the fingers (pinned)
     if (by_rotation) result.outcome = PickOutcome::kRotatedOut;
     else if (!on_top.empty() && result.lifted < 0.5 * palm_rise) result.outcome = PickOutcome::kPinned;
