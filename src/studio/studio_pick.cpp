@@ -18,12 +18,13 @@ void StudioApp::pick_best() {
   if (pick_job_.running()) return;
   status = "picking part " + std::to_string(pile_->best_part) + " in Bullet";
   pick_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, pile = pile_->pile,
-                   at = pile_->best_part, grasp = pile_->best_grasp](JobControl& control) {
+                   at = pile_->best_part, grasp = pile_->best_grasp, mu = doc.params.mu](JobControl& control) {
     control.stage = "building the part's convex pieces";
     const bin_picking::PileModel model(part.solid(), skel, part.report.centre_of_mass);
     control.progress = 0.2, control.stage = "approach, close, lift, hold";
     PickPlayback p;
     p.part = at;
+    p.spec.mu = mu;  // the pads' friction is q's: the parameter panel's μ
     const int every = std::max(1, static_cast<int>(std::lround(kFrameSpacing / p.spec.time_step)));
     p.result = bin_picking::simulate_pick(model, pile, at, grasp, gripper, p.spec, every, true);
     return p;
