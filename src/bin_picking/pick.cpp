@@ -159,6 +159,9 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
   };
   const double touch = 0.5 * kMetre;
   const double linear = kRestSpeed * kMetre, angular = kRestSpeed / 10.0;  // m/s; rad/s about a 10 mm lever
+  auto slow = [&](const btRigidBody* b) {
+    return b->getLinearVelocity().length() < linear && b->getAngularVelocity().length() < angular;
+  };
   // a neighbour at rest that touches neither the part nor a finger is put to sleep, as Bullet would after 2 s (and
   // a body that moves onto it wakes it): most of a pick's cost is neighbours lying still on the pile
   std::vector<int> resting_steps(parts.size(), 0);
@@ -166,8 +169,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     for (std::size_t i = 0; i < parts.size(); ++i) {
       btRigidBody* b = parts[i];
       if (!moves[i] || static_cast<int>(i) == part || !b->isActive()) continue;
-      const bool slow = b->getLinearVelocity().length() < linear && b->getAngularVelocity().length() < angular;
-      resting_steps[i] = slow ? resting_steps[i] + 1 : 0;
+      resting_steps[i] = slow(b) ? resting_steps[i] + 1 : 0;
       if (resting_steps[i] < kRestSteps) continue;
       resting_steps[i] = 0;
       if (contact_depth(world, b, target) > -touch || contact_depth(world, b, fingers[0]) > -touch ||
@@ -333,8 +335,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
       step();
       bool all_resting = true;
       for (std::size_t i = 0; i < parts.size(); ++i)
-        if (moves[i] && !(carried && static_cast<int>(i) == part) &&
-            (parts[i]->getLinearVelocity().length() > linear || parts[i]->getAngularVelocity().length() > angular))
+        if (moves[i] && !(carried && static_cast<int>(i) == part) && !slow(parts[i]))
           all_resting = false;
       resting = all_resting ? resting + 1 : 0;
     }

@@ -192,5 +192,9 @@ void measure_penetration(const PileModel& model, core::Pile& pile) {
 
 const collide::PartModel& PileModel::part_model() const { return impl_->part; }
 
+PartPileModels::PartPileModels(const geom::Part& part, const core::Skeleton& skeleton)
+    : model(part.solid(), skeleton, part.report.centre_of_mass),
+      own_surface_(&part.solid() != &part.mesh ? std::make_unique<collide::PartModel>(part.mesh) : nullptr) {}
+
 
 }  // namespace pinch::bin_picking

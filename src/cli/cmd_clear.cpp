@@ -56,13 +56,10 @@ void add_clear(CLI::App& app) {
     o->spec.pick = o->physics->spec();
     const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
     const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
-    const bin_picking::PileModel model(in.part.solid(), skeleton, in.part.report.centre_of_mass);
-    const std::unique_ptr<collide::PartModel> own_surface =
-        &in.part.solid() != &in.part.mesh ? std::make_unique<collide::PartModel>(in.part.mesh) : nullptr;
-    const collide::PartModel& surface = own_surface ? *own_surface : model.part_model();
+    const bin_picking::PartPileModels models(in.part, skeleton);
     nlohmann::json sets;
     auto clear_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps) {
-      const bin_picking::ClearResult r = bin_picking::clear_bin(model, surface, in.pile, grasps, in.gripper, o->spec);
+      const bin_picking::ClearResult r = bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, o->spec);
       sets[name] = clear_json(r);
       if (o->json) return;
       std::printf("clear       %s: %d of %d parts (%.0f %%) in %zu picks, stopped: %s\n", name, r.cleared, r.parts,

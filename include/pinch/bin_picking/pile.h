@@ -10,6 +10,7 @@
 #include "pinch/core/pile.h"
 #include "pinch/core/mesh.h"
 #include "pinch/core/skeleton.h"
+#include "pinch/geom/part.h"
 
 namespace pinch::bin_picking {
 
@@ -47,6 +48,19 @@ class PileModel {
 
   struct Impl;
   const std::unique_ptr<Impl> impl_;
+};
+
+/// A part's pile model (its solid) and the BVH the gripper is checked against: the part's surface, which is the
+/// solid's own BVH unless the part has a separate solid (a wrap). What every verb that rates and picks piles of a
+/// part builds once; one thread at a time, as PileModel. Keeps references into `part`, which must outlive it.
+class PartPileModels {
+ public:
+  PartPileModels(const geom::Part& part, const core::Skeleton& skeleton);
+  PileModel model;
+  const collide::PartModel& surface() const { return own_surface_ ? *own_surface_ : model.part_model(); }
+
+ private:
+  std::unique_ptr<collide::PartModel> own_surface_;
 };
 
 /// Simulates the pile (Bullet, fixed 1/120 s steps, single-threaded: the same seed gives the same pile). Parts drop
