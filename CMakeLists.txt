@@ -72,9 +72,9 @@ find_package(sdformat12 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 pinch_module(describe
   SOURCES src/describe/xacro_expression.cpp src/describe/xacro.cpp src/describe/urdf_reader.cpp src/describe/sdf_reader.cpp
-          src/describe/gripper_description.cpp
-  DEPS pinch_core
-  PRIVATE_DEPS urdfdom::urdfdom_model sdformat12::sdformat12 tinyxml2::tinyxml2)
+          src/describe/gripper_description.cpp src/describe/gripper_model.cpp src/describe/gripper_file.cpp src/describe/box_gripper_urdf.cpp
+  DEPS pinch_core pinch_io
+  PRIVATE_DEPS nlohmann_json::nlohmann_json urdfdom::urdfdom_model sdformat12::sdformat12 tinyxml2::tinyxml2)
 pinch_module(collide
   SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp
   DEPS pinch_core
@@ -128,7 +128,7 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
           src/render/renderer.cpp src/render/gl_targets.cpp src/render/scene.cpp src/render/scene_layers.cpp src/render/glyph_geometry.cpp src/render/view_options.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
-  DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io
+  DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io pinch_describe
   PRIVATE_DEPS pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 
 add_executable(pinch

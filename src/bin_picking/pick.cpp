@@ -109,14 +109,29 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     s->initializePolyhedralFeatures();  // face contacts by clipping (the whole pad), as the part's hulls have
     return s;
   };
+  // a described hand: the convex hulls of its palm and of each finger's pad link (a linkage's knuckles, which swing
+  // out of the way as it closes, are not modelled; its pads slide along x here, not along their path)
+  auto solid = [&](int k) -> btCollisionShape* {
+    if (!gripper.meshes) return box(solids[k]);
+    auto* hull = new btConvexHullShape();
+    for (const auto& v : k == 2 ? gripper.meshes->solids[2].vertices : gripper.meshes->pads[k].vertices)
+    {
+      const Eigen::Vector3d x = (v - solids[k].centre) * kMetre;
+      hull->addPoint(btVector3(btScalar(x.x()), btScalar(x.y()), btScalar(x.z())), false);
+    }
+    hull->recalcLocalAabb();
+    hull->optimizeConvexHull();
+    hull->initializePolyhedralFeatures();
+    return hull;
+  };
   Eigen::Isometry3d world_T_palm = world_T_gripper * Eigen::Translation3d(solids[2].centre);
-  btRigidBody* palm = physics.add_static(box(solids[2]), to_bullet(world_T_palm), 1.0);
+  btRigidBody* palm = physics.add_static(solid(2), to_bullet(world_T_palm), 1.0);
   palm->setCollisionFlags(palm->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   palm->setActivationState(DISABLE_DEACTIVATION);
   std::array<btRigidBody*, 2> fingers{};
   std::array<btSliderConstraint*, 2> sliders{};
   for (int f = 0; f < 2; ++f) {
-    btCollisionShape* shape = box(solids[f]);
+    btCollisionShape* shape = solid(f);
     shape->setMargin(kMargin);
     physics.shapes.emplace_back(shape);
     btVector3 finger_inertia;

@@ -1,10 +1,15 @@
 // pinch describe-gripper: reads a hand's URDF, xacro or SDF as Pinch reads it, and prints its links and joints.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "pinch/core/error.h"
 #include "pinch/describe/gripper_description.h"
+#include "pinch/describe/box_gripper_urdf.h"
+#include "pinch/describe/gripper_file.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/json_files.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -14,13 +19,49 @@ void add_describe_gripper(CLI::App& app) {
     std::string path;
     std::vector<std::string> packages;
     bool json = false;
+    std::string box_urdf;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("describe-gripper", "Read a hand's URDF, xacro or SDF (#16): its links, geometry and joints in mm");
-  sub->add_option("description", o->path, "the .urdf, .xacro or .sdf file")->required();
+  sub->add_option("description", o->path, "the .urdf, .xacro or .sdf file, or a Pinch gripper .json (prints the model Pinch makes of it)")->required();
   sub->add_option("--package", o->packages, "PKG=DIR: where package://PKG/ and $(find PKG) point (repeatable; PKG may be PKG/FOLDER)");
   sub->add_flag("--json", o->json, "machine-readable output");
+  sub->add_option("--write-urdf", o->box_urdf, "DIR: write a box gripper's .json as DIR/box_gripper.urdf and the Pinch gripper file DIR/box_gripper.json that reads it");
   sub->callback([o] {
+    if (o->path.size() > 5 && o->path.compare(o->path.size() - 5, 5, ".json") == 0) {  // a Pinch gripper file
+      describe::GripperModelFacts facts;
+      const core::GripperSpec g = describe::read_gripper_file(o->path, &facts);
+      if (!o->box_urdf.empty()) {
+        if (g.meshes) throw core::InputError(o->path, "version", "--write-urdf writes the box gripper (version 1) as URDF");
+        std::filesystem::create_directories(o->box_urdf);
+        io::write_file_atomically(o->box_urdf + "/box_gripper.urdf", describe::box_gripper_urdf(g));
+        io::write_file_atomically(o->box_urdf + "/box_gripper.json", describe::box_gripper_file(g, "box_gripper.urdf"));
+        std::printf("wrote       %s/box_gripper.urdf and box_gripper.json\n", o->box_urdf.c_str());
+        return;
+      }
+      if (o->json) {
+        std::cout << io::gripper_to_json(g);
+        return;
+      }
+      std::printf("gripper     %s (%s)\n", g.name.c_str(), g.meshes ? "described" : "box");
+      std::printf("opening     %.1f mm fully open, %.1f mm closed\n", g.max_opening, g.meshes ? facts.min_opening : 0.0);
+      std::printf("Psi_g       z %.1f to %.1f mm in G (pads %.1f and %.1f mm along the approach)\n", g.insertion_depth - g.pad_length,
+                  g.insertion_depth, facts.pad_height[0], facts.pad_height[1]);
+      if (g.meshes) {
+        const auto& t = facts.root_T_gripper.translation();
+        std::printf("G           at (%.1f, %.1f, %.1f) mm in the root link's frame\n", t.x(), t.y(), t.z());
+        if (facts.gripper_T_tcp) {
+          const auto& c = facts.gripper_T_tcp->translation();
+          std::printf("TCP         at (%.1f, %.1f, %.1f) mm in G\n", c.x(), c.y(), c.z());
+        }
+        if (!g.meshes->pad_path.empty())
+          std::printf("pad path    Psi_g moves %.1f mm along the approach as the pads close to %.1f mm\n", g.meshes->pad_path.back()[1],
+                      g.meshes->pad_path.back()[0]);
+        for (int k = 0; k < 3; ++k)
+          std::printf("%-11s %zu triangles\n", k == 2 ? "palm" : k == 0 ? "finger 1" : "finger 2", g.meshes->solids[k].triangles.size());
+      }
+      return;
+    }
     describe::PackageMap packages;
     for (const std::string& p : o->packages) {
       const std::size_t eq = p.find('=');

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/core/param_table.h"
 #include "pinch/core/short_number.h"
@@ -74,7 +75,7 @@ void add_generate(CLI::App& app) {
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
     const core::Params params = resolve_params(*o);
-    const core::GripperSpec gripper = io::read_gripper(o->gripper);
+    const core::GripperSpec gripper = describe::read_gripper_file(o->gripper);
     const geom::Part part = o->part_args.load(o->part, gripper.max_opening);
     core::Skeleton skeleton = io::read_skeleton(o->skeleton);
     std::vector<std::string> warnings = part.warnings;

@@ -1,6 +1,7 @@
 // The pile verbs' shared pieces: grasp poses, the recorded gripper, ratings as JSON.
 #include "grasp_sets.h"
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/io/pile_file.h"
 
@@ -27,9 +28,9 @@ std::vector<Eigen::Isometry3d> poses_of(const std::vector<io::NominalGraspEntry>
 }
 
 core::GripperSpec gripper_of(const io::GraspSelection& s, const std::string& path, const std::string& override_path) {
-  if (!override_path.empty()) return io::read_gripper(override_path);
+  if (!override_path.empty()) return describe::read_gripper_file(override_path);
   if (s.gripper_json.empty() || s.gripper_json == "{}") throw core::InputError(path, "gripper", "missing: pass --gripper");
-  return io::parse_gripper(s.gripper_json, path + " (gripper)");
+  return describe::parse_gripper_file(s.gripper_json, path + " (gripper)", ".");
 }
 
 nlohmann::json blame_json(const bin_picking::PileRating& r) {

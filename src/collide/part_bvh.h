@@ -1,10 +1,14 @@
 // Shared FCL helpers of the collide module: a part mesh as an OBBRSS BVH, and a pair test that reports the part hit.
 #pragma once
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <array>
 #include <memory>
+#include <vector>
 
+#include "pinch/core/gripper.h"
 #include "pinch/core/mesh.h"
 
 namespace pinch::collide {
@@ -19,6 +23,33 @@ inline std::shared_ptr<fcl::BVHModel<fcl::OBBd>> make_part_bvh(const core::Mesh&
   bvh->addSubModel(v, t);
   bvh->endModel();
   return bvh;
+}
+
+/// The fully opened gripper's three solids as FCL geometry, each placed by an offset in the gripper frame: boxes
+/// centred at their box's centre, or a described gripper's meshes (their BVHs in G, offset zero). FCL tests a mesh
+/// against a mesh by their triangles, so a solid wholly inside the part without crossing its surface is not seen;
+/// the box gripper's boxes are solid.
+struct GripperSolids {
+  std::array<std::shared_ptr<fcl::CollisionGeometryd>, 3> shapes;
+  std::array<Eigen::Vector3d, 3> offsets;
+  std::array<core::GripperBox, 3> boxes;            ///< the solids or their bounding boxes
+  std::array<std::vector<Eigen::Vector3d>, 3> vertices;  ///< a described gripper's mesh vertices, for the ground test
+};
+
+inline GripperSolids make_gripper_solids(const core::GripperSpec& g) {
+  GripperSolids s;
+  s.boxes = core::open_gripper_solids(g);
+  for (int k = 0; k < 3; ++k) {
+    if (g.meshes) {
+      s.shapes[k] = make_part_bvh(g.meshes->solids[k]);
+      s.offsets[k] = Eigen::Vector3d::Zero();
+      s.vertices[k] = g.meshes->solids[k].vertices;
+    } else {
+      s.shapes[k] = std::make_shared<fcl::Boxd>(2.0 * s.boxes[k].half_extent);
+      s.offsets[k] = s.boxes[k].centre;
+    }
+  }
+  return s;
 }
 
 /// Broadphase pair (a, b): one is a pile part carrying (index + 1) as user data, the other the probe (nullptr).

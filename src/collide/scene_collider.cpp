@@ -3,7 +3,6 @@
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
@@ -17,8 +16,7 @@ struct SceneCollider::Impl {
   std::shared_ptr<fcl::BVHModel<fcl::OBBd>> part;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
-  std::array<std::shared_ptr<fcl::Boxd>, 3> boxes;
-  std::array<core::GripperBox, 3> solids;
+  GripperSolids solids;
   std::vector<Eigen::Isometry3d> poses;
   BinWalls walls;
 };
@@ -48,8 +46,7 @@ SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Is
   }
   impl_->manager.registerObjects(raw);
   impl_->manager.setup();
-  impl_->solids = core::open_gripper_solids(gripper);
-  for (int k = 0; k < 3; ++k) impl_->boxes[k] = std::make_shared<fcl::Boxd>(2.0 * impl_->solids[k].half_extent);
+  impl_->solids = make_gripper_solids(gripper);
 }
 
 SceneCollider::~SceneCollider() = default;
@@ -74,18 +71,28 @@ std::array<Eigen::Vector3d, 8> corners(const Eigen::Isometry3d& T, const Eigen::
 }  // namespace
 
 int SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const {
-  // ground and walls: a box meets a half-space exactly when one of its corners is inside it
+  // ground and walls: a box meets a half-space exactly when one of its corners is inside it, a mesh when one of
+  // its vertices is; a mesh whose bounding box is clear is clear
+  const auto below = [&](const Eigen::Vector3d& c) -> int {
+    if (c.z() < 0.0) return kGround;
+    if (impl_->walls.present && c.z() < impl_->walls.height &&
+        (std::abs(c.x()) > impl_->walls.half_width || std::abs(c.y()) > impl_->walls.half_width))
+      return kWall;
+    return kFree;
+  };
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(impl_->solids[k].centre);
-    for (const auto& c : corners(T, impl_->solids[k].half_extent)) {
-      if (c.z() < 0.0) return kGround;
-      if (impl_->walls.present && c.z() < impl_->walls.height &&
-          (std::abs(c.x()) > impl_->walls.half_width || std::abs(c.y()) > impl_->walls.half_width))
-        return kWall;
-    }
+    const core::GripperBox& box = impl_->solids.boxes[k];
+    const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(box.centre);
+    int hit = kFree;
+    for (const auto& c : corners(T, box.half_extent))
+      if ((hit = below(c)) != kFree) break;
+    if (hit == kFree) continue;
+    if (impl_->solids.vertices[k].empty()) return hit;
+    for (const auto& v : impl_->solids.vertices[k])
+      if (const int h = below(world_T_gripper * v); h != kFree) return h;
   }
   for (int k = 0; k < 3; ++k) {
-    fcl::CollisionObjectd probe(impl_->boxes[k], world_T_gripper * Eigen::Translation3d(impl_->solids[k].centre));
+    fcl::CollisionObjectd probe(impl_->solids.shapes[k], world_T_gripper * Eigen::Translation3d(impl_->solids.offsets[k]));
     probe.computeAABB();
     Query q{ignore};
     impl_->manager.collide(&probe, &q, on_pair);

@@ -36,6 +36,7 @@ template <typename Element>
 LinkGeometry geometry_of(const Element& e, const std::string& link, const PackageMap& packages, const std::string& file,
                          const std::string& where) {
   LinkGeometry out;
+  out.name = e.Name();
   ignition::math::Pose3d pose;
   if (const auto errors = e.SemanticPose().Resolve(pose, link); !errors.empty())
     throw core::InputError(file, where, "its pose: " + first_error(errors));

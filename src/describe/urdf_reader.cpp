@@ -134,7 +134,10 @@ GripperDescription read_urdf_text(const std::string& xml, const std::string& fil
   for (const auto& [name, link] : model->links_) {
     DescribedLink l;
     l.name = name;
-    for (const auto& c : link->collision_array) l.collisions.push_back(geometry_of(c->geometry, c->origin, packages, file, "link " + name + " collision"));
+    for (const auto& c : link->collision_array) {
+      l.collisions.push_back(geometry_of(c->geometry, c->origin, packages, file, "link " + name + " collision"));
+      l.collisions.back().name = c->name;
+    }
     for (const auto& v : link->visual_array) try {
         l.visuals.push_back(geometry_of(v->geometry, v->origin, packages, file, "link " + name + " visual"));
       } catch (const MissingMesh& e) {

@@ -2,11 +2,16 @@
 #include "pinch/grasp/contacts.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace pinch::grasp {
 
 namespace {
+// a linkage hand's pads: at most this many re-clippings, stopping when they move less than this (mm)
+constexpr int kPadPathPasses = 4;
+constexpr double kPadPathTolerance = 0.05;
+
 struct BandPoint {
   Eigen::Vector2d x;       // plane coordinates
   Eigen::Vector3d normal;  // inward, part frame
@@ -60,21 +65,34 @@ core::GraspStatus find_contacts(const std::vector<geom::SectionSegment>& section
   struct Piece { Eigen::Vector2d a, b; int triangle; };
   std::vector<Piece> inside;
   bool too_wide = false;
-  for (const auto& s : section) {
-    Eigen::Vector2d a = s.a, b = s.b;
-    if (!geom::clip_to_box(a, b, -kInf, kInf, region.z_min, region.z_max)) continue;
-    if (std::min(a.x(), b.x()) < region.x_min - kTol || std::max(a.x(), b.x()) > region.x_max + kTol) too_wide = true;
-    if (!geom::clip_to_box(a, b, region.x_min, region.x_max, region.z_min, region.z_max)) continue;
-    inside.push_back({a, b, s.triangle});
+  double x_lo = kInf, x_hi = -kInf;
+  // Psi_g clipped out of the section; a linkage hand's pads sit deeper once closed on the section's width, so its
+  // region follows them: clip again where the pads are at that width until they stop moving
+  const auto clip = [&](double shift) {
+    inside.clear();
+    too_wide = false;
+    x_lo = kInf, x_hi = -kInf;
+    const double z_min = region.z_min + shift, z_max = region.z_max + shift;
+    for (const auto& s : section) {
+      Eigen::Vector2d a = s.a, b = s.b;
+      if (!geom::clip_to_box(a, b, -kInf, kInf, z_min, z_max)) continue;
+      if (std::min(a.x(), b.x()) < region.x_min - kTol || std::max(a.x(), b.x()) > region.x_max + kTol) too_wide = true;
+      if (!geom::clip_to_box(a, b, region.x_min, region.x_max, z_min, z_max)) continue;
+      inside.push_back({a, b, s.triangle});
+      x_lo = std::min({x_lo, a.x(), b.x()});
+      x_hi = std::max({x_hi, a.x(), b.x()});
+    }
+  };
+  double shift = core::pad_shift(region, region.x_max - region.x_min);
+  clip(shift);
+  for (int pass = 0; region.pad_path && pass < kPadPathPasses && !too_wide && !inside.empty(); ++pass) {
+    const double next = core::pad_shift(region, x_hi - x_lo);
+    if (std::abs(next - shift) < kPadPathTolerance) break;
+    clip(shift = next);
   }
   if (too_wide) return core::GraspStatus::kTooWide;
   if (inside.empty()) return core::GraspStatus::kEmpty;
 
-  double x_lo = kInf, x_hi = -kInf;
-  for (const auto& p : inside) {
-    x_lo = std::min({x_lo, p.a.x(), p.b.x()});
-    x_hi = std::max({x_hi, p.a.x(), p.b.x()});
-  }
   const Eigen::Vector3d pinch = pose.linear().col(0);
   std::vector<BandPoint> band[2];
   for (const auto& p : inside) {

@@ -81,6 +81,7 @@ core::GripperSpec parse_gripper(const std::string& text, const std::string& file
 }
 
 std::string gripper_to_json(const core::GripperSpec& g) {
+  if (g.meshes) return g.meshes->file_json;  // a described gripper: its Pinch gripper file, recorded whole
   json j{{"format", "pinch-gripper"}, {"version", 1}, {"units", "mm"}, {"name", g.name},
          {"max_opening", g.max_opening}, {"finger_length", g.finger_length}, {"finger_width", g.finger_width},
          {"finger_thickness", g.finger_thickness}, {"pad_length", g.pad_length},

@@ -1,4 +1,5 @@
 // Scene files (pinch-scene), the data a scene loads, and the draw list its layers (scene_layers.h) build.
+#include "pinch/describe/gripper_file.h"
 #include "pinch/render/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -64,10 +65,10 @@ SceneData load_scene_data(const Scene& s) {
     else d.selection = io::read_grasp_selection(s.grasps);
   }
   if (!s.pile_grasps.empty()) d.pile_selection = io::read_grasp_selection(s.pile_grasps);
-  if (!s.gripper.empty()) d.gripper = io::read_gripper(s.gripper);
-  else if (d.database) d.gripper = io::parse_gripper(d.database->gripper_json, s.grasps);
-  else if (d.selection) d.gripper = io::parse_gripper(d.selection->gripper_json, s.grasps);
-  else if (d.pile_selection) d.gripper = io::parse_gripper(d.pile_selection->gripper_json, s.pile_grasps);
+  if (!s.gripper.empty()) d.gripper = describe::read_gripper_file(s.gripper);
+  else if (d.database) d.gripper = describe::parse_gripper_file(d.database->gripper_json, s.grasps, ".");
+  else if (d.selection) d.gripper = describe::parse_gripper_file(d.selection->gripper_json, s.grasps, ".");
+  else if (d.pile_selection) d.gripper = describe::parse_gripper_file(d.pile_selection->gripper_json, s.pile_grasps, ".");
   return d;
 }
 

@@ -26,6 +26,34 @@ MeshBatch mesh_batch(const core::Mesh& mesh) {
   return b;
 }
 
+namespace {
+// the open gripper: the box gripper's boxes, or a described hand's meshes; each solid k at world_T_solid[k], about
+// its bounding box's centre (as core::open_gripper_solids gives them)
+void add_gripper(LayerTarget& t, const std::array<Eigen::Isometry3d, 3>& world_T_solid) {
+  const auto boxes = core::open_gripper_solids(t.gripper);
+  for (int k = 0; k < 3; ++k) {
+    if (!t.gripper.meshes) {
+      add_box(t.cubes, world_T_solid[k], core::GripperBox{Eigen::Vector3d::Zero(), boxes[k].half_extent}, colours::kGripper);
+      continue;
+    }
+    MeshBatch b = mesh_batch(t.gripper.meshes->solids[k]);
+    b.instance_poses.push_back(to_matrix(world_T_solid[k] * Eigen::Translation3d(-boxes[k].centre)));
+    b.instance_colours.push_back(colours::kGripper);
+    t.list.meshes.push_back(std::move(b));
+  }
+}
+void add_gripper(LayerTarget& t, const Eigen::Isometry3d& world_T_gripper) {
+  if (!t.gripper.meshes) {
+    for (const auto& solid : core::open_gripper_solids(t.gripper)) add_box(t.cubes, world_T_gripper, solid, colours::kGripper);
+    return;
+  }
+  std::array<Eigen::Isometry3d, 3> at;
+  const auto boxes = core::open_gripper_solids(t.gripper);
+  for (int k = 0; k < 3; ++k) at[k] = world_T_gripper * Eigen::Translation3d(boxes[k].centre);
+  add_gripper(t, at);
+}
+}  // namespace
+
 void add_part_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
   const auto& part = d.part;
   if (!part || d.pile) return;
@@ -103,8 +131,7 @@ void add_glyph_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
     t.box.extend(g.pose.translation());
   }
   if (inspected) {
-    for (const auto& solid : core::open_gripper_solids(t.gripper))
-      add_box(t.cubes, *inspected, solid, colours::kGripper);
+    add_gripper(t, *inspected);
     if (part) {
       // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
       // within the gripper's reach, as in Fig. 5
@@ -156,15 +183,9 @@ void add_pile_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
     std::sort(options.begin(), options.end());
     for (const auto& [k, i] : options)
       t.list.labels.push_back({pile->poses[i] * part->report.centre_of_mass + Eigen::Vector3d(0, 0, 25), std::to_string(k), ink});
-    if (d.pile_options->first_gripper && !d.gripper_solids)
-      for (const auto& solid : core::open_gripper_solids(t.gripper))
-        add_box(t.cubes, *d.pile_options->first_gripper, solid, colours::kGripper);
+    if (d.pile_options->first_gripper && !d.gripper_solids) add_gripper(t, *d.pile_options->first_gripper);
   }
-  if (d.gripper_solids) {
-    const auto solids = core::open_gripper_solids(t.gripper);
-    for (int k = 0; k < 3; ++k)
-      add_box(t.cubes, (*d.gripper_solids)[k], core::GripperBox{Eigen::Vector3d::Zero(), solids[k].half_extent}, colours::kGripper);
-  }
+  if (d.gripper_solids) add_gripper(t, *d.gripper_solids);
   MeshBatch m = mesh_batch(part->mesh);
   m.receives_shadow = true;  // parts lying on parts: the shadows show which is on top
   for (std::size_t i = 0; i < pile->poses.size(); ++i) {

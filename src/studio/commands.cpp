@@ -17,6 +17,7 @@ bool has_part(const StudioApp& a) { return bool(a.doc.data.part); }
 
 constexpr std::array kCommands{
     Command{"open", "File", "Open part...", {'O', true}, always, [](StudioApp& a) { a.open_file_browser(); }},
+    Command{"open-gripper", "File", "Open gripper...", {}, always, [](StudioApp& a) { a.open_gripper_browser(); }},
     Command{"load-skeleton", "File", "Load skeleton", {}, always, [](StudioApp& a) { a.open_skeleton(a.skeleton_file()); }},
     Command{"save-skeleton", "File", "Save skeleton", {'S', true}, always, [](StudioApp& a) { a.save_skeleton(a.skeleton_file()); }},
     Command{"save-session", "File", "Save session", {}, has_part, [](StudioApp& a) { a.save_session(a.session_file()); }},

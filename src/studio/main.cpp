@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/render/gl_context.h"
 #include "script.h"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
   if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
     return std::fprintf(stderr, "pinch-studio: error: --size: expected WIDTHxHEIGHT, 64 to 8192 each\n"), 2;
   try {
-    const core::GripperSpec gripper = gripper_file.empty() ? core::GripperSpec{} : io::read_gripper(gripper_file);
+    const core::GripperSpec gripper = gripper_file.empty() ? core::GripperSpec{} : describe::read_gripper_file(gripper_file);
     return script.empty() ? run_window(part, units, skeleton, w, h, frames, gripper) : studio::run_script(script, w, h, gripper);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pinch-studio: error: %s\n", e.what());

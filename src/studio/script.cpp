@@ -63,14 +63,10 @@ const ScriptCommand kScriptCommands[] = {
        return s.app.open_part(p, units.empty() ? "auto" : units) || s.fail(s.app.status);
      }},
     {"skeleton", "FILE", [](Script& s, Args& a) { return s.app.open_skeleton(word(a)) || s.fail(s.app.status); }},
-    {"gripper", "FILE", [](Script& s, Args& a) {
-       try {
-         const core::GripperSpec g = io::read_gripper(word(a));
-         s.app.doc.edit([&] { s.app.doc.gripper = g; });
-         return true;
-       } catch (const std::exception& e) {
-         return s.fail(e.what());
-       }
+    {"gripper", "FILE|box", [](Script& s, Args& a) {
+       const std::string file = word(a);
+       if (file == "box") return s.app.use_box_gripper(), true;
+       return s.app.open_gripper(file) || s.fail(s.app.status);
      }},
     {"save-skeleton", "FILE", [](Script& s, Args& a) { return s.app.save_skeleton(word(a)) || s.fail(s.app.status); }},
     {"view", "iso|top|front|camera", [](Script& s, Args& a) {

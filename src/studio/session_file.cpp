@@ -1,6 +1,9 @@
 // Strict reader of the studio's session file.
 #include "session_file.h"
 
+#include <filesystem>
+
+#include "pinch/describe/gripper_file.h"
 #include "pinch/io/json_fields.h"
 #include "pinch/io/json_files.h"
 
@@ -24,7 +27,7 @@ SessionFile parse_session(const std::string& text, const std::string& file) {
     return f.raw(key).dump();
   };
   s.skeleton = io::parse_skeleton(nested("skeleton"), file + ": skeleton");
-  s.gripper = io::parse_gripper(nested("gripper"), file + ": gripper");
+  s.gripper = describe::parse_gripper_file(nested("gripper"), file + ": gripper", std::filesystem::path(file).parent_path().string());
   s.params = io::parse_params(nested("params"), file + ": params");
   if (f.has("nominal")) s.nominal = io::parse_nominal_grasps(f.raw("nominal").dump(), file, "nominal", true);
   if (f.has("view")) {

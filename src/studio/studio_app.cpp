@@ -145,6 +145,7 @@ void StudioApp::rebuild() {
         list_.overlay.text(float(free.min().x() + 16), float(free.min().y() + 16), text, render::colours::kInk, 2.0f);
       }
     } else {
+      doc.data.gripper = doc.gripper;  // the inspected grasp's gripper: the panel's, box or described
       list_ = render::build_draw_list(scene, doc.data);
     }
   } catch (const std::exception& e) {

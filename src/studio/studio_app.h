@@ -34,6 +34,10 @@ class StudioApp {
   /// Opening files: errors go to the status line, never out of the program.
   bool open_part(const std::string& path, const std::string& units = "auto");
   bool open_skeleton(const std::string& path);
+  /// A Pinch gripper file (box or described): the gripper of the next generation, as one undoable step.
+  bool open_gripper(const std::string& path);
+  /// Back to the box gripper (the default's dimensions) as one undoable step.
+  void use_box_gripper();
   bool save_skeleton(const std::string& path);
   void generate();
   /// "Suggest a skeleton" (CGAL mean-curvature flow) on a worker; it replaces the skeleton as one undoable step.
@@ -63,7 +67,8 @@ class StudioApp {
   Eigen::Vector2d project(const Eigen::Vector3d& world) const;
   bool generating() const { return worker_.running(); }
   bool suggesting() const { return suggest_job_.running(); }
-  void open_file_browser() { browser_open_ = true; }
+  void open_file_browser() { browser_open_ = true, browser_grippers_ = false; }
+  void open_gripper_browser() { browser_open_ = true, browser_grippers_ = true; }
   /// The paths the File menu's fields hold: where its load and save commands read and write.
   const char* skeleton_file() const { return save_path_; }
   const char* session_file() const { return session_path_; }
@@ -164,6 +169,7 @@ class StudioApp {
   void remember(const std::string& part);
   void ui_file_browser();
   bool browser_open_ = false;
+  bool browser_grippers_ = false;  ///< the browser lists Pinch gripper files (.json) instead of parts
   int drag_node_ = -1;
   bool drag_started_ = false;
   std::string browser_dir_ = ".";

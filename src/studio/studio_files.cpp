@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
@@ -87,7 +88,7 @@ void StudioApp::remember(const std::string& part) {
 void StudioApp::ui_file_browser() {
   if (!browser_open_) return;
   ImGui::SetNextWindowSize(ImVec2(460, 360), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Open part", &browser_open_)) return ImGui::End();
+  if (!ImGui::Begin(browser_grippers_ ? "Open gripper###browser" : "Open part###browser", &browser_open_)) return ImGui::End();
   std::error_code ec;
   const std::filesystem::path here = std::filesystem::absolute(browser_dir_, ec).lexically_normal();
   ImGui::TextWrapped("%s", here.string().c_str());
@@ -104,6 +105,8 @@ void StudioApp::ui_file_browser() {
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     if (e.is_directory()) {
       if (ImGui::Selectable((name + "/").c_str())) browser_dir_ = e.path().string();
+    } else if (browser_grippers_) {
+      if (ext == ".json" && ImGui::Selectable(name.c_str()) && open_gripper(e.path().string())) browser_open_ = false;
     } else if (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".dae") {
       if (ImGui::Selectable(name.c_str()) && open_part(e.path().string())) browser_open_ = false;
     }
@@ -184,6 +187,25 @@ bool StudioApp::open_skeleton(const std::string& path) {
     status = std::string("error: ") + e.what();
     return false;
   }
+}
+
+bool StudioApp::open_gripper(const std::string& path) {
+  try {
+    const core::GripperSpec g = describe::read_gripper_file(path);
+    doc.edit([&] { doc.gripper = g; });
+    dirty_ = true;
+    status = "gripper " + g.name + (g.meshes ? " (described)" : "") + ": generate again to use it";
+    return true;
+  } catch (const std::exception& e) {
+    status = std::string("error: ") + e.what();
+    return false;
+  }
+}
+
+void StudioApp::use_box_gripper() {
+  doc.edit([&] { doc.gripper = core::GripperSpec{}; });
+  dirty_ = true;
+  status = "box gripper: generate again to use it";
 }
 
 bool StudioApp::save_skeleton(const std::string& path) {

@@ -169,6 +169,19 @@ void StudioApp::ui_parameter_widgets() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", core::kRho.help);
   track_edit();
   if (ImGui::TreeNode("Gripper (mm)")) {
+    ImGui::TextWrapped("%s", doc.gripper.name.c_str());
+    if (ImGui::Button("Open gripper file...")) open_gripper_browser();
+    ImGui::SameLine();
+    if (ImGui::Button("Box gripper")) use_box_gripper();
+    if (doc.gripper.meshes) {  // a described hand: its figures, read from its description
+      const auto& m = *doc.gripper.meshes;
+      ImGui::Text("opening %.1f mm, Psi_g z %.1f to %.1f mm", doc.gripper.max_opening, doc.gripper.insertion_depth - doc.gripper.pad_length,
+                  doc.gripper.insertion_depth);
+      ImGui::Text("triangles: fingers %zu, %zu, palm %zu", m.solids[0].triangles.size(), m.solids[1].triangles.size(), m.solids[2].triangles.size());
+      if (!m.pad_path.empty()) ImGui::Text("pads move %.1f mm along the approach closing", m.pad_path.back()[1]);
+      ImGui::TreePop();
+      return;
+    }
     for (const core::GripperDimension& d : core::kGripperDimensions) {
       ImGui::DragScalar(d.label, ImGuiDataType_Double, &(doc.gripper.*d.field), 0.1f, &d.lo, &d.hi, "%.1f",
                         ImGuiSliderFlags_AlwaysClamp);

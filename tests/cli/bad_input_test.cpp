@@ -28,7 +28,7 @@ std::string command_for(const std::string& kind, const std::string& file, const 
   if (kind == "scene") return "render " + file + " -o " + out;
   if (kind == "pile") return "evaluate " + file + " --units mm --grasps " + fixtures + "/set.json";
   if (kind == "db") return "select " + file + " --top 10% -o " + out;
-  if (kind == "description") return "describe-gripper " + file;
+  if (kind == "description" || kind == "hand") return "describe-gripper " + file;
   return "";
 }
 }  // namespace
@@ -51,7 +51,8 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
     if (!kind_dir.is_directory()) continue;
     const std::string kind = kind_dir.path().filename();
     std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(kind_dir)) files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(kind_dir))
+      if (e.is_regular_file()) files.push_back(e.path());  // hand/support/ holds what the bad hands point at
     std::sort(files.begin(), files.end());
     for (const auto& file : files) {
       SCOPED_TRACE(file.string());
@@ -90,5 +91,5 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
   for (const auto& [kind, n] : tried) total += n, std::printf("bad %-8s %3d files refused\n", kind.c_str(), n);
   std::printf("bad inputs in all: %d\n", total);
   EXPECT_GE(total, 200);
-  EXPECT_EQ(tried.size(), 9u);
+  EXPECT_EQ(tried.size(), 10u);
 }

@@ -2,13 +2,19 @@
 #pragma once
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "pinch/core/mesh.h"
 
 namespace pinch::core {
 
 /// Dimensions in mm. Gripper frame G: origin at the grasp point (by default the centre of Psi_g),
 /// x = pinching direction p (finger 1 at -x, finger 2 at +x), z = approach direction a (palm to
 /// fingertips), y = z cross x. The fingertips lie in the plane z = insertion_depth.
+struct GripperMeshes;
+
 struct GripperSpec {
   std::string name = "parallel-jaw";
   double max_opening = 50.0;       ///< gap between the inner finger faces when fully open
@@ -20,6 +26,21 @@ struct GripperSpec {
   double palm_width = 90.0;        ///< along x
   double palm_depth = 40.0;        ///< along y
   double palm_height = 30.0;       ///< along z
+  /// Set for a gripper read from its maker's description (#16): its solids are these meshes, and the dimensions
+  /// above are their bounding boxes' (insertion_depth and pad_length give Psi_g's z range). Null: the box gripper.
+  std::shared_ptr<const GripperMeshes> meshes;
+};
+
+/// A described gripper at its fully opened pose, in the gripper frame G above (mm).
+struct GripperMeshes {
+  std::array<Mesh, 3> solids;                      ///< [0] finger 1 (-x), [1] finger 2 (+x), [2] palm
+  std::array<std::vector<std::string>, 3> links;   ///< the description's links that make up each solid
+  /// each finger's pad link (its whole geometry), in G: what closes on the part in a simulated pick
+  std::array<Mesh, 2> pads;
+  /// Where the pads are along z as they close, for a linkage hand: (gap mm, shift of Psi_g along z mm), gap
+  /// decreasing from max_opening. Empty: the pads move along x only.
+  std::vector<std::array<double, 2>> pad_path;
+  std::string file_json;  ///< the Pinch gripper file as recorded in every output (gripper_to_json)
 };
 
 /// An axis-aligned box in the gripper frame.
@@ -35,7 +56,11 @@ std::array<GripperBox, 3> open_gripper_solids(const GripperSpec& g);
 /// z in [insertion_depth - pad_length, insertion_depth].
 struct GraspRegion {
   double x_min, x_max, z_min, z_max;
+  const std::vector<std::array<double, 2>>* pad_path = nullptr;  ///< GripperMeshes::pad_path, or null
 };
+
+/// Psi_g's shift along z when the pads have closed to `gap` (mm): 0 without a pad path, else interpolated.
+double pad_shift(const GraspRegion& r, double gap);
 GraspRegion grasp_region(const GripperSpec& g);
 
 /// Radius of the smallest ball about the grasp point that holds Psi_g.

@@ -15,6 +15,7 @@ namespace pinch::describe {
 struct LinkGeometry {
   enum class Kind { kMesh, kBox, kCylinder, kSphere };
   Kind kind = Kind::kMesh;
+  std::string name;                            ///< the element's name attribute ("" when it has none)
   std::string mesh;                            ///< kMesh: the resolved file path
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< kMesh: the description's scale (mesh units to metres)
   Eigen::Vector3d size = Eigen::Vector3d::Zero();   ///< mm: box sides; cylinder radius, length, 0; sphere radius
