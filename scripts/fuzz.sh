@@ -22,7 +22,7 @@ case "$mode" in
 esac
 # inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
 declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
-  [pile]=16000 [grasp_db]=50000 [description]=2500)
+  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=2500)
 # PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
 # sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
 # the fuzzers get a folder of their own, without the tests
@@ -35,7 +35,7 @@ cmake --build "$build" -j 2 --target pinch_fuzzers
 
 seeds=$build/seeds
 rm -rf "$seeds" && mkdir -p "$seeds"
-for t in mesh skeleton gripper params nominal scene pile grasp_db description; do mkdir -p "$seeds/$t"; done
+for t in mesh skeleton gripper params nominal scene pile grasp_db description hand; do mkdir -p "$seeds/$t"; done
 conrod=assets/parts/conrod
 cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
@@ -67,6 +67,8 @@ for f in tests/data/bad/description/*; do
   case "$f" in *.urdf) k='\x00' ;; *.xacro) k='\x01' ;; *) k='\x02' ;; esac
   { printf "$k"; cat "$f"; } >"$seeds/description/$(basename "$f").bin"
 done
+# Pinch gripper files (version 2): the bad hands and a good one, the target anchoring paths in tests/data/bad/hand/support
+cp tests/data/bad/hand/*.json tests/data/bad/hand/support/good.json "$seeds/hand/"
 
 # leaks inside assimp's own error paths (its PLY reader on a bad number) are assimp's: tests/sanitizers/lsan.supp
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
@@ -74,7 +76,7 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressi
 # repeat-mode runs that tried the same inputs print the same fingerprints
 printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
 total=0
-for t in mesh skeleton gripper params nominal scene pile grasp_db description; do
+for t in mesh skeleton gripper params nominal scene pile grasp_db description hand; do
   work=$build/corpus/$t
   rm -rf "$work" && mkdir -p "$work" $build/crashes
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that

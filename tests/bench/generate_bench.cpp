@@ -1,6 +1,7 @@
 // Benchmarks of the offline stage on the bundled con-rod (run by hand or by scripts/bench; never by ctest).
 #include <benchmark/benchmark.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
@@ -54,5 +55,26 @@ static void BM_GenerateAndScoreConrod(benchmark::State& state) {
 }
 BENCHMARK(BM_GenerateAndScoreConrod)->Arg(120)->Arg(60)->Arg(30)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_GenerateAndScoreConrod)->Arg(15)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The whole offline stage with each gripper of assets/grippers (#16: a mesh hand at most twice the box's time), on 2
+// threads with Table I's parameters. Arg: 0 box, 1 Franka hand, 2 Schunk WSG 50, 3 Robotiq 2F-85.
+static void BM_GenerateConrodWithHand(benchmark::State& state) {
+  static const char* files[] = {"parallel_jaw_50", "franka_hand", "schunk_wsg_50", "robotiq_2f_85"};
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const auto skel = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  const auto gripper = describe::read_gripper_file(test::source_path(std::string("assets/grippers/") + files[state.range(0)] + ".json"));
+  grasp::GenerateOptions o;
+  o.threads = 2;
+  grasp::PhaseTimes t;
+  for (auto _ : state) {
+    t = {};
+    auto set = grasp::generate_grasps(part, skel, gripper, core::Params{}, o, &t);
+    grasp::score_grasps(set, core::Params{}, o, &t);
+    benchmark::DoNotOptimize(set);
+  }
+  state.SetLabel(files[state.range(0)]);
+  state.counters["collision_s"] = t.collision;
+}
+BENCHMARK(BM_GenerateConrodWithHand)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 BENCHMARK_MAIN();
