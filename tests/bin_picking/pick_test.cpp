@@ -5,6 +5,7 @@
 
 #include "pinch/bin_picking/pick.h"
 #include "pinch/collide/scene_collider.h"
+#include "pinch/describe/gripper_file.h"
 #include "support/test_paths.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/geom/part.h"
@@ -43,11 +44,12 @@ Eigen::Isometry3d top_down(const Eigen::Vector3d& at) {
   T.translation() = at;
   return T;
 }
-bin_picking::PickResult pick_box(const BoxPart& box, const Eigen::Vector3d& at, const bin_picking::PickSpec& spec) {
+bin_picking::PickResult pick_box(const BoxPart& box, const Eigen::Vector3d& at, const bin_picking::PickSpec& spec,
+                                  const core::GripperSpec& gripper = {}) {
   const bin_picking::PileModel model(box.mesh, box.skeleton, Eigen::Vector3d::Zero());
   core::Pile pile;
   pile.poses = {on_ground(box)};
-  return bin_picking::simulate_pick(model, pile, 0, top_down(at), core::GripperSpec{}, spec);
+  return bin_picking::simulate_pick(model, pile, 0, top_down(at), gripper, spec);
 }
 }  // namespace
 
@@ -60,6 +62,24 @@ TEST(Pick, ABoxGraspedAcrossTwoFacesWithMuHalfIsLiftedAndHeld) {
   EXPECT_NEAR(r.lifted, spec.lift_height, 5.0);
   EXPECT_LT(r.hold_slip, 1.0);
   EXPECT_NEAR(r.grip_width, 30.0, 1.5) << "the pads stop on the box's faces";
+}
+
+TEST(Pick, EachRealHandLiftsTheBoxOnItsPadsAndSlipsBelowItsWeightOverTwoMu) {
+  const BoxPart box({60, 30, 30});
+  for (const std::string name : {"franka_hand", "schunk_wsg_50", "robotiq_2f_85"}) {
+    SCOPED_TRACE(name);
+    const core::GripperSpec hand = describe::read_gripper_file(test::source_path("assets/grippers/" + name + ".json"));
+    bin_picking::PickSpec spec;
+    // Psi_g's centre 5 mm below the box's top face: the pads (17.6 to 37.5 mm tall) close on its sides
+    const auto held = pick_box(box, {0, 0, 25}, spec, hand);
+    EXPECT_EQ(held.outcome, bin_picking::PickOutcome::kSuccess) << bin_picking::name(held.outcome);
+    EXPECT_NEAR(held.grip_width, 30.0, 1.5) << "the pad hulls stop on the box's faces";
+    EXPECT_NEAR(held.lifted, spec.lift_height, 5.0);
+    spec.mu = 0.05;
+    spec.finger_force = 0.5 * 7850 * 60 * 30 * 30 * 1e-9 * 9.81 / (2 * spec.mu);
+    const auto slips = pick_box(box, {0, 0, 25}, spec, hand);
+    EXPECT_EQ(slips.outcome, bin_picking::PickOutcome::kSlipped) << bin_picking::name(slips.outcome);
+  }
 }
 
 TEST(Pick, WithLittleFrictionTheBoxSlipsBelowItsWeightOverTwoMuAndHoldsAboveIt) {
