@@ -13,7 +13,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
 ./build/tests/pinch_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json \
-  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25' \
+  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_GenerateConrodWithHand|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25' \
   >"$out/bench.json" 2>/dev/null
 # qhull is slow: one run of it, for the speed-up column
 ./build/tests/pinch_bench --benchmark_filter='BM_EpsilonQhull' --benchmark_format=json >"$out/qhull.json" 2>/dev/null
@@ -70,6 +70,10 @@ rows = [
 for arg in (120, 60, 30):
     b = runs[f"BM_GenerateAndScoreConrod/{arg}/iterations:3/real_time"]
     rows.append((f"  delta_d = {arg / 10:g} mm", f"{ms(b['run_name']):.0f} ms, {b['samples']:.0f} samples", "-", True))
+box_ms = ms("BM_GenerateConrodWithHand/0/iterations:5/real_time")
+for arg, hand in ((1, "Franka hand"), (2, "Schunk WSG 50"), (3, "Robotiq 2F-85")):
+    t = ms(f"BM_GenerateConrodWithHand/{arg}/iterations:5/real_time")
+    rows.append((f"generation + scoring with the {hand}'s meshes / the box gripper, CAD con-rod (#16)", f"{t:.0f} / {box_ms:.0f} ms: {t / box_ms:.2f}x", "<= 2x", t <= 2 * box_ms))
 for p, label in (("conrod", "CAD"), ("conrod_scan", "scan-like")):
     j = gen[p]
     rows.append((f"pinch generate, {label} con-rod: wall, peak memory", f"{j['seconds']:.2f} s, {j['peak_memory_mb']:.0f} MB", "<= 300 MB", j["peak_memory_mb"] <= 300))

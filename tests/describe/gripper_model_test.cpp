@@ -157,3 +157,22 @@ TEST(GripperModel, BadChoicesAreRefusedNamingTheField) {
   refused("\"element\": \"pad\"", "\"element\": \"nail\"", "pads[0].element");
   refused("\"finger_1_joint\"", "\"finger_2_joint\"", "joints");  // a mimic joint is not the one that opens the hand
 }
+
+TEST(GripperModel, ALinkageHandsGraspsAreTheSameOnOneOrTwoThreads) {
+  const core::GripperSpec g = hand("robotiq_2f_85");
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  core::Params p;
+  p.delta_d = 6.0;
+  grasp::GenerateOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  core::GraspSet a = grasp::generate_grasps(part, skeleton, g, p, one), b = grasp::generate_grasps(part, skeleton, g, p, two);
+  grasp::score_grasps(a, p, one);
+  grasp::score_grasps(b, p, two);
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  EXPECT_GT(a.feasible(), 0u);
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) ASSERT_TRUE(a.contacts[i].point == b.contacts[i].point);
+  EXPECT_EQ(a.scores.Q, b.scores.Q);
+  EXPECT_EQ(a.gripper_json, b.gripper_json);
+}
