@@ -60,7 +60,7 @@ std::map<std::string, Eigen::Isometry3d> GripperDescription::link_poses(const st
 
 GripperDescription read_gripper_description(const std::string& path, const PackageMap& packages) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (!std::filesystem::is_regular_file(path)) throw core::InputError(path, "", "no such file");
+  if (!is_file(path)) throw core::InputError(path, "", "no such file");
   if (ext == ".sdf") return read_sdf_file(path, packages);
   std::string xml;
   if (ext == ".xacro") {

@@ -18,7 +18,11 @@ namespace {
 std::string absolute(const std::string& path, const std::string& base_dir) {
   std::filesystem::path p(path);
   if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-  return std::filesystem::weakly_canonical(std::filesystem::absolute(p)).string();
+  std::error_code ec;  // a path the system cannot resolve stays as written, and is then refused as not found
+  const std::filesystem::path a = std::filesystem::absolute(p, ec);
+  if (ec) return p.lexically_normal().string();
+  const std::filesystem::path c = std::filesystem::weakly_canonical(a, ec);
+  return (ec ? a.lexically_normal() : c).string();
 }
 
 std::vector<std::string> names(io::JsonFields& f, const std::string& key) {
@@ -81,6 +85,7 @@ GripperChoices parse_gripper_choices(const std::string& text, const std::string&
     c.joints.push_back(a);
   }
   c.closing = f.string_or("closing", c.closing);
+  if (f.has("opening_mm")) c.opening = f.number("opening_mm", 0.0, 1e4);
   if (f.has("pads")) {
     const json& pads = f.raw("pads");
     if (!pads.is_array() || pads.size() != 2) f.fail("pads", "expected [pad of finger 1, pad of finger 2], each {\"link\", \"element\"} or null");
@@ -116,7 +121,8 @@ core::GripperSpec parse_gripper_file(const std::string& text, const std::string&
   const json j = io::parse_json(text, file);
   if (!j.is_object() || !j.contains("version") || j.at("version") != 2) return io::parse_gripper(text, file);
   const GripperChoices c = parse_gripper_choices(text, file, base_dir);
-  if (!std::filesystem::is_regular_file(c.description)) throw core::InputError(file, "description", "no such file: " + c.description);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(c.description, ec)) throw core::InputError(file, "description", "no such file: " + c.description);
   const std::string sha = io::sha256_file(c.description);
   if (j.contains("derived") && j.at("derived").is_object() && j.at("derived").contains("description_sha256") &&
       j.at("derived").at("description_sha256") != sha)

@@ -177,7 +177,7 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
     open[a.joint] = a.open.value_or(upper_opens ? j.upper : j.lower);
     closed[a.joint] = a.closed.value_or(upper_opens ? j.lower : j.upper);
   }
-  const auto open_poses = d.link_poses(open);
+  auto open_poses = d.link_poses(open);
 
   // the pads: the face of each finger nearest the other, on its named pad link or element if one is given
   std::array<core::Mesh, 2> finger_root{group_mesh(c.fingers[0], open_poses), group_mesh(c.fingers[1], open_poses)};
@@ -235,11 +235,35 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
     for (const auto& x : pads[f].local) v.push_back(poses.at(pads[f].link) * x);
     return v;
   };
-  const std::array<std::vector<Eigen::Vector3d>, 2> pad_open{pad_root(0, open_poses), pad_root(1, open_poses)};
+  std::array<std::vector<Eigen::Vector3d>, 2> pad_open{pad_root(0, open_poses), pad_root(1, open_poses)};
   const auto closed_poses = d.link_poses(closed);
   const Eigen::Vector3d opening = (centroid(pad_open[1]) - centroid(pad_open[0])) -
                                   (centroid(pad_root(1, closed_poses)) - centroid(pad_root(0, closed_poses)));
   const Eigen::Vector3d p = opening.norm() > 1e-3 ? opening.normalized() : Eigen::Vector3d((pads[0].normal - pads[1].normal).normalized());
+  // a pre-shaped hand: the joints part-way to shut where the pads are `opening` apart (the gap falls as they close)
+  if (c.opening) {
+    const auto q_at = [&](double t) {
+      std::map<std::string, double> q;
+      for (const auto& [name, v] : open) q[name] = v + t * (closed.at(name) - v);
+      return q;
+    };
+    const auto gap_at = [&](double t) {
+      const auto poses = d.link_poses(q_at(t));
+      double hi = -1e300, lo = 1e300;
+      for (const auto& v : pad_root(0, poses)) hi = std::max(hi, v.dot(p));
+      for (const auto& v : pad_root(1, poses)) lo = std::min(lo, v.dot(p));
+      return lo - hi;
+    };
+    const double widest = gap_at(0.0), narrowest = gap_at(1.0);
+    if (!(*c.opening <= widest && *c.opening >= std::max(narrowest, 0.0)))
+      throw core::InputError(file, "opening_mm", "outside the hand's " + std::to_string(std::max(narrowest, 0.0)) + " to " +
+                                                     std::to_string(widest) + " mm");
+    double t0 = 0.0, t1 = 1.0;
+    for (int k = 0; k < 60; ++k) ((gap_at(0.5 * (t0 + t1)) > *c.opening) ? t0 : t1) = 0.5 * (t0 + t1);
+    open = q_at(0.5 * (t0 + t1));
+    open_poses = d.link_poses(open);
+    pad_open = {pad_root(0, open_poses), pad_root(1, open_poses)};
+  }
   const Eigen::Vector3d pad_mid = 0.5 * (centroid(pad_open[0]) + centroid(pad_open[1]));
   const core::Bounds palm_box = core::bounds(group_mesh(palm, open_poses));  // its box, not its vertices' density
   Eigen::Vector3d a = c.approach ? *c.approach : Eigen::Vector3d(pad_mid - 0.5 * (palm_box.min + palm_box.max));

@@ -49,7 +49,7 @@ LinkGeometry geometry_of(const Element& e, const std::string& link, const Packag
     out.mesh = resolve_uri(m->Uri(), packages, std::filesystem::path(file).parent_path().string(), file);
     out.scale = Eigen::Vector3d(m->Scale().X(), m->Scale().Y(), m->Scale().Z());
     if (!out.scale.allFinite() || out.scale.minCoeff() <= 0) throw core::InputError(file, where + " mesh scale", "must be positive numbers");
-    if (!std::filesystem::is_regular_file(out.mesh)) throw MissingMesh(file, where + " mesh " + m->Uri(), "no such file: " + out.mesh);
+    if (!is_file(out.mesh)) throw MissingMesh(file, where + " mesh " + m->Uri(), "no such file: " + out.mesh);
   } else if (const sdf::Box* b = g->BoxShape()) {
     out.kind = LinkGeometry::Kind::kBox;
     out.size = Eigen::Vector3d(b->Size().X(), b->Size().Y(), b->Size().Z()) * kMm;

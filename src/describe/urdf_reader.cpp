@@ -91,7 +91,7 @@ LinkGeometry geometry_of(const urdf::GeometrySharedPtr& g, const urdf::Pose& ori
       out.mesh = resolve_uri(m.filename, packages, std::filesystem::path(file).parent_path().string(), file);
       out.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
       if (!out.scale.allFinite() || out.scale.minCoeff() <= 0) throw core::InputError(file, where + " mesh scale", "must be positive numbers");
-      if (!std::filesystem::is_regular_file(out.mesh)) throw MissingMesh(file, where + " mesh " + m.filename, "no such file: " + out.mesh);
+      if (!is_file(out.mesh)) throw MissingMesh(file, where + " mesh " + m.filename, "no such file: " + out.mesh);
       break;
     }
     case urdf::Geometry::BOX: {

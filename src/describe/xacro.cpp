@@ -1,4 +1,5 @@
 // The xacro expander (xacro.h) over tinyxml2: the input tree walked once, macros and includes expanded in place.
+#include "description_readers.h"
 #include "pinch/describe/xacro.h"
 
 #include <tinyxml2.h>
@@ -102,7 +103,7 @@ class Expander {
 
   const XMLDocument& load(const std::string& path, const std::string& from) {
     auto doc = std::make_unique<XMLDocument>();
-    if (!fs::is_regular_file(path)) throw core::InputError(from, path, "no such file");
+    if (!is_file(path)) throw core::InputError(from, path, "no such file");
     if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
       throw core::InputError(path, "line " + std::to_string(doc->ErrorLineNum()), std::string("not XML: ") + doc->ErrorStr());
     docs_.push_back(std::move(doc));

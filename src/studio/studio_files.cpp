@@ -194,6 +194,7 @@ bool StudioApp::open_gripper(const std::string& path) {
     const core::GripperSpec g = describe::read_gripper_file(path);
     doc.edit([&] { doc.gripper = g; });
     dirty_ = true;
+    if (std::find(gripper_files_.begin(), gripper_files_.end(), path) == gripper_files_.end()) gripper_files_.push_back(path);
     status = "gripper " + g.name + (g.meshes ? " (described)" : "") + ": generate again to use it";
     return true;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 #include "studio_app.h"
 #include "commands.h"
 
+#include <filesystem>
 #include <imgui.h>
 
 #include <algorithm>
@@ -173,6 +174,11 @@ void StudioApp::ui_parameter_widgets() {
     if (ImGui::Button("Open gripper file...")) open_gripper_browser();
     ImGui::SameLine();
     if (ImGui::Button("Box gripper")) use_box_gripper();
+    if (!gripper_files_.empty() && ImGui::BeginCombo("switch to", "opened gripper files")) {
+      for (const std::string& f : gripper_files_)
+        if (ImGui::Selectable(std::filesystem::path(f).filename().string().c_str())) open_gripper(f);
+      ImGui::EndCombo();
+    }
     if (doc.gripper.meshes) {  // a described hand: its figures, read from its description
       const auto& m = *doc.gripper.meshes;
       ImGui::Text("opening %.1f mm, Psi_g z %.1f to %.1f mm", doc.gripper.max_opening, doc.gripper.insertion_depth - doc.gripper.pad_length,

@@ -135,6 +135,34 @@ TEST(GripperModel, BoxGripperWrittenAsUrdfGivesTheBoxGrippersGrasps) {
   for (std::size_t i = 0; i < a.contacts.size(); ++i) ASSERT_LT((a.contacts[i].point - b.contacts[i].point).norm(), 1e-9);
 }
 
+TEST(GripperModel, PreShapedToAnOpeningTheUrdfBoxIsTheBoxGripperOfThatOpening) {
+  core::GripperSpec box = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const std::string dir = test::temp_dir();
+  std::ofstream(dir + "/box.urdf") << describe::box_gripper_urdf(box);
+  std::string file = describe::box_gripper_file(box, "box.urdf");
+  file.insert(file.find("\"closing\""), "\"opening_mm\": 36.0, ");
+  std::ofstream(dir + "/box.json") << file;
+  const core::GripperSpec urdf = describe::read_gripper_file(dir + "/box.json");
+  EXPECT_NEAR(urdf.max_opening, 36.0, 1e-9);
+  box.max_opening = 36.0;
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  core::Params p;
+  p.delta_d = 6.0;
+  const core::GraspSet a = grasp::generate_grasps(part, skeleton, box, p, {}), b = grasp::generate_grasps(part, skeleton, urdf, p, {});
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  std::size_t feasible = 0;
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    ASSERT_EQ(a.samples[i].status, b.samples[i].status) << "sample " << i;
+    feasible += a.samples[i].status == core::GraspStatus::kContacts;
+  }
+  EXPECT_GT(feasible, 100u);
+  // outside the stroke: refused naming the field
+  file.replace(file.find("36.0"), 4, "60.0");
+  std::ofstream(dir + "/wide.json") << file;
+  EXPECT_THROW(describe::read_gripper_file(dir + "/wide.json"), core::InputError);
+}
+
 TEST(GripperModel, BadChoicesAreRefusedNamingTheField) {
   const std::string dir = test::temp_dir();
   const core::GripperSpec box = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));

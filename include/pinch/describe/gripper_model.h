@@ -28,6 +28,8 @@ struct GripperChoices {
     std::optional<double> open, closed;
   };
   std::vector<Actuated> joints;
+  /// pre-shaped: the hand opened only until its pads are this far apart (mm), not fully (the paper's)
+  std::optional<double> opening;
   /// "prismatic": every actuated joint slides along the pinching direction; "linkage": the fingers swing (the
   /// Robotiq's four-bar), and Psi_g follows the pads' path along the approach while they close
   std::string closing = "prismatic";
