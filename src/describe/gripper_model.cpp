@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "pinch/core/error.h"
@@ -83,9 +84,11 @@ core::Mesh element_mesh(const LinkGeometry& g, const std::string& desc, const st
   }
   const double extent = core::bounds(m).size().maxCoeff();
   if (!(extent <= kMaxHandSolidMm))
-    throw core::InputError(desc, where, "is " + std::to_string(static_cast<long>(extent)) +
-                                            " mm across, more than any hand's " + std::to_string(static_cast<long>(kMaxHandSolidMm)) +
-                                            " mm: is the mesh in other units than the description's scale says?");
+  {
+    char size[64];  // printed as a double: a non-finite extent must not go through an integer
+    std::snprintf(size, sizeof size, "is %.0f mm across, more than any hand's %.0f mm", extent, kMaxHandSolidMm);
+    throw core::InputError(desc, where, std::string(size) + ": is the mesh in other units than the description's scale says?");
+  }
   for (auto& v : m.vertices) v = g.link_T_geometry * v;
   return m;
 }
