@@ -162,7 +162,7 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
     return m;
   };
   for (int f = 0; f < 2; ++f)
-    if (group_mesh(c.fingers[f], d.link_poses({})).triangles.empty())
+    if (std::none_of(c.fingers[f].begin(), c.fingers[f].end(), [&](const std::string& l) { return local.count(l) > 0; }))
       throw core::InputError(file, "fingers[" + std::to_string(f) + "]", "its links have no " + c.geometry + " geometry");
 
   // the open and closed joint values: each joint's limit that moves the fingers apart, or together
