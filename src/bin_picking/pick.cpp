@@ -114,8 +114,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
   auto solid = [&](int k) -> btCollisionShape* {
     if (!gripper.meshes) return box(solids[k]);
     auto* hull = new btConvexHullShape();
-    for (const auto& v : k == 2 ? gripper.meshes->solids[2].vertices : gripper.meshes->pads[k].vertices)
-    {
+    for (const auto& v : k == 2 ? gripper.meshes->solids[2].vertices : gripper.meshes->pads[k].vertices) {
       const Eigen::Vector3d x = (v - solids[k].centre) * kMetre;
       hull->addPoint(btVector3(btScalar(x.x()), btScalar(x.y()), btScalar(x.z())), false);
     }
