@@ -22,7 +22,7 @@ case "$mode" in
 esac
 # inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
 declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
-  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=2500)
+  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=200000)
 # PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
 # sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
 # the fuzzers get a folder of their own, without the tests
