@@ -46,10 +46,8 @@ json pose_json(const Eigen::Isometry3d& T) {
   return {{"xyz_mm", {T.translation().x(), T.translation().y(), T.translation().z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-}  // namespace
-
-GripperChoices parse_gripper_choices(const std::string& text, const std::string& file, const std::string& base_dir) {
-  const json j = io::parse_json(text, file);
+// the choices of a version-2 file, its paths made absolute against `base_dir`
+GripperChoices choices_of(const json& j, const std::string& file, const std::string& base_dir) {
   io::JsonFields f(j, file);
   f.expect("format", "pinch-gripper");
   f.integer("version", 2, 2);
@@ -116,11 +114,13 @@ GripperChoices parse_gripper_choices(const std::string& text, const std::string&
   return c;
 }
 
+}  // namespace
+
 core::GripperSpec parse_gripper_file(const std::string& text, const std::string& file, const std::string& base_dir,
                                      GripperModelFacts* facts_out) {
   const json j = io::parse_json(text, file);
   if (!j.is_object() || !j.contains("version") || j.at("version") != 2) return io::parse_gripper(text, file);
-  const GripperChoices c = parse_gripper_choices(text, file, base_dir);
+  const GripperChoices c = choices_of(j, file, base_dir);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(c.description, ec)) throw core::InputError(file, "description", "no such file: " + c.description);
   const std::string sha = io::sha256_file(c.description);

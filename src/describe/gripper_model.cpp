@@ -99,6 +99,12 @@ Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& v) {
   return v.empty() ? c : Eigen::Vector3d(c / static_cast<double>(v.size()));
 }
 
+// the lowest and highest of some coordinates
+struct Extent {
+  double lo = 1e300, hi = -1e300;
+  void add(double x) { lo = std::min(lo, x), hi = std::max(hi, x); }
+};
+
 struct PadFace {
   std::string link;
   std::vector<Eigen::Vector3d> local;  // the face's vertices in the pad link's frame
@@ -217,15 +223,17 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
         facing.push_back(std::move(tri));
       }
     }
+    const auto on_face = [&](const Tri& tri) {
+      return std::min({tri.root[0].dot(towards), tri.root[1].dot(towards), tri.root[2].dot(towards)}) >= innermost - kPadDepthMm;
+    };
     pads[f].normal = Eigen::Vector3d::Zero();
-    for (const auto& tri : facing) {
-      if (std::min({tri.root[0].dot(towards), tri.root[1].dot(towards), tri.root[2].dot(towards)}) < innermost - kPadDepthMm) continue;
-      pads[f].link = tri.link;  // a pad face lies on one link: the last one found holds it
-      pads[f].normal += tri.area * tri.n;
-    }
     for (const auto& tri : facing)
-      if (tri.link == pads[f].link && std::min({tri.root[0].dot(towards), tri.root[1].dot(towards), tri.root[2].dot(towards)}) >= innermost - kPadDepthMm)
-        pads[f].local.insert(pads[f].local.end(), tri.local.begin(), tri.local.end());
+      if (on_face(tri)) {
+        pads[f].link = tri.link;  // a pad face lies on one link: the last one found holds it
+        pads[f].normal += tri.area * tri.n;
+      }
+    for (const auto& tri : facing)
+      if (tri.link == pads[f].link && on_face(tri)) pads[f].local.insert(pads[f].local.end(), tri.local.begin(), tri.local.end());
     if (pads[f].local.empty()) throw core::InputError(file, field, "finger " + std::to_string(f + 1) + " has no face towards the other finger");
     pads[f].normal.normalize();
   }
@@ -238,6 +246,23 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
     for (const auto& x : pads[f].local) v.push_back(poses.at(pads[f].link) * x);
     return v;
   };
+  // the joints a fraction t of the way from open to shut, and the pads' gap along p and their overlap's centre
+  // along `along` (the approach, once known) there
+  const auto q_at = [&](double t) {
+    std::map<std::string, double> q;
+    for (const auto& [name, v] : open) q[name] = v + t * (closed.at(name) - v);
+    return q;
+  };
+  struct PadsAt {
+    double gap, z_mid;
+  };
+  const auto pads_at = [&](double t, const Eigen::Vector3d& p, const Eigen::Vector3d& along) {
+    const auto poses = d.link_poses(q_at(t));
+    std::array<Extent, 2> gx, gz;
+    for (int f = 0; f < 2; ++f)
+      for (const auto& v : pad_root(f, poses)) gx[f].add(v.dot(p)), gz[f].add(v.dot(along));
+    return PadsAt{gx[1].lo - gx[0].hi, 0.5 * (std::max(gz[0].lo, gz[1].lo) + std::min(gz[0].hi, gz[1].hi))};
+  };
   std::array<std::vector<Eigen::Vector3d>, 2> pad_open{pad_root(0, open_poses), pad_root(1, open_poses)};
   const auto closed_poses = d.link_poses(closed);
   const Eigen::Vector3d opening = (centroid(pad_open[1]) - centroid(pad_open[0])) -
@@ -245,18 +270,7 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
   const Eigen::Vector3d p = opening.norm() > 1e-3 ? opening.normalized() : Eigen::Vector3d((pads[0].normal - pads[1].normal).normalized());
   // a pre-shaped hand: the joints part-way to shut where the pads are `opening` apart (the gap falls as they close)
   if (c.opening) {
-    const auto q_at = [&](double t) {
-      std::map<std::string, double> q;
-      for (const auto& [name, v] : open) q[name] = v + t * (closed.at(name) - v);
-      return q;
-    };
-    const auto gap_at = [&](double t) {
-      const auto poses = d.link_poses(q_at(t));
-      double hi = -1e300, lo = 1e300;
-      for (const auto& v : pad_root(0, poses)) hi = std::max(hi, v.dot(p));
-      for (const auto& v : pad_root(1, poses)) lo = std::min(lo, v.dot(p));
-      return lo - hi;
-    };
+    const auto gap_at = [&](double t) { return pads_at(t, p, p).gap; };
     const double widest = gap_at(0.0), narrowest = gap_at(1.0);
     if (!(*c.opening <= widest && *c.opening >= std::max(narrowest, 0.0)))
       throw core::InputError(file, "opening_mm", "outside the hand's " + std::to_string(std::max(narrowest, 0.0)) + " to " +
@@ -276,7 +290,6 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
   const Eigen::Vector3d y = a.cross(p);
   Eigen::Matrix3d R;
   R << p, y, a;
-  struct Extent { double lo = 1e300, hi = -1e300; void add(double x) { lo = std::min(lo, x); hi = std::max(hi, x); } };
   std::array<Extent, 2> px, py, pz;
   for (int f = 0; f < 2; ++f)
     for (const auto& v : pad_open[f]) px[f].add(v.dot(p)), py[f].add(v.dot(y)), pz[f].add(v.dot(a));
@@ -308,15 +321,8 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
   double min_gap = gap, drift = 0.0;
   const double z_open = 0.5 * (z_lo + z_hi);  // the pad path is Psi_g's centre's
   for (int s = 0; s <= kPadPathSteps; ++s) {
-    const double t = static_cast<double>(s) / kPadPathSteps;
-    std::map<std::string, double> q;
-    for (const auto& [name, v] : open) q[name] = v + t * (closed.at(name) - v);
-    const auto poses = d.link_poses(q);
-    std::array<Extent, 2> gx, gz;
-    for (int f = 0; f < 2; ++f)
-      for (const auto& v : pad_root(f, poses)) gx[f].add(v.dot(p)), gz[f].add(v.dot(a));
-    const double g = gx[1].lo - gx[0].hi;
-    const double shift = 0.5 * (std::max(gz[0].lo, gz[1].lo) + std::min(gz[0].hi, gz[1].hi)) - z_open;
+    const PadsAt here = pads_at(static_cast<double>(s) / kPadPathSteps, p, a);
+    const double g = here.gap, shift = here.z_mid - z_open;
     drift = std::max(drift, std::abs(shift));
     if (g <= 0.0) {  // the pads meet before the stroke ends
       min_gap = 0.0;
@@ -335,13 +341,13 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
   }
 
   const std::array<const std::vector<std::string>*, 3> groups{&c.fingers[0], &c.fingers[1], &palm};
+  std::map<std::string, Eigen::Isometry3d> in_g;  // every link in G
+  for (const auto& [name, T] : open_poses) in_g[name] = gripper_T_root * T;
   for (int k = 0; k < 3; ++k) {
-    std::map<std::string, Eigen::Isometry3d> in_g;
-    for (const auto& [name, T] : open_poses) in_g[name] = gripper_T_root * T;
     meshes->solids[k] = group_mesh(*groups[k], in_g);
     meshes->links[k] = *groups[k];
   }
-  for (int f = 0; f < 2; ++f) append(meshes->pads[f], local.at(pads[f].link), gripper_T_root * open_poses.at(pads[f].link));
+  for (int f = 0; f < 2; ++f) append(meshes->pads[f], local.at(pads[f].link), in_g.at(pads[f].link));
   if (meshes->solids[2].triangles.empty()) throw core::InputError(file, "palm", "its links have no " + c.geometry + " geometry");
 
   core::GripperSpec g;

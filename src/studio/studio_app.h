@@ -169,8 +169,8 @@ class StudioApp {
   void remember(const std::string& part);
   void ui_file_browser();
   bool browser_open_ = false;
-  bool browser_grippers_ = false;
-  std::vector<std::string> gripper_files_;  ///< the gripper files opened this session: the panel switches between them  ///< the browser lists Pinch gripper files (.json) instead of parts
+  bool browser_grippers_ = false;          ///< the browser lists Pinch gripper files (.json) instead of parts
+  std::vector<std::string> gripper_files_;  ///< the gripper files opened this session: the panel switches between them
   int drag_node_ = -1;
   bool drag_started_ = false;
   std::string browser_dir_ = ".";

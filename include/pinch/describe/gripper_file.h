@@ -17,7 +17,4 @@ core::GripperSpec read_gripper_file(const std::string& path, GripperModelFacts* 
 core::GripperSpec parse_gripper_file(const std::string& text, const std::string& file, const std::string& base_dir,
                                      GripperModelFacts* facts = nullptr);
 
-/// The choices of a version-2 file (paths made absolute against `base_dir`).
-GripperChoices parse_gripper_choices(const std::string& text, const std::string& file, const std::string& base_dir);
-
 }  // namespace pinch::describe
