@@ -60,7 +60,7 @@ pinch_module(core
   PRIVATE_DEPS Threads::Threads)
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
-          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
+          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/collada_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
           src/io/pile_file.cpp
   DEPS pinch_core
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
@@ -82,7 +82,7 @@ pinch_module(collide
 pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp src/geom/inside.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
-          src/geom/hex_nut.cpp src/geom/messy_variants.cpp src/geom/skeleton_refine.cpp src/geom/repair_report.cpp
+          src/geom/hex_nut.cpp src/geom/messy_variants.cpp src/geom/hard_parts.cpp src/geom/skeleton_refine.cpp src/geom/repair_report.cpp
   DEPS pinch_core pinch_io)
 # the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it

@@ -10,14 +10,22 @@ cmake --build build -j 2 --target pinch >/dev/null
 mkdir -p "$out"
 ./build/pinch make-test-parts -o "$out/parts" >/dev/null
 python3 - "$out" ../shared/parts/real <<'PY'
-import glob, json, os, subprocess, sys, time
+import glob, json, os, subprocess, sys, tempfile, time
 out, real = sys.argv[1], sys.argv[2]
 pinch, gripper = "./build/pinch", "assets/grippers/parallel_jaw_50.json"
 parts = sorted(glob.glob(os.path.join(real, "*.stl")) + glob.glob(os.path.join(real, "*.obj")))
-parts += sorted(glob.glob(os.path.join(out, "parts", "*.stl")))
+parts += sorted(glob.glob(os.path.join(out, "parts", "*.stl")) + glob.glob(os.path.join(out, "parts", "*.dae")))
+peak = {}  # verb -> largest resident set of any of its processes, MB
 def run(*args):
-    p = subprocess.run([pinch, *args], capture_output=True, text=True)
-    return p.returncode, p.stdout, p.stderr
+    # wait4 reaps the child with its own resource usage: peak memory per process, not per script
+    with tempfile.TemporaryFile("w+") as o, tempfile.TemporaryFile("w+") as e:
+        t0 = time.time()
+        p = subprocess.Popen([pinch, *args], stdout=o, stderr=e, text=True)
+        _, status, usage = os.wait4(p.pid, 0)
+        run.seconds = time.time() - t0
+        peak[args[0]] = max(peak.get(args[0], 0), usage.ru_maxrss / 1024)
+        o.seek(0), e.seek(0)
+        return os.waitstatus_to_exitcode(status), o.read(), e.read()
 def js(text):
     return json.loads(text[text.index("{"):])
 def repairs(r):
@@ -28,27 +36,32 @@ def repairs(r):
         if r[key]: said.append(f"{r[key]:,} {name}")
     if r["wrapped"]: said.append(f"wrapped (alpha {r['wrap_alpha_mm']:.3g} mm, {r['wrap_distance_mm']:.2g} mm off)")
     return ", ".join(said) or "none"
-print("| part | repairs | unit | nodes / segments | samples | robust | `generate` | \\|{G}\\| | `pinch pile` | valid options, seed 1 ({G}) | deepest interpenetration |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| part | repairs | unit | suggestion | nodes / segments | samples | robust | `generate` | \\|{G}\\| | `pinch pile` | valid options, seed 1 ({G}) | deepest interpenetration | peak memory |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+def emit(row, fill):
+    print("| " + " | ".join(row + [""] * fill + [f"{max(peak.values()):.0f} MB"]) + " |")
 for part in parts:
     name = os.path.splitext(os.path.basename(part))[0]
     base = os.path.join(out, name)
     rc, o, e = run("info", part, "--json")
     info = js(o)
     row = [name, repairs(info["repair"]), info["units"] + (" (guessed)" if info["units_guessed"] else "")]
+    peak.clear()
     rc, o, e = run("suggest-skeleton", part, "-o", base + ".skel.json")
     if rc:
-        print("| " + " | ".join(row + ["refused: " + e.strip().splitlines()[-1]] + [""] * 7) + " |"); continue
+        emit(row + ["refused: " + e.strip().splitlines()[-1]], 8); continue
+    method = "principal axis" if "principal axis" in o else "MCF on a wrap" if "an alpha wrap of the part" in e else "MCF"
+    row.append(f"{method}, {run.seconds:.2f} s")
     skel = json.load(open(base + ".skel.json"))
     row.append(f"{len(skel['nodes'])} / {len(skel['segments'])}")
     rc, o, e = run("generate", part, "-s", base + ".skel.json", "-g", gripper, "-o", base + ".h5", "--json")
     if rc:
-        print("| " + " | ".join(row + ["refused: `" + e.strip().splitlines()[-1].split(": ", 3)[-1] + "`"] + [""] * 6) + " |"); continue
+        emit(row + ["refused: `" + e.strip().splitlines()[-1].split(": ", 3)[-1] + "`"], 5); continue
     g = js(o)
     row += [f"{g['samples']:,}", f"{g['robust']:,}", f"{g['seconds']:.2f} s"]
     rc, o, e = run("select", base + ".h5", "-o", base + ".top.json")
     if rc:
-        print("| " + " | ".join(row + ["0: `" + e.strip().splitlines()[-1].split("(", 1)[-1].rstrip(")") + "`"] + [""] * 3) + " |"); continue
+        emit(row + ["0: `" + e.strip().splitlines()[-1].split("(", 1)[-1].rstrip(")") + "`"], 3); continue
     row.append(str(len(json.load(open(base + ".top.json"))["grasps"])))
     t0 = time.time()
     rc, o, e = run("pile", part, "-s", base + ".skel.json", "--seed", "1", "-o", base + ".pile.json", "--json")
@@ -58,5 +71,5 @@ for part in parts:
     ev = js(o)
     row += [f"{wall:.2f} s (simulation {pile['simulation_seconds']:.2f} s)", str(ev["generated"]["valid_options"]),
             f"{pile['max_penetration_mm']:.2f} mm"]
-    print("| " + " | ".join(row) + " |")
+    emit(row, 0)
 PY

@@ -9,6 +9,7 @@
 #include "pinch/core/param_table.h"
 #include "pinch/core/short_number.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/grasp/sampling_grid.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
@@ -127,6 +128,13 @@ void add_generate(CLI::App& app) {
                              "the gripper closes on the part nowhere along the skeleton (" + std::to_string(n) +
                                  " samples: " + std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
                                  std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide)");
+    if (set.grid.paper_total > set.grid.total) {
+      warnings.push_back(o->output + ": the paper's density (dtheta = dphi = delta_d / R, R " + std::to_string(set.grid.average_radius) +
+                         " mm) gives " + std::to_string(set.grid.paper_total) + " samples, more than the budget of " +
+                         std::to_string(grasp::kSampleBudget) + ": dtheta and dphi widened to " + std::to_string(set.grid.delta_theta) +
+                         " rad (set --delta-theta and --delta-phi to choose)");
+      if (!o->json) std::cerr << "pinch: warning: " << warnings.back() << "\n";
+    }
     const std::string no_robust = grasp::explain_no_robust(set, params.rho);
     if (!no_robust.empty()) warnings.push_back(o->output + ": " + no_robust);
     io::write_grasp_db(o->output, set);

@@ -3,9 +3,11 @@
 #include <iostream>
 
 #include "pinch/geom/conrod.h"
+#include "pinch/geom/hard_parts.h"
 #include "pinch/geom/hex_nut.h"
 #include "pinch/geom/messy_variants.h"
 #include "pinch/geom/weld.h"
+#include "pinch/io/collada_writer.h"
 #include "pinch/io/stl_writer.h"
 #include "verbs.h"
 
@@ -15,7 +17,7 @@ void add_make_test_parts(CLI::App& app) {
   struct Opts { std::string dir = "out/test-parts"; unsigned seed = 1; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("make-test-parts",
-                                     "Write the hex nut (M6, mm) and messy variants of it and of the CAD con-rod, as STL");
+                                     "Write the hex nut (M6, mm), messy variants of it and of the CAD con-rod, and the hard parts (STL, COLLADA)");
   sub->add_option("--output-dir,-o", o->dir, "folder to write into")->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of the random damage")->capture_default_str();
   sub->callback([o] {
@@ -32,6 +34,15 @@ void add_make_test_parts(CLI::App& app) {
         io::write_stl(f, v.mesh, std::string("pinch ") + part + " " + v.name + ", " + v.units);
         std::printf("%-44s %s (%s)\n", f.c_str(), v.what.c_str(), v.units.c_str());
       }
+    for (const auto& h : geom::hard_parts(clean[1].second, clean[0].second, o->seed)) {
+      const std::string f = (fs::path(o->dir) / (h.name + "." + h.format)).string();
+      if (h.format == "dae")
+        io::write_collada(f, h.mesh, h.units == "in" ? "inch" : h.units == "m" ? "meter" : "millimeter",
+                          h.units == "in" ? 0.0254 : h.units == "m" ? 1.0 : 0.001);
+      else
+        io::write_stl(f, h.mesh, "pinch " + h.name + ", " + h.units);
+      std::printf("%-44s %s (%s)\n", f.c_str(), h.what.c_str(), h.units.c_str());
+    }
   });
 }
 

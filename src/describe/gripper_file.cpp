@@ -119,6 +119,10 @@ GripperChoices choices_of(const json& j, const std::string& file, const std::str
 core::GripperSpec parse_gripper_file(const std::string& text, const std::string& file, const std::string& base_dir,
                                      GripperModelFacts* facts_out) {
   const json j = io::parse_json(text, file);
+  // both versions are read here, so the one refusal of a version names both
+  if (j.is_object() && j.contains("version") && j.at("version") != 1 && j.at("version") != 2)
+    throw core::InputError(file, "version", j.at("version").dump().substr(0, 40) + " is not a gripper file version this Pinch reads (1: the box "
+                                            "gripper, 2: a maker's description)");
   if (!j.is_object() || !j.contains("version") || j.at("version") != 2) return io::parse_gripper(text, file);
   const GripperChoices c = choices_of(j, file, base_dir);
   std::error_code ec;

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "description_readers.h"
 #include "pinch/core/error.h"
@@ -65,13 +67,21 @@ void check_tree(const std::string& xml, const std::string& file) {
           if (s >> word) throw core::InputError(file, "joint " + name + " " + tag + " " + a->Name(), "'" + std::string(a->Value()) + "' is not numbers");
         }
   }
-  // following parents from every link must end at the root without coming back
+  // following parents from every link must end at the root without coming back; each link is walked once (a
+  // chain of n links would otherwise cost n^2 steps)
+  std::map<std::string, int> state;  // 1: on the walk now, 2: known to reach the root
   for (const auto& l : links) {
+    std::vector<std::string> walk;
     std::string at = l;
-    for (std::size_t steps = 0; parent_of.count(at); ++steps) {
-      if (steps > links.size()) throw core::InputError(file, "link " + l, "its joints form a loop");
-      at = parent_of[at];
+    while (state[at] == 0) {
+      state[at] = 1;
+      walk.push_back(at);
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;
+      at = up->second;
+      if (state[at] == 1) throw core::InputError(file, "link " + l, "its joints form a loop");
     }
+    for (const auto& w : walk) state[w] = 2;
   }
   std::size_t roots = 0;
   for (const auto& l : links) roots += !parent_of.count(l);
@@ -117,6 +127,7 @@ LinkGeometry geometry_of(const urdf::GeometrySharedPtr& g, const urdf::Pose& ori
 }  // namespace
 
 GripperDescription read_urdf_text(const std::string& xml, const std::string& file, const PackageMap& packages) {
+  check_link_count(xml, file);
   check_tree(xml, file);
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // its errors become ours, one line
   urdf::ModelInterfaceSharedPtr model;

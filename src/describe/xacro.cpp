@@ -100,6 +100,7 @@ class Expander {
   std::map<std::string, Macro> macros_;
   XMLDocument out_;
   int elements_ = 0;
+  std::size_t text_bytes_ = 0;  // written by every substitution so far
 
   const XMLDocument& load(const std::string& path, const std::string& from) {
     auto doc = std::make_unique<XMLDocument>();
@@ -114,6 +115,9 @@ class Expander {
   std::string substitute(const std::string& text, const Scope& scope, const std::string& file) {
     std::string out;
     for (std::size_t i = 0; i < text.size();) {
+      if (text_bytes_ + out.size() > kMaxXacroTextBytes)
+        throw core::InputError(file, text.substr(0, 60), "expands to more than " + std::to_string(kMaxXacroTextBytes >> 20) +
+                                                             " MiB of text (properties that multiply without end?)");
       if (text[i] != '$' || i + 1 >= text.size() || (text[i + 1] != '{' && text[i + 1] != '(')) {
         out += text[i++];
         continue;
@@ -143,6 +147,10 @@ class Expander {
       }
       i = end + 1;
     }
+    text_bytes_ += out.size();
+    if (text_bytes_ > kMaxXacroTextBytes)
+      throw core::InputError(file, text.substr(0, 60), "expands to more than " + std::to_string(kMaxXacroTextBytes >> 20) +
+                                                           " MiB of text (properties that multiply without end?)");
     return out;
   }
 

@@ -126,7 +126,11 @@ class Parser {
       if (eat("+")) {
         const XacroValue b = product();
         if (a.is_number() && b.is_number()) a = {a.number() + b.number()};
-        else if (!a.is_number() && !b.is_number()) a = {a.text() + b.text()};
+        else if (!a.is_number() && !b.is_number()) {
+          if (a.text().size() + b.text().size() > kMaxXacroTextBytes)
+            fail("a string longer than " + std::to_string(kMaxXacroTextBytes >> 20) + " MiB");
+          a = {a.text() + b.text()};
+        }
         else fail("'+' of a number and a string");
       } else if (eat("-")) {
         a = {num(a, "-") - num(product(), "-")};

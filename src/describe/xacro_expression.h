@@ -8,6 +8,10 @@
 
 namespace pinch::describe {
 
+/// The most text one expansion may write, over all its substitutions and string sums: a property that doubles
+/// another's text, nested, would otherwise double the output with each level.
+constexpr std::size_t kMaxXacroTextBytes = std::size_t{16} << 20;
+
 /// A value: a number or a string.
 struct XacroValue {
   std::variant<double, std::string> v;

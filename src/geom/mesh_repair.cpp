@@ -1,6 +1,7 @@
 // Repair on import with CGAL's Polygon Mesh Processing and 3D alpha wrapping (one of the few CGAL translation units).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -152,6 +153,36 @@ double wrap_distance(const SurfaceMesh& wrap, const SurfaceMesh& surface) {
 }
 }  // namespace
 
+std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings) {
+  const SurfaceMesh sm = to_surface_mesh(mesh);
+  if (sm.number_of_faces() != mesh.triangles.size())
+    return std::to_string(mesh.triangles.size() - sm.number_of_faces()) + " faces do not fit a manifold surface";
+  if (!CGAL::is_closed(sm)) return "the surface is not closed";
+  int degenerate = 0;
+  for (auto f : sm.faces()) degenerate += PMP::is_degenerate_triangle_face(f, sm);
+  if (degenerate) return std::to_string(degenerate) + " faces have zero area";
+  if (const int crossing = count_self_intersections(sm); crossing > benign_crossings)
+    return std::to_string(crossing) + " pairs of faces cross" +
+           (benign_crossings ? " (" + std::to_string(benign_crossings) + " of them where holes were filled)" : "");
+  return "";
+}
+
+core::Mesh alpha_wrap(const core::Mesh& soup, double alpha, double offset) {
+  std::vector<Point> points;
+  for (const auto& v : soup.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  std::vector<std::array<std::size_t, 3>> faces;
+  for (const auto& t : soup.triangles) faces.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  SurfaceMesh wrap;
+  CGAL::alpha_wrap_3(points, faces, alpha, offset, wrap);
+  core::Mesh out = to_mesh(wrap);
+  // the wrap may come out wound inwards: turn it so its normals point out, as every inside test here expects
+  double volume6 = 0;
+  for (const auto& t : out.triangles) volume6 += out.vertices[t[0]].dot(out.vertices[t[1]].cross(out.vertices[t[2]]));
+  if (volume6 < 0)
+    for (auto& t : out.triangles) std::swap(t[1], t[2]);
+  return out;
+}
+
 RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   RepairResult out;
   RepairReport& r = out.report;
@@ -178,15 +209,9 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   r.wrap_alpha = o.wrap_alpha > 0 ? o.wrap_alpha
                                    : std::min(diagonal, std::max(diagonal / kWrapAlphaDivisor, kWrapHoleFactor * r.largest_hole_left));
   r.wrap_offset = o.wrap_offset > 0 ? o.wrap_offset : r.wrap_alpha / kWrapOffsetDivisor;
-  std::vector<Point> points;
-  for (const auto& v : out.surface.vertices) points.emplace_back(v.x(), v.y(), v.z());
-  std::vector<std::array<std::size_t, 3>> faces;
-  for (const auto& t : out.surface.triangles) faces.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
-  SurfaceMesh wrap;
-  CGAL::alpha_wrap_3(points, faces, r.wrap_alpha, r.wrap_offset, wrap);
-  out.solid = to_mesh(wrap);
+  out.solid = alpha_wrap(out.surface, r.wrap_alpha, r.wrap_offset);
   r.wrap_triangles = static_cast<int>(out.solid.triangles.size());
-  if (!out.solid.triangles.empty()) r.wrap_distance = wrap_distance(wrap, sm);
+  if (!out.solid.triangles.empty()) r.wrap_distance = wrap_distance(to_surface_mesh(out.solid), sm);
   return out;
 }
 

@@ -7,12 +7,15 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "pinch/core/error.h"
+#include "pinch/geom/mesh_repair.h"
 #include "pinch/geom/ray_chord.h"
 #include "pinch/geom/skeleton_refine.h"
 #include "pinch/geom/skeleton_suggestion.h"
@@ -34,6 +37,8 @@ double solid_area(const core::Mesh& m) {
 
 // A terminal branch shorter than this many local radii at its junction is a corner spur, not a limb.
 constexpr double kSpurRadii = 2.0;
+// The flow's work budget: contractions at most (each one linear solve over the remeshed surface)
+constexpr int kMcfMaxIterations = 100;
 
 // The curve skeleton as plain arrays: points, the local radius at each, and adjacency.
 struct Curve {
@@ -211,26 +216,28 @@ std::size_t collapse_short_edges_in_order(Mcf& mcf) {
   return count;
 }
 
-// MCF's contract_until_convergence with the ordered collapse above in place of its own
-void contract_until_convergence(Mcf& mcf, double original_area) {
+// MCF's contract_until_convergence with the ordered collapse above in place of its own; returns the iterations
+// run. MCF's own cap on them (max_iterations) is the work budget that keeps a mesh that never settles from hanging.
+int contract_until_convergence(Mcf& mcf, double original_area) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   double last_area = 0;
-  for (std::size_t iteration = 0;;) {
+  for (int iteration = 1;; ++iteration) {
     mcf.contract_geometry();
     collapse_short_edges_in_order(mcf);
     mcf.split_faces();
     mcf.detect_degeneracies();
     const double area = PMP::area(mcf.meso_skeleton());
-    if (std::abs(last_area - area) / original_area < mcf.area_variation_factor()) break;
+    if (std::abs(last_area - area) / original_area < mcf.area_variation_factor()) return iteration;
     last_area = area;
-    if (++iteration >= mcf.max_iterations()) break;
+    if (iteration >= static_cast<int>(mcf.max_iterations())) return iteration;
   }
 }
 
-Curve curve_skeleton(const SurfaceMesh& sm) {
+Curve curve_skeleton(const SurfaceMesh& sm, int& iterations) {
   Mcf::Skeleton skel;
   Mcf mcf(sm);
-  contract_until_convergence(mcf, CGAL::Polygon_mesh_processing::area(sm));
+  mcf.set_max_iterations(kMcfMaxIterations);
+  iterations = contract_until_convergence(mcf, CGAL::Polygon_mesh_processing::area(sm));
   mcf.convert_to_skeleton(skel);
   Curve c;
   const auto n = boost::num_vertices(skel);
@@ -264,73 +271,66 @@ Curve curve_skeleton(const SurfaceMesh& sm) {
   return c;
 }
 
-}  // namespace
-
-SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& options) {
-  const MeshReport& r = part.report;
-  if (!part.has_solid())
-    throw core::InputError(part.file, "mesh",
-                           "a suggested skeleton needs a closed mesh (" + std::to_string(r.boundary_edges) + " boundary, " +
-                               std::to_string(r.non_manifold_edges) + " non-manifold edges, and repair was off); draw the "
-                               "skeleton by hand");
-  const core::Mesh& solid = part.solid();
-  auto finish = [&](SkeletonSuggestion& out) {
-    out.skeleton.part_file = part.file;
-    out.skeleton.part_sha256 = part.sha256;
-    return out;
-  };
-  auto axes = [&](SkeletonSuggestion& out, const char* why) {
-    out.skeleton = principal_axes_skeleton(solid, r.centre_of_mass, options.delta_d);
-    out.method = "principal axis";
-    out.warnings.push_back(std::string(why) + ": the suggestion is one principal axis through the centre of mass");
-    return !out.skeleton.segments.empty();
-  };
-  if (principal_extents(solid, r.centre_of_mass)[0] <= options.opening_mm) {
-    SkeletonSuggestion out;
-    if (axes(out, "a compact part that fits between the fingers whole")) return finish(out);
-  }
-  if (!(r.volume > 0)) throw core::InputError(part.file, "mesh", "the mesh encloses no volume: no skeleton to suggest");
-
+// MCF's curve skeleton of a surface remeshing_defect passed, or nullopt (with the reason in `why`) when CGAL
+// fails on it after all
+std::optional<Curve> mcf_curve(const core::Mesh& surface, const SuggestOptions& options, SkeletonSuggestion& out,
+                               std::string& why) {
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vi;
-  vi.reserve(solid.vertices.size());
-  for (const auto& p : solid.vertices) vi.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
-  for (const auto& t : solid.triangles)
-    if (sm.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) == SurfaceMesh::null_face())
-      throw core::InputError(part.file, "mesh", "not a manifold surface CGAL can take: draw the skeleton by hand");
-
+  vi.reserve(surface.vertices.size());
+  for (const auto& p : surface.vertices) vi.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
+  for (const auto& t : surface.triangles) sm.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
   // CGAL's triangulations and remeshing draw from its default random generator: seed it, so that the same mesh
   // always gives the same skeleton (it is per thread)
   CGAL::get_default_random() = CGAL::Random(0);
-  SkeletonSuggestion out;
-  out.method = "mean-curvature flow";
-  // MCF wants well-shaped triangles: CAD meshes have long slivers (a shaft is a few dozen of them) and scans have
-  // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
-  {
+  try {
+    // MCF wants well-shaped triangles: CAD meshes have long slivers (a shaft is a few dozen of them) and scans have
+    // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
     namespace PMP = CGAL::Polygon_mesh_processing;
-    const double edge = std::sqrt(solid_area(solid) / (0.433 * std::max(100, options.triangles)));
+    const double edge = std::sqrt(solid_area(surface) / (0.433 * std::max(100, options.triangles)));
     PMP::isotropic_remeshing(faces(sm), edge, sm, CGAL::parameters::number_of_iterations(3));
     sm.collect_garbage();
+    out.remeshed_to = static_cast<int>(sm.number_of_faces());
+    int iterations = 0;
+    Curve c = curve_skeleton(sm, iterations);
+    if (iterations >= kMcfMaxIterations)
+      out.warnings.push_back("the flow had not settled after its budget of " + std::to_string(kMcfMaxIterations) +
+                             " contractions: the skeleton is where it stopped");
+    return c;
+  } catch (const std::exception& e) {  // CGAL reports a failed precondition as an exception
+    why = std::string("CGAL failed: ") + e.what();
+    return std::nullopt;
   }
-  out.remeshed_to = static_cast<int>(sm.number_of_faces());
+}
 
-  const Curve c = curve_skeleton(sm);
-  out.curve_vertices = static_cast<int>(c.points.size());
-  std::vector<Chain> chains = trace_chains(c);
-  if (chains.empty() && axes(out, "a compact part whose curve skeleton is a point")) return finish(out);
-  if (chains.empty())
-    throw core::InputError(part.file, "mesh",
-                           "the curve skeleton is a single point (a compact, unelongated part): draw the skeleton by hand");
-  out.pruned_branches = prune_spurs(c, chains);
+// The fallback chain's first two steps: MCF on the solid as repaired, then on an alpha wrap of it. Each step that
+// cannot run says why in a warning; nullopt when neither gave a curve.
+std::optional<Curve> curve_by_mcf(const Part& part, const SuggestOptions& options, SkeletonSuggestion& out) {
+  const core::Mesh& solid = part.solid();
+  const std::string first = part.repair.wrapped ? "the alpha wrap" : "the repaired mesh";
+  std::string why = remeshing_defect(solid, part.repair.wrapped ? 0 : part.repair.fill_self_intersections);
+  if (why.empty())
+    if (auto c = mcf_curve(solid, options, out, why)) return c;
+  out.warnings.push_back("mean-curvature flow skipped on " + first + ": " + why);
+  if (part.repair.wrapped) return std::nullopt;  // the wrap was the solid: nothing cleaner to try
+  const double alpha = core::bounds(solid).diagonal() / kWrapAlphaDivisor;
+  const core::Mesh wrap = alpha_wrap(solid, alpha, alpha / kWrapOffsetDivisor);
+  why = remeshing_defect(wrap);
+  if (why.empty())
+    if (auto c = mcf_curve(wrap, options, out, why)) {
+      out.method = "mean-curvature flow on an alpha wrap";
+      out.warnings.push_back("the suggestion follows an alpha wrap of the part (alpha " + std::to_string(alpha) + " mm)");
+      return c;
+    }
+  out.warnings.push_back("mean-curvature flow skipped on the alpha wrap: " + why);
+  return std::nullopt;
+}
 
-  std::vector<double> radii = c.radius;
-  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-  out.median_radius = radii[radii.size() / 2];
-  out.tolerance = options.tolerance > 0 ? options.tolerance : std::max(0.5, 0.5 * out.median_radius);
-
-  // straight segments between kept curve vertices; curve vertices become nodes once
+// straight segments between kept curve vertices (Douglas-Peucker within the tolerance); curve vertices become
+// nodes once
+core::Skeleton straight_segments(const Curve& c, const std::vector<Chain>& chains, double tolerance) {
   std::map<int, int> node_of;
-  core::Skeleton& s = out.skeleton;
+  core::Skeleton s;
   auto node = [&](int v) {
     auto [it, fresh] = node_of.emplace(v, static_cast<int>(s.nodes.size()));
     if (fresh) s.nodes.push_back(c.points[v]);
@@ -340,7 +340,7 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
     if (!ch.alive) continue;
     std::vector<bool> keep(ch.v.size(), false);
     keep.front() = keep.back() = true;
-    straighten(c, ch, 0, ch.v.size() - 1, out.tolerance, keep);
+    straighten(c, ch, 0, ch.v.size() - 1, tolerance, keep);
     int prev = -1;
     for (std::size_t k = 0; k < ch.v.size(); ++k) {
       if (!keep[k]) continue;
@@ -349,9 +349,12 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
       prev = n;
     }
   }
+  return s;
+}
 
-  // MCF can leave a node on or just beyond the surface, at a sheet's edge or a thin wall: move it into the material,
-  // or drop it with its segments when no chord under it lands inside
+// MCF can leave a node on or just beyond the surface, at a sheet's edge or a thin wall: move it into the material,
+// or drop it with its segments when no chord under it lands inside
+void move_nodes_inside(const core::Mesh& solid, core::Skeleton& s, SkeletonSuggestion& out) {
   int moved = 0, lost = 0;
   double farthest = 0;
   std::vector<bool> outside(s.nodes.size(), false);
@@ -368,16 +371,19 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
   if (moved)
     out.warnings.push_back(std::to_string(moved) + " node(s) moved into the solid, by up to " + std::to_string(farthest) + " mm");
   if (lost) out.warnings.push_back(std::to_string(lost) + " node(s) outside the solid dropped with their segments");
-  // nodes closer than the tolerance are one node (MCF leaves junctions as small clusters)
+}
+
+// nodes closer than the tolerance are one node (MCF leaves junctions as small clusters); the merged skeleton
+// keeps the nodes its segments use, in first-use order
+core::Skeleton merge_close_nodes(const core::Skeleton& s, double tolerance) {
   std::vector<int> into(s.nodes.size());
   std::iota(into.begin(), into.end(), 0);
   std::function<int(int)> root = [&](int i) { return into[i] == i ? i : into[i] = root(into[i]); };
   for (std::size_t k = 0; k < s.segments.size(); ++k)
-    if (s.length(static_cast<int>(k)) < out.tolerance) {
+    if (s.length(static_cast<int>(k)) < tolerance) {
       const int a = root(s.segments[k][0]), b = root(s.segments[k][1]);
       into[std::max(a, b)] = std::min(a, b);
     }
-  // the merged skeleton keeps the nodes its segments use, in first-use order
   std::vector<int> index(s.nodes.size(), -1);
   core::Skeleton merged;
   auto node_index = [&](int i) {
@@ -391,23 +397,94 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
     const int a = node_index(seg[0]), b = node_index(seg[1]);
     if (seen.insert(std::minmax(a, b)).second) merged.segments.push_back({a, b});
   }
+  return merged;
+}
+
+// a compact part (a block, a cap) whose curve skeleton folds into one node: its longest span, or nothing when
+// that span is no longer than a point
+bool longest_span(const Curve& c, const core::Mesh& solid, double diagonal, core::Skeleton& merged) {
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 0; i < c.points.size(); ++i)
+    for (std::size_t j = i + 1; j < c.points.size(); ++j)
+      if ((c.points[i] - c.points[j]).squaredNorm() > (c.points[a] - c.points[b]).squaredNorm()) a = i, b = j;
+  const auto pa = move_inside(solid, c.points[a]), pb = move_inside(solid, c.points[b]);
+  if (!pa || !pb || (*pa - *pb).norm() < 1e-3 * diagonal) return false;
+  merged.nodes = {*pa, *pb};
+  merged.segments = {{0, 1}};
+  return true;
+}
+
+}  // namespace
+
+SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& options) {
+  const MeshReport& r = part.report;
+  if (!part.has_solid())
+    throw core::InputError(part.file, "mesh",
+                           "a suggested skeleton needs a closed mesh (" + std::to_string(r.boundary_edges) + " boundary, " +
+                               std::to_string(r.non_manifold_edges) + " non-manifold edges, and repair was off); draw the "
+                               "skeleton by hand");
+  const core::Mesh& solid = part.solid();
+  SkeletonSuggestion out;
+  // the chain's last step: one principal axis through the centre of mass (false when it is shorter than 2 delta_d)
+  auto try_axes = [&](const std::string& why) {
+    SkeletonSuggestion a = out;
+    a.skeleton = principal_axes_skeleton(solid, r.centre_of_mass, options.delta_d);
+    a.method = "principal axis";
+    a.warnings.push_back(why + ": the suggestion is one principal axis through the centre of mass");
+    if (a.skeleton.segments.empty()) return false;
+    a.skeleton.part_file = part.file;
+    a.skeleton.part_sha256 = part.sha256;
+    out = std::move(a);
+    return true;
+  };
+  auto axes = [&](const std::string& why) {
+    if (!try_axes(why))
+      throw core::InputError(part.file, "mesh", why + ", and its principal axis is shorter than 2 delta_d: draw the skeleton by hand");
+    return out;
+  };
+  if (principal_extents(solid, r.centre_of_mass)[0] <= options.opening_mm && try_axes("a compact part that fits between the fingers whole"))
+    return out;
+  // an open sheet the wrap closes far from its surface (a dome, a panel): any skeleton inside the wrap runs through
+  // air, and the fingers can reach the sheet only at its rim
+  if (part.repair.wrapped && part.repair.holes_left > 0 && part.repair.wrap_distance > 0.25 * options.opening_mm) {
+    const Eigen::Vector3d e = r.bounds.size();
+    char size[120];
+    std::snprintf(size, sizeof size, "%.0f x %.0f x %.0f mm", e.x(), e.y(), e.z());
+    throw core::InputError(part.file, "mesh", std::string(size) + ", an open sheet whose closed stand-in stays " +
+                                                  std::to_string(static_cast<int>(part.repair.wrap_distance + 0.5)) +
+                                                  " mm off it: larger than the " + std::to_string(static_cast<int>(options.opening_mm + 0.5)) +
+                                                  " mm gripper can grasp anywhere but its rim; draw the skeleton along the rim");
+  }
+  if (!(r.volume > 0)) return axes("the solid encloses no volume");
+
+  out.method = "mean-curvature flow";
+  const std::optional<Curve> found = curve_by_mcf(part, options, out);
+  if (!found) return axes("no surface mean-curvature flow could take");
+  const Curve& c = *found;
+  out.curve_vertices = static_cast<int>(c.points.size());
+  std::vector<Chain> chains = trace_chains(c);
+  if (chains.empty()) return axes("a compact part whose curve skeleton is a point");
+  out.pruned_branches = prune_spurs(c, chains);
+
+  std::vector<double> radii = c.radius;
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  out.median_radius = radii[radii.size() / 2];
+  out.tolerance = options.tolerance > 0 ? options.tolerance : std::max(0.5, 0.5 * out.median_radius);
+
+  core::Skeleton s = straight_segments(c, chains, out.tolerance);
+  move_nodes_inside(solid, s, out);  // the solid generation checks the nodes against, whichever surface MCF ran on
+  core::Skeleton merged = merge_close_nodes(s, out.tolerance);
   out.merged_nodes = merge_straight_runs(merged, out.tolerance, options.max_turn);
-  if (merged.segments.empty() && axes(out, "a compact part whose curve skeleton folds into a point")) return finish(out);
   if (merged.segments.empty()) {
-    // a compact part (a block, a cap) whose curve skeleton folds into one node: its longest span is the one segment
-    std::size_t a = 0, b = 0;
-    for (std::size_t i = 0; i < c.points.size(); ++i)
-      for (std::size_t j = i + 1; j < c.points.size(); ++j)
-        if ((c.points[i] - c.points[j]).squaredNorm() > (c.points[a] - c.points[b]).squaredNorm()) a = i, b = j;
-    const auto pa = move_inside(solid, c.points[a]), pb = move_inside(solid, c.points[b]);
-    if (!pa || !pb || (*pa - *pb).norm() < 1e-3 * r.bounds.diagonal())
+    if (try_axes("a compact part whose curve skeleton folds into a point")) return out;
+    if (!longest_span(c, solid, part.report.bounds.diagonal(), merged))
       throw core::InputError(part.file, "mesh", "the curve skeleton is a point (a compact part): draw the skeleton by hand");
-    merged.nodes = {*pa, *pb};
-    merged.segments = {{0, 1}};
     out.warnings.push_back("a compact part: the suggestion is its longest curve-skeleton span, one segment");
   }
   out.skeleton = std::move(merged);
-  return finish(out);
+  out.skeleton.part_file = part.file;
+  out.skeleton.part_sha256 = part.sha256;
+  return out;
 }
 
 }  // namespace pinch::geom

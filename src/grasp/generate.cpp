@@ -53,8 +53,8 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   core::GraspSet set;
   set.grid = plan_grid(part, skeleton, params);
   const core::GridShape& grid = set.grid;
-  if (grid.total > kMaxSamples)
-    throw core::InputError("", "delta_d", "the grid has " + std::to_string(grid.total) + " samples, more than the limit of " +
+  if (grid.paper_total > kMaxSamples)
+    throw core::InputError("", "delta_d", "the grid has " + std::to_string(grid.paper_total) + " samples, more than the limit of " +
                                               std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps");
   core::Params used = params;
   used.average_radius = grid.average_radius;

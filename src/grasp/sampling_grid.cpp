@@ -36,18 +36,32 @@ int loop_count(double limit, double delta) {
   return static_cast<int>(std::floor(limit / delta + 1e-9)) + 1;
 }
 
+namespace {
+void count_samples(const core::Skeleton& s, core::GridShape& g) {
+  g.n_theta = loop_count(2.0 * M_PI - g.delta_theta, g.delta_theta);
+  g.n_phi = loop_count(M_PI, g.delta_phi);
+  g.first.clear(), g.n_d.clear(), g.total = 0;
+  for (int i = 0; i < static_cast<int>(s.segments.size()); ++i) {
+    g.first.push_back(g.total);
+    g.n_d.push_back(loop_count(s.length(i), g.delta_d));
+    g.total += static_cast<std::size_t>(g.n_d.back()) * g.n_theta * g.n_phi;
+  }
+}
+}  // namespace
+
 core::GridShape make_grid(const core::Skeleton& s, const core::Params& params, double average_radius) {
   core::GridShape g;
   g.delta_d = params.delta_d;
   g.average_radius = average_radius;
   g.delta_theta = std::isfinite(params.delta_theta) ? params.delta_theta : params.delta_d / average_radius;
   g.delta_phi = std::isfinite(params.delta_phi) ? params.delta_phi : params.delta_d / average_radius;
-  g.n_theta = loop_count(2.0 * M_PI - g.delta_theta, g.delta_theta);
-  g.n_phi = loop_count(M_PI, g.delta_phi);
-  for (int i = 0; i < static_cast<int>(s.segments.size()); ++i) {
-    g.first.push_back(g.total);
-    g.n_d.push_back(loop_count(s.length(i), g.delta_d));
-    g.total += static_cast<std::size_t>(g.n_d.back()) * g.n_theta * g.n_phi;
+  count_samples(s, g);
+  g.paper_total = g.total;
+  // the budget widens only steps the paper's rule chose: a user's own steps are taken as given
+  const bool derived = !std::isfinite(params.delta_theta) && !std::isfinite(params.delta_phi);
+  while (derived && g.total > kSampleBudget && g.n_theta > 1 && g.n_phi > 1) {
+    g.delta_theta *= 1.02, g.delta_phi *= 1.02;
+    count_samples(s, g);
   }
   return g;
 }

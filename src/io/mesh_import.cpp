@@ -5,11 +5,13 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <cctype>
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <functional>
 #include <cstdint>
@@ -258,11 +260,30 @@ struct Reader {
 }
 }  // namespace
 
-Units guess_units(const Eigen::Vector3d& extent, double opening_mm) {
+std::size_t count_boundary_edges(const core::Mesh& mesh) {
+  // corners that a float file stores a rounding apart are one: positions on a grid of 1e-6 of the size
+  const double cell = std::max(1e-6 * core::bounds(mesh).diagonal(), 1e-300);
+  std::map<std::array<long long, 3>, int> id_of;
+  std::vector<int> id(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& p = mesh.vertices[i];
+    const std::array<long long, 3> key{std::llround(p.x() / cell), std::llround(p.y() / cell), std::llround(p.z() / cell)};
+    id[i] = id_of.emplace(key, static_cast<int>(id_of.size())).first->second;
+  }
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(id[t[k]], id[t[(k + 1) % 3]])];
+  std::size_t open = 0;
+  for (const auto& [edge, n] : uses) open += n == 1;
+  return open;
+}
+
+Units guess_units(const Eigen::Vector3d& extent, double opening_mm, double thinnest_raw) {
+  const double thinnest = thinnest_raw >= 0 ? thinnest_raw : extent.minCoeff();
   // millimetres first (the commonest CAD unit), then metres (robotics descriptions), then inches
   for (Units u : {Units::kMillimetre, Units::kMetre, Units::kInch}) {
-    const Eigen::Vector3d mm = extent * scale_of(u);
-    if (mm.maxCoeff() >= kMinGuessedExtentMm && mm.maxCoeff() <= kMaxGuessedExtentMm && mm.minCoeff() <= opening_mm) return u;
+    const double largest = extent.maxCoeff() * scale_of(u);
+    if (largest >= kMinGuessedExtentMm && largest <= kMaxGuessedExtentMm && thinnest * scale_of(u) <= opening_mm) return u;
   }
   // nothing a gripper could hold in any unit: the plain size rule
   const double e = extent.maxCoeff();
@@ -345,7 +366,8 @@ ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm
       out.warnings.push_back(std::string("--units ") + units_name(units) + " ignored: COLLADA files declare their own unit");
     units = Units::kMetre;
   } else if (units == Units::kAuto) {
-    units = guess_units(core::bounds(m).size(), opening_mm);
+    // an open sheet has sections as thin as its own skin: what decides is its size, not its bounding box's depth
+    units = guess_units(core::bounds(m).size(), opening_mm, count_boundary_edges(m) > 0 ? 0.0 : -1.0);
     out.units_guessed = true;
     const Eigen::Vector3d mm = core::bounds(m).size() * scale_of(units);
     char buf[200];

@@ -26,7 +26,7 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/parts")) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  ASSERT_EQ(files.size(), 15u);  // the nut and 7 variants of each part
+  ASSERT_EQ(files.size(), 21u);  // the nut, 7 variants of each part, and the 6 hard parts
   if (std::filesystem::exists(test::shared_path("parts/real/SOURCES.md")))
     for (const char* f : {"conrod_ariac.stl", "regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj",
                           "bracket_wrs.stl", "housing_cap_wrs.stl", "shaft_d_wrs.stl", "plate_featuretype_trimesh.stl"})
@@ -34,12 +34,17 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
   // the parts that truly cannot give a set, and the word their one-line refusal must hold
   const std::map<std::string, std::string> refusals = {
       {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them
-      {"hex_nut_cut_open", "0 robust"}};  // the nut's whole top face cut away: a shell of a nut
+      {"hex_nut_cut_open", "0 robust"},   // the nut's whole top face cut away: a shell of a nut
+      {"dome_sheet_metres", "but its rim"},  // a 470 mm open sheet: the fingers reach it only at its rim
+      {"cup_rolled_rim_metres", "max_opening"}};  // its suggestion is the cup's axis, and the cup is 95 mm across
 #if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
-  // under sanitizers (three times slower) every kind of damage on the nut and three real parts: each repair path,
-  // the wrap, the principal axis and MCF still run, in a fifth of the time
+  // under sanitizers (three times slower) every kind of damage on the nut, the hard parts and three real parts:
+  // each repair path, the wrap, the principal axis and MCF (on the repaired mesh and on a wrap) still run
   std::erase_if(files, [](const std::string& f) {
     const std::string n = std::filesystem::path(f).stem().string();
+    const bool hard = n == "conrod_pinched_edge" || n == "coupling_double_sided" || n == "cup_rolled_rim_metres" ||
+                      n == "hammer_inch" || n == "dome_sheet_metres" || n == "gear_many_teeth";
+    if (hard) return false;
     return n.rfind("conrod_", 0) == 0 ? n != "conrod_ariac" : n.rfind("hex_nut", 0) != 0 && n != "gear_small_factory" &&
                                                                   n != "bolt_m12_factory";
   });
@@ -54,8 +59,8 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
     EXPECT_TRUE(info["closed"].get<bool>() || info["repair"]["wrapped"].get<bool>()) << out;
     const std::string dd = "3";  // Table I's delta_d: the few positions along d of a small part are what is at stake
     int rc = test::run(pinch + " suggest-skeleton " + part + " --delta-d " + dd + " -o " + base + ".skel.json", &out);
-    ASSERT_EQ(rc, 0) << out;
-    rc = test::run(pinch + " generate " + part + " -s " + base + ".skel.json -g " + gripper + " --delta-d " + dd + " -o " +
+    if (rc == 0)
+      rc = test::run(pinch + " generate " + part + " -s " + base + ".skel.json -g " + gripper + " --delta-d " + dd + " -o " +
                        base + ".h5 --json", &out);
     if (rc == 0) rc = test::run(pinch + " select " + base + ".h5 -o " + base + ".top.json", &out);
     if (rc != 0) {

@@ -18,6 +18,7 @@ struct GridShape {
   std::vector<int> n_d;            ///< per segment
   std::vector<std::size_t> first;  ///< flat index of each segment's first sample
   std::size_t total = 0;           ///< Σ n_d[i]·n_θ·n_φ
+  std::size_t paper_total = 0;     ///< the same at the paper's Δθ = Δφ = Δd / R, before any sample budget
 
   std::size_t flat(const GridIndex& g) const {
     return first[g.segment] + (static_cast<std::size_t>(g.i_d) * n_theta + g.i_theta) * n_phi + g.i_phi;

@@ -67,6 +67,17 @@ struct RepairResult {
 /// each once. Throws std::invalid_argument unless every face fits a manifold surface (as a marching mesh does).
 std::vector<int> self_intersecting_faces(const core::Mesh& mesh);
 
+/// What keeps `mesh` from being a surface that CGAL's remeshing and mean-curvature flow can take: "" when it is
+/// one (every face fits a manifold surface, it is closed, no face has zero area, at most `benign_crossings` pairs
+/// of faces cross), else the first defect found, e.g. "12 pairs of faces cross". Zero-area faces are what
+/// isotropic remeshing's relaxation divides by; crossing shells fold the flow onto itself. The crossings a hole
+/// fill made (RepairReport::fill_self_intersections) are benign: coplanar overlaps whose sides cancel.
+std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings = 0);
+
+/// CGAL's alpha wrap of any triangle soup (mm): closed, 2-manifold, wound outwards, with no zero-area face.
+/// `alpha` and `offset` as in RepairOptions, both > 0.
+core::Mesh alpha_wrap(const core::Mesh& soup, double alpha, double offset);
+
 /// Repairs a welded mesh (mm, part frame). The surface's vertex and face order are kept when nothing is
 /// changed. Deterministic. Never throws for a mesh with at least one face.
 RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& options);

@@ -36,7 +36,8 @@ struct PhaseTimes {
   std::size_t epsilon_fallbacks = 0;  ///< ε sets the expanding polytope handed to qhull (degenerate steps)
 };
 
-/// Grids larger than this are refused (each sample holds a pose: about 170 bytes before contacts).
+/// Grids whose paper density (before the sample budget, sampling_grid.h) is larger than this are refused: a delta_d
+/// that small asks for more than any budget should quietly thin out (each sample holds a pose: about 170 bytes).
 constexpr std::size_t kMaxSamples = 10'000'000;
 
 /// Resolves R (params.average_radius, or the mean surface-to-skeleton distance) and returns the grid.

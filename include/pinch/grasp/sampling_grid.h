@@ -24,7 +24,11 @@ Eigen::Isometry3d grasp_pose(const SegmentFrame& f, double d, double theta, doub
 
 /// Loop counts: n_d[i] = floor(L_i/Δd) + 1 (d = 0 .. L_i), n_θ = floor((2π - Δθ)/Δθ) + 1, n_φ = floor(π/Δφ) + 1,
 /// each with a 1e-9 relative tolerance (see loop_count) so rounding neither adds nor drops a step.
-/// Builds the grid. `average_radius` is R (mm); Δθ and Δφ come from params when finite, else Δd / R.
+/// Builds the grid. `average_radius` is R (mm); Δθ and Δφ come from params when finite, else Δd / R, widened
+/// together (by 2 % steps) until the grid has at most kSampleBudget samples. The paper's Δd / R is a density for a
+/// skeleton that follows the part; one that covers a little of a large part gets an R of the part's size and
+/// millions of orientations. grid.paper_total keeps the count before the budget.
+constexpr std::size_t kSampleBudget = 100'000;
 core::GridShape make_grid(const core::Skeleton& s, const core::Params& params, double average_radius);
 
 /// Loop count of "for x = 0 to limit step delta", with a relative tolerance.

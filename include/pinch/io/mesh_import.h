@@ -22,12 +22,18 @@ struct ImportedMesh {
   std::vector<std::string> warnings;
 };
 
-/// Guessed units: a part's largest extent is kMinGuessedExtentMm to kMaxGuessedExtentMm and its smallest fits
-/// in `opening_mm` (the gripper can close on it somewhere). The first of mm, m and in that gives such a part wins;
-/// when none does, E < 1 is m, E < kMinGuessedExtentMm is in, else mm (E: the largest raw extent).
+/// Guessed units: a part's largest extent is kMinGuessedExtentMm to kMaxGuessedExtentMm (the largest part a bin
+/// of parts holds) and its thinnest section fits in `opening_mm` (the gripper can close on it somewhere). The first
+/// of mm, m and in that gives such a part wins; when none does, E < 1 is m, E < kMinGuessedExtentMm is in, else mm
+/// (E: the largest raw extent), so a part too large for any bin keeps its most plausible unit and its true size.
+/// `thinnest_raw` is the thinnest section in the file's numbers when known: 0 for an open sheet, whose rim any
+/// gripper reaches; negative: unknown, the bounding box's smallest extent stands in for it.
 constexpr double kMinGuessedExtentMm = 8.0;
 constexpr double kMaxGuessedExtentMm = 1000.0;
-Units guess_units(const Eigen::Vector3d& raw_extent, double opening_mm);
+Units guess_units(const Eigen::Vector3d& raw_extent, double opening_mm, double thinnest_raw = -1.0);
+
+/// Edges of a mesh that only one face uses, corners within 1e-6 of its size taken as one: an open surface has some.
+std::size_t count_boundary_edges(const core::Mesh& mesh);
 
 /// Loads every triangle of every mesh in the file, node transforms applied. Lines and points are dropped
 /// with a warning. Throws core::InputError(path, field, why) for unreadable, empty or non-finite input.

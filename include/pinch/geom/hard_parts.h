@@ -1,0 +1,26 @@
+// The mesh classes users bring that once crashed, hung or misled the pipeline, made by our own generators.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "pinch/core/mesh.h"
+
+namespace pinch::geom {
+
+struct HardPart {
+  std::string name;    ///< file stem, e.g. "conrod_pinched_edge"
+  core::Mesh mesh;     ///< in the part's own units
+  std::string units;   ///< "mm", "m" or "in": what the numbers are in
+  std::string format;  ///< "stl" or "dae" (COLLADA, which declares its unit)
+  std::string what;    ///< one line: what the part is and what is wrong with it
+};
+
+/// The hard classes, deterministic for a seed (the con-rod `conrod` is the clean CAD con-rod in mm):
+/// conrod_pinched_edge (a fin on one edge: a non-manifold edge; two zero-area slivers closing split edges),
+/// hex_nut_double_sided (every face twice, each pair in random order and winding, as a double-sided export),
+/// hammer_inch (a claw hammer of nine interpenetrating box shells, in inches, COLLADA: open loops, shells that
+/// share edges, a doubled shell), dome_sheet_metres (an open spherical cap 470 mm across, 140 mm tall, in metres),
+/// gear_many_teeth (a 32 mm spur gear with 48 teeth, finely meshed, mm).
+std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex_nut, unsigned seed = 1);
+
+}  // namespace pinch::geom

@@ -1,0 +1,156 @@
+// The hard mesh classes (hard_parts.h): each is the class it names, and each gets a suggested skeleton down the
+// fallback chain (MCF on the repaired mesh, MCF on an alpha wrap, a principal axis), the same in two runs.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "pinch/core/error.h"
+#include "pinch/geom/conrod.h"
+#include "pinch/geom/hard_parts.h"
+#include "pinch/geom/hex_nut.h"
+#include "pinch/geom/inside.h"
+#include "pinch/geom/mesh_repair.h"
+#include "pinch/geom/mesh_report.h"
+#include "pinch/geom/part.h"
+#include "pinch/geom/skeleton_suggestion.h"
+#include "pinch/geom/weld.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/io/collada_writer.h"
+#include "pinch/io/mesh_import.h"
+#include "pinch/io/stl_writer.h"
+#include "support/test_paths.h"
+
+using namespace pinch;
+
+namespace {
+std::map<std::string, geom::HardPart> hard() {
+  std::map<std::string, geom::HardPart> out;
+  for (auto& h : geom::hard_parts(geom::weld(geom::make_conrod_mesh({})).mesh, geom::make_hex_nut_mesh())) {
+    const double to_mm = h.units == "m" ? 1000.0 : h.units == "in" ? 25.4 : 1.0;
+    for (auto& v : h.mesh.vertices) v *= to_mm;
+    out.emplace(h.name, std::move(h));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(HardParts, EachIsTheMeshClassItNames) {
+  const auto parts = hard();
+  ASSERT_EQ(parts.size(), 6u);
+  // the pinched con-rod: one edge with four faces, and zero-area slivers the weld keeps (no two corners equal)
+  const geom::WeldResult pinched = geom::weld(parts.at("conrod_pinched_edge").mesh);
+  EXPECT_EQ(geom::analyse_mesh(pinched.mesh).non_manifold_edges, 1);
+  int zero_area = 0;
+  for (int t = 0; t < static_cast<int>(pinched.mesh.triangles.size()); ++t) zero_area += core::face_area(pinched.mesh, t) < 1e-9;
+  EXPECT_EQ(zero_area, 2);
+  // the double-sided coupling: every face twice, and the weld keeps one of each pair
+  const auto& coupling = parts.at("coupling_double_sided").mesh;
+  EXPECT_EQ(coupling.triangles.size(), 2 * geom::make_hex_nut_mesh().triangles.size());
+  EXPECT_EQ(geom::weld(coupling).duplicate_triangles, static_cast<int>(coupling.triangles.size() / 2));
+  // the hammer: nine shells before any repair, in inches, about 13.5 in tall
+  const geom::MeshReport hammer = geom::analyse_mesh(geom::weld(parts.at("hammer_inch").mesh).mesh);
+  EXPECT_GT(hammer.boundary_edges, 0);
+  EXPECT_GT(hammer.non_manifold_edges, 0);
+  EXPECT_NEAR(core::bounds(parts.at("hammer_inch").mesh).size().z(), 13.5 * 25.4, 1e-6);
+  // the dome: open along its one rim of 96 edges, 470 mm across
+  const auto& dome = parts.at("dome_sheet_metres").mesh;
+  EXPECT_EQ(io::count_boundary_edges(dome), 96u);
+  EXPECT_NEAR(core::bounds(dome).size().x(), 470.0, 1e-6);
+  EXPECT_NEAR(core::bounds(dome).size().z(), 140.0, 1e-6);
+  // the gear: closed, 32 mm across its tips
+  const geom::MeshReport gear = geom::analyse_mesh(parts.at("gear_many_teeth").mesh);
+  EXPECT_TRUE(gear.closed);
+  EXPECT_NEAR(core::bounds(parts.at("gear_many_teeth").mesh).size().x(), 32.0, 0.05);
+  EXPECT_GT(gear.volume, 0.0);
+}
+
+// each hard part as make-test-parts writes it (STL or COLLADA), read back as a user's file is
+std::vector<std::pair<std::string, std::string>> written_hard_parts() {
+  const std::string dir = test::temp_dir();
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& h : geom::hard_parts(geom::weld(geom::make_conrod_mesh({})).mesh, geom::make_hex_nut_mesh())) {
+    const std::string f = dir + "/" + h.name + "." + h.format;
+    if (h.format == "dae") io::write_collada(f, h.mesh, "inch", 0.0254);
+    else io::write_stl(f, h.mesh, h.name);
+    files.emplace_back(h.name, f);
+  }
+  return files;
+}
+
+TEST(HardParts, EverySuggestionTakesTheFallbackChainAndRepeats) {
+  // what each one's suggestion must come from; "wrap" is MCF on an alpha wrap
+  const std::map<std::string, std::string> method = {
+      {"conrod_pinched_edge", "mean-curvature flow on an alpha wrap"}, {"cup_rolled_rim_metres", "mean-curvature flow on an alpha wrap"},
+      {"coupling_double_sided", "mean-curvature flow"},               {"hammer_inch", "mean-curvature flow on an alpha wrap"},
+      {"gear_many_teeth", "principal axis"}};
+  for (const auto& [name, file] : written_hard_parts()) {
+    SCOPED_TRACE(name);
+    const geom::Part part = geom::load_part(file, io::Units::kAuto);
+    ASSERT_TRUE(part.has_solid());
+    if (name == "dome_sheet_metres") {
+      // read in metres (470 mm, not inches), and refused with its size and the one place a gripper reaches it
+      EXPECT_EQ(part.units, io::Units::kMetre);
+      try {
+        geom::suggest_skeleton(part);
+        ADD_FAILURE() << "a 470 mm sheet got a skeleton inside its wrap";
+      } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("470 x 470 x 140 mm"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("anywhere but its rim"), std::string::npos) << e.what();
+      }
+      continue;
+    }
+    const geom::SkeletonSuggestion s = geom::suggest_skeleton(part);
+    EXPECT_EQ(s.method, method.at(name));
+    ASSERT_FALSE(s.skeleton.segments.empty());
+    // generation accepts it: every node inside the solid
+    EXPECT_NO_THROW(grasp::check_skeleton(part, s.skeleton, core::Params{}, name));
+    const geom::SkeletonSuggestion again = geom::suggest_skeleton(part);
+    EXPECT_EQ(again.skeleton.nodes, s.skeleton.nodes);
+    EXPECT_EQ(again.skeleton.segments, s.skeleton.segments);
+    EXPECT_EQ(again.warnings, s.warnings);
+  }
+}
+
+TEST(RemeshingDefect, NamesTheFirstDefectOfEachKind) {
+  const core::Mesh box = test::box_mesh({0, 0, 0}, {40, 20, 10});
+  EXPECT_EQ(geom::remeshing_defect(box), "");
+  core::Mesh open = box;
+  open.triangles.pop_back();
+  EXPECT_EQ(geom::remeshing_defect(open), "the surface is not closed");
+  // a zero-area sliver closing an edge split at its midpoint (as the pinched con-rod has)
+  core::Mesh sliver = box;
+  const Eigen::Vector3i t = sliver.triangles[0];
+  sliver.vertices.push_back(0.5 * (sliver.vertices[t[0]] + sliver.vertices[t[1]]));
+  const int s = static_cast<int>(sliver.vertices.size()) - 1;
+  sliver.triangles[0] = Eigen::Vector3i(t[0], s, t[2]);
+  sliver.triangles.emplace_back(s, t[1], t[2]);
+  sliver.triangles.emplace_back(t[1], s, t[0]);
+  EXPECT_EQ(geom::remeshing_defect(sliver), "1 faces have zero area");
+  // two boxes through each other: closed and manifold, but crossing
+  core::Mesh two = box;
+  const core::Mesh other = test::box_mesh({20, 0, 0}, {20, 8, 8});  // x 10..30 through the first's x = 20 face
+  const int base = static_cast<int>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (const auto& f : other.triangles) two.triangles.push_back(f + Eigen::Vector3i::Constant(base));
+  const std::string crossing = geom::remeshing_defect(two);
+  EXPECT_NE(crossing.find("pairs of faces cross"), std::string::npos) << crossing;
+  const int pairs = std::stoi(crossing);
+  EXPECT_GT(pairs, 0);
+  EXPECT_EQ(geom::remeshing_defect(two, pairs), "");  // as many crossings as the fills made: benign
+  // the winding inside test counts the overlap of the two boxes inside, where parity would not
+  EXPECT_TRUE(geom::is_inside(two, {15, 0.3, 0.2}));   // in both
+  EXPECT_TRUE(geom::is_inside(two, {-10, 0.3, 0.2}));  // in the first only
+  EXPECT_TRUE(geom::is_inside(two, {25, 0.3, 0.2}));   // in the second only
+  EXPECT_FALSE(geom::is_inside(two, {0, 0.3, 7}));
+  EXPECT_FALSE(geom::is_inside(two, {25, 0.3, 4.5}));
+}
+
+TEST(AlphaWrap, IsClosedAndWoundOutwards) {
+  const core::Mesh wrap = geom::alpha_wrap(test::box_mesh({0, 0, 0}, {40, 20, 10}), 2.0, 0.1);
+  const geom::MeshReport r = geom::analyse_mesh(wrap);
+  EXPECT_TRUE(r.closed);
+  EXPECT_FALSE(r.inside_out);
+  // the box's volume, plus at most the offset all round
+  EXPECT_GT(r.volume, 40.0 * 20 * 10);
+  EXPECT_LT(r.volume, 40.2 * 20.2 * 10.2);
+}
