@@ -41,7 +41,12 @@ cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
 cp "$conrod/nominal.json" "$seeds/nominal/"
 echo '{"format":"pinch-params","version":1,"delta_d":3,"epsilon":3,"alpha":2,"mu":0.5}' >"$seeds/params/table1.json"
-# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF)
+# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF, 4 COLLADA); with the hard parts that
+# once crashed or hung the pipeline (pinch make-test-parts)
+./build/pinch make-test-parts -o "$build/hard" >/dev/null
+{ printf '\x00'; cat "$build/hard/conrod_pinched_edge.stl"; } >"$seeds/mesh/pinched_edge.stl.bin"
+{ printf '\x00'; cat "$build/hard/coupling_double_sided.stl"; } >"$seeds/mesh/double_sided.stl.bin"
+{ printf '\x04'; cat "$build/hard/hammer_inch.dae"; } >"$seeds/mesh/hammer_inch.dae.bin"
 { printf '\x00'; cat "$conrod/conrod.stl"; } >"$seeds/mesh/conrod.stl.bin"
 printf '\x01v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' >"$seeds/mesh/tetra.obj.bin"
 printf '\x02ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$seeds/mesh/tri.ply.bin"

@@ -7,8 +7,9 @@
 // beyond that facet joins P by beneath-beyond (visible facets replaced by a cone to the horizon). P stays small
 // (tens of vertices), so each step costs a few hundred 6-D dot products and small QR solves, not a hull.
 //
-// Degenerate steps (a new facet whose normal is not determined, the interior point on a facet) give up and return
-// the qhull reference, which merges facets properly; the tests count how rarely that happens.
+// Degenerate steps (a new facet whose normal is not determined, the interior point on a facet) give up; the set is
+// tried again moved into general position, and only then handed to the qhull reference, which merges facets
+// properly; the tests count how rarely that happens.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -25,6 +26,8 @@ namespace pinch::grasp {
 
 namespace {
 constexpr int kDim = 6;
+// the relative move that puts a degenerate wrench set in general position (below the methods' agreement)
+constexpr double kGeneralPosition = 1e-10;
 
 struct SimplexFacet {
   std::array<int, kDim> v;   // wrench indices
@@ -201,8 +204,20 @@ Quality epsilon_support(const std::vector<Wrench>& w) {
   calls.fetch_add(1, std::memory_order_relaxed);
   if (w.size() < kDim + 1) return {0.0, QualityReason::kFlatHull};
   if (w.size() >= (1u << 16)) return epsilon_qhull(w);  // ridge keys hold 16-bit indices
-  ExpandingPolytope p(w, epsilon_scale(w));
-  if (const auto q = p.run()) return *q;
+  const double scale = epsilon_scale(w);
+  if (const auto q = ExpandingPolytope(w, scale).run()) return *q;
+  // a degenerate step: wrenches of contacts on one flat face lie in common hyperplanes, so a new facet's normal is
+  // not determined. Moved by kGeneralPosition of their scale, each along its own fixed direction, they are in
+  // general position, and ε moves by at most that much (well inside the methods' 1e-9 agreement); only if that
+  // fails too does qhull, which merges facets, take the set.
+  std::vector<Wrench> moved = w;
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    for (int k = 0; k < kDim; ++k) {
+      std::uint64_t h = (i + 1) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(k) + 1) * 0xC2B2AE3D27D4EB4Full;
+      h ^= h >> 31, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 29;
+      moved[i][k] += kGeneralPosition * scale * (static_cast<double>(h >> 11) / 9007199254740992.0 - 0.5);
+    }
+  if (const auto q = ExpandingPolytope(moved, scale).run()) return *q;
   fallbacks.fetch_add(1, std::memory_order_relaxed);
   return epsilon_qhull(w);
 }

@@ -2,9 +2,14 @@
 // support-function estimate, and agreement of the exact support method with the qhull reference.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <random>
 
 #include "pinch/grasp/quality.h"
+
+#include "support/test_paths.h"
 
 using namespace pinch;
 using grasp::Wrench;
@@ -183,4 +188,24 @@ TEST(Quality, SupportMethodAgreesWithQhullOnTenThousandRandomSets) {
   }
   EXPECT_GT(stable, 1000);  // both kinds of set are well represented
   EXPECT_GT(outside, 1000);
+}
+
+TEST(Quality, DegenerateSetsOfFlatFacesMostlyNeedNoQhull) {
+  // wrench sets of the hammer's box faces (tests/data/epsilon/): coplanar contacts put the wrenches in common
+  // hyperplanes, the expanding polytope's degenerate case. Put in general position, most no longer go to qhull, and
+  // every one agrees with qhull to 1e-9.
+  std::ifstream in(test::source_path("tests/data/epsilon/hammer_degenerate_sets.txt"));
+  std::vector<std::vector<Wrench>> sets;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line.rfind("set", 0) == 0) { sets.emplace_back(); continue; }
+    std::istringstream row(line);
+    Wrench w;
+    for (int k = 0; k < 6; ++k) row >> w[k];
+    sets.back().push_back(w);
+  }
+  ASSERT_EQ(sets.size(), 20u);
+  const std::size_t before = grasp::epsilon_support_counts().fallbacks;
+  for (const auto& w : sets) both(w);
+  EXPECT_LE(grasp::epsilon_support_counts().fallbacks - before, sets.size() / 4);
 }
