@@ -40,3 +40,7 @@ gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_picking_bench.cpp bench/render_bench.cpp
   bench/studio_bench.cpp bench/real_part_bench.cpp bench/pick_bench.cpp)
 target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_studio pinch_render pinch_bin_picking benchmark::benchmark)
+
+# the README's and docs/' relative links and images resolve (a moved page or figure fails here, not for a reader)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Docs.EveryRelativeLinkAndImageResolves COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-links.py)

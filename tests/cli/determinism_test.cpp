@@ -47,3 +47,17 @@ TEST(Determinism, PilesAndExperimentsAreByteIdenticalOnOneOrTwoThreadsAndAcrossR
   EXPECT_EQ(io::sha256_file(dir + "/two.csv"), one);
   EXPECT_EQ(io::sha256_file(dir + "/again.csv"), one);
 }
+
+TEST(Determinism, SuggestionsDownTheFallbackChainAreByteIdenticalAcrossProcesses) {
+  // MCF on the repaired mesh (the double-sided coupling), on an alpha wrap (the pinched con-rod, the inch hammer)
+  // and the principal axis (the gear): two processes each, the same skeleton file
+  const std::string dir = test::temp_dir();
+  run_ok("make-test-parts -o " + dir);
+  for (const char* part : {"coupling_double_sided.stl", "conrod_pinched_edge.stl", "hammer_inch.dae", "gear_many_teeth.stl"}) {
+    SCOPED_TRACE(part);
+    const std::string base = "suggest-skeleton " + dir + "/" + part + " -o " + dir + "/" + part;
+    run_ok(base + ".a.json");
+    run_ok(base + ".b.json");
+    EXPECT_EQ(io::sha256_file(dir + "/" + part + ".a.json"), io::sha256_file(dir + "/" + part + ".b.json"));
+  }
+}

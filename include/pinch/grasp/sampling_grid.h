@@ -28,7 +28,7 @@ Eigen::Isometry3d grasp_pose(const SegmentFrame& f, double d, double theta, doub
 /// together (by 2 % steps) until the grid has at most kSampleBudget samples. The paper's Δd / R is a density for a
 /// skeleton that follows the part; one that covers a little of a large part gets an R of the part's size and
 /// millions of orientations. grid.paper_total keeps the count before the budget.
-constexpr std::size_t kSampleBudget = 100'000;
+constexpr std::size_t kSampleBudget = 60'000;
 core::GridShape make_grid(const core::Skeleton& s, const core::Params& params, double average_radius);
 
 /// Loop count of "for x = 0 to limit step delta", with a relative tolerance.
