@@ -129,12 +129,22 @@ core::Mesh cup_metres() {
   return m;
 }
 
-// every face twice, the pair in random order and which winding comes first at random
+// every face twice, the pair in random order and which winding comes first at random; and a small tetrahedron
+// standing on the part's highest vertex by one corner (a closed mesh with a non-manifold vertex)
 core::Mesh double_sided(const core::Mesh& clean, double scale, std::mt19937& rng) {
   core::Mesh m{clean.vertices, {}};
   for (auto& v : m.vertices) v *= scale;
+  int top = 0;
+  for (int i = 1; i < static_cast<int>(m.vertices.size()); ++i)
+    if (m.vertices[i].z() > m.vertices[top].z()) top = i;
+  const Eigen::Vector3d apex = m.vertices[top];
+  const int a = add_vertex(m, apex + Eigen::Vector3d(2, 0, 3)), b = add_vertex(m, apex + Eigen::Vector3d(-1, 1.7, 3)),
+            c = add_vertex(m, apex + Eigen::Vector3d(-1, -1.7, 3));
+  const std::vector<Eigen::Vector3i> tetra = {{a, b, c}, {top, b, a}, {top, c, b}, {top, a, c}};
   std::bernoulli_distribution coin(0.5);
-  for (const auto& t : clean.triangles) {
+  std::vector<Eigen::Vector3i> faces = clean.triangles;
+  faces.insert(faces.end(), tetra.begin(), tetra.end());
+  for (const auto& t : faces) {
     const Eigen::Vector3i back(t[0], t[2], t[1]);
     m.triangles.push_back(coin(rng) ? t : back);
     m.triangles.push_back(m.triangles.back() == t ? back : t);
@@ -235,7 +245,8 @@ std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex
                    "its top, a pinched edge and two zero-area slivers"});
   }
   out.push_back({"coupling_double_sided", double_sided(hex_nut, 6.0, rng), "mm", "stl",
-                 "the hex nut at 6x (a 60 mm coupling) with every face stored twice, the pairs' order and winding at random"});
+                 "the hex nut at 6x (a 60 mm coupling) and a tetrahedron on one corner of it, every face stored twice, the pairs' "
+                 "order and winding at random"});
   out.push_back({"hammer_inch", hammer_inches(), "in", "dae",
                  "a claw hammer of nine box shells in inches (COLLADA unit tag): interpenetrating, open loops, shared "
                  "edges, one shell doubled"});

@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/intersections.h>
 #include <CGAL/alpha_wrap_3.h>
 
 #include <algorithm>
@@ -56,10 +57,35 @@ core::Mesh to_mesh(const SurfaceMesh& sm) {
   return m;
 }
 
+K::Triangle_3 triangle(const SurfaceMesh& sm, SurfaceMesh::Face_index f) {
+  auto h = sm.halfedge(f);
+  return {sm.point(sm.source(h)), sm.point(sm.target(h)), sm.point(sm.target(sm.next(h)))};
+}
+
+// Two faces that meet only at one point where each has a corner cross nothing: CGAL reports them because the
+// corners are different vertices (a non-manifold vertex the repair split, or a double-sided export's pinched
+// corner), but the surface passes through itself nowhere
+bool touch_at_a_corner(const K::Triangle_3& a, const K::Triangle_3& b) {
+  int shared = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) shared += a[i] == b[j];
+  if (shared != 1) return false;  // none: a true crossing; two: an edge the repair did not join
+  // the intersection, computed, is one point (at the shared corner, to rounding), not a segment or an area;
+  // inexact constructions may give it as a segment a rounding long
+  const auto meet = CGAL::intersection(a, b);
+  if (!meet) return false;
+  if (boost::get<K::Point_3>(&*meet)) return true;
+  const K::Segment_3* s = boost::get<K::Segment_3>(&*meet);
+  const double size = std::max(a.bbox().xmax() - a.bbox().xmin(), std::max(a.bbox().ymax() - a.bbox().ymin(), a.bbox().zmax() - a.bbox().zmin()));
+  return s && s->squared_length() <= CGAL::square(1e-9 * size);
+}
+
 int count_self_intersections(const SurfaceMesh& sm) {
   std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
   PMP::self_intersections(sm, std::back_inserter(pairs));
-  return static_cast<int>(pairs.size());
+  int crossing = 0;
+  for (const auto& [a, b] : pairs) crossing += !touch_at_a_corner(triangle(sm, a), triangle(sm, b));
+  return crossing;
 }
 
 }  // namespace
@@ -188,7 +214,9 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   RepairReport& r = out.report;
   r.enabled = o.repair;
   const MeshReport topology = analyse_mesh(welded);
-  const bool sound = topology.closed;
+  // closed by its edges is not enough: two fans that meet at one vertex (a double-sided export's pinched corner)
+  // have every edge on two faces, but CGAL's surfaces refuse such a vertex until the repair splits it
+  const bool sound = topology.closed && to_surface_mesh(welded).number_of_faces() == welded.triangles.size();
   SurfaceMesh sm;
   if (sound || !o.repair) {
     // a closed, consistently wound mesh is kept as it is (order included); so is any mesh with --no-repair

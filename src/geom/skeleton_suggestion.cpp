@@ -448,12 +448,12 @@ SkeletonSuggestion suggest_skeleton(const Part& part, const SuggestOptions& opti
   // air, and the fingers can reach the sheet only at its rim
   if (part.repair.wrapped && part.repair.holes_left > 0 && part.repair.wrap_distance > 0.25 * options.opening_mm) {
     const Eigen::Vector3d e = r.bounds.size();
-    char size[120];
-    std::snprintf(size, sizeof size, "%.0f x %.0f x %.0f mm", e.x(), e.y(), e.z());
-    throw core::InputError(part.file, "mesh", std::string(size) + ", an open sheet whose closed stand-in stays " +
-                                                  std::to_string(static_cast<int>(part.repair.wrap_distance + 0.5)) +
-                                                  " mm off it: larger than the " + std::to_string(static_cast<int>(options.opening_mm + 0.5)) +
-                                                  " mm gripper can grasp anywhere but its rim; draw the skeleton along the rim");
+    char why[300];
+    std::snprintf(why, sizeof why,
+                  "%.0f x %.0f x %.0f mm, an open sheet whose closed stand-in stays %.0f mm off it: larger than the %.0f mm "
+                  "gripper can grasp anywhere but its rim; draw the skeleton along the rim",
+                  e.x(), e.y(), e.z(), part.repair.wrap_distance, options.opening_mm);
+    throw core::InputError(part.file, "mesh", why);
   }
   if (!(r.volume > 0)) return axes("the solid encloses no volume");
 

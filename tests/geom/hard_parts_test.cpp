@@ -43,10 +43,15 @@ TEST(HardParts, EachIsTheMeshClassItNames) {
   int zero_area = 0;
   for (int t = 0; t < static_cast<int>(pinched.mesh.triangles.size()); ++t) zero_area += core::face_area(pinched.mesh, t) < 1e-9;
   EXPECT_EQ(zero_area, 2);
-  // the double-sided coupling: every face twice, and the weld keeps one of each pair
+  // the double-sided coupling: every face twice (the nut's and a tetrahedron's), and the weld keeps one of each
+  // pair: a mesh closed by its edges whose one pinched vertex no manifold surface takes
   const auto& coupling = parts.at("coupling_double_sided").mesh;
-  EXPECT_EQ(coupling.triangles.size(), 2 * geom::make_hex_nut_mesh().triangles.size());
-  EXPECT_EQ(geom::weld(coupling).duplicate_triangles, static_cast<int>(coupling.triangles.size() / 2));
+  EXPECT_EQ(coupling.triangles.size(), 2 * (geom::make_hex_nut_mesh().triangles.size() + 4));
+  const geom::WeldResult single = geom::weld(coupling);
+  EXPECT_EQ(single.duplicate_triangles, static_cast<int>(coupling.triangles.size() / 2));
+  EXPECT_EQ(geom::analyse_mesh(single.mesh).boundary_edges, 0);
+  EXPECT_EQ(geom::analyse_mesh(single.mesh).non_manifold_edges, 0);
+  EXPECT_NE(geom::remeshing_defect(single.mesh).find("do not fit a manifold surface"), std::string::npos);
   // the hammer: nine shells before any repair, in inches, about 13.5 in tall
   const geom::MeshReport hammer = geom::analyse_mesh(geom::weld(parts.at("hammer_inch").mesh).mesh);
   EXPECT_GT(hammer.boundary_edges, 0);
@@ -81,7 +86,7 @@ TEST(HardParts, EverySuggestionTakesTheFallbackChainAndRepeats) {
   // what each one's suggestion must come from; "wrap" is MCF on an alpha wrap
   const std::map<std::string, std::string> method = {
       {"conrod_pinched_edge", "mean-curvature flow on an alpha wrap"}, {"cup_rolled_rim_metres", "mean-curvature flow on an alpha wrap"},
-      {"coupling_double_sided", "mean-curvature flow"},               {"hammer_inch", "mean-curvature flow on an alpha wrap"},
+      {"coupling_double_sided", "mean-curvature flow on an alpha wrap"},               {"hammer_inch", "mean-curvature flow on an alpha wrap"},
       {"gear_many_teeth", "principal axis"}};
   for (const auto& [name, file] : written_hard_parts()) {
     SCOPED_TRACE(name);
@@ -153,4 +158,23 @@ TEST(AlphaWrap, IsClosedAndWoundOutwards) {
   // the box's volume, plus at most the offset all round
   EXPECT_GT(r.volume, 40.0 * 20 * 10);
   EXPECT_LT(r.volume, 40.2 * 20.2 * 10.2);
+}
+
+TEST(MeshRepairPinched, TwoBoxesMeetingAtACornerAreSplitThereAndNotCalledCrossing) {
+  // closed and consistently wound, every edge on two faces, but one vertex shared by two boxes: no CGAL surface
+  // takes it as it is, so the repair runs and splits it; the boxes touching at that corner cross nowhere
+  core::Mesh m = test::box_mesh({0, 0, 0}, {20, 20, 20});
+  const core::Mesh other = test::box_mesh({20, 20, 20}, {20, 20, 20});
+  const int base = static_cast<int>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (const auto& f : other.triangles) m.triangles.push_back(f + Eigen::Vector3i::Constant(base));
+  const geom::WeldResult w = geom::weld(m);
+  ASSERT_EQ(w.merged_vertices, 1);
+  EXPECT_TRUE(geom::analyse_mesh(w.mesh).closed);
+  EXPECT_NE(geom::remeshing_defect(w.mesh).find("do not fit a manifold surface"), std::string::npos);
+  const geom::Part p = geom::make_part(m, "corner.stl");
+  EXPECT_EQ(p.repair.split_vertices, 1);
+  EXPECT_EQ(p.repair.self_intersections, 0);
+  EXPECT_EQ(geom::remeshing_defect(p.solid()), "");
+  EXPECT_NEAR(p.report.volume, 2 * 8000.0, 1e-6);
 }

@@ -17,7 +17,8 @@ struct HardPart {
 
 /// The hard classes, deterministic for a seed (the con-rod `conrod` is the clean CAD con-rod in mm):
 /// conrod_pinched_edge (a fin on one edge: a non-manifold edge; two zero-area slivers closing split edges),
-/// hex_nut_double_sided (every face twice, each pair in random order and winding, as a double-sided export),
+/// coupling_double_sided (the nut at 6x with a tetrahedron standing on one corner, a non-manifold vertex; every
+/// face twice, each pair in random order and winding, as a double-sided export), cup_rolled_rim_metres,
 /// hammer_inch (a claw hammer of nine interpenetrating box shells, in inches, COLLADA: open loops, shells that
 /// share edges, a doubled shell), dome_sheet_metres (an open spherical cap 470 mm across, 140 mm tall, in metres),
 /// gear_many_teeth (a 32 mm spur gear with 48 teeth, finely meshed, mm).
