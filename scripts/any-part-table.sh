@@ -45,7 +45,9 @@ for part in parts:
     base = os.path.join(out, name)
     rc, o, e = run("info", part, "--json")
     info = js(o)
-    row = [name, repairs(info["repair"]), info["units"] + (" (guessed)" if info["units_guessed"] else "")]
+    # COLLADA declares its unit; assimp has scaled its numbers to metres by it
+    unit = "declared (COLLADA)" if part.endswith(".dae") else info["units"] + (" (guessed)" if info["units_guessed"] else "")
+    row = [name, repairs(info["repair"]), unit]
     peak.clear()
     rc, o, e = run("suggest-skeleton", part, "-o", base + ".skel.json")
     if rc:

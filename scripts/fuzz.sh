@@ -41,10 +41,10 @@ cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
 cp "$conrod/nominal.json" "$seeds/nominal/"
 echo '{"format":"pinch-params","version":1,"delta_d":3,"epsilon":3,"alpha":2,"mu":0.5}' >"$seeds/params/table1.json"
-# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF, 4 COLLADA); with the hard parts that
-# once crashed or hung the pipeline (pinch make-test-parts)
+# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF, 4 COLLADA); with two of the hard parts
+# (pinch make-test-parts) that go through the whole repair: the double-sided coupling with its pinched corner and
+# the inch hammer's crossing shells (the larger ones would take the target's time in repair alone)
 ./build/pinch make-test-parts -o "$build/hard" >/dev/null
-{ printf '\x00'; cat "$build/hard/conrod_pinched_edge.stl"; } >"$seeds/mesh/pinched_edge.stl.bin"
 { printf '\x00'; cat "$build/hard/coupling_double_sided.stl"; } >"$seeds/mesh/double_sided.stl.bin"
 { printf '\x04'; cat "$build/hard/hammer_inch.dae"; } >"$seeds/mesh/hammer_inch.dae.bin"
 { printf '\x00'; cat "$conrod/conrod.stl"; } >"$seeds/mesh/conrod.stl.bin"
