@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "support/test_paths.h"
@@ -31,6 +32,9 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
     for (const char* f : {"conrod_ariac.stl", "regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj",
                           "bracket_wrs.stl", "housing_cap_wrs.stl", "shaft_d_wrs.stl", "plate_featuretype_trimesh.stl"})
       files.push_back(test::shared_path(std::string("parts/real/") + f));
+  // make-test-parts' hard parts (hard_parts.h)
+  const std::set<std::string> hard = {"conrod_pinched_edge", "coupling_double_sided", "cup_rolled_rim_metres",
+                                      "hammer_inch",         "dome_sheet_metres",     "gear_many_teeth"};
   // the parts that truly cannot give a set, and the word their one-line refusal must hold
   const std::map<std::string, std::string> refusals = {
       {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them
@@ -40,11 +44,9 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
 #if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
   // under sanitizers (three times slower) every kind of damage on the nut, the hard parts and three real parts:
   // each repair path, the wrap, the principal axis and MCF (on the repaired mesh and on a wrap) still run
-  std::erase_if(files, [](const std::string& f) {
+  std::erase_if(files, [&](const std::string& f) {
     const std::string n = std::filesystem::path(f).stem().string();
-    const bool hard = n == "conrod_pinched_edge" || n == "coupling_double_sided" || n == "cup_rolled_rim_metres" ||
-                      n == "hammer_inch" || n == "dome_sheet_metres" || n == "gear_many_teeth";
-    if (hard) return false;
+    if (hard.count(n)) return false;
     return n.rfind("conrod_", 0) == 0 ? n != "conrod_ariac" : n.rfind("hex_nut", 0) != 0 && n != "gear_small_factory" &&
                                                                   n != "bolt_m12_factory";
   });
@@ -57,7 +59,12 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
     const auto info = json_of(out);
     EXPECT_GT(info["volume_mm3"].get<double>(), 0.0);
     EXPECT_TRUE(info["closed"].get<bool>() || info["repair"]["wrapped"].get<bool>()) << out;
-    const std::string dd = "3";  // Table I's delta_d: the few positions along d of a small part are what is at stake
+    // Table I's delta_d: the few positions along d of a small part are what is at stake. Under sanitizers the two
+    // large hard parts (there for their repair and suggestion paths) take 6 mm: an eighth of the samples
+    std::string dd = "3";
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+    if (name == "hammer_inch" || name == "conrod_pinched_edge") dd = "6";
+#endif
     int rc = test::run(pinch + " suggest-skeleton " + part + " --delta-d " + dd + " -o " + base + ".skel.json", &out);
     if (rc == 0)
       rc = test::run(pinch + " generate " + part + " -s " + base + ".skel.json -g " + gripper + " --delta-d " + dd + " -o " +

@@ -49,6 +49,9 @@ TEST(Determinism, PilesAndExperimentsAreByteIdenticalOnOneOrTwoThreadsAndAcrossR
 }
 
 TEST(Determinism, SuggestionsDownTheFallbackChainAreByteIdenticalAcrossProcesses) {
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+  GTEST_SKIP() << "bytes, not memory: the Release stage checks them";  // and the any-part loop runs these parts
+#endif
   // MCF on the repaired mesh (the double-sided coupling), on an alpha wrap (the pinched con-rod, the inch hammer)
   // and the principal axis (the gear): two processes each, the same skeleton file
   const std::string dir = test::temp_dir();

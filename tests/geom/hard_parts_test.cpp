@@ -83,6 +83,10 @@ std::vector<std::pair<std::string, std::string>> written_hard_parts() {
 }
 
 TEST(HardParts, EverySuggestionTakesTheFallbackChainAndRepeats) {
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+  // the sanitizer stage runs these parts' suggestions through the command line in the any-part loop
+  GTEST_SKIP() << "run in the any-part loop under sanitizers";
+#endif
   // what each one's suggestion must come from; "wrap" is MCF on an alpha wrap
   const std::map<std::string, std::string> method = {
       {"conrod_pinched_edge", "mean-curvature flow on an alpha wrap"}, {"cup_rolled_rim_metres", "mean-curvature flow on an alpha wrap"},
