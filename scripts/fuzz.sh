@@ -8,7 +8,7 @@
 #     re-reading of the corpus folder every second. So CI tries exactly the inputs a local run tried.
 #   search: the full libFuzzer (comparison dictionary on), seed 1 unless FUZZ_SEED is set: a stronger search that
 #     no two runs repeat; use it with a SCALE of 10 or more to look for new faults before they reach CI.
-# SECONDS_PER_TARGET (default 120) only caps a slow machine. Needs a normal build in build/ (scripts/test.sh makes
+# PINCH_FUZZ_TARGETS="mesh hand" runs only those targets. SECONDS_PER_TARGET (default 120) only caps a slow machine. Needs a normal build in build/ (scripts/test.sh makes
 # it) for the seed database, pile and scene.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,12 +41,9 @@ cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
 cp "$conrod/nominal.json" "$seeds/nominal/"
 echo '{"format":"pinch-params","version":1,"delta_d":3,"epsilon":3,"alpha":2,"mu":0.5}' >"$seeds/params/table1.json"
-# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF, 4 COLLADA); with two of the hard parts
-# (pinch make-test-parts) that go through the whole repair: the double-sided coupling with its pinched corner and
-# the inch hammer's crossing shells (the larger ones would take the target's time in repair alone)
-./build/pinch make-test-parts -o "$build/hard" >/dev/null
-{ printf '\x00'; cat "$build/hard/coupling_double_sided.stl"; } >"$seeds/mesh/double_sided.stl.bin"
-{ printf '\x04'; cat "$build/hard/hammer_inch.dae"; } >"$seeds/mesh/hammer_inch.dae.bin"
+# mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF). The hard parts of make-test-parts are
+# not among them: each of their mutations goes through the whole repair (4 inputs a second here, so the target
+# would stop at its time cap, not at its count); the test suite runs them under the sanitizers instead
 { printf '\x00'; cat "$conrod/conrod.stl"; } >"$seeds/mesh/conrod.stl.bin"
 printf '\x01v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' >"$seeds/mesh/tetra.obj.bin"
 printf '\x02ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$seeds/mesh/tri.ply.bin"
@@ -81,7 +78,7 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressi
 # repeat-mode runs that tried the same inputs print the same fingerprints
 printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
 total=0
-for t in mesh skeleton gripper params nominal scene pile grasp_db description hand; do
+for t in ${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand}; do
   work=$build/corpus/$t
   rm -rf "$work" && mkdir -p "$work" $build/crashes
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that
@@ -93,8 +90,9 @@ for t in mesh skeleton gripper params nominal scene pile grasp_db description ha
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
     exit 1
   fi
-  runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
-  rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
+  # the last report is the fuzzer's own (a forked import child that libFuzzer stops may print one before it)
+  runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' | tail -n1 || echo 0)
+  rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' | tail -n1 || echo 0)
   corpus=$(ls "$work" | sort | sha1sum | cut -c1-12)
   printf '%-10s %12s %10s %14s\n' "$t" "$runs" "$rate" "$corpus"
   total=$((total + runs))

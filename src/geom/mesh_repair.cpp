@@ -10,7 +10,6 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/intersections.h>
 #include <CGAL/alpha_wrap_3.h>
 
 #include <algorithm>
@@ -64,20 +63,20 @@ K::Triangle_3 triangle(const SurfaceMesh& sm, SurfaceMesh::Face_index f) {
 
 // Two faces that meet only at one point where each has a corner cross nothing: CGAL reports them because the
 // corners are different vertices (a non-manifold vertex the repair split, or a double-sided export's pinched
-// corner), but the surface passes through itself nowhere
+// corner), but the surface passes through itself nowhere. Asked of CGAL with the corner made one vertex, by its
+// exact predicates alone: a constructed intersection overflows on extreme coordinates.
 bool touch_at_a_corner(const K::Triangle_3& a, const K::Triangle_3& b) {
-  int shared = 0;
+  int shared_a = -1, shared_b = -1, shared = 0;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) shared += a[i] == b[j];
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) shared_a = i, shared_b = j, ++shared;
   if (shared != 1) return false;  // none: a true crossing; two: an edge the repair did not join
-  // the intersection, computed, is one point (at the shared corner, to rounding), not a segment or an area;
-  // inexact constructions may give it as a segment a rounding long
-  const auto meet = CGAL::intersection(a, b);
-  if (!meet) return false;
-  if (boost::get<K::Point_3>(&*meet)) return true;
-  const K::Segment_3* s = boost::get<K::Segment_3>(&*meet);
-  const double size = std::max(a.bbox().xmax() - a.bbox().xmin(), std::max(a.bbox().ymax() - a.bbox().ymin(), a.bbox().zmax() - a.bbox().zmin()));
-  return s && s->squared_length() <= CGAL::square(1e-9 * size);
+  SurfaceMesh two;
+  const auto p = two.add_vertex(a[shared_a]);
+  const auto a1 = two.add_vertex(a[(shared_a + 1) % 3]), a2 = two.add_vertex(a[(shared_a + 2) % 3]);
+  const auto b1 = two.add_vertex(b[(shared_b + 1) % 3]), b2 = two.add_vertex(b[(shared_b + 2) % 3]);
+  if (two.add_face(p, a1, a2) == SurfaceMesh::null_face() || two.add_face(p, b1, b2) == SurfaceMesh::null_face()) return false;
+  return !PMP::does_self_intersect(two);
 }
 
 int count_self_intersections(const SurfaceMesh& sm) {

@@ -90,7 +90,8 @@ TEST(HardParts, EverySuggestionTakesTheFallbackChainAndRepeats) {
   // what each one's suggestion must come from; "wrap" is MCF on an alpha wrap
   const std::map<std::string, std::string> method = {
       {"conrod_pinched_edge", "mean-curvature flow on an alpha wrap"}, {"cup_rolled_rim_metres", "mean-curvature flow on an alpha wrap"},
-      {"coupling_double_sided", "mean-curvature flow on an alpha wrap"},               {"hammer_inch", "mean-curvature flow on an alpha wrap"},
+      {"coupling_double_sided", "mean-curvature flow"},  // its pinched corner split, it crosses nowhere
+      {"hammer_inch", "mean-curvature flow on an alpha wrap"},
       {"gear_many_teeth", "principal axis"}};
   for (const auto& [name, file] : written_hard_parts()) {
     SCOPED_TRACE(name);
@@ -181,4 +182,11 @@ TEST(MeshRepairPinched, TwoBoxesMeetingAtACornerAreSplitThereAndNotCalledCrossin
   EXPECT_EQ(p.repair.self_intersections, 0);
   EXPECT_EQ(geom::remeshing_defect(p.solid()), "");
   EXPECT_NEAR(p.report.volume, 2 * 8000.0, 1e-6);
+  // the same at 1e150 mm (a fuzzer's input): the corner is told from a crossing by exact predicates, without a
+  // constructed intersection point, which overflowed there and stopped the process in GMP
+  core::Mesh far = m;
+  for (auto& v : far.vertices) v *= 1e150;
+  const geom::Part q = geom::make_part(far, "far.stl");
+  EXPECT_EQ(q.repair.split_vertices, 1);
+  EXPECT_EQ(q.repair.self_intersections, 0);
 }
