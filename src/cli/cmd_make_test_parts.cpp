@@ -7,7 +7,6 @@
 #include "pinch/geom/hex_nut.h"
 #include "pinch/geom/messy_variants.h"
 #include "pinch/geom/weld.h"
-#include "pinch/io/collada_writer.h"
 #include "pinch/io/stl_writer.h"
 #include "verbs.h"
 
@@ -35,12 +34,7 @@ void add_make_test_parts(CLI::App& app) {
         std::printf("%-44s %s (%s)\n", f.c_str(), v.what.c_str(), v.units.c_str());
       }
     for (const auto& h : geom::hard_parts(clean[1].second, clean[0].second, o->seed)) {
-      const std::string f = (fs::path(o->dir) / (h.name + "." + h.format)).string();
-      if (h.format == "dae")
-        io::write_collada(f, h.mesh, h.units == "in" ? "inch" : h.units == "m" ? "meter" : "millimeter",
-                          h.units == "in" ? 0.0254 : h.units == "m" ? 1.0 : 0.001);
-      else
-        io::write_stl(f, h.mesh, "pinch " + h.name + ", " + h.units);
+      const std::string f = geom::write_hard_part(h, o->dir);
       std::printf("%-44s %s (%s)\n", f.c_str(), h.what.c_str(), h.units.c_str());
     }
   });

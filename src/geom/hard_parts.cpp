@@ -4,8 +4,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <map>
+#include <filesystem>
 #include <random>
+#include <set>
+
+#include "pinch/io/collada_writer.h"
+#include "pinch/io/stl_writer.h"
 
 namespace pinch::geom {
 
@@ -46,11 +50,11 @@ void add_box(core::Mesh& m, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi
   }
 }
 
-// every edge of a closed mesh with the two triangles beside it (first: the one that runs it a -> b)
-std::map<std::pair<int, int>, int> directed_edges(const core::Mesh& m) {
-  std::map<std::pair<int, int>, int> e;
-  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
-    for (int k = 0; k < 3; ++k) e[{m.triangles[t][k], m.triangles[t][(k + 1) % 3]}] = t;
+// every edge of a mesh as its triangles run it, a -> b
+std::set<std::pair<int, int>> directed_edges(const core::Mesh& m) {
+  std::set<std::pair<int, int>> e;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) e.insert({t[k], t[(k + 1) % 3]});
   return e;
 }
 
@@ -99,6 +103,7 @@ core::Mesh cup_metres() {
   const std::vector<std::pair<double, double>> profile = {{0, 0},     {38, 0},    {40, 2},   {42, 40},  {44, 80},
                                                           {45.5, 136}, {43.5, 136}, {42, 80}, {40, 40},  {38, 4},
                                                           {36, 2.5},  {0, 2.5}};
+  // the profile's two rows at r = 0 make fans of zero-area triangles: the poles a scan's revolve leaves
   const int rows = static_cast<int>(profile.size());
   for (const auto& [r, z] : profile)
     for (int j = 0; j < sectors; ++j) {
@@ -111,7 +116,7 @@ core::Mesh cup_metres() {
       m.triangles.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1));
       m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
     }
-  // the two axis rows are fans of zero-area triangles at r = 0: the poles a scan's revolve leaves
+  // the rolled rim: a torus through the wall's top
   const int tube = 16;
   const int base = static_cast<int>(m.vertices.size());
   for (int j = 0; j < sectors; ++j)
@@ -206,17 +211,16 @@ core::Mesh gear_many_teeth() {
     const double s = f < 0.15 ? f / 0.15 : f < 0.5 ? 1.0 : f < 0.65 ? (0.65 - f) / 0.15 : 0.0;
     return root + (tip - root) * s;
   };
-  auto ring = [&](double radius_of_k, bool is_outer, double z, int k) {
+  auto at = [&](double r, double z, int k) {
     const double th = 2 * kPi * k / n;
-    const double r = is_outer ? outer(k) : radius_of_k;
     return Eigen::Vector3d(r * std::cos(th), r * std::sin(th), z);
   };
   // outer wall rows 0..rows, inner wall bottom and top
   std::vector<int> wall(static_cast<std::size_t>((rows + 1) * n));
   for (int row = 0; row <= rows; ++row)
-    for (int k = 0; k < n; ++k) wall[row * n + k] = add_vertex(m, ring(0, true, thick * row / rows, k));
+    for (int k = 0; k < n; ++k) wall[row * n + k] = add_vertex(m, at(outer(k), thick * row / rows, k));
   std::vector<int> in_lo(n), in_hi(n);
-  for (int k = 0; k < n; ++k) in_lo[k] = add_vertex(m, ring(bore, false, 0, k)), in_hi[k] = add_vertex(m, ring(bore, false, thick, k));
+  for (int k = 0; k < n; ++k) in_lo[k] = add_vertex(m, at(bore, 0, k)), in_hi[k] = add_vertex(m, at(bore, thick, k));
   for (int k = 0; k < n; ++k) {
     const int k1 = (k + 1) % n;
     for (int row = 0; row < rows; ++row) {
@@ -253,6 +257,18 @@ std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex
   out.push_back({"dome_sheet_metres", dome_metres(), "m", "stl", "an open spherical cap 470 mm across and 140 mm tall, in metres"});
   out.push_back({"gear_many_teeth", gear_many_teeth(), "mm", "stl", "a 32 mm spur gear with 48 teeth, 8 mm thick, finely meshed"});
   return out;
+}
+
+std::string write_hard_part(const HardPart& h, const std::string& dir) {
+  const std::string file = (std::filesystem::path(dir) / (h.name + "." + h.format)).string();
+  if (h.format == "dae") {
+    // COLLADA's <unit>: its name and its length in metres
+    const bool inch = h.units == "in", metre = h.units == "m";
+    io::write_collada(file, h.mesh, inch ? "inch" : metre ? "meter" : "millimeter", inch ? 0.0254 : metre ? 1.0 : 0.001);
+  } else {
+    io::write_stl(file, h.mesh, "pinch " + h.name + ", " + h.units);
+  }
+  return file;
 }
 
 }  // namespace pinch::geom

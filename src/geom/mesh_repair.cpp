@@ -178,7 +178,7 @@ double wrap_distance(const SurfaceMesh& wrap, const SurfaceMesh& surface) {
 }
 }  // namespace
 
-std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings) {
+std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings, int known_crossings) {
   const SurfaceMesh sm = to_surface_mesh(mesh);
   if (sm.number_of_faces() != mesh.triangles.size())
     return std::to_string(mesh.triangles.size() - sm.number_of_faces()) + " faces do not fit a manifold surface";
@@ -186,7 +186,7 @@ std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings) {
   int degenerate = 0;
   for (auto f : sm.faces()) degenerate += PMP::is_degenerate_triangle_face(f, sm);
   if (degenerate) return std::to_string(degenerate) + " faces have zero area";
-  if (const int crossing = count_self_intersections(sm); crossing > benign_crossings)
+  if (const int crossing = known_crossings >= 0 ? known_crossings : count_self_intersections(sm); crossing > benign_crossings)
     return std::to_string(crossing) + " pairs of faces cross" +
            (benign_crossings ? " (" + std::to_string(benign_crossings) + " of them where holes were filled)" : "");
   return "";
@@ -215,12 +215,12 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   const MeshReport topology = analyse_mesh(welded);
   // closed by its edges is not enough: two fans that meet at one vertex (a double-sided export's pinched corner)
   // have every edge on two faces, but CGAL's surfaces refuse such a vertex until the repair splits it
-  const bool sound = topology.closed && to_surface_mesh(welded).number_of_faces() == welded.triangles.size();
   SurfaceMesh sm;
+  if (topology.closed || !o.repair) sm = to_surface_mesh(welded);  // built once: the test below and the kept surface
+  const bool sound = topology.closed && sm.number_of_faces() == welded.triangles.size();
   if (sound || !o.repair) {
     // a closed, consistently wound mesh is kept as it is (order included); so is any mesh with --no-repair
     out.surface = welded;
-    sm = to_surface_mesh(welded);
   } else {
     sm = repaired(welded, o, r);
     out.surface = to_mesh(sm);

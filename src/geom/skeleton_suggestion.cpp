@@ -308,7 +308,9 @@ std::optional<Curve> mcf_curve(const core::Mesh& surface, const SuggestOptions& 
 std::optional<Curve> curve_by_mcf(const Part& part, const SuggestOptions& options, SkeletonSuggestion& out) {
   const core::Mesh& solid = part.solid();
   const std::string first = part.repair.wrapped ? "the alpha wrap" : "the repaired mesh";
-  std::string why = remeshing_defect(solid, part.repair.wrapped ? 0 : part.repair.fill_self_intersections);
+  // the repair has counted the crossings of the part's own surface; a wrap's are counted here
+  std::string why = part.repair.wrapped ? remeshing_defect(solid)
+                                        : remeshing_defect(solid, part.repair.fill_self_intersections, part.repair.self_intersections);
   if (why.empty())
     if (auto c = mcf_curve(solid, options, out, why)) return c;
   out.warnings.push_back("mean-curvature flow skipped on " + first + ": " + why);

@@ -11,7 +11,6 @@
 #include <cctype>
 #include <algorithm>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <functional>
 #include <cstdint>
@@ -261,20 +260,37 @@ struct Reader {
 }  // namespace
 
 std::size_t count_boundary_edges(const core::Mesh& mesh) {
-  // corners that a float file stores a rounding apart are one: positions on a grid of 1e-6 of the size
+  // corners that a float file stores a rounding apart are one: positions on a grid of 1e-6 of the size. Sorted
+  // keys, not maps: this runs on every import whose units are guessed, a million triangles among them
   const double cell = std::max(1e-6 * core::bounds(mesh).diagonal(), 1e-300);
-  std::map<std::array<long long, 3>, int> id_of;
-  std::vector<int> id(mesh.vertices.size());
+  using Key = std::array<long long, 3>;
+  std::vector<std::pair<Key, int>> corners(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const Eigen::Vector3d& p = mesh.vertices[i];
-    const std::array<long long, 3> key{std::llround(p.x() / cell), std::llround(p.y() / cell), std::llround(p.z() / cell)};
-    id[i] = id_of.emplace(key, static_cast<int>(id_of.size())).first->second;
+    corners[i] = {{std::llround(p.x() / cell), std::llround(p.y() / cell), std::llround(p.z() / cell)}, static_cast<int>(i)};
   }
-  std::map<std::pair<int, int>, int> uses;
+  std::sort(corners.begin(), corners.end());
+  std::vector<int> id(mesh.vertices.size());
+  int next = -1;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    if (k == 0 || corners[k].first != corners[k - 1].first) ++next;
+    id[corners[k].second] = next;
+  }
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++uses[std::minmax(id[t[k]], id[t[(k + 1) % 3]])];
+    for (int k = 0; k < 3; ++k) {
+      const auto [a, b] = std::minmax(id[t[k]], id[t[(k + 1) % 3]]);
+      edges.push_back(static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b));
+    }
+  std::sort(edges.begin(), edges.end());
   std::size_t open = 0;
-  for (const auto& [edge, n] : uses) open += n == 1;
+  for (std::size_t k = 0; k < edges.size();) {
+    std::size_t j = k;
+    while (j < edges.size() && edges[j] == edges[k]) ++j;
+    open += j - k == 1;
+    k = j;
+  }
   return open;
 }
 

@@ -15,9 +15,7 @@
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/geom/weld.h"
 #include "pinch/grasp/generate.h"
-#include "pinch/io/collada_writer.h"
 #include "pinch/io/mesh_import.h"
-#include "pinch/io/stl_writer.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -73,12 +71,8 @@ TEST(HardParts, EachIsTheMeshClassItNames) {
 std::vector<std::pair<std::string, std::string>> written_hard_parts() {
   const std::string dir = test::temp_dir();
   std::vector<std::pair<std::string, std::string>> files;
-  for (const auto& h : geom::hard_parts(geom::weld(geom::make_conrod_mesh({})).mesh, geom::make_hex_nut_mesh())) {
-    const std::string f = dir + "/" + h.name + "." + h.format;
-    if (h.format == "dae") io::write_collada(f, h.mesh, "inch", 0.0254);
-    else io::write_stl(f, h.mesh, h.name);
-    files.emplace_back(h.name, f);
-  }
+  for (const auto& h : geom::hard_parts(geom::weld(geom::make_conrod_mesh({})).mesh, geom::make_hex_nut_mesh()))
+    files.emplace_back(h.name, geom::write_hard_part(h, dir));
   return files;
 }
 

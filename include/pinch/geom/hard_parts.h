@@ -24,4 +24,7 @@ struct HardPart {
 /// gear_many_teeth (a 32 mm spur gear with 48 teeth, finely meshed, mm).
 std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex_nut, unsigned seed = 1);
 
+/// Writes `h` into `dir` as DIR/NAME.FORMAT (STL, or COLLADA with its unit declared) and returns the path.
+std::string write_hard_part(const HardPart& h, const std::string& dir);
+
 }  // namespace pinch::geom

@@ -72,7 +72,8 @@ std::vector<int> self_intersecting_faces(const core::Mesh& mesh);
 /// of faces cross), else the first defect found, e.g. "12 pairs of faces cross". Zero-area faces are what
 /// isotropic remeshing's relaxation divides by; crossing shells fold the flow onto itself. The crossings a hole
 /// fill made (RepairReport::fill_self_intersections) are benign: coplanar overlaps whose sides cancel.
-std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings = 0);
+/// `known_crossings` >= 0 is the mesh's crossing count when the repair has already counted it (the costly test).
+std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings = 0, int known_crossings = -1);
 
 /// CGAL's alpha wrap of any triangle soup (mm): closed, 2-manifold, wound outwards, with no zero-area face.
 /// `alpha` and `offset` as in RepairOptions, both > 0.

@@ -20,20 +20,21 @@ def doubling_properties(levels):
     return "\n".join(lines)
 
 
+def chain(n, head, joint, tail):
+    """A chain of n fixed joints from link l0: `joint` formats link k and its joint to link k - 1."""
+    return "\n".join([head, '<link name="l0"/>'] + [joint.format(k=k, p=k - 1) for k in range(1, n + 1)] + [tail, ""])
+
+
 def urdf_chain(n):
-    parts = ['<robot name="chain">', '<link name="l0"/>']
-    for k in range(1, n + 1):
-        parts.append(f'<link name="l{k}"/><joint name="j{k}" type="fixed"><parent link="l{k - 1}"/><child link="l{k}"/></joint>')
-    parts += ["</robot>", ""]
-    return "\n".join(parts)
+    return chain(n, '<robot name="chain">',
+                 '<link name="l{k}"/><joint name="j{k}" type="fixed"><parent link="l{p}"/><child link="l{k}"/></joint>',
+                 "</robot>")
 
 
 def sdf_chain(n):
-    parts = ['<sdf version="1.9"><model name="chain">', '<link name="l0"/>']
-    for k in range(1, n + 1):
-        parts.append(f'<link name="l{k}"/><joint name="j{k}" type="fixed"><parent>l{k - 1}</parent><child>l{k}</child></joint>')
-    parts += ["</model></sdf>", ""]
-    return "\n".join(parts)
+    return chain(n, '<sdf version="1.9"><model name="chain">',
+                 '<link name="l{k}"/><joint name="j{k}" type="fixed"><parent>l{p}</parent><child>l{k}</child></joint>',
+                 "</model></sdf>")
 
 
 write("description", "doubling_string_60.xacro", doubling_properties(60))
