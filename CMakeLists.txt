@@ -60,7 +60,7 @@ pinch_module(core
   PRIVATE_DEPS Threads::Threads)
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
-          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/stl_writer.cpp src/io/collada_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
+          src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/grasp_db_measures.cpp src/io/stl_writer.cpp src/io/collada_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
           src/io/pile_file.cpp
   DEPS pinch_core
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
@@ -96,15 +96,15 @@ if(PINCH_SANITIZE OR PINCH_FUZZ)
   target_compile_options(pinch_geom_cgal PRIVATE -O1)
 endif()
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp src/grasp/load_resistance.cpp src/grasp/measures.cpp src/grasp/hold_probability.cpp
   DEPS pinch_core pinch_geom pinch_io
   PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pinch_module(bin_picking
-  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/clear.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/prediction_statistics.cpp src/bin_picking/experiment.cpp src/bin_picking/pick_experiment.cpp
-  DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal
+  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/clear.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/prediction_statistics.cpp src/bin_picking/experiment.cpp src/bin_picking/pick_experiment.cpp src/bin_picking/grasp_loads.cpp
+  DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal pinch_grasp
   PRIVATE_DEPS PkgConfig::BULLET)
 
 # render: OpenGL 3.3 core through a glad loader generated at build time (python3-glad, bundled Khronos spec, no

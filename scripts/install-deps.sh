@@ -18,6 +18,7 @@ PKGS=(
   liburdfdom-dev libsdformat-dev libtinyxml2-dev  # describe: URDF, SDF, and XML for our xacro expander
   libssl-dev             # io: SHA-256 content hashes of inputs
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+  coinor-libclp-dev      # tests: COIN-OR's LP solver checks the load measure's closed form
   libosmesa6-dev         # render: headless off-screen GL 3.3 core context
   libgl-dev libegl-dev   # render: GL headers and the windowed context's libGL
   libglfw3-dev           # render/studio: the window and input

@@ -1,6 +1,8 @@
 // Tally of collision-free grasps per candidate, elimination and rating.
 #include "pinch/bin_picking/evaluate.h"
 
+#include "pinch/bin_picking/grasp_loads.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,6 +30,9 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
       if (blocked == collide::kFree) c.free_grasps.push_back(static_cast<int>(g));
     }
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
+    if (options.loads)
+      for (int g : c.free_grasps)
+        if (const double l = options.loads->in_pile(g, pile.poses[part].linear()).lambda; l > c.lambda) c.lambda = l, c.best = g;
     if (options.lift_check > 0.0) {
       Eigen::Isometry3d lifted = pile.poses[part];
       lifted.translation().z() += options.lift_check;

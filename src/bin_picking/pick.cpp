@@ -232,7 +232,7 @@ PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int par
     // still against the fingers with at most what Coulomb friction at the two pads gives: 2μF of force and, about
     // the pinching axis, the soft-finger torque 2μF·r (r = 2/3 of the pad's half size). The contacts keep the
     // normal forces. Once the part has slid off the pads the joint lets go.
-    const double pad_half = 0.5 * std::min(gripper.pad_length, gripper.finger_width);
+    const double pad_half = core::pad_contact_radius(gripper);
     const double force = 2.0 * spec.mu * spec.finger_force, torsion = force * (2.0 / 3.0) * pad_half * kMetre;
     const double tilt = 2.0 * spec.finger_force * pad_half * kMetre;  // turning the part against the pads' faces
     const Eigen::Isometry3d palm_T_grip = world_T_palm.inverse() * world_T_gripper;

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "experiment_worker.h"
+#include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/core/parallel.h"
 
 namespace pinch::bin_picking {
@@ -31,6 +32,11 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
   std::vector<std::vector<GraspTrial>> trials(piles);
   std::atomic<int> next{0};
   std::atomic<std::size_t> done{0};
+  // every set's contact patches, once: λ of each trial, and the best grasps when ranked by load
+  const GraspLoads loads_g = make_grasp_loads(part, gripper, spec.epsilon, spec.pick, generated);
+  const GraspLoads loads_n = make_grasp_loads(part, gripper, spec.epsilon, spec.pick, nominal);
+  const GraspLoads loads_p = predict.empty() ? GraspLoads{} : make_grasp_loads(part, gripper, spec.epsilon, spec.pick, predict);
+  const GraspLoads& loads_trials = predict.empty() ? loads_g : loads_p;
   auto worker = [&] {
     const ExperimentWorker w(part, skeleton);
     for (int i; (i = next++) < piles;) {
@@ -42,8 +48,9 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
         return simulate_pick(w.model, pile, p, pile.poses[p] * part_T_gripper, gripper, spec.pick).outcome;
       };
       o.seed = pile.spec.seed;
-      const EvaluateOptions& eval = spec.piles.evaluate;
-      const PileRating g = evaluate_pile(scene, pile, generated, eval), n = evaluate_pile(scene, pile, nominal, eval);
+      EvaluateOptions eval = spec.piles.evaluate, eval_n = eval;
+      if (spec.rank_by_load) eval.loads = &loads_g, eval_n.loads = &loads_n;
+      const PileRating g = evaluate_pile(scene, pile, generated, eval), n = evaluate_pile(scene, pile, nominal, eval_n);
       o.options_generated = g.valid_options();
       o.options_nominal = n.valid_options();
       // every option of {G} picked with its best grasp, from the pile as it lies
@@ -80,7 +87,9 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
       // the prediction set's free grasps over every option, in the set's order, picked at even steps through it;
       // when it is {G}, the picks above count and the rest are spread over the grasps not yet picked
       const bool own = predict.empty();
-      const PileRating p = own ? g : evaluate_pile(scene, pile, predict, eval);
+      EvaluateOptions eval_p = eval;
+      if (spec.rank_by_load) eval_p.loads = &loads_p;
+      const PileRating p = own ? g : evaluate_pile(scene, pile, predict, eval_p);
       std::vector<std::pair<int, int>> free;  // (grasp, part)
       for (const CandidateRating& option : p.ranked)
         for (int grasp : option.free_grasps)
@@ -95,6 +104,7 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
         const auto [grasp, at] = free[(2 * k + 1) * free.size() / (2 * k_max)];
         mine.push_back({i, at, grasp, pick(at, (own ? generated : predict)[grasp])});
       }
+      for (GraspTrial& t : mine) t.lambda = loads_trials.in_pile(t.grasp, pile.poses[t.part].linear()).lambda;
       std::sort(mine.begin(), mine.end(), [](const GraspTrial& x, const GraspTrial& y) {
         return std::tie(x.grasp, x.part) < std::tie(y.grasp, y.part);
       });
@@ -105,6 +115,7 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
         cs.max_failures_in_a_row = spec.max_failures_in_a_row;
         o.cleared = true;
         o.clear_generated = clear_bin(w.model, w.surface(), pile, generated, gripper, cs);
+        cs.evaluate = eval_n;
         o.clear_nominal = clear_bin(w.model, w.surface(), pile, nominal, gripper, cs);
         o.picks += static_cast<int>(o.clear_generated.attempts.size() + o.clear_nominal.attempts.size());
       }
@@ -159,6 +170,10 @@ PickExperimentSummary summarize(const PickExperimentResult& r,
     for (const GraspTrial& t : r.trials) x.push_back(score[t.grasp]);
     s.predictors.push_back({name, roc_auc(x, success), spearman_rho(x, won)});
   }
+  // λ for the part as it lay: a score of the trial, not of the grasp alone
+  std::vector<double> in_pile;
+  for (const GraspTrial& t : r.trials) in_pile.push_back(t.lambda);
+  s.predictors.push_back({"lambda_pile", roc_auc(in_pile, success), spearman_rho(in_pile, won)});
   return s;
 }
 

@@ -61,6 +61,8 @@ void add_experiment(CLI::App& app) {
   sub->add_option("--max-failures", o->pick.spec.max_failures_in_a_row, "--picks: clearing stops after this many failed picks in a row")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   sub->add_option("--predict-grasps", o->pick.predict_path, "--picks: the set whose q, r and Q are tested against pick success (default {G})");
+  sub->add_flag("--rank-by-load", o->pick.spec.rank_by_load,
+               "--picks: each option's best grasp is its free grasp with the largest lambda as the part lies");
   sub->add_option("--trials-csv", o->pick.trials_csv, "--picks: CSV of the prediction set's picks");
   o->physics = std::make_unique<PhysicsFlags>(sub);
   add_part_args(sub, o->part_args);
@@ -83,6 +85,7 @@ void add_experiment(CLI::App& app) {
     if (o->picks) {
       PickExperimentArgs& a = o->pick;
       a.spec.pick = o->physics->spec();
+      a.spec.epsilon = params.epsilon;
       a.spec.piles = o->spec;
       const double settings[] = {o->spec.evaluate.lift_check, o->spec.evaluate.approach_path, o->spec.evaluate.reach_cone_deg};
       for (int c = 0; c < 3; ++c)

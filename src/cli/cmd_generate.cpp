@@ -10,6 +10,7 @@
 #include "pinch/core/short_number.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/sampling_grid.h"
+#include "pinch/grasp/hold_probability.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
@@ -31,6 +32,13 @@ double peak_memory_mb() {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
+// robust grasps with λ >= 1
+std::size_t holding_robust(const core::GraspSet& set) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < set.samples.size(); ++i)
+    n += (set.scores.flags[i] & core::GraspScores::kRobust) && set.scores.lambda[i] >= 1.0;
+  return n;
+}
 std::string fmt(double v) { return core::short_number(v, 3); }
 void on_signal(int) { g_interrupted = true; }
 
@@ -40,6 +48,7 @@ struct Opts {
   PartArgs part_args;
   std::array<double, core::kRealParams.size()> flags{};  ///< one per row of the parameter table
   std::string quality;
+  int draws = -1;  ///< --draws; -1: the params file's (default 0)
   int threads = 0;
   bool json = false;
 };
@@ -52,6 +61,12 @@ core::Params resolve_params(const Opts& o) {
     // a flag is a value, never "derive it": NaN is refused even where a file's null means that
     if (const auto why = core::why_not(r, o.flags[k], false)) throw core::InputError("", r.flag, *why);
     p.*r.field = o.flags[k];
+  }
+  if (o.draws >= 0) {
+    if (const auto why = core::why_not(core::kDraws, o.draws)) throw core::InputError("", "--draws", *why);
+    p.draws = o.draws;
+  } else if (o.sub->count("--draws")) {
+    throw core::InputError("", "--draws", *core::why_not(core::kDraws, o.draws));
   }
   if (!o.quality.empty()) p.quality_method = *core::parse_quality_method(o.quality);
   return p;
@@ -72,6 +87,7 @@ void add_generate(CLI::App& app) {
     sub->add_option(core::kRealParams[k].flag, o->flags[k], core::help_with_default(core::kRealParams[k]));
   sub->add_option("--quality", o->quality, "epsilon method: support (exact, fast; default) or qhull (full-hull reference)")
       ->check(CLI::IsMember({"support", "qhull"}));
+  sub->add_option("--draws", o->draws, std::string(core::kDraws.help) + "; 0 to " + std::to_string(core::kDraws.hi));
   sub->add_option("--threads,-j", o->threads, "worker threads (0: all cores); results do not depend on it");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
@@ -110,6 +126,12 @@ void add_generate(CLI::App& app) {
       options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };
       const auto tq = std::chrono::steady_clock::now();
       grasp::score_grasps(set, params, options, &times);
+      if (params.draws > 0) {
+        Progress mbar("p_hold", "robust grasps", !o->json);
+        options.progress = [&mbar](std::size_t done, std::size_t total) { mbar.update(done, total); };
+        set.scores.columns.emplace_back("p_hold", grasp::hold_probability(part, gripper, params, set, options));
+        mbar.finish();
+      }
       quality_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
     } catch (const grasp::Cancelled&) {
       bar.finish();
@@ -150,7 +172,8 @@ void add_generate(CLI::App& app) {
                        {"repair", nlohmann::json::parse(set.repair_json)}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
                        {"phases_seconds", {{"collision", times.collision}, {"slicing", times.slicing}, {"contacts", times.contacts},
                                            {"quality", times.quality}, {"robustness", times.robustness}}},
-                       {"epsilon_fallbacks", times.epsilon_fallbacks}, {"peak_memory_mb", peak_memory_mb()},
+                       {"epsilon_fallbacks", times.epsilon_fallbacks}, {"mass_kg", set.scores.mass},
+                       {"robust_holding", holding_robust(set)}, {"peak_memory_mb", peak_memory_mb()},
                        {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
       for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
                      core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
@@ -181,6 +204,10 @@ void add_generate(CLI::App& app) {
     std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "robust", robust, robust * pct, 4284, 16.1);
     if (!no_robust.empty()) std::printf("            %s\n", no_robust.c_str());
     std::printf("contacts    %zu in all\n", set.contacts.size());
+    std::printf("load        %.3f kg (%.0f kg/m3), F %.3g N per finger, mu %.3g, pad radius %.3g mm, lift %.3g m/s2: "
+                "lambda >= 1 (holds) for %zu of %zu robust grasps, straight down\n",
+                set.scores.mass, params.density, params.grip_force, params.mu, set.pad_radius, params.lift_acceleration,
+                holding_robust(set), robust);
     std::printf("time        %.2f s wall: sampling %.2f s wall, scoring %.2f s wall\n", seconds, seconds - quality_seconds,
                 quality_seconds);
     std::printf("phases      collision %.3f s, slicing %.3f s, contacts %.3f s, quality (epsilon) %.3f s (summed over "

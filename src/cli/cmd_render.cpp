@@ -29,7 +29,7 @@ void add_render(CLI::App& app) {
   sub->add_option("--grasps", o->scene.grasps, "grasp database (.h5) or grasp set (.json), drawn as T glyphs");
   sub->add_option("--filter", o->filter, "all | feasible | stable | robust | top (database)")->capture_default_str();
   sub->add_option("--top", o->scene.top_percent, "filter top: this share (%) of the robust grasps by Q")->capture_default_str();
-  sub->add_option("--colour-by", o->colour_by, "q | r | Q")->capture_default_str();
+  sub->add_option("--colour-by", o->colour_by, "a measure: q | r | Q | lambda | p_hold")->capture_default_str();
   sub->add_option("--inspect", o->inspect, "sample or grasp index, or \"best\": the gripper there, its cross-section and contacts");
   sub->add_option("--pile", o->scene.pile, "pile JSON");
   sub->add_option("--pile-grasps", o->scene.pile_grasps, "grasp set to rate the pile with; options numbered by rating");

@@ -1,8 +1,9 @@
-// pinch select: the top μ of the robust grasps by Q, written as the small grasp-set file used online.
+// pinch select: the top share of the robust grasps by Q (or another measure of the registry), written as the small grasp-set file used online.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "pinch/core/error.h"
+#include "pinch/grasp/measures.h"
 #include "pinch/grasp/select.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
@@ -13,16 +14,23 @@
 namespace pinch::cli {
 
 void add_select(CLI::App& app) {
-  struct Opts { std::string db, top = "10%", output; bool json = false; };
+  struct Opts { std::string db, top = "10%", by = "Q", output; bool json = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("select", "Write the top grasps by Q (the online set {G}) from a scored database");
   sub->add_option("database", o->db, "grasp database (HDF5) written by generate")->required();
   sub->add_option("--top", o->top, "share of the robust grasps (\"10%\") or a count (\"428\")")->capture_default_str();
+  sub->add_option("--by", o->by, "the measure to rank by: " + grasp::measure_names())->capture_default_str();
   sub->add_option("--output,-o", o->output, "grasp-set JSON to write")->required();
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
     const core::GraspSet set = io::read_grasp_db(o->db);
     if (!set.scores.present()) throw core::InputError(o->db, "/grasps/quality", "the database has no quality scores");
+    if (!grasp::find_measure(o->by))
+      throw core::InputError("", "--by", "unknown measure \"" + o->by + "\": expected one of " + grasp::measure_names());
+    if (!set.scores.values(o->by))
+      throw core::InputError(o->db, "/grasps/measures/" + o->by,
+                             "the database has no " + o->by + (o->by == "p_hold" ? " (generate it with --draws N)" :
+                                                               " (regenerate it with this Pinch)"));
     std::vector<std::size_t> chosen;
     std::string rule;
     const std::size_t robust = set.scores.count(core::GraspScores::kRobust);
@@ -30,13 +38,13 @@ void add_select(CLI::App& app) {
       if (!o->top.empty() && o->top.back() == '%') {
         const double pct = std::stod(o->top.substr(0, o->top.size() - 1));
         if (!(pct > 0.0 && pct <= 100.0)) throw std::invalid_argument("range");
-        chosen = grasp::top_by_quality(set, pct);
-        rule = "top " + o->top + " of " + std::to_string(robust) + " robust grasps by Q";
+        chosen = core::top_by_measure(set, o->by, pct);
+        rule = "top " + o->top + " of " + std::to_string(robust) + " robust grasps by " + o->by;
       } else {
         const long n = std::stol(o->top);
         if (n <= 0) throw std::invalid_argument("range");
-        chosen = grasp::top_count_by_quality(set, static_cast<std::size_t>(n));
-        rule = "top " + std::to_string(chosen.size()) + " of " + std::to_string(robust) + " robust grasps by Q";
+        chosen = core::top_count_by_measure(set, o->by, static_cast<std::size_t>(n));
+        rule = "top " + std::to_string(chosen.size()) + " of " + std::to_string(robust) + " robust grasps by " + o->by;
       }
     } catch (const std::logic_error&) {
       throw core::InputError("", "--top", "expected a share such as 10% (0 < share <= 100) or a positive count");
@@ -52,7 +60,8 @@ void add_select(CLI::App& app) {
     sel.gripper_json = set.gripper_json;
     sel.rule = rule;
     for (std::size_t i : chosen)
-      sel.grasps.push_back({set.samples[i].index, set.samples[i].pose, set.scores.q[i], set.scores.r[i], set.scores.Q[i]});
+      sel.grasps.push_back({set.samples[i].index, set.samples[i].pose, set.scores.q[i], set.scores.r[i], set.scores.Q[i],
+                            set.scores.lambda.empty() ? -1.0 : set.scores.lambda[i]});
     io::write_grasp_selection(o->output, sel);
     if (o->json) {
       std::cout << nlohmann::json{{"selected", chosen.size()}, {"robust", robust}, {"rule", rule}, {"output", o->output},

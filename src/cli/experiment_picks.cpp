@@ -57,14 +57,14 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   bar.finish();
   // q, r and Q, and for comparison how near the pinching line passes the centre of mass (gravity's lever about
   // it, which neither q nor r models), negated so that higher predicts success
-  std::vector<double> q, rr, Q, near;
+  std::vector<double> q, rr, Q, lambda, near;
   for (const auto& g : predict.grasps) {
-    q.push_back(g.q), rr.push_back(g.r), Q.push_back(g.Q);
+    q.push_back(g.q), rr.push_back(g.r), Q.push_back(g.Q), lambda.push_back(g.lambda);
     const Eigen::Vector3d x = g.pose.linear().col(0), c = part.report.centre_of_mass - g.pose.translation();
     near.push_back(-(c - c.dot(x) * x).norm());
   }
   const bin_picking::PickExperimentSummary s =
-      bin_picking::summarize(r, {{"q", q}, {"r", rr}, {"Q", Q}, {"-lever", near}});
+      bin_picking::summarize(r, {{"q", q}, {"r", rr}, {"Q", Q}, {"lambda_down", lambda}, {"-lever", near}});
   std::vector<double> og, on;
   std::size_t picks = 0;
   for (const auto& p : r.piles) {
@@ -96,10 +96,10 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   }
   if (!a.trials_csv.empty()) {
     std::ostringstream c;
-    c << head << "pile,part,grasp,q,r,Q,lever_mm,outcome\n";
+    c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome\n";
     for (const auto& t : r.trials)
       c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
-        << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << '\n';
+        << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << '\n';
     io::write_file_atomically(a.trials_csv, c.str());
   }
   nlohmann::json outcomes, checks = nlohmann::json::object();

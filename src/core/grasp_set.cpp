@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pinch/core/error.h"
+
 namespace pinch::core {
 
 const char* const kGraspConventions =
@@ -33,6 +35,22 @@ std::size_t GridShape::positions() const {
   return n;
 }
 
+const std::vector<double>* GraspScores::values(std::string_view name) const {
+  if (name == "q") return &q;
+  if (name == "r") return &r;
+  if (name == "Q") return &Q;
+  if (name == "lambda") return lambda.empty() ? nullptr : &lambda;
+  for (const auto& [n, v] : columns)
+    if (n == name) return &v;
+  return nullptr;
+}
+
+std::vector<double>* GraspScores::column(std::string_view name) {
+  for (auto& [n, v] : columns)
+    if (n == name) return &v;
+  return nullptr;
+}
+
 std::size_t GraspScores::count(std::uint8_t flag) const {
   std::size_t n = 0;
   for (auto f : flags) n += (f & flag) != 0;
@@ -51,12 +69,28 @@ std::size_t GraspSet::feasible() const {
   return n;
 }
 
-static std::vector<std::size_t> ranked_by_quality(const GraspSet& set) {
+static std::vector<std::size_t> ranked_by(const GraspSet& set, std::string_view measure) {
+  const std::vector<double>* v = set.scores.values(measure);
+  if (!v) throw InputError("", "--by", "the database has no measure \"" + std::string(measure) + "\"");
   std::vector<std::size_t> robust;
   for (std::size_t i = 0; i < set.samples.size(); ++i)
     if (set.scores.flags[i] & GraspScores::kRobust) robust.push_back(i);
-  std::stable_sort(robust.begin(), robust.end(), [&](std::size_t a, std::size_t b) { return set.scores.Q[a] > set.scores.Q[b]; });
+  std::stable_sort(robust.begin(), robust.end(), [&](std::size_t a, std::size_t b) { return (*v)[a] > (*v)[b]; });
   return robust;
+}
+static std::vector<std::size_t> ranked_by_quality(const GraspSet& set) { return ranked_by(set, "Q"); }
+
+std::vector<std::size_t> top_by_measure(const GraspSet& set, std::string_view measure, double percent) {
+  std::vector<std::size_t> r = ranked_by(set, measure);
+  const std::size_t keep = std::max<std::size_t>(r.empty() ? 0 : 1, static_cast<std::size_t>(std::floor(percent / 100.0 * r.size() + 1e-9)));
+  if (r.size() > keep) r.resize(keep);
+  return r;
+}
+
+std::vector<std::size_t> top_count_by_measure(const GraspSet& set, std::string_view measure, std::size_t count) {
+  std::vector<std::size_t> r = ranked_by(set, measure);
+  if (r.size() > count) r.resize(count);
+  return r;
 }
 
 std::vector<std::size_t> top_count_by_quality(const GraspSet& set, std::size_t count) {
@@ -65,11 +99,6 @@ std::vector<std::size_t> top_count_by_quality(const GraspSet& set, std::size_t c
   return r;
 }
 
-std::vector<std::size_t> top_by_quality(const GraspSet& set, double percent) {
-  std::vector<std::size_t> r = ranked_by_quality(set);
-  const std::size_t keep = std::max<std::size_t>(r.empty() ? 0 : 1, static_cast<std::size_t>(std::floor(percent / 100.0 * r.size() + 1e-9)));
-  if (r.size() > keep) r.resize(keep);
-  return r;
-}
+std::vector<std::size_t> top_by_quality(const GraspSet& set, double percent) { return top_by_measure(set, "Q", percent); }
 
 }  // namespace pinch::core

@@ -60,6 +60,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   used.average_radius = grid.average_radius;
   used.delta_theta = grid.delta_theta;
   used.delta_phi = grid.delta_phi;
+  used.pad_radius = std::isfinite(params.pad_radius) ? params.pad_radius : core::pad_contact_radius(gripper);
   set.part_file = part.file;
   set.part_sha256 = part.sha256;
   set.part_units = io::units_name(part.units);
@@ -69,6 +70,8 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   set.params_json = io::params_to_json(used);
   set.centre_of_mass = part.report.centre_of_mass;
   set.max_radius = part.report.max_radius;
+  set.volume = part.report.volume;
+  set.pad_radius = used.pad_radius;
   set.samples.resize(grid.total);
 
   // one work item per skeleton position (segment, i_d): all its orientations share one near-triangle list

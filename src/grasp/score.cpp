@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "pinch/core/parallel.h"
+#include "pinch/grasp/load_resistance.h"
+#include "pinch/grasp/measures.h"
 #include "pinch/grasp/quality.h"
 #include "pinch/grasp/robustness.h"
 
@@ -25,6 +27,14 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
   s.rho = params.rho;
   s.method = params.quality_method;
   QualityModel model{params.mu, params.cone_edges, set.max_radius, set.centre_of_mass};
+  const LoadModel load = load_model(set, params);
+  s.lambda.assign(n, 0.0);
+  s.binding.assign(n, static_cast<std::uint8_t>(BindingLimit::kNone));
+  s.density = params.density;
+  s.grip_force = params.grip_force;
+  s.lift_acceleration = params.lift_acceleration;
+  s.pad_radius = load.pad_radius;
+  s.mass = load.mass;
 
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < n; ++i)
@@ -46,6 +56,10 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
       s.q[i] = q.q;
       s.reason[i] = static_cast<std::uint8_t>(q.reason);
       if (q.q > 0.0) s.flags[i] |= core::GraspScores::kStable;
+      const LoadResistance lr = load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose,
+                                                straight_down_gravity(g.pose), load);
+      s.lambda[i] = lr.lambda;
+      s.binding[i] = static_cast<std::uint8_t>(lr.binding);
       if (options.on_evaluated) options.on_evaluated(g, q.q);
       const std::size_t d = ++done;
       if (options.progress && (d % 64 == 0 || d == todo.size())) options.progress(d, todo.size());
@@ -56,6 +70,9 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
   if (stop) throw Cancelled();
   const auto t1 = Clock::now();
   score_robustness(set.grid, set.samples, params.rho, params.alpha, s);
+  s.columns.clear();
+  for (const Measure& m : measures())
+    if (m.compute) s.columns.emplace_back(m.name, m.compute(set, params));
   if (times) {
     times->quality += 1e-9 * double(quality_ns.load());
     times->robustness += std::chrono::duration<double>(Clock::now() - t1).count();

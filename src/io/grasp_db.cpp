@@ -1,4 +1,4 @@
-// HDF5 grasp database, layout version 1: writer (atomic, timestamp-free) and validating reader.
+// HDF5 grasp database, layout version 2 (reads 1): writer (atomic, timestamp-free) and validating reader.
 #include "pinch/io/grasp_db.h"
 
 #include <cmath>
@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "grasp_db_measures.h"
 #include "hdf5_file.h"
 #include "pinch/core/param_table.h"
 #include "pinch/io/atomic_file.h"
@@ -14,7 +15,7 @@
 namespace pinch::io {
 
 namespace {
-constexpr long kVersion = 1;
+constexpr long kVersion = 2;  // 2: /inputs/volume, /inputs/pad_radius, /grasps/measures
 constexpr hsize_t kMaxRows = 1ull << 31;
 
 }  // namespace
@@ -126,6 +127,7 @@ void write_grasp_db(const std::string& path, const core::GraspSet& set) {
       w.dataset("/grasps/quality/flags", H5T_NATIVE_UINT8, {n}, sc.flags.data());
       w.attr_string("/grasps/quality/flags", "bits", "1 stable, 2 robust, 4 sigma_zero");
     }
+    write_measures(w, set);
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw core::InputError(path, "", "HDF5 flush failed (disk full?)");
   }
   // the user block: a line with the SHA-256 of everything after it, so a truncated or damaged file is refused
@@ -170,7 +172,8 @@ core::GraspSet read_grasp_db(const std::string& path) {
   h5::Reader r(file, path);
   if (r.attr_string("/", "format") != "pinch-grasp-db") r.fail("/@format", "not a pinch grasp database");
   const long version = r.attr_int("/", "version");
-  if (version != kVersion) r.fail("/@version", "version " + std::to_string(version) + " is not supported (expected 1)");
+  if (version != 1 && version != kVersion)
+    r.fail("/@version", "version " + std::to_string(version) + " is not supported (expected 1 or 2)");
   core::GraspSet set;
   set.generator = r.attr_string("/", "generator");
   set.part_file = r.attr_string("/inputs", "part_file");
@@ -301,6 +304,7 @@ core::GraspSet read_grasp_db(const std::string& path) {
           sc.Q[i] > 1.0 + 1e-12 || sc.reason[i] > 4)
         r.fail("/grasps/quality[" + std::to_string(i) + "]", "q, r, Q or reason out of range");
   }
+  read_measures(r, file, version, set);
   return set;
 }
 

@@ -20,6 +20,7 @@ void write_grasp_selection(const std::string& path, const GraspSelection& s) {
       for (int c = 0; c < 4; ++c) t.push_back(g.pose.matrix()(r, c));
     j["grasps"].push_back({{"index", {g.index.segment, g.index.i_d, g.index.i_theta, g.index.i_phi}},
                            {"transform", t}, {"q", g.q}, {"r", g.r}, {"Q", g.Q}});
+    if (g.lambda >= 0.0) j["grasps"].back()["lambda"] = g.lambda;
   }
   write_file_atomically(path, j.dump(1) + "\n");
 }
@@ -66,6 +67,7 @@ GraspSelection read_grasp_selection(const std::string& path) {
     e.q = g.number("q", 0.0, 1e12);
     e.r = g.number("r", 0.0, 1e300);
     e.Q = g.number("Q", 0.0, 1.0 + 1e-12);
+    e.lambda = g.number_or("lambda", -1.0, 0.0, 1e12);
     g.finish();
     s.grasps.push_back(e);
   }

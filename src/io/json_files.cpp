@@ -105,6 +105,7 @@ core::Params parse_params(const std::string& text, const std::string& file) {
       p.rho[k] = r[k].get<int>();
     }
   }
+  if (f.has(core::kDraws.key)) p.draws = static_cast<int>(f.integer(core::kDraws.key, core::kDraws.lo, core::kDraws.hi));
   if (f.has(core::kConeEdges.key))
     p.cone_edges = static_cast<int>(f.integer(core::kConeEdges.key, core::kConeEdges.lo, core::kConeEdges.hi));
   const auto method = core::parse_quality_method(f.string_or("quality_method", std::string(core::to_string(p.quality_method))));
@@ -120,7 +121,10 @@ std::string params_to_json(const core::Params& p) {
   json j{{"format", "pinch-params"}, {"version", 1}, {"delta_d", p.delta_d}, {"epsilon", p.epsilon},
          {"rho", {p.rho[0], p.rho[1], p.rho[2]}}, {"alpha", p.alpha}, {"mu", p.mu}, {"cone_edges", p.cone_edges},
          {"quality_method", core::to_string(p.quality_method)}, {"average_radius", finite_or_null(p.average_radius)}, {"delta_theta", finite_or_null(p.delta_theta)},
-         {"delta_phi", finite_or_null(p.delta_phi)}};
+         {"delta_phi", finite_or_null(p.delta_phi)}, {"draws", p.draws}};
+  // the load and Monte-Carlo rows of the table, in its order
+  for (const core::RealParam& r : core::kRealParams)
+    if (!j.contains(r.key)) j[r.key] = finite_or_null(p.*r.field);
   return j.dump(2) + "\n";
 }
 

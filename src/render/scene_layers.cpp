@@ -108,7 +108,8 @@ void add_glyph_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
   } else {
     const io::GraspSelection& set = *d.selection;
     for (const auto& g : set.grasps)
-      glyphs.push_back({g.pose, s.colour_by == ColourBy::kStability ? g.q : s.colour_by == ColourBy::kRobustness ? g.r : g.Q});
+      glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : s.colour_by == "lambda" ? std::max(g.lambda, 0.0)
+                                : s.colour_by == "Q" ? g.Q : 1.0});
     const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
     if (pick >= 0) {
       if (pick >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");

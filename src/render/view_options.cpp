@@ -1,6 +1,8 @@
 // Names of the scene's display options and the rule for which samples a glyph filter shows.
 #include "pinch/render/view_options.h"
 
+#include <cctype>
+
 namespace pinch::render {
 namespace {
 
@@ -21,9 +23,14 @@ std::string expected(const std::array<const char*, N>& names) {
 }  // namespace
 
 std::optional<GlyphFilter> parse_glyph_filter(const std::string& text) { return parse<GlyphFilter>(kGlyphFilterNames, text); }
-std::optional<ColourBy> parse_colour_by(const std::string& text) { return parse<ColourBy>(kColourByNames, text); }
+std::optional<ColourBy> parse_colour_by(const std::string& text) {
+  if (text.empty() || text.size() > 64) return std::nullopt;
+  for (char c : text)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return std::nullopt;
+  return text;
+}
 std::string expected_glyph_filters() { return expected(kGlyphFilterNames); }
-std::string expected_colour_by() { return expected(kColourByNames); }
+std::string expected_colour_by() { return "expected a measure's name: q, r, Q, lambda, p_hold or a registered one"; }
 std::optional<ViewDirection> parse_view_direction(const std::string& text) {
   return parse<ViewDirection>(kViewDirectionNames, text);
 }
@@ -46,13 +53,15 @@ std::vector<bool> shown_samples(const core::GraspSet& set, GlyphFilter filter, d
       case GlyphFilter::kStable: shown[i] = flags & core::GraspScores::kStable; break;
       case GlyphFilter::kRobust: shown[i] = flags & core::GraspScores::kRobust; break;
       case GlyphFilter::kTop: break;
+      case GlyphFilter::kHolds: shown[i] = i < sc.lambda.size() && sc.lambda[i] >= 1.0; break;
     }
   }
   return shown;
 }
 
-double measure(const core::GraspScores& scores, std::size_t i, ColourBy by) {
-  return by == ColourBy::kStability ? scores.q[i] : by == ColourBy::kRobustness ? scores.r[i] : scores.Q[i];
+double measure(const core::GraspScores& scores, std::size_t i, const ColourBy& by) {
+  const std::vector<double>* v = scores.values(by);
+  return v ? (*v)[i] : 1.0;
 }
 
 }  // namespace pinch::render

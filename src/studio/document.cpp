@@ -1,6 +1,8 @@
 // The studio document's undo history over skeleton and settings, and its session file content.
 #include "document.h"
 
+#include "pinch/grasp/measures.h"
+
 #include <filesystem>
 
 #include "pinch/io/json_files.h"
@@ -95,6 +97,16 @@ nlohmann::json Document::session_json(const render::Scene& view) const {
                             {"approach", {n.approach.x(), n.approach.y(), n.approach.z()}},
                             {"pinch", {n.pinch.x(), n.pinch.y(), n.pinch.z()}}});
   return j;
+}
+
+std::vector<std::string> Document::colour_by_choices() const {
+  std::vector<std::string> names;
+  for (const grasp::Measure& m : grasp::measures()) {
+    const bool held = data.database ? data.database->scores.values(m.name) != nullptr
+                                    : (m.name == "q" || m.name == "r" || m.name == "Q" || m.name == "lambda");
+    if (held) names.push_back(m.name);
+  }
+  return names;
 }
 
 }  // namespace pinch::studio

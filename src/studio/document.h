@@ -44,6 +44,10 @@ class Document {
   /// Bumps with every change of the parameters, gripper or {N} (the session autosave watches it).
   int settings_revision() const { return settings_revision_; }
 
+  /// The measures glyphs can be coloured by: those of the registry the open database holds, in registry order
+  /// (a selection file holds q, r, Q and lambda).
+  std::vector<std::string> colour_by_choices() const;
+
   /// The session file's content, without the grasp set; `view` gives the part's path and units and the display
   /// fields a session keeps.
   nlohmann::json session_json(const render::Scene& view) const;

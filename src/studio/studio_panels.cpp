@@ -12,6 +12,8 @@
 
 #include "pinch/core/gripper_dimensions.h"
 #include "pinch/core/param_table.h"
+#include "pinch/grasp/load_resistance.h"
+#include "pinch/grasp/measures.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/select.h"
 
@@ -92,6 +94,10 @@ void StudioApp::ui_inspector() {
                 g.index.i_phi);
     ImGui::Text("status %s, %u contacts", names[static_cast<int>(g.status)], g.contact_count);
     if (sc.present()) ImGui::Text("q %.4g  r %.4g  Q %.4g", sc.q[scene.inspect], sc.r[scene.inspect], sc.Q[scene.inspect]);
+    if (static_cast<std::size_t>(scene.inspect) < sc.lambda.size())
+      ImGui::Text("lambda %.3g (%s binds; %.3g kg, straight down)", sc.lambda[scene.inspect],
+                  std::string(grasp::name(static_cast<grasp::BindingLimit>(sc.binding[scene.inspect]))).c_str(), sc.mass);
+    for (const auto& [name, values] : sc.columns) ImGui::Text("%s %.4g", name.c_str(), values[scene.inspect]);
     if (ImGui::Button("Add as nominal grasp")) add_nominal();
   }
   if (doc.data.database && ImGui::Button("Inspect the best grasp")) inspect_best();
@@ -206,9 +212,15 @@ void StudioApp::ui_view_options() {
     float t = float(scene.top_percent);
     if (ImGui::SliderFloat("top %", &t, 1.0f, 100.0f, "%.0f %%")) scene.top_percent = t, dirty_ = true;
   }
-  int c = static_cast<int>(scene.colour_by);
-  if (ImGui::Combo("colour by", &c, render::kColourByNames.data(), int(render::kColourByNames.size())))
-    scene.colour_by = static_cast<render::ColourBy>(c), dirty_ = true;
+  const std::vector<std::string> choices = doc.colour_by_choices();
+  std::vector<const char*> names;
+  int c = 0;
+  for (const std::string& m : choices) {
+    if (m == scene.colour_by) c = static_cast<int>(names.size());
+    names.push_back(m.c_str());
+  }
+  if (!names.empty() && ImGui::Combo("colour by", &c, names.data(), int(names.size())))
+    scene.colour_by = names[c], dirty_ = true;
   if (doc.data.database) {
     const auto& db = *doc.data.database;
     const auto& sc = db.scores;

@@ -8,11 +8,11 @@ using render::GlyphFilter;
 
 TEST(ViewOptions, NamesRoundTripAndAnUnknownNameIsRefused) {
   for (const char* n : render::kGlyphFilterNames) EXPECT_STREQ(render::name(*render::parse_glyph_filter(n)), n);
-  for (const char* n : render::kColourByNames) EXPECT_STREQ(render::name(*render::parse_colour_by(n)), n);
+  for (const char* n : {"q", "r", "Q", "lambda", "p_hold"}) EXPECT_STREQ(render::name(*render::parse_colour_by(n)), n);
   EXPECT_FALSE(render::parse_glyph_filter("Robust"));
-  EXPECT_FALSE(render::parse_colour_by("quality"));
-  EXPECT_EQ(render::expected_glyph_filters(), "expected all, feasible, stable, robust or top");
-  EXPECT_EQ(render::expected_colour_by(), "expected q, r or Q");
+  EXPECT_FALSE(render::parse_colour_by("q r"));
+  EXPECT_FALSE(render::parse_colour_by(""));
+  EXPECT_EQ(render::expected_glyph_filters(), "expected all, feasible, stable, robust, top or holds");
 }
 
 TEST(ViewOptions, EachFilterShowsTheSamplesItsRuleNames) {
@@ -34,7 +34,10 @@ TEST(ViewOptions, EachFilterShowsTheSamplesItsRuleNames) {
   // top 10 % of 3 robust: at least one, the best by Q; 67 %: the best two
   EXPECT_EQ(shown(GlyphFilter::kTop), (std::vector<bool>{false, false, false, false, true, false}));
   EXPECT_EQ(shown(GlyphFilter::kTop, 67.0), (std::vector<bool>{false, false, false, false, true, true}));
-  EXPECT_DOUBLE_EQ(render::measure(set.scores, 4, render::ColourBy::kRobustness), 2.0);
+  EXPECT_DOUBLE_EQ(render::measure(set.scores, 4, render::ColourBy("r")), 2.0);
+  EXPECT_DOUBLE_EQ(render::measure(set.scores, 4, render::ColourBy("no_such_measure")), 1.0);
+  set.scores.lambda = {0, 0, 0.5, 1.0, 3.0, 0.9};
+  EXPECT_EQ(shown(GlyphFilter::kHolds), (std::vector<bool>{false, false, false, true, true, false}));
   // an unscored set: nothing is stable or robust
   set.scores = {};
   EXPECT_EQ(shown(GlyphFilter::kRobust), std::vector<bool>(6, false));

@@ -49,7 +49,7 @@ TEST(SessionFile, ReadsBackWhatItHolds) {
   EXPECT_DOUBLE_EQ(s.nominal[0].approach.z(), 1.0) << "normalised as in a nominal file";
   ASSERT_TRUE(s.view.has_value());
   EXPECT_EQ(s.view->filter, render::GlyphFilter::kTop);
-  EXPECT_EQ(s.view->colour_by, render::ColourBy::kRobustness);
+  EXPECT_EQ(s.view->colour_by, render::ColourBy("r"));
   EXPECT_DOUBLE_EQ(s.view->part_alpha, 0.4);
   EXPECT_TRUE(s.view->wireframe);
   EXPECT_DOUBLE_EQ(s.view->top_percent, 5.0);

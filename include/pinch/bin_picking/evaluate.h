@@ -14,6 +14,7 @@ struct CandidateRating {
   std::vector<int> blocked_by;     ///< per grasp: collide::kFree, kGround, kWall, kUnreachable or the blocking part
   int best = -1;                   ///< the first free grasp (the set is ordered best first), -1 if none
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
+  double lambda = -1.0;            ///< with EvaluateOptions::loads: λ of `best` in the pile (-1: not computed)
 };
 
 /// A grasp whose approach direction is outside the reachability cone.
@@ -25,6 +26,9 @@ struct EvaluateOptions {
   double lift_check = 0.0;      ///< mm; > 0: a candidate that, lifted this far along world +z, hits a neighbour is pinned
   double approach_path = 0.0;   ///< mm; > 0: the open gripper is also checked every 5 mm back along -a to this distance
   double reach_cone_deg = 0.0;  ///< deg; > 0: approach directions further than this from straight down are unreachable
+  /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
+  /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
+  const struct GraspLoads* loads = nullptr;
 };
 
 struct PileRating {

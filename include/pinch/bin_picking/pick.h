@@ -8,6 +8,7 @@
 
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/gripper.h"
+#include "pinch/core/params.h"
 #include "pinch/core/pile.h"
 
 namespace pinch::bin_picking {
@@ -15,9 +16,11 @@ namespace pinch::bin_picking {
 /// The physics of a pick. SI units where the name says so, mm and s otherwise. Every field is written into the
 /// output of `pinch pick`.
 struct PickSpec {
-  double density = 7850.0;        ///< kg/m³ of the part (steel); its mass is this times the mesh's volume
-  double mu = 0.5;                ///< Coulomb friction between part and fingers, as in q's model (parts on parts: μ²)
-  double finger_force = 40.0;     ///< N: each finger's force limit while closing and holding
+  double density = core::kDefaultDensity;  ///< kg/m³ of the part; its mass is this times the mesh's volume
+  double mu = core::Params{}.mu;  ///< Coulomb friction between part and fingers, as in q's model (parts on parts: μ²)
+  double finger_force = core::kDefaultGripForce;  ///< N: each finger's force limit while closing and holding
+  /// m/s²: only λ's load (grasp_loads.h) uses it; the simulated lift starts at its speed at once
+  double lift_acceleration = core::Params{}.lift_acceleration;
   double closing_speed = 50.0;    ///< mm/s of each finger
   double lift_speed = 100.0;      ///< mm/s, straight up (world +z)
   double lift_height = 100.0;     ///< mm

@@ -24,12 +24,16 @@ struct PickExperimentSpec {
   int clear_piles = 20;           ///< the first this many piles are also cleared with {G} and with {N}
   int max_failures_in_a_row = 5;  ///< clearing stops after this many failed picks in a row
   std::array<double, 3> checks{5.0, 100.0, 60.0};  ///< the checks' settings, in kCheckNames' order: mm, mm, deg
+  double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ is computed from
+  /// each option's best grasp is the free grasp with the largest λ as the part lies, not the set's first free one
+  bool rank_by_load = false;
 };
 
 /// A pick of one grasp of the prediction set, from the pile as it lay.
 struct GraspTrial {
   int pile = 0, part = 0, grasp = 0;
   PickOutcome outcome = PickOutcome::kSuccess;
+  double lambda = 0.0;  ///< λ of the grasp for the part as it lay (grasp_loads.h)
 };
 
 /// One check's effect on {G}'s options in a pile.

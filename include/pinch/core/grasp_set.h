@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "pinch/core/grasp.h"
@@ -35,12 +37,25 @@ struct GraspScores {
   std::vector<double> q, r, Q;          ///< per sample; r and Q are 0 unless robust
   std::vector<std::uint8_t> reason;     ///< grasp::QualityReason per sample
   std::vector<std::uint8_t> flags;      ///< bit set of the constants above
+  /// λ (grasp/load_resistance.h) of every sample with contacts for a straight-down pick, 0 elsewhere, and which limit
+  /// binds (grasp::BindingLimit)
+  std::vector<double> lambda;
+  std::vector<std::uint8_t> binding;
+  // the load λ was computed for (score_grasps copies them from the Params and the set)
+  double density = Params{}.density, grip_force = Params{}.grip_force, lift_acceleration = Params{}.lift_acceleration;
+  double pad_radius = 0.0, mass = 0.0;  ///< mm, kg
+  /// Further measures of the registry (grasp/measures.h), one value per sample, by name: p_hold when Monte Carlo ran,
+  /// and any registered measure. In the registry's order.
+  std::vector<std::pair<std::string, std::vector<double>>> columns;
   // the model q and Q were computed with (score_grasps copies them from the Params); defaults are the Params'
   double mu = Params{}.mu, torque_scale = 1.0, alpha = Params{}.alpha;
   int cone_edges = Params{}.cone_edges;
   std::array<int, 3> rho = Params{}.rho;
   QualityMethod method = Params{}.quality_method;
   bool present() const { return !q.empty(); }
+  /// The values of a measure by name (q, r, Q, lambda or a column), or null when the set has none of it.
+  const std::vector<double>* values(std::string_view name) const;
+  std::vector<double>* column(std::string_view name);
   std::size_t count(std::uint8_t flag) const;
 };
 
@@ -51,6 +66,8 @@ struct GraspSet {
   std::string repair_json;  ///< what repair on import did to the part (geom::RepairReport::to_json)
   Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();  ///< part frame, mm
   double max_radius = 0.0;                                     ///< mm, torque scale of q
+  double volume = 0.0;      ///< mm³ of the solid: the mass of the load (λ) is density times this
+  double pad_radius = 0.0;  ///< mm: the pads' contact disc a, resolved (params.pad_radius or the gripper's pads)
   std::string generator = "pinch";
 
   GridShape grid;
@@ -68,6 +85,11 @@ struct GraspSet {
 std::vector<std::size_t> top_by_quality(const GraspSet& set, double percent);
 /// The same, a fixed count instead of a share.
 std::vector<std::size_t> top_count_by_quality(const GraspSet& set, std::size_t count);
+
+/// The same ranking by any measure the set has (GraspScores::values; higher is better), over the robust samples;
+/// throws InputError("", "--by", ...) when it has no such measure.
+std::vector<std::size_t> top_by_measure(const GraspSet& set, std::string_view measure, double percent);
+std::vector<std::size_t> top_count_by_measure(const GraspSet& set, std::string_view measure, std::size_t count);
 
 /// The conventions written into every database and export, in words.
 extern const char* const kGraspConventions;

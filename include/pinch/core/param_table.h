@@ -21,7 +21,7 @@ struct RealParam {
   double Params::*field;
 };
 
-inline constexpr std::array<RealParam, 7> kRealParams{{
+inline constexpr std::array<RealParam, 16> kRealParams{{
     {"delta_d", "--delta-d", "delta d", "mm", 0.01, 1e4, false, "translational step Δd along each segment",
      &Params::delta_d},
     {"epsilon", "--epsilon", "epsilon", "mm", 0.0, 1e4, false, "soft-finger tolerance ε", &Params::epsilon},
@@ -33,6 +33,23 @@ inline constexpr std::array<RealParam, 7> kRealParams{{
      "axial step Δθ (default: Δd/R)", &Params::delta_theta},
     {"delta_phi", "--delta-phi", "delta phi", "rad", 1e-3, 3.141592653589793, true, "approach step Δφ (default: Δd/R)",
      &Params::delta_phi},
+    {"density", "--density", "density", "kg/m³", 1.0, 1e5, false, "the part's density (its mass: this times its volume)",
+     &Params::density},
+    {"grip_force", "--grip-force", "grip force", "N", 0.01, 1e5, false, "each finger's force limit F",
+     &Params::grip_force},
+    {"lift_acceleration", "--lift-acceleration", "lift acceleration", "m/s²", 0.0, 100.0, false,
+     "the lift's acceleration, added to g in the load", &Params::lift_acceleration},
+    {"pad_radius", "--pad-radius", "pad radius", "mm", 0.01, 1e4, true,
+     "the pads' contact disc radius a (default: half the pad's smaller side)", &Params::pad_radius},
+    {"sigma_translation", "--sigma-translation", "sigma translation", "mm", 0.0, 100.0, false,
+     "Monte Carlo: σ of the grasp position per axis", &Params::sigma_translation},
+    {"sigma_rotation", "--sigma-rotation", "sigma rotation", "rad", 0.0, 1.0, false,
+     "Monte Carlo: σ of the grasp rotation per axis", &Params::sigma_rotation},
+    {"sigma_mu", "--sigma-mu", "sigma mu", "", 0.0, 1.0, false, "Monte Carlo: relative σ of μ", &Params::sigma_mu},
+    {"sigma_mass", "--sigma-mass", "sigma mass", "", 0.0, 1.0, false, "Monte Carlo: relative σ of the mass",
+     &Params::sigma_mass},
+    {"sigma_com", "--sigma-com", "sigma com", "mm", 0.0, 100.0, false, "Monte Carlo: σ of the centre of mass per axis",
+     &Params::sigma_com},
 }};
 
 /// An integer parameter (read from parameter files and set in the studio; neither has a flag of pinch generate);
@@ -45,6 +62,8 @@ struct IntParam {
   const char* help;
 };
 inline constexpr IntParam kConeEdges{"cone_edges", "cone edges", 3, 64, false, "edges of each contact's friction pyramid"};
+inline constexpr IntParam kDraws{"draws", "draws", 0, 100000, false,
+                                  "Monte Carlo draws per robust grasp for p_hold (0: not computed)"};
 inline constexpr IntParam kRho{"rho", "rho (d, theta, phi)", 1, 99, true, "robustness region ρ: samples in d, θ and φ"};
 
 /// Why `v` is not a value of `p` ("must be a number from 0 to 10"), or nothing when it is one. NaN is one only

@@ -12,6 +12,7 @@ struct SelectedGrasp {
   core::GridIndex index;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< T_part_gripper, mm
   double q = 0.0, r = 0.0, Q = 0.0;
+  double lambda = -1.0;  ///< load resistance for a straight-down pick; -1: not in the file (an older Pinch's)
 };
 
 struct GraspSelection {

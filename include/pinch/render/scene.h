@@ -40,7 +40,7 @@ struct Scene {
   std::string grasps;                         ///< grasp database (.h5) or grasp set (.json): T glyphs
   GlyphFilter filter = GlyphFilter::kRobust;  ///< which samples of a database (a set: every grasp)
   double top_percent = 10.0;                  ///< filter "top": this share of the robust grasps, best by Q
-  ColourBy colour_by = ColourBy::kQuality;    ///< q | r | Q, normalised by the shown maximum
+  ColourBy colour_by = "Q";                   ///< a measure's name, normalised by the shown maximum
   double glyph_size = 12.0;                   ///< mm: stem and bar length of the best glyph (scaled by Q̂) on a part of
                                               ///< kDrawnPartDiagonal or more; in proportion on smaller parts
   long inspect = -1;                          ///< sample index (database) or grasp index (set): gripper, section, contacts

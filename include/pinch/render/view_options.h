@@ -12,12 +12,13 @@ namespace pinch::render {
 
 /// Which samples of a database are drawn: every one, feasible (contacts), stable (q > 0), robust, or the "top"
 /// share of the robust ones by Q (the rule of `pinch select --top P%`).
-enum class GlyphFilter { kAll, kFeasible, kStable, kRobust, kTop };
-inline constexpr std::array<const char*, 5> kGlyphFilterNames{"all", "feasible", "stable", "robust", "top"};
+/// Which samples get a glyph; "holds": λ >= 1 for a straight-down pick (load_resistance.h).
+enum class GlyphFilter { kAll, kFeasible, kStable, kRobust, kTop, kHolds };
+inline constexpr std::array<const char*, 6> kGlyphFilterNames{"all", "feasible", "stable", "robust", "top", "holds"};
 
-/// The measure glyph size and colour follow: stability q, robustness r or Q = q̂^α·r̂.
-enum class ColourBy { kStability, kRobustness, kQuality };
-inline constexpr std::array<const char*, 3> kColourByNames{"q", "r", "Q"};
+/// The measure glyph size and colour follow, by its name in the measure registry (grasp/measures.h): q, r, Q,
+/// lambda, p_hold or a registered one. A set without that measure draws every glyph at full size.
+using ColourBy = std::string;
 
 /// Where the camera looks from: a standard direction fitted to the scene, or the scene's own camera (in the studio:
 /// the current direction, fitted again).
@@ -26,7 +27,7 @@ inline constexpr std::array<const char*, 4> kViewDirectionNames{"iso", "top", "f
 
 inline const char* name(ViewDirection v) { return kViewDirectionNames[static_cast<int>(v)]; }
 inline const char* name(GlyphFilter f) { return kGlyphFilterNames[static_cast<int>(f)]; }
-inline const char* name(ColourBy c) { return kColourByNames[static_cast<int>(c)]; }
+inline const char* name(const ColourBy& c) { return c.c_str(); }
 /// The option named `text`, or nothing (the caller's error names its file and field).
 std::optional<GlyphFilter> parse_glyph_filter(const std::string& text);
 std::optional<ColourBy> parse_colour_by(const std::string& text);
@@ -40,7 +41,7 @@ std::string expected_view_directions();
 /// kFeasible. The scene's glyphs and the studio's inspect click both use it.
 std::vector<bool> shown_samples(const core::GraspSet& set, GlyphFilter filter, double top_percent);
 
-/// q, r or Q of sample `i` of scored `scores`.
-double measure(const core::GraspScores& scores, std::size_t i, ColourBy by);
+/// The named measure of sample `i` of scored `scores`; 1 when the set has no such measure.
+double measure(const core::GraspScores& scores, std::size_t i, const ColourBy& by);
 
 }  // namespace pinch::render

@@ -1,0 +1,63 @@
+// The closed form of λ over the soft-pad model, and the load wrench of the part's weight (load_resistance.h).
+#include "pinch/grasp/load_resistance.h"
+
+#include <cmath>
+#include <limits>
+
+namespace pinch::grasp {
+
+LoadResistance load_resistance_closed_form(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
+                                           const Eigen::Vector3d& pinch_axis, const LoadModel& model) {
+  const Eigen::Vector3d x = pinch_axis.normalized();
+  const double f_x = std::abs(force.dot(x)), f_t = (force - force.dot(x) * x).norm();
+  const double m_x = std::abs(moment.dot(x)), m_t = (moment - moment.dot(x) * x).norm();
+  const double F = model.grip_force, mu = model.mu, a = model.pad_radius, mu_t = (2.0 / 3.0) * mu * a;
+  // each limit as (numerator, denominator): λ ≤ numerator / denominator
+  const std::array<std::pair<double, double>, 4> limits{{{2.0 * mu * F, f_t + mu * f_x},
+                                                          {2.0 * mu_t * F, m_x + mu_t * f_x},
+                                                          {2.0 * a * F, m_t + a * f_x},
+                                                          {F, f_x}}};
+  LoadResistance out{kUnloadedLambda, BindingLimit::kUnloaded};
+  for (std::size_t k = 0; k < limits.size(); ++k) {
+    const auto [num, den] = limits[k];
+    // a load this small against the scale of the wrench is no load: rounding must not pick the binding limit
+    if (!(den > 1e-12 * (force.norm() + moment.norm() / std::max(a, 1e-9)) && den > 0.0)) continue;
+    const double lambda = num / den;
+    if (lambda < out.lambda) out = {lambda, static_cast<BindingLimit>(k + 1)};
+  }
+  return out;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> load_wrench(const Eigen::Vector3d& origin, const Eigen::Vector3d& gravity_direction,
+                                                        const LoadModel& model) {
+  const Eigen::Vector3d f = model.mass * (model.gravity + model.lift_acceleration) * gravity_direction.normalized();
+  return {f, (model.centre_of_mass - origin).cross(f)};
+}
+
+LoadResistance load_resistance(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose,
+                               const Eigen::Vector3d& gravity_direction, const LoadModel& model) {
+  Eigen::Vector3d centroid[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  int n[2] = {0, 0};
+  for (std::size_t i = 0; i < count; ++i) {
+    const int f = contacts[i].finger == 2 ? 1 : 0;
+    centroid[f] += contacts[i].point;
+    ++n[f];
+  }
+  if (n[0] == 0 || n[1] == 0) return {};
+  const Eigen::Vector3d origin = 0.5 * (centroid[0] / n[0] + centroid[1] / n[1]);
+  const auto [f, m] = load_wrench(origin, gravity_direction, model);
+  return load_resistance_closed_form(f, m, pose.linear().col(0), model);
+}
+
+LoadModel load_model(const core::GraspSet& set, const core::Params& params) {
+  LoadModel m;
+  m.grip_force = params.grip_force;
+  m.mu = params.mu;
+  m.pad_radius = set.pad_radius;
+  m.mass = params.density * set.volume * 1e-9;  // kg/m³ · mm³
+  m.lift_acceleration = params.lift_acceleration;
+  m.centre_of_mass = set.centre_of_mass;
+  return m;
+}
+
+}  // namespace pinch::grasp
