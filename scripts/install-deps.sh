@@ -14,6 +14,7 @@ PKGS=(
   libqhull-dev           # grasp: reference epsilon hull (libqhull_r)
   libcgal-dev            # geom: constructive solid geometry of the bundled con-rod
   libbullet-dev          # bin: physically simulated random piles
+  libmujoco-dev          # bin: the picks' second physics engine
   libboost-dev           # bin: Boost.Math distributions for the pick experiment's tests and intervals
   liburdfdom-dev libsdformat-dev libtinyxml2-dev  # describe: URDF, SDF, and XML for our xacro expander
   libssl-dev             # io: SHA-256 content hashes of inputs

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "physics_world.h"
+#include "pick_common.h"
 #include "pinch/collide/scene_collider.h"
 
 namespace pinch::bin_picking {
@@ -16,14 +17,6 @@ namespace pinch::bin_picking {
 namespace {
 
 constexpr double kSqueezeWhileHeld = 10.0;  // N: the most each finger pushes once the grip joint holds the part
-// after the pick, the moving parts are at rest once every one is slower than this (mm/s, and a tenth of it in rad/s)
-// for this many steps in a row
-constexpr double kRestSpeed = 5.0;
-constexpr int kRestSteps = 12;
-constexpr double kDecideTime = 0.25;  // s a pick runs on after the part broke the hold tolerances: how it failed
-constexpr double kDraggedRise = 10.0;  // mm a neighbour must rise at least to count as dragged up with the part
-
-double angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
 
 // the deepest contact (m, positive inside) between two bodies in the world's current manifolds, or a negative gap
 double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const btCollisionObject* b) {
@@ -41,39 +34,20 @@ double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const 
 
 PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
+  return spec.engine == PickEngine::kMujoco
+             ? simulate_pick_mujoco(model, pile, part, world_T_gripper, gripper, spec, frame_every, settle)
+             : simulate_pick_bullet(model, pile, part, world_T_gripper, gripper, spec, frame_every, settle);
+}
+
+PickResult simulate_pick_bullet(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
   const PileModel::Impl& m = *model.impl_;
   PickResult result;
   result.mass = spec.density * m.volume * 1e-9;
   const auto solids = core::open_gripper_solids(gripper);
 
-  // the approach: the open gripper every approach_step mm from the stand-off in, the grasped part included
   std::vector<int> neighbours;
-  {
-    const collide::SceneCollider scene(m.part, pile.poses, gripper, pile.spec.walls);
-    neighbours = scene.parts_touching(part);
-    const Eigen::Vector3d back = -world_T_gripper.linear().col(2);
-    // recorded, the approach is shown at approach_speed with the frames' spacing in time (it is checked, not simulated)
-    const double frame_spacing = frame_every * spec.time_step * spec.approach_speed;  // mm
-    double next_frame = spec.standoff;
-    for (double s = spec.standoff; s >= 0.0; s -= spec.approach_step) {
-      const Eigen::Isometry3d at = Eigen::Translation3d(back * s) * world_T_gripper;
-      const int hit = scene.blocker(at, -1);
-      if (frame_every > 0 && s > 0.0 && (s <= next_frame + 1e-9 || hit != collide::kFree)) {
-        PickFrame frame;
-        frame.time = -s / spec.approach_speed;
-        frame.parts = pile.poses;
-        for (int k = 0; k < 3; ++k) frame.gripper[k] = at * Eigen::Translation3d(solids[k].centre);
-        result.frames.push_back(std::move(frame));
-        next_frame -= frame_spacing;
-      }
-      if (hit != collide::kFree) {
-        result.outcome = PickOutcome::kCollidedOnApproach;
-        result.blocker = hit;
-        if (settle) result.after = pile.poses;  // nothing was touched
-        return result;
-      }
-    }
-  }
+  if (!approach_is_free(m, pile, part, world_T_gripper, gripper, spec, frame_every, settle, result, neighbours)) return result;
 
   PhysicsWorld physics(m, pile.spec.walls);
   btDiscreteDynamicsWorld& world = physics.world;

@@ -104,7 +104,15 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
         const auto [grasp, at] = free[(2 * k + 1) * free.size() / (2 * k_max)];
         mine.push_back({i, at, grasp, pick(at, (own ? generated : predict)[grasp])});
       }
-      for (GraspTrial& t : mine) t.lambda = loads_trials.in_pile(t.grasp, pile.poses[t.part].linear()).lambda;
+      PickSpec other = spec.pick;
+      other.engine = spec.pick.engine == PickEngine::kBullet ? PickEngine::kMujoco : PickEngine::kBullet;
+      for (GraspTrial& t : mine) {
+        t.lambda = loads_trials.in_pile(t.grasp, pile.poses[t.part].linear()).lambda;
+        if (!spec.both_engines) continue;
+        const Eigen::Isometry3d& part_T_gripper = (own ? generated : predict)[t.grasp];
+        t.other = static_cast<int>(simulate_pick(w.model, pile, t.part, pile.poses[t.part] * part_T_gripper, gripper, other).outcome);
+        ++o.picks;
+      }
       std::sort(mine.begin(), mine.end(), [](const GraspTrial& x, const GraspTrial& y) {
         return std::tie(x.grasp, x.part) < std::tie(y.grasp, y.part);
       });
@@ -174,6 +182,26 @@ PickExperimentSummary summarize(const PickExperimentResult& r,
   std::vector<double> in_pile;
   for (const GraspTrial& t : r.trials) in_pile.push_back(t.lambda);
   s.predictors.push_back({"lambda_pile", roc_auc(in_pile, success), spearman_rho(in_pile, won)});
+  // the other engine's labels: agreement, κ, and each measure again
+  std::vector<bool> other;
+  std::vector<double> other_won;
+  for (const GraspTrial& t : r.trials)
+    if (t.other >= 0) other.push_back(t.other == static_cast<int>(PickOutcome::kSuccess)), other_won.push_back(other.back());
+  if (!other.empty() && other.size() == r.trials.size()) {
+    int both = 0, a_yes = 0, b_yes = 0;
+    for (std::size_t k = 0; k < other.size(); ++k) both += success[k] == other[k], a_yes += success[k], b_yes += other[k];
+    const double n = double(other.size()), p_o = both / n;
+    const double p_e = (a_yes / n) * (b_yes / n) + (1 - a_yes / n) * (1 - b_yes / n);
+    s.both_picked = static_cast<int>(other.size());
+    s.engines_agree = both;
+    s.kappa = p_e < 1.0 ? (p_o - p_e) / (1.0 - p_e) : 1.0;
+    for (const auto& [name, score] : scores) {
+      std::vector<double> x;
+      for (const GraspTrial& t : r.trials) x.push_back(score[t.grasp]);
+      s.predictors_other.push_back({name, roc_auc(x, other), spearman_rho(x, other_won)});
+    }
+    s.predictors_other.push_back({"lambda_pile", roc_auc(in_pile, other), spearman_rho(in_pile, other_won)});
+  }
   return s;
 }
 

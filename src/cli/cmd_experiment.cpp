@@ -64,7 +64,7 @@ void add_experiment(CLI::App& app) {
   sub->add_flag("--rank-by-load", o->pick.spec.rank_by_load,
                "--picks: each option's best grasp is its free grasp with the largest lambda as the part lies");
   sub->add_option("--trials-csv", o->pick.trials_csv, "--picks: CSV of the prediction set's picks");
-  o->physics = std::make_unique<PhysicsFlags>(sub);
+  o->physics = std::make_unique<PhysicsFlags>(sub, true);
   add_part_args(sub, o->part_args);
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
@@ -85,6 +85,7 @@ void add_experiment(CLI::App& app) {
     if (o->picks) {
       PickExperimentArgs& a = o->pick;
       a.spec.pick = o->physics->spec();
+      a.spec.both_engines = o->physics->both();
       a.spec.epsilon = params.epsilon;
       a.spec.piles = o->spec;
       const double settings[] = {o->spec.evaluate.lift_check, o->spec.evaluate.approach_path, o->spec.evaluate.reach_cone_deg};

@@ -7,7 +7,11 @@
 
 namespace pinch::cli {
 
-PhysicsFlags::PhysicsFlags(CLI::App* sub) : values_(std::size(bin_picking::kPickParams)) {
+PhysicsFlags::PhysicsFlags(CLI::App* sub, bool allow_both) : values_(std::size(bin_picking::kPickParams)) {
+  std::vector<std::string> engines{"bullet", "mujoco"};
+  if (allow_both) engines.push_back("both");
+  sub->add_option("--engine", engine_, "physics engine of the picks: " + std::string(allow_both ? "bullet, mujoco or both" : "bullet or mujoco"))
+      ->check(CLI::IsMember(engines))->capture_default_str();
   const bin_picking::PickSpec defaults;
   for (std::size_t k = 0; k < values_.size(); ++k) {
     const bin_picking::PickParam& p = bin_picking::kPickParams[k];
@@ -24,6 +28,7 @@ bin_picking::PickSpec PhysicsFlags::spec() const {
       throw core::InputError("", p.flag ? p.flag : p.key, "must be a number from " + core::short_number(p.lo) + " to " + core::short_number(p.hi));
     s.*p.field = values_[k];
   }
+  s.engine = engine_ == "mujoco" ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet;
   return s;
 }
 

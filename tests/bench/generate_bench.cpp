@@ -3,6 +3,8 @@
 
 #include "pinch/describe/gripper_file.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/grasp/hold_probability.h"
+#include "pinch/grasp/load_resistance.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
 #include "support/test_paths.h"
@@ -76,5 +78,40 @@ static void BM_GenerateConrodWithHand(benchmark::State& state) {
   state.counters["collision_s"] = t.collision;
 }
 BENCHMARK(BM_GenerateConrodWithHand)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+// What λ adds to scoring: the closed form for every sample with contacts of the Table I set, one thread (the
+// share of BM_GenerateAndScoreConrod/30 it is, is the load measure's cost in `pinch generate`).
+static void BM_LoadResistanceConrodSet(benchmark::State& state) {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")), gripper,
+                                    core::Params{});
+  const grasp::LoadModel model = grasp::load_model(set, core::Params{});
+  double sum = 0.0;
+  for (auto _ : state)
+    for (const auto& g : set.samples)
+      if (g.status == core::GraspStatus::kContacts)
+        sum += grasp::load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose,
+                                      grasp::straight_down_gravity(g.pose), model).lambda;
+  benchmark::DoNotOptimize(sum);
+  state.counters["with_contacts"] = static_cast<double>(set.count(core::GraspStatus::kContacts));
+}
+BENCHMARK(BM_LoadResistanceConrodSet)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// p_hold with 100 draws over the CAD con-rod's robust set (Table I), 2 threads.
+static void BM_HoldProbabilityConrod100Draws(benchmark::State& state) {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  core::Params params;
+  auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")), gripper,
+                                    params);
+  grasp::score_grasps(set, params);
+  params.draws = 100;
+  grasp::GenerateOptions o;
+  o.threads = 2;
+  for (auto _ : state) benchmark::DoNotOptimize(grasp::hold_probability(part, gripper, params, set, o));
+  state.counters["robust"] = static_cast<double>(set.scores.count(core::GraspScores::kRobust));
+}
+BENCHMARK(BM_HoldProbabilityConrod100Draws)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -13,6 +13,13 @@
 
 namespace pinch::bin_picking {
 
+/// The physics engine of a pick. Bullet holds the part by a grip joint whose motors give at most the pads' Coulomb
+/// limits (its stiff contacts creep); MuJoCo by its own contact friction at the pads (condim 6: tangential μ,
+/// torsional (2/3)μa, rolling a; elliptic cones), the load measure's model.
+enum class PickEngine { kBullet, kMujoco };
+inline constexpr std::array<std::string_view, 2> kPickEngineNames{"bullet", "mujoco"};
+inline std::string_view name(PickEngine e) { return kPickEngineNames[static_cast<int>(e)]; }
+
 /// The physics of a pick. SI units where the name says so, mm and s otherwise. Every field is written into the
 /// output of `pinch pick`.
 struct PickSpec {
@@ -33,6 +40,7 @@ struct PickSpec {
   double hold_rotation = 5.0;     ///< deg: the most it may turn against them over the same time
   double finger_mass = 0.1;       ///< kg of each finger (the palm is driven, massless)
   double settle_time = 2.0;       ///< s: when asked, the most the pile is left to come to rest after the pick
+  PickEngine engine = PickEngine::kBullet;
 };
 
 /// What happened. Every failure has its reason.
@@ -76,7 +84,14 @@ struct PickResult {
 /// direction, z = approach, origin at the grasp point; world frame, mm). Deterministic. `frame_every` > 0 records
 /// the poses every that many steps (and at the end of each phase). `settle`: afterwards the gripper lets go and the
 /// pile is left to come to rest (PickResult::after).
+/// Runs spec.engine's pick.
 PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
+PickResult simulate_pick_bullet(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
+/// The same pick in MuJoCo: the same approach check, closing, lift, hold, tolerances and reasons. Throws
+/// InputError(pile's part file, "", ...) when MuJoCo cannot build the scene.
+PickResult simulate_pick_mujoco(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
 
 }  // namespace pinch::bin_picking

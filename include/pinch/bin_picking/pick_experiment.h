@@ -27,6 +27,9 @@ struct PickExperimentSpec {
   double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ is computed from
   /// each option's best grasp is the free grasp with the largest λ as the part lies, not the set's first free one
   bool rank_by_load = false;
+  /// the prediction set's picks are made in both engines: `pick.engine` gives every outcome, the other engine a
+  /// second outcome for each trial (agreement, Cohen's κ, and the measures' AUC on its labels)
+  bool both_engines = false;
 };
 
 /// A pick of one grasp of the prediction set, from the pile as it lay.
@@ -34,6 +37,7 @@ struct GraspTrial {
   int pile = 0, part = 0, grasp = 0;
   PickOutcome outcome = PickOutcome::kSuccess;
   double lambda = 0.0;  ///< λ of the grasp for the part as it lay (grasp_loads.h)
+  int other = -1;       ///< with both engines: the other engine's PickOutcome, as an int; -1 none
 };
 
 /// One check's effect on {G}'s options in a pile.
@@ -79,6 +83,9 @@ struct PickExperimentSummary {
     Estimate auc, rho;  ///< of the score against success over the trials
   };
   std::vector<Predictor> predictors;  ///< in the order the scores were given
+  std::vector<Predictor> predictors_other;  ///< the same on the other engine's labels, with both engines
+  int both_picked = 0, engines_agree = 0;   ///< trials picked in both engines, and those with the same held verdict
+  double kappa = 0.0;                       ///< Cohen's κ of the two engines' held verdicts
   Estimate trial_success;
   std::array<int, kPickOutcomeNames.size()> trial_outcomes{};
   struct Check { int removed = 0, removed_succeeded = 0, kept = 0, kept_succeeded = 0; Estimate best; };

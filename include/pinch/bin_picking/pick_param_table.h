@@ -31,6 +31,7 @@ inline constexpr PickParam kPickParams[] = {
     {"hold_rotation_deg", nullptr, &PickSpec::hold_rotation, 0, 180, "deg the part may turn against the fingers"},
     {"finger_mass_kg", nullptr, &PickSpec::finger_mass, 0.001, 100, "kg of each finger"},
     {"settle_time_s", nullptr, &PickSpec::settle_time, 0, 60, "s the pile may take to come to rest after a pick"},
+    {"lift_acceleration_m_s2", nullptr, &PickSpec::lift_acceleration, 0, 100, "m/s² added to g in lambda's load"},
 };
 
 /// Every parameter of `s` under its key, with μ between parts and a line on the engine: what made the picks.
@@ -38,7 +39,10 @@ inline nlohmann::json pick_spec_json(const PickSpec& s) {
   nlohmann::json j;
   for (const PickParam& p : kPickParams) j[p.key] = s.*p.field;
   j["mu_between_parts"] = s.mu * s.mu;
-  j["engine"] = "Bullet, fingers on force-limited slider motors, pad friction as a joint limited to 2 mu F and the soft-finger torque";
+  j["engine"] = s.engine == PickEngine::kMujoco
+                    ? "MuJoCo 2.2.2, fingers on force-limited velocity servos, the pads' own contact friction (condim 6, "
+                      "elliptic cones: mu, torsional (2/3) mu a, rolling a)"
+                    : "Bullet, fingers on force-limited slider motors, pad friction as a joint limited to 2 mu F and the soft-finger torque";
   return j;
 }
 

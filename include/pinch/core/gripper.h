@@ -53,11 +53,11 @@ struct GripperBox {
 /// The three solids of the fully opened gripper: [0] finger 1 (-x), [1] finger 2 (+x), [2] palm.
 std::array<GripperBox, 3> open_gripper_solids(const GripperSpec& g);
 
-/// Psi_g as a rectangle in the gripper's x-z plane: x in [-max_opening/2, +max_opening/2],
 /// The pads' contact disc radius a when nothing else says: half the pad's smaller side (pad length, finger width).
 /// The load measure's torsion and tilt limits and the simulated picks' pads both use it.
 inline double pad_contact_radius(const GripperSpec& g) { return 0.5 * std::min(g.pad_length, g.finger_width); }
 
+/// Psi_g as a rectangle in the gripper's x-z plane: x in [-max_opening/2, +max_opening/2],
 /// z in [insertion_depth - pad_length, insertion_depth].
 struct GraspRegion {
   double x_min, x_max, z_min, z_max;

@@ -79,6 +79,12 @@ write("gripper", "zero_fingers.json", json.dumps({**gripper, "finger_length": 0.
 params = {"format": "pinch-params", "version": 1, "delta_d": 3.0, "epsilon": 3.0, "alpha": 2.0, "mu": 0.5}
 variants("params", params, optional=("delta_d", "epsilon", "alpha", "mu"))
 write("params", "grid_too_fine.json", json.dumps({**params, "delta_d": 1e-4}))
+# the load and the Monte Carlo outside their table limits (param_table.h)
+for key, value in (("density", 0.0), ("grip_force", -5.0), ("lift_acceleration", 1e3), ("pad_radius", -1.0),
+                   ("sigma_translation", -0.1), ("sigma_rotation", 2.0), ("sigma_mu", 1.5), ("sigma_mass", -1.0),
+                   ("sigma_com", 1e3), ("draws", -1), ("draws", 10**6), ("mu", 11.0)):
+    write("params", f"{key}_out_of_range_{str(value).replace('-', 'minus').replace('.', '_')}.json",
+          json.dumps({**params, key: value}))
 
 nominal = load("assets/parts/conrod/nominal.json")
 variants("nominal", nominal, optional=("conventions", "frame", "part", "units"), long_lists_allowed=("grasps",))
