@@ -92,7 +92,6 @@ PickResult run_mujoco_phases(mjModel& mm, mjData& d, const PileModel::Impl& m, c
     }
     result.grip_width = gripper.max_opening - grip() / kM;
     record(true);
-    }
     const Eigen::Isometry3d palm_T_grip = body_pose(d, palm).inverse() * world_T_gripper;
     const Eigen::Isometry3d palm_T_part_gripped = body_pose(d, palm).inverse() * part_pose(part);
     if (contact_depth(mm, d, fingers[0], body[part]) < -touch || contact_depth(mm, d, fingers[1], body[part]) < -touch) {
