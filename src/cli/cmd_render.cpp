@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "pinch/grasp/measures.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/core/error.h"
 #include "pinch/render/renderer.h"
@@ -42,7 +43,8 @@ void add_render(CLI::App& app) {
     if (!filter) throw core::InputError("", "--filter", render::expected_glyph_filters());
     o->scene.filter = *filter;
     const auto colour_by = render::parse_colour_by(o->colour_by);
-    if (!colour_by) throw core::InputError("", "--colour-by", render::expected_colour_by());
+    if (!colour_by || !grasp::find_measure(*colour_by))
+      throw core::InputError("", "--colour-by", "expected a measure: " + grasp::measure_names());
     o->scene.colour_by = *colour_by;
     const auto view = render::parse_view_direction(o->view);
     if (!view || *view == render::ViewDirection::kCamera)  // a camera comes from a scene file, not from this flag
@@ -56,6 +58,8 @@ void add_render(CLI::App& app) {
     render::Scene s = o->scene;
     if (!o->scene_file.empty()) {
       s = render::read_scene(o->scene_file);
+      if (!grasp::find_measure(s.colour_by))
+        throw core::InputError(o->scene_file, "colour_by", "expected a measure: " + grasp::measure_names());
       // command-line options given explicitly win over the file
       for (const char* name : {"--part", "--skeleton", "--grasps", "--pile", "--pile-grasps", "--view", "--inspect", "--filter"})
         if (sub->count(name)) {

@@ -96,10 +96,11 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   }
   if (!a.trials_csv.empty()) {
     std::ostringstream c;
-    c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome\n";
+    c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome,outcome_other_engine\n";
     for (const auto& t : r.trials)
       c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
-        << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << '\n';
+        << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << ','
+        << (t.other >= 0 ? bin_picking::name(static_cast<bin_picking::PickOutcome>(t.other)) : "") << '\n';
     io::write_file_atomically(a.trials_csv, c.str());
   }
   nlohmann::json outcomes, checks = nlohmann::json::object();
@@ -110,8 +111,11 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
         {"setting", a.spec.checks[c]}, {"options_removed", k.removed}, {"removed_held", k.removed_succeeded},
         {"options_kept", k.kept}, {"kept_held", k.kept_succeeded}, {"best_option_success", estimate_json(k.best)}};
   }
-  nlohmann::json auc, rho;
+  nlohmann::json auc, rho, auc_other, rho_other;
   for (const auto& p : s.predictors) auc[p.name] = estimate_json(p.auc), rho[p.name] = estimate_json(p.rho);
+  for (const auto& p : s.predictors_other) auc_other[p.name] = estimate_json(p.auc), rho_other[p.name] = estimate_json(p.rho);
+  const std::string other_engine(bin_picking::name(a.spec.pick.engine == bin_picking::PickEngine::kBullet
+                                                       ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet));
   if (a.json) {
     std::cout << nlohmann::json{
         {"piles", r.piles.size()}, {"picks", picks}, {"seconds", secs},
@@ -123,7 +127,10 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
         {"option_success", estimate_json(s.option_success)},
         {"prediction", {{"trials", r.trials.size()}, {"success", estimate_json(s.trial_success)}, {"outcomes", outcomes},
                         {"auc", auc}, {"spearman", rho}}},
-        {"checks", checks}}.dump(2) << "\n";
+        {"checks", checks},
+        {"engines", {{"primary", bin_picking::name(a.spec.pick.engine)}, {"other", s.both_picked ? other_engine : ""},
+                     {"both_picked", s.both_picked}, {"agree", s.engines_agree}, {"cohen_kappa", s.kappa},
+                     {"auc_other", auc_other}, {"spearman_other", rho_other}}}}.dump(2) << "\n";
     return;
   }
   std::printf("picks       %zu piles x %d parts, %zu picks in %.1f s\n", r.piles.size(), a.spec.piles.pile.count, picks, secs);
@@ -146,6 +153,12 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   for (const auto& p : s.predictors)
     std::printf("  %-6s %-28s %-28s\n", p.name.c_str(), shown(p.auc, false).c_str(), shown(p.rho, false).c_str());
   std::printf("  (-lever: minus the distance from the centre of mass to the pinching line, mm; not a Pinch score)\n");
+  if (s.both_picked) {
+    std::printf("the same %d picks in %s: the engines agree on %d (%.1f %%), Cohen's kappa %.3f; on its labels:\n", s.both_picked,
+                other_engine.c_str(), s.engines_agree, 100.0 * s.engines_agree / s.both_picked, s.kappa);
+    for (const auto& p : s.predictors_other)
+      std::printf("  %-6s %-28s %-28s\n", p.name.c_str(), shown(p.auc, false).c_str(), shown(p.rho, false).c_str());
+  }
   std::printf("  outcomes:");
   for (std::size_t k = 0; k < s.trial_outcomes.size(); ++k)
     if (s.trial_outcomes[k]) std::printf(" %s %d", std::string(bin_picking::kPickOutcomeNames[k]).c_str(), s.trial_outcomes[k]);

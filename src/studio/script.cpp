@@ -190,7 +190,11 @@ const ScriptCommand kScriptCommands[] = {
        s.app.wait_for_pile();
        return s.ok_unless_error();
      }},
-    {"pick", "(the pile's best option, in Bullet; then played from its start)", [](Script& s, Args&) {
+    {"pick", "[bullet|mujoco] (the pile's best option, in Bullet unless told; then played from its start)", [](Script& s, Args& a) {
+       std::string engine = "bullet";
+       a >> engine;
+       if (engine != "bullet" && engine != "mujoco") return s.fail("expected bullet or mujoco");
+       s.app.pick_engine = engine == "mujoco" ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet;
        s.app.pick_best();
        s.app.wait_for_pick();
        return s.ok_unless_error();

@@ -102,9 +102,11 @@ class StudioApp {
     Eigen::Isometry3d best_grasp;       ///< its best free grasp: world_T_gripper
   };
 
-  /// Picks (beyond the paper): the pile's best option picked in Bullet on a worker thread, then played back in the
-  /// pile view: the approach, the fingers closing, the lift and the hold, with the outcome and its reason.
+  /// Picks (beyond the paper): the pile's best option picked in `pick_engine` (Bullet or MuJoCo) on a worker thread,
+  /// then played back in the pile view: the approach, the fingers closing, the lift and the hold, with the outcome
+  /// and its reason.
   void pick_best();
+  bin_picking::PickEngine pick_engine = bin_picking::PickEngine::kBullet;
   void wait_for_pick();
   struct PickPlayback {
     bin_picking::PickResult result;

@@ -9,6 +9,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 #include "pinch/core/gripper_dimensions.h"
 #include "pinch/core/param_table.h"
@@ -159,9 +160,15 @@ void StudioApp::ui_parameters() {
 }
 
 void StudioApp::ui_parameter_widgets() {
-  // the parameter table's rows that are always a number; the derived ones (R, Δθ, Δφ) are shown below as text
+  // the parameter table's rows that are always a number; the derived ones (R, Δθ, Δφ, a) are shown below as text.
+  // The paper's come first; the load's and the Monte Carlo's (from "density" on) sit under a header of their own
+  bool load_rows = false;
   for (const core::RealParam& r : core::kRealParams) {
     if (r.derived) continue;
+    if (!load_rows && std::string_view(r.key) == "density") {
+      load_rows = true;
+      if (!ImGui::CollapsingHeader("load (lambda) and Monte Carlo (p_hold)")) break;
+    }
     double& v = doc.params.*r.field;
     const std::string label = *r.unit ? std::string(r.label) + " (" + r.unit + ")" : std::string(r.label);
     // a drag's step follows the value, so that 0.01 mm and 100 mm are both a short drag away

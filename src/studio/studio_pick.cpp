@@ -1,4 +1,4 @@
-// The studio's picks: the pile's best option picked in Bullet on a worker thread and played back in the pile view.
+// The studio's picks: the pile's best option picked in Bullet or MuJoCo on a worker thread and played back in the pile view.
 #include <imgui.h>
 
 #include <cmath>
@@ -16,15 +16,17 @@ constexpr double kFrameSpacing = 1.0 / 30.0;  // s of the pick's clock between r
 void StudioApp::pick_best() {
   if (!pile_ || pile_->best_part < 0) return void(status = "error: a pick needs a pile with a valid picking option");
   if (pick_job_.running()) return;
-  status = "picking part " + std::to_string(pile_->best_part) + " in Bullet";
+  status = "picking part " + std::to_string(pile_->best_part) + " in " + std::string(bin_picking::name(pick_engine));
   pick_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, pile = pile_->pile,
-                   at = pile_->best_part, grasp = pile_->best_grasp, mu = doc.params.mu](JobControl& control) {
+                   at = pile_->best_part, grasp = pile_->best_grasp, mu = doc.params.mu,
+                   engine = pick_engine](JobControl& control) {
     control.stage = "building the part's convex pieces";
     const bin_picking::PileModel model(part.solid(), skel, part.report.centre_of_mass);
     control.progress = 0.2, control.stage = "approach, close, lift, hold";
     PickPlayback p;
     p.part = at;
     p.spec.mu = mu;  // the pads' friction is q's: the parameter panel's μ
+    p.spec.engine = engine;
     const int every = std::max(1, static_cast<int>(std::lround(kFrameSpacing / p.spec.time_step)));
     p.result = bin_picking::simulate_pick(model, pile, at, grasp, gripper, p.spec, every, true);
     return p;
@@ -94,7 +96,10 @@ std::string StudioApp::pick_summary() const {
 void StudioApp::ui_pick() {
   const bool busy = pick_job_.running();
   ImGui::BeginDisabled(busy || !pile_ || pile_->best_part < 0);
-  if (ImGui::Button("Pick the best option (Bullet)")) pick_best();
+  int engine = static_cast<int>(pick_engine);
+  const char* engines[] = {"Bullet", "MuJoCo"};
+  if (ImGui::Combo("engine", &engine, engines, 2)) pick_engine = static_cast<bin_picking::PickEngine>(engine);
+  if (ImGui::Button("Pick the best option")) pick_best();
   ImGui::EndDisabled();
   if (busy) {
     ImGui::SameLine();

@@ -1,4 +1,4 @@
-// Benchmark of one simulated pick: the best option's best free grasp of {G} (top 10 % by Q) on a 25-part pile of the
+// Benchmark of one simulated pick, in Bullet and in MuJoCo: the best option's best free grasp of {G} (top 10 % by Q) on a 25-part pile of the
 // CAD con-rod, on one core.
 #include <benchmark/benchmark.h>
 
@@ -14,6 +14,7 @@
 
 using namespace pinch;
 
+// Arg: the engine, 0 Bullet, 1 MuJoCo.
 static void BM_PickConrodPile25(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
@@ -29,8 +30,10 @@ static void BM_PickConrodPile25(benchmark::State& state) {
   if (rating.ranked.empty()) return state.SkipWithError("the pile has no valid option");
   const auto& best = rating.ranked.front();
   const Eigen::Isometry3d at = pile.poses[best.part] * g[best.best];
+  bin_picking::PickSpec spec;
+  spec.engine = static_cast<bin_picking::PickEngine>(state.range(0));
   bin_picking::PickOutcome outcome{};
-  for (auto _ : state) outcome = bin_picking::simulate_pick(model, pile, best.part, at, gripper, {}).outcome;
-  state.SetLabel(std::string(bin_picking::name(outcome)));
+  for (auto _ : state) outcome = bin_picking::simulate_pick(model, pile, best.part, at, gripper, spec).outcome;
+  state.SetLabel(std::string(bin_picking::name(spec.engine)) + ": " + std::string(bin_picking::name(outcome)));
 }
-BENCHMARK(BM_PickConrodPile25)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_PickConrodPile25)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);

@@ -3,9 +3,14 @@
 // turning out far from it, where λ's torsion binds; and one con-rod pile picked in both engines.
 #include <gtest/gtest.h>
 
+#include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick.h"
+#include "pinch/collide/scene_collider.h"
 #include "pinch/geom/part.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/io/json_files.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -69,4 +74,38 @@ TEST(MujocoPick, ALongBarGraspedFarFromItsCentreOfMassRotatesOut) {
   EXPECT_EQ(near.outcome, PickOutcome::kSuccess) << name(near.outcome);
   const auto far = pick_box(bar, {100, 0, 10}, {});
   EXPECT_EQ(far.outcome, PickOutcome::kRotatedOut) << name(far.outcome);
+}
+
+TEST(MujocoPick, AConrodPileIsPickedInBothEnginesAndMujocoRepeatsItself) {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, core::Params{});
+  grasp::score_grasps(set, core::Params{});
+  std::vector<Eigen::Isometry3d> top;
+  for (std::size_t i : core::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
+  const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  const core::Pile pile = bin_picking::simulate_pile(model, core::PileSpec{});
+  const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
+  const auto rating = bin_picking::evaluate_pile(scene, pile, top);
+  ASSERT_GE(rating.ranked.size(), 4u);
+  bin_picking::PickSpec bullet, mujoco;
+  mujoco.engine = bin_picking::PickEngine::kMujoco;
+  int held[2] = {0, 0}, agree = 0, picks = 0;
+  for (std::size_t k = 0; k < rating.ranked.size() && k < 6; ++k) {
+    const auto& o = rating.ranked[k];
+    const Eigen::Isometry3d at = pile.poses[o.part] * top[o.best];
+    const auto b = bin_picking::simulate_pick(model, pile, o.part, at, gripper, bullet);
+    const auto m = bin_picking::simulate_pick(model, pile, o.part, at, gripper, mujoco);
+    const auto again = bin_picking::simulate_pick(model, pile, o.part, at, gripper, mujoco);
+    EXPECT_EQ(m.outcome, again.outcome);
+    EXPECT_EQ(m.hold_slip, again.hold_slip) << "MuJoCo is deterministic";
+    EXPECT_GT(m.mass, 0.4);
+    held[0] += b.outcome == PickOutcome::kSuccess;
+    held[1] += m.outcome == PickOutcome::kSuccess;
+    agree += (b.outcome == PickOutcome::kSuccess) == (m.outcome == PickOutcome::kSuccess);
+    ++picks;
+  }
+  std::printf("%d picks: Bullet held %d, MuJoCo %d, agreeing on %d\n", picks, held[0], held[1], agree);
+  EXPECT_GT(held[1], 0);
 }

@@ -77,7 +77,7 @@ TEST(Cli, BadInputGivesOneLineNamingTheFileAndNonZeroExit) {
       {"export " + dir + "/garbage.stl -o " + dir + "/x.json", "garbage.stl: not a pinch grasp database"},
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --units mm --delta-d 0.01", "delta_d: the grid has"},
       {"render --part " + kConrod + " --units mm --filter sparkly -o " + dir + "/o.png", "--filter: expected all, feasible"},
-      {"render --part " + kConrod + " --units mm --colour-by quality -o " + dir + "/o.png", "--colour-by: expected q, r or Q"},
+      {"render --part " + kConrod + " --units mm --colour-by quality -o " + dir + "/o.png", "--colour-by: expected a measure: q, r, Q, lambda, p_hold"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.args);
