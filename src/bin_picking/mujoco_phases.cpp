@@ -80,17 +80,7 @@ PickResult run_mujoco_phases(mjModel& mm, mjData& d, const PileModel::Impl& m, c
   bool carried = false;
   Eigen::Isometry3d held_at = Eigen::Isometry3d::Identity();
   auto phases = [&] {
-    const double close_limit = gripper.max_opening / spec.closing_speed + 0.5;
-    int still = 0;
-    double last_grip = 0.0;
-    while (time < close_limit && still < 12) {
-      close_targets();
-      step();
-      const double g = grip();
-      still = std::abs(g - last_grip) < 0.01 * spec.closing_speed * kM * spec.time_step ? still + 1 : 0;
-      last_grip = g;
-    }
-    result.grip_width = gripper.max_opening - grip() / kM;
+    result.grip_width = close_fingers(gripper, spec, time, [&] { close_targets(); step(); }, grip);
     record(true);
     const Eigen::Isometry3d palm_T_grip = body_pose(d, palm).inverse() * world_T_gripper;
     const Eigen::Isometry3d palm_T_part_gripped = body_pose(d, palm).inverse() * part_pose(part);

@@ -183,17 +183,7 @@ PickResult simulate_pick_bullet(const PileModel& model, const core::Pile& pile, 
   btGeneric6DofSpring2Constraint* grip_joint_ptr = nullptr;
   // the pick's phases; each failure ends them with its reason
   auto pick_phases = [&] {
-    // closing: until both fingers have stopped (the motors stall against the part) or reached the middle
-    const double close_limit = gripper.max_opening / spec.closing_speed + 0.5;
-    int still = 0;
-    double last_grip = 0.0;
-    while (time < close_limit && still < 12) {
-      step();
-      const double g = grip();
-      still = std::abs(g - last_grip) < 0.01 * spec.closing_speed * kMetre * spec.time_step ? still + 1 : 0;
-      last_grip = g;
-    }
-    result.grip_width = gripper.max_opening - grip() / kMetre;
+    result.grip_width = close_fingers(gripper, spec, time, step, grip);
     record(true);
     const Eigen::Isometry3d palm_T_part_gripped = world_T_palm.inverse() * part_pose(part);
     if (contact_depth(world, fingers[0], target) < -touch || contact_depth(world, fingers[1], target) < -touch) {

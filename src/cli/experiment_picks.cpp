@@ -63,8 +63,17 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
     const Eigen::Vector3d x = g.pose.linear().col(0), c = part.report.centre_of_mass - g.pose.translation();
     near.push_back(-(c - c.dot(x) * x).norm());
   }
-  const bin_picking::PickExperimentSummary s =
-      bin_picking::summarize(r, {{"q", q}, {"r", rr}, {"Q", Q}, {"lambda_down", lambda}, {"-lever", near}});
+  std::vector<std::pair<std::string, std::vector<double>>> scores{{"q", q}, {"r", rr}, {"Q", Q}, {"lambda_down", lambda}};
+  // the database's further measures, when every grasp of the prediction set has them (p_hold: generate --draws)
+  if (!predict.grasps.empty())
+    for (std::size_t k = 0; k < predict.grasps[0].measures.size(); ++k) {
+      std::vector<double> v;
+      for (const auto& g : predict.grasps)
+        if (k < g.measures.size() && g.measures[k].first == predict.grasps[0].measures[k].first) v.push_back(g.measures[k].second);
+      if (v.size() == predict.grasps.size()) scores.emplace_back(predict.grasps[0].measures[k].first, std::move(v));
+    }
+  scores.emplace_back("-lever", near);
+  const bin_picking::PickExperimentSummary s = bin_picking::summarize(r, scores);
   std::vector<double> og, on;
   std::size_t picks = 0;
   for (const auto& p : r.piles) {

@@ -21,6 +21,7 @@ void write_grasp_selection(const std::string& path, const GraspSelection& s) {
     j["grasps"].push_back({{"index", {g.index.segment, g.index.i_d, g.index.i_theta, g.index.i_phi}},
                            {"transform", t}, {"q", g.q}, {"r", g.r}, {"Q", g.Q}});
     if (g.lambda >= 0.0) j["grasps"].back()["lambda"] = g.lambda;
+    for (const auto& [name, value] : g.measures) j["grasps"].back()["measures"][name] = value;
   }
   write_file_atomically(path, j.dump(1) + "\n");
 }
@@ -68,6 +69,11 @@ GraspSelection read_grasp_selection(const std::string& path) {
     e.r = g.number("r", 0.0, 1e300);
     e.Q = g.number("Q", 0.0, 1.0 + 1e-12);
     e.lambda = g.number_or("lambda", -1.0, 0.0, 1e12);
+    if (g.has("measures")) {
+      JsonFields m(g.raw("measures"), path, prefix + ".measures");
+      for (const auto& [name, value] : g.raw("measures").items()) e.measures.emplace_back(name, m.number(name, -1e300, 1e300));
+      m.finish();
+    }
     g.finish();
     s.grasps.push_back(e);
   }

@@ -11,37 +11,21 @@
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
+#include "support/pick_parts.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
 using bin_picking::PickOutcome;
 
 namespace {
-struct BoxPart {
-  core::Mesh mesh;
-  core::Skeleton skeleton;
-  Eigen::Vector3d size;
-  explicit BoxPart(const Eigen::Vector3d& s) : mesh(test::box_mesh(Eigen::Vector3d::Zero(), s)), size(s) {
-    skeleton.nodes = {{-0.4 * s.x(), 0, 0}, {0.4 * s.x(), 0, 0}};
-    skeleton.segments = {{0, 1}};
-  }
-};
-// straight down onto the point, pinching along world y
-Eigen::Isometry3d top_down(const Eigen::Vector3d& at) {
-  Eigen::Matrix3d R;
-  R.col(0) = Eigen::Vector3d::UnitY();
-  R.col(2) = -Eigen::Vector3d::UnitZ();
-  R.col(1) = R.col(2).cross(R.col(0));
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  T.translation() = at;
-  return T;
-}
+using test::BoxPart;
+using test::on_ground;
+using test::top_down;
 bin_picking::PickResult pick_box(const BoxPart& box, const Eigen::Vector3d& at, bin_picking::PickSpec spec) {
   spec.engine = bin_picking::PickEngine::kMujoco;
   const bin_picking::PileModel model(box.mesh, box.skeleton, Eigen::Vector3d::Zero());
   core::Pile pile;
-  pile.poses = {Eigen::Isometry3d(Eigen::Translation3d(0, 0, box.size.z() / 2))};
+  pile.poses = {on_ground(box)};
   return bin_picking::simulate_pick(model, pile, 0, top_down(at), core::GripperSpec{}, spec);
 }
 }  // namespace

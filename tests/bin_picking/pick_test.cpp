@@ -6,6 +6,7 @@
 #include "pinch/bin_picking/pick.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/describe/gripper_file.h"
+#include "support/pick_parts.h"
 #include "support/test_paths.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/geom/part.h"
@@ -19,31 +20,9 @@
 using namespace pinch;
 
 namespace {
-// a box part in its own frame (centred at the origin) with a one-segment skeleton along x
-struct BoxPart {
-  core::Mesh mesh;
-  core::Skeleton skeleton;
-  Eigen::Vector3d size;
-  explicit BoxPart(const Eigen::Vector3d& s) : mesh(test::box_mesh(Eigen::Vector3d::Zero(), s)), size(s) {
-    skeleton.nodes = {{-0.4 * s.x(), 0, 0}, {0.4 * s.x(), 0, 0}};
-    skeleton.segments = {{0, 1}};
-  }
-};
-// lying on the ground at (x, y)
-Eigen::Isometry3d on_ground(const BoxPart& b, double x = 0, double y = 0) {
-  return Eigen::Isometry3d(Eigen::Translation3d(x, y, b.size.z() / 2));
-}
-// straight down onto the point, pinching along world y
-Eigen::Isometry3d top_down(const Eigen::Vector3d& at) {
-  Eigen::Matrix3d R;
-  R.col(0) = Eigen::Vector3d::UnitY();
-  R.col(2) = -Eigen::Vector3d::UnitZ();
-  R.col(1) = R.col(2).cross(R.col(0));
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  T.translation() = at;
-  return T;
-}
+using test::BoxPart;
+using test::on_ground;
+using test::top_down;
 bin_picking::PickResult pick_box(const BoxPart& box, const Eigen::Vector3d& at, const bin_picking::PickSpec& spec,
                                   const core::GripperSpec& gripper = {}) {
   const bin_picking::PileModel model(box.mesh, box.skeleton, Eigen::Vector3d::Zero());

@@ -13,6 +13,8 @@ struct SelectedGrasp {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< T_part_gripper, mm
   double q = 0.0, r = 0.0, Q = 0.0;
   double lambda = -1.0;  ///< load resistance for a straight-down pick; -1: not in the file (an older Pinch's)
+  /// the database's further measures (p_hold, registered ones), by name, as `select` found them
+  std::vector<std::pair<std::string, double>> measures;
 };
 
 struct GraspSelection {
