@@ -61,6 +61,10 @@ TEST(MujocoPick, ALongBarGraspedFarFromItsCentreOfMassRotatesOut) {
 }
 
 TEST(MujocoPick, AConrodPileIsPickedInBothEnginesAndMujocoRepeatsItself) {
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+  // a minute under ASan, where the analytic cases above run every line of the MuJoCo pick
+  GTEST_SKIP() << "run in the Release stage";
+#endif
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
   const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));

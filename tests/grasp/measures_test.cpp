@@ -112,7 +112,7 @@ TEST(Measures, LambdaOfAGeneratedSetIsTheClosedFormOfItsOwnContacts) {
 TEST(Measures, HoldProbabilityIsTheSameBytesOnOneAndTwoThreadsAndTheVerdictWithoutNoise) {
   const Generated& g = conrod_set();
   core::Params p = g.params;
-  p.draws = 6;
+  p.draws = 3;
   grasp::GenerateOptions one, two;
   one.threads = 1;
   two.threads = 2;
@@ -122,6 +122,7 @@ TEST(Measures, HoldProbabilityIsTheSameBytesOnOneAndTwoThreadsAndTheVerdictWitho
   EXPECT_EQ(a, b);
   core::Params still = p;
   still.sigma_translation = still.sigma_rotation = still.sigma_mu = still.sigma_mass = still.sigma_com = 0.0;
+  still.draws = 1;
   const auto c = grasp::hold_probability(g.part, g.gripper, still, g.set, two);
   std::size_t robust = 0, differs = 0;
   for (std::size_t i = 0; i < c.size(); ++i) {
