@@ -13,7 +13,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
 ./build/tests/pinch_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json \
-  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_GenerateConrodWithHand|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25' \
+  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_GenerateConrodWithHand|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25|BM_LoadResistanceConrodSet|BM_HoldProbabilityConrod100Draws' \
   >"$out/bench.json" 2>/dev/null
 # qhull is slow: one run of it, for the speed-up column
 ./build/tests/pinch_bench --benchmark_filter='BM_EpsilonQhull' --benchmark_format=json >"$out/qhull.json" 2>/dev/null
@@ -81,7 +81,10 @@ rows += [
     ("evaluate one pile, 15 candidates x (428 + 6) grasps, one core", f"{ms('BM_EvaluatePile/428/real_time'):.1f} ms", "<= 10 ms", ms('BM_EvaluatePile/428/real_time') <= 10),
     ("simulate one 25-part pile (CAD con-rod)", f"{ms('BM_SimulatePile25/iterations:3/real_time') / 1000:.2f} s", "<= 0.5 s", ms('BM_SimulatePile25/iterations:3/real_time') <= 500),
     (f"100-pile experiment end to end (scan-like part{'' if int(piles) == 100 else f', {piles} piles scaled'})", f"{experiment_s:.0f} s", "<= 60 s", experiment_s <= 60),
-    ("one simulated pick, 25-part CAD con-rod pile, one core (#15)", f"{ms('BM_PickConrodPile25/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/iterations:5/real_time') <= 100),
+    ("one simulated pick, 25-part CAD con-rod pile, one core (#15)", f"{ms('BM_PickConrodPile25/0/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/0/iterations:5/real_time') <= 100),
+    ("the same pick in MuJoCo, one core", f"{ms('BM_PickConrodPile25/1/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/1/iterations:5/real_time') <= 100),
+    ("λ of every sample with contacts, CAD con-rod, Table I, one thread: share of generation + scoring", f"{ms('BM_LoadResistanceConrodSet/real_time'):.2f} ms: {100 * ms('BM_LoadResistanceConrodSet/real_time') / ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time'):.2f} %", "<= 20 %", ms('BM_LoadResistanceConrodSet/real_time') <= 0.2 * ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time')),
+    ("p_hold, 100 draws over the CAD con-rod's robust set, 2 threads", f"{ms('BM_HoldProbabilityConrod100Draws/iterations:3/real_time') / 1000:.2f} s", "<= 10 s", ms('BM_HoldProbabilityConrod100Draws/iterations:3/real_time') <= 10000),
     (f"100-pile pick experiment, CAD con-rod, 2 cores (#15{'' if int(piles) == 100 else f'; {piles} piles scaled'})", f"{picks_s:.0f} s, {picks['picks']} picks, {picks['prediction']['trials']} behind the AUCs", "<= 300 s, >= 2,000", picks_s <= 300 and picks['prediction']['trials'] * 100 / int(piles) >= 2000),
     ("headless 1280x720 frame, con-rod + robust glyphs (multisampled, shadows)", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
     ("studio frame, all samples shown, orbiting", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps)", ">= 60 fps", ms('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),
