@@ -70,6 +70,14 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   EXPECT_NE(out.find("--grasp: needs --part"), std::string::npos) << out;
   EXPECT_NE(test::run(short_pick + " --part 999 -o " + dir + "/bad.json", &out), 0);
   EXPECT_NE(out.find("--part: the pile has"), std::string::npos) << out;
+  // the same pick in MuJoCo: its own engine line in the physics, the same bytes twice
+  ASSERT_EQ(test::run(short_pick + " --engine mujoco -o " + dir + "/m1.json", &out), 0) << out;
+  ASSERT_EQ(test::run(short_pick + " --engine mujoco -o " + dir + "/m2.json", &out), 0) << out;
+  EXPECT_EQ(io::read_file(dir + "/m1.json"), io::read_file(dir + "/m2.json"));
+  const auto m = nlohmann::json::parse(io::read_file(dir + "/m1.json"));
+  EXPECT_NE(m["physics"]["engine"].get<std::string>().find("MuJoCo"), std::string::npos);
+  EXPECT_NE(test::run(short_pick + " --engine both -o " + dir + "/bad.json", &out), 0) << "both: the experiment's only";
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.json"));
   for (const std::string bad : {"--mu -1", "--finger-force 0", "--time-step nan"}) {
     SCOPED_TRACE(bad);
     EXPECT_NE(test::run(pick + " " + bad + " -o " + dir + "/bad.json", &out), 0);
