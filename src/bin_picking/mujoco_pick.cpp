@@ -56,13 +56,59 @@ void quiet_warning(const char*) {}
 struct ModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
 struct DataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
 
+// The gripper's bodies, the jaws' coupling and the actuators, closing `x`'s worldbody.
+void gripper_xml(std::ostringstream& x, const Eigen::Isometry3d& world_T_gripper, const core::GripperSpec& gripper,
+                 const PickSpec& spec) {
+  const auto solids = core::open_gripper_solids(gripper);
+  const double a = core::pad_contact_radius(gripper) * kM, mu = spec.mu;
+  // collision bits: the ground and walls 1, the pads 2, the parts both: the pads touch parts only (the approach
+  // check has kept the open gripper clear of the ground and the walls; a wrist resting on its fingertips would drag
+  // them along the ground). The pads' soft contact: μ tangential, (2/3)μa torsional (a uniformly pressed disc), a rolling (the pressure's
+  // centre at the disc's rim), the load measure's three limits
+  const std::string pad_friction = num(mu) + " " + num(2.0 / 3.0 * mu * a) + " " + num(a);
+  auto solid_geom = [&](int k, const char* extra) {
+    // a described hand's palm is its hull; every pad is its bounding box, whose contacts with the part's pieces
+    // mujoco_box_hull.cpp computes
+    if (gripper.meshes && k == 2) return "<geom type=\"mesh\" mesh=\"solid" + std::to_string(k) + "\"" + extra + "/>\n";
+    return "<geom type=\"box\" size=\"" + vec(solids[k].half_extent * kM) + "\"" + extra + "/>\n";
+  };
+  const Eigen::Isometry3d world_T_palm = world_T_gripper * Eigen::Translation3d(solids[2].centre);
+  // the robot's wrist: a slide along world z on a stiff velocity servo (a teleported mocap body would move the
+  // fingers without a velocity, which friction does not follow)
+  x << "<body name=\"palm\"" << pose_attrs(world_T_palm) << "><joint name=\"lift\" type=\"slide\" axis=\""
+    << vec(world_T_palm.linear().transpose() * Eigen::Vector3d::UnitZ()) << "\" damping=\""
+    << num(2.0 * std::sqrt(kLiftStiffness * kPalmMass)) << "\"/><inertial pos=\"0 0 0\" mass=\""
+    << num(kPalmMass) << "\" diaginertia=\"1e-3 1e-3 1e-3\"/>\n" << solid_geom(2, " condim=\"3\"");
+  const double travel = 0.5 * gripper.max_opening * kM;
+  // stiff as MuJoCo's explicit step allows for the finger's mass (kp·dt²/m = 1/4), critically damped by the slide
+  const double finger_stiffness = 0.25 * spec.finger_mass / (spec.time_step * spec.time_step);
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Vector3d at = (solids[f].centre - solids[2].centre) * kM;
+    x << "<body name=\"finger" << f << "\" pos=\"" << vec(at) << "\"><joint name=\"slide" << f
+      << "\" type=\"slide\" axis=\"1 0 0\" limited=\"true\" range=\"" << (f == 0 ? "0 " + num(travel) : num(-travel) + " 0")
+      << "\" damping=\"" << num(2.0 * std::sqrt(finger_stiffness * spec.finger_mass)) << "\"/><inertial pos=\"0 0 0\" mass=\"" << num(spec.finger_mass) << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n"
+      << solid_geom(f, (" name=\"pad" + std::to_string(f) + "\" contype=\"2\" conaffinity=\"2\" condim=\"6\" friction=\"" + pad_friction + "\" solref=\"" +
+                        num(kPadTimeConstant) + " 1\" solimp=\"0.99 0.999 0.001\"").c_str())
+      << "</body>\n";
+  }
+  // the jaws move together, as one drive's rack and pinion makes them: the grip centre stays on the palm
+  x << "</body>\n</worldbody>\n<equality><joint joint1=\"slide1\" joint2=\"slide0\" polycoef=\"0 -1 0 0 0\"/></equality>\n<actuator>\n";
+  // each finger: a position servo whose target closes at the closing speed, its force limited to F; stalled on the
+  // part, the target runs on and the finger presses with F
+  for (int f = 0; f < 2; ++f)
+    x << "<position joint=\"slide" << f << "\" kp=\"" << num(finger_stiffness) << "\" forcelimited=\"true\" forcerange=\""
+      << num(-spec.finger_force) << " " << num(spec.finger_force) << "\"/>\n";
+  x << "<position joint=\"lift\" kp=\"" << num(kLiftStiffness) << "\"/>\n";
+  x << "</actuator>\n</mujoco>\n";
+}
+
 // The scene as MJCF: ground (and walls), the pile (the part and its neighbours free, the rest static), the palm as a
 // wrist on a vertical slide whose fingers slide along its x on force-limited velocity servos.
 std::string scene_xml(const PileModel::Impl& m, const core::Pile& pile, const std::vector<bool>& moves,
                       const Eigen::Isometry3d& world_T_gripper, const core::GripperSpec& gripper, const PickSpec& spec,
                       double mass) {
   const auto solids = core::open_gripper_solids(gripper);
-  const double a = core::pad_contact_radius(gripper) * kM, mu = spec.mu;
+  const double mu = spec.mu;
   std::ostringstream x;
   x << "<mujoco model=\"pinch-pick\">\n<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "<option timestep=\"" << num(spec.time_step) << "\" gravity=\"0 0 -9.81\" cone=\"elliptic\" impratio=\"50\"/>\n"
@@ -109,45 +155,7 @@ std::string scene_xml(const PileModel::Impl& m, const core::Pile& pile, const st
     part_geoms(Eigen::Isometry3d::Identity(), "p" + std::to_string(i));
     x << "</body>\n";
   }
-  // collision bits: the ground and walls 1, the pads 2, the parts both: the pads touch parts only (the approach
-  // check has kept the open gripper clear of the ground and the walls; a wrist resting on its fingertips would drag
-  // them along the ground). The pads' soft contact: μ tangential, (2/3)μa torsional (a uniformly pressed disc), a rolling (the pressure's
-  // centre at the disc's rim), the load measure's three limits
-  const std::string pad_friction = num(mu) + " " + num(2.0 / 3.0 * mu * a) + " " + num(a);
-  auto solid_geom = [&](int k, const char* extra) {
-    // a described hand's palm is its hull; every pad is its bounding box, whose contacts with the part's pieces
-    // mujoco_box_hull.cpp computes
-    if (gripper.meshes && k == 2) return "<geom type=\"mesh\" mesh=\"solid" + std::to_string(k) + "\"" + extra + "/>\n";
-    return "<geom type=\"box\" size=\"" + vec(solids[k].half_extent * kM) + "\"" + extra + "/>\n";
-  };
-  const Eigen::Isometry3d world_T_palm = world_T_gripper * Eigen::Translation3d(solids[2].centre);
-  // the robot's wrist: a slide along world z on a stiff velocity servo (a teleported mocap body would move the
-  // fingers without a velocity, which friction does not follow)
-  x << "<body name=\"palm\"" << pose_attrs(world_T_palm) << "><joint name=\"lift\" type=\"slide\" axis=\""
-    << vec(world_T_palm.linear().transpose() * Eigen::Vector3d::UnitZ()) << "\" damping=\""
-    << num(2.0 * std::sqrt(kLiftStiffness * kPalmMass)) << "\"/><inertial pos=\"0 0 0\" mass=\""
-    << num(kPalmMass) << "\" diaginertia=\"1e-3 1e-3 1e-3\"/>\n" << solid_geom(2, " condim=\"3\"");
-  const double travel = 0.5 * gripper.max_opening * kM;
-  // stiff as MuJoCo's explicit step allows for the finger's mass (kp·dt²/m = 1/4), critically damped by the slide
-  const double finger_stiffness = 0.25 * spec.finger_mass / (spec.time_step * spec.time_step);
-  for (int f = 0; f < 2; ++f) {
-    const Eigen::Vector3d at = (solids[f].centre - solids[2].centre) * kM;
-    x << "<body name=\"finger" << f << "\" pos=\"" << vec(at) << "\"><joint name=\"slide" << f
-      << "\" type=\"slide\" axis=\"1 0 0\" limited=\"true\" range=\"" << (f == 0 ? "0 " + num(travel) : num(-travel) + " 0")
-      << "\" damping=\"" << num(2.0 * std::sqrt(finger_stiffness * spec.finger_mass)) << "\"/><inertial pos=\"0 0 0\" mass=\"" << num(spec.finger_mass) << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n"
-      << solid_geom(f, (" name=\"pad" + std::to_string(f) + "\" contype=\"2\" conaffinity=\"2\" condim=\"6\" friction=\"" + pad_friction + "\" solref=\"" +
-                        num(kPadTimeConstant) + " 1\" solimp=\"0.99 0.999 0.001\"").c_str())
-      << "</body>\n";
-  }
-  // the jaws move together, as one drive's rack and pinion makes them: the grip centre stays on the palm
-  x << "</body>\n</worldbody>\n<equality><joint joint1=\"slide1\" joint2=\"slide0\" polycoef=\"0 -1 0 0 0\"/></equality>\n<actuator>\n";
-  // each finger: a position servo whose target closes at the closing speed, its force limited to F; stalled on the
-  // part, the target runs on and the finger presses with F
-  for (int f = 0; f < 2; ++f)
-    x << "<position joint=\"slide" << f << "\" kp=\"" << num(finger_stiffness) << "\" forcelimited=\"true\" forcerange=\""
-      << num(-spec.finger_force) << " " << num(spec.finger_force) << "\"/>\n";
-  x << "<position joint=\"lift\" kp=\"" << num(kLiftStiffness) << "\"/>\n";
-  x << "</actuator>\n</mujoco>\n";
+  gripper_xml(x, world_T_gripper, gripper, spec);
   return x.str();
 }
 
