@@ -7,6 +7,7 @@
 #include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/collide/scene_collider.h"
+#include "pinch/core/error.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
