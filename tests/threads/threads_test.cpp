@@ -9,6 +9,7 @@
 #include "generation_worker.h"
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/grasp/generate.h"
+#include "pinch/grasp/hold_probability.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -92,4 +93,22 @@ TEST(Threads, ExperimentGivesTheSameResultsOnOneOrTwoThreads) {
     EXPECT_EQ(results[0].piles[k].valid_generated, results[1].piles[k].valid_generated);
     EXPECT_EQ(results[0].piles[k].valid_nominal, results[1].piles[k].valid_nominal);
   }
+}
+
+TEST(Threads, HoldProbabilityGivesTheSameBytesOnOneOrTwoThreads) {
+  const geom::Part part = conrod();
+  core::Params p;
+  p.delta_d = 6.0;
+  p.draws = 4;
+  core::GraspSet s = grasp::generate_grasps(part, skeleton(), gripper(), p);
+  grasp::score_grasps(s, p);
+  // the Monte Carlo draws only robust grasps: 30 samples with contacts stand in for them here
+  for (std::size_t i = 0, k = 0; i < s.samples.size() && k < 30; ++i)
+    if (s.samples[i].status == core::GraspStatus::kContacts) s.scores.flags[i] |= core::GraspScores::kRobust, ++k;
+  grasp::GenerateOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = grasp::hold_probability(part, gripper(), p, s, one), b = grasp::hold_probability(part, gripper(), p, s, two);
+  ASSERT_EQ(a.size(), s.samples.size());
+  EXPECT_EQ(a, b);
 }
