@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pinch/core/error.h"
+#include "pinch/grasp/load_resistance.h"
 #include "pinch/grasp/quality.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
@@ -50,6 +51,11 @@ std::string to_json(const core::GraspSet& set) {
       e["Q"] = sc.Q[i];
       e["q_reason"] = grasp::to_string(static_cast<grasp::QualityReason>(sc.reason[i]));
       e["robust"] = (sc.flags[i] & core::GraspScores::kRobust) != 0;
+      if (!sc.lambda.empty()) {
+        e["lambda"] = sc.lambda[i];
+        e["binding"] = grasp::name(static_cast<grasp::BindingLimit>(sc.binding[i]));
+      }
+      for (const auto& [name, values] : sc.columns) e[name] = values[i];
     }
   }
   return j.dump(1) + "\n";
@@ -62,7 +68,9 @@ std::string to_csv(const core::GraspSet& set) {
   s << "# part " << set.part_file << " sha256 " << set.part_sha256 << "; params " << nlohmann::json::parse(set.params_json).dump() << "\n";
   const auto& sc = set.scores;
   s << "segment,i_d,i_theta,i_phi,d_mm,theta_rad,phi_rad,x_mm,y_mm,z_mm,qw,qx,qy,qz,status,q,r,Q,q_reason,robust,n_contacts,"
-       "contacts(x y z nx ny nz finger;...)\n";
+       "contacts(x y z nx ny nz finger;...),lambda,binding";
+  for (const auto& [name, values] : sc.columns) s << ',' << name;
+  s << '\n';
   for (std::size_t i = 0; i < set.samples.size(); ++i) {
     const auto& g = set.samples[i];
     const Eigen::Quaterniond q(g.pose.linear());
@@ -81,6 +89,9 @@ std::string to_csv(const core::GraspSet& set) {
       s << (k ? ";" : "") << c.point.x() << ' ' << c.point.y() << ' ' << c.point.z() << ' ' << c.normal.x() << ' '
         << c.normal.y() << ' ' << c.normal.z() << ' ' << int(c.finger);
     }
+    if (!sc.lambda.empty()) s << ',' << sc.lambda[i] << ',' << grasp::name(static_cast<grasp::BindingLimit>(sc.binding[i]));
+    else s << ",,";
+    for (const auto& [name, values] : sc.columns) s << ',' << values[i];
     s << '\n';
   }
   return s.str();
