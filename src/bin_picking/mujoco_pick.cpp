@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "mujoco_scene.h"
@@ -167,8 +168,13 @@ struct MujocoScene {
 };
 
 static MujocoScene load_scene(const std::string& xml, const core::Pile& pile) {
-  mju_user_warning = quiet_warning;
-  use_box_hull_contacts();  // warnings (contact buffer, instability) are read from mjData, not printed
+  // MuJoCo's hooks are process globals: set once, before any pick's step reads them on any thread. Warnings
+  // (contact buffer, instability) are read from mjData, not printed
+  static std::once_flag hooks;
+  std::call_once(hooks, [] {
+    mju_user_warning = quiet_warning;
+    use_box_hull_contacts();
+  });
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), "pick.xml", static_cast<int>(xml.size())) != 0)

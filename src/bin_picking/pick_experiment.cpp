@@ -173,34 +173,31 @@ PickExperimentSummary summarize(const PickExperimentResult& r,
     ++s.trial_outcomes[static_cast<int>(t.outcome)];
   }
   s.trial_success = wilson_share(s.trial_outcomes[0], static_cast<int>(r.trials.size()));
+  // each score per trial: the grasps' scores, and λ for the part as it lay (a score of the trial, not of the grasp)
+  std::vector<std::pair<std::string, std::vector<double>>> per_trial;
   for (const auto& [name, score] : scores) {
     std::vector<double> x;
     for (const GraspTrial& t : r.trials) x.push_back(score[t.grasp]);
-    s.predictors.push_back({name, roc_auc(x, success), spearman_rho(x, won)});
+    per_trial.emplace_back(name, std::move(x));
   }
-  // λ for the part as it lay: a score of the trial, not of the grasp alone
-  std::vector<double> in_pile;
-  for (const GraspTrial& t : r.trials) in_pile.push_back(t.lambda);
-  s.predictors.push_back({"lambda_pile", roc_auc(in_pile, success), spearman_rho(in_pile, won)});
-  // the other engine's labels: agreement, κ, and each measure again
+  per_trial.emplace_back("lambda_pile", std::vector<double>{});
+  for (const GraspTrial& t : r.trials) per_trial.back().second.push_back(t.lambda);
+  auto predictors = [&](const std::vector<bool>& held, const std::vector<double>& held01) {
+    std::vector<PickExperimentSummary::Predictor> out;
+    for (const auto& [name, x] : per_trial) out.push_back({name, roc_auc(x, held), spearman_rho(x, held01)});
+    return out;
+  };
+  s.predictors = predictors(success, won);
+  // the other engine's labels, when every trial has one: agreement, κ, and each measure again
   std::vector<bool> other;
   std::vector<double> other_won;
   for (const GraspTrial& t : r.trials)
     if (t.other >= 0) other.push_back(t.other == static_cast<int>(PickOutcome::kSuccess)), other_won.push_back(other.back());
   if (!other.empty() && other.size() == r.trials.size()) {
-    int both = 0, a_yes = 0, b_yes = 0;
-    for (std::size_t k = 0; k < other.size(); ++k) both += success[k] == other[k], a_yes += success[k], b_yes += other[k];
-    const double n = double(other.size()), p_o = both / n;
-    const double p_e = (a_yes / n) * (b_yes / n) + (1 - a_yes / n) * (1 - b_yes / n);
     s.both_picked = static_cast<int>(other.size());
-    s.engines_agree = both;
-    s.kappa = p_e < 1.0 ? (p_o - p_e) / (1.0 - p_e) : 1.0;
-    for (const auto& [name, score] : scores) {
-      std::vector<double> x;
-      for (const GraspTrial& t : r.trials) x.push_back(score[t.grasp]);
-      s.predictors_other.push_back({name, roc_auc(x, other), spearman_rho(x, other_won)});
-    }
-    s.predictors_other.push_back({"lambda_pile", roc_auc(in_pile, other), spearman_rho(in_pile, other_won)});
+    for (std::size_t k = 0; k < other.size(); ++k) s.engines_agree += success[k] == other[k];
+    s.kappa = cohen_kappa(success, other);
+    s.predictors_other = predictors(other, other_won);
   }
   return s;
 }

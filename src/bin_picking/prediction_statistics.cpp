@@ -1,4 +1,4 @@
-// How well a score predicts pick success: ROC AUC (DeLong), Spearman's ρ (Fisher z), McNemar, Wilson.
+// How well a score predicts pick success: ROC AUC (DeLong), Spearman's ρ (Fisher z), McNemar, Wilson, Cohen's κ.
 #include <algorithm>
 #include <boost/math/distributions/binomial.hpp>
 #include <cmath>
@@ -101,6 +101,14 @@ Estimate wilson_share(int k, int n) {
   e.lo = std::max(0.0, centre - half);
   e.hi = std::min(1.0, centre + half);
   return e;
+}
+
+double cohen_kappa(const std::vector<bool>& a, const std::vector<bool>& b) {
+  int agree = 0, a_yes = 0, b_yes = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) agree += a[k] == b[k], a_yes += a[k], b_yes += b[k];
+  const double n = double(a.size()), p_o = agree / n;
+  const double p_e = (a_yes / n) * (b_yes / n) + (1 - a_yes / n) * (1 - b_yes / n);
+  return p_e < 1.0 ? (p_o - p_e) / (1.0 - p_e) : 1.0;
 }
 
 }  // namespace pinch::bin_picking

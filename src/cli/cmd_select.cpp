@@ -59,11 +59,11 @@ void add_select(CLI::App& app) {
     sel.part_sha256 = set.part_sha256;
     sel.gripper_json = set.gripper_json;
     sel.rule = rule;
-    for (std::size_t i : chosen)
+    for (std::size_t i : chosen) {
       sel.grasps.push_back({set.samples[i].index, set.samples[i].pose, set.scores.q[i], set.scores.r[i], set.scores.Q[i],
                             set.scores.lambda.empty() ? -1.0 : set.scores.lambda[i], {}});
-    for (std::size_t k = 0; k < chosen.size(); ++k)
-      for (const auto& [name, values] : set.scores.columns) sel.grasps[k].measures.emplace_back(name, values[chosen[k]]);
+      for (const auto& [name, values] : set.scores.columns) sel.grasps.back().measures.emplace_back(name, values[i]);
+    }
     io::write_grasp_selection(o->output, sel);
     if (o->json) {
       std::cout << nlohmann::json{{"selected", chosen.size()}, {"robust", robust}, {"rule", rule}, {"output", o->output},

@@ -45,12 +45,6 @@ const std::vector<double>* GraspScores::values(std::string_view name) const {
   return nullptr;
 }
 
-std::vector<double>* GraspScores::column(std::string_view name) {
-  for (auto& [n, v] : columns)
-    if (n == name) return &v;
-  return nullptr;
-}
-
 std::size_t GraspScores::count(std::uint8_t flag) const {
   std::size_t n = 0;
   for (auto f : flags) n += (f & flag) != 0;
@@ -78,7 +72,6 @@ static std::vector<std::size_t> ranked_by(const GraspSet& set, std::string_view 
   std::stable_sort(robust.begin(), robust.end(), [&](std::size_t a, std::size_t b) { return (*v)[a] > (*v)[b]; });
   return robust;
 }
-static std::vector<std::size_t> ranked_by_quality(const GraspSet& set) { return ranked_by(set, "Q"); }
 
 std::vector<std::size_t> top_by_measure(const GraspSet& set, std::string_view measure, double percent) {
   std::vector<std::size_t> r = ranked_by(set, measure);
@@ -94,9 +87,7 @@ std::vector<std::size_t> top_count_by_measure(const GraspSet& set, std::string_v
 }
 
 std::vector<std::size_t> top_count_by_quality(const GraspSet& set, std::size_t count) {
-  std::vector<std::size_t> r = ranked_by_quality(set);
-  if (r.size() > count) r.resize(count);
-  return r;
+  return top_count_by_measure(set, "Q", count);
 }
 
 std::vector<std::size_t> top_by_quality(const GraspSet& set, double percent) { return top_by_measure(set, "Q", percent); }

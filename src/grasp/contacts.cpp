@@ -113,4 +113,13 @@ core::GraspStatus find_contacts(const std::vector<geom::SectionSegment>& section
   return core::GraspStatus::kContacts;
 }
 
+core::GraspStatus contacts_at(const core::Mesh& mesh, const core::GripperSpec& gripper, const Eigen::Isometry3d& pose,
+                              double epsilon, std::vector<geom::SectionSegment>& section, std::vector<core::Contact>& out) {
+  section.clear();
+  out.clear();
+  geom::slice_plane(mesh, geom::triangles_near(mesh, pose.translation(), core::grasp_region_radius(gripper) + 1e-6), pose,
+                    section);
+  return find_contacts(section, mesh, pose, core::grasp_region(gripper), epsilon, out);
+}
+
 }  // namespace pinch::grasp

@@ -34,8 +34,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> load_wrench(const Eigen::Vector3d& o
   return {f, (model.centre_of_mass - origin).cross(f)};
 }
 
-LoadResistance load_resistance(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose,
-                               const Eigen::Vector3d& gravity_direction, const LoadModel& model) {
+PinchLine pinch_line(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose) {
   Eigen::Vector3d centroid[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   int n[2] = {0, 0};
   for (std::size_t i = 0; i < count; ++i) {
@@ -43,10 +42,22 @@ LoadResistance load_resistance(const core::Contact* contacts, std::size_t count,
     centroid[f] += contacts[i].point;
     ++n[f];
   }
-  if (n[0] == 0 || n[1] == 0) return {};
-  const Eigen::Vector3d origin = 0.5 * (centroid[0] / n[0] + centroid[1] / n[1]);
-  const auto [f, m] = load_wrench(origin, gravity_direction, model);
-  return load_resistance_closed_form(f, m, pose.linear().col(0), model);
+  PinchLine line;
+  line.axis = pose.linear().col(0);
+  line.valid = n[0] > 0 && n[1] > 0;
+  line.origin = line.valid ? Eigen::Vector3d(0.5 * (centroid[0] / n[0] + centroid[1] / n[1])) : pose.translation();
+  return line;
+}
+
+LoadResistance load_resistance(const PinchLine& line, const Eigen::Vector3d& gravity_direction, const LoadModel& model) {
+  if (!line.valid) return {};
+  const auto [f, m] = load_wrench(line.origin, gravity_direction, model);
+  return load_resistance_closed_form(f, m, line.axis, model);
+}
+
+LoadResistance load_resistance(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose,
+                               const Eigen::Vector3d& gravity_direction, const LoadModel& model) {
+  return load_resistance(pinch_line(contacts, count, pose), gravity_direction, model);
 }
 
 LoadModel load_model(const core::GraspSet& set, const core::Params& params) {

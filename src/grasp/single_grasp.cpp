@@ -15,9 +15,7 @@ SingleGrasp evaluate_grasp(const geom::Part& part, const core::GripperSpec& grip
     return out;
   }
   std::vector<geom::SectionSegment> section;
-  geom::slice_plane(part.mesh, geom::triangles_near(part.mesh, pose.translation(), core::grasp_region_radius(gripper) + 1e-6),
-                    pose, section);
-  out.status = find_contacts(section, part.mesh, pose, core::grasp_region(gripper), params.epsilon, out.contacts);
+  out.status = contacts_at(part.mesh, gripper, pose, params.epsilon, section, out.contacts);
   if (out.status != core::GraspStatus::kContacts) {
     out.contacts.clear();
     return out;

@@ -11,11 +11,11 @@
 namespace pinch::bin_picking {
 
 /// The load model of the picks (PickSpec's density, μ, finger force and lift acceleration, the gripper's pad radius)
-/// and, per grasp of a set, the midpoint of its two contact centroids and its pinching axis, in the part frame.
+/// and, per grasp of a set, its pinching line (the midpoint of its two contact centroids and its pinching axis, in
+/// the part frame; invalid without contacts on both fingers: λ = 0).
 struct GraspLoads {
   grasp::LoadModel model;
-  std::vector<Eigen::Vector3d> origin, axis;
-  std::vector<char> has_contacts;  ///< 0: the grasp has no contacts on both fingers; λ = 0
+  std::vector<grasp::PinchLine> lines;
   /// λ of grasp g when the part lies with world_R_part (world z up, gravity -z) and the robot lifts along +z.
   grasp::LoadResistance in_pile(std::size_t g, const Eigen::Matrix3d& world_R_part) const;
 };

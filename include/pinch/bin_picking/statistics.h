@@ -42,6 +42,10 @@ Estimate spearman_rho(const std::vector<double>& x, const std::vector<double>& y
 /// and b_only only b; two-sided p from the binomial(a_only + b_only, ½).
 double mcnemar_exact_p(int a_only, int b_only);
 
+/// Cohen's κ of two raters' yes/no verdicts on the same items (equal sizes): (p_o - p_e) / (1 - p_e), 1 when both
+/// say the same of every item and chance agreement is total.
+double cohen_kappa(const std::vector<bool>& a, const std::vector<bool>& b);
+
 /// Wilson's 95 % interval of a share k of n.
 Estimate wilson_share(int k, int n);
 

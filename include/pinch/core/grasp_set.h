@@ -55,7 +55,6 @@ struct GraspScores {
   bool present() const { return !q.empty(); }
   /// The values of a measure by name (q, r, Q, lambda or a column), or null when the set has none of it.
   const std::vector<double>* values(std::string_view name) const;
-  std::vector<double>* column(std::string_view name);
   std::size_t count(std::uint8_t flag) const;
 };
 

@@ -22,4 +22,10 @@ core::GraspStatus find_contacts(const std::vector<geom::SectionSegment>& section
                                 const Eigen::Isometry3d& pose, const core::GraspRegion& region, double epsilon,
                                 std::vector<core::Contact>& out);
 
+/// The contacts of the gripper at `pose` (T_part_gripper) on its own: the part sliced in the gripper plane near the
+/// grasp point, then find_contacts. `section` is the caller's scratch space; `out` is cleared first. What a single
+/// grasp, the Monte Carlo's draws and the pile's loads compute (the dense sampler shares one slice list per position).
+core::GraspStatus contacts_at(const core::Mesh& mesh, const core::GripperSpec& gripper, const Eigen::Isometry3d& pose,
+                              double epsilon, std::vector<geom::SectionSegment>& section, std::vector<core::Contact>& out);
+
 }  // namespace pinch::grasp

@@ -61,6 +61,17 @@ LoadResistance load_resistance_closed_form(const Eigen::Vector3d& force, const E
 std::pair<Eigen::Vector3d, Eigen::Vector3d> load_wrench(const Eigen::Vector3d& origin, const Eigen::Vector3d& gravity_direction,
                                                         const LoadModel& model);
 
+/// Where the pads press: the midpoint of the two fingers' contact centroids and the pinching axis (the pose's x),
+/// part frame. Not valid without contacts on both fingers.
+struct PinchLine {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitX();
+  bool valid = false;
+};
+PinchLine pinch_line(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose);
+
+/// λ of a pinching line with gravity along `gravity_direction` (part frame); an invalid line: λ = 0, kNone.
+LoadResistance load_resistance(const PinchLine& line, const Eigen::Vector3d& gravity_direction, const LoadModel& model);
+
 /// λ of a grasp from its contacts (part frame, as find_contacts gives them) at pose T_part_gripper, with gravity
 /// along `gravity_direction` (a unit vector in the part frame). No contacts on one finger: λ = 0, kNone.
 LoadResistance load_resistance(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose,
