@@ -12,6 +12,7 @@
 // properly; the tests count how rarely that happens.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <atomic>
 #include <optional>
 #include <cstdint>
@@ -28,6 +29,9 @@ namespace {
 constexpr int kDim = 6;
 // the relative move that puts a degenerate wrench set in general position (below the methods' agreement)
 constexpr double kGeneralPosition = 1e-10;
+// how far a facet derived from its neighbours may lie off its own vertices, relative to the wrench scale: the
+// rounding of plane()'s Gram-Schmidt, well inside the 1e-14 absolute agreement with qhull the tests hold
+constexpr double kRidgePlaneResidual = 1e-15;
 
 struct SimplexFacet {
   std::array<int, kDim> v;   // wrench indices
@@ -45,6 +49,7 @@ class ExpandingPolytope {
   std::optional<Quality> run() {
     std::array<int, kDim + 1> s;
     if (!start_simplex(s)) return Quality{0.0, QualityReason::kFlatHull};
+    facets_.reserve(64 * kDim);
     interior_ = Wrench::Zero();
     for (int i : s) interior_ += w_[i] / double(kDim + 1);
     for (int k = 0; k <= kDim; ++k) {
@@ -67,6 +72,9 @@ class ExpandingPolytope {
       for (std::size_t i = 0; i < w_.size(); ++i)
         if (const double v = f.n.dot(w_[i]); v > h) h = v, j = i;
       if (h <= f.d + tol_) return classify_epsilon(f.d, scale_);
+      // ε <= h(u) for every unit u: once a support value is at or below the tolerance the verdict is "not force
+      // closure" whatever the rest of the hull is, as classify_epsilon would give at the end
+      if (h <= tol_) return Quality{0.0, QualityReason::kOriginOutside};
       if (in_p_[j]) return std::nullopt;  // a vertex of P beyond one of its facets: P is no longer convex enough
       if (!add(static_cast<int>(j), nearest)) return std::nullopt;
     }
@@ -124,10 +132,33 @@ class ExpandingPolytope {
     return true;
   }
 
+  // The new facet through horizon ridge R and point x, from the two facets that meet at R: both normals are
+  // orthogonal to R's four edge directions, so (when they differ) they span R's 2-D orthogonal complement, which holds
+  // the new normal too; the one combination orthogonal to x - r0 is it. A sixth of plane()'s work. Checked against
+  // the facet's own six vertices, and refused (plane() then computes it from scratch) when it is off them by more
+  // than plane()'s own rounding, as it is when the two facets are nearly coplanar.
+  bool plane_from_ridge(SimplexFacet& nf, int k, const SimplexFacet& seen, const SimplexFacet& unseen) const {
+    const Wrench& x = w_[nf.v[k]];
+    const Wrench& r0 = w_[nf.v[(k + 1) % kDim]];  // any vertex but x is on the ridge
+    const Wrench e = x - r0;
+    Wrench n = unseen.n.dot(e) * seen.n - seen.n.dot(e) * unseen.n;
+    const double len = n.norm();
+    if (!(len > 1e-3 * e.norm())) return false;
+    n /= len;
+    if (n.dot(r0 - interior_) < 0.0) n = -n;
+    const double d = n.dot(x);
+    for (int v : nf.v)
+      if (std::abs(n.dot(w_[v]) - d) > kRidgePlaneResidual * scale_) return false;
+    nf.n = n;
+    nf.d = n.dot(w_[nf.v[0]]);
+    return true;
+  }
+
   // Beneath-beyond: the facets p sees are replaced by facets joining p to their horizon ridges.
   bool add(int p, int seen_first) {
     const Wrench& x = w_[p];
-    std::vector<int> visible{seen_first}, stack{seen_first};
+    std::vector<int>&visible = visible_, &stack = stack_;
+    visible.assign(1, seen_first), stack.assign(1, seen_first);
     facets_[seen_first].alive = false;  // "alive = false" marks visible during the search
     while (!stack.empty()) {
       const int f = stack.back();
@@ -153,7 +184,7 @@ class ExpandingPolytope {
         nf.v[k] = p;
         nf.nb.fill(-1);
         nf.nb[k] = g;
-        if (!plane(nf)) return false;
+        if (!plane_from_ridge(nf, k, facets_[f], facets_[g]) && !plane(nf)) return false;
         const int id = static_cast<int>(facets_.size());
         for (int& back : facets_[g].nb)
           if (back == f) back = id;
@@ -164,23 +195,41 @@ class ExpandingPolytope {
           int m = 0;
           for (int i = 0; i < kDim; ++i)
             if (i != r && i != k) key[m++] = nf.v[i];
-          std::sort(key.begin(), key.end());
+          for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}, {1, 2}})  // a sorting network, no branches
+            if (key[a] > key[b]) std::swap(key[a], key[b]);
           std::uint64_t packed = 0;
           for (int v : key) packed = packed << 16 | static_cast<std::uint64_t>(v);
-          open.push_back({packed, id, r});
+          open.push_back({packed, id, r, false});
         }
         queue_.emplace(nf.d, id);
         facets_.push_back(nf);
       }
-    if (static_cast<int>(facets_.size()) == first_new) return false;
-    std::sort(open.begin(), open.end(), [](const Edge& a, const Edge& b) { return a.key < b.key || (a.key == b.key && a.facet < b.facet); });
-    for (std::size_t i = 0; i < open.size(); i += 2) {
-      if (i + 1 >= open.size() || open[i].key != open[i + 1].key) return false;  // not a closed surface
-      if (i + 2 < open.size() && open[i + 2].key == open[i].key) return false;  // a ridge on more than two facets
-      facets_[open[i].facet].nb[open[i].slot] = open[i + 1].facet;
-      facets_[open[i + 1].facet].nb[open[i + 1].slot] = open[i].facet;
-    }
+    if (static_cast<int>(facets_.size()) == first_new || !link_ridges()) return false;
     in_p_[p] = true;
+    return true;
+  }
+
+  // Joins the new facets across their ridges through p, each of which must lie on exactly two of them: an
+  // open-addressed table keyed by the ridge's other four vertices, linear in the new facets (a sort was not).
+  bool link_ridges() {
+    std::size_t size = 16;
+    while (size < 2 * open_.size()) size *= 2;
+    table_.assign(size, -1);
+    const int shift = 64 - std::countr_zero(size);
+    for (std::size_t i = 0; i < open_.size(); ++i) {
+      for (std::size_t h = (open_[i].key * 0x9E3779B97F4A7C15ull) >> shift;; h = (h + 1) & (size - 1)) {
+        if (table_[h] < 0) { table_[h] = static_cast<int>(i); break; }
+        Ridge& first = open_[table_[h]];
+        if (first.key != open_[i].key) continue;
+        if (first.paired) return false;  // a ridge on more than two facets
+        facets_[first.facet].nb[first.slot] = open_[i].facet;
+        facets_[open_[i].facet].nb[open_[i].slot] = first.facet;
+        first.paired = open_[i].paired = true;
+        break;
+      }
+    }
+    for (const Ridge& r : open_)
+      if (!r.paired) return false;  // not a closed surface
     return true;
   }
 
@@ -191,8 +240,9 @@ class ExpandingPolytope {
   std::vector<bool> in_p_;
   // alive facets by distance from the origin, nearest first (ties: the older facet)
   std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> queue_;
-  struct Ridge { std::uint64_t key; int facet, slot; };
+  struct Ridge { std::uint64_t key; int facet, slot; bool paired; };
   std::vector<Ridge> open_;
+  std::vector<int> table_, visible_, stack_;
 };
 }  // namespace
 
