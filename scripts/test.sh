@@ -9,6 +9,14 @@
 # PINCH_QUICK=1 stops after step 1 (for a quick check while working).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# each stage's wall time, printed as it ends and once more at the end
+stage_start=$SECONDS stage_name="install" stage_times=""
+stage() {
+  stage_times+="$stage_name $((SECONDS - stage_start)) s; "
+  echo "== took $((SECONDS - stage_start)) s: $stage_name"
+  stage_start=$SECONDS stage_name=$1
+}
+trap 'stage done; echo "== stage times: $stage_times"' EXIT
 bash scripts/install-deps.sh
 
 # the window tests need a display: without one, ctest runs under a virtual X server (Xvfb)
@@ -20,12 +28,14 @@ run_ctest() {
   fi
 }
 
+stage "1/4 the test suite"
 echo "== 1/4 the test suite"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j 2
 run_ctest build
 [ "${PINCH_QUICK:-0}" = 1 ] && exit 0
 
+stage "2/4 AddressSanitizer and UBSan"
 echo "== 2/4 the test suite under AddressSanitizer and UBSan"
 # clang with -DPINCH_FUZZ=ON: ASan, UBSan and libFuzzer's coverage hooks, so that stage 4 links its fuzzers against
 # these same libraries instead of compiling them a third time (the hooks cost the tests little)
@@ -38,10 +48,12 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 run_ctest build-asan
 unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 
+stage "3/4 ThreadSanitizer"
 echo "== 3/4 the threaded paths under ThreadSanitizer"
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_SANITIZE=thread
 cmake --build build-tsan -j 2 --target pinch_thread_tests
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ./build-tsan/tests/pinch_thread_tests
 
+stage "4/4 fuzzing"
 echo "== 4/4 fuzzing every input type"
 PINCH_FUZZ_BUILD=build-asan bash scripts/fuzz.sh
