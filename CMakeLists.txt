@@ -137,7 +137,8 @@ add_executable(pinch
   src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_clear.cpp src/cli/cmd_describe_gripper.cpp src/cli/physics_flags.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/experiment_picks.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp)
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare)
+# -O1: the verbs only parse flags and call the libraries, and CLI11's templates cost -O3 a third more compile time
+target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare -O1)
 
 # pinch-studio: Dear ImGui (Debian's libimgui-dev) with the backend sources Debian ships, compiled here against
 # glad so that the same UI renders in a GLFW window and under OSMesa

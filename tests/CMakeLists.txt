@@ -7,7 +7,7 @@ add_library(pinch_test_support STATIC support/test_paths.cpp)
 target_include_directories(pinch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pinch_test_support PUBLIC
   PINCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PINCH_BINARY="$<TARGET_FILE:pinch>" PINCH_STUDIO="$<TARGET_FILE:pinch-studio>")
-target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io GTest::gtest)
+target_link_libraries(pinch_test_support PUBLIC pinch_grasp pinch_geom pinch_io pinch_describe GTest::gtest)
 
 set(PINCH_TESTS
   core/gripper_test.cpp core/param_table_test.cpp
@@ -24,6 +24,8 @@ set(PINCH_TESTS
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_geom_cgal pinch_studio pinch_render pinch_bin_picking pinch_collide pinch_describe GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)
+# -O1: the work a test asserts on runs in the libraries (-O3); the test files' own code compiles in half the time
+target_compile_options(pinch_tests PRIVATE -O1)
 # the io module's child-process runner and the bin module's hull contacts are tested directly
 target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/bin_picking ${PROJECT_SOURCE_DIR}/src/describe)
 # the hull-contact test compares with Bullet's own separating-axis test, the load test with COIN-OR's LP solver

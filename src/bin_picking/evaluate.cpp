@@ -18,16 +18,15 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     c.blocked_by.resize(grasps.size());
     for (std::size_t g = 0; g < grasps.size(); ++g) {
       const Eigen::Isometry3d T = pile.poses[part] * grasps[g];
-      int& blocked = c.blocked_by[g];
-      blocked = collide::kFree;
+      collide::Blocker& blocked = c.blocked_by[g];
       if (options.reach_cone_deg > 0.0) {
         const double down = -T.linear().col(2).z();  // cosine between a and straight down
-        if (down < std::cos(options.reach_cone_deg * M_PI / 180.0)) blocked = kUnreachable;
+        if (down < std::cos(options.reach_cone_deg * M_PI / 180.0)) blocked.kind = collide::Blocker::Kind::kUnreachable;
       }
-      if (blocked == collide::kFree) blocked = scene.blocker(T, part);
-      for (double back = 5.0; blocked == collide::kFree && back <= options.approach_path + 1e-9; back += 5.0)
+      if (blocked.free()) blocked = scene.blocker(T, part);
+      for (double back = 5.0; blocked.free() && back <= options.approach_path + 1e-9; back += 5.0)
         blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), part);
-      if (blocked == collide::kFree) c.free_grasps.push_back(static_cast<int>(g));
+      if (blocked.free()) c.free_grasps.push_back(static_cast<int>(g));
     }
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
     if (options.loads)
@@ -36,7 +35,7 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     if (options.lift_check > 0.0) {
       Eigen::Isometry3d lifted = pile.poses[part];
       lifted.translation().z() += options.lift_check;
-      c.pinned = scene.part_blocker(part, lifted) != collide::kFree;
+      c.pinned = !scene.part_blocker(part, lifted).free();
     }
     out.all.push_back(c);
   }

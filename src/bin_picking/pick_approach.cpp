@@ -18,8 +18,8 @@ bool approach_is_free(const PileModel::Impl& m, const core::Pile& pile, int part
   double next_frame = spec.standoff;
   for (double s = spec.standoff; s >= 0.0; s -= spec.approach_step) {
     const Eigen::Isometry3d at = Eigen::Translation3d(back * s) * world_T_gripper;
-    const int hit = scene.blocker(at, -1);
-    if (frame_every > 0 && s > 0.0 && (s <= next_frame + 1e-9 || hit != collide::kFree)) {
+    const collide::Blocker hit = scene.blocker(at, -1);
+    if (frame_every > 0 && s > 0.0 && (s <= next_frame + 1e-9 || !hit.free())) {
       PickFrame frame;
       frame.time = -s / spec.approach_speed;
       frame.parts = pile.poses;
@@ -27,7 +27,7 @@ bool approach_is_free(const PileModel::Impl& m, const core::Pile& pile, int part
       result.frames.push_back(std::move(frame));
       next_frame -= frame_spacing;
     }
-    if (hit != collide::kFree) {
+    if (!hit.free()) {
       result.outcome = PickOutcome::kCollidedOnApproach;
       result.blocker = hit;
       if (settle) result.after = pile.poses;  // nothing was touched

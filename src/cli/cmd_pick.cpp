@@ -91,7 +91,7 @@ void add_pick(CLI::App& app) {
                            {"lifted_mm", r.lifted}, {"hold_slip_mm", r.hold_slip}, {"hold_rotation_deg", r.hold_rotation},
                            {"grip_width_mm", r.grip_width}, {"mass_kg", r.mass}};
           if (scores) p["q"] = scores->grasps[g].q, p["r"] = scores->grasps[g].r, p["Q"] = scores->grasps[g].Q;
-          if (r.outcome == bin_picking::PickOutcome::kCollidedOnApproach) p["blocker"] = r.blocker;
+          if (r.outcome == bin_picking::PickOutcome::kCollidedOnApproach) p["blocker"] = r.blocker.kind == collide::Blocker::Kind::kPart ? nlohmann::json(r.blocker.part) : nlohmann::json(collide::name(r.blocker.kind));
           if (r.outcome == bin_picking::PickOutcome::kDraggedNeighbour) p["neighbour"] = r.neighbour_lifted;
           picks.push_back(p);
           ++tried;

@@ -34,16 +34,12 @@ core::GripperSpec gripper_of(const io::GraspSelection& s, const std::string& pat
 }
 
 nlohmann::json blame_json(const bin_picking::PileRating& r) {
-  std::size_t free = 0, ground = 0, wall = 0, unreachable = 0, parts = 0;
+  using Kind = collide::Blocker::Kind;
+  std::size_t count[5] = {};
   for (const auto& c : r.all)
-    for (int b : c.blocked_by) {
-      if (b == collide::kFree) ++free;
-      else if (b == collide::kGround) ++ground;
-      else if (b == collide::kWall) ++wall;
-      else if (b == bin_picking::kUnreachable) ++unreachable;
-      else ++parts;
-    }
-  return {{"free", free}, {"ground", ground}, {"wall", wall}, {"unreachable", unreachable}, {"other_parts", parts}};
+    for (const collide::Blocker& b : c.blocked_by) ++count[static_cast<int>(b.kind)];
+  return {{"free", count[int(Kind::kFree)]}, {"ground", count[int(Kind::kGround)]}, {"wall", count[int(Kind::kWall)]},
+          {"unreachable", count[int(Kind::kUnreachable)]}, {"other_parts", count[int(Kind::kPart)]}};
 }
 
 nlohmann::json rating_json(const bin_picking::PileRating& r, const std::vector<std::string>& names) {

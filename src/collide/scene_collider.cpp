@@ -54,13 +54,14 @@ SceneCollider::~SceneCollider() = default;
 namespace {
 struct Query {
   int ignore;
-  int hit = kFree;
+  int hit = -1;
 };
 bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
   auto* q = static_cast<Query*>(data);
-  if (q->hit == kFree) q->hit = part_hit(a, b, q->ignore);
-  return q->hit != kFree;  // true stops the broadphase: the first blocker is enough
+  if (q->hit < 0) q->hit = part_hit(a, b, q->ignore);
+  return q->hit >= 0;  // true stops the broadphase: the first blocker is enough
 }
+Blocker of_query(const Query& q) { return q.hit >= 0 ? Blocker::of_part(q.hit) : Blocker{}; }
 
 // corners of a box in the world
 std::array<Eigen::Vector3d, 8> corners(const Eigen::Isometry3d& T, const Eigen::Vector3d& h) {
@@ -70,43 +71,66 @@ std::array<Eigen::Vector3d, 8> corners(const Eigen::Isometry3d& T, const Eigen::
 }
 }  // namespace
 
-int SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const {
+std::string_view name(Blocker::Kind kind) {
+  switch (kind) {
+    case Blocker::Kind::kFree: return "free";
+    case Blocker::Kind::kGround: return "ground";
+    case Blocker::Kind::kWall: return "wall";
+    case Blocker::Kind::kUnreachable: return "unreachable";
+    case Blocker::Kind::kPart: return "part";
+  }
+  return "unknown";
+}
+
+std::string describe(const Blocker& b) {
+  switch (b.kind) {
+    case Blocker::Kind::kFree: return "nothing";
+    case Blocker::Kind::kGround: return "the ground";
+    case Blocker::Kind::kWall: return "a bin wall";
+    case Blocker::Kind::kUnreachable: return "a direction out of reach";
+    case Blocker::Kind::kPart: return "part " + std::to_string(b.part);
+  }
+  return "unknown";
+}
+
+Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const {
   // ground and walls: a box meets a half-space exactly when one of its corners is inside it, a mesh when one of
   // its vertices is; a mesh whose bounding box is clear is clear
-  const auto below = [&](const Eigen::Vector3d& c) -> int {
-    if (c.z() < 0.0) return kGround;
+  using Kind = Blocker::Kind;
+  const auto below = [&](const Eigen::Vector3d& c) -> Blocker {
+    if (c.z() < 0.0) return {Kind::kGround};
     if (impl_->walls.present && c.z() < impl_->walls.height &&
         (std::abs(c.x()) > impl_->walls.half_width || std::abs(c.y()) > impl_->walls.half_width))
-      return kWall;
-    return kFree;
+      return {Kind::kWall};
+    return {};
   };
   for (int k = 0; k < 3; ++k) {
     const core::GripperBox& box = impl_->solids.boxes[k];
     const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(box.centre);
-    int hit = kFree;
+    Blocker hit;
     for (const auto& c : corners(T, box.half_extent))
-      if ((hit = below(c)) != kFree) break;
-    if (hit == kFree) continue;
+      if (!(hit = below(c)).free()) break;
+    if (hit.free()) continue;
     if (impl_->solids.vertices[k].empty()) return hit;
     for (const auto& v : impl_->solids.vertices[k])
-      if (const int h = below(world_T_gripper * v); h != kFree) return h;
+      if (const Blocker h = below(world_T_gripper * v); !h.free()) return h;
   }
   for (int k = 0; k < 3; ++k) {
     fcl::CollisionObjectd probe(impl_->solids.shapes[k], world_T_gripper * Eigen::Translation3d(impl_->solids.offsets[k]));
     probe.computeAABB();
     Query q{ignore};
     impl_->manager.collide(&probe, &q, on_pair);
-    if (q.hit != kFree) return q.hit;
+    if (q.hit >= 0) return of_query(q);
   }
-  return kFree;
+  return {};
 }
 
-int SceneCollider::part_blocker(int index, const Eigen::Isometry3d& world_T_part) const {
+Blocker SceneCollider::part_blocker(int index, const Eigen::Isometry3d& world_T_part) const {
   fcl::CollisionObjectd probe(impl_->part, world_T_part);
   probe.computeAABB();
   Query q{index};
   impl_->manager.collide(&probe, &q, on_pair);
-  return q.hit;
+  return of_query(q);
 }
 
 std::vector<int> SceneCollider::parts_touching(int index) const {

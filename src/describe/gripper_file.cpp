@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "pinch/core/error.h"
+#include "pinch/core/gripper_dimensions.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/json_fields.h"
 #include "pinch/io/json_files.h"
@@ -114,6 +115,22 @@ GripperChoices choices_of(const json& j, const std::string& file, const std::str
   return c;
 }
 
+// Version 1: the box gripper, its dimensions in mm (core::kGripperDimensions holds their limits).
+core::GripperSpec parse_box_gripper(const json& j, const std::string& file) {
+  io::JsonFields f(j, file);
+  f.expect_header("pinch-gripper");
+  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
+  core::GripperSpec g;
+  g.name = f.string_or("name", g.name);
+  for (const core::GripperDimension& d : core::kGripperDimensions) g.*d.field = f.number(d.key, d.lo, d.hi);
+  f.finish();
+  if (g.pad_length > g.finger_length) f.fail("pad_length", "longer than finger_length");
+  if (g.insertion_depth > g.finger_length) f.fail("insertion_depth", "deeper than finger_length");
+  if (g.palm_width < g.max_opening + 2.0 * g.finger_thickness)
+    f.fail("palm_width", "narrower than max_opening + 2 * finger_thickness: the fingers would hang off the palm");
+  return g;
+}
+
 }  // namespace
 
 core::GripperSpec parse_gripper_file(const std::string& text, const std::string& file, const std::string& base_dir,
@@ -123,7 +140,7 @@ core::GripperSpec parse_gripper_file(const std::string& text, const std::string&
   if (j.is_object() && j.contains("version") && j.at("version") != 1 && j.at("version") != 2)
     throw core::InputError(file, "version", j.at("version").dump().substr(0, 40) + " is not a gripper file version this Pinch reads (1: the box "
                                             "gripper, 2: a maker's description)");
-  if (!j.is_object() || !j.contains("version") || j.at("version") != 2) return io::parse_gripper(text, file);
+  if (!j.is_object() || !j.contains("version") || j.at("version") != 2) return parse_box_gripper(j, file);
   const GripperChoices c = choices_of(j, file, base_dir);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(c.description, ec)) throw core::InputError(file, "description", "no such file: " + c.description);

@@ -64,22 +64,6 @@ std::string skeleton_to_json(const core::Skeleton& s) {
   return j.dump(2) + "\n";
 }
 
-core::GripperSpec parse_gripper(const std::string& text, const std::string& file) {
-  const json j = parse_json(text, file);
-  JsonFields f(j, file);
-  f.expect_header("pinch-gripper");
-  if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
-  core::GripperSpec g;
-  g.name = f.string_or("name", g.name);
-  for (const core::GripperDimension& d : core::kGripperDimensions) g.*d.field = f.number(d.key, d.lo, d.hi);
-  f.finish();
-  if (g.pad_length > g.finger_length) f.fail("pad_length", "longer than finger_length");
-  if (g.insertion_depth > g.finger_length) f.fail("insertion_depth", "deeper than finger_length");
-  if (g.palm_width < g.max_opening + 2.0 * g.finger_thickness)
-    f.fail("palm_width", "narrower than max_opening + 2 * finger_thickness: the fingers would hang off the palm");
-  return g;
-}
-
 std::string gripper_to_json(const core::GripperSpec& g) {
   if (g.meshes) return g.meshes->file_json;  // a described gripper: its Pinch gripper file, recorded whole
   json j{{"format", "pinch-gripper"}, {"version", 1}, {"units", "mm"}, {"name", g.name},
@@ -129,10 +113,7 @@ std::string params_to_json(const core::Params& p) {
 }
 
 core::Skeleton read_skeleton(const std::string& path) { return parse_skeleton(read_file(path), path); }
-core::GripperSpec read_gripper(const std::string& path) { return parse_gripper(read_file(path), path); }
 core::Params read_params(const std::string& path) { return parse_params(read_file(path), path); }
 void write_skeleton(const std::string& path, const core::Skeleton& s) { write_file_atomically(path, skeleton_to_json(s)); }
-void write_gripper(const std::string& path, const core::GripperSpec& g) { write_file_atomically(path, gripper_to_json(g)); }
-void write_params(const std::string& path, const core::Params& p) { write_file_atomically(path, params_to_json(p)); }
 
 }  // namespace pinch::io

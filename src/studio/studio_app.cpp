@@ -72,7 +72,6 @@ int StudioApp::node_under(double x, double y) const {
 void StudioApp::inspect_at(double x, double y) {
   if (!doc.data.database) return;
   const auto& db = *doc.data.database;
-  const auto& sc = db.scores;
   long best = -1;
   double bd = 10.0;
   const std::vector<bool> shown = render::shown_samples(db, scene.filter, scene.top_percent);  // the scene's rule

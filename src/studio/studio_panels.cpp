@@ -90,10 +90,9 @@ void StudioApp::ui_inspector() {
   if (doc.data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(doc.data.database->samples.size())) {
     const auto& g = doc.data.database->samples[scene.inspect];
     const auto& sc = doc.data.database->scores;
-    static const char* names[] = {"contacts", "collision", "too wide", "empty", "one-sided"};
     ImGui::Text("sample %ld: segment %d, d %d, theta %d, phi %d", scene.inspect, g.index.segment, g.index.i_d, g.index.i_theta,
                 g.index.i_phi);
-    ImGui::Text("status %s, %u contacts", names[static_cast<int>(g.status)], g.contact_count);
+    ImGui::Text("status %s, %u contacts", std::string(core::to_string(g.status)).c_str(), g.contact_count);
     if (sc.present()) ImGui::Text("q %.4g  r %.4g  Q %.4g", sc.q[scene.inspect], sc.r[scene.inspect], sc.Q[scene.inspect]);
     if (static_cast<std::size_t>(scene.inspect) < sc.lambda.size())
       ImGui::Text("lambda %.3g (%s binds; %.3g kg, straight down)", sc.lambda[scene.inspect],

@@ -84,7 +84,7 @@ std::string StudioApp::pick_summary() const {
       break;
     case bin_picking::PickOutcome::kCollidedOnApproach:
       std::snprintf(why, sizeof why, "the open gripper hit %s on its way in",
-                    r.blocker >= 0 ? ("part " + std::to_string(r.blocker)).c_str() : r.blocker == collide::kGround ? "the ground" : "a wall");
+                    collide::describe(r.blocker).c_str());
       break;
     case bin_picking::PickOutcome::kMissed: std::snprintf(why, sizeof why, "the fingers closed to %.1f mm without both pads on the part", r.grip_width); break;
     case bin_picking::PickOutcome::kDraggedNeighbour: std::snprintf(why, sizeof why, "part %d came up with it", r.neighbour_lifted); break;

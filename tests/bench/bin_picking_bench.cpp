@@ -1,6 +1,7 @@
 // Benchmarks of the online stage: one 25-part pile simulation, and one pile evaluation with {G} and {N} on one core.
 #include <benchmark/benchmark.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/geom/part.h"
@@ -17,7 +18,7 @@ namespace {
 struct Fixture {
   geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
 };
 const Fixture& fixture() {
   static const Fixture f;

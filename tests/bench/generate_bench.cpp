@@ -14,7 +14,7 @@ using namespace pinch;
 static void BM_GenerateConrod(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const auto skel = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   grasp::GenerateOptions o;
   o.threads = static_cast<int>(state.range(0));
   std::size_t samples = 0;
@@ -34,7 +34,7 @@ BENCHMARK(BM_GenerateConrod)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Use
 static void BM_GenerateAndScoreConrod(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const auto skel = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   grasp::GenerateOptions o;
   o.threads = 2;
   core::Params params;
@@ -83,7 +83,7 @@ BENCHMARK(BM_GenerateConrodWithHand)->DenseRange(0, 3)->Unit(benchmark::kMillise
 // share of BM_GenerateAndScoreConrod/30 it is, is the load measure's cost in `pinch generate`).
 static void BM_LoadResistanceConrodSet(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
-  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")), gripper,
                                     core::Params{});
   const grasp::LoadModel model = grasp::load_model(set, core::Params{});
@@ -101,7 +101,7 @@ BENCHMARK(BM_LoadResistanceConrodSet)->Unit(benchmark::kMillisecond)->UseRealTim
 // p_hold with 100 draws over the CAD con-rod's robust set (Table I), 2 threads.
 static void BM_HoldProbabilityConrod100Draws(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
-  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   core::Params params;
   auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")), gripper,
                                     params);

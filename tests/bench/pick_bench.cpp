@@ -2,6 +2,7 @@
 // CAD con-rod, on one core.
 #include <benchmark/benchmark.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/bin_picking/pile.h"
@@ -18,7 +19,7 @@ using namespace pinch;
 static void BM_PickConrodPile25(benchmark::State& state) {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, core::Params{});
   grasp::score_grasps(set, core::Params{});
   std::vector<Eigen::Isometry3d> g;

@@ -1,6 +1,7 @@
 // Benchmarks of the quality stage alone on the con-rod's real contact sets: exact support method against full qhull.
 #include <benchmark/benchmark.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/quality.h"
 #include "pinch/io/json_files.h"
@@ -14,7 +15,7 @@ const std::vector<std::vector<grasp::Wrench>>& conrod_wrench_sets() {
   static const auto sets = [] {
     const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
     const auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-                                            io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")),
+                                            describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")),
                                             core::Params{});
     std::vector<std::vector<grasp::Wrench>> out;
     grasp::QualityModel m{0.5, 8, set.max_radius, set.centre_of_mass};

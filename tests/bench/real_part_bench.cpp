@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
@@ -69,7 +70,7 @@ BENCHMARK(BM_PileRealPart)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->Use
 static void BM_GenerateRealPart(benchmark::State& state) {
   const RealPart* g = real_part(static_cast<int>(state.range(0)));
   if (!g) return state.SkipWithError("../shared/parts/real not present");
-  const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   grasp::GenerateOptions o;
   o.threads = 2;
   for (auto _ : state) {

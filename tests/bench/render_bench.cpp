@@ -1,6 +1,7 @@
 // Benchmarks of headless rendering: one 1280x720 OSMesa frame of the con-rod with its robust (or all) glyphs.
 #include <benchmark/benchmark.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
@@ -18,7 +19,7 @@ const std::string& conrod_db() {
   static const std::string path = [] {
     const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
     core::GraspSet set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-                                                io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
+                                                describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
     grasp::score_grasps(set, core::Params{});
     const std::string p = test::temp_dir() + "/conrod.h5";
     io::write_grasp_db(p, set);

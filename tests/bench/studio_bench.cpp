@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
@@ -56,7 +57,7 @@ static void BM_StudioFrameWhileGenerating(benchmark::State& state) {
   studio::StudioApp app(*ctx, 1280, 720);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
-  app.doc.gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  app.doc.gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   app.doc.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
   auto frame = [&] {
     studio::headless_frame(app, 1280, 720);

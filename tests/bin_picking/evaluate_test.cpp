@@ -42,10 +42,10 @@ TEST(Evaluate, HandBuiltPile) {
   // G1: the lower finger goes under the ground
   // G2: fingertips at z = 11, above both bars: free
   const std::vector<Eigen::Isometry3d> grasps = {top_down(12), from_the_side(), top_down(16)};
-  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[0], 0), 1);
-  EXPECT_EQ(scene.blocker(pile.poses[1] * grasps[0], 1), 0);
-  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[1], 0), collide::kGround);
-  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[2], 0), collide::kFree);
+  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[0], 0), collide::Blocker::of_part(1));
+  EXPECT_EQ(scene.blocker(pile.poses[1] * grasps[0], 1), collide::Blocker::of_part(0));
+  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[1], 0), collide::Blocker{collide::Blocker::Kind::kGround});
+  EXPECT_EQ(scene.blocker(pile.poses[0] * grasps[2], 0), collide::Blocker{});
 
   const bin_picking::PileRating r = bin_picking::evaluate_pile(scene, pile, grasps, {2, 0.0});
   ASSERT_EQ(r.valid_options(), 2);
@@ -53,8 +53,8 @@ TEST(Evaluate, HandBuiltPile) {
   for (const auto& c : r.all) {
     EXPECT_EQ(c.free_grasps, std::vector<int>{2});
     EXPECT_EQ(c.best, 2);
-    EXPECT_EQ(c.blocked_by[1], collide::kGround);
-    EXPECT_EQ(c.blocked_by[0], 1 - c.part);
+    EXPECT_EQ(c.blocked_by[1], collide::Blocker{collide::Blocker::Kind::kGround});
+    EXPECT_EQ(c.blocked_by[0], collide::Blocker::of_part(1 - c.part));
   }
   // only the last candidate considered
   EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, {1, 0.0}).all.size(), 1u);
@@ -94,10 +94,10 @@ TEST(Evaluate, WallsAndPinnedParts) {
   walls.half_width = 35.0;
   const collide::SceneCollider scene(bar, pile.poses, core::GripperSpec{}, walls);
   // on part 1 (y 20..40) a top-down pinch along y puts finger 2 at y 55..63, past the wall at 35
-  EXPECT_EQ(scene.blocker(pile.poses[1] * top_down(16), 1), collide::kWall);
+  EXPECT_EQ(scene.blocker(pile.poses[1] * top_down(16), 1), collide::Blocker{collide::Blocker::Kind::kWall});
   // lifted 5 mm, part 0 hits part 2 resting on it; part 2 is free to go
-  EXPECT_NE(scene.part_blocker(0, at(0, 0, 10)), collide::kFree);
-  EXPECT_EQ(scene.part_blocker(2, at(0, 15, 20)), collide::kFree);
+  EXPECT_FALSE(scene.part_blocker(0, at(0, 0, 10)).free());
+  EXPECT_EQ(scene.part_blocker(2, at(0, 15, 20)), collide::Blocker{});
   bin_picking::EvaluateOptions o{3, 5.0};
   const auto r = bin_picking::evaluate_pile(scene, pile, {top_down(40)}, o);
   for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part != 2) << "part " << c.part;
@@ -113,13 +113,13 @@ TEST(Evaluate, ApproachPathAndReachCone) {
   bin_picking::EvaluateOptions o{2, 0.0};
   EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, o).all[0].free_grasps.size(), 1u);
   o.approach_path = 100.0;
-  EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, o).all[0].blocked_by[0], 1);
+  EXPECT_EQ(bin_picking::evaluate_pile(scene, pile, grasps, o).all[0].blocked_by[0], collide::Blocker::of_part(1));
   // straight down passes any cone; from the side fails a 45 degree cone
   o = {2, 0.0};
   o.reach_cone_deg = 45.0;
   Eigen::Isometry3d tilted = top_down(16);
   tilted.linear() = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitY()).toRotationMatrix() * tilted.linear();
   const auto r = bin_picking::evaluate_pile(scene, pile, {top_down(16), tilted}, o);
-  EXPECT_EQ(r.all[0].blocked_by[0], collide::kFree);
-  EXPECT_EQ(r.all[0].blocked_by[1], bin_picking::kUnreachable);
+  EXPECT_EQ(r.all[0].blocked_by[0], collide::Blocker{});
+  EXPECT_EQ(r.all[0].blocked_by[1], collide::Blocker{collide::Blocker::Kind::kUnreachable});
 }

@@ -3,6 +3,7 @@
 // turning out far from it, where λ's torsion binds; and one con-rod pile picked in both engines.
 #include <gtest/gtest.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick.h"
@@ -68,7 +69,7 @@ TEST(MujocoPick, AConrodPileIsPickedInBothEnginesAndMujocoRepeatsItself) {
 #endif
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, core::Params{});
   grasp::score_grasps(set, core::Params{});
   std::vector<Eigen::Isometry3d> top;

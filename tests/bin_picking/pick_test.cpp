@@ -91,7 +91,7 @@ TEST(Pick, AnApproachThroughANeighbourFailsOnTheApproach) {
   pile.poses = {on_ground(box), on_ground(box, 0, 40)};  // the neighbour stands where finger 2 comes down
   const auto r = bin_picking::simulate_pick(model, pile, 0, top_down({0, 0, 15}), core::GripperSpec{}, {});
   EXPECT_EQ(r.outcome, bin_picking::PickOutcome::kCollidedOnApproach) << name(r.outcome);
-  EXPECT_EQ(r.blocker, 1);
+  EXPECT_EQ(r.blocker, collide::Blocker::of_part(1));
   pile.poses[1] = on_ground(box, 0, 70);  // moved clear: the same grasp succeeds
   EXPECT_EQ(bin_picking::simulate_pick(model, pile, 0, top_down({0, 0, 15}), core::GripperSpec{}, {}).outcome,
             bin_picking::PickOutcome::kSuccess);
@@ -106,7 +106,7 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 20 picks a group
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const core::GripperSpec gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   const core::Params params;
   core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params);
   grasp::score_grasps(set, params);

@@ -1,6 +1,7 @@
 // Bullet piles: the same seed gives the same pile, parts come to rest on the ground, the convex pieces cover the part.
 #include <gtest/gtest.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/geom/inside.h"
@@ -158,7 +159,7 @@ TEST(Experiment, SameResultsWithOneOrTwoThreads) {
   spec.evaluate.candidates = 4;
   spec.measure_penetration = false;
   spec.threads = 1;
-  const auto gripper = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   const auto a = bin_picking::run_experiment(conrod(), skeleton(), gripper, n, n, spec);
   spec.threads = 2;
   const auto b = bin_picking::run_experiment(conrod(), skeleton(), gripper, n, n, spec);

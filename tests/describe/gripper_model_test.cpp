@@ -102,7 +102,7 @@ TEST(GripperModel, AGraspAcrossABlockTouchesItWhereThePadsAre) {
 }
 
 TEST(GripperModel, BoxGripperWrittenAsUrdfGivesTheBoxGrippersGrasps) {
-  const core::GripperSpec box = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::GripperSpec box = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   const std::string dir = test::temp_dir();
   std::ofstream(dir + "/box.urdf") << describe::box_gripper_urdf(box);
   std::ofstream(dir + "/box.json") << describe::box_gripper_file(box, "box.urdf");
@@ -136,7 +136,7 @@ TEST(GripperModel, BoxGripperWrittenAsUrdfGivesTheBoxGrippersGrasps) {
 }
 
 TEST(GripperModel, PreShapedToAnOpeningTheUrdfBoxIsTheBoxGripperOfThatOpening) {
-  core::GripperSpec box = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  core::GripperSpec box = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   const std::string dir = test::temp_dir();
   std::ofstream(dir + "/box.urdf") << describe::box_gripper_urdf(box);
   std::string file = describe::box_gripper_file(box, "box.urdf");
@@ -165,7 +165,7 @@ TEST(GripperModel, PreShapedToAnOpeningTheUrdfBoxIsTheBoxGripperOfThatOpening) {
 
 TEST(GripperModel, BadChoicesAreRefusedNamingTheField) {
   const std::string dir = test::temp_dir();
-  const core::GripperSpec box = io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::GripperSpec box = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   std::ofstream(dir + "/box.urdf") << describe::box_gripper_urdf(box);
   auto refused = [&](const std::string& from, const std::string& to, const std::string& field) {
     std::string text = describe::box_gripper_file(box, "box.urdf");

@@ -1,6 +1,7 @@
 // Straight-run merging and the compact part's principal axis, on analytic cases.
 #include <gtest/gtest.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/geom/hex_nut.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_refine.h"
@@ -47,7 +48,7 @@ TEST(SkeletonRefine, TheNutGetsOneAxisThroughItsCentreThatYieldsRobustGrasps) {
   EXPECT_EQ(g.method, "principal axis");
   ASSERT_EQ(g.skeleton.segments.size(), 1u);
   const core::GraspSet set = grasp::generate_grasps(
-      nut, g.skeleton, io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
+      nut, g.skeleton, describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
   core::GraspSet scored = set;
   grasp::score_grasps(scored, core::Params{});
   EXPECT_GT(scored.scores.count(core::GraspScores::kRobust), 0u);

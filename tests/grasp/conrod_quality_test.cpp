@@ -4,6 +4,7 @@
 
 #include <thread>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/quality.h"
 #include "pinch/grasp/score.h"
@@ -18,7 +19,7 @@ const core::GraspSet& scored_conrod() {
   static const core::GraspSet set = [] {
     const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
     core::GraspSet s = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-                                              io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")),
+                                              describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")),
                                               core::Params{});
     grasp::score_grasps(s, core::Params{});
     return s;

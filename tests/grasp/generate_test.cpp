@@ -5,6 +5,7 @@
 #include <mutex>
 
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/geom/conrod.h"
 #include "pinch/grasp/generate.h"
@@ -19,7 +20,7 @@ geom::Part bundled_conrod() {
   return geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
 }
 core::Skeleton bundled_skeleton() { return io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")); }
-core::GripperSpec bundled_gripper() { return io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")); }
+core::GripperSpec bundled_gripper() { return describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")); }
 }  // namespace
 
 TEST(Generate, SameResultWithOneOrTwoThreads) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "document.h"
+#include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/generate.h"
@@ -39,7 +40,7 @@ struct Generated {
 const Generated& conrod_set() {
   static const Generated g = [] {
     Generated out{geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre),
-                  io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{}, {}};
+                  describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{}, {}};
     out.set = grasp::generate_grasps(out.part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
                                      out.gripper, out.params);
     grasp::score_grasps(out.set, out.params);

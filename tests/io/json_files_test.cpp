@@ -1,6 +1,7 @@
 // Skeleton, gripper and parameter files: round trips, and one clear error per kind of bad field.
 #include <gtest/gtest.h>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -26,7 +27,7 @@ TEST(JsonFiles, RoundTrips) {
   EXPECT_EQ(io::parse_skeleton(io::skeleton_to_json(s), "x").nodes, s.nodes);
   core::GripperSpec g;
   g.max_opening = 42.5;
-  EXPECT_DOUBLE_EQ(io::parse_gripper(io::gripper_to_json(g), "g").max_opening, 42.5);
+  EXPECT_DOUBLE_EQ(describe::parse_gripper_file(io::gripper_to_json(g), "g", ".").max_opening, 42.5);
   core::Params p;
   p.epsilon = 1.5;
   p.rho = {3, 5, 3};
@@ -55,7 +56,7 @@ TEST(JsonFiles, BadFieldsAreNamed) {
   EXPECT_EQ(skel("[1,2]"), "s.json: expected a JSON object");
 
   const std::string g = io::gripper_to_json(core::GripperSpec{});
-  auto grip = [](const std::string& t) { return error_of([&] { io::parse_gripper(t, "g.json"); }); };
+  auto grip = [](const std::string& t) { return error_of([&] { describe::parse_gripper_file(t, "g.json", "."); }); };
   std::string narrow = g;
   narrow.replace(narrow.find("\"palm_width\": 90.0"), 18, "\"palm_width\": 20.0");
   EXPECT_NE(grip(narrow).find("g.json: palm_width: narrower"), std::string::npos);
@@ -69,7 +70,7 @@ TEST(JsonFiles, BadFieldsAreNamed) {
 
 TEST(JsonFiles, BundledAssetsParse) {
   EXPECT_EQ(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")).segments.size(), 5u);
-  EXPECT_DOUBLE_EQ(io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")).max_opening, 50.0);
+  EXPECT_DOUBLE_EQ(describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")).max_opening, 50.0);
   const auto nominal = io::read_nominal_grasps(test::source_path("assets/parts/conrod/nominal.json"));
   ASSERT_EQ(nominal.size(), 6u);
   for (const auto& n : nominal) {

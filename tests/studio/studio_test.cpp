@@ -11,6 +11,7 @@
 
 #include "generation_worker.h"
 #include "orbit_camera.h"
+#include "pinch/describe/gripper_file.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
@@ -267,7 +268,7 @@ TEST(Studio, GlyphsStreamFromTheWorkerAsSamplesAreEvaluated) {
   io::GraspSelection preview;
   std::size_t version = 0, updates = 0, largest = 0;
   worker.start(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-               io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
+               describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
   while (worker.running()) {
     if (worker.take_preview(preview, version)) ++updates, largest = std::max(largest, preview.grasps.size());
     std::this_thread::sleep_for(std::chrono::milliseconds(2));

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "pinch/describe/gripper_file.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
@@ -35,7 +36,7 @@ struct HeadlessStudio {
     auto it = made.find(params.delta_d);
     if (it == made.end()) {
       core::GraspSet set = grasp::generate_grasps(*app->doc.data.part, app->doc.editor.skeleton(),
-                                                  io::read_gripper(source_path("assets/grippers/parallel_jaw_50.json")), params);
+                                                  describe::read_gripper_file(source_path("assets/grippers/parallel_jaw_50.json")), params);
       grasp::score_grasps(set, params);
       it = made.emplace(params.delta_d, std::move(set)).first;
     }

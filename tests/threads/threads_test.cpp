@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "generation_worker.h"
+#include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/hold_probability.h"
@@ -20,7 +21,7 @@ using namespace pinch;
 namespace {
 geom::Part conrod() { return geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre); }
 core::Skeleton skeleton() { return io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")); }
-core::GripperSpec gripper() { return io::read_gripper(test::source_path("assets/grippers/parallel_jaw_50.json")); }
+core::GripperSpec gripper() { return describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")); }
 }  // namespace
 
 TEST(Threads, GenerateAndScoreGiveTheSameSetOnOneOrTwoThreads) {

@@ -11,14 +11,11 @@ namespace pinch::bin_picking {
 struct CandidateRating {
   int part = 0;                    ///< index in the pile's order of addition
   std::vector<int> free_grasps;    ///< indices into the grasp set, in set order (best first for {G})
-  std::vector<int> blocked_by;     ///< per grasp: collide::kFree, kGround, kWall, kUnreachable or the blocking part
+  std::vector<collide::Blocker> blocked_by;  ///< per grasp: what blocks it (free, the ground, a wall, out of reach, a part)
   int best = -1;                   ///< the first free grasp (the set is ordered best first), -1 if none
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
   double lambda = -1.0;            ///< with EvaluateOptions::loads: λ of `best` in the pile (-1: not computed)
 };
-
-/// A grasp whose approach direction is outside the reachability cone.
-constexpr int kUnreachable = -4;
 
 /// The paper's evaluation with everything below off; each extra is the paper's own future work.
 struct EvaluateOptions {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pinch/bin_picking/pile.h"
+#include "pinch/collide/scene_collider.h"
 #include "pinch/core/gripper.h"
 #include "pinch/core/params.h"
 #include "pinch/core/pile.h"
@@ -67,7 +68,7 @@ struct PickFrame {
 
 struct PickResult {
   PickOutcome outcome = PickOutcome::kSuccess;
-  int blocker = -1;             ///< kCollidedOnApproach: collide::kGround, kWall or the part hit
+  collide::Blocker blocker;     ///< kCollidedOnApproach: the ground, a wall or the part hit
   double mass = 0.0;            ///< kg
   double lifted = 0.0;          ///< mm the part rose
   double hold_slip = 0.0;       ///< mm it moved against the fingers from the grip to the end of the hold

@@ -3,7 +3,10 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "pinch/core/gripper.h"
@@ -12,8 +15,20 @@
 
 namespace pinch::collide {
 
-/// What blocked a gripper pose: -1 nothing, -2 ground, -3 a bin wall, else the index of the part hit.
-constexpr int kFree = -1, kGround = -2, kWall = -3;
+/// What blocks a gripper pose (or a moved part) in a pile: nothing, the ground, a bin wall, a direction out of the
+/// robot's reach (the online stage's reach cone), or a part of the pile.
+struct Blocker {
+  enum class Kind : std::uint8_t { kFree, kGround, kWall, kUnreachable, kPart };
+  Kind kind = Kind::kFree;
+  int part = -1;  ///< with Kind::kPart: the part's index in the pile's order of addition
+  static Blocker of_part(int index) { return {Kind::kPart, index}; }
+  bool free() const { return kind == Kind::kFree; }
+  bool operator==(const Blocker&) const = default;
+};
+/// "free", "ground", "wall", "unreachable" or "part" (the names the JSON outputs use).
+std::string_view name(Blocker::Kind kind);
+/// For messages: "nothing", "the ground", "a bin wall", "a direction out of reach" or "part N".
+std::string describe(const Blocker& b);
 
 using core::BinWalls;
 
@@ -38,11 +53,11 @@ class SceneCollider {
   ~SceneCollider();
 
   /// The first obstacle the fully opened gripper at world_T_gripper hits, ignoring part `ignore` (the one being
-  /// grasped): kFree, kGround, kWall or a part index.
-  int blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
+  /// grasped); never Kind::kUnreachable.
+  Blocker blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
 
   /// The same for a moved copy of part `index` (for the buried test): does it hit any other part?
-  int part_blocker(int index, const Eigen::Isometry3d& world_T_part) const;
+  Blocker part_blocker(int index, const Eigen::Isometry3d& world_T_part) const;
 
   /// Every other part whose true mesh intersects part `index` where it lies, in increasing order.
   std::vector<int> parts_touching(int index) const;

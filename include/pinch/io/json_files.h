@@ -10,12 +10,10 @@ namespace pinch::io {
 
 /// Each reader checks types, ranges, finiteness and unknown fields, and throws InputError(file, field, why).
 core::Skeleton read_skeleton(const std::string& path);
-core::GripperSpec read_gripper(const std::string& path);
 core::Params read_params(const std::string& path);
 
 /// The same from text already in memory (for databases and sessions); `file` is only used in messages.
 core::Skeleton parse_skeleton(const std::string& text, const std::string& file);
-core::GripperSpec parse_gripper(const std::string& text, const std::string& file);
 core::Params parse_params(const std::string& text, const std::string& file);
 
 std::string skeleton_to_json(const core::Skeleton& s);
@@ -24,7 +22,5 @@ std::string params_to_json(const core::Params& p);
 
 /// Atomic writers.
 void write_skeleton(const std::string& path, const core::Skeleton& s);
-void write_gripper(const std::string& path, const core::GripperSpec& g);
-void write_params(const std::string& path, const core::Params& p);
 
 }  // namespace pinch::io
