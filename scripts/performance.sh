@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Measures every performance target of issue #7 on this machine and prints them as one Markdown table:
+# Measures every performance target on this machine and writes docs/performance.md: one Markdown table of
 # benchmark medians (Google Benchmark, 3 repetitions), pinch generate's wall time and peak memory, and the
-# 100-pile experiment and the 100-pile pick experiment end to end. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick]
-# (--quick: 10 piles instead of 100, and the figure scaled to 100).
+# 100-pile experiment and the 100-pile pick experiment end to end, with the date, the machine and the commit.
+# Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick] (--quick: 10 piles instead of 100,
+# and the figure scaled to 100).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 piles=100
@@ -10,7 +11,7 @@ piles=100
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j 2 --target pinch pinch_bench >/dev/null
 out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+trap 'rm -rf "$out" docs/performance.md.tmp' EXIT
 
 ./build/tests/pinch_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json \
   --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_GenerateConrodWithHand|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25|BM_LoadResistanceConrodSet|BM_HoldProbabilityConrod100Draws' \
@@ -29,7 +30,7 @@ start=$(date +%s.%N)
   --nominal "$conrod/nominal.json" --piles "$piles" --seed 1 --no-penetration >"$out/experiment.txt"
 end=$(date +%s.%N)
 echo "$start $end $piles" >"$out/experiment_time"
-# the pick experiment (#15) on the CAD con-rod: one clearing in five piles, as in the 100-pile run
+# the pick experiment on the CAD con-rod: one clearing in five piles, as in the 100-pile run
 ./build/pinch select "$out/conrod.h5" --top 10% -o "$out/cad_top10.json" >/dev/null
 start=$(date +%s.%N)
 ./build/pinch experiment "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --grasps "$out/cad_top10.json" \
@@ -37,8 +38,8 @@ start=$(date +%s.%N)
 end=$(date +%s.%N)
 echo "$start $end $piles" >"$out/picks_time"
 
-python3 - "$out" <<'EOF'
-import json, sys
+python3 - "$out" >docs/performance.md.tmp <<'EOF'
+import json, os, platform, subprocess, sys, time
 out = sys.argv[1]
 runs = {}
 for f in ("bench.json", "qhull.json"):
@@ -73,7 +74,7 @@ for arg in (120, 60, 30):
 box_ms = ms("BM_GenerateConrodWithHand/0/iterations:5/real_time")
 for arg, hand in ((1, "Franka hand"), (2, "Schunk WSG 50"), (3, "Robotiq 2F-85")):
     t = ms(f"BM_GenerateConrodWithHand/{arg}/iterations:5/real_time")
-    rows.append((f"generation + scoring with the {hand}'s meshes / the box gripper, CAD con-rod (#16)", f"{t:.0f} / {box_ms:.0f} ms: {t / box_ms:.2f}x", "<= 2x", t <= 2 * box_ms))
+    rows.append((f"generation + scoring with the {hand}'s meshes / the box gripper, CAD con-rod", f"{t:.0f} / {box_ms:.0f} ms: {t / box_ms:.2f}x", "<= 2x", t <= 2 * box_ms))
 for p, label in (("conrod", "CAD"), ("conrod_scan", "scan-like")):
     j = gen[p]
     rows.append((f"pinch generate, {label} con-rod: wall, peak memory", f"{j['seconds']:.2f} s, {j['peak_memory_mb']:.0f} MB", "<= 300 MB", j["peak_memory_mb"] <= 300))
@@ -81,20 +82,28 @@ rows += [
     ("evaluate one pile, 15 candidates x (428 + 6) grasps, one core", f"{ms('BM_EvaluatePile/428/real_time'):.1f} ms", "<= 10 ms", ms('BM_EvaluatePile/428/real_time') <= 10),
     ("simulate one 25-part pile (CAD con-rod)", f"{ms('BM_SimulatePile25/iterations:3/real_time') / 1000:.2f} s", "<= 0.5 s", ms('BM_SimulatePile25/iterations:3/real_time') <= 500),
     (f"100-pile experiment end to end (scan-like part{'' if int(piles) == 100 else f', {piles} piles scaled'})", f"{experiment_s:.0f} s", "<= 60 s", experiment_s <= 60),
-    ("one simulated pick, 25-part CAD con-rod pile, one core (#15)", f"{ms('BM_PickConrodPile25/0/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/0/iterations:5/real_time') <= 100),
+    ("one simulated pick, 25-part CAD con-rod pile, one core", f"{ms('BM_PickConrodPile25/0/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/0/iterations:5/real_time') <= 100),
     ("the same pick in MuJoCo, one core", f"{ms('BM_PickConrodPile25/1/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/1/iterations:5/real_time') <= 100),
     ("λ of every sample with contacts, CAD con-rod, Table I, one thread: share of generation + scoring", f"{ms('BM_LoadResistanceConrodSet/real_time'):.2f} ms: {100 * ms('BM_LoadResistanceConrodSet/real_time') / ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time'):.2f} %", "<= 20 %", ms('BM_LoadResistanceConrodSet/real_time') <= 0.2 * ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time')),
     ("p_hold, 100 draws over the CAD con-rod's robust set, 2 threads", f"{ms('BM_HoldProbabilityConrod100Draws/iterations:3/real_time') / 1000:.2f} s", "<= 10 s", ms('BM_HoldProbabilityConrod100Draws/iterations:3/real_time') <= 10000),
-    (f"100-pile pick experiment, CAD con-rod, 2 cores (#15{'' if int(piles) == 100 else f'; {piles} piles scaled'})", f"{picks_s:.0f} s, {picks['picks']} picks, {picks['prediction']['trials']} behind the AUCs", "<= 300 s, >= 2,000", picks_s <= 300 and picks['prediction']['trials'] * 100 / int(piles) >= 2000),
+    (f"100-pile pick experiment, CAD con-rod, 2 cores{'' if int(piles) == 100 else f' ({piles} piles scaled)'}", f"{picks_s:.0f} s, {picks['picks']} picks, {picks['prediction']['trials']} behind the AUCs", "<= 300 s, >= 2,000", picks_s <= 300 and picks['prediction']['trials'] * 100 / int(piles) >= 2000),
     ("headless 1280x720 frame, con-rod + robust glyphs (multisampled, shadows)", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 100 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 100),
     ("studio frame, all samples shown, orbiting", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps)", ">= 60 fps", ms('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),
-    ("studio frame, 140k samples shown, orbiting (#13)", f"{ms('BM_StudioFrame140kSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamples/real_time'):.0f} fps, {runs['BM_StudioFrame140kSamples/real_time']['drawn']:,.0f} of {runs['BM_StudioFrame140kSamples/real_time']['samples']:,.0f} glyphs while moving)", ">= 30 fps", ms('BM_StudioFrame140kSamples/real_time') <= 1000 / 30),
+    ("studio frame, 140k samples shown, orbiting", f"{ms('BM_StudioFrame140kSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamples/real_time'):.0f} fps, {runs['BM_StudioFrame140kSamples/real_time']['drawn']:,.0f} of {runs['BM_StudioFrame140kSamples/real_time']['samples']:,.0f} glyphs while moving)", ">= 30 fps", ms('BM_StudioFrame140kSamples/real_time') <= 1000 / 30),
     ("studio frame, 140k samples shown, view resting (kept scene image + UI)", f"{ms('BM_StudioFrame140kSamplesResting/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamplesResting/real_time'):.0f} fps, all {runs['BM_StudioFrame140kSamplesResting/real_time']['drawn']:,.0f})", ">= 30 fps", ms('BM_StudioFrame140kSamplesResting/real_time') <= 1000 / 30),
     ("studio frame, 140k samples rebuilt and drawn every frame (a view option changed)", f"{ms('BM_StudioFrame140kSamplesRedrawn/real_time'):.1f} ms", "-", True),
     ("studio frame while generation runs (UI latency)", f"{ms('BM_StudioFrameWhileGenerating/iterations:100/real_time'):.1f} ms", "-", True),
 ]
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.machine())
+commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip() or "unknown"
+print("# Performance\n")
+print("Written by `scripts/performance.sh` (benchmarks in `tests/bench/`, medians of 3 repetitions; `pinch generate` and")
+print("the two experiments end to end). Run it on a quiet machine: a shared one varies by 10 to 20 % between runs.\n")
+print(f"Measured {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on {os.cpu_count()} cores of {cpu}, commit {commit}.\n")
 print("| figure | measured | target | met |")
 print("|---|---|---|---|")
 for name, value, target, met in rows:
     print(f"| {name} | {value} | {target} | {'' if target == '-' else 'yes' if met else '**no**'} |")
 EOF
+mv docs/performance.md.tmp docs/performance.md
+echo "wrote docs/performance.md"

@@ -1,4 +1,4 @@
-// pinch export: a grasp database as JSON or CSV for people and scripts (same fields as the HDF5 file).
+// pinch export: a grasp database in the formats of kExportFormats (JSON and CSV for people and scripts).
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
@@ -96,18 +96,33 @@ std::string to_csv(const core::GraspSet& set) {
   }
   return s.str();
 }
+
+// The export formats: a new one is a writer above and its row here (its name is the --format choice)
+struct ExportFormat {
+  const char* name;
+  const char* what;
+  std::string (*write)(const core::GraspSet&);
+};
+constexpr ExportFormat kExportFormats[] = {
+    {"json", "every grasp with its pose, contacts and measures, and the database's inputs (pinch-grasp-export 1)", to_json},
+    {"csv", "one row per grasp: pose, q, r, Q, lambda and every registered measure", to_csv},
+};
 }  // namespace
 
 void add_export(CLI::App& app) {
   struct Opts { std::string db, format = "json", output; };
   auto o = std::make_shared<Opts>();
-  CLI::App* sub = app.add_subcommand("export", "Write a grasp database as JSON or CSV");
+  std::vector<std::string> names;
+  std::string help;
+  for (const ExportFormat& f : kExportFormats) names.push_back(f.name), help += std::string(help.empty() ? "" : "; ") + f.name + ": " + f.what;
+  CLI::App* sub = app.add_subcommand("export", "Write a grasp database in another format (" + CLI::detail::join(names, ", ") + ")");
   sub->add_option("database", o->db, "grasp database (HDF5)")->required();
-  sub->add_option("--format,-f", o->format, "json or csv")->check(CLI::IsMember({"json", "csv"}))->capture_default_str();
+  sub->add_option("--format,-f", o->format, help)->check(CLI::IsMember(names))->capture_default_str();
   sub->add_option("--output,-o", o->output, "file to write")->required();
   sub->callback([o] {
     const core::GraspSet set = io::read_grasp_db(o->db);
-    io::write_file_atomically(o->output, o->format == "json" ? to_json(set) : to_csv(set));
+    for (const ExportFormat& f : kExportFormats)
+      if (o->format == f.name) io::write_file_atomically(o->output, f.write(set));
   });
 }
 
