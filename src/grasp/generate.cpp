@@ -47,19 +47,16 @@ std::vector<std::string> check_skeleton(const geom::Part& part, const core::Skel
   return warnings;
 }
 
-core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
-                               const core::Params& params, const GenerateOptions& options, PhaseTimes* times) {
-  using Clock = std::chrono::steady_clock;
-  core::GraspSet set;
-  set.grid = plan_grid(part, skeleton, params);
-  const core::GridShape& grid = set.grid;
-  if (grid.paper_total > kMaxSamples)
-    throw core::InputError("", "delta_d", "the grid has " + std::to_string(grid.paper_total) + " samples, more than the limit of " +
-                                              std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps");
+namespace {
+
+// Stage 1: what the set records of its inputs, with the parameters as the grid used them (R, the angular steps
+// after the sample budget, the pad radius).
+void stamp_inputs(core::GraspSet& set, const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
+                  const core::Params& params) {
   core::Params used = params;
-  used.average_radius = grid.average_radius;
-  used.delta_theta = grid.delta_theta;
-  used.delta_phi = grid.delta_phi;
+  used.average_radius = set.grid.average_radius;
+  used.delta_theta = set.grid.delta_theta;
+  used.delta_phi = set.grid.delta_phi;
   used.pad_radius = std::isfinite(params.pad_radius) ? params.pad_radius : core::pad_contact_radius(gripper);
   set.part_file = part.file;
   set.part_sha256 = part.sha256;
@@ -72,78 +69,68 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   set.max_radius = part.report.max_radius;
   set.volume = part.report.volume;
   set.pad_radius = used.pad_radius;
-  set.samples.resize(grid.total);
+}
 
-  // one work item per skeleton position (segment, i_d): all its orientations share one near-triangle list
-  std::vector<std::pair<int, int>> positions;
-  for (int s = 0; s < static_cast<int>(grid.n_d.size()); ++s)
-    for (int i = 0; i < grid.n_d[s]; ++i) positions.emplace_back(s, i);
-  std::vector<std::vector<core::Contact>> contacts_of(positions.size());
-
-  const collide::GripperCollider collider(part.mesh, gripper);
-  const core::GraspRegion region = core::grasp_region(gripper);
-  const double reach = core::grasp_region_radius(gripper) * (1.0 + 1e-9) + 1e-9;
+// What every position's evaluation shares: the part, the open gripper's collider and the grid's frames.
+struct PositionContext {
+  const geom::Part& part;
+  const core::GridShape& grid;
+  const core::Params& params;
+  const collide::GripperCollider collider;
+  const core::GraspRegion region;
+  const double reach;  // the grasp region's radius: triangles farther from the skeleton point cannot be touched
   std::vector<SegmentFrame> frames;
-  for (int s = 0; s < static_cast<int>(skeleton.segments.size()); ++s) frames.push_back(segment_frame(skeleton, s));
+};
 
-  std::atomic<std::size_t> next{0}, done{0};
-  std::atomic<bool> stop{false};
-  std::mutex times_mutex;
-  PhaseTimes total_times;
-  auto worker = [&] {
-    PhaseTimes local;
-    std::vector<geom::SectionSegment> section;
-    for (std::size_t w; !stop && (w = next++) < positions.size();) {
-      if (options.cancel && options.cancel->load()) { stop = true; break; }
-      const auto [s, i_d] = positions[w];
-      const double d = i_d * grid.delta_d;
-      const std::vector<int> near = geom::triangles_near(part.mesh, frames[s].origin + d * frames[s].t, reach);
-      std::vector<core::Contact>& contacts = contacts_of[w];
-      for (int it = 0; it < grid.n_theta && !stop; ++it) {
-        if (options.cancel && options.cancel->load()) { stop = true; break; }
-        for (int ip = 0; ip < grid.n_phi; ++ip) {
-          const core::GridIndex gi{s, i_d, it, ip};
-          core::GraspSample& g = set.samples[grid.flat(gi)];
-          g.index = gi;
-          g.d = d;
-          g.theta = it * grid.delta_theta;
-          g.phi = ip * grid.delta_phi;
-          g.pose = grasp_pose(frames[s], g.d, g.theta, g.phi);
-          const auto t0 = Clock::now();
-          const bool hit = collider.collides(g.pose);
-          const auto t1 = Clock::now();
-          local.collision += std::chrono::duration<double>(t1 - t0).count();
-          if (hit) { g.status = core::GraspStatus::kCollision; continue; }
-          section.clear();
-          geom::slice_plane(part.mesh, near, g.pose, section);
-          const auto t2 = Clock::now();
-          const std::size_t before = contacts.size();
-          g.status = find_contacts(section, part.mesh, g.pose, region, params.epsilon, contacts);
-          if (g.status != core::GraspStatus::kContacts) contacts.resize(before);
-          g.contact_begin = static_cast<std::uint32_t>(before);  // local for now, made global below
-          g.contact_count = static_cast<std::uint32_t>(contacts.size() - before);
-          const auto t3 = Clock::now();
-          local.slicing += std::chrono::duration<double>(t2 - t1).count();
-          local.contacts += std::chrono::duration<double>(t3 - t2).count();
-          if (options.on_evaluated && g.status == core::GraspStatus::kContacts)
-            options.on_evaluated(g, std::numeric_limits<double>::quiet_NaN());
-        }
-      }
-      const std::size_t n = ++done;
-      if (options.progress) options.progress(n, positions.size());
+// Stage 2: every orientation (θ, φ) at one skeleton position (segment s, i_d): pose, open-gripper collision,
+// cross-section and contacts. The position's contacts go to `contacts`, each sample's range local to it.
+// False when cancelled.
+bool evaluate_position(const PositionContext& c, int s, int i_d, core::GraspSet& set, std::vector<core::Contact>& contacts,
+                       const GenerateOptions& options, PhaseTimes& times) {
+  using Clock = std::chrono::steady_clock;
+  const core::GridShape& grid = c.grid;
+  const double d = i_d * grid.delta_d;
+  const std::vector<int> near = geom::triangles_near(c.part.mesh, c.frames[s].origin + d * c.frames[s].t, c.reach);
+  std::vector<geom::SectionSegment> section;
+  for (int it = 0; it < grid.n_theta; ++it) {
+    if (options.cancel && options.cancel->load()) return false;
+    for (int ip = 0; ip < grid.n_phi; ++ip) {
+      const core::GridIndex gi{s, i_d, it, ip};
+      core::GraspSample& g = set.samples[grid.flat(gi)];
+      g.index = gi;
+      g.d = d;
+      g.theta = it * grid.delta_theta;
+      g.phi = ip * grid.delta_phi;
+      g.pose = grasp_pose(c.frames[s], g.d, g.theta, g.phi);
+      const auto t0 = Clock::now();
+      const bool hit = c.collider.collides(g.pose);
+      const auto t1 = Clock::now();
+      times.collision += std::chrono::duration<double>(t1 - t0).count();
+      if (hit) { g.status = core::GraspStatus::kCollision; continue; }
+      section.clear();
+      geom::slice_plane(c.part.mesh, near, g.pose, section);
+      const auto t2 = Clock::now();
+      const std::size_t before = contacts.size();
+      g.status = find_contacts(section, c.part.mesh, g.pose, c.region, c.params.epsilon, contacts);
+      if (g.status != core::GraspStatus::kContacts) contacts.resize(before);
+      g.contact_begin = static_cast<std::uint32_t>(before);  // local for now, made global by assemble_contacts
+      g.contact_count = static_cast<std::uint32_t>(contacts.size() - before);
+      const auto t3 = Clock::now();
+      times.slicing += std::chrono::duration<double>(t2 - t1).count();
+      times.contacts += std::chrono::duration<double>(t3 - t2).count();
+      if (options.on_evaluated && g.status == core::GraspStatus::kContacts)
+        options.on_evaluated(g, std::numeric_limits<double>::quiet_NaN());
     }
-    std::lock_guard<std::mutex> lock(times_mutex);
-    total_times.collision += local.collision;
-    total_times.slicing += local.slicing;
-    total_times.contacts += local.contacts;
-  };
-  core::run_workers(options.threads, positions.size(), worker);
-  if (stop) throw Cancelled();
+  }
+  return true;
+}
 
-  // concatenate per-position contacts in grid order: the database is the same whatever the thread count. Reserved
-  // once and each position's list freed as it is copied, so the contacts are held about twice at the peak, not
-  // three times and more (growing by doubling kept the old and new arrays and every list: 312 MB on the scan-like
-  // con-rod, against 300 allowed)
+// Stage 3: the positions' contacts concatenated in grid order, so the database is the same whatever the thread
+// count. Reserved once and each position's list freed as it is copied: the contacts are held about twice at the
+// peak, not three times and more as growing by doubling would.
+void assemble_contacts(core::GraspSet& set, const std::vector<std::pair<int, int>>& positions,
+                       std::vector<std::vector<core::Contact>>& contacts_of) {
+  const core::GridShape& grid = set.grid;
   std::size_t total_contacts = 0;
   for (const auto& c : contacts_of) total_contacts += c.size();
   set.contacts.reserve(total_contacts);
@@ -160,6 +147,51 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
     offset += contacts_of[w].size();
     std::vector<core::Contact>().swap(contacts_of[w]);
   }
+}
+
+}  // namespace
+
+core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
+                               const core::Params& params, const GenerateOptions& options, PhaseTimes* times) {
+  core::GraspSet set;
+  set.grid = plan_grid(part, skeleton, params);
+  if (set.grid.paper_total > kMaxSamples)
+    throw core::InputError("", "delta_d", "the grid has " + std::to_string(set.grid.paper_total) + " samples, more than the limit of " +
+                                              std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps");
+  stamp_inputs(set, part, skeleton, gripper, params);
+  set.samples.resize(set.grid.total);
+
+  // one work item per skeleton position (segment, i_d): all its orientations share one near-triangle list
+  std::vector<std::pair<int, int>> positions;
+  for (int s = 0; s < static_cast<int>(set.grid.n_d.size()); ++s)
+    for (int i = 0; i < set.grid.n_d[s]; ++i) positions.emplace_back(s, i);
+  std::vector<std::vector<core::Contact>> contacts_of(positions.size());
+  PositionContext context{part, set.grid, params, collide::GripperCollider(part.mesh, gripper), core::grasp_region(gripper),
+                          core::grasp_region_radius(gripper) * (1.0 + 1e-9) + 1e-9, {}};
+  for (int s = 0; s < static_cast<int>(skeleton.segments.size()); ++s) context.frames.push_back(segment_frame(skeleton, s));
+
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  std::mutex times_mutex;
+  PhaseTimes total_times;
+  auto worker = [&] {
+    PhaseTimes local;
+    for (std::size_t w; !stop && (w = next++) < positions.size();) {
+      if ((options.cancel && options.cancel->load()) ||
+          !evaluate_position(context, positions[w].first, positions[w].second, set, contacts_of[w], options, local)) {
+        stop = true;
+        break;
+      }
+      if (options.progress) options.progress(++done, positions.size());
+    }
+    std::lock_guard<std::mutex> lock(times_mutex);
+    total_times.collision += local.collision;
+    total_times.slicing += local.slicing;
+    total_times.contacts += local.contacts;
+  };
+  core::run_workers(options.threads, positions.size(), worker);
+  if (stop) throw Cancelled();
+  assemble_contacts(set, positions, contacts_of);
   if (times) *times = total_times;
   return set;
 }
