@@ -1,6 +1,7 @@
 // Reads the Pinch gripper file, box (version 1) or described (version 2), and records the second whole.
 #include "pinch/describe/gripper_file.h"
 
+#include <array>
 #include <filesystem>
 
 #include "pinch/core/error.h"
@@ -48,6 +49,17 @@ json pose_json(const Eigen::Isometry3d& T) {
 }
 
 // the choices of a version-2 file, its paths made absolute against `base_dir`
+// One of two named choices, the first when the key is absent; refused with both names otherwise.
+template <class Choice>
+Choice choice(io::JsonFields& f, const std::string& key, Choice first, Choice second) {
+  const std::array<Choice, 2> options{first, second};
+  const std::string given = f.string_or(key, std::string(name(options[0])));
+  for (Choice o : options)
+    if (given == name(o)) return o;
+  f.fail(key, "expected \"" + std::string(name(options[0])) + "\" or \"" + std::string(name(options[1])) + "\"");
+  return options[0];
+}
+
 GripperChoices choices_of(const json& j, const std::string& file, const std::string& base_dir) {
   io::JsonFields f(j, file);
   f.expect("format", "pinch-gripper");
@@ -64,7 +76,7 @@ GripperChoices choices_of(const json& j, const std::string& file, const std::str
       c.packages[it.key()] = absolute(it.value().get<std::string>(), base_dir);
     }
   }
-  c.geometry = f.string_or("geometry", c.geometry);
+  c.geometry = choice(f, "geometry", SolidSource::kCollision, SolidSource::kVisual);
   const json& fingers = f.raw("fingers");
   if (!fingers.is_array() || fingers.size() != 2) f.fail("fingers", "expected [finger 1, finger 2], each a link or an array of links");
   for (int k = 0; k < 2; ++k) {
@@ -83,7 +95,7 @@ GripperChoices choices_of(const json& j, const std::string& file, const std::str
     jf.finish();
     c.joints.push_back(a);
   }
-  c.closing = f.string_or("closing", c.closing);
+  c.closing = choice(f, "closing", Closing::kPrismatic, Closing::kLinkage);
   if (f.has("opening_mm")) c.opening = f.number("opening_mm", 0.0, 1e4);
   if (f.has("pads")) {
     const json& pads = f.raw("pads");
@@ -109,7 +121,7 @@ GripperChoices choices_of(const json& j, const std::string& file, const std::str
     tf.finish();
     c.tcp = t;
   }
-  c.grasp_point = f.string_or("grasp_point", c.grasp_point);
+  c.grasp_point = choice(f, "grasp_point", GraspPoint::kPads, GraspPoint::kTcp);
   f.has("derived");  // what an earlier read found: recomputed, its description hash checked by the caller
   f.finish();
   return c;

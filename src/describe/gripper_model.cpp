@@ -111,10 +111,12 @@ struct PadFace {
   Eigen::Vector3d normal;              // outward, towards the other finger, root frame at the open pose
 };
 
-}  // namespace
+using Poses = std::map<std::string, Eigen::Isometry3d>;
+using JointValues = std::map<std::string, double>;
 
-core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoices& c, const std::string& file,
-                                GripperModelFacts* facts) {
+// Stage 1: the choices checked against the description; returns the palm's links (every link that is not a
+// finger's, unless the file names them).
+std::vector<std::string> check_choices(const GripperDescription& d, const GripperChoices& c, const std::string& file) {
   const auto need_link = [&](const std::string& name, const std::string& field) {
     if (!d.link(name)) throw core::InputError(file, field, "no link named \"" + name + "\" in " + d.file);
   };
@@ -135,226 +137,257 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
   if (palm.empty())
     for (const auto& l : d.links)
       if (!in_finger.count(l.name)) palm.push_back(l.name);
-  if (c.closing != "prismatic" && c.closing != "linkage") throw core::InputError(file, "closing", "expected \"prismatic\" or \"linkage\"");
-  if (c.geometry != "collision" && c.geometry != "visual") throw core::InputError(file, "geometry", "expected \"collision\" or \"visual\"");
   if (c.joints.empty()) throw core::InputError(file, "joints", "names no joint that opens the hand");
   for (const auto& a : c.joints) {
     const DescribedJoint* j = d.joint(a.joint);
     if (!j) throw core::InputError(file, "joints", "no joint named \"" + a.joint + "\" in " + d.file);
     if (j->mimic) throw core::InputError(file, "joints", "\"" + a.joint + "\" mimics " + j->mimic->joint + ": name the joint it follows");
-    if (c.closing == "prismatic" && j->type != DescribedJoint::Type::kPrismatic)
+    if (c.closing == Closing::kPrismatic && j->type != DescribedJoint::Type::kPrismatic)
       throw core::InputError(d.file, "joint " + a.joint, "is not prismatic, and " + file +
                                                               " says the fingers slide (\"closing\": \"prismatic\"); a hand whose fingers swing is \"linkage\"");
     if (j->type != DescribedJoint::Type::kPrismatic && j->type != DescribedJoint::Type::kRevolute)
       throw core::InputError(d.file, "joint " + a.joint, "neither prismatic nor revolute: it cannot open the hand");
   }
+  return palm;
+}
 
-  // every link's solids in its own frame, loaded once
+// Every link's solids in its own frame, loaded once; per element too, for named pads.
+struct LinkSolids {
   std::map<std::string, core::Mesh> local;
-  std::map<std::string, std::vector<std::pair<std::string, core::Mesh>>> elements;  // for named pads
-  for (const auto& l : d.links) {
-    const auto& list = c.geometry == "visual" ? l.visuals : l.collisions;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string where = "link " + l.name + " " + c.geometry + (list[k].kind == LinkGeometry::Kind::kMesh ? " mesh " + list[k].mesh : "");
-      core::Mesh m = element_mesh(list[k], d.file, where);
-      append(local[l.name], m, Eigen::Isometry3d::Identity());
-      elements[l.name].emplace_back(list[k].name, std::move(m));
-    }
-  }
-  const auto group_mesh = [&](const std::vector<std::string>& links, const std::map<std::string, Eigen::Isometry3d>& poses) {
+  std::map<std::string, std::vector<std::pair<std::string, core::Mesh>>> elements;
+  // the links' solids posed and joined into one mesh
+  core::Mesh group(const std::vector<std::string>& links, const Poses& poses) const {
     core::Mesh m;
     for (const auto& l : links)
       if (auto it = local.find(l); it != local.end()) append(m, it->second, poses.at(l));
     return m;
-  };
-  for (int f = 0; f < 2; ++f)
-    if (std::none_of(c.fingers[f].begin(), c.fingers[f].end(), [&](const std::string& l) { return local.count(l) > 0; }))
-      throw core::InputError(file, "fingers[" + std::to_string(f) + "]", "its links have no " + c.geometry + " geometry");
+  }
+};
 
-  // the open and closed joint values: each joint's limit that moves the fingers apart, or together
-  std::map<std::string, double> open, closed;
-  const auto finger_gap = [&](const std::map<std::string, double>& q) {
+// Stage 2: the solids of every link, as the file's choice of collision or visual elements.
+LinkSolids load_link_solids(const GripperDescription& d, const GripperChoices& c, const std::string& file) {
+  LinkSolids out;
+  const std::string source(name(c.geometry));
+  for (const auto& l : d.links) {
+    const auto& list = c.geometry == SolidSource::kVisual ? l.visuals : l.collisions;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string where = "link " + l.name + " " + source + (list[k].kind == LinkGeometry::Kind::kMesh ? " mesh " + list[k].mesh : "");
+      core::Mesh m = element_mesh(list[k], d.file, where);
+      append(out.local[l.name], m, Eigen::Isometry3d::Identity());
+      out.elements[l.name].emplace_back(list[k].name, std::move(m));
+    }
+  }
+  for (int f = 0; f < 2; ++f)
+    if (std::none_of(c.fingers[f].begin(), c.fingers[f].end(), [&](const std::string& l) { return out.local.count(l) > 0; }))
+      throw core::InputError(file, "fingers[" + std::to_string(f) + "]", "its links have no " + source + " geometry");
+  return out;
+}
+
+// Stage 3: the open and closed joint values: each joint's limit that moves the fingers apart, or together (unless
+// the file gives them).
+void joint_range(const GripperDescription& d, const GripperChoices& c, const LinkSolids& solids, JointValues& open, JointValues& closed) {
+  const auto finger_gap = [&](const JointValues& q) {
     const auto poses = d.link_poses(q);
-    return (centroid(group_mesh(c.fingers[1], poses).vertices) - centroid(group_mesh(c.fingers[0], poses).vertices)).norm();
+    return (centroid(solids.group(c.fingers[1], poses).vertices) - centroid(solids.group(c.fingers[0], poses).vertices)).norm();
   };
   for (const auto& a : c.joints) {
     const DescribedJoint& j = *d.joint(a.joint);
-    std::map<std::string, double> lo = open, hi = open;
+    JointValues lo = open, hi = open;
     lo[a.joint] = j.lower;
     hi[a.joint] = j.upper;
     const bool upper_opens = finger_gap(hi) > finger_gap(lo);
     open[a.joint] = a.open.value_or(upper_opens ? j.upper : j.lower);
     closed[a.joint] = a.closed.value_or(upper_opens ? j.lower : j.upper);
   }
-  auto open_poses = d.link_poses(open);
+}
 
-  // the pads: the face of each finger nearest the other, on its named pad link or element if one is given
-  std::array<core::Mesh, 2> finger_root{group_mesh(c.fingers[0], open_poses), group_mesh(c.fingers[1], open_poses)};
-  std::array<PadFace, 2> pads;
-  for (int f = 0; f < 2; ++f) {
-    const std::string field = "pads[" + std::to_string(f) + "]";
-    const Eigen::Vector3d towards = (centroid(finger_root[1 - f].vertices) - centroid(finger_root[f].vertices)).normalized();
-    std::vector<std::pair<std::string, const core::Mesh*>> candidates;  // (link, mesh in the link's frame)
-    if (c.pads[f]) {
-      const auto& pad = *c.pads[f];
-      if (std::find(c.fingers[f].begin(), c.fingers[f].end(), pad.link) == c.fingers[f].end())
-        throw core::InputError(file, field + ".link", "\"" + pad.link + "\" is not one of finger " + std::to_string(f + 1) + "'s links");
-      for (const auto& [name, m] : elements[pad.link])
-        if (pad.element.empty() || name == pad.element) candidates.emplace_back(pad.link, &m);
-      if (candidates.empty()) throw core::InputError(file, field + ".element", "link \"" + pad.link + "\" has no " + c.geometry + " element named \"" + pad.element + "\"");
-    } else {
-      for (const auto& l : c.fingers[f])
-        if (auto it = local.find(l); it != local.end()) candidates.emplace_back(l, &it->second);
-    }
-    double innermost = -1e300;
-    struct Tri { std::string link; std::array<Eigen::Vector3d, 3> local, root; Eigen::Vector3d n; double area; };
-    std::vector<Tri> facing;
-    for (const auto& [link, m] : candidates) {
-      const Eigen::Isometry3d& T = open_poses.at(link);
-      for (std::size_t t = 0; t < m->triangles.size(); ++t) {
-        Tri tri{link, {}, {}, {}, 0.0};
-        for (int k = 0; k < 3; ++k) tri.local[k] = m->vertices[m->triangles[t][k]], tri.root[k] = T * tri.local[k];
-        const Eigen::Vector3d cr = (tri.root[1] - tri.root[0]).cross(tri.root[2] - tri.root[0]);
-        tri.area = 0.5 * cr.norm();
-        if (tri.area < 1e-9) continue;
-        tri.n = cr.normalized();
-        if (tri.n.dot(towards) < kPadFacingCos) continue;
-        for (const auto& v : tri.root) innermost = std::max(innermost, v.dot(towards));
-        facing.push_back(std::move(tri));
-      }
-    }
-    const auto on_face = [&](const Tri& tri) {
-      return std::min({tri.root[0].dot(towards), tri.root[1].dot(towards), tri.root[2].dot(towards)}) >= innermost - kPadDepthMm;
-    };
-    pads[f].normal = Eigen::Vector3d::Zero();
-    for (const auto& tri : facing)
-      if (on_face(tri)) {
-        pads[f].link = tri.link;  // a pad face lies on one link: the last one found holds it
-        pads[f].normal += tri.area * tri.n;
-      }
-    for (const auto& tri : facing)
-      if (tri.link == pads[f].link && on_face(tri)) pads[f].local.insert(pads[f].local.end(), tri.local.begin(), tri.local.end());
-    if (pads[f].local.empty()) throw core::InputError(file, field, "finger " + std::to_string(f + 1) + " has no face towards the other finger");
-    pads[f].normal.normalize();
+// Stage 4: finger f's pad, the face nearest the other finger (`towards`), on its named pad link or element if one
+// is given.
+PadFace find_pad(const GripperChoices& c, const std::string& file, const LinkSolids& solids, const Poses& open_poses, int f,
+                 const Eigen::Vector3d& towards) {
+  const std::string field = "pads[" + std::to_string(f) + "]";
+  std::vector<std::pair<std::string, const core::Mesh*>> candidates;  // (link, mesh in the link's frame)
+  if (c.pads[f]) {
+    const auto& pad = *c.pads[f];
+    if (std::find(c.fingers[f].begin(), c.fingers[f].end(), pad.link) == c.fingers[f].end())
+      throw core::InputError(file, field + ".link", "\"" + pad.link + "\" is not one of finger " + std::to_string(f + 1) + "'s links");
+    if (auto it = solids.elements.find(pad.link); it != solids.elements.end())
+      for (const auto& [element, m] : it->second)
+        if (pad.element.empty() || element == pad.element) candidates.emplace_back(pad.link, &m);
+    if (candidates.empty())
+      throw core::InputError(file, field + ".element", "link \"" + pad.link + "\" has no " + std::string(name(c.geometry)) + " element named \"" + pad.element + "\"");
+  } else {
+    for (const auto& l : c.fingers[f])
+      if (auto it = solids.local.find(l); it != solids.local.end()) candidates.emplace_back(l, &it->second);
   }
+  double innermost = -1e300;
+  struct Tri { std::string link; std::array<Eigen::Vector3d, 3> local, root; Eigen::Vector3d n; double area; };
+  std::vector<Tri> facing;
+  for (const auto& [link, m] : candidates) {
+    const Eigen::Isometry3d& T = open_poses.at(link);
+    for (std::size_t t = 0; t < m->triangles.size(); ++t) {
+      Tri tri{link, {}, {}, {}, 0.0};
+      for (int k = 0; k < 3; ++k) tri.local[k] = m->vertices[m->triangles[t][k]], tri.root[k] = T * tri.local[k];
+      const Eigen::Vector3d cr = (tri.root[1] - tri.root[0]).cross(tri.root[2] - tri.root[0]);
+      tri.area = 0.5 * cr.norm();
+      if (tri.area < 1e-9) continue;
+      tri.n = cr.normalized();
+      if (tri.n.dot(towards) < kPadFacingCos) continue;
+      for (const auto& v : tri.root) innermost = std::max(innermost, v.dot(towards));
+      facing.push_back(std::move(tri));
+    }
+  }
+  const auto on_face = [&](const Tri& tri) {
+    return std::min({tri.root[0].dot(towards), tri.root[1].dot(towards), tri.root[2].dot(towards)}) >= innermost - kPadDepthMm;
+  };
+  PadFace pad;
+  pad.normal = Eigen::Vector3d::Zero();
+  for (const auto& tri : facing)
+    if (on_face(tri)) {
+      pad.link = tri.link;  // a pad face lies on one link: the last one found holds it
+      pad.normal += tri.area * tri.n;
+    }
+  for (const auto& tri : facing)
+    if (tri.link == pad.link && on_face(tri)) pad.local.insert(pad.local.end(), tri.local.begin(), tri.local.end());
+  if (pad.local.empty()) throw core::InputError(file, field, "finger " + std::to_string(f + 1) + " has no face towards the other finger");
+  pad.normal.normalize();
+  return pad;
+}
 
-  // G: x from pad 1 to pad 2, z the approach, origin the centre of Psi_g. The pinching direction is the pads'
-  // motion relative to each other from shut to open (exactly the joints' axis for sliding fingers, and free of a
-  // linkage's common travel along the approach); their faces' normals only when they do not move
-  const auto pad_root = [&](int f, const std::map<std::string, Eigen::Isometry3d>& poses) {
+// The pads as the joints move from open to shut: their vertices in the root frame, and the gap along p and the
+// overlap's centre along `along` a fraction t of the way.
+struct PadKinematics {
+  const GripperDescription& d;
+  const std::array<PadFace, 2>& pads;
+  const JointValues &open, &closed;
+  JointValues q_at(double t) const {
+    JointValues q;
+    for (const auto& [joint, v] : open) q[joint] = v + t * (closed.at(joint) - v);
+    return q;
+  }
+  std::vector<Eigen::Vector3d> root(int f, const Poses& poses) const {
     std::vector<Eigen::Vector3d> v;
     for (const auto& x : pads[f].local) v.push_back(poses.at(pads[f].link) * x);
     return v;
-  };
-  // the joints a fraction t of the way from open to shut, and the pads' gap along p and their overlap's centre
-  // along `along` (the approach, once known) there
-  const auto q_at = [&](double t) {
-    std::map<std::string, double> q;
-    for (const auto& [name, v] : open) q[name] = v + t * (closed.at(name) - v);
-    return q;
-  };
-  struct PadsAt {
+  }
+  struct At {
     double gap, z_mid;
   };
-  const auto pads_at = [&](double t, const Eigen::Vector3d& p, const Eigen::Vector3d& along) {
+  At at(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& along) const {
     const auto poses = d.link_poses(q_at(t));
     std::array<Extent, 2> gx, gz;
     for (int f = 0; f < 2; ++f)
-      for (const auto& v : pad_root(f, poses)) gx[f].add(v.dot(p)), gz[f].add(v.dot(along));
-    return PadsAt{gx[1].lo - gx[0].hi, 0.5 * (std::max(gz[0].lo, gz[1].lo) + std::min(gz[0].hi, gz[1].hi))};
-  };
-  std::array<std::vector<Eigen::Vector3d>, 2> pad_open{pad_root(0, open_poses), pad_root(1, open_poses)};
-  const auto closed_poses = d.link_poses(closed);
-  const Eigen::Vector3d opening = (centroid(pad_open[1]) - centroid(pad_open[0])) -
-                                  (centroid(pad_root(1, closed_poses)) - centroid(pad_root(0, closed_poses)));
-  const Eigen::Vector3d p = opening.norm() > 1e-3 ? opening.normalized() : Eigen::Vector3d((pads[0].normal - pads[1].normal).normalized());
-  // a pre-shaped hand: the joints part-way to shut where the pads are `opening` apart (the gap falls as they close)
-  if (c.opening) {
-    const auto gap_at = [&](double t) { return pads_at(t, p, p).gap; };
-    const double widest = gap_at(0.0), narrowest = gap_at(1.0);
-    if (!(*c.opening <= widest && *c.opening >= std::max(narrowest, 0.0)))
-      throw core::InputError(file, "opening_mm", "outside the hand's " + std::to_string(std::max(narrowest, 0.0)) + " to " +
-                                                     std::to_string(widest) + " mm");
-    double t0 = 0.0, t1 = 1.0;
-    for (int k = 0; k < 60; ++k) ((gap_at(0.5 * (t0 + t1)) > *c.opening) ? t0 : t1) = 0.5 * (t0 + t1);
-    open = q_at(0.5 * (t0 + t1));
-    open_poses = d.link_poses(open);
-    pad_open = {pad_root(0, open_poses), pad_root(1, open_poses)};
+      for (const auto& v : root(f, poses)) gx[f].add(v.dot(p)), gz[f].add(v.dot(along));
+    return {gx[1].lo - gx[0].hi, 0.5 * (std::max(gz[0].lo, gz[1].lo) + std::min(gz[0].hi, gz[1].hi))};
   }
+};
+
+// Stage 5 (a pre-shaped hand only): the joints part-way to shut where the pads are `opening` apart along p (the gap
+// falls as they close), by bisection.
+JointValues preshape(const PadKinematics& k, const Eigen::Vector3d& p, double opening, const std::string& file) {
+  const auto gap_at = [&](double t) { return k.at(t, p, p).gap; };
+  const double widest = gap_at(0.0), narrowest = gap_at(1.0);
+  if (!(opening <= widest && opening >= std::max(narrowest, 0.0)))
+    throw core::InputError(file, "opening_mm", "outside the hand's " + std::to_string(std::max(narrowest, 0.0)) + " to " +
+                                                   std::to_string(widest) + " mm");
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 60; ++i) ((gap_at(0.5 * (t0 + t1)) > opening) ? t0 : t1) = 0.5 * (t0 + t1);
+  return k.q_at(0.5 * (t0 + t1));
+}
+
+// G's frame and Psi_g in the root frame at the open pose: x from pad 1 to pad 2, z the approach, y = z × x.
+struct GripperFrame {
+  Eigen::Vector3d p, y, a;
+  std::array<Extent, 2> px, py, pz;  // each pad's extent along x, y, z
+  double gap = 0.0, z_lo = 0.0, z_hi = 0.0, z_origin = 0.0;
+  Eigen::Isometry3d root_T_gripper = Eigen::Isometry3d::Identity();
+  std::optional<Eigen::Isometry3d> root_T_tcp;
+};
+
+// Stage 6: the approach from the palm's box centre towards the pads (unless given), orthogonal to p; the pads'
+// extents, their gap and overlap; G's origin at Psi_g's centre or the TCP's height.
+GripperFrame place_frame(const GripperChoices& c, const std::string& file, const GripperDescription& d, const Eigen::Vector3d& p,
+                         const std::array<std::vector<Eigen::Vector3d>, 2>& pad_open, const core::Bounds& palm_box,
+                         const Poses& open_poses) {
+  GripperFrame g;
+  g.p = p;
   const Eigen::Vector3d pad_mid = 0.5 * (centroid(pad_open[0]) + centroid(pad_open[1]));
-  const core::Bounds palm_box = core::bounds(group_mesh(palm, open_poses));  // its box, not its vertices' density
   Eigen::Vector3d a = c.approach ? *c.approach : Eigen::Vector3d(pad_mid - 0.5 * (palm_box.min + palm_box.max));
   a -= a.dot(p) * p;
   if (!(a.norm() > 1e-6)) throw core::InputError(file, "approach", "is along the pinching direction");
-  a.normalize();
-  const Eigen::Vector3d y = a.cross(p);
-  Eigen::Matrix3d R;
-  R << p, y, a;
-  std::array<Extent, 2> px, py, pz;
+  g.a = a.normalized();
+  g.y = g.a.cross(p);
   for (int f = 0; f < 2; ++f)
-    for (const auto& v : pad_open[f]) px[f].add(v.dot(p)), py[f].add(v.dot(y)), pz[f].add(v.dot(a));
-  const double gap = px[1].lo - px[0].hi;
-  if (!(gap > 0.0)) throw core::InputError(file, "fingers", "the pads do not face each other across a gap in the opened hand (" + d.file + ")");
-  const double z_lo = std::max(pz[0].lo, pz[1].lo), z_hi = std::min(pz[0].hi, pz[1].hi);
-  if (!(z_hi - z_lo > 0.1)) throw core::InputError(file, "pads", "the two pads do not overlap along the approach");
-  const double y_mid = 0.5 * (std::max(py[0].lo, py[1].lo) + std::min(py[0].hi, py[1].hi));
-  // the TCP in the root frame at the open pose
-  std::optional<Eigen::Isometry3d> root_T_tcp;
-  if (c.tcp) {
+    for (const auto& v : pad_open[f]) g.px[f].add(v.dot(p)), g.py[f].add(v.dot(g.y)), g.pz[f].add(v.dot(g.a));
+  g.gap = g.px[1].lo - g.px[0].hi;
+  if (!(g.gap > 0.0)) throw core::InputError(file, "fingers", "the pads do not face each other across a gap in the opened hand (" + d.file + ")");
+  g.z_lo = std::max(g.pz[0].lo, g.pz[1].lo), g.z_hi = std::min(g.pz[0].hi, g.pz[1].hi);
+  if (!(g.z_hi - g.z_lo > 0.1)) throw core::InputError(file, "pads", "the two pads do not overlap along the approach");
+  const double y_mid = 0.5 * (std::max(g.py[0].lo, g.py[1].lo) + std::min(g.py[0].hi, g.py[1].hi));
+  if (c.tcp) {  // the TCP in the root frame at the open pose
     const Eigen::Vector3d& r = c.tcp->rpy;
     Eigen::Isometry3d link_T_tcp = Eigen::Isometry3d::Identity();
     link_T_tcp.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
                            Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
     link_T_tcp.translation() = c.tcp->xyz;
-    root_T_tcp = open_poses.at(c.tcp->link) * link_T_tcp;
+    g.root_T_tcp = open_poses.at(c.tcp->link) * link_T_tcp;
   }
-  if (c.grasp_point != "pads" && c.grasp_point != "tcp") throw core::InputError(file, "grasp_point", "expected \"pads\" or \"tcp\"");
-  if (c.grasp_point == "tcp" && !root_T_tcp) throw core::InputError(file, "grasp_point", "\"tcp\" needs a \"tcp\"");
-  const double z_origin = c.grasp_point == "tcp" ? root_T_tcp->translation().dot(a) : 0.5 * (z_lo + z_hi);
-  Eigen::Isometry3d root_T_gripper = Eigen::Isometry3d::Identity();
-  root_T_gripper.linear() = R;
-  root_T_gripper.translation() = p * 0.5 * (px[0].hi + px[1].lo) + y * y_mid + a * z_origin;
-  const Eigen::Isometry3d gripper_T_root = root_T_gripper.inverse();
+  if (c.grasp_point == GraspPoint::kTcp && !g.root_T_tcp) throw core::InputError(file, "grasp_point", "\"tcp\" needs a \"tcp\"");
+  g.z_origin = c.grasp_point == GraspPoint::kTcp ? g.root_T_tcp->translation().dot(g.a) : 0.5 * (g.z_lo + g.z_hi);
+  Eigen::Matrix3d R;
+  R << p, g.y, g.a;
+  g.root_T_gripper.linear() = R;
+  g.root_T_gripper.translation() = p * 0.5 * (g.px[0].hi + g.px[1].lo) + g.y * y_mid + g.a * g.z_origin;
+  return g;
+}
 
-  // the pads along the closing: their gap and Psi_g's shift along the approach
-  auto meshes = std::make_shared<core::GripperMeshes>();
-  double min_gap = gap, drift = 0.0;
-  const double z_open = 0.5 * (z_lo + z_hi);  // the pad path is Psi_g's centre's
+// Stage 7: the pads along the closing, sampled: their gap and Psi_g's shift along the approach (the pad path, kept
+// for a linkage whose pads do travel along it). Returns the gap when shut.
+double trace_pad_path(const GripperChoices& c, const GripperDescription& d, const PadKinematics& k, const GripperFrame& g,
+                      core::GripperMeshes& meshes) {
+  double min_gap = g.gap, drift = 0.0;
+  const double z_open = 0.5 * (g.z_lo + g.z_hi);  // the pad path is Psi_g's centre's
   for (int s = 0; s <= kPadPathSteps; ++s) {
-    const PadsAt here = pads_at(static_cast<double>(s) / kPadPathSteps, p, a);
-    const double g = here.gap, shift = here.z_mid - z_open;
+    const PadKinematics::At here = k.at(static_cast<double>(s) / kPadPathSteps, g.p, g.a);
+    const double gap = here.gap, shift = here.z_mid - z_open;
     drift = std::max(drift, std::abs(shift));
-    if (g <= 0.0) {  // the pads meet before the stroke ends
+    if (gap <= 0.0) {  // the pads meet before the stroke ends
       min_gap = 0.0;
       break;
     }
-    min_gap = g;
-    if (meshes->pad_path.empty() || g < meshes->pad_path.back()[0]) meshes->pad_path.push_back({g, shift});
+    min_gap = gap;
+    if (meshes.pad_path.empty() || gap < meshes.pad_path.back()[0]) meshes.pad_path.push_back({gap, shift});
   }
-  if (c.closing == "prismatic") {
+  if (c.closing == Closing::kPrismatic) {
     if (drift > kPrismaticDriftMm)
       throw core::InputError(d.file, "joint " + c.joints.front().joint, "moves the pads " + std::to_string(drift) +
                                                                             " mm along the approach: its axis is not the pinching direction");
-    meshes->pad_path.clear();
+    meshes.pad_path.clear();
   } else if (drift < kPadPathMinShiftMm) {
-    meshes->pad_path.clear();
+    meshes.pad_path.clear();
   }
+  return min_gap;
+}
 
+// Stage 8: the solids in G, and the box dimensions a GripperSpec carries beside them.
+core::GripperSpec assemble(const GripperChoices& c, const std::string& file, const LinkSolids& solids, const std::vector<std::string>& palm,
+                           const std::array<PadFace, 2>& pads, const Poses& open_poses, const GripperFrame& frame,
+                           std::shared_ptr<core::GripperMeshes> meshes) {
+  const Eigen::Isometry3d gripper_T_root = frame.root_T_gripper.inverse();
   const std::array<const std::vector<std::string>*, 3> groups{&c.fingers[0], &c.fingers[1], &palm};
-  std::map<std::string, Eigen::Isometry3d> in_g;  // every link in G
-  for (const auto& [name, T] : open_poses) in_g[name] = gripper_T_root * T;
+  Poses in_g;  // every link in G
+  for (const auto& [link, T] : open_poses) in_g[link] = gripper_T_root * T;
   for (int k = 0; k < 3; ++k) {
-    meshes->solids[k] = group_mesh(*groups[k], in_g);
+    meshes->solids[k] = solids.group(*groups[k], in_g);
     meshes->links[k] = *groups[k];
   }
-  for (int f = 0; f < 2; ++f) append(meshes->pads[f], local.at(pads[f].link), in_g.at(pads[f].link));
-  if (meshes->solids[2].triangles.empty()) throw core::InputError(file, "palm", "its links have no " + c.geometry + " geometry");
-
+  for (int f = 0; f < 2; ++f) append(meshes->pads[f], solids.local.at(pads[f].link), in_g.at(pads[f].link));
+  if (meshes->solids[2].triangles.empty()) throw core::InputError(file, "palm", "its links have no " + std::string(name(c.geometry)) + " geometry");
   core::GripperSpec g;
   g.name = c.name;
-  g.max_opening = gap;
-  g.pad_length = z_hi - z_lo;
-  g.insertion_depth = z_hi - z_origin;  // Psi_g's top in G
+  g.max_opening = frame.gap;
+  g.pad_length = frame.z_hi - frame.z_lo;
+  g.insertion_depth = frame.z_hi - frame.z_origin;  // Psi_g's top in G
   const core::Bounds f1 = core::bounds(meshes->solids[0]), pb = core::bounds(meshes->solids[2]);
   g.finger_thickness = std::max(f1.size().x(), 0.1);
   g.finger_width = std::max(f1.size().y(), 0.1);
@@ -362,14 +395,54 @@ core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoice
   g.palm_width = std::max(pb.size().x(), 0.1);
   g.palm_depth = std::max(pb.size().y(), 0.1);
   g.palm_height = std::max(pb.size().z(), 0.1);
-  g.meshes = meshes;
+  g.meshes = std::move(meshes);
+  return g;
+}
+
+}  // namespace
+
+std::string_view name(SolidSource s) { return s == SolidSource::kVisual ? "visual" : "collision"; }
+std::string_view name(Closing c) { return c == Closing::kLinkage ? "linkage" : "prismatic"; }
+std::string_view name(GraspPoint g) { return g == GraspPoint::kTcp ? "tcp" : "pads"; }
+
+core::GripperSpec build_gripper(const GripperDescription& d, const GripperChoices& c, const std::string& file,
+                                GripperModelFacts* facts) {
+  const std::vector<std::string> palm = check_choices(d, c, file);
+  const LinkSolids solids = load_link_solids(d, c, file);
+  JointValues open, closed;
+  joint_range(d, c, solids, open, closed);
+  Poses open_poses = d.link_poses(open);
+  std::array<core::Mesh, 2> finger_root{solids.group(c.fingers[0], open_poses), solids.group(c.fingers[1], open_poses)};
+  std::array<PadFace, 2> pads;
+  for (int f = 0; f < 2; ++f)
+    pads[f] = find_pad(c, file, solids, open_poses, f, (centroid(finger_root[1 - f].vertices) - centroid(finger_root[f].vertices)).normalized());
+
+  // the pinching direction is the pads' motion relative to each other from shut to open (exactly the joints' axis
+  // for sliding fingers, and free of a linkage's common travel along the approach); their faces' normals only when
+  // they do not move
+  const PadKinematics kinematics{d, pads, open, closed};
+  std::array<std::vector<Eigen::Vector3d>, 2> pad_open{kinematics.root(0, open_poses), kinematics.root(1, open_poses)};
+  const auto closed_poses = d.link_poses(closed);
+  const Eigen::Vector3d opening = (centroid(pad_open[1]) - centroid(pad_open[0])) -
+                                  (centroid(kinematics.root(1, closed_poses)) - centroid(kinematics.root(0, closed_poses)));
+  const Eigen::Vector3d p = opening.norm() > 1e-3 ? opening.normalized() : Eigen::Vector3d((pads[0].normal - pads[1].normal).normalized());
+  if (c.opening) {
+    open = preshape(kinematics, p, *c.opening, file);  // kinematics reads `open` from here on: the pre-shaped pose
+    open_poses = d.link_poses(open);
+    pad_open = {kinematics.root(0, open_poses), kinematics.root(1, open_poses)};
+  }
+  const core::Bounds palm_box = core::bounds(solids.group(palm, open_poses));  // its box, not its vertices' density
+  const GripperFrame frame = place_frame(c, file, d, p, pad_open, palm_box, open_poses);
+  auto meshes = std::make_shared<core::GripperMeshes>();
+  const double min_gap = trace_pad_path(c, d, kinematics, frame, *meshes);
+  core::GripperSpec g = assemble(c, file, solids, palm, pads, open_poses, frame, meshes);
   if (facts) {
     facts->open = open;
     facts->closed = closed;
-    facts->root_T_gripper = root_T_gripper;
+    facts->root_T_gripper = frame.root_T_gripper;
     facts->min_opening = min_gap;
-    for (int f = 0; f < 2; ++f) facts->pad_height[f] = pz[f].hi - pz[f].lo, facts->pad_width[f] = py[f].hi - py[f].lo;
-    if (root_T_tcp) facts->gripper_T_tcp = gripper_T_root * *root_T_tcp;
+    for (int f = 0; f < 2; ++f) facts->pad_height[f] = frame.pz[f].hi - frame.pz[f].lo, facts->pad_width[f] = frame.py[f].hi - frame.py[f].lo;
+    if (frame.root_T_tcp) facts->gripper_T_tcp = frame.root_T_gripper.inverse() * *frame.root_T_tcp;
   }
   return g;
 }

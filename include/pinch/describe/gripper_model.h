@@ -3,9 +3,11 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pinch/core/gripper.h"
@@ -13,12 +15,25 @@
 
 namespace pinch::describe {
 
+/// Which of a link's elements are its solids.
+enum class SolidSource : std::uint8_t { kCollision, kVisual };
+/// kPrismatic: every actuated joint slides along the pinching direction; kLinkage: the fingers swing (the
+/// Robotiq's four-bar), and Psi_g follows the pads' path along the approach while they close.
+enum class Closing : std::uint8_t { kPrismatic, kLinkage };
+/// Where G's origin is along the approach: kPads, the centre of Psi_g (the paper's grasp point), or kTcp, the
+/// declared TCP's height (its x and y stay the pads' centre, so Psi_g stays between the fingers).
+enum class GraspPoint : std::uint8_t { kPads, kTcp };
+/// The names the Pinch gripper file spells them with: "collision", "visual", "prismatic", "linkage", "pads", "tcp".
+std::string_view name(SolidSource s);
+std::string_view name(Closing c);
+std::string_view name(GraspPoint g);
+
 /// What Pinch needs that a description does not say. Joint values are the description's: mm or rad.
 struct GripperChoices {
   std::string name;
   std::string description;       ///< the URDF, xacro or SDF file (absolute once read)
   PackageMap packages;           ///< package name -> folder (absolute once read)
-  std::string geometry = "collision";  ///< which of a link's elements are its solids: "collision" or "visual"
+  SolidSource geometry = SolidSource::kCollision;
   std::array<std::vector<std::string>, 2> fingers;  ///< the links of finger 1 and finger 2
   std::vector<std::string> palm;  ///< the palm's links; empty: every link that is not a finger's
   /// the joints that open the hand; each at its "open" value in the fully opened pose and its "closed" value when
@@ -30,9 +45,7 @@ struct GripperChoices {
   std::vector<Actuated> joints;
   /// pre-shaped: the hand opened only until its pads are this far apart (mm), not fully (the paper's)
   std::optional<double> opening;
-  /// "prismatic": every actuated joint slides along the pinching direction; "linkage": the fingers swing (the
-  /// Robotiq's four-bar), and Psi_g follows the pads' path along the approach while they close
-  std::string closing = "prismatic";
+  Closing closing = Closing::kPrismatic;
   /// per finger, where its pad is: a link, and optionally the name of one of its collision (or visual) elements;
   /// unset: the finger's face nearest the other finger
   struct Pad {
@@ -47,9 +60,7 @@ struct GripperChoices {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
   };
   std::optional<Tcp> tcp;
-  /// where G's origin is along the approach: "pads", the centre of Psi_g (the paper's grasp point), or "tcp", the
-  /// declared TCP's height (its x and y stay the pads' centre, so Psi_g stays between the fingers)
-  std::string grasp_point = "pads";
+  GraspPoint grasp_point = GraspPoint::kPads;
 };
 
 /// What building the model found, for the recorded file and `pinch describe-gripper`.
