@@ -66,7 +66,7 @@ pinch_module(io
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_include_directories(pinch_io PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(pinch_io PRIVATE ${HDF5_C_DEFINITIONS})
-# robot hands as their makers describe them (#16): URDF through urdfdom, SDF through sdformat, our own xacro expander
+# robot hands as their makers describe them: URDF through urdfdom, SDF through sdformat, our own xacro expander
 find_package(urdfdom REQUIRED)
 find_package(sdformat12 REQUIRED)
 find_package(tinyxml2 REQUIRED)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue #13's table: every part of ../shared/parts/real and every messy variant of the project's hex nut and con-rod
+# The any-part table: every part of ../shared/parts/real and every messy variant of the project's hex nut and con-rod
 # (pinch make-test-parts) through info -> suggest-skeleton -> generate -> select -> pile -> evaluate with Table I's
 # parameters, one Markdown row each. Usage: scripts/any-part-table.sh [OUT_DIR] (default out/any-part).
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue #16's tables: Table II of the con-rod and two parts of ../shared/parts/real generated with the box gripper and
+# The hands' tables: Table II of the con-rod and two parts of ../shared/parts/real generated with the box gripper and
 # each real hand of assets/grippers (its maker's description), one Markdown row each, plus the figure of each hand's
 # best con-rod grasp (screenshots/hand_best_*.png). Usage: scripts/hands-table.sh [OUT_DIR] (default out/hands).
 set -euo pipefail

@@ -22,7 +22,7 @@ void add_describe_gripper(CLI::App& app) {
     std::string box_urdf;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* sub = app.add_subcommand("describe-gripper", "Read a hand's URDF, xacro or SDF (#16): its links, geometry and joints in mm");
+  CLI::App* sub = app.add_subcommand("describe-gripper", "Read a hand's URDF, xacro or SDF: its links, geometry and joints in mm");
   sub->add_option("description", o->path, "the .urdf, .xacro or .sdf file, or a Pinch gripper .json (prints the model Pinch makes of it)")->required();
   sub->add_option("--package", o->packages, "PKG=DIR: where package://PKG/ and $(find PKG) point (repeatable; PKG may be PKG/FOLDER)");
   sub->add_flag("--json", o->json, "machine-readable output");

@@ -302,7 +302,7 @@ void Renderer::draw(const DrawList& list, Quality quality) {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, target);
   // no glFinish here: the studio draws its UI after the scene, and llvmpipe then rasterises both in one go
-  // (a finish in between cost a second pass over the frame and OSMesa's copy to the buffer, ~1 ms a frame);
+  // (a finish in between costs a second pass over the frame and OSMesa's copy to the buffer);
   // read_pixels and finish wait for it, a window's buffer swap does
 }
 

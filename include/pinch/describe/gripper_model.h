@@ -1,4 +1,4 @@
-// A gripper model from a maker's description (#16): the Pinch gripper file's choices, and the fully opened hand
+// A gripper model from a maker's description: the Pinch gripper file's choices, and the fully opened hand
 // they make, its palm and fingers as meshes in the gripper frame G with Psi_g found on the pads.
 #pragma once
 #include <Eigen/Geometry>
