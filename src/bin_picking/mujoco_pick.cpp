@@ -189,13 +189,9 @@ static MujocoScene load_scene(const std::string& xml, const core::Pile& pile) {
   return s;
 }
 
-PickResult simulate_pick_mujoco(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
-  const PileModel::Impl& m = *model.impl_;
-  PickResult result;
-  result.mass = spec.density * m.volume * 1e-9;
-  std::vector<int> neighbours;
-  if (!approach_is_free(m, pile, part, world_T_gripper, gripper, spec, frame_every, settle, result, neighbours)) return result;
+PickResult pick_in_mujoco(const PileModel::Impl& m, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle,
+                          const std::vector<int>& neighbours, PickResult result) {
   std::vector<bool> moves(pile.poses.size(), false);
   moves[part] = true;
   for (int j : neighbours) moves[j] = true;

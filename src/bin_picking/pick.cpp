@@ -362,20 +362,9 @@ void BulletPick::settle() {
 
 }  // namespace
 
-PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
-  return spec.engine == PickEngine::kMujoco
-             ? simulate_pick_mujoco(model, pile, part, world_T_gripper, gripper, spec, frame_every, settle)
-             : simulate_pick_bullet(model, pile, part, world_T_gripper, gripper, spec, frame_every, settle);
-}
-
-PickResult simulate_pick_bullet(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
-  const PileModel::Impl& m = *model.impl_;
-  PickResult result;
-  result.mass = spec.density * m.volume * 1e-9;
-  std::vector<int> neighbours;
-  if (!approach_is_free(m, pile, part, world_T_gripper, gripper, spec, frame_every, settle, result, neighbours)) return result;
+PickResult pick_in_bullet(const PileModel::Impl& m, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle,
+                          const std::vector<int>& neighbours, PickResult result) {
   BulletPick pick(m, pile, part, world_T_gripper, gripper, spec, frame_every, result);
   pick.add_bodies(neighbours);
   pick.add_gripper();
@@ -385,6 +374,18 @@ PickResult simulate_pick_bullet(const PileModel& model, const core::Pile& pile, 
   }
   if (settle) pick.settle();
   return result;
+}
+
+PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                         const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle) {
+  const PileModel::Impl& m = *model.impl_;
+  PickResult result;
+  result.mass = spec.density * m.volume * 1e-9;
+  std::vector<int> neighbours;
+  if (!approach_is_free(m, pile, part, world_T_gripper, gripper, spec, frame_every, settle, result, neighbours)) return result;
+  return spec.engine == PickEngine::kMujoco
+             ? pick_in_mujoco(m, pile, part, world_T_gripper, gripper, spec, frame_every, settle, neighbours, std::move(result))
+             : pick_in_bullet(m, pile, part, world_T_gripper, gripper, spec, frame_every, settle, neighbours, std::move(result));
 }
 
 }  // namespace pinch::bin_picking

@@ -42,4 +42,12 @@ bool approach_is_free(const PileModel::Impl& m, const core::Pile& pile, int part
                       const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle,
                       PickResult& result, std::vector<int>& neighbours);
 
+/// Each engine's pick once approach_is_free has passed: `result` holds the part's mass and the approach's frames.
+PickResult pick_in_bullet(const PileModel::Impl& m, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle,
+                          const std::vector<int>& neighbours, PickResult result);
+PickResult pick_in_mujoco(const PileModel::Impl& m, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
+                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every, bool settle,
+                          const std::vector<int>& neighbours, PickResult result);
+
 }  // namespace pinch::bin_picking

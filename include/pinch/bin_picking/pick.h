@@ -85,14 +85,9 @@ struct PickResult {
 /// direction, z = approach, origin at the grasp point; world frame, mm). Deterministic. `frame_every` > 0 records
 /// the poses every that many steps (and at the end of each phase). `settle`: afterwards the gripper lets go and the
 /// pile is left to come to rest (PickResult::after).
-/// Runs spec.engine's pick.
+/// Runs spec.engine's pick (Bullet or MuJoCo: the same approach check, closing, lift, hold, tolerances and
+/// reasons). Throws InputError(pile's part file, "", ...) when MuJoCo cannot build the scene.
 PickResult simulate_pick(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
                          const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
-PickResult simulate_pick_bullet(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
-/// The same pick in MuJoCo: the same approach check, closing, lift, hold, tolerances and reasons. Throws
-/// InputError(pile's part file, "", ...) when MuJoCo cannot build the scene.
-PickResult simulate_pick_mujoco(const PileModel& model, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
-                                const core::GripperSpec& gripper, const PickSpec& spec, int frame_every = 0, bool settle = false);
 
 }  // namespace pinch::bin_picking
