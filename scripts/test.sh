@@ -39,9 +39,7 @@ stage "2/4 AddressSanitizer and UBSan"
 echo "== 2/4 the test suite under AddressSanitizer and UBSan"
 # clang with -DPINCH_FUZZ=ON: ASan, UBSan and libFuzzer's coverage hooks, so that stage 4 links its fuzzers against
 # these same libraries instead of compiling them a third time (the hooks cost the tests little)
-# -O1, as the sanitizers' own documentation advises: a third less compile time than -O3 for little run time
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-  -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" -DPINCH_FUZZ=ON
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON
 cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests pinch_thread_tests
 # leaks inside Mesa's llvmpipe, LLVM and X11 are theirs, not ours (tests/sanitizers/lsan.supp)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
@@ -52,8 +50,7 @@ unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 
 stage "3/4 ThreadSanitizer"
 echo "== 3/4 the threaded paths under ThreadSanitizer"
-cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
-  -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" -DPINCH_SANITIZE=thread
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_SANITIZE=thread
 cmake --build build-tsan -j 2 --target pinch_thread_tests
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ./build-tsan/tests/pinch_thread_tests
 
