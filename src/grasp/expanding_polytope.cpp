@@ -171,9 +171,7 @@ class ExpandingPolytope {
     }
     // one new facet per horizon ridge: the visible facet with p in place of the vertex across that ridge
     // a ridge through p is named by its four other vertices, 16 bits each (run() refuses larger sets)
-    using Edge = Ridge;
-    std::vector<Edge>& open = open_;
-    open.clear();
+    open_.clear();
     const int first_new = static_cast<int>(facets_.size());
     for (int f : visible)
       for (int k = 0; k < kDim; ++k) {
@@ -199,7 +197,7 @@ class ExpandingPolytope {
             if (key[a] > key[b]) std::swap(key[a], key[b]);
           std::uint64_t packed = 0;
           for (int v : key) packed = packed << 16 | static_cast<std::uint64_t>(v);
-          open.push_back({packed, id, r, false});
+          open_.push_back({packed, id, r, false});
         }
         queue_.emplace(nf.d, id);
         facets_.push_back(nf);
