@@ -45,7 +45,13 @@ cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests pinch_thre
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-run_ctest build-asan
+# every unit and property test, and a representative end-to-end set (the bad-input corpus, the any-part loop, the
+# studio's scripts, the analytic picks); the long end-to-end tests below ran in stage 1 and add memory checks of code
+# the representative set already runs
+asan_skips='^(StudioPick\.|StudioGripper\.|RealMeshes\.|Pile\.ConvexPiecesCoverTheSolid|Studio\.InspectNominalAndPile'
+asan_skips+='|EdgeCases\.AMillionTriangleMesh|Measures\.HoldProbabilityIsTheSameBytes|SkeletonSuggestion\.EveryClosedRealPart'
+asan_skips+='|ConrodQuality\.SupportMethodMatchesQhull)'
+run_ctest build-asan -E "$asan_skips"
 unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 
 stage "3/4 ThreadSanitizer"

@@ -41,10 +41,16 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
   }
   for (const auto& c : out.all)
     if (!c.free_grasps.empty() && !(options.lift_check > 0.0 && c.pinned)) out.ranked.push_back(c);
-  std::stable_sort(out.ranked.begin(), out.ranked.end(), [](const CandidateRating& a, const CandidateRating& b) {
+  rank_options(out.ranked, options.loads ? options.order : OptionOrder::kMostFreeGrasps);
+  return out;
+}
+
+void rank_options(std::vector<CandidateRating>& options, OptionOrder order) {
+  const bool by_load = order == OptionOrder::kLoadResistance;
+  std::stable_sort(options.begin(), options.end(), [by_load](const CandidateRating& a, const CandidateRating& b) {
+    if (by_load && a.lambda != b.lambda) return a.lambda > b.lambda;
     return a.free_grasps.size() != b.free_grasps.size() ? a.free_grasps.size() > b.free_grasps.size() : a.part > b.part;
   });
-  return out;
 }
 
 core::PileOptions rate_for_display(const core::Mesh& part, const core::Pile& pile, const core::GripperSpec& gripper,

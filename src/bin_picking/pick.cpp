@@ -17,6 +17,7 @@ namespace pinch::bin_picking {
 namespace {
 
 constexpr double kSqueezeWhileHeld = 10.0;  // N: the most each finger pushes once the grip joint holds the part
+constexpr double kStickReturn = 50.0;  // mm/s (over the pad radius, rad/s) the grip pulls a crept part back to where it stuck
 
 // the deepest contact (m, positive inside) between two bodies in the world's current manifolds, or a negative gap
 double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const btCollisionObject* b) {
@@ -244,7 +245,11 @@ void BulletPick::grip() {
   for (int k = 0; k < 6; ++k) {
     grip_joint_->setLimit(k, 1, 0);  // lower above upper: free, only the motors act
     grip_joint_->enableMotor(k, true);
-    grip_joint_->setTargetVelocity(k, 0);
+    // a servo to the pose the part was gripped in, not a bare velocity motor: static friction sticks, and a motor
+    // that only stops velocity lets the solver's small errors add up to a steady creep under a constant load
+    grip_joint_->setServo(k, true);
+    grip_joint_->setServoTarget(k, 0);
+    grip_joint_->setTargetVelocity(k, btScalar(k < 3 ? kStickReturn * kMetre : kStickReturn / pad_half_));
     grip_joint_->setMaxMotorForce(k, btScalar(k < 3 ? force : k == 3 ? torsion : tilt));
   }
   world_.addConstraint(grip_joint_, true);

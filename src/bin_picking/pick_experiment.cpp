@@ -48,8 +48,14 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
         return simulate_pick(w.model, pile, p, pile.poses[p] * part_T_gripper, gripper, spec.pick).outcome;
       };
       o.seed = pile.spec.seed;
-      EvaluateOptions eval = spec.piles.evaluate, eval_n = eval;
-      if (spec.rank_by_load) eval.loads = &loads_g, eval_n.loads = &loads_n;
+      EvaluateOptions eval = spec.piles.evaluate;
+      if (spec.plan_for_hold) {
+        eval.order = OptionOrder::kLoadResistance;
+        eval.lift_check = spec.checks[0];
+        eval.reach_cone_deg = spec.checks[2];
+      }
+      EvaluateOptions eval_n = eval;
+      if (spec.rank_by_load || spec.plan_for_hold) eval.loads = &loads_g, eval_n.loads = &loads_n;
       const PileRating g = evaluate_pile(scene, pile, generated, eval), n = evaluate_pile(scene, pile, nominal, eval_n);
       o.options_generated = g.valid_options();
       o.options_nominal = n.valid_options();
@@ -88,7 +94,7 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
       // when it is {G}, the picks above count and the rest are spread over the grasps not yet picked
       const bool own = predict.empty();
       EvaluateOptions eval_p = eval;
-      if (spec.rank_by_load) eval_p.loads = &loads_p;
+      if (spec.rank_by_load || spec.plan_for_hold) eval_p.loads = &loads_p;
       const PileRating p = own ? g : evaluate_pile(scene, pile, predict, eval_p);
       std::vector<std::pair<int, int>> free;  // (grasp, part)
       for (const CandidateRating& option : p.ranked)

@@ -63,6 +63,9 @@ void add_experiment(CLI::App& app) {
   sub->add_option("--predict-grasps", o->pick.predict_path, "--picks: the set whose q, r and Q are tested against pick success (default {G})");
   sub->add_flag("--rank-by-load", o->pick.spec.rank_by_load,
                "--picks: each option's best grasp is its free grasp with the largest lambda as the part lies");
+  sub->add_flag("--plan-for-hold", o->pick.spec.plan_for_hold,
+               "--picks: options ranked by the lambda of their best free grasp as the part lies (as --rank-by-load), "
+               "the lift check and the reach cone applied to them (beyond the paper)");
   sub->add_option("--trials-csv", o->pick.trials_csv, "--picks: CSV of the prediction set's picks");
   o->physics = std::make_unique<PhysicsFlags>(sub, true);
   add_part_args(sub, o->part_args);

@@ -38,7 +38,9 @@ std::string header(const geom::Part& part, const PickExperimentArgs& a, std::siz
     << s.piles.piles << " x " << s.piles.pile.count << " parts from seed " << s.piles.pile.seed << ", candidates "
     << s.piles.evaluate.candidates << ", picks_per_pile " << s.picks_per_pile << ", clear_piles " << s.clear_piles
     << ", max_failures_in_a_row " << s.max_failures_in_a_row << ", checks lift_check " << s.checks[0] << " mm approach_path "
-    << s.checks[1] << " mm reach_cone " << s.checks[2] << " deg, physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
+    << s.checks[1] << " mm reach_cone " << s.checks[2] << " deg, option's grasp "
+    << (s.rank_by_load || s.plan_for_hold ? "largest lambda as it lies" : "first free in set order") << ", options "
+    << (s.plan_for_hold ? "by lambda as it lies, lift_check and reach_cone applied" : "by free grasps (the paper's)") << ", physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
   return h.str();
 }
 
@@ -149,6 +151,9 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   std::printf("%-44s %-26s %-26s  McNemar p = %.3g (%d vs %d piles)\n", "best option's pick held [95 % CI]",
               shown(s.success_generated, true).c_str(), shown(s.success_nominal, true).c_str(), s.mcnemar_p, s.generated_only,
               s.nominal_only);
+  std::printf("%-44s %-26s %-26s\n", "piles with an option",
+              (std::to_string(s.success_generated.n) + " of " + std::to_string(r.piles.size())).c_str(),
+              (std::to_string(s.success_nominal.n) + " of " + std::to_string(r.piles.size())).c_str());
   if (s.clearance.df > 0) {
     char g[48], n[48];
     std::snprintf(g, sizeof g, "%.1f ± %.1f %%", 100 * s.clearance.mean_a, 100 * s.clearance.sd_a);

@@ -85,6 +85,27 @@ TEST(Evaluate, TheRatingAsShownNumbersOptionsAndMarksEliminatedCandidates) {
   EXPECT_FALSE(none.first_gripper);
 }
 
+TEST(Evaluate, OptionsRankByFreeGraspsOrByTheLoadResistanceOfTheirBestGrasp) {
+  auto option = [](int part, int free, double lambda) {
+    bin_picking::CandidateRating c;
+    c.part = part;
+    c.free_grasps.assign(free, 0);
+    c.lambda = lambda;
+    return c;
+  };
+  const std::vector<bin_picking::CandidateRating> options = {option(3, 5, 1.2), option(4, 2, 3.0), option(5, 2, 3.0), option(6, 1, 0.4)};
+  auto parts = [](std::vector<bin_picking::CandidateRating> o, bin_picking::OptionOrder order) {
+    bin_picking::rank_options(o, order);
+    std::vector<int> p;
+    for (const auto& c : o) p.push_back(c.part);
+    return p;
+  };
+  // the paper's: most free grasps, a tie to the part added later
+  EXPECT_EQ(parts(options, bin_picking::OptionOrder::kMostFreeGrasps), (std::vector<int>{3, 5, 4, 6}));
+  // for picks that hold: the largest λ first, then the same tie-breaks
+  EXPECT_EQ(parts(options, bin_picking::OptionOrder::kLoadResistance), (std::vector<int>{5, 4, 3, 6}));
+}
+
 TEST(Evaluate, WallsAndPinnedParts) {
   const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
   core::Pile pile;

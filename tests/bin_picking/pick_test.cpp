@@ -73,6 +73,13 @@ TEST(Pick, WithLittleFrictionTheBoxSlipsBelowItsWeightOverTwoMuAndHoldsAboveIt) 
   spec.finger_force = 2.0 * threshold;
   const auto holds = pick_box(box, {0, 0, 15}, spec);
   EXPECT_EQ(holds.outcome, bin_picking::PickOutcome::kSuccess) << name(holds.outcome);
+  // static friction sticks: under a steady load below its limit the part does not creep along the pads, even close
+  // to the limit (the lift's acceleration takes a fifth of the margin at 1.5 times the threshold)
+  EXPECT_LT(holds.hold_slip, 0.2);
+  spec.finger_force = 1.5 * threshold;
+  const auto near_limit = pick_box(box, {0, 0, 15}, spec);
+  EXPECT_EQ(near_limit.outcome, bin_picking::PickOutcome::kSuccess) << name(near_limit.outcome);
+  EXPECT_LT(near_limit.hold_slip, 0.2) << "moved " << near_limit.hold_slip << " mm against the fingers";
 }
 
 TEST(Pick, ALongBarGraspedFarFromItsCentreOfMassRotatesOut) {

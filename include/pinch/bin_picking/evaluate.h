@@ -18,6 +18,10 @@ struct CandidateRating {
 };
 
 /// The paper's evaluation with everything below off; each extra is the paper's own future work.
+/// How the valid options are ranked: the paper's count of free grasps, or (beyond the paper, with loads) the load
+/// resistance λ of each option's best free grasp for the part as it lies.
+enum class OptionOrder { kMostFreeGrasps, kLoadResistance };
+
 struct EvaluateOptions {
   int candidates = 15;          ///< the last K parts added
   double lift_check = 0.0;      ///< mm; > 0: a candidate that, lifted this far along world +z, hits a neighbour is pinned
@@ -26,10 +30,12 @@ struct EvaluateOptions {
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
   const struct GraspLoads* loads = nullptr;
+  /// kLoadResistance (needs loads): largest λ first, ties by the count of free grasps, then later part first
+  OptionOrder order = OptionOrder::kMostFreeGrasps;
 };
 
 struct PileRating {
-  std::vector<CandidateRating> ranked;  ///< valid picking options only, most free grasps first (ties: later part first)
+  std::vector<CandidateRating> ranked;  ///< valid picking options only, in EvaluateOptions::order (ties: later part first)
   std::vector<CandidateRating> all;     ///< every candidate, in pile order
   int valid_options() const { return static_cast<int>(ranked.size()); }
 };
@@ -37,6 +43,9 @@ struct PileRating {
 /// Rates the candidates of `pile` for the grasp set (T_part_gripper poses, best first).
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
+
+/// Sorts valid options in `order` (kLoadResistance reads each option's CandidateRating::lambda).
+void rank_options(std::vector<CandidateRating>& options, OptionOrder order);
 
 /// A rating as a scene shows it: options numbered, eliminated candidates marked, the first option's gripper
 /// (`grasps` are the rated set's T_part_gripper poses).

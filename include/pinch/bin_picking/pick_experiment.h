@@ -27,6 +27,9 @@ struct PickExperimentSpec {
   double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ is computed from
   /// each option's best grasp is the free grasp with the largest λ as the part lies, not the set's first free one
   bool rank_by_load = false;
+  /// beyond the paper, a planner for picks that hold: options ranked by λ as the part lies (rank_by_load on), and
+  /// the lift check and the reach cone (checks[0], checks[2]) applied to the options themselves
+  bool plan_for_hold = false;
   /// the prediction set's picks are made in both engines: `pick.engine` gives every outcome, the other engine a
   /// second outcome for each trial (agreement, Cohen's κ, and the measures' AUC on its labels)
   bool both_engines = false;
