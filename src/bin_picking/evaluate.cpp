@@ -45,6 +45,14 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
   return out;
 }
 
+EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, double lift_check, double reach_cone_deg) {
+  base.loads = loads;
+  base.order = OptionOrder::kLoadResistance;
+  base.lift_check = lift_check;
+  base.reach_cone_deg = reach_cone_deg;
+  return base;
+}
+
 void rank_options(std::vector<CandidateRating>& options, OptionOrder order) {
   const bool by_load = order == OptionOrder::kLoadResistance;
   std::stable_sort(options.begin(), options.end(), [by_load](const CandidateRating& a, const CandidateRating& b) {

@@ -48,14 +48,12 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
         return simulate_pick(w.model, pile, p, pile.poses[p] * part_T_gripper, gripper, spec.pick).outcome;
       };
       o.seed = pile.spec.seed;
-      EvaluateOptions eval = spec.piles.evaluate;
-      if (spec.plan_for_hold) {
-        eval.order = OptionOrder::kLoadResistance;
-        eval.lift_check = spec.checks[0];
-        eval.reach_cone_deg = spec.checks[2];
-      }
-      EvaluateOptions eval_n = eval;
-      if (spec.rank_by_load || spec.plan_for_hold) eval.loads = &loads_g, eval_n.loads = &loads_n;
+      EvaluateOptions eval = spec.piles.evaluate, eval_n = eval;
+      if (spec.plan_for_hold)
+        eval = planned_for_hold(eval, &loads_g, spec.checks[0], spec.checks[2]),
+        eval_n = planned_for_hold(eval_n, &loads_n, spec.checks[0], spec.checks[2]);
+      else if (spec.rank_by_load)
+        eval.loads = &loads_g, eval_n.loads = &loads_n;
       const PileRating g = evaluate_pile(scene, pile, generated, eval), n = evaluate_pile(scene, pile, nominal, eval_n);
       o.options_generated = g.valid_options();
       o.options_nominal = n.valid_options();

@@ -3,6 +3,7 @@
 // con-rod, grasps with q = 0 failing more often than the top 10 % by Q.
 #include <gtest/gtest.h>
 
+#include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/describe/gripper_file.h"
@@ -149,4 +150,38 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   ASSERT_GE(n_top, kPicks);
   ASSERT_GE(n_zero, kPicks);
   EXPECT_GT(top_rate, zero_rate);
+}
+
+TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsTheyLie) {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::Params params;
+  core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params);
+  grasp::score_grasps(set, params);
+  std::vector<Eigen::Isometry3d> grasps;
+  for (std::size_t i : grasp::top_by_quality(set, 50.0)) grasps.push_back(set.samples[i].pose);
+  const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  core::PileSpec spec;
+  spec.seed = 2;
+  const core::Pile pile = bin_picking::simulate_pile(model, spec);
+  const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
+  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(part, gripper, params.epsilon, {}, grasps);
+  const bin_picking::PileRating paper = bin_picking::evaluate_pile(scene, pile, grasps);
+  const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
+  ASSERT_GE(planned.valid_options(), 2);
+  EXPECT_LE(planned.valid_options(), paper.valid_options()) << "the lift check and the reach cone only take options away";
+  for (std::size_t k = 0; k < planned.ranked.size(); ++k) {
+    const bin_picking::CandidateRating& c = planned.ranked[k];
+    SCOPED_TRACE("option " + std::to_string(k) + ", part " + std::to_string(c.part));
+    EXPECT_FALSE(c.pinned);
+    if (k > 0) EXPECT_LE(c.lambda, planned.ranked[k - 1].lambda);
+    double largest = 0.0;
+    for (int g : c.free_grasps) {
+      largest = std::max(largest, loads.in_pile(g, pile.poses[c.part].linear()).lambda);
+      EXPECT_GE(-(pile.poses[c.part] * grasps[g]).linear().col(2).z(), std::cos(bin_picking::kPlanReachCone * M_PI / 180.0) - 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(c.lambda, largest) << "its best grasp is its free grasp of largest lambda";
+    EXPECT_DOUBLE_EQ(loads.in_pile(c.best, pile.poses[c.part].linear()).lambda, largest);
+  }
 }

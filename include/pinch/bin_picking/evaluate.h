@@ -44,6 +44,13 @@ struct PileRating {
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
 
+/// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
+/// as the part lies (`loads`: the set's contact patches), and the lift check and the reach cone applied to them.
+inline constexpr double kPlanLiftCheck = 5.0;   ///< mm
+inline constexpr double kPlanReachCone = 60.0;  ///< deg
+EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
+                                 double reach_cone_deg = kPlanReachCone);
+
 /// Sorts valid options in `order` (kLoadResistance reads each option's CandidateRating::lambda).
 void rank_options(std::vector<CandidateRating>& options, OptionOrder order);
 

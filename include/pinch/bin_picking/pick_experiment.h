@@ -23,7 +23,7 @@ struct PickExperimentSpec {
   int picks_per_pile = 20;        ///< grasps of the prediction set picked per pile (at least), spread over its order
   int clear_piles = 20;           ///< the first this many piles are also cleared with {G} and with {N}
   int max_failures_in_a_row = 5;  ///< clearing stops after this many failed picks in a row
-  std::array<double, 3> checks{5.0, 100.0, 60.0};  ///< the checks' settings, in kCheckNames' order: mm, mm, deg
+  std::array<double, 3> checks{kPlanLiftCheck, 100.0, kPlanReachCone};  ///< the checks' settings, in kCheckNames' order: mm, mm, deg
   double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ is computed from
   /// each option's best grasp is the free grasp with the largest λ as the part lies, not the set's first free one
   bool rank_by_load = false;
