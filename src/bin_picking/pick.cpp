@@ -58,10 +58,12 @@ class BulletPick {
   }
   void sleep_resting_neighbours();
   void step();
+  void couple_fingers();
   Eigen::Isometry3d part_pose(int i) const { return to_eigen(parts_[i]->getWorldTransform()) * part_T_body_.inverse(); }
   double grip_width() const { return sliders_[0]->getLinearPos() - sliders_[1]->getLinearPos(); }  // m the fingers closed
   void let_go_if_off_the_pads();
 
+  static constexpr double kCoupling = 50.0;  // 1/s: speed correction per metre out of symmetry (1 mm at 50 mm/s)
   static constexpr double kTouch = 0.5 * kMetre;                                   // m: a contact this deep touches
   static constexpr double kLinearRest = kRestSpeed * kMetre, kAngularRest = kRestSpeed / 10.0;  // m/s; rad/s about 10 mm
 
@@ -209,7 +211,19 @@ void BulletPick::sleep_resting_neighbours() {
   }
 }
 
+// The two fingers are coupled, as a parallel gripper's rack and pinion couples them (and as the MuJoCo pick's are):
+// each drive's speed is corrected by how far the fingers are from symmetric about the palm, so a finger that a
+// neighbour stops holds the other back instead of letting it push the part across to it.
+void BulletPick::couple_fingers() {
+  if (!sliders_[0]) return;
+  const double asymmetry = sliders_[0]->getLinearPos() + sliders_[1]->getLinearPos();  // m: finger 1 closes to -x
+  const double v = spec_.closing_speed * kMetre;
+  sliders_[0]->setTargetLinMotorVelocity(btScalar(v - kCoupling * asymmetry));
+  sliders_[1]->setTargetLinMotorVelocity(btScalar(-v - kCoupling * asymmetry));
+}
+
 void BulletPick::step() {
+  couple_fingers();
   world_.stepSimulation(btScalar(spec_.time_step), 0);
   time_ += spec_.time_step;
   ++step_count_;
@@ -346,6 +360,7 @@ void BulletPick::lift_hold_and_judge() {
 void BulletPick::settle() {
   if (gripping_) world_.removeConstraint(grip_joint_);
   for (btSliderConstraint* s : sliders_) world_.removeConstraint(s);
+  sliders_ = {};
   for (btRigidBody* f : fingers_) world_.removeRigidBody(f);
   world_.removeRigidBody(palm_);
   const bool carried = result_.outcome == PickOutcome::kSuccess;

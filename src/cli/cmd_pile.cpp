@@ -28,7 +28,7 @@ void add_pile(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("pile", "Simulate a random pile with Bullet (parts dropped one at a time) and write it");
   sub->add_option("part", o->part, "part mesh")->required();
   sub->add_option("--skeleton,-s", o->skeleton, "skeleton JSON (also splits the part into convex pieces)")->required();
-  sub->add_option("--count,-n", o->spec.count, "parts")->check(CLI::Range(1, 500))->capture_default_str();
+  sub->add_option("--count,-n", o->spec.count, "parts")->check(CLI::Range(1, core::kMaxPileParts))->capture_default_str();
   sub->add_option("--seed", o->spec.seed, "random seed")->capture_default_str();
   sub->add_flag("--bin", o->spec.walls.present, "drop into a bin with walls (half width and height below)");
   sub->add_option("--bin-half-width", o->spec.walls.half_width, "mm")->capture_default_str();

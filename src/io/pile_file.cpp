@@ -40,7 +40,7 @@ core::Pile read_pile(const std::string& path) {
     part.finish();
   }
   p.spec.seed = static_cast<unsigned>(f.integer("seed", 0, 4294967295L));
-  p.spec.count = static_cast<int>(f.integer("count", 1, 10000));
+  p.spec.count = static_cast<int>(f.integer("count", 1, core::kMaxPileParts));
   p.spec.drop_radius = f.number_or("drop_radius", p.spec.drop_radius, 0.0, 1e5);
   p.spec.drop_clearance = f.number_or("drop_clearance", p.spec.drop_clearance, 0.0, 1e5);
   if (f.has("bin")) {

@@ -12,14 +12,16 @@ enum class QualityMethod { kSupport, kQhull };
 /// Defaults the picks' physics shares with the load the grasps are scored for (bin_picking/pick.h).
 inline constexpr double kDefaultDensity = 7850.0;  // steel
 inline constexpr double kDefaultGripForce = 40.0;
+inline constexpr double kDefaultMu = 0.5;     // Coulomb friction at the pads: q, λ and the picks
+inline constexpr int kDefaultConeEdges = 8;   // friction pyramid edges per contact
 
 struct Params {
   double delta_d = 3.0;           ///< translational step Δd along each segment, mm
   double epsilon = 3.0;           ///< soft-finger tolerance ε, mm
   std::array<int, 3> rho{3, 3, 3};///< robustness region ρ in (d, θ, φ) samples, odd sizes
   double alpha = 2.0;             ///< stability exponent α in Q = q̂^α·r̂
-  double mu = 0.5;                ///< Coulomb friction coefficient
-  int cone_edges = 8;             ///< friction pyramid edges per contact
+  double mu = kDefaultMu;         ///< Coulomb friction coefficient
+  int cone_edges = kDefaultConeEdges;  ///< friction pyramid edges per contact
   QualityMethod quality_method = QualityMethod::kSupport;
   /// R for the arc-length rule Δθ = Δφ = Δd / R; NaN means "mean distance from the part surface to the skeleton".
   double average_radius = std::numeric_limits<double>::quiet_NaN();

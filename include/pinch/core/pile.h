@@ -13,6 +13,9 @@ struct BinWalls {
   double height = 100.0;      ///< mm above the ground
 };
 
+/// The most parts a pile may have: the command line, the studio and the pile reader share it.
+inline constexpr int kMaxPileParts = 500;
+
 struct PileSpec {
   int count = 25;                ///< parts in the pile
   unsigned seed = 1;

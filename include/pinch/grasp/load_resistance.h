@@ -34,8 +34,8 @@ constexpr double kUnloadedLambda = 1e9;
 /// The limits are taken as independent (a box, not a coupled limit surface). The patches sit at the centroids of each
 /// finger's contacts and the pinching line runs through their midpoint O along the gripper's x axis.
 struct LoadModel {
-  double grip_force = 40.0;      ///< F, N: each finger's force limit
-  double mu = 0.5;               ///< pad friction
+  double grip_force = core::kDefaultGripForce;  ///< F, N: each finger's force limit
+  double mu = core::kDefaultMu;  ///< pad friction
   double pad_radius = 8.0;       ///< a, mm: the pad's contact disc
   double mass = 0.1;             ///< kg
   double gravity = 9.81;         ///< m/s²

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string_view>
+
+#include "pinch/core/params.h"
 #include <vector>
 
 #include "pinch/core/grasp.h"
@@ -23,8 +25,8 @@ std::string_view to_string(QualityReason r);
 
 /// Conventions of q; written into every database.
 struct QualityModel {
-  double mu = 0.5;                 ///< Coulomb friction coefficient
-  int cone_edges = 8;              ///< pyramid edges f_k = n + μ(cos(2πk/m) t1 + sin(2πk/m) t2), not normalised
+  double mu = core::kDefaultMu;    ///< Coulomb friction coefficient
+  int cone_edges = core::kDefaultConeEdges;  ///< pyramid edges f_k = n + μ(cos(2πk/m) t1 + sin(2πk/m) t2), not normalised
   double torque_scale = 1.0;       ///< R_max (mm): torques are (c - COM) x f / R_max
   Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
   /// Orients each pyramid about its normal: t1 = this direction made tangent. Scoring passes the gripper's approach
