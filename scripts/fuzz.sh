@@ -20,8 +20,9 @@ case "$mode" in
   search) mode_flags="-seed=${FUZZ_SEED:-1}" ;;
   *) echo "fuzz.sh: mode must be repeat or search, not '$mode'" >&2; exit 2 ;;
 esac
-# inputs per target: about 20 s each on this 2-core machine (mesh forks a child for assimp, so it is the slowest)
-declare -A inputs=([mesh]=1000 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
+# inputs per target: about 20 s each on this 2-core machine, but mesh (it forks a child for assimp: about 100 s) and
+# grasp_db (about 85 s)
+declare -A inputs=([mesh]=400 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
   [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=200000)
 # PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
 # sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
@@ -76,25 +77,45 @@ cp tests/data/bad/hand/*.json tests/data/bad/hand/support/good.json "$seeds/hand
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 # corpus: a fingerprint of the working corpus a target ended with (its files are named by their SHA-1); two
 # repeat-mode runs that tried the same inputs print the same fingerprints
-printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
-total=0
-for t in ${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand}; do
-  work=$build/corpus/$t
+# one target: its row (executions, rate, corpus fingerprint) goes to $build/fuzz_$t.row; non-zero on a fault
+fuzz_one() {
+  local t=$1 work=$build/corpus/$1 log=$build/fuzz_$1.log timeout=20
   rm -rf "$work" && mkdir -p "$work" $build/crashes
   # a hang inside assimp is cut by the import's own deadline (60 s and more), so mesh allows longer than that
-  timeout=20 && [ "$t" = mesh ] && timeout=150
-  log=$build/fuzz_$t.log
+  [ "$t" = mesh ] && timeout=150
   if ! "$build"/tests/fuzz/fuzz_$t "$work" "$seeds/$t" -runs=$((inputs[$t] * scale)) -max_total_time="$seconds" $mode_flags -timeout=$timeout -rss_limit_mb=2048 \
       -max_len=1048576 -artifact_prefix=$build/crashes/$t- -print_final_stats=1 >"$log" 2>&1; then
     echo "fuzz_$t failed; the input is in $build/crashes/:" >&2
     grep -E "ERROR|SUMMARY|uncaught|Test unit written" "$log" | head -20 >&2
-    exit 1
+    return 1
   fi
   # the last report is the fuzzer's own (a forked import child that libFuzzer stops may print one before it)
+  local runs rate corpus
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' | tail -n1 || echo 0)
   rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' | tail -n1 || echo 0)
   corpus=$(ls "$work" | sort | sha1sum | cut -c1-12)
-  printf '%-10s %12s %10s %14s\n' "$t" "$runs" "$rate" "$corpus"
-  total=$((total + runs))
+  printf '%-10s %12s %10s %14s\n' "$t" "$runs" "$rate" "$corpus" >"$build/fuzz_$t.row"
+}
+# two lanes, one per core: the slow readers (mesh forks a child per input, description expands macros) in one, the
+# rest in the other; each target tries a fixed list of inputs, so running beside another changes only its rate
+targets=(${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand})
+lane() {
+  for t in "$@"; do fuzz_one "$t" || return 1; done
+}
+slow=() fast=()
+for t in "${targets[@]}"; do
+  case "$t" in mesh | description) slow+=("$t") ;; *) fast+=("$t") ;; esac
+done
+lane "${slow[@]}" &
+slow_lane=$!
+lane_failed=0
+lane "${fast[@]}" || lane_failed=1
+wait "$slow_lane" || lane_failed=1
+[ "$lane_failed" = 0 ] || exit 1
+printf '%-10s %12s %10s %14s\n' target executions exec/s corpus
+total=0
+for t in "${targets[@]}"; do
+  cat "$build/fuzz_$t.row"
+  total=$((total + $(awk '{print $2}' "$build/fuzz_$t.row")))
 done
 echo "fuzz executions in all: $total ($mode mode, scale $scale, no crash)"

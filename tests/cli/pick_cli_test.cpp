@@ -129,4 +129,13 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   EXPECT_EQ(io::read_file(dir + "/a.csv"), io::read_file(dir + "/b.csv"));
   EXPECT_EQ(io::read_file(dir + "/ta.csv"), io::read_file(dir + "/tb.csv"));
   EXPECT_NE(out.find("ROC AUC"), std::string::npos) << out;
+  // planned for hold: the same bytes on one or two threads, and the plan written into the file
+  ASSERT_EQ(test::run(experiment + " --plan-for-hold -j 1 --csv " + dir + "/pa.csv", &out), 0) << out;
+  ASSERT_EQ(test::run(experiment + " --plan-for-hold -j 2 --csv " + dir + "/pb.csv", &out), 0) << out;
+  EXPECT_EQ(io::read_file(dir + "/pa.csv"), io::read_file(dir + "/pb.csv"));
+  EXPECT_NE(io::read_file(dir + "/pa.csv").find("options by lambda as it lies"), std::string::npos);
+  EXPECT_EQ(io::read_file(dir + "/a.csv").find("options by lambda as it lies"), std::string::npos);
+  ASSERT_EQ(test::run(clear + " --plan-for-hold -o " + dir + "/planned.json", &out), 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(io::read_file(dir + "/planned.json"))["plan"].get<std::string>().rfind("for hold", 0), 0u);
+  EXPECT_EQ(j["plan"], "the paper's");
 }
