@@ -31,6 +31,21 @@ bin_picking::PickResult pick_box(const BoxPart& box, const Eigen::Vector3d& at, 
   pile.poses = {on_ground(box)};
   return bin_picking::simulate_pick(model, pile, 0, top_down(at), gripper, spec);
 }
+// the CAD con-rod with parallel_jaw_50, generated and scored with Table I
+struct ScoredConrod {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::Params params;
+  const core::GraspSet set = scored();
+
+ private:
+  core::GraspSet scored() const {
+    core::GraspSet s = grasp::generate_grasps(part, skeleton, gripper, params);
+    grasp::score_grasps(s, params);
+    return s;
+  }
+};
 }  // namespace
 
 TEST(Pick, ABoxGraspedAcrossTwoFacesWithMuHalfIsLiftedAndHeld) {
@@ -112,12 +127,12 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
   GTEST_SKIP() << "statistical: run in the Release stage";
 #endif
   // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 20 picks a group
-  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
-  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  const core::Params params;
-  core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params);
-  grasp::score_grasps(set, params);
+  const ScoredConrod c;
+  const geom::Part& part = c.part;
+  const core::Skeleton& skeleton = c.skeleton;
+  const core::GripperSpec& gripper = c.gripper;
+  const core::Params& params = c.params;
+  const core::GraspSet& set = c.set;
   std::vector<Eigen::Isometry3d> top, zero;
   for (std::size_t i : grasp::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
   // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile
@@ -153,12 +168,12 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
 }
 
 TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsTheyLie) {
-  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
-  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
-  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  const core::Params params;
-  core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params);
-  grasp::score_grasps(set, params);
+  const ScoredConrod c;
+  const geom::Part& part = c.part;
+  const core::Skeleton& skeleton = c.skeleton;
+  const core::GripperSpec& gripper = c.gripper;
+  const core::Params& params = c.params;
+  const core::GraspSet& set = c.set;
   std::vector<Eigen::Isometry3d> grasps;
   for (std::size_t i : grasp::top_by_quality(set, 50.0)) grasps.push_back(set.samples[i].pose);
   const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
