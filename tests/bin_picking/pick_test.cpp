@@ -169,26 +169,21 @@ TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercen
 
 TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsTheyLie) {
   const ScoredConrod c;
-  const geom::Part& part = c.part;
-  const core::Skeleton& skeleton = c.skeleton;
-  const core::GripperSpec& gripper = c.gripper;
-  const core::Params& params = c.params;
-  const core::GraspSet& set = c.set;
   std::vector<Eigen::Isometry3d> grasps;
-  for (std::size_t i : grasp::top_by_quality(set, 50.0)) grasps.push_back(set.samples[i].pose);
-  const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  for (std::size_t i : grasp::top_by_quality(c.set, 50.0)) grasps.push_back(c.set.samples[i].pose);
+  const bin_picking::PileModel model(c.part.solid(), c.skeleton, c.part.report.centre_of_mass);
   core::PileSpec spec;
   spec.seed = 2;
   const core::Pile pile = bin_picking::simulate_pile(model, spec);
-  const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
-  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(part, gripper, params.epsilon, {}, grasps);
+  const collide::SceneCollider scene(c.part.mesh, pile.poses, c.gripper);
+  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, c.params.epsilon, {}, grasps);
   const bin_picking::PileRating paper = bin_picking::evaluate_pile(scene, pile, grasps);
   const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
   ASSERT_GE(planned.valid_options(), 2);
   EXPECT_LE(planned.valid_options(), paper.valid_options()) << "the lift check and the reach cone only take options away";
   for (std::size_t k = 0; k < planned.ranked.size(); ++k) {
     const bin_picking::CandidateRating& c = planned.ranked[k];
-    SCOPED_TRACE("option " + std::to_string(k) + ", part " + std::to_string(c.part));
+    SCOPED_TRACE("option " + std::to_string(k) + ", c.part " + std::to_string(c.part));
     EXPECT_FALSE(c.pinned);
     if (k > 0) EXPECT_LE(c.lambda, planned.ranked[k - 1].lambda);
     double largest = 0.0;
