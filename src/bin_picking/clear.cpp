@@ -1,7 +1,6 @@
 // The bin-clearing loop (clear.h): rate, pick, settle, until empty or stuck.
 #include "pinch/bin_picking/clear.h"
 
-#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -25,10 +24,8 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     {
       const collide::SceneCollider scene(surface, bin.poses, gripper, bin.spec.walls);
       const PileRating rating = evaluate_pile(scene, bin, grasps, spec.evaluate);
-      for (CandidateRating option : rating.ranked) {
-        // its best grasp first: the set's first free one, or with loads the one of largest λ
-        std::stable_partition(option.free_grasps.begin(), option.free_grasps.end(), [&](int g) { return g == option.best; });
-        for (int g : option.free_grasps)
+      for (const CandidateRating& option : rating.ranked) {
+        for (int g : option.best_first())
           if (!failed.count({original[option.part], g})) { part = option.part, grasp = g; break; }
         if (part >= 0) break;
       }

@@ -45,6 +45,12 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
   return out;
 }
 
+std::vector<int> CandidateRating::best_first() const {
+  std::vector<int> out = free_grasps;
+  std::stable_partition(out.begin(), out.end(), [this](int g) { return g == best; });
+  return out;
+}
+
 EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, double lift_check, double reach_cone_deg) {
   base.loads = loads;
   base.order = OptionOrder::kLoadResistance;

@@ -49,11 +49,12 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
       };
       o.seed = pile.spec.seed;
       EvaluateOptions eval = spec.piles.evaluate, eval_n = eval;
-      if (spec.plan_for_hold)
-        eval = planned_for_hold(eval, &loads_g, spec.checks[0], spec.checks[2]),
+      if (spec.plan_for_hold) {
+        eval = planned_for_hold(eval, &loads_g, spec.checks[0], spec.checks[2]);
         eval_n = planned_for_hold(eval_n, &loads_n, spec.checks[0], spec.checks[2]);
-      else if (spec.rank_by_load)
+      } else if (spec.rank_by_load) {
         eval.loads = &loads_g, eval_n.loads = &loads_n;
+      }
       const PileRating g = evaluate_pile(scene, pile, generated, eval), n = evaluate_pile(scene, pile, nominal, eval_n);
       o.options_generated = g.valid_options();
       o.options_nominal = n.valid_options();

@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "pinch/bin_picking/clear.h"
-#include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick_param_table.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/io/atomic_file.h"
@@ -13,6 +12,7 @@
 #include "grasp_sets.h"
 #include "part_args.h"
 #include "physics_flags.h"
+#include "plan_flag.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -35,7 +35,8 @@ void add_clear(CLI::App& app) {
     PartArgs part_args;
     bin_picking::ClearSpec spec;
     std::unique_ptr<PhysicsFlags> physics;
-    bool json = false, plan = false;
+    std::unique_ptr<PlanFlag> plan;
+    bool json = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("clear", "Clear a pile: pick the best option, let the pile settle, again until empty or stuck (beyond the paper)");
@@ -49,9 +50,7 @@ void add_clear(CLI::App& app) {
       ->check(CLI::Range(1, 1000))->capture_default_str();
   sub->add_option("--max-attempts", o->spec.max_attempts, "stop after this many picks (0: twice the parts)")
       ->check(CLI::Range(0, 100000))->capture_default_str();
-  sub->add_flag("--plan-for-hold", o->plan,
-                "rank the options by the load resistance lambda of their best free grasp as the part lies, and pick that "
-                "grasp; lift check and reach cone on (beyond the paper)");
+  o->plan = std::make_unique<PlanFlag>(sub);
   o->physics = std::make_unique<PhysicsFlags>(sub);
   add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "clearing JSON to write");
@@ -64,11 +63,7 @@ void add_clear(CLI::App& app) {
     nlohmann::json sets;
     auto clear_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps) {
       bin_picking::ClearSpec spec = o->spec;
-      bin_picking::GraspLoads loads;
-      if (o->plan) {
-        loads = bin_picking::make_grasp_loads(in.part, in.gripper, core::Params{}.epsilon, spec.pick, grasps);
-        spec.evaluate = bin_picking::planned_for_hold(spec.evaluate, &loads);
-      }
+      spec.evaluate = o->plan->apply(spec.evaluate, in.part, in.gripper, spec.pick, grasps);
       const bin_picking::ClearResult r = bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, spec);
       sets[name] = clear_json(r);
       if (o->json) return;
@@ -85,7 +80,7 @@ void add_clear(CLI::App& app) {
     const nlohmann::json out{{"format", "pinch-clear"}, {"version", 1}, {"units", "mm"},
                              {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
                              {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->spec.evaluate.candidates},
-                             {"plan", o->plan ? "for hold: options by lambda as the part lies, lift check and reach cone" : "the paper's"},
+                             {"plan", o->plan->describe()},
                              {"max_failures_in_a_row", o->spec.max_failures_in_a_row}, {"max_attempts", o->spec.max_attempts},
                              {"gripper", nlohmann::json::parse(io::gripper_to_json(in.gripper))},
                              {"physics", bin_picking::pick_spec_json(o->spec.pick)}, {"sets", sets}};

@@ -1,11 +1,9 @@
 // pinch pick: simulates picking a pile's best option (or every free grasp of every option) in Bullet.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/bin_picking/pick_param_table.h"
 #include "pinch/bin_picking/pile.h"
@@ -20,6 +18,7 @@
 #include "grasp_sets.h"
 #include "physics_flags.h"
 #include "pick_frames.h"
+#include "plan_flag.h"
 #include "part_args.h"
 #include "verbs.h"
 
@@ -31,7 +30,8 @@ void add_pick(CLI::App& app) {
     PartArgs part_args;
     bin_picking::EvaluateOptions eval;
     std::unique_ptr<PhysicsFlags> physics;
-    bool all = false, json = false, plan = false;
+    std::unique_ptr<PlanFlag> plan;
+    bool all = false, json = false;
     int part = -1, grasp = -1;
   };
   auto o = std::make_shared<Opts>();
@@ -43,9 +43,7 @@ void add_pick(CLI::App& app) {
   sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
   sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
   sub->add_flag("--all", o->all, "pick with every free grasp of every candidate, each from the pile as it lies");
-  sub->add_flag("--plan-for-hold", o->plan,
-                "rank the options by the load resistance lambda of their best free grasp as the part lies, and pick that "
-                "grasp; lift check and reach cone on (beyond the paper)");
+  o->plan = std::make_unique<PlanFlag>(sub);
   sub->add_option("--part", o->part, "pick this part of the pile (index in the pile file) with {G}'s first free grasp on it")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--grasp", o->grasp, "with --part: this grasp of {G} (index in the set, best first), free or not (the approach is still checked)")
@@ -74,15 +72,7 @@ void add_pick(CLI::App& app) {
     if (o->grasp >= static_cast<int>(set.grasps.size()))
       throw core::InputError(o->grasps, "--grasp", "the set has " + std::to_string(set.grasps.size()) + " grasps");
     auto pick_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps, const io::GraspSelection* scores) {
-      bin_picking::EvaluateOptions eval = o->eval;
-      bin_picking::GraspLoads loads;
-      if (o->plan) {
-        loads = bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, spec, grasps);
-        eval = bin_picking::planned_for_hold(eval, &loads);
-      }
-      bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, pile, grasps, eval);
-      for (auto& option : rating.ranked)  // the option's best grasp first (the set's first free one, or the largest λ)
-        std::stable_partition(option.free_grasps.begin(), option.free_grasps.end(), [&](int g) { return g == option.best; });
+      bin_picking::PileRating rating = bin_picking::evaluate_pile(scene, pile, grasps, o->plan->apply(o->eval, part, gripper, spec, grasps));
       if (o->part >= 0) {
         // one part, as the user asked: its rating (or none), and the grasp given even if it is blocked
         bin_picking::CandidateRating c;
@@ -94,7 +84,7 @@ void add_pick(CLI::App& app) {
         if (!c.free_grasps.empty()) rating.ranked.push_back(c);
       }
       for (const auto& option : rating.ranked) {
-        for (int g : option.free_grasps) {
+        for (int g : option.best_first()) {
           const Eigen::Isometry3d world_T_gripper = pile.poses[option.part] * grasps[g];
           const int every = o->frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / spec.time_step));
           const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, option.part, world_T_gripper, gripper, spec, every);
@@ -123,7 +113,7 @@ void add_pick(CLI::App& app) {
     const nlohmann::json out{{"format", "pinch-picks"}, {"version", 1}, {"units", "mm"},
                              {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
                              {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->eval.candidates},
-                             {"plan", o->plan ? "for hold: options by lambda as the part lies, lift check and reach cone" : "the paper's"},
+                             {"plan", o->plan->describe()},
                              {"part_asked", o->part}, {"grasp_asked", o->grasp},
                              {"all", o->all}, {"gripper", nlohmann::json::parse(io::gripper_to_json(gripper))},
                              {"physics", bin_picking::pick_spec_json(spec)}, {"picks", picks}};

@@ -15,13 +15,15 @@ struct CandidateRating {
   int best = -1;                   ///< the first free grasp (the set is ordered best first), -1 if none
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
   double lambda = -1.0;            ///< with EvaluateOptions::loads: λ of `best` in the pile (-1: not computed)
+  /// free_grasps with `best` first (the set's first free one, or with loads the one of largest λ), the rest in set order
+  std::vector<int> best_first() const;
 };
 
-/// The paper's evaluation with everything below off; each extra is the paper's own future work.
 /// How the valid options are ranked: the paper's count of free grasps, or (beyond the paper, with loads) the load
 /// resistance λ of each option's best free grasp for the part as it lies.
 enum class OptionOrder { kMostFreeGrasps, kLoadResistance };
 
+/// The paper's evaluation with everything below off; each extra is the paper's own future work.
 struct EvaluateOptions {
   int candidates = 15;          ///< the last K parts added
   double lift_check = 0.0;      ///< mm; > 0: a candidate that, lifted this far along world +z, hits a neighbour is pinned
@@ -44,10 +46,10 @@ struct PileRating {
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
 
+inline constexpr double kPlanLiftCheck = 5.0;   ///< mm: the planner's lift check
+inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach cone
 /// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
 /// as the part lies (`loads`: the set's contact patches), and the lift check and the reach cone applied to them.
-inline constexpr double kPlanLiftCheck = 5.0;   ///< mm
-inline constexpr double kPlanReachCone = 60.0;  ///< deg
 EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
                                  double reach_cone_deg = kPlanReachCone);
 

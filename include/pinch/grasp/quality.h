@@ -3,11 +3,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string_view>
-
-#include "pinch/core/params.h"
 #include <vector>
 
 #include "pinch/core/grasp.h"
+#include "pinch/core/params.h"
 
 namespace pinch::grasp {
 

@@ -1,0 +1,39 @@
+// --plan-for-hold on pick and clear: the flag, the planned evaluation options, and how the output files name the plan.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "pinch/bin_picking/evaluate.h"
+#include "pinch/bin_picking/grasp_loads.h"
+#include "pinch/core/params.h"
+#include "pinch/geom/part.h"
+
+namespace pinch::cli {
+
+class PlanFlag {
+ public:
+  explicit PlanFlag(CLI::App* sub) {
+    sub->add_flag("--plan-for-hold", on_,
+                  "rank the options by the load resistance lambda of their best free grasp as the part lies, and pick "
+                  "that grasp; lift check and reach cone on (beyond the paper)");
+  }
+  /// `base`, planned for hold when the flag is given (the contact patches of `grasps` with Table I's ε are kept here,
+  /// so the options stay valid as long as this object); `base` unchanged otherwise.
+  bin_picking::EvaluateOptions apply(bin_picking::EvaluateOptions base, const geom::Part& part, const core::GripperSpec& gripper,
+                                     const bin_picking::PickSpec& spec, const std::vector<Eigen::Isometry3d>& grasps) {
+    if (!on_) return base;
+    loads_.push_back(std::make_unique<bin_picking::GraspLoads>(
+        bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, spec, grasps)));
+    return bin_picking::planned_for_hold(base, loads_.back().get());
+  }
+  /// The "plan" entry of the picks and clearing files.
+  const char* describe() const { return on_ ? "for hold: options by lambda as the part lies, lift check and reach cone" : "the paper's"; }
+
+ private:
+  bool on_ = false;
+  std::vector<std::unique_ptr<bin_picking::GraspLoads>> loads_;
+};
+
+}  // namespace pinch::cli
