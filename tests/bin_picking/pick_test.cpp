@@ -36,7 +36,7 @@ struct ScoredConrod {
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
   const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  const core::Params params;
+  const core::Params params{};
   const core::GraspSet set = scored();
 
  private:
