@@ -73,6 +73,184 @@ core::Params resolve_params(const Opts& o) {
 }
 }  // namespace
 
+namespace {
+// the inputs as read and checked, with the warnings to print before sampling
+struct Inputs {
+  core::Params params;
+  core::GripperSpec gripper;
+  geom::Part part;
+  core::Skeleton skeleton;
+  std::vector<std::string> warnings;
+};
+
+Inputs read_inputs(const Opts& o) {
+  Inputs in;
+  in.params = resolve_params(o);
+  in.gripper = describe::read_gripper_file(o.gripper);
+  in.part = o.part_args.load(o.part, in.gripper.max_opening);
+  in.skeleton = io::read_skeleton(o.skeleton);
+  in.warnings = in.part.warnings;
+  for (auto& w : in.warnings) w = in.part.file + ": " + w;
+  for (const auto& w : grasp::check_skeleton(in.part, in.skeleton, in.params, o.skeleton)) in.warnings.push_back(w);
+  // before sampling: a part the gripper cannot close on anywhere is refused at once, with the units that would fit
+  if (const grasp::FitCheck fit = grasp::check_fit(in.part, in.skeleton, in.gripper, in.params); !fit.fits && std::isfinite(fit.narrowest))
+    throw core::InputError(o.gripper, "max_opening",
+                           "the gripper closes on the part nowhere along the skeleton: the narrowest section is " +
+                           fmt(fit.narrowest) + " mm wide, the opening " + fmt(in.gripper.max_opening) + " mm (" +
+                           std::to_string(fit.poses) + " poses checked; " + o.part + " read in " +
+                           io::units_name(in.part.units) + ")" + (fit.advice.empty() ? std::string() : "; " + fit.advice));
+  return in;
+}
+
+// the scored set and what it took
+struct Generated {
+  core::GraspSet set;
+  grasp::PhaseTimes times;
+  double seconds = 0.0, quality_seconds = 0.0;
+};
+
+// sample, score and (with draws) estimate p_hold, with progress bars; Ctrl-C leaves the output untouched
+Generated generate_and_score(const Opts& o, const Inputs& in) {
+  Progress bar("generate", "positions", !o.json);
+  grasp::GenerateOptions options;
+  options.threads = o.threads;
+  options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  options.cancel = &g_interrupted;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+  Generated r;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    r.set = grasp::generate_grasps(in.part, in.skeleton, in.gripper, in.params, options, &r.times);
+    bar.finish();
+    Progress qbar("quality", "grasps", !o.json);
+    options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };
+    const auto tq = std::chrono::steady_clock::now();
+    grasp::score_grasps(r.set, in.params, options, &r.times);
+    if (in.params.draws > 0) {
+      Progress mbar("p_hold", "robust grasps", !o.json);
+      options.progress = [&mbar](std::size_t done, std::size_t total) { mbar.update(done, total); };
+      r.set.scores.columns.emplace_back("p_hold", grasp::hold_probability(in.part, in.gripper, in.params, r.set, options));
+      mbar.finish();
+    }
+    r.quality_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
+  } catch (const grasp::Cancelled&) {
+    bar.finish();
+    std::cerr << "pinch: interrupted; " << o.output << " was left as it was\n";
+    std::exit(130);
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  bar.finish();
+  return r;
+}
+
+// a set with no contacts is an error; a widened grid and a set without robust grasps are warnings
+void check_result(const Opts& o, const core::GraspSet& set, std::vector<std::string>& warnings) {
+  if (set.count(core::GraspStatus::kContacts) == 0)
+    throw core::InputError(o.gripper, "max_opening",
+                           "the gripper closes on the part nowhere along the skeleton (" + std::to_string(set.samples.size()) +
+                               " samples: " + std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
+                               std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide)");
+  if (set.grid.paper_total > set.grid.total) {
+    warnings.push_back(o.output + ": the paper's density (dtheta = dphi = delta_d / R, R " + std::to_string(set.grid.average_radius) +
+                       " mm) gives " + std::to_string(set.grid.paper_total) + " samples, more than the budget of " +
+                       std::to_string(grasp::kSampleBudget) + ": dtheta and dphi widened to " + std::to_string(set.grid.delta_theta) +
+                       " rad (set --delta-theta and --delta-phi to choose)");
+    if (!o.json) std::cerr << "pinch: warning: " << warnings.back() << "\n";
+  }
+}
+
+void print_json(const Opts& o, const Generated& r, const std::vector<std::string>& warnings, const std::string& no_robust) {
+  const auto& set = r.set;
+  const auto& g = set.grid;
+  const auto& times = r.times;
+  nlohmann::json j{{"database", o.output}, {"samples", set.samples.size()}, {"positions", g.positions()}, {"n_theta", g.n_theta},
+                   {"n_phi", g.n_phi}, {"average_radius_mm", g.average_radius}, {"delta_d_mm", g.delta_d},
+                   {"delta_theta_rad", g.delta_theta}, {"delta_phi_rad", g.delta_phi}, {"feasible", set.feasible()},
+                   {"with_contacts", set.count(core::GraspStatus::kContacts)},
+                   {"stable_feasible", set.scores.count(core::GraspScores::kStable)},
+                   {"robust", set.scores.count(core::GraspScores::kRobust)},
+                   {"warnings", warnings}, {"no_robust", no_robust},
+                   {"repair", nlohmann::json::parse(set.repair_json)}, {"seconds", r.seconds}, {"quality_seconds", r.quality_seconds},
+                   {"phases_seconds", {{"collision", times.collision}, {"slicing", times.slicing}, {"contacts", times.contacts},
+                                       {"quality", times.quality}, {"robustness", times.robustness}}},
+                   {"epsilon_fallbacks", times.epsilon_fallbacks}, {"mass_kg", set.scores.mass},
+                   {"robust_holding", holding_robust(set)}, {"peak_memory_mb", peak_memory_mb()},
+                   {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
+  for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
+                 core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
+    j["status"][std::string(core::to_string(s))] = set.count(s);
+  std::cout << j.dump(2) << "\n";
+}
+
+// Table II's counts beside the paper's
+void print_counts(const core::GraspSet& set) {
+  const std::size_t n = set.samples.size(), feasible = set.feasible(), with_contacts = set.count(core::GraspStatus::kContacts);
+  const std::size_t stable = set.scores.count(core::GraspScores::kStable), robust = set.scores.count(core::GraspScores::kRobust);
+  const double pct = 100.0 / static_cast<double>(n);
+  std::printf("%-28s %8s %7s   %8s %7s\n", "", "ours", "%", "paper", "%");
+  std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "feasible", feasible, feasible * pct, 18041, 67.7);
+  std::printf("%-28s %8zu %6.1f%%\n", "  with contacts on both", with_contacts, with_contacts * pct);
+  std::printf("%-28s %8zu %6.1f%%\n", "  nothing between fingers", set.count(core::GraspStatus::kEmpty),
+              set.count(core::GraspStatus::kEmpty) * pct);
+  std::printf("%-28s %8zu %6.1f%%\n", "  one side only", set.count(core::GraspStatus::kOneSided),
+              set.count(core::GraspStatus::kOneSided) * pct);
+  std::printf("%-28s %8zu %6.1f%%\n", "infeasible: collision", set.count(core::GraspStatus::kCollision),
+              set.count(core::GraspStatus::kCollision) * pct);
+  std::printf("%-28s %8zu %6.1f%%\n", "infeasible: wider than open", set.count(core::GraspStatus::kTooWide),
+              set.count(core::GraspStatus::kTooWide) * pct);
+  std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "stable and feasible (q > 0)", stable, stable * pct, 15378, 57.7);
+  std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "robust", robust, robust * pct, 4284, 16.1);
+}
+
+void print_table(const Opts& o, const Inputs& in, const Generated& r, const std::string& no_robust) {
+  const auto& set = r.set;
+  const auto& g = set.grid;
+  const auto& times = r.times;
+  const auto& params = in.params;
+  std::printf("part        %s (%zu triangles, %s)\n", in.part.file.c_str(), in.part.mesh.triangles.size(),
+              in.part.report.closed ? "closed" : "open");
+  std::printf("skeleton    %zu segments, %.1f mm in all\n", in.skeleton.segments.size(), in.skeleton.total_length());
+  std::printf("R           %.3f mm%s -> dtheta %.4f rad, dphi %.4f rad\n", g.average_radius,
+              std::isfinite(params.average_radius) ? " (given)" : " (mean surface distance to the skeleton)",
+              g.delta_theta, g.delta_phi);
+  std::printf("samples     %zu = sum(floor(L_i/dd)+1) * N_theta * N_phi = %zu * %d * %d   (paper: 26650 = 82 * 25 * 13)\n",
+              set.samples.size(), g.positions(), g.n_theta, g.n_phi);
+  print_counts(set);
+  if (!no_robust.empty()) std::printf("            %s\n", no_robust.c_str());
+  std::printf("contacts    %zu in all\n", set.contacts.size());
+  std::printf("load        %.3f kg (%.0f kg/m3), F %.3g N per finger, mu %.3g, pad radius %.3g mm, lift %.3g m/s2: "
+              "lambda >= 1 (holds) for %zu of %zu robust grasps, straight down\n",
+              set.scores.mass, params.density, params.grip_force, params.mu, set.pad_radius, params.lift_acceleration,
+              holding_robust(set), set.scores.count(core::GraspScores::kRobust));
+  std::printf("time        %.2f s wall: sampling %.2f s wall, scoring %.2f s wall\n", r.seconds, r.seconds - r.quality_seconds,
+              r.quality_seconds);
+  std::printf("phases      collision %.3f s, slicing %.3f s, contacts %.3f s, quality (epsilon) %.3f s (summed over "
+              "threads), robustness %.3f s; %zu of %zu epsilon sets fell back to qhull\n",
+              times.collision, times.slicing, times.contacts, times.quality, times.robustness, times.epsilon_fallbacks,
+              set.count(core::GraspStatus::kContacts));
+  std::printf("memory      %.0f MB peak (resident)\n", peak_memory_mb());
+  std::printf("wrote       %s\n", o.output.c_str());
+}
+
+void run_generate(const Opts& o) {
+  Inputs in = read_inputs(o);
+  if (!o.json)
+    for (const auto& w : in.warnings) std::cerr << "pinch: warning: " << w << "\n";
+  const Generated r = generate_and_score(o, in);
+  check_result(o, r.set, in.warnings);
+  const std::string no_robust = grasp::explain_no_robust(r.set, in.params.rho);
+  if (!no_robust.empty()) in.warnings.push_back(o.output + ": " + no_robust);
+  io::write_grasp_db(o.output, r.set);
+  if (o.json)
+    print_json(o, r, in.warnings, no_robust);
+  else
+    print_table(o, in, r, no_robust);
+}
+}  // namespace
+
 void add_generate(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("generate", "Sample grasps densely along a skeleton (paper Fig. 4) into a grasp database");
@@ -90,133 +268,7 @@ void add_generate(CLI::App& app) {
   sub->add_option("--draws", o->draws, std::string(core::kDraws.help) + "; 0 to " + std::to_string(core::kDraws.hi));
   sub->add_option("--threads,-j", o->threads, "worker threads (0: all cores); results do not depend on it");
   sub->add_flag("--json", o->json, "machine-readable summary");
-  sub->callback([o] {
-    const core::Params params = resolve_params(*o);
-    const core::GripperSpec gripper = describe::read_gripper_file(o->gripper);
-    const geom::Part part = o->part_args.load(o->part, gripper.max_opening);
-    core::Skeleton skeleton = io::read_skeleton(o->skeleton);
-    std::vector<std::string> warnings = part.warnings;
-    for (auto& w : warnings) w = part.file + ": " + w;
-    for (const auto& w : grasp::check_skeleton(part, skeleton, params, o->skeleton)) warnings.push_back(w);
-    // before sampling: a part the gripper cannot close on anywhere is refused at once, with the units that would fit
-    if (const grasp::FitCheck fit = grasp::check_fit(part, skeleton, gripper, params); !fit.fits && std::isfinite(fit.narrowest))
-      throw core::InputError(o->gripper, "max_opening",
-                             "the gripper closes on the part nowhere along the skeleton: the narrowest section is " +
-                             fmt(fit.narrowest) + " mm wide, the opening " + fmt(gripper.max_opening) + " mm (" +
-                             std::to_string(fit.poses) + " poses checked; " + o->part + " read in " +
-                             io::units_name(part.units) + ")" + (fit.advice.empty() ? std::string() : "; " + fit.advice));
-    if (!o->json)
-      for (const auto& w : warnings) std::cerr << "pinch: warning: " << w << "\n";
-
-    Progress bar("generate", "positions", !o->json);
-    grasp::GenerateOptions options;
-    options.threads = o->threads;
-    options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
-    options.cancel = &g_interrupted;
-    auto old_int = std::signal(SIGINT, on_signal);
-    auto old_term = std::signal(SIGTERM, on_signal);
-    grasp::PhaseTimes times;
-    const auto t0 = std::chrono::steady_clock::now();
-    core::GraspSet set;
-    double quality_seconds = 0.0;
-    try {
-      set = grasp::generate_grasps(part, skeleton, gripper, params, options, &times);
-      bar.finish();
-      Progress qbar("quality", "grasps", !o->json);
-      options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };
-      const auto tq = std::chrono::steady_clock::now();
-      grasp::score_grasps(set, params, options, &times);
-      if (params.draws > 0) {
-        Progress mbar("p_hold", "robust grasps", !o->json);
-        options.progress = [&mbar](std::size_t done, std::size_t total) { mbar.update(done, total); };
-        set.scores.columns.emplace_back("p_hold", grasp::hold_probability(part, gripper, params, set, options));
-        mbar.finish();
-      }
-      quality_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
-    } catch (const grasp::Cancelled&) {
-      bar.finish();
-      std::cerr << "pinch: interrupted; " << o->output << " was left as it was\n";
-      std::exit(130);
-    }
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    bar.finish();
-
-    const std::size_t n = set.samples.size(), feasible = set.feasible(), with_contacts = set.count(core::GraspStatus::kContacts);
-    const std::size_t stable = set.scores.count(core::GraspScores::kStable), robust = set.scores.count(core::GraspScores::kRobust);
-    if (with_contacts == 0)
-      throw core::InputError(o->gripper, "max_opening",
-                             "the gripper closes on the part nowhere along the skeleton (" + std::to_string(n) +
-                                 " samples: " + std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
-                                 std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide)");
-    if (set.grid.paper_total > set.grid.total) {
-      warnings.push_back(o->output + ": the paper's density (dtheta = dphi = delta_d / R, R " + std::to_string(set.grid.average_radius) +
-                         " mm) gives " + std::to_string(set.grid.paper_total) + " samples, more than the budget of " +
-                         std::to_string(grasp::kSampleBudget) + ": dtheta and dphi widened to " + std::to_string(set.grid.delta_theta) +
-                         " rad (set --delta-theta and --delta-phi to choose)");
-      if (!o->json) std::cerr << "pinch: warning: " << warnings.back() << "\n";
-    }
-    const std::string no_robust = grasp::explain_no_robust(set, params.rho);
-    if (!no_robust.empty()) warnings.push_back(o->output + ": " + no_robust);
-    io::write_grasp_db(o->output, set);
-
-    const auto& g = set.grid;
-    const double pct = 100.0 / static_cast<double>(n);
-    if (o->json) {
-      nlohmann::json j{{"database", o->output}, {"samples", n}, {"positions", g.positions()}, {"n_theta", g.n_theta},
-                       {"n_phi", g.n_phi}, {"average_radius_mm", g.average_radius}, {"delta_d_mm", g.delta_d},
-                       {"delta_theta_rad", g.delta_theta}, {"delta_phi_rad", g.delta_phi}, {"feasible", feasible},
-                       {"with_contacts", with_contacts}, {"stable_feasible", stable}, {"robust", robust},
-                       {"warnings", warnings}, {"no_robust", no_robust},
-                       {"repair", nlohmann::json::parse(set.repair_json)}, {"seconds", seconds}, {"quality_seconds", quality_seconds},
-                       {"phases_seconds", {{"collision", times.collision}, {"slicing", times.slicing}, {"contacts", times.contacts},
-                                           {"quality", times.quality}, {"robustness", times.robustness}}},
-                       {"epsilon_fallbacks", times.epsilon_fallbacks}, {"mass_kg", set.scores.mass},
-                       {"robust_holding", holding_robust(set)}, {"peak_memory_mb", peak_memory_mb()},
-                       {"paper", {{"samples", 26650}, {"feasible", 18041}, {"stable_feasible", 15378}, {"robust", 4284}}}};
-      for (auto s : {core::GraspStatus::kContacts, core::GraspStatus::kCollision, core::GraspStatus::kTooWide,
-                     core::GraspStatus::kEmpty, core::GraspStatus::kOneSided})
-        j["status"][std::string(core::to_string(s))] = set.count(s);
-      std::cout << j.dump(2) << "\n";
-      return;
-    }
-    std::printf("part        %s (%zu triangles, %s)\n", part.file.c_str(), part.mesh.triangles.size(),
-                part.report.closed ? "closed" : "open");
-    std::printf("skeleton    %zu segments, %.1f mm in all\n", skeleton.segments.size(), skeleton.total_length());
-    std::printf("R           %.3f mm%s -> dtheta %.4f rad, dphi %.4f rad\n", g.average_radius,
-                std::isfinite(params.average_radius) ? " (given)" : " (mean surface distance to the skeleton)",
-                g.delta_theta, g.delta_phi);
-    std::printf("samples     %zu = sum(floor(L_i/dd)+1) * N_theta * N_phi = %zu * %d * %d   (paper: 26650 = 82 * 25 * 13)\n",
-                n, g.positions(), g.n_theta, g.n_phi);
-    std::printf("%-28s %8s %7s   %8s %7s\n", "", "ours", "%", "paper", "%");
-    std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "feasible", feasible, feasible * pct, 18041, 67.7);
-    std::printf("%-28s %8zu %6.1f%%\n", "  with contacts on both", with_contacts, with_contacts * pct);
-    std::printf("%-28s %8zu %6.1f%%\n", "  nothing between fingers", set.count(core::GraspStatus::kEmpty),
-                set.count(core::GraspStatus::kEmpty) * pct);
-    std::printf("%-28s %8zu %6.1f%%\n", "  one side only", set.count(core::GraspStatus::kOneSided),
-                set.count(core::GraspStatus::kOneSided) * pct);
-    std::printf("%-28s %8zu %6.1f%%\n", "infeasible: collision", set.count(core::GraspStatus::kCollision),
-                set.count(core::GraspStatus::kCollision) * pct);
-    std::printf("%-28s %8zu %6.1f%%\n", "infeasible: wider than open", set.count(core::GraspStatus::kTooWide),
-                set.count(core::GraspStatus::kTooWide) * pct);
-    std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "stable and feasible (q > 0)", stable, stable * pct, 15378, 57.7);
-    std::printf("%-28s %8zu %6.1f%%   %8d %6.1f%%\n", "robust", robust, robust * pct, 4284, 16.1);
-    if (!no_robust.empty()) std::printf("            %s\n", no_robust.c_str());
-    std::printf("contacts    %zu in all\n", set.contacts.size());
-    std::printf("load        %.3f kg (%.0f kg/m3), F %.3g N per finger, mu %.3g, pad radius %.3g mm, lift %.3g m/s2: "
-                "lambda >= 1 (holds) for %zu of %zu robust grasps, straight down\n",
-                set.scores.mass, params.density, params.grip_force, params.mu, set.pad_radius, params.lift_acceleration,
-                holding_robust(set), robust);
-    std::printf("time        %.2f s wall: sampling %.2f s wall, scoring %.2f s wall\n", seconds, seconds - quality_seconds,
-                quality_seconds);
-    std::printf("phases      collision %.3f s, slicing %.3f s, contacts %.3f s, quality (epsilon) %.3f s (summed over "
-                "threads), robustness %.3f s; %zu of %zu epsilon sets fell back to qhull\n",
-                times.collision, times.slicing, times.contacts, times.quality, times.robustness, times.epsilon_fallbacks,
-                with_contacts);
-    std::printf("memory      %.0f MB peak (resident)\n", peak_memory_mb());
-    std::printf("wrote       %s\n", o->output.c_str());
-  });
+  sub->callback([o] { run_generate(*o); });
 }
 
 }  // namespace pinch::cli

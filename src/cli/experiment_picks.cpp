@@ -46,74 +46,96 @@ std::string header(const geom::Part& part, const PickExperimentArgs& a, std::siz
 
 }  // namespace
 
-void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
-                              const io::GraspSelection& set, const std::vector<io::NominalGraspEntry>& nominal,
-                              const io::GraspSelection& predict, const PickExperimentArgs& a) {
-  Progress bar("picks", "piles", !a.json);
-  const auto t0 = std::chrono::steady_clock::now();
-  const bin_picking::PickExperimentResult r = bin_picking::run_pick_experiment(
-      part, skeleton, gripper, poses_of(set), poses_of(nominal),
-      a.predict_path == a.grasps_path ? std::vector<Eigen::Isometry3d>{} : poses_of(predict), a.spec,
-      [&bar](std::size_t d, std::size_t t) { bar.update(d, t); });
-  const double secs = seconds_since(t0);
-  bar.finish();
-  // q, r and Q, and for comparison how near the pinching line passes the centre of mass (gravity's lever about
-  // it, which neither q nor r models), negated so that higher predicts success
-  std::vector<double> q, rr, Q, lambda, near;
+namespace {
+// the predictors of a pick: q, r and Q, λ straight down, the database's further measures, and for comparison how near
+// the pinching line passes the centre of mass (gravity's lever about it, which neither q nor r models), negated so
+// that higher predicts success
+struct Predictors {
+  std::vector<double> q, r, Q, lambda, near;
+  std::vector<std::pair<std::string, std::vector<double>>> scores;
+};
+
+Predictors predictors_of(const geom::Part& part, const io::GraspSelection& predict) {
+  Predictors p;
   for (const auto& g : predict.grasps) {
-    q.push_back(g.q), rr.push_back(g.r), Q.push_back(g.Q), lambda.push_back(g.lambda);
+    p.q.push_back(g.q), p.r.push_back(g.r), p.Q.push_back(g.Q), p.lambda.push_back(g.lambda);
     const Eigen::Vector3d x = g.pose.linear().col(0), c = part.report.centre_of_mass - g.pose.translation();
-    near.push_back(-(c - c.dot(x) * x).norm());
+    p.near.push_back(-(c - c.dot(x) * x).norm());
   }
-  std::vector<std::pair<std::string, std::vector<double>>> scores{{"q", q}, {"r", rr}, {"Q", Q}, {"lambda_down", lambda}};
+  p.scores = {{"q", p.q}, {"r", p.r}, {"Q", p.Q}, {"lambda_down", p.lambda}};
   // the database's further measures, when every grasp of the prediction set has them (p_hold: generate --draws)
   if (!predict.grasps.empty())
     for (std::size_t k = 0; k < predict.grasps[0].measures.size(); ++k) {
       std::vector<double> v;
       for (const auto& g : predict.grasps)
         if (k < g.measures.size() && g.measures[k].first == predict.grasps[0].measures[k].first) v.push_back(g.measures[k].second);
-      if (v.size() == predict.grasps.size()) scores.emplace_back(predict.grasps[0].measures[k].first, std::move(v));
+      if (v.size() == predict.grasps.size()) p.scores.emplace_back(predict.grasps[0].measures[k].first, std::move(v));
     }
-  scores.emplace_back("-lever", near);
-  const bin_picking::PickExperimentSummary s = bin_picking::summarize(r, scores);
-  std::vector<double> og, on;
-  std::size_t picks = 0;
-  for (const auto& p : r.piles) {
-    og.push_back(p.options_generated), on.push_back(p.options_nominal);
-    picks += p.picks;
-  }
-  const bin_picking::PairedTTest options = bin_picking::paired_t_test(og, on);
-  const std::string head = header(part, a, set.grasps.size(), nominal.size(), predict.grasps.size());
+  p.scores.emplace_back("-lever", p.near);
+  return p;
+}
 
-  if (!a.csv.empty()) {
-    std::ostringstream c;
-    c << head << "pile,seed,options_generated,options_nominal,best_generated,outcome_generated,best_nominal,outcome_nominal,"
-                 "option_picks,option_successes";
-    for (auto name : bin_picking::kCheckNames) c << ',' << name << "_removed," << name << "_removed_held," << name << "_best";
-    c << ",cleared_generated,cleared_nominal,clear_picks_generated,clear_picks_nominal\n";
-    for (std::size_t i = 0; i < r.piles.size(); ++i) {
-      const auto& p = r.piles[i];
-      c << i << ',' << p.seed << ',' << p.options_generated << ',' << p.options_nominal << ',' << p.best_generated << ','
-        << (p.best_generated >= 0 ? bin_picking::name(p.outcome_generated) : "") << ',' << p.best_nominal << ','
-        << (p.best_nominal >= 0 ? bin_picking::name(p.outcome_nominal) : "") << ',' << p.option_picks << ',' << p.option_successes;
-      for (const auto& e : p.checks) c << ',' << e.removed << ',' << e.removed_succeeded << ',' << e.best;
-      if (p.cleared)
-        c << ',' << p.clear_generated.cleared << ',' << p.clear_nominal.cleared << ',' << p.clear_generated.attempts.size() << ','
-          << p.clear_nominal.attempts.size() << '\n';
-      else
-        c << ",,,,\n";
-    }
-    io::write_file_atomically(a.csv, c.str());
+// the experiment's results with what the reports print of them
+struct Report {
+  const PickExperimentArgs& a;
+  bin_picking::PickExperimentResult r;
+  bin_picking::PickExperimentSummary s;
+  bin_picking::PairedTTest options;
+  std::size_t picks = 0;
+  double secs = 0.0;
+  std::string head, other_engine;
+};
+
+void write_piles_csv(const Report& rep) {
+  const auto& r = rep.r;
+  const auto& a = rep.a;
+  const auto& head = rep.head;
+  std::ostringstream c;
+  c << head << "pile,seed,options_generated,options_nominal,best_generated,outcome_generated,best_nominal,outcome_nominal,"
+               "option_picks,option_successes";
+  for (auto name : bin_picking::kCheckNames) c << ',' << name << "_removed," << name << "_removed_held," << name << "_best";
+  c << ",cleared_generated,cleared_nominal,clear_picks_generated,clear_picks_nominal\n";
+  for (std::size_t i = 0; i < r.piles.size(); ++i) {
+    const auto& p = r.piles[i];
+    c << i << ',' << p.seed << ',' << p.options_generated << ',' << p.options_nominal << ',' << p.best_generated << ','
+      << (p.best_generated >= 0 ? bin_picking::name(p.outcome_generated) : "") << ',' << p.best_nominal << ','
+      << (p.best_nominal >= 0 ? bin_picking::name(p.outcome_nominal) : "") << ',' << p.option_picks << ',' << p.option_successes;
+    for (const auto& e : p.checks) c << ',' << e.removed << ',' << e.removed_succeeded << ',' << e.best;
+    if (p.cleared)
+      c << ',' << p.clear_generated.cleared << ',' << p.clear_nominal.cleared << ',' << p.clear_generated.attempts.size() << ','
+        << p.clear_nominal.attempts.size() << '\n';
+    else
+      c << ",,,,\n";
   }
-  if (!a.trials_csv.empty()) {
-    std::ostringstream c;
-    c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome,outcome_other_engine\n";
-    for (const auto& t : r.trials)
-      c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
-        << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << ','
-        << (t.other >= 0 ? bin_picking::name(static_cast<bin_picking::PickOutcome>(t.other)) : "") << '\n';
-    io::write_file_atomically(a.trials_csv, c.str());
-  }
+  io::write_file_atomically(a.csv, c.str());
+}
+
+void write_trials_csv(const Report& rep, const Predictors& pr) {
+  const auto& r = rep.r;
+  const auto& a = rep.a;
+  const auto& head = rep.head;
+  const auto& q = pr.q;
+  const auto& rr = pr.r;
+  const auto& Q = pr.Q;
+  const auto& lambda = pr.lambda;
+  const auto& near = pr.near;
+  std::ostringstream c;
+  c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome,outcome_other_engine\n";
+  for (const auto& t : r.trials)
+    c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
+      << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << ','
+      << (t.other >= 0 ? bin_picking::name(static_cast<bin_picking::PickOutcome>(t.other)) : "") << '\n';
+  io::write_file_atomically(a.trials_csv, c.str());
+}
+
+void print_json(const Report& rep) {
+  const auto& r = rep.r;
+  const auto& s = rep.s;
+  const auto& a = rep.a;
+  const auto& options = rep.options;
+  const auto& other_engine = rep.other_engine;
+  const std::size_t picks = rep.picks;
+  const double secs = rep.secs;
   nlohmann::json outcomes, checks = nlohmann::json::object();
   for (std::size_t k = 0; k < s.trial_outcomes.size(); ++k) outcomes[std::string(bin_picking::kPickOutcomeNames[k])] = s.trial_outcomes[k];
   for (std::size_t c = 0; c < s.checks.size(); ++c) {
@@ -125,10 +147,7 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
   nlohmann::json auc, rho, auc_other, rho_other;
   for (const auto& p : s.predictors) auc[p.name] = estimate_json(p.auc), rho[p.name] = estimate_json(p.rho);
   for (const auto& p : s.predictors_other) auc_other[p.name] = estimate_json(p.auc), rho_other[p.name] = estimate_json(p.rho);
-  const std::string other_engine(bin_picking::name(a.spec.pick.engine == bin_picking::PickEngine::kBullet
-                                                       ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet));
-  if (a.json) {
-    std::cout << nlohmann::json{
+  std::cout << nlohmann::json{
         {"piles", r.piles.size()}, {"picks", picks}, {"seconds", secs},
         {"options", {{"generated_mean", options.mean_a}, {"nominal_mean", options.mean_b}, {"p_two_sided", options.p_two_sided}}},
         {"best_option_success", {{"generated", estimate_json(s.success_generated)}, {"nominal", estimate_json(s.success_nominal)},
@@ -142,8 +161,16 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
         {"engines", {{"primary", bin_picking::name(a.spec.pick.engine)}, {"other", s.both_picked ? other_engine : ""},
                      {"both_picked", s.both_picked}, {"agree", s.engines_agree}, {"cohen_kappa", s.kappa},
                      {"auc_other", auc_other}, {"spearman_other", rho_other}}}}.dump(2) << "\n";
-    return;
-  }
+}
+
+void print_text(const Report& rep) {
+  const auto& r = rep.r;
+  const auto& s = rep.s;
+  const auto& a = rep.a;
+  const auto& options = rep.options;
+  const auto& other_engine = rep.other_engine;
+  const std::size_t picks = rep.picks;
+  const double secs = rep.secs;
   std::printf("picks       %zu piles x %d parts, %zu picks in %.1f s\n", r.piles.size(), a.spec.piles.pile.count, picks, secs);
   std::printf("%-44s %-26s %-26s\n", "", "{G}", "{N}");
   std::printf("%-44s %-26.2f %-26.2f  paired t p = %.3g\n", "valid picking options per pile (mean)", options.mean_a, options.mean_b,
@@ -185,6 +212,37 @@ void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skel
     std::printf("%-16s %-9g %-18s %-18s %-24s\n", std::string(bin_picking::kCheckNames[c]).c_str(), a.spec.checks[c], removed, held,
                 shown(k.best, true).c_str());
   }
+}
+}  // namespace
+
+void run_pick_experiment_verb(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
+                              const io::GraspSelection& set, const std::vector<io::NominalGraspEntry>& nominal,
+                              const io::GraspSelection& predict, const PickExperimentArgs& a) {
+  Progress bar("picks", "piles", !a.json);
+  const auto t0 = std::chrono::steady_clock::now();
+  Report rep{a, bin_picking::run_pick_experiment(part, skeleton, gripper, poses_of(set), poses_of(nominal),
+                                                 a.predict_path == a.grasps_path ? std::vector<Eigen::Isometry3d>{} : poses_of(predict),
+                                                 a.spec, [&bar](std::size_t d, std::size_t t) { bar.update(d, t); }),
+             {}, {}, 0, 0.0, {}, {}};
+  rep.secs = seconds_since(t0);
+  bar.finish();
+  const Predictors pr = predictors_of(part, predict);
+  rep.s = bin_picking::summarize(rep.r, pr.scores);
+  std::vector<double> og, on;
+  for (const auto& p : rep.r.piles) {
+    og.push_back(p.options_generated), on.push_back(p.options_nominal);
+    rep.picks += p.picks;
+  }
+  rep.options = bin_picking::paired_t_test(og, on);
+  rep.head = header(part, a, set.grasps.size(), nominal.size(), predict.grasps.size());
+  rep.other_engine = bin_picking::name(a.spec.pick.engine == bin_picking::PickEngine::kBullet ? bin_picking::PickEngine::kMujoco
+                                                                                               : bin_picking::PickEngine::kBullet);
+  if (!a.csv.empty()) write_piles_csv(rep);
+  if (!a.trials_csv.empty()) write_trials_csv(rep, pr);
+  if (a.json)
+    print_json(rep);
+  else
+    print_text(rep);
 }
 
 }  // namespace pinch::cli
