@@ -61,135 +61,172 @@ HullFeatures hull_features(const btConvexPolyhedron& hull) {
   return f;
 }
 
-bool find_separating_axis(const HullFeatures& a, const HullFeatures& b, const btTransform& world_a,
-                          const btTransform& world_b, btVector3& axis_out, double& depth_out,
-                          btDiscreteCollisionDetectorInterface::Result* result, Eigen::Vector3d* last_separating) {
-  // everything in A's frame: B's vertices and normals moved there once
-  const Eigen::Matrix3d Ra = to_eigen(world_a.getBasis()), Rb = to_eigen(world_b.getBasis());
-  const Eigen::Vector3d ta = to_eigen(world_a.getOrigin()), tb = to_eigen(world_b.getOrigin());
-  const Eigen::Matrix3d R = Ra.transpose() * Rb;  // B's axes in A's frame
-  const Eigen::Vector3d t = Ra.transpose() * (tb - ta);
-  thread_local std::vector<Eigen::Vector3d> vb, nb;
-  vb.resize(b.vertices.size());
-  nb.resize(b.normals.size());
-  for (std::size_t k = 0; k < b.vertices.size(); ++k) vb[k] = R * b.vertices[k] + t;
-  for (std::size_t k = 0; k < b.normals.size(); ++k) nb[k] = R * b.normals[k];
-  const Eigen::Vector3d delta = a.centre - (R * b.centre + t);  // Bullet's DeltaC2: from B's centre to A's
+namespace {
+// the extent of a point set along an axis, and where it is reached
+struct Extent {
+  double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
+  int ilo = 0, ihi = 0;
+};
+
+Extent extent(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& axis) {
+  Extent e;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double d = axis.dot(points[k]);
+    if (d < e.lo) e.lo = d, e.ilo = static_cast<int>(k);
+    if (d > e.hi) e.hi = d, e.ihi = static_cast<int>(k);
+  }
+  return e;
+}
+
+bool apart(const Extent& ea, const Extent& eb) { return ea.hi < eb.lo || eb.hi < ea.lo; }
+
+// a known extent [lo, hi] along n, seen along -n when the axis is flipped to face B's side
+Extent known(double lo, double hi, bool flip) {
+  Extent e;
+  e.lo = flip ? -hi : lo;
+  e.hi = flip ? -lo : hi;
+  return e;
+}
+
+// Bullet's TestSepAxis over the face normals and the Gauss-map-pruned edge pairs, everything in A's frame
+class AxisSearch {
+ public:
+  AxisSearch(const HullFeatures& a, const HullFeatures& b, const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+      : a_(a), b_(b), t_(t) {
+    vb_.resize(b.vertices.size());
+    nb_.resize(b.normals.size());
+    for (std::size_t k = 0; k < b.vertices.size(); ++k) vb_[k] = R * b.vertices[k] + t;
+    for (std::size_t k = 0; k < b.normals.size(); ++k) nb_[k] = R * b.normals[k];
+    delta_ = a.centre - (R * b.centre + t);  // Bullet's DeltaC2: from B's centre to A's
+  }
+  const std::vector<Eigen::Vector3d>& vb() const { return vb_; }
+  const Eigen::Vector3d& delta() const { return delta_; }
+
+  // false, with the axis in separating(), if some axis separates the hulls
+  bool overlap() { return face_axes_a() && face_axes_b() && edge_axes(); }
+  const Eigen::Vector3d& separating() const { return separating_; }
 
   double best = std::numeric_limits<double>::max();
   Eigen::Vector3d best_axis = Eigen::Vector3d::UnitZ();
   int best_edge_a = -1, best_edge_b = -1;
   Eigen::Vector3d witness_a = Eigen::Vector3d::Zero(), witness_b = Eigen::Vector3d::Zero();
-  // the extent of a point set along an axis, and where it is reached
-  struct Extent {
-    double lo = std::numeric_limits<double>::max(), hi = -std::numeric_limits<double>::max();
-    int ilo = 0, ihi = 0;
-  };
-  auto extent = [](const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& axis) {
-    Extent e;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      const double d = axis.dot(points[k]);
-      if (d < e.lo) e.lo = d, e.ilo = static_cast<int>(k);
-      if (d > e.hi) e.hi = d, e.ihi = static_cast<int>(k);
-    }
-    return e;
-  };
-  // Bullet's TestSepAxis: both hulls' extents along the axis; false if they are apart. A hull's extent along its
-  // own face normal is known (HullFeatures::lowest and highest), so only the other hull is projected; the witness
-  // vertex on the known side is found only when the axis becomes the best
-  Eigen::Vector3d separating;
-  auto apart = [&](const Extent& ea, const Extent& eb) { return ea.hi < eb.lo || eb.hi < ea.lo; };
-  // a known extent [lo, hi] along n, seen along -n when the axis is flipped to face B's side
-  auto known = [](double lo, double hi, bool flip) {
-    Extent e;
-    e.lo = flip ? -hi : lo;
-    e.hi = flip ? -lo : hi;
-    return e;
-  };
-  auto consider = [&](const Eigen::Vector3d& axis, Extent ea, Extent eb, int edge_a, int edge_b, bool find_a, bool find_b) {
+
+ private:
+  // both hulls' extents along the axis; false if they are apart. A hull's extent along its own face normal is
+  // known (HullFeatures::lowest and highest), so only the other hull is projected; the witness vertex on the known
+  // side is found only when the axis becomes the best
+  bool consider(const Eigen::Vector3d& axis, Extent ea, Extent eb, int edge_a, int edge_b, bool find_a, bool find_b) {
     if (apart(ea, eb)) {
-      separating = axis;
+      separating_ = axis;
       return false;
     }
     const double d0 = ea.hi - eb.lo, d1 = eb.hi - ea.lo;
     const double d = std::min(d0, d1);
     if (d < best) {
-      if (find_a) ea = extent(a.vertices, axis);
-      if (find_b) eb = extent(vb, axis);
+      if (find_a) ea = extent(a_.vertices, axis);
+      if (find_b) eb = extent(vb_, axis);
       best = d;
       best_axis = axis;
       best_edge_a = edge_a;
       best_edge_b = edge_b;
-      witness_a = d0 < d1 ? a.vertices[ea.ihi] : a.vertices[ea.ilo];
-      witness_b = d0 < d1 ? vb[eb.ilo] : vb[eb.ihi];
+      witness_a = d0 < d1 ? a_.vertices[ea.ihi] : a_.vertices[ea.ilo];
+      witness_b = d0 < d1 ? vb_[eb.ilo] : vb_[eb.ihi];
     }
     return true;
-  };
-  auto test = [&](Eigen::Vector3d axis, int edge_a, int edge_b) {
-    if (delta.dot(axis) < 0) axis = -axis;
-    return consider(axis, extent(a.vertices, axis), extent(vb, axis), edge_a, edge_b, false, false);
-  };
-  if (last_separating && !last_separating->isZero()) {
-    if (apart(extent(a.vertices, *last_separating), extent(vb, *last_separating))) return false;
-    last_separating->setZero();
   }
-  auto remember = [&] {
-    if (last_separating) *last_separating = separating;
-    return false;
-  };
-  for (std::size_t k = 0; k < a.normals.size(); ++k) {
-    const bool flip = delta.dot(a.normals[k]) < 0;
-    const Eigen::Vector3d axis = flip ? -a.normals[k] : a.normals[k];
-    if (!consider(axis, known(a.lowest[k], a.highest[k], flip), extent(vb, axis), -1, -1, true, false)) return remember();
+  bool face_axes_a() {
+    for (std::size_t k = 0; k < a_.normals.size(); ++k) {
+      const bool flip = delta_.dot(a_.normals[k]) < 0;
+      const Eigen::Vector3d axis = flip ? -a_.normals[k] : a_.normals[k];
+      if (!consider(axis, known(a_.lowest[k], a_.highest[k], flip), extent(vb_, axis), -1, -1, true, false)) return false;
+    }
+    return true;
   }
-  for (std::size_t k = 0; k < nb.size(); ++k) {
-    // B's extent along its own normal, moved into A's frame by the offset of B's origin
-    const bool flip = delta.dot(nb[k]) < 0;
-    const Eigen::Vector3d axis = flip ? -nb[k] : nb[k];
-    const double shift = nb[k].dot(t);
-    if (!consider(axis, extent(a.vertices, axis), known(b.lowest[k] + shift, b.highest[k] + shift, flip), -1, -1, false, true))
-      return remember();
+  bool face_axes_b() {
+    for (std::size_t k = 0; k < nb_.size(); ++k) {
+      // B's extent along its own normal, moved into A's frame by the offset of B's origin
+      const bool flip = delta_.dot(nb_[k]) < 0;
+      const Eigen::Vector3d axis = flip ? -nb_[k] : nb_[k];
+      const double shift = nb_[k].dot(t_);
+      if (!consider(axis, extent(a_.vertices, axis), known(b_.lowest[k] + shift, b_.highest[k] + shift, flip), -1, -1, false, true))
+        return false;
+    }
+    return true;
   }
   // edge pairs: only those whose arcs on the Gauss map cross (A's arc between its two face normals, B's between
   // its two negated normals) form a face of the Minkowski difference; the others cannot give the least overlap
-  for (std::size_t i = 0; i < a.edges.size(); ++i) {
-    const auto& ea = a.edges[i];
-    const Eigen::Vector3d& n1 = a.normals[ea.left];
-    const Eigen::Vector3d& n2 = a.normals[ea.right];
-    const Eigen::Vector3d n2_x_n1 = n2.cross(n1);
-    const Eigen::Vector3d dir_a = a.vertices[ea.to] - a.vertices[ea.from];
-    for (std::size_t j = 0; j < b.edges.size(); ++j) {
-      const auto& eb = b.edges[j];
-      const Eigen::Vector3d c = -nb[eb.left], d = -nb[eb.right];
-      const double cba = c.dot(n2_x_n1), dba = d.dot(n2_x_n1);
-      if (cba * dba >= 0) continue;
-      const Eigen::Vector3d d_x_c = d.cross(c);
-      const double adc = n1.dot(d_x_c), bdc = n2.dot(d_x_c);
-      if (adc * bdc >= 0 || cba * bdc <= 0) continue;
-      Eigen::Vector3d axis = dir_a.cross(vb[eb.to] - vb[eb.from]);
-      const double length = axis.norm();
-      if (length < 1e-12 * dir_a.norm()) continue;
-      if (!test(axis / length, static_cast<int>(i), static_cast<int>(j))) return remember();
+  bool edge_axes() {
+    for (std::size_t i = 0; i < a_.edges.size(); ++i) {
+      const auto& ea = a_.edges[i];
+      const Eigen::Vector3d& n1 = a_.normals[ea.left];
+      const Eigen::Vector3d& n2 = a_.normals[ea.right];
+      const Eigen::Vector3d n2_x_n1 = n2.cross(n1);
+      const Eigen::Vector3d dir_a = a_.vertices[ea.to] - a_.vertices[ea.from];
+      for (std::size_t j = 0; j < b_.edges.size(); ++j) {
+        const auto& eb = b_.edges[j];
+        const Eigen::Vector3d c = -nb_[eb.left], d = -nb_[eb.right];
+        const double cba = c.dot(n2_x_n1), dba = d.dot(n2_x_n1);
+        if (cba * dba >= 0) continue;
+        const Eigen::Vector3d d_x_c = d.cross(c);
+        const double adc = n1.dot(d_x_c), bdc = n2.dot(d_x_c);
+        if (adc * bdc >= 0 || cba * bdc <= 0) continue;
+        Eigen::Vector3d axis = dir_a.cross(vb_[eb.to] - vb_[eb.from]);
+        const double length = axis.norm();
+        if (length < 1e-12 * dir_a.norm()) continue;
+        axis /= length;
+        if (delta_.dot(axis) < 0) axis = -axis;
+        if (!consider(axis, extent(a_.vertices, axis), extent(vb_, axis), static_cast<int>(i), static_cast<int>(j), false, false))
+          return false;
+      }
     }
+    return true;
   }
-  if (best_edge_a >= 0 && result) {
-    // Bullet's edge-edge contact: the closest points of the two edges' lines through the witnesses
-    const Eigen::Vector3d da = (a.vertices[a.edges[best_edge_a].to] - a.vertices[a.edges[best_edge_a].from]).normalized();
-    const Eigen::Vector3d db = (vb[b.edges[best_edge_b].to] - vb[b.edges[best_edge_b].from]).normalized();
-    const Eigen::Vector3d w = witness_b - witness_a;
-    const double ab = da.dot(db), aw = da.dot(w), bw = db.dot(w), denom = 1 - ab * ab;
-    const double sa = denom == 0 ? 0 : (aw - bw * ab) / denom, sb = sa * ab - bw;
-    Eigen::Vector3d gap = w - da * sa + db * sb;
-    const double distance = gap.norm();
-    if (distance * distance > SIMD_EPSILON) {
-      gap /= distance;
-      if (gap.dot(delta) < 0) gap = -gap;
-      const Eigen::Vector3d on_b = witness_b + db * sb;
-      result->addContactPoint(to_bullet(Ra * gap), to_bullet(Ra * on_b + ta), btScalar(-distance));
-    }
+
+  const HullFeatures &a_, &b_;
+  const Eigen::Vector3d t_;
+  // B's vertices and normals moved into A's frame once; reused by the next search on this thread
+  static thread_local std::vector<Eigen::Vector3d> vb_, nb_;
+  Eigen::Vector3d delta_, separating_;
+};
+thread_local std::vector<Eigen::Vector3d> AxisSearch::vb_, AxisSearch::nb_;
+
+// Bullet's edge-edge contact: the closest points of the two edges' lines through the witnesses (in A's frame)
+void add_edge_contact(const AxisSearch& s, const HullFeatures& a, const HullFeatures& b, const Eigen::Matrix3d& Ra,
+                      const Eigen::Vector3d& ta, btDiscreteCollisionDetectorInterface::Result* result) {
+  const auto& vb = s.vb();
+  const Eigen::Vector3d da = (a.vertices[a.edges[s.best_edge_a].to] - a.vertices[a.edges[s.best_edge_a].from]).normalized();
+  const Eigen::Vector3d db = (vb[b.edges[s.best_edge_b].to] - vb[b.edges[s.best_edge_b].from]).normalized();
+  const Eigen::Vector3d w = s.witness_b - s.witness_a;
+  const double ab = da.dot(db), aw = da.dot(w), bw = db.dot(w), denom = 1 - ab * ab;
+  const double sa = denom == 0 ? 0 : (aw - bw * ab) / denom, sb = sa * ab - bw;
+  Eigen::Vector3d gap = w - da * sa + db * sb;
+  const double distance = gap.norm();
+  if (distance * distance > SIMD_EPSILON) {
+    gap /= distance;
+    if (gap.dot(s.delta()) < 0) gap = -gap;
+    const Eigen::Vector3d on_b = s.witness_b + db * sb;
+    result->addContactPoint(to_bullet(Ra * gap), to_bullet(Ra * on_b + ta), btScalar(-distance));
   }
-  axis_out = to_bullet(Ra * best_axis);
-  depth_out = best;
+}
+}  // namespace
+
+bool find_separating_axis(const HullFeatures& a, const HullFeatures& b, const btTransform& world_a,
+                          const btTransform& world_b, btVector3& axis_out, double& depth_out,
+                          btDiscreteCollisionDetectorInterface::Result* result, Eigen::Vector3d* last_separating) {
+  const Eigen::Matrix3d Ra = to_eigen(world_a.getBasis()), Rb = to_eigen(world_b.getBasis());
+  const Eigen::Vector3d ta = to_eigen(world_a.getOrigin()), tb = to_eigen(world_b.getOrigin());
+  AxisSearch s(a, b, Ra.transpose() * Rb, Ra.transpose() * (tb - ta));  // B's axes and origin in A's frame
+  if (last_separating && !last_separating->isZero()) {
+    if (apart(extent(a.vertices, *last_separating), extent(s.vb(), *last_separating))) return false;
+    last_separating->setZero();
+  }
+  if (!s.overlap()) {
+    if (last_separating) *last_separating = s.separating();
+    return false;
+  }
+  if (s.best_edge_a >= 0 && result) add_edge_contact(s, a, b, Ra, ta, result);
+  axis_out = to_bullet(Ra * s.best_axis);
+  depth_out = s.best;
   return true;
 }
 

@@ -22,6 +22,147 @@ EvaluateOptions with_check(EvaluateOptions e, int c, double value) {
 
 }  // namespace
 
+namespace {
+// what every pile of the experiment shares: the sets and their contact patches
+struct Sets {
+  const core::GripperSpec& gripper;
+  const std::vector<Eigen::Isometry3d>&generated, &nominal, &predict;
+  const PickExperimentSpec& spec;
+  GraspLoads loads_g, loads_n, loads_p;
+  const GraspLoads& loads_trials() const { return predict.empty() ? loads_g : loads_p; }
+};
+
+// one pile of the experiment, in its stages: rate, pick the options, the checks, the prediction set's trials,
+// the other engine, clearing
+class PileTrial {
+ public:
+  PileTrial(const Sets& sets, const ExperimentWorker& w, int i, PilePicks& o, std::vector<GraspTrial>& mine)
+      : s_(sets), spec_(sets.spec), w_(w), i_(i), pile_(w.pile(spec_.piles.pile, i, false)),
+        scene_(w.surface(), pile_.poses, sets.gripper, spec_.piles.pile.walls), o_(o), mine_(mine) {
+    o_.seed = pile_.spec.seed;
+  }
+  void run() {
+    rate();
+    pick_options();
+    for (int c = 0; c < static_cast<int>(kCheckNames.size()); ++c) check(c);
+    prediction_trials();
+    other_engine();
+    if (i_ < spec_.clear_piles) clear();
+  }
+
+ private:
+  PickOutcome pick(int p, const Eigen::Isometry3d& part_T_gripper) {
+    ++o_.picks;
+    return simulate_pick(w_.model, pile_, p, pile_.poses[p] * part_T_gripper, s_.gripper, spec_.pick).outcome;
+  }
+  // a grasp of {G} on a part is picked once, however many stages ask for it
+  PickOutcome pick_generated(int p, int grasp) {
+    auto it = picked_.find({p, grasp});
+    if (it == picked_.end()) it = picked_.emplace(std::make_pair(p, grasp), pick(p, s_.generated[grasp])).first;
+    return it->second;
+  }
+  void rate() {
+    eval_ = spec_.piles.evaluate, eval_n_ = eval_;
+    if (spec_.plan_for_hold) {
+      eval_ = planned_for_hold(eval_, &s_.loads_g, spec_.checks[0], spec_.checks[2]);
+      eval_n_ = planned_for_hold(eval_n_, &s_.loads_n, spec_.checks[0], spec_.checks[2]);
+    } else if (spec_.rank_by_load) {
+      eval_.loads = &s_.loads_g, eval_n_.loads = &s_.loads_n;
+    }
+    g_ = evaluate_pile(scene_, pile_, s_.generated, eval_);
+    n_ = evaluate_pile(scene_, pile_, s_.nominal, eval_n_);
+    o_.options_generated = g_.valid_options();
+    o_.options_nominal = n_.valid_options();
+  }
+  // every option of {G} picked with its best grasp, from the pile as it lies; and {N}'s best option
+  void pick_options() {
+    for (const CandidateRating& option : g_.ranked) {
+      ++o_.option_picks;
+      o_.option_successes += pick_generated(option.part, option.best) == PickOutcome::kSuccess;
+    }
+    if (!g_.ranked.empty()) {
+      o_.outcome_generated = pick_generated(g_.ranked[0].part, g_.ranked[0].best);
+      o_.best_generated = o_.outcome_generated == PickOutcome::kSuccess;
+    }
+    if (!n_.ranked.empty()) {
+      o_.outcome_nominal = pick(n_.ranked[0].part, s_.nominal[n_.ranked[0].best]);
+      o_.best_nominal = o_.outcome_nominal == PickOutcome::kSuccess;
+    }
+  }
+  // the evaluation with check c turned on at its setting: which options it removes, and whether they held
+  void check(int c) {
+    const PileRating checked = evaluate_pile(scene_, pile_, s_.generated, with_check(eval_, c, spec_.checks[c]));
+    CheckEffect& e = o_.checks[c];
+    for (const CandidateRating& option : g_.ranked) {
+      const bool kept = std::any_of(checked.ranked.begin(), checked.ranked.end(), [&](const CandidateRating& k) { return k.part == option.part; });
+      const bool held = pick_generated(option.part, option.best) == PickOutcome::kSuccess;
+      (kept ? e.kept : e.removed) += 1;
+      (kept ? e.kept_succeeded : e.removed_succeeded) += held;
+    }
+    if (!checked.ranked.empty()) e.best = pick_generated(checked.ranked[0].part, checked.ranked[0].best) == PickOutcome::kSuccess;
+  }
+  // the prediction set's free grasps over every option, in the set's order, picked at even steps through it;
+  // when it is {G}, the picks above count and the rest are spread over the grasps not yet picked
+  void prediction_trials() {
+    const bool own = s_.predict.empty();
+    EvaluateOptions eval_p = eval_;
+    if (spec_.rank_by_load || spec_.plan_for_hold) eval_p.loads = &s_.loads_p;
+    const PileRating p = own ? g_ : evaluate_pile(scene_, pile_, s_.predict, eval_p);
+    std::vector<std::pair<int, int>> free;  // (grasp, part)
+    for (const CandidateRating& option : p.ranked)
+      for (int grasp : option.free_grasps)
+        if (!(own && picked_.count({option.part, grasp}))) free.emplace_back(grasp, option.part);
+    std::sort(free.begin(), free.end());
+    if (own)
+      for (const auto& [key, outcome] : picked_) mine_.push_back({i_, key.first, key.second, outcome});
+    const std::size_t wanted = static_cast<std::size_t>(std::max(spec_.picks_per_pile, 0));
+    const std::size_t k_max = std::min(wanted > mine_.size() ? wanted - mine_.size() : 0, free.size());
+    for (std::size_t k = 0; k < k_max; ++k) {
+      const auto [grasp, at] = free[(2 * k + 1) * free.size() / (2 * k_max)];
+      mine_.push_back({i_, at, grasp, pick(at, trial_set()[grasp])});
+    }
+  }
+  const std::vector<Eigen::Isometry3d>& trial_set() const { return s_.predict.empty() ? s_.generated : s_.predict; }
+  // each trial's λ as the part lies, and with both engines its outcome in the other one
+  void other_engine() {
+    PickSpec other = spec_.pick;
+    other.engine = spec_.pick.engine == PickEngine::kBullet ? PickEngine::kMujoco : PickEngine::kBullet;
+    for (GraspTrial& t : mine_) {
+      t.lambda = s_.loads_trials().in_pile(t.grasp, pile_.poses[t.part].linear()).lambda;
+      if (!spec_.both_engines) continue;
+      const Eigen::Isometry3d& part_T_gripper = trial_set()[t.grasp];
+      t.other = static_cast<int>(simulate_pick(w_.model, pile_, t.part, pile_.poses[t.part] * part_T_gripper, s_.gripper, other).outcome);
+      ++o_.picks;
+    }
+    std::sort(mine_.begin(), mine_.end(),
+              [](const GraspTrial& x, const GraspTrial& y) { return std::tie(x.grasp, x.part) < std::tie(y.grasp, y.part); });
+  }
+  void clear() {
+    ClearSpec cs;
+    cs.evaluate = eval_;
+    cs.pick = spec_.pick;
+    cs.max_failures_in_a_row = spec_.max_failures_in_a_row;
+    o_.cleared = true;
+    o_.clear_generated = clear_bin(w_.model, w_.surface(), pile_, s_.generated, s_.gripper, cs);
+    cs.evaluate = eval_n_;
+    o_.clear_nominal = clear_bin(w_.model, w_.surface(), pile_, s_.nominal, s_.gripper, cs);
+    o_.picks += static_cast<int>(o_.clear_generated.attempts.size() + o_.clear_nominal.attempts.size());
+  }
+
+  const Sets& s_;
+  const PickExperimentSpec& spec_;
+  const ExperimentWorker& w_;
+  const int i_;
+  const core::Pile pile_;
+  const collide::SceneCollider scene_;
+  PilePicks& o_;
+  std::vector<GraspTrial>& mine_;
+  EvaluateOptions eval_, eval_n_;
+  PileRating g_, n_;
+  std::map<std::pair<int, int>, PickOutcome> picked_;  // (part, grasp of {G})
+};
+}  // namespace
+
 PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
                                          const std::vector<Eigen::Isometry3d>& generated, const std::vector<Eigen::Isometry3d>& nominal,
                                          const std::vector<Eigen::Isometry3d>& predict, const PickExperimentSpec& spec,
@@ -33,105 +174,14 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
   std::atomic<int> next{0};
   std::atomic<std::size_t> done{0};
   // every set's contact patches, once: λ of each trial, and the best grasps when ranked by load
-  const GraspLoads loads_g = make_grasp_loads(part, gripper, spec.epsilon, spec.pick, generated);
-  const GraspLoads loads_n = make_grasp_loads(part, gripper, spec.epsilon, spec.pick, nominal);
-  const GraspLoads loads_p = predict.empty() ? GraspLoads{} : make_grasp_loads(part, gripper, spec.epsilon, spec.pick, predict);
-  const GraspLoads& loads_trials = predict.empty() ? loads_g : loads_p;
+  const Sets sets{gripper, generated, nominal, predict, spec,
+                  make_grasp_loads(part, gripper, spec.epsilon, spec.pick, generated),
+                  make_grasp_loads(part, gripper, spec.epsilon, spec.pick, nominal),
+                  predict.empty() ? GraspLoads{} : make_grasp_loads(part, gripper, spec.epsilon, spec.pick, predict)};
   auto worker = [&] {
     const ExperimentWorker w(part, skeleton);
     for (int i; (i = next++) < piles;) {
-      const core::Pile pile = w.pile(spec.piles.pile, i, false);
-      const collide::SceneCollider scene(w.surface(), pile.poses, gripper, spec.piles.pile.walls);
-      PilePicks& o = out.piles[i];
-      auto pick = [&](int p, const Eigen::Isometry3d& part_T_gripper) {
-        ++o.picks;
-        return simulate_pick(w.model, pile, p, pile.poses[p] * part_T_gripper, gripper, spec.pick).outcome;
-      };
-      o.seed = pile.spec.seed;
-      EvaluateOptions eval = spec.piles.evaluate, eval_n = eval;
-      if (spec.plan_for_hold) {
-        eval = planned_for_hold(eval, &loads_g, spec.checks[0], spec.checks[2]);
-        eval_n = planned_for_hold(eval_n, &loads_n, spec.checks[0], spec.checks[2]);
-      } else if (spec.rank_by_load) {
-        eval.loads = &loads_g, eval_n.loads = &loads_n;
-      }
-      const PileRating g = evaluate_pile(scene, pile, generated, eval), n = evaluate_pile(scene, pile, nominal, eval_n);
-      o.options_generated = g.valid_options();
-      o.options_nominal = n.valid_options();
-      // every option of {G} picked with its best grasp, from the pile as it lies
-      std::map<std::pair<int, int>, PickOutcome> picked;  // (part, grasp of {G})
-      auto pick_generated = [&](int p, int grasp) {
-        auto it = picked.find({p, grasp});
-        if (it == picked.end()) it = picked.emplace(std::make_pair(p, grasp), pick(p, generated[grasp])).first;
-        return it->second;
-      };
-      for (const CandidateRating& option : g.ranked) {
-        ++o.option_picks;
-        o.option_successes += pick_generated(option.part, option.best) == PickOutcome::kSuccess;
-      }
-      if (!g.ranked.empty()) {
-        o.outcome_generated = pick_generated(g.ranked[0].part, g.ranked[0].best);
-        o.best_generated = o.outcome_generated == PickOutcome::kSuccess;
-      }
-      if (!n.ranked.empty()) {
-        o.outcome_nominal = pick(n.ranked[0].part, nominal[n.ranked[0].best]);
-        o.best_nominal = o.outcome_nominal == PickOutcome::kSuccess;
-      }
-      for (int c = 0; c < static_cast<int>(kCheckNames.size()); ++c) {
-        const PileRating checked = evaluate_pile(scene, pile, generated, with_check(eval, c, spec.checks[c]));
-        CheckEffect& e = o.checks[c];
-        for (const CandidateRating& option : g.ranked) {
-          const bool kept = std::any_of(checked.ranked.begin(), checked.ranked.end(), [&](const CandidateRating& k) { return k.part == option.part; });
-          const bool held = pick_generated(option.part, option.best) == PickOutcome::kSuccess;
-          (kept ? e.kept : e.removed) += 1;
-          (kept ? e.kept_succeeded : e.removed_succeeded) += held;
-        }
-        if (!checked.ranked.empty())
-          e.best = pick_generated(checked.ranked[0].part, checked.ranked[0].best) == PickOutcome::kSuccess;
-      }
-      // the prediction set's free grasps over every option, in the set's order, picked at even steps through it;
-      // when it is {G}, the picks above count and the rest are spread over the grasps not yet picked
-      const bool own = predict.empty();
-      EvaluateOptions eval_p = eval;
-      if (spec.rank_by_load || spec.plan_for_hold) eval_p.loads = &loads_p;
-      const PileRating p = own ? g : evaluate_pile(scene, pile, predict, eval_p);
-      std::vector<std::pair<int, int>> free;  // (grasp, part)
-      for (const CandidateRating& option : p.ranked)
-        for (int grasp : option.free_grasps)
-          if (!(own && picked.count({option.part, grasp}))) free.emplace_back(grasp, option.part);
-      std::sort(free.begin(), free.end());
-      std::vector<GraspTrial>& mine = trials[i];
-      if (own)
-        for (const auto& [key, outcome] : picked) mine.push_back({i, key.first, key.second, outcome});
-      const std::size_t wanted = static_cast<std::size_t>(std::max(spec.picks_per_pile, 0));
-      const std::size_t k_max = std::min(wanted > mine.size() ? wanted - mine.size() : 0, free.size());
-      for (std::size_t k = 0; k < k_max; ++k) {
-        const auto [grasp, at] = free[(2 * k + 1) * free.size() / (2 * k_max)];
-        mine.push_back({i, at, grasp, pick(at, (own ? generated : predict)[grasp])});
-      }
-      PickSpec other = spec.pick;
-      other.engine = spec.pick.engine == PickEngine::kBullet ? PickEngine::kMujoco : PickEngine::kBullet;
-      for (GraspTrial& t : mine) {
-        t.lambda = loads_trials.in_pile(t.grasp, pile.poses[t.part].linear()).lambda;
-        if (!spec.both_engines) continue;
-        const Eigen::Isometry3d& part_T_gripper = (own ? generated : predict)[t.grasp];
-        t.other = static_cast<int>(simulate_pick(w.model, pile, t.part, pile.poses[t.part] * part_T_gripper, gripper, other).outcome);
-        ++o.picks;
-      }
-      std::sort(mine.begin(), mine.end(), [](const GraspTrial& x, const GraspTrial& y) {
-        return std::tie(x.grasp, x.part) < std::tie(y.grasp, y.part);
-      });
-      if (i < spec.clear_piles) {
-        ClearSpec cs;
-        cs.evaluate = eval;
-        cs.pick = spec.pick;
-        cs.max_failures_in_a_row = spec.max_failures_in_a_row;
-        o.cleared = true;
-        o.clear_generated = clear_bin(w.model, w.surface(), pile, generated, gripper, cs);
-        cs.evaluate = eval_n;
-        o.clear_nominal = clear_bin(w.model, w.surface(), pile, nominal, gripper, cs);
-        o.picks += static_cast<int>(o.clear_generated.attempts.size() + o.clear_nominal.attempts.size());
-      }
+      PileTrial(sets, w, i, out.piles[i], trials[i]).run();
       const std::size_t d = ++done;
       if (progress) progress(d, piles);
     }

@@ -68,105 +68,126 @@ core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton,
   return simulate_pile(PileModel(mesh, skeleton, com), spec);
 }
 
-core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec) {
-  const PileModel::Impl& m = *model.impl_;
-  PhysicsWorld physics(m, spec.walls);
-  btDiscreteDynamicsWorld& world = physics.world;
-  btCompoundShape* compound = physics.part_shape;
-  auto& states = physics.states;
-  auto& bodies = physics.bodies;
-  const btScalar mass = 0.3;  // kg; only ratios matter here
-  btVector3 inertia;
-  compound->calculateLocalInertia(mass, inertia);
+namespace {
+// The pile made one drop at a time: each new part falls from a random pose onto the parts at rest, settles, and
+// is frozen (static) there. Left dynamic, the whole pile is one Bullet island that never sleeps while a part is
+// moving, and each step costs every contact in the pile.
+class Dropper {
+ public:
+  Dropper(const PileModel::Impl& m, const core::PileSpec& spec)
+      : m_(m), spec_(spec), physics_(m, spec.walls), rng_(spec.seed), body_T_part_(Eigen::Translation3d(-m.centre_of_mass)) {
+    physics_.part_shape->calculateLocalInertia(kMass, inertia_);
+  }
 
-  std::mt19937 rng(spec.seed);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  const double part_radius = m.part_radius;
-  const PenetrationGauge& gauge = m.gauge;
-  const Eigen::Isometry3d body_T_part(Eigen::Translation3d(-m.centre_of_mass));
-  std::vector<Eigen::Isometry3d> resting;  // world_T_part of the parts frozen so far
-  // the new part's deepest true-mesh interpenetration with the resting ones, mm
-  auto mesh_penetration = [&](const btRigidBody& body) {
-    std::vector<Eigen::Isometry3d> poses = resting;
-    poses.push_back(to_eigen(body.getWorldTransform()) * body_T_part);
-    const collide::SceneCollider scene(m.part, poses, core::GripperSpec{});
-    const int n = static_cast<int>(resting.size());
-    double d = 0.0;
-    for (int j : scene.parts_touching(n)) d = std::max(d, gauge.depth(scene, poses, j, n));
-    return d;
-  };
-  double top = 0.0;
-  std::vector<btRigidBody*> parts;
-  int redrops = 0;
-  for (int i = 0; i < spec.count; ++i) {
-    for (int attempt = 0;; ++attempt) {
-      const double r = spec.drop_radius * std::sqrt(uni(rng)), a = 2 * M_PI * uni(rng);
-      // one draw per declarator, in the order gcc evaluated the constructor's arguments (right to left): any compiler
-      // then makes the same piles
-      const double qz = gauss(rng), qy = gauss(rng), qx = gauss(rng), qw = gauss(rng);
-      const Eigen::Quaterniond q = Eigen::Quaterniond(qw, qx, qy, qz).normalized();
-      btTransform at;
-      at.setOrigin(btVector3(r * std::cos(a), r * std::sin(a), top + spec.drop_clearance + part_radius) * kMetre);
-      at.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-      auto state = std::make_unique<btDefaultMotionState>(at);
-      btRigidBody::btRigidBodyConstructionInfo info(mass, state.get(), compound, inertia);
-      info.m_friction = 0.5;
-      info.m_restitution = 0.1;
-      info.m_linearDamping = 0.1;
-      info.m_angularDamping = 0.3;
-      auto body = std::make_unique<btRigidBody>(info);
-      world.addRigidBody(body.get());
-      // settle the new part: slower than 20 mm/s and 0.5 rad/s for 0.1 s, or 3 s of simulated time. The parts
-      // below are frozen (static) once they have settled: the new part comes to rest on them as on terrain. Left
-      // dynamic, the whole pile is one Bullet island that never sleeps while a part is moving, and each step costs
-      // every contact in the pile (6,000 manifolds and 18 s per 25-part pile, against about a second frozen).
-      int calm = 0;
-      for (int step = 0; step < 360 && calm < kCalmSteps; ++step) {
-        world.stepSimulation(kStep, 0);
-        const bool still = body->getLinearVelocity().length() < 0.02 && body->getAngularVelocity().length() < 0.5;
-        calm = still ? calm + 1 : 0;
-      }
-      // Bullet sometimes lets a falling part wedge deep into another's hulls (11 mm seen) and rest there. Such a
-      // drop is thrown away and made again from the next random pose, so that resting hulls overlap by at most
-      // kMaxHullOverlap and true meshes by at most kMaxMeshPenetration; after kMaxDrops tries the last one is kept
-      // (the true-mesh depth is reported either way).
-      struct Deepest : btCollisionWorld::ContactResultCallback {
-        double depth = 0.0;
-        btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
-                                 const btCollisionObjectWrapper*, int, int) override {
-          depth = std::max(depth, -static_cast<double>(cp.getDistance()));
-          return 0;
+  core::Pile pile() {
+    for (int i = 0; i < spec_.count; ++i)
+      for (int attempt = 0;; ++attempt) {
+        auto state = std::make_unique<btDefaultMotionState>(drop_pose());
+        std::unique_ptr<btRigidBody> body = falling_body(state.get());
+        physics_.world.addRigidBody(body.get());
+        settle(*body);
+        const bool redrop = attempt + 1 < kMaxDrops && too_deep(*body);
+        physics_.world.removeRigidBody(body.get());
+        if (redrop) {
+          ++redrops_;
+          continue;
         }
-      } deepest;
-      world.contactTest(body.get(), deepest);
-      world.removeRigidBody(body.get());
-      if (attempt + 1 < kMaxDrops &&
-          (deepest.depth > kMaxHullOverlap * kMetre || (deepest.depth > 0 && mesh_penetration(*body) > kMaxMeshPenetration))) {
-        ++redrops;
-        continue;
+        freeze(std::move(state), std::move(body));
+        break;
       }
-      body->setMassProps(0, btVector3(0, 0, 0));
-      body->setLinearVelocity(btVector3(0, 0, 0));
-      body->setAngularVelocity(btVector3(0, 0, 0));
-      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-      world.addRigidBody(body.get());
-      btVector3 lo, hi;
-      body->getAabb(lo, hi);
-      top = std::max(top, hi.z() / kMetre);
-      parts.push_back(body.get());
-      resting.push_back(to_eigen(body->getWorldTransform()) * body_T_part);
-      states.push_back(std::move(state));
-      bodies.push_back(std::move(body));
-      break;
+    core::Pile pile;
+    pile.spec = spec_;
+    pile.redrops = redrops_;
+    pile.poses = resting_;
+    return pile;
+  }
+
+ private:
+  static constexpr btScalar kMass = 0.3;  // kg; only ratios matter here
+
+  btTransform drop_pose() {
+    const double r = spec_.drop_radius * std::sqrt(uni_(rng_)), a = 2 * M_PI * uni_(rng_);
+    // one draw per declarator, in the order gcc evaluated the constructor's arguments (right to left): any compiler
+    // then makes the same piles
+    const double qz = gauss_(rng_), qy = gauss_(rng_), qx = gauss_(rng_), qw = gauss_(rng_);
+    const Eigen::Quaterniond q = Eigen::Quaterniond(qw, qx, qy, qz).normalized();
+    btTransform at;
+    at.setOrigin(btVector3(r * std::cos(a), r * std::sin(a), top_ + spec_.drop_clearance + m_.part_radius) * kMetre);
+    at.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+    return at;
+  }
+  std::unique_ptr<btRigidBody> falling_body(btDefaultMotionState* state) const {
+    btRigidBody::btRigidBodyConstructionInfo info(kMass, state, physics_.part_shape, inertia_);
+    info.m_friction = 0.5;
+    info.m_restitution = 0.1;
+    info.m_linearDamping = 0.1;
+    info.m_angularDamping = 0.3;
+    return std::make_unique<btRigidBody>(info);
+  }
+  // slower than 20 mm/s and 0.5 rad/s for kCalmSteps steps, or 3 s of simulated time
+  void settle(const btRigidBody& body) {
+    int calm = 0;
+    for (int step = 0; step < 360 && calm < kCalmSteps; ++step) {
+      physics_.world.stepSimulation(kStep, 0);
+      const bool still = body.getLinearVelocity().length() < 0.02 && body.getAngularVelocity().length() < 0.5;
+      calm = still ? calm + 1 : 0;
     }
   }
-  core::Pile pile;
-  pile.spec = spec;
-  pile.redrops = redrops;
-  for (auto* b : parts) pile.poses.push_back(to_eigen(b->getWorldTransform()) * body_T_part);
-  return pile;
-}
+  // Bullet sometimes lets a falling part wedge deep into another's hulls and rest there. Such a drop is thrown away
+  // and made again from the next random pose, so that resting hulls overlap by at most kMaxHullOverlap and true
+  // meshes by at most kMaxMeshPenetration; after kMaxDrops tries the last one is kept (the true-mesh depth is
+  // reported either way). Must run before the body leaves the world.
+  bool too_deep(btRigidBody& body) {
+    struct Deepest : btCollisionWorld::ContactResultCallback {
+      double depth = 0.0;
+      btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                               const btCollisionObjectWrapper*, int, int) override {
+        depth = std::max(depth, -static_cast<double>(cp.getDistance()));
+        return 0;
+      }
+    } deepest;
+    physics_.world.contactTest(&body, deepest);
+    return deepest.depth > kMaxHullOverlap * kMetre || (deepest.depth > 0 && mesh_penetration(body) > kMaxMeshPenetration);
+  }
+  // the new part's deepest true-mesh interpenetration with the resting ones, mm
+  double mesh_penetration(const btRigidBody& body) const {
+    std::vector<Eigen::Isometry3d> poses = resting_;
+    poses.push_back(to_eigen(body.getWorldTransform()) * body_T_part_);
+    const collide::SceneCollider scene(m_.part, poses, core::GripperSpec{});
+    const int n = static_cast<int>(resting_.size());
+    double d = 0.0;
+    for (int j : scene.parts_touching(n)) d = std::max(d, m_.gauge.depth(scene, poses, j, n));
+    return d;
+  }
+  void freeze(std::unique_ptr<btDefaultMotionState> state, std::unique_ptr<btRigidBody> body) {
+    body->setMassProps(0, btVector3(0, 0, 0));
+    body->setLinearVelocity(btVector3(0, 0, 0));
+    body->setAngularVelocity(btVector3(0, 0, 0));
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    physics_.world.addRigidBody(body.get());
+    btVector3 lo, hi;
+    body->getAabb(lo, hi);
+    top_ = std::max(top_, hi.z() / kMetre);
+    resting_.push_back(to_eigen(body->getWorldTransform()) * body_T_part_);
+    physics_.states.push_back(std::move(state));
+    physics_.bodies.push_back(std::move(body));
+  }
+
+  const PileModel::Impl& m_;
+  const core::PileSpec& spec_;
+  PhysicsWorld physics_;
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> uni_{0.0, 1.0};
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  const Eigen::Isometry3d body_T_part_;
+  btVector3 inertia_;
+  double top_ = 0.0;
+  int redrops_ = 0;
+  std::vector<Eigen::Isometry3d> resting_;  // world_T_part of the parts frozen so far
+};
+}  // namespace
+
+core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec) { return Dropper(*model.impl_, spec).pile(); }
 
 namespace {
 void measure_in(const collide::SceneCollider& scene, const PenetrationGauge& gauge, core::Pile& pile) {

@@ -168,6 +168,77 @@ class Expander {
     }
   }
 
+  // a macro's params attribute: names, *block and **block parameters, name:=default with ^| and ^ taken as defaults
+  static std::vector<Macro::Param> macro_params(const std::string& params) {
+    std::vector<Macro::Param> out;
+    for (std::size_t i = 0; i < params.size();) {
+      while (i < params.size() && std::isspace(static_cast<unsigned char>(params[i]))) ++i;
+      if (i >= params.size()) break;
+      std::size_t j = i;
+      char quote = 0;
+      while (j < params.size() && (quote || !std::isspace(static_cast<unsigned char>(params[j])))) {
+        if (params[j] == '\'' || params[j] == '"') quote = quote == params[j] ? 0 : quote ? quote : params[j];
+        ++j;
+      }
+      std::string token = params.substr(i, j - i);
+      i = j;
+      Macro::Param p;
+      while (!token.empty() && token[0] == '*') ++p.block, token.erase(0, 1);
+      const std::size_t eq = token.find(":=");
+      p.name = token.substr(0, eq);
+      if (eq != std::string::npos) {
+        std::string d = token.substr(eq + 2);
+        if (d.size() >= 2 && (d[0] == '\'' || d[0] == '"') && d.back() == d[0]) d = d.substr(1, d.size() - 2);
+        if (d.rfind("^|", 0) == 0) d = d.substr(2);  // "use the outer value, else this": taken as the default
+        else if (d == "^") d.clear();
+        p.fallback = d;
+      }
+      out.push_back(p);
+    }
+    return out;
+  }
+
+  // xacro:property: a value, a default (kept if the name is set already), or a block of elements
+  void define_property(const XMLElement* e, Scope& scope, const std::string& file) {
+    const std::string key = attribute(e, "name", file);
+    if (const char* v = e->Attribute("value")) scope.values[key] = xacro_literal(substitute(v, scope, file));
+    else if (const char* d = e->Attribute("default")) {
+      if (!scope.find(key)) scope.values[key] = xacro_literal(substitute(d, scope, file));
+    } else {
+      std::vector<const XMLElement*>& block = scope.blocks[key];  // a block property: the elements inside
+      block.clear();
+      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) block.push_back(c);
+    }
+  }
+
+  // a macro called: its parameters bound in a scope of their own (values, blocks, defaults), then its body expanded
+  void call_macro(const XMLElement* e, const Macro& m, XMLNode* out, Scope& scope, const std::string& file, const std::string& where,
+                  int depth) {
+    const std::string verb = std::string(e->Name()).substr(6);
+    Scope inner;
+    inner.parent = &scope;
+    std::vector<const XMLElement*> given;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) given.push_back(c);
+    std::size_t next_block = 0;
+    for (const Macro::Param& p : m.params) {
+      if (p.block == 1) {
+        if (next_block >= given.size()) throw core::InputError(file, where, "macro '" + verb + "' needs the block *" + p.name);
+        inner.blocks[p.name] = {given[next_block++]};
+      } else if (p.block == 2) {
+        if (next_block >= given.size()) throw core::InputError(file, where, "macro '" + verb + "' needs the block **" + p.name);
+        std::vector<const XMLElement*>& b = inner.blocks[p.name];
+        for (const XMLElement* c = given[next_block++]->FirstChildElement(); c; c = c->NextSiblingElement()) b.push_back(c);
+      } else if (const char* v = e->Attribute(p.name.c_str())) {
+        inner.values[p.name] = xacro_literal(substitute(v, scope, file));
+      } else if (p.fallback) {
+        inner.values[p.name] = xacro_literal(substitute(*p.fallback, inner, m.file));
+      } else {
+        throw core::InputError(file, where, "macro '" + verb + "' needs the parameter " + p.name);
+      }
+    }
+    expand_children(m.body, out, inner, m.file, depth + 1);
+  }
+
   void expand_element(const XMLElement* e, XMLNode* out, Scope& scope, const std::string& file, int depth) {
     if (depth > kMaxDepth) throw core::InputError(file, e->Name(), "nested more than " + std::to_string(kMaxDepth) + " deep: a macro or include that calls itself");
     const std::string name = e->Name();
@@ -184,15 +255,7 @@ class Expander {
     }
     const std::string verb = name.substr(6);
     if (verb == "property") {
-      const std::string key = attribute(e, "name", file);
-      if (const char* v = e->Attribute("value")) scope.values[key] = xacro_literal(substitute(v, scope, file));
-      else if (const char* d = e->Attribute("default")) {
-        if (!scope.find(key)) scope.values[key] = xacro_literal(substitute(d, scope, file));
-      } else {
-        std::vector<const XMLElement*>& block = scope.blocks[key];  // a block property: the elements inside
-        block.clear();
-        for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) block.push_back(c);
-      }
+      define_property(e, scope, file);
     } else if (verb == "arg") {
       const std::string key = attribute(e, "name", file);
       if (!args_.count(key) && e->Attribute("default")) args_[key] = substitute(e->Attribute("default"), scope, file);
@@ -200,31 +263,7 @@ class Expander {
       Macro m;
       m.body = e;
       m.file = file;
-      std::string params = attribute(e, "params", file, false);
-      for (std::size_t i = 0; i < params.size();) {
-        while (i < params.size() && std::isspace(static_cast<unsigned char>(params[i]))) ++i;
-        if (i >= params.size()) break;
-        std::size_t j = i;
-        char quote = 0;
-        while (j < params.size() && (quote || !std::isspace(static_cast<unsigned char>(params[j])))) {
-          if (params[j] == '\'' || params[j] == '"') quote = quote == params[j] ? 0 : quote ? quote : params[j];
-          ++j;
-        }
-        std::string token = params.substr(i, j - i);
-        i = j;
-        Macro::Param p;
-        while (!token.empty() && token[0] == '*') ++p.block, token.erase(0, 1);
-        const std::size_t eq = token.find(":=");
-        p.name = token.substr(0, eq);
-        if (eq != std::string::npos) {
-          std::string d = token.substr(eq + 2);
-          if (d.size() >= 2 && (d[0] == '\'' || d[0] == '"') && d.back() == d[0]) d = d.substr(1, d.size() - 2);
-          if (d.rfind("^|", 0) == 0) d = d.substr(2);  // "use the outer value, else this": taken as the default
-          else if (d == "^") d.clear();
-          p.fallback = d;
-        }
-        m.params.push_back(p);
-      }
+      m.params = macro_params(attribute(e, "params", file, false));
       macros_[attribute(e, "name", file)] = m;
     } else if (verb == "include") {
       const std::string target = resolve_uri(substitute(attribute(e, "filename", file), scope, file), packages_,
@@ -240,29 +279,7 @@ class Expander {
       if (!block) throw core::InputError(file, where, "no block '" + key + "'");
       for (const XMLElement* b : *block) expand_element(b, out, scope, file, depth + 1);
     } else if (auto it = macros_.find(verb); it != macros_.end()) {
-      const Macro& m = it->second;
-      Scope inner;
-      inner.parent = &scope;
-      std::vector<const XMLElement*> given;
-      for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) given.push_back(c);
-      std::size_t next_block = 0;
-      for (const Macro::Param& p : m.params) {
-        if (p.block == 1) {
-          if (next_block >= given.size()) throw core::InputError(file, where, "macro '" + verb + "' needs the block *" + p.name);
-          inner.blocks[p.name] = {given[next_block++]};
-        } else if (p.block == 2) {
-          if (next_block >= given.size()) throw core::InputError(file, where, "macro '" + verb + "' needs the block **" + p.name);
-          std::vector<const XMLElement*>& b = inner.blocks[p.name];
-          for (const XMLElement* c = given[next_block++]->FirstChildElement(); c; c = c->NextSiblingElement()) b.push_back(c);
-        } else if (const char* v = e->Attribute(p.name.c_str())) {
-          inner.values[p.name] = xacro_literal(substitute(v, scope, file));
-        } else if (p.fallback) {
-          inner.values[p.name] = xacro_literal(substitute(*p.fallback, inner, m.file));
-        } else {
-          throw core::InputError(file, where, "macro '" + verb + "' needs the parameter " + p.name);
-        }
-      }
-      expand_children(m.body, out, inner, m.file, depth + 1);
+      call_macro(e, it->second, out, scope, file, where, depth);
     } else {
       throw core::InputError(file, where, "no macro or xacro element '" + verb + "'");
     }

@@ -20,12 +20,9 @@ int find(std::vector<int>& parent, int x) {
 }
 }  // namespace
 
-MeshReport analyse_mesh(const core::Mesh& mesh) {
-  MeshReport r;
-  r.vertices = static_cast<int>(mesh.vertices.size());
-  r.triangles = static_cast<int>(mesh.triangles.size());
-  r.bounds = core::bounds(mesh);
-
+namespace {
+// boundary, non-manifold and inconsistently wound edges, and the shells (triangles joined by edges)
+void count_topology(const core::Mesh& mesh, MeshReport& r) {
   std::vector<HalfEdge> edges;
   edges.reserve(mesh.triangles.size() * 3);
   for (int t = 0; t < r.triangles; ++t)
@@ -50,6 +47,11 @@ MeshReport analyse_mesh(const core::Mesh& mesh) {
     if (find(parent, t) == t) ++r.shells;
   r.closed = r.boundary_edges == 0 && r.non_manifold_edges == 0 && r.inconsistent_edges == 0;
 
+}
+
+// volume, centre of mass and surface area from signed tetrahedra; an open mesh's from its signed volume when
+// credible, else from its surface centroid; the radii about the centre of mass
+void mass_properties(const core::Mesh& mesh, MeshReport& r) {
   // signed tetrahedra about the box centre: small open holes then bias the result little
   const Eigen::Vector3d o = 0.5 * (r.bounds.min + r.bounds.max);
   double vol6 = 0.0;
@@ -91,6 +93,16 @@ MeshReport analyse_mesh(const core::Mesh& mesh) {
   }
   r.mean_radius_com = r.surface_area > 0.0 ? weighted / r.surface_area : 0.0;
 
+}
+}  // namespace
+
+MeshReport analyse_mesh(const core::Mesh& mesh) {
+  MeshReport r;
+  r.vertices = static_cast<int>(mesh.vertices.size());
+  r.triangles = static_cast<int>(mesh.triangles.size());
+  r.bounds = core::bounds(mesh);
+  count_topology(mesh, r);
+  mass_properties(mesh, r);
   if (!r.closed) {
     std::string w = "open or non-manifold mesh: " + std::to_string(r.boundary_edges) + " boundary, " +
                     std::to_string(r.non_manifold_edges) + " non-manifold, " + std::to_string(r.inconsistent_edges) +

@@ -306,40 +306,36 @@ Units guess_units(const Eigen::Vector3d& extent, double opening_mm, double thinn
   return e < 1.0 ? Units::kMetre : e < kMinGuessedExtentMm ? Units::kInch : Units::kMillimetre;
 }
 
-ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
-  const std::uintmax_t bytes = fs::file_size(path, ec);
-  if (ec || bytes == 0) throw core::InputError(path, "", ec ? "cannot read its size: " + ec.message() : "file is empty");
-
-  // assimp's PLY reader can loop for ever on a malformed header (seen: no end_header, a broken property line), so
-  // PLY headers are checked line by line against the format's grammar before assimp sees the file
-  {
-    std::ifstream f(path, std::ios::binary);
-    std::string head(65536, '\0');
-    f.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(f.gcount()));
-    // assimp takes "ply" in any case ("pLy" too), so the check does
-    std::string magic = head.substr(0, 3);
-    for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (magic == "ply") check_ply_header(path, head, bytes);
-    // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
-    if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
-      std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
-      long long vertices = -1, faces = -1;
-      in >> vertices >> faces;
-      const auto size = static_cast<long long>(bytes);
-      if (vertices < 0 || faces < 0 || vertices > size || faces > size)
-        throw core::InputError(path, "header", "OFF counts " + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
-                                                   " faces: more than a file of " + std::to_string(size) + " bytes can hold");
-    }
+namespace {
+// assimp's PLY reader can loop for ever on a malformed header (seen: no end_header, a broken property line), so
+// PLY headers are checked line by line against the format's grammar before assimp sees the file
+void check_header(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(65536, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(f.gcount()));
+  // assimp takes "ply" in any case ("pLy" too), so the check does
+  std::string magic = head.substr(0, 3);
+  for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (magic == "ply") check_ply_header(path, head, bytes);
+  // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
+  if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
+    std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
+    long long vertices = -1, faces = -1;
+    in >> vertices >> faces;
+    const auto size = static_cast<long long>(bytes);
+    if (vertices < 0 || faces < 0 || vertices > size || faces > size)
+      throw core::InputError(path, "header", "OFF counts " + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
+                                                 " faces: more than a file of " + std::to_string(size) + " bytes can hold");
   }
-  // assimp runs in a child process: Debian's assimp 5.2.5 has crashed (SEGV, failed assertions) and looped for ever
-  // on malformed files found by fuzzing, and no amount of checking before it can rule out the next one. A child that
-  // crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file: a
-  // million-triangle STL (50 MB) takes about 3 s and 1 GB; the memory limit comes on top of what this process
-  // already maps, which the child starts with.
+}
+
+// assimp runs in a child process: Debian's assimp 5.2.5 has crashed (SEGV, failed assertions) and looped for ever
+// on malformed files found by fuzzing, and no amount of checking before it can rule out the next one. A child that
+// crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file: a
+// million-triangle STL (50 MB) takes about 3 s and 1 GB; the memory limit comes on top of what this process
+// already maps, which the child starts with.
+RawMesh read_protected(const std::string& path, std::uintmax_t bytes) {
   ChildLimits limits;
   limits.seconds = 60.0 + 2.0 * static_cast<double>(bytes) / 1e6;
 #if !PINCH_SANITIZED_BUILD  // sanitizers reserve terabytes of shadow address space
@@ -367,14 +363,13 @@ ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm
     raw = decode(path, child.output);
 #endif
 
-  ImportedMesh out;
-  out.mesh = std::move(raw.mesh);
-  core::Mesh& m = out.mesh;
-  const std::uint64_t dropped = raw.dropped;
-  if (dropped) out.warnings.push_back(std::to_string(dropped) + " non-triangle primitives (lines or points) ignored");
-  if (m.triangles.empty()) throw core::InputError(path, "triangles", "the file holds no triangles");
+  return raw;
+}
 
-  std::string ext = fs::path(path).extension().string();
+// the file's units: COLLADA's own, the one given, or a guess from the mesh's size that the gripper could hold
+Units resolve_units(const std::string& path, Units units, double opening_mm, ImportedMesh& out) {
+  const core::Mesh& m = out.mesh;
+  std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".dae") {
     // COLLADA declares its unit and assimp has already scaled the numbers to metres
@@ -391,9 +386,25 @@ ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm
                   units_name(units), mm.x(), mm.y(), mm.z());
     out.warnings.emplace_back(buf);
   }
-  out.units = units;
-  out.scale_to_mm = scale_of(units);
-  for (auto& v : m.vertices) v *= out.scale_to_mm;
+  return units;
+}
+}  // namespace
+
+ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw core::InputError(path, "", "no such file");
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (ec || bytes == 0) throw core::InputError(path, "", ec ? "cannot read its size: " + ec.message() : "file is empty");
+  check_header(path, bytes);
+  RawMesh raw = read_protected(path, bytes);
+  ImportedMesh out;
+  out.mesh = std::move(raw.mesh);
+  if (raw.dropped) out.warnings.push_back(std::to_string(raw.dropped) + " non-triangle primitives (lines or points) ignored");
+  if (out.mesh.triangles.empty()) throw core::InputError(path, "triangles", "the file holds no triangles");
+  out.units = resolve_units(path, units, opening_mm, out);
+  out.scale_to_mm = scale_of(out.units);
+  for (auto& v : out.mesh.vertices) v *= out.scale_to_mm;
   return out;
 }
 

@@ -187,6 +187,89 @@ bool has_receiver(const DrawList& list) {
 
 }  // namespace
 
+namespace {
+// the casters' depth from the light, into the bound shadow map
+void draw_shadow_casters(const DrawList& list, GLuint depth, const GLuint* b, const Eigen::Matrix4f& light_vp) {
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2.0f, 4.0f);  // slope-scaled: no shadow acne on surfaces nearly along the light
+  for (bool transparent : {false, true})
+    draw_batches(list, depth, b, transparent, [](const MeshBatch& m) { return m.casts_shadow; },
+                 [&](const MeshBatch&, GLsizei n, GLsizei instances) {
+                   glUniformMatrix4fv(glGetUniformLocation(depth, "view_projection"), 1, GL_FALSE, light_vp.data());
+                   glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
+                 });
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+// the camera's matrices and the light's, and whether shadows are drawn this frame
+struct Views {
+  Eigen::Matrix4f vp, view, light_vp;
+  bool shadows;
+};
+
+// the opaque or the transparent mesh batches that do (shadowed) or do not receive shadows, with program p
+void draw_meshes(const DrawList& list, GLuint p, const GLuint* b, const Views& v, bool transparent, bool shadowed) {
+  glUseProgram(p);
+  glUniformMatrix4fv(glGetUniformLocation(p, "view_projection"), 1, GL_FALSE, v.vp.data());
+  glUniformMatrix4fv(glGetUniformLocation(p, "view"), 1, GL_FALSE, v.view.data());
+  glUniformMatrix4fv(glGetUniformLocation(p, "light_view_projection"), 1, GL_FALSE, v.light_vp.data());
+  glUniform1i(glGetUniformLocation(p, "shadow_map"), 0);
+  glUniform1f(glGetUniformLocation(p, "shadow_radius"), kShadowSoftness);
+  glUniform1f(glGetUniformLocation(p, "shadow_strength"), kShadowStrength);
+  auto wanted = [&](const MeshBatch& m) { return (v.shadows && m.receives_shadow) == shadowed; };
+  draw_batches(list, p, b, transparent, wanted, [&](const MeshBatch& m, GLsizei n, GLsizei instances) {
+    glUniform1f(glGetUniformLocation(p, "edge_darkening"), 0.0f);
+    glUniform1f(glGetUniformLocation(p, "lit"), m.lit ? 1.0f : 0.0f);
+    if (m.wireframe_overlay) {
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 1.0f);
+    }
+    glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    if (m.wireframe_overlay) {
+      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+      glUniform1f(glGetUniformLocation(p, "edge_darkening"), 0.45f);
+      glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+  });
+}
+
+void draw_lines(const DrawList& list, GLuint line, const GLuint* b, const Eigen::Matrix4f& vp) {
+  for (const LineBatch* lines : {&list.glyph_lines, &list.lines}) {
+    if (lines->points.empty()) continue;
+    glUseProgram(line);
+    glUniformMatrix4fv(glGetUniformLocation(line, "view_projection"), 1, GL_FALSE, vp.data());
+    upload(b[0], lines->points);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    upload(b[1], lines->colours);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines->points.size()));
+  }
+}
+
+// the 2-D overlay in pixels, with the labels' boxes and text added, over everything
+void draw_overlay(Overlay overlay, GLuint program, const GLuint* b, int w, int h) {
+  if (overlay.points.empty()) return;
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(program);
+  glUniform2f(glGetUniformLocation(program, "viewport"), float(w), float(h));
+  upload(b[0], overlay.points);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  upload(b[1], overlay.colours);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay.points.size()));
+  glEnable(GL_DEPTH_TEST);
+}
+}  // namespace
+
 void Renderer::draw(const DrawList& list, Quality quality) {
   load_gl(context_);
   const int w = context_.width(), h = context_.height();
@@ -195,23 +278,13 @@ void Renderer::draw(const DrawList& list, Quality quality) {
   GLuint* b = gl_->buffers;
   glBindVertexArray(gl_->vao);
   const bool full = quality == Quality::kFull, shadows = full && has_receiver(list);
-  const Eigen::Matrix4f light_vp = shadows ? light_view_projection(list) : Eigen::Matrix4f::Identity();
+  const Views v{view_projection(list, w, h).cast<float>(), list.camera.view().cast<float>(),
+                shadows ? light_view_projection(list) : Eigen::Matrix4f::Identity(), shadows};
   if (shadows) {
     gl_->shadow.ensure(kShadowMapSize, context_.name());
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->shadow.framebuffer());
     glViewport(0, 0, kShadowMapSize, kShadowMapSize);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(2.0f, 4.0f);  // slope-scaled: no shadow acne on surfaces nearly along the light
-    for (bool transparent : {false, true})
-      draw_batches(list, gl_->depth, b, transparent, [](const MeshBatch& m) { return m.casts_shadow; },
-                   [&](const MeshBatch&, GLsizei n, GLsizei instances) {
-                     glUniformMatrix4fv(glGetUniformLocation(gl_->depth, "view_projection"), 1, GL_FALSE, light_vp.data());
-                     glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
-                   });
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    draw_shadow_casters(list, gl_->depth, b, v.light_vp);
   }
   const bool antialias = full && gl_->samples > 0;
   if (antialias) gl_->multisampled.ensure(w, h, gl_->samples, context_.name());
@@ -223,57 +296,17 @@ void Renderer::draw(const DrawList& list, Quality quality) {
   glDepthFunc(GL_LESS);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  const Eigen::Matrix4f vp = view_projection(list, w, h).cast<float>(), view = list.camera.view().cast<float>();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadows ? gl_->shadow.texture() : 0);
 
-  auto draw_meshes = [&](bool transparent, bool shadowed) {
-    const GLuint p = shadowed ? gl_->shadowed : gl_->mesh;
-    glUseProgram(p);
-    glUniformMatrix4fv(glGetUniformLocation(p, "view_projection"), 1, GL_FALSE, vp.data());
-    glUniformMatrix4fv(glGetUniformLocation(p, "view"), 1, GL_FALSE, view.data());
-    glUniformMatrix4fv(glGetUniformLocation(p, "light_view_projection"), 1, GL_FALSE, light_vp.data());
-    glUniform1i(glGetUniformLocation(p, "shadow_map"), 0);
-    glUniform1f(glGetUniformLocation(p, "shadow_radius"), kShadowSoftness);
-    glUniform1f(glGetUniformLocation(p, "shadow_strength"), kShadowStrength);
-    auto wanted = [&](const MeshBatch& m) { return (shadows && m.receives_shadow) == shadowed; };
-    draw_batches(list, p, b, transparent, wanted, [&](const MeshBatch& m, GLsizei n, GLsizei instances) {
-      glUniform1f(glGetUniformLocation(p, "edge_darkening"), 0.0f);
-      glUniform1f(glGetUniformLocation(p, "lit"), m.lit ? 1.0f : 0.0f);
-      if (m.wireframe_overlay) {
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);
-      }
-      glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
-      glDisable(GL_POLYGON_OFFSET_FILL);
-      if (m.wireframe_overlay) {
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glUniform1f(glGetUniformLocation(p, "edge_darkening"), 0.45f);
-        glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-      }
-    });
-  };
-
   glDisable(GL_BLEND);  // opaque instances: blending them changes nothing and costs llvmpipe a read per fragment
-  draw_meshes(false, false);
-  if (shadows) draw_meshes(false, true);
+  draw_meshes(list, gl_->mesh, b, v, false, false);
+  if (shadows) draw_meshes(list, gl_->shadowed, b, v, false, true);
   glEnable(GL_BLEND);
-  for (const LineBatch* lines : {&list.glyph_lines, &list.lines}) {
-    if (lines->points.empty()) continue;
-    glUseProgram(gl_->line);
-    glUniformMatrix4fv(glGetUniformLocation(gl_->line, "view_projection"), 1, GL_FALSE, vp.data());
-    upload(b[0], lines->points);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    upload(b[1], lines->colours);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines->points.size()));
-  }
+  draw_lines(list, gl_->line, b, v.vp);
   glDepthMask(GL_FALSE);
-  draw_meshes(true, false);
-  if (shadows) draw_meshes(true, true);
+  draw_meshes(list, gl_->mesh, b, v, true, false);
+  if (shadows) draw_meshes(list, gl_->shadowed, b, v, true, true);
   glDepthMask(GL_TRUE);
 
   Overlay overlay = list.overlay;
@@ -282,19 +315,7 @@ void Renderer::draw(const DrawList& list, Quality quality) {
     overlay.rect(float(p.x() - 4), float(p.y() - 4), float(p.x() + 6 + 12 * l.text.size()), float(p.y() + 18), {1, 1, 1, 0.85f});
     overlay.text(float(p.x()), float(p.y()), l.text, l.colour, 2.0f);
   }
-  if (!overlay.points.empty()) {
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(gl_->overlay);
-    glUniform2f(glGetUniformLocation(gl_->overlay, "viewport"), float(w), float(h));
-    upload(b[0], overlay.points);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    upload(b[1], overlay.colours);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(overlay.points.size()));
-    glEnable(GL_DEPTH_TEST);
-  }
+  draw_overlay(std::move(overlay), gl_->overlay, b, w, h);
   if (antialias) {  // the samples of each pixel averaged into the target
     glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->multisampled.framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);

@@ -80,42 +80,98 @@ void add_skeleton_layer(const SceneData& d, LayerTarget& t) {
   }
 }
 
-void add_glyph_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
-  if (!d.database && !d.selection) return;
-  const auto& part = d.part;
-  const Eigen::Vector4f ink = colours::kInk;
-  // glyphs: (pose, value) of every shown grasp; contacts of the inspected one
-  struct Glyph { Eigen::Isometry3d pose; double value; };
+namespace {
+// (pose, value) of every shown grasp; the inspected one's pose and contacts (point, normal)
+struct Glyphs {
+  struct Glyph {
+    Eigen::Isometry3d pose;
+    double value;
+  };
   std::vector<Glyph> glyphs;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;
   std::optional<Eigen::Isometry3d> inspected;
-  if (d.database) {
-    const core::GraspSet& set = *d.database;
-    const auto& sc = set.scores;
-    const std::vector<bool> shown = shown_samples(set, s.filter, s.top_percent);
-    for (std::size_t i = 0; i < set.samples.size(); ++i)
-      if (shown[i]) glyphs.push_back({set.samples[i].pose, sc.present() ? measure(sc, i, s.colour_by) : 1.0});
-    long pick = s.inspect;
-    if (pick == kInspectBest && sc.present())
-      pick = static_cast<long>(std::max_element(sc.Q.begin(), sc.Q.end()) - sc.Q.begin());
-    if (pick >= 0) {
-      if (pick >= static_cast<long>(set.samples.size())) throw core::InputError(s.grasps, "inspect", "no such sample");
-      const auto& g = set.samples[pick];
-      inspected = g.pose;
-      for (std::uint32_t c = 0; c < g.contact_count; ++c)
-        contacts.emplace_back(set.contacts[g.contact_begin + c].point, set.contacts[g.contact_begin + c].normal);
-    }
-  } else {
-    const io::GraspSelection& set = *d.selection;
-    for (const auto& g : set.grasps)
-      glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : s.colour_by == "lambda" ? std::max(g.lambda, 0.0)
-                                : s.colour_by == "Q" ? g.Q : 1.0});
-    const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
-    if (pick >= 0) {
-      if (pick >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
-      inspected = set.grasps[pick].pose;
-    }
+};
+
+Glyphs database_glyphs(const Scene& s, const core::GraspSet& set) {
+  Glyphs out;
+  auto& [glyphs, contacts, inspected] = out;
+  const auto& sc = set.scores;
+  const std::vector<bool> shown = shown_samples(set, s.filter, s.top_percent);
+  for (std::size_t i = 0; i < set.samples.size(); ++i)
+    if (shown[i]) glyphs.push_back({set.samples[i].pose, sc.present() ? measure(sc, i, s.colour_by) : 1.0});
+  long pick = s.inspect;
+  if (pick == kInspectBest && sc.present())
+    pick = static_cast<long>(std::max_element(sc.Q.begin(), sc.Q.end()) - sc.Q.begin());
+  if (pick >= 0) {
+    if (pick >= static_cast<long>(set.samples.size())) throw core::InputError(s.grasps, "inspect", "no such sample");
+    const auto& g = set.samples[pick];
+    inspected = g.pose;
+    for (std::uint32_t c = 0; c < g.contact_count; ++c)
+      contacts.emplace_back(set.contacts[g.contact_begin + c].point, set.contacts[g.contact_begin + c].normal);
   }
+  return out;
+}
+
+Glyphs selection_glyphs(const Scene& s, const io::GraspSelection& set) {
+  Glyphs out;
+  auto& [glyphs, contacts, inspected] = out;
+  for (const auto& g : set.grasps)
+    glyphs.push_back({g.pose, s.colour_by == "q" ? g.q : s.colour_by == "r" ? g.r : s.colour_by == "lambda" ? std::max(g.lambda, 0.0)
+                              : s.colour_by == "Q" ? g.Q : 1.0});
+  const long pick = s.inspect == kInspectBest ? 0 : s.inspect;  // a set is stored best first
+  if (pick >= 0) {
+    if (pick >= static_cast<long>(set.grasps.size())) throw core::InputError(s.grasps, "inspect", "no such grasp");
+    inspected = set.grasps[pick].pose;
+  }
+  return out;
+}
+
+// the inspected grasp's gripper, its cross-section and its contacts with their normals
+void add_inspected(const SceneData& d, const Glyphs& g, LayerTarget& t) {
+  const auto& inspected = g.inspected;
+  const auto& part = d.part;
+  add_gripper(t, *inspected);
+  if (part) {
+    // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
+    // within the gripper's reach, as in Fig. 5
+    const double reach = std::max(t.gripper.max_opening, t.gripper.finger_length + t.gripper.insertion_depth);
+    std::vector<geom::SectionSegment> section;
+    geom::slice_plane(part->mesh, geom::triangles_near(part->mesh, inspected->translation(), reach), *inspected, section);
+    for (const auto& seg : section)
+      for (const auto& q : {seg.a, seg.b}) {
+        t.list.lines.points.push_back((*inspected * Eigen::Vector3d(q.x(), 0, q.y())).cast<float>());
+        t.list.lines.colours.push_back(colours::kSection);
+      }
+  }
+  for (const auto& [p, n] : g.contacts) {
+    t.cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0 * t.k));
+    t.cubes.instance_colours.push_back(colours::kContact);
+    t.list.lines.points.push_back(p.cast<float>());
+    t.list.lines.points.push_back((p - n * 8.0 * t.k).cast<float>());
+    t.list.lines.colours.insert(t.list.lines.colours.end(), 2, colours::kContactNormal);
+  }
+}
+
+// the colour map's bar, from 0 to the largest value shown
+void add_legend(const Scene& s, double vmax, LayerTarget& t) {
+  const Eigen::Vector4f ink = colours::kInk;
+  const float x0 = float(s.width) - 60, y0 = 40, h = 200;
+  for (int band = 0; band < 50; ++band) {
+    const Eigen::Vector3f c = quality_colour(1.0 - band / 49.0);
+    t.list.overlay.rect(x0, y0 + h * band / 50, x0 + 20, y0 + h * (band + 1) / 50 + 0.5f, {c.x(), c.y(), c.z(), 1.0f});
+  }
+  std::ostringstream top;
+  top.precision(3);
+  top << vmax;
+  t.list.overlay.text(x0 - 30, y0 - 22, name(s.colour_by) + (" " + top.str()), ink, 1.5f);
+  t.list.overlay.text(x0 + 24, y0 + h - 10, "0", ink, 1.5f);
+}
+}  // namespace
+
+void add_glyph_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
+  if (!d.database && !d.selection) return;
+  const Glyphs shown = d.database ? database_glyphs(s, *d.database) : selection_glyphs(s, *d.selection);
+  const auto& glyphs = shown.glyphs;
   double vmax = 0.0;
   for (const auto& g : glyphs) vmax = std::max(vmax, std::isfinite(g.value) ? g.value : 0.0);
   if (vmax <= 0) vmax = 1.0;
@@ -131,40 +187,8 @@ void add_glyph_layer(const Scene& s, const SceneData& d, LayerTarget& t) {
     else add_glyph_bars(t.cubes, g.pose, len, TGlyph::width(len, t.k), rgba);
     t.box.extend(g.pose.translation());
   }
-  if (inspected) {
-    add_gripper(t, *inspected);
-    if (part) {
-      // the cross-section of this grasp (plane y = 0 of the gripper frame, the plane the fingers close in),
-      // within the gripper's reach, as in Fig. 5
-      const double reach = std::max(t.gripper.max_opening, t.gripper.finger_length + t.gripper.insertion_depth);
-      std::vector<geom::SectionSegment> section;
-      geom::slice_plane(part->mesh, geom::triangles_near(part->mesh, inspected->translation(), reach), *inspected, section);
-      for (const auto& seg : section)
-        for (const auto& q : {seg.a, seg.b}) {
-          t.list.lines.points.push_back((*inspected * Eigen::Vector3d(q.x(), 0, q.y())).cast<float>());
-          t.list.lines.colours.push_back(colours::kSection);
-        }
-    }
-    for (const auto& [p, n] : contacts) {
-      t.cubes.instance_poses.push_back(to_matrix(Eigen::Isometry3d(Eigen::Translation3d(p)), 2.0 * t.k));
-      t.cubes.instance_colours.push_back(colours::kContact);
-      t.list.lines.points.push_back(p.cast<float>());
-      t.list.lines.points.push_back((p - n * 8.0 * t.k).cast<float>());
-      t.list.lines.colours.insert(t.list.lines.colours.end(), 2, colours::kContactNormal);
-    }
-  }
-  if (s.legend) {
-    const float x0 = float(s.width) - 60, y0 = 40, h = 200;
-    for (int band = 0; band < 50; ++band) {
-      const Eigen::Vector3f c = quality_colour(1.0 - band / 49.0);
-      t.list.overlay.rect(x0, y0 + h * band / 50, x0 + 20, y0 + h * (band + 1) / 50 + 0.5f, {c.x(), c.y(), c.z(), 1.0f});
-    }
-    std::ostringstream top;
-    top.precision(3);
-    top << vmax;
-    t.list.overlay.text(x0 - 30, y0 - 22, name(s.colour_by) + (" " + top.str()), ink, 1.5f);
-    t.list.overlay.text(x0 + 24, y0 + h - 10, "0", ink, 1.5f);
-  }
+  if (shown.inspected) add_inspected(d, shown, t);
+  if (s.legend) add_legend(s, vmax, t);
 }
 
 void add_pile_layer(const Scene& s, const SceneData& d, LayerTarget& t) {

@@ -155,12 +155,8 @@ void StudioApp::rebuild() {
   dirty_ = false;
 }
 
-void StudioApp::frame() {
-  poll_worker();
-  poll_pile();
-  poll_pick();
-  advance_pick(ImGui::GetIO().DeltaTime);
-  poll_suggestion();
+// the skeleton and the session's settings, each written when it changed since the last autosave
+void StudioApp::autosave() {
   if (doc.data.part && doc.editor.revision() != autosaved_revision_) {
     try {
       std::filesystem::create_directories(std::filesystem::path(autosave_path()).parent_path());
@@ -185,41 +181,40 @@ void StudioApp::frame() {
       }
     }
   }
+}
+
+// viewport clicks and drags: nodes placed and moved, glyphs inspected, the camera orbited, panned and zoomed
+void StudioApp::handle_mouse() {
   ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantCaptureMouse) {
-    // Shift + left-drag on a node moves it, kept inside the part at the chord middle under the cursor
-    if (io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      drag_node_ = node_under(io.MousePos.x, io.MousePos.y);
-      drag_started_ = false;
-    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      click_viewport(io.MousePos.x, io.MousePos.y);
-    }
-    if (drag_node_ >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && doc.data.part) {
-      const auto [o, d] = camera.ray(io.MousePos.x, io.MousePos.y, width_, height_);
-      if (const auto p = chord_midpoint(doc.data.part->mesh, o, d)) {
-        doc.editor.move_node(drag_node_, *p, !drag_started_);
-        drag_started_ = true;
-      }
-    }
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_node_ = -1;
-    // inspect mode: hovering over a glyph inspects it
-    if (mode == Mode::kInspect && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && doc.data.database) {
-      const long before = scene.inspect;
-      inspect_at(io.MousePos.x, io.MousePos.y);
-      if (scene.inspect < 0) scene.inspect = before;
-      dirty_ = scene.inspect != before || dirty_;
-    }
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) camera.pan(io.MouseDelta.x, io.MouseDelta.y, height_);
-    if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
+  if (io.WantCaptureMouse) return;
+  // Shift + left-drag on a node moves it, kept inside the part at the chord middle under the cursor
+  if (io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    drag_node_ = node_under(io.MousePos.x, io.MousePos.y);
+    drag_started_ = false;
+  } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    click_viewport(io.MousePos.x, io.MousePos.y);
   }
-  if (!io.WantCaptureKeyboard) {
-    run_pressed_shortcuts(*this);
+  if (drag_node_ >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && doc.data.part) {
+    const auto [o, d] = camera.ray(io.MousePos.x, io.MousePos.y, width_, height_);
+    if (const auto p = chord_midpoint(doc.data.part->mesh, o, d)) {
+      doc.editor.move_node(drag_node_, *p, !drag_started_);
+      drag_started_ = true;
+    }
   }
-  ui_menu();
-  ui_panels();
-  ui_empty_view();
-  ui_file_browser();
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_node_ = -1;
+  // inspect mode: hovering over a glyph inspects it
+  if (mode == Mode::kInspect && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) && doc.data.database) {
+    const long before = scene.inspect;
+    inspect_at(io.MousePos.x, io.MousePos.y);
+    if (scene.inspect < 0) scene.inspect = before;
+    dirty_ = scene.inspect != before || dirty_;
+  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) camera.pan(io.MouseDelta.x, io.MouseDelta.y, height_);
+  if (io.MouseWheel != 0) camera.zoom(io.MouseWheel);
+}
+
+void StudioApp::ui_quit_prompt() {
   if (quit_prompt_) {
     ImGui::OpenPopup("Unsaved changes");
     quit_prompt_ = false;
@@ -233,8 +228,10 @@ void StudioApp::frame() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  const bool rebuilt = dirty_ || built_revision_ != doc.editor.revision();
-  if (rebuilt) rebuild();
+}
+
+// the scene: thinned and fast while the view moves, the kept full-quality image at rest
+void StudioApp::draw_scene(bool rebuilt) {
   const render::Camera view = camera.camera();
   const bool moving = last_camera_ && (view.eye != last_camera_->eye || view.target != last_camera_->target ||
                                        view.up != last_camera_->up || view.fov_deg != last_camera_->fov_deg);
@@ -259,6 +256,25 @@ void StudioApp::frame() {
     kept_fresh_ = true;
   }
   last_shown_ = shown;
+}
+
+void StudioApp::frame() {
+  poll_worker();
+  poll_pile();
+  poll_pick();
+  advance_pick(ImGui::GetIO().DeltaTime);
+  poll_suggestion();
+  autosave();
+  handle_mouse();
+  if (!ImGui::GetIO().WantCaptureKeyboard) run_pressed_shortcuts(*this);
+  ui_menu();
+  ui_panels();
+  ui_empty_view();
+  ui_file_browser();
+  ui_quit_prompt();
+  const bool rebuilt = dirty_ || built_revision_ != doc.editor.revision();
+  if (rebuilt) rebuild();
+  draw_scene(rebuilt);
 }
 
 void headless_frame(StudioApp& app, int w, int h) {

@@ -142,6 +142,10 @@ class StudioApp {
   void apply_session_view(const render::Scene& view);  ///< its display fields only
   std::string autosaved_session_;
   void rebuild();
+  void autosave();
+  void handle_mouse();
+  void ui_quit_prompt();
+  void draw_scene(bool rebuilt);
   void poll_worker();
   void ui_menu();
   void track_edit();  ///< after a settings widget: its use from grab to release is one undo step
