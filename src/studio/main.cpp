@@ -52,7 +52,7 @@ int run_window(const std::string& part, const std::string& units, const std::str
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window);
   }
-  std::printf("status      %s\n", app.status.c_str());
+  std::printf("status      %s\n", app.status.text.c_str());
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

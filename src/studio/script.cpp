@@ -30,7 +30,7 @@ struct Script {
   std::string error;
   void frame() { headless_frame(app, w, h); }
   bool fail(const std::string& why) { return error = why, false; }
-  bool ok_unless_error() { return app.status.rfind("error", 0) == 0 ? fail(app.status) : true; }
+  bool ok_unless_error() { return app.status.failed() ? fail(app.status.text) : true; }
   void click(double x, double y, int button) {
     ImGuiIO& io = ImGui::GetIO();
     io.MousePos = ImVec2(float(x), float(y));
@@ -60,15 +60,15 @@ std::string word(Args& a) {
 const ScriptCommand kScriptCommands[] = {
     {"open", "PART [UNITS]", [](Script& s, Args& a) {
        const std::string p = word(a), units = word(a);
-       return s.app.open_part(p, units.empty() ? "auto" : units) || s.fail(s.app.status);
+       return s.app.open_part(p, units.empty() ? "auto" : units) || s.fail(s.app.status.text);
      }},
-    {"skeleton", "FILE", [](Script& s, Args& a) { return s.app.open_skeleton(word(a)) || s.fail(s.app.status); }},
+    {"skeleton", "FILE", [](Script& s, Args& a) { return s.app.open_skeleton(word(a)) || s.fail(s.app.status.text); }},
     {"gripper", "FILE|box", [](Script& s, Args& a) {
        const std::string file = word(a);
        if (file == "box") return s.app.use_box_gripper(), true;
-       return s.app.open_gripper(file) || s.fail(s.app.status);
+       return s.app.open_gripper(file) || s.fail(s.app.status.text);
      }},
-    {"save-skeleton", "FILE", [](Script& s, Args& a) { return s.app.save_skeleton(word(a)) || s.fail(s.app.status); }},
+    {"save-skeleton", "FILE", [](Script& s, Args& a) { return s.app.save_skeleton(word(a)) || s.fail(s.app.status.text); }},
     {"view", "iso|top|front|camera", [](Script& s, Args& a) {
        const auto v = render::parse_view_direction(word(a));
        if (!v) return s.fail("view: " + render::expected_view_directions());
@@ -181,8 +181,8 @@ const ScriptCommand kScriptCommands[] = {
        return true;
      }},
     {"inspect-best", "", [](Script& s, Args&) { return s.app.inspect_best(), true; }},
-    {"add-nominal", "", [](Script& s, Args&) { return s.app.add_nominal() || s.fail(s.app.status); }},
-    {"save-nominal", "FILE", [](Script& s, Args& a) { return s.app.save_nominal(word(a)) || s.fail(s.app.status); }},
+    {"add-nominal", "", [](Script& s, Args&) { return s.app.add_nominal() || s.fail(s.app.status.text); }},
+    {"save-nominal", "FILE", [](Script& s, Args& a) { return s.app.save_nominal(word(a)) || s.fail(s.app.status.text); }},
     {"pile", "[SEED]", [](Script& s, Args& a) {
        unsigned seed = 1;
        a >> seed;
@@ -216,10 +216,10 @@ const ScriptCommand kScriptCommands[] = {
        std::size_t k = 0;
        a >> k;
        if (k >= s.app.recent.size()) return s.fail("no recent part " + std::to_string(k));
-       return s.app.open_part(s.app.recent[k]) || s.fail(s.app.status);
+       return s.app.open_part(s.app.recent[k]) || s.fail(s.app.status.text);
      }},
-    {"save-session", "FILE", [](Script& s, Args& a) { return s.app.save_session(word(a)) || s.fail(s.app.status); }},
-    {"load-session", "FILE", [](Script& s, Args& a) { return s.app.load_session(word(a)) || s.fail(s.app.status); }},
+    {"save-session", "FILE", [](Script& s, Args& a) { return s.app.save_session(word(a)) || s.fail(s.app.status.text); }},
+    {"load-session", "FILE", [](Script& s, Args& a) { return s.app.load_session(word(a)) || s.fail(s.app.status.text); }},
     {"kill", "(as a user's kill -9: tests check that the autosave survives it)", [](Script&, Args&) {
        std::fflush(stdout);
        std::raise(SIGKILL);
@@ -271,7 +271,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
   std::string line, shown;
   int number = 0, status = 0;
   while (status == 0 && std::getline(in, line)) {
-    if (app.status != shown) std::printf("status      %s\n", (shown = app.status).c_str());
+    if (app.status.text != shown) std::printf("status      %s\n", (shown = app.status.text).c_str());
     ++number;
     Args args(line);
     std::string name;
@@ -286,7 +286,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       status = 2;
     }
   }
-  if (app.status != shown) std::printf("status      %s\n", app.status.c_str());
+  if (app.status.text != shown) std::printf("status      %s\n", app.status.text.c_str());
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
   return status;

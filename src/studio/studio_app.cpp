@@ -94,12 +94,12 @@ void StudioApp::inspect_best() {
 }
 
 bool StudioApp::add_nominal() {
-  if (!doc.data.database || scene.inspect < 0) return status = "error: inspect a grasp first", false;
+  if (!doc.data.database || scene.inspect < 0) return status.error("inspect a grasp first"), false;
   const Eigen::Isometry3d& T = doc.data.database->samples[scene.inspect].pose;
   doc.edit([&] {
     doc.nominal.push_back({"N" + std::to_string(doc.nominal.size() + 1), T.translation(), T.linear().col(2), T.linear().col(0)});
   });
-  status = "nominal grasp " + doc.nominal.back().name + " = sample " + std::to_string(scene.inspect);
+  status.info("nominal grasp " + doc.nominal.back().name + " = sample " + std::to_string(scene.inspect));
   return true;
 }
 
@@ -148,7 +148,7 @@ void StudioApp::rebuild() {
       list_ = render::build_draw_list(scene, doc.data);
     }
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
   }
   moving_list_.reset();
   built_revision_ = doc.editor.revision();
@@ -164,7 +164,7 @@ void StudioApp::autosave() {
       s.part_file = doc.data.part->file, s.part_sha256 = doc.data.part->sha256;
       io::write_skeleton(autosave_path(), s);  // written to a temporary file, then renamed
     } catch (const std::exception& e) {
-      status = std::string("error: autosave: ") + e.what();
+      status.error(std::string("autosave: ") + e.what());
     }
     autosaved_revision_ = doc.editor.revision();
   }
@@ -177,7 +177,7 @@ void StudioApp::autosave() {
         io::write_file_atomically(session_autosave_path(), now + "\n");
         autosaved_session_ = std::move(now);
       } catch (const std::exception& e) {
-        status = std::string("error: autosave: ") + e.what();
+        status.error(std::string("autosave: ") + e.what());
       }
     }
   }

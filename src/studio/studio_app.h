@@ -21,6 +21,7 @@
 #include "document.h"
 #include "session_file.h"
 #include "skeleton_editor.h"
+#include "status.h"
 
 namespace pinch::studio {
 
@@ -124,7 +125,8 @@ class StudioApp {
   Document doc;                 ///< part, skeleton, gripper, parameters, {N}, grasp set: what a session saves
   render::Scene scene;          ///< view options, exactly what `pinch render` takes
   OrbitCamera camera;
-  std::string status = "open a part: File > Open, or pinch-studio PART";
+  /// What the last action said; the script checks its kind, not its words.
+  Status status{Status::Kind::kInfo, "open a part: File > Open, or pinch-studio PART"};
   std::string skeleton_path = "skeleton.json";
   bool quit = false;
   /// Set when the window asks to close: quits at once if nothing is unsaved, else asks.

@@ -27,15 +27,15 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     doc.editor.reset(core::Skeleton{});
     fit_view({Eigen::Isometry3d::Identity()});
     remember(path);
-    status = "opened " + path + " (" + std::to_string(doc.data.part->mesh.triangles.size()) + " triangles)";
+    status.info("opened " + path + " (" + std::to_string(doc.data.part->mesh.triangles.size()) + " triangles)");
     dirty_ = true;
     const std::string autosave = autosave_path();
     if (std::filesystem::exists(autosave)) {
       try {
         doc.editor.reset(io::read_skeleton(autosave));
-        status += "; recovered the autosaved skeleton " + autosave;
+        status.text += "; recovered the autosaved skeleton " + autosave;
       } catch (const std::exception& e) {
-        status += std::string("; the autosaved skeleton is unreadable: ") + e.what();
+        status.text += std::string("; the autosaved skeleton is unreadable: ") + e.what();
       }
     }
     // the rest of the last session on this part (gripper, parameters, nominal grasps, view), as autosaved
@@ -44,9 +44,9 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
         const SessionFile session = parse_session(io::read_file(s), s);
         doc.gripper = session.gripper, doc.params = session.params, doc.nominal = session.nominal;
         if (session.view) apply_session_view(*session.view);
-        status += "; recovered the autosaved session " + s;
+        status.text += "; recovered the autosaved session " + s;
       } catch (const std::exception& e) {
-        status += std::string("; the autosaved session is unreadable: ") + e.what();
+        status.text += std::string("; the autosaved session is unreadable: ") + e.what();
       }
     }
     doc.reset_history();
@@ -54,7 +54,7 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     autosaved_session_ = doc.data.part ? doc.session_json(scene).dump() : "";
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }
@@ -137,10 +137,10 @@ bool StudioApp::save_session(const std::string& path) {
     }
     io::write_file_atomically(path, j.dump(1) + "\n");
     saved_revision_ = doc.editor.revision();
-    status = "saved session " + path;
+    status.info("saved session " + path);
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }
@@ -161,11 +161,11 @@ bool StudioApp::load_session(const std::string& path) {
     doc.data.database = std::move(db);
     if (session.view) apply_session_view(*session.view);
     saved_revision_ = doc.editor.revision();
-    status = "session " + path;
+    status.info("session " + path);
     dirty_ = true;
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }
@@ -181,10 +181,10 @@ bool StudioApp::open_skeleton(const std::string& path) {
     doc.reset_history();
     skeleton_path = path;
     saved_revision_ = doc.editor.revision();
-    status = "skeleton " + path;
+    status.info("skeleton " + path);
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }
@@ -195,10 +195,10 @@ bool StudioApp::open_gripper(const std::string& path) {
     doc.edit([&] { doc.gripper = g; });
     dirty_ = true;
     if (std::find(gripper_files_.begin(), gripper_files_.end(), path) == gripper_files_.end()) gripper_files_.push_back(path);
-    status = "gripper " + g.name + (g.meshes ? " (described)" : "") + ": generate again to use it";
+    status.info("gripper " + g.name + (g.meshes ? " (described)" : "") + ": generate again to use it");
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }
@@ -206,7 +206,7 @@ bool StudioApp::open_gripper(const std::string& path) {
 void StudioApp::use_box_gripper() {
   doc.edit([&] { doc.gripper = core::GripperSpec{}; });
   dirty_ = true;
-  status = "box gripper: generate again to use it";
+  status.info("box gripper: generate again to use it");
 }
 
 bool StudioApp::save_skeleton(const std::string& path) {
@@ -216,10 +216,10 @@ bool StudioApp::save_skeleton(const std::string& path) {
     io::write_skeleton(path, s);
     skeleton_path = path;
     saved_revision_ = doc.editor.revision();
-    status = "saved " + path;
+    status.info("saved " + path);
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }
@@ -227,10 +227,10 @@ bool StudioApp::save_skeleton(const std::string& path) {
 bool StudioApp::save_nominal(const std::string& path) {
   try {
     io::write_nominal_grasps(path, doc.nominal, doc.data.part ? doc.data.part->file : "");
-    status = "saved " + path;
+    status.info("saved " + path);
     return true;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
     return false;
   }
 }

@@ -12,7 +12,7 @@
 namespace pinch::studio {
 
 void StudioApp::generate() {
-  if (!doc.data.part) return void(status = "error: no part");
+  if (!doc.data.part) return status.error("no part");
   try {
     grasp::check_skeleton(*doc.data.part, doc.editor.skeleton(), doc.params, "skeleton");
     if (doc.editor.skeleton().segments.empty()) throw std::runtime_error("the skeleton has no segment: click on the part to add nodes");
@@ -22,16 +22,16 @@ void StudioApp::generate() {
     doc.data.database.reset();
     scene.inspect = -1;
     preview_version_ = 0;
-    status = "generating";
+    status.info("generating");
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
   }
 }
 
 void StudioApp::make_pile(unsigned seed) {
   if (!doc.data.part || !doc.data.database || !doc.data.database->scores.present())
-    return void(status = "error: a pile needs a part and a generated grasp set");
-  if (doc.editor.skeleton().segments.empty()) return void(status = "error: a pile needs the skeleton (its convex pieces)");
+    return status.error("a pile needs a part and a generated grasp set");
+  if (doc.editor.skeleton().segments.empty()) return status.error("a pile needs the skeleton (its convex pieces)");
   pile_seed = seed;
   io::GraspSelection top;
   for (std::size_t i : grasp::top_by_quality(*doc.data.database, 10.0)) {
@@ -41,7 +41,7 @@ void StudioApp::make_pile(unsigned seed) {
   }
   top.gripper_json = doc.data.database->gripper_json;
   top.rule = "top 10% by Q";
-  status = "simulating pile " + std::to_string(seed);
+  status.info("simulating pile " + std::to_string(seed));
   pile_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, nominal = doc.nominal,
                    top = std::move(top), seed, candidates = scene.candidates](JobControl& control) {
     control.stage = "simulating the pile";
@@ -73,12 +73,12 @@ void StudioApp::make_pile(unsigned seed) {
 }
 
 void StudioApp::suggest_skeleton() {
-  if (!doc.data.part) return void(status = "error: no part");
+  if (!doc.data.part) return status.error("no part");
   if (suggest_job_.start([part = *doc.data.part](JobControl& control) {
         control.stage = "mean-curvature flow";
         return geom::suggest_skeleton(part);
       }))
-    status = "suggesting a skeleton (mean-curvature flow)";
+    status.info("suggesting a skeleton (mean-curvature flow)");
 }
 
 void StudioApp::wait_for_suggestion() {
@@ -92,15 +92,15 @@ void StudioApp::poll_suggestion() {
   try {
     const auto taken = suggest_job_.take();
     if (!taken) {
-      if (cancelled) status = "skeleton suggestion cancelled";
+      if (cancelled) status.info("skeleton suggestion cancelled");
       return;
     }
     const geom::SkeletonSuggestion& s = *taken;
     doc.editor.replace(s.skeleton);
-    status = "suggested " + std::to_string(s.skeleton.segments.size()) + " segments (Ctrl+Z undoes)";
-    for (const auto& w : s.warnings) status += "; " + w;
+    status.info("suggested " + std::to_string(s.skeleton.segments.size()) + " segments (Ctrl+Z undoes)");
+    for (const auto& w : s.warnings) status.text += "; " + w;
   } catch (const std::exception& e) {
-    status = std::string("error: ") + e.what();
+    status.error(e.what());
   }
 }
 
@@ -113,17 +113,17 @@ void StudioApp::poll_pile() {
   if (!pile_job_.ready()) return;
   try {
     auto taken = pile_job_.take();
-    if (!taken) return void(status = "pile " + std::to_string(pile_seed) + " cancelled");
+    if (!taken) return status.info("pile " + std::to_string(pile_seed) + " cancelled");
     pile_ = std::move(taken);
     pick_.reset();  // a pick belongs to the pile it was made in
     pick_playing = false;
     camera.standard(render::ViewDirection::kIso);
     fit_view(pile_->pile.poses);  // frame the whole pile
-    status = "pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
-             std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)";
+    status.info("pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
+             std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)");
     show_pile = true;
   } catch (const std::exception& e) {
-    status = std::string("error: pile: ") + e.what();
+    status.error(std::string("pile: ") + e.what());
   }
   dirty_ = true;
 }
@@ -142,13 +142,13 @@ void StudioApp::poll_worker() {
     previous_database_.reset();
     doc.data.database = std::move(*r);
     const auto& sc = doc.data.database->scores;
-    status = "generated " + std::to_string(doc.data.database->samples.size()) + " samples: " +
+    status.info("generated " + std::to_string(doc.data.database->samples.size()) + " samples: " +
              std::to_string(doc.data.database->feasible()) + " feasible, " + std::to_string(sc.count(core::GraspScores::kStable)) +
-             " stable, " + std::to_string(sc.count(core::GraspScores::kRobust)) + " robust";
+             " stable, " + std::to_string(sc.count(core::GraspScores::kRobust)) + " robust");
     dirty_ = true;
   }
   if (std::string e = worker_.take_error(); !e.empty()) {
-    status = "error: " + e;
+    status.error(e);
     doc.data.selection.reset();
     if (previous_database_) doc.data.database = std::move(previous_database_);
     previous_database_.reset();

@@ -293,7 +293,7 @@ void StudioApp::ui_status() {
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - 24));
   ImGui::SetNextWindowSize(ImVec2(vp->Size.x, 24));
   ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
-  ImGui::TextUnformatted(status.c_str());
+  ImGui::TextUnformatted(status.text.c_str());
   ImGui::End();
 }
 

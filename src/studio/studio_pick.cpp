@@ -14,9 +14,9 @@ constexpr double kFrameSpacing = 1.0 / 30.0;  // s of the pick's clock between r
 }
 
 void StudioApp::pick_best() {
-  if (!pile_ || pile_->best_part < 0) return void(status = "error: a pick needs a pile with a valid picking option");
+  if (!pile_ || pile_->best_part < 0) return status.error("a pick needs a pile with a valid picking option");
   if (pick_job_.running()) return;
-  status = "picking part " + std::to_string(pile_->best_part) + " in " + std::string(bin_picking::name(pick_engine));
+  status.info("picking part " + std::to_string(pile_->best_part) + " in " + std::string(bin_picking::name(pick_engine)));
   pick_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, pile = pile_->pile,
                    at = pile_->best_part, grasp = pile_->best_grasp, mu = doc.params.mu,
                    engine = pick_engine](JobControl& control) {
@@ -42,14 +42,14 @@ void StudioApp::poll_pick() {
   if (!pick_job_.ready()) return;
   try {
     auto taken = pick_job_.take();
-    if (!taken) return void(status = "pick cancelled");
+    if (!taken) return status.info("pick cancelled");
     pick_ = std::move(taken);
     show_pile = true;
     pick_playing = true;
     show_pick_at(pick_->result.frames.empty() ? 0.0 : pick_->result.frames.front().time);
-    status = "pick: " + pick_summary();
+    status.info("pick: " + pick_summary());
   } catch (const std::exception& e) {
-    status = std::string("error: pick: ") + e.what();
+    status.error(std::string("pick: ") + e.what());
   }
   dirty_ = true;
 }
