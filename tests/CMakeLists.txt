@@ -48,3 +48,9 @@ target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_studio pinch_
 # the README's and docs/' relative links and images resolve (a moved page or figure fails here, not for a reader)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME Docs.EveryRelativeLinkAndImageResolves COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-links.py)
+
+# the exports read back with the field's own readers (h5py, numpy, PyYAML, ElementTree) under Debian's own python3
+find_program(PINCH_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Python.ExportsReadBackInTheFieldsOwnFrames COMMAND ${PINCH_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_exports.py)
+set_tests_properties(Python.ExportsReadBackInTheFieldsOwnFrames PROPERTIES TIMEOUT 600
+  ENVIRONMENT "PINCH_BINARY=$<TARGET_FILE:pinch>;PINCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

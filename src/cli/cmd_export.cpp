@@ -10,6 +10,8 @@
 #include "pinch/grasp/quality.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/grasp_db.h"
+#include "field_export.h"
+#include <filesystem>
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -97,20 +99,76 @@ std::string to_csv(const core::GraspSet& set) {
   return s.str();
 }
 
-// The export formats: a new one is a writer above and its row here (its name is the --format choice)
+// the field's formats that cannot hold a comment get a sidecar OUTPUT.pinch.json saying what made them
+void write_with_sidecar(const std::string& path, const std::string& bytes, const io::FieldExport& e, const char* format,
+                        const char* frame) {
+  io::write_file_atomically(path, bytes);
+  const nlohmann::json about{{"format", "pinch-export-about"}, {"version", 1}, {"export_format", format}, {"database", e.database},
+                             {"part_file", e.part_file}, {"gripper", e.hand.name}, {"grasps", e.grasps.size()},
+                             {"order", "best first by " + e.score_name}, {"score", e.score_name}, {"success", e.success_rule},
+                             {"frame", frame}};
+  io::write_file_atomically(path + ".pinch.json", about.dump(2) + "\n");
+}
+
+void write_graspnet(const std::string& path, const io::FieldExport& e) {
+  write_with_sidecar(path, io::graspnet_npy(e), e, "graspnet",
+                     "graspnetAPI GraspGroup rows in the part frame (mesh axes), m: x approach, y closing, t the grasp point, "
+                     "depth = grasp point to fingertips, height = finger width, width = jaw gap at the contacts; float32");
+}
+void write_vgn(const std::string& path, const io::FieldExport& e) {
+  write_with_sidecar(path, io::vgn_csv(e), e, "vgn",
+                     "VGN/GIGA rows: the TCP's pose in the part frame (mesh axes), m, quaternion x, y, z, w; y closing, "
+                     "z approach; width = jaw gap at the contacts; label = the success rule");
+}
+void write_acronym(const std::string& path, const io::FieldExport& e) { io::write_acronym(path, e); }
+void write_moveit(const std::string& path, const io::FieldExport& e) { io::write_file_atomically(path, io::moveit_grasps_yaml(e)); }
+void write_moveit_gripper(const std::string& path, const io::FieldExport& e) {
+  io::write_file_atomically(path, io::moveit_gripper_yaml(e));
+}
+void write_graspit(const std::string& path, const io::FieldExport& e) { io::write_file_atomically(path, io::graspit_world_xml(e)); }
+
+// The export formats: a new one is a writer above and its row here (its name is the --format choice). Pinch's own
+// take the whole database; the field's take its grasps with contacts, best first, as field_export makes them.
 struct ExportFormat {
   const char* name;
   const char* what;
-  std::string (*write)(const core::GraspSet&);
+  std::string (*own)(const core::GraspSet&);
+  void (*field)(const std::string&, const io::FieldExport&);
 };
 constexpr ExportFormat kExportFormats[] = {
-    {"json", "every grasp with its pose, contacts and measures, and the database's inputs (pinch-grasp-export 1)", to_json},
-    {"csv", "one row per grasp: pose, q, r, Q, lambda and every registered measure", to_csv},
+    {"json", "every grasp with its pose, contacts and measures, and the database's inputs (pinch-grasp-export 1)", to_json, nullptr},
+    {"csv", "one row per grasp: pose, q, r, Q, lambda and every registered measure", to_csv, nullptr},
+    {"acronym", "ACRONYM HDF5: grasps/transforms (m, the hand's base link), object_in_gripper from the success rule", nullptr, write_acronym},
+    {"graspnet", "graspnetAPI GraspGroup .npy (N x 17 float32, m)", nullptr, write_graspnet},
+    {"moveit", "moveit_msgs/Grasp list as YAML (grasp_pose of the base link, m, quaternion x y z w)", nullptr, write_moveit},
+    {"moveit-gripper", "a MoveIt Grasps end-effector config (grasp_data YAML) for the database's gripper", nullptr, write_moveit_gripper},
+    {"graspit", "a GraspIt! world XML: the part, one robot per grasp (fullTransform in mm, w first, dofValues)", nullptr, write_graspit},
+    {"vgn", "VGN/GIGA CSV: scene_id,qx,qy,qz,qw,x,y,z,width,label (the TCP, m)", nullptr, write_vgn},
 };
+
+struct Opts {
+  std::string db, format = "json", output, frame_id = "part", scene_id, graspit_robot;
+  int object_id = 0;
+  FieldExportOptions field;
+};
+
+void run_export(const Opts& o) {
+  const core::GraspSet set = io::read_grasp_db(o.db);
+  for (const ExportFormat& f : kExportFormats) {
+    if (o.format != f.name) continue;
+    if (f.own) return io::write_file_atomically(o.output, f.own(set));
+    io::FieldExport e = field_export(set, o.db, o.field);
+    e.frame_id = o.frame_id;
+    e.scene_id = o.scene_id.empty() ? std::filesystem::path(set.part_file).stem().string() : o.scene_id;
+    e.object_id = o.object_id;
+    e.graspit_robot = o.graspit_robot.empty() ? "models/robots/pinch_gripper/pinch_gripper.xml" : o.graspit_robot;
+    f.field(o.output, e);
+    std::printf("exported    %zu grasps of %s as %s to %s\n", e.grasps.size(), o.db.c_str(), f.name, o.output.c_str());
+  }
+}
 }  // namespace
 
 void add_export(CLI::App& app) {
-  struct Opts { std::string db, format = "json", output; };
   auto o = std::make_shared<Opts>();
   std::vector<std::string> names;
   std::string help;
@@ -119,11 +177,17 @@ void add_export(CLI::App& app) {
   sub->add_option("database", o->db, "grasp database (HDF5)")->required();
   sub->add_option("--format,-f", o->format, help)->check(CLI::IsMember(names))->capture_default_str();
   sub->add_option("--output,-o", o->output, "file to write")->required();
-  sub->callback([o] {
-    const core::GraspSet set = io::read_grasp_db(o->db);
-    for (const ExportFormat& f : kExportFormats)
-      if (o->format == f.name) io::write_file_atomically(o->output, f.write(set));
-  });
+  sub->add_option("--score", o->field.score, "field formats: the measure written as score or quality, and the order")->capture_default_str();
+  sub->add_option("--success-measure", o->field.success_measure, "field formats: success (ACRONYM, VGN) is this measure >= the threshold")
+      ->capture_default_str();
+  sub->add_option("--success-threshold", o->field.success_threshold, "field formats: see --success-measure")->capture_default_str();
+  sub->add_option("--limit", o->field.limit, "field formats: the best this many grasps by --score (0: every grasp with contacts)")
+      ->capture_default_str();
+  sub->add_option("--frame-id", o->frame_id, "moveit: grasp_pose's header frame_id (the part's frame)")->capture_default_str();
+  sub->add_option("--scene-id", o->scene_id, "vgn: scene_id (default: the part file's name)");
+  sub->add_option("--object-id", o->object_id, "graspnet: object_id")->capture_default_str();
+  sub->add_option("--graspit-robot", o->graspit_robot, "graspit: the hand's GraspIt! robot XML (default models/robots/pinch_gripper/pinch_gripper.xml)");
+  sub->callback([o] { run_export(*o); });
 }
 
 }  // namespace pinch::cli

@@ -51,7 +51,7 @@ const char* units_name(Units u) {
   return "?";
 }
 
-static double scale_of(Units u) {
+double scale_of(Units u) {
   switch (u) {
     case Units::kMetre: return 1000.0;
     case Units::kInch: return 25.4;

@@ -13,6 +13,8 @@ enum class Units { kAuto, kMillimetre, kMetre, kInch };
 /// Parses "mm", "m", "in" or "auto"; throws InputError naming `field` otherwise.
 Units parse_units(const std::string& text, const std::string& field = "--units");
 const char* units_name(Units u);
+/// Millimetres per unit of the file (1 for kAuto, which is resolved before scaling).
+double scale_of(Units u);
 
 struct ImportedMesh {
   core::Mesh mesh;               ///< in mm, exact duplicate vertices joined, not yet welded
