@@ -45,6 +45,16 @@ find_package(CGAL REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(Threads REQUIRED)
 
+# the Python module links every library into one shared object, so they are position-independent (not in the
+# sanitizer builds, which have no module: an instrumented module would need the sanitizer preloaded into python3)
+option(PINCH_PYTHON "build the pinch Python module (pybind11) into build/python/" ON)
+if(PINCH_SANITIZE OR PINCH_FUZZ)
+  set(PINCH_PYTHON OFF)
+endif()
+if(PINCH_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # one library per module; third-party libraries are linked PRIVATE so they cannot leak upwards
 function(pinch_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
@@ -131,6 +141,18 @@ pinch_module(render
           src/render/renderer.cpp src/render/gl_targets.cpp src/render/scene.cpp src/render/scene_layers.cpp src/render/glyph_geometry.cpp src/render/view_options.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
   DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io pinch_describe
   PRIVATE_DEPS pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+
+# the pinch Python module, built against Debian's own python3 (not another interpreter on the PATH)
+if(PINCH_PYTHON)
+  find_program(PINCH_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  set(Python_EXECUTABLE ${PINCH_DEBIAN_PYTHON})
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(pinch_python NO_EXTRAS src/python/module.cpp src/python/offline.cpp src/python/databases.cpp src/python/online.cpp)
+  set_target_properties(pinch_python PROPERTIES OUTPUT_NAME pinch LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(pinch_python PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe
+    nlohmann_json::nlohmann_json)
+endif()
 
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp

@@ -28,7 +28,8 @@ PKGS=(
   libstb-dev             # render: PNG writing and reading (stb_image_write, stb_image)
   xvfb xauth             # tests: the real GLFW window under a virtual X server
   clang-14 libclang-rt-14-dev  # tests: libFuzzer targets and the sanitizer runtimes clang needs
-  python3 python3-numpy python3-h5py python3-yaml  # tests: the exports read back as the field's own tools read them
+  python3 python3-dev pybind11-dev  # python: the pinch module, built against Debian's own python3
+  python3-numpy python3-h5py python3-yaml  # python and tests: numpy arrays; the exports read back as the field's tools read them
 )
 # apt-get update only when the package lists are missing or older than a day
 if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then

@@ -6,7 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j 2 --target pinch pinch-studio
+cmake --build build -j 2 --target pinch pinch-studio pinch_python
+# `import pinch` in Debian's python3: the build's module folder on the user's site path
+site=$(/usr/bin/python3 -m site --user-site)
+mkdir -p "$site" && echo "$PWD/build/python" > "$site/pinch.pth"
 mkdir -p out
 part=assets/parts/conrod/conrod_scan.stl
 ./build/pinch generate "$part" --units mm \

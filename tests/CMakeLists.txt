@@ -54,3 +54,13 @@ find_program(PINCH_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH RE
 add_test(NAME Python.ExportsReadBackInTheFieldsOwnFrames COMMAND ${PINCH_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_exports.py)
 set_tests_properties(Python.ExportsReadBackInTheFieldsOwnFrames PROPERTIES TIMEOUT 600
   ENVIRONMENT "PINCH_BINARY=$<TARGET_FILE:pinch>;PINCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if(PINCH_PYTHON)
+  add_test(NAME Python.TheModuleRunsThePipelineWithTheCommandLinesBytesAndErrors
+    COMMAND ${PINCH_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+  set_tests_properties(Python.TheModuleRunsThePipelineWithTheCommandLinesBytesAndErrors PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PINCH_BINARY=$<TARGET_FILE:pinch>;PINCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME Python.TheExampleGeneratesSelectsAndReports COMMAND ${PINCH_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/python/examples/q_against_q.py
+    ${CMAKE_CURRENT_BINARY_DIR}/q_against_Q.png)
+  set_tests_properties(Python.TheExampleGeneratesSelectsAndReports PROPERTIES TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+    PASS_REGULAR_EXPRESSION "selected")
+endif()

@@ -52,18 +52,7 @@ void add_select(CLI::App& app) {
     if (chosen.empty())
       throw core::InputError(o->db, "/grasps/quality/flags", "no robust grasp to select (" +
                                                               grasp::explain_no_robust(set, set.scores.rho) + ")");
-    io::GraspSelection sel;
-    sel.database = o->db;
-    sel.database_sha256 = io::sha256_file(o->db);
-    sel.part_file = set.part_file;
-    sel.part_sha256 = set.part_sha256;
-    sel.gripper_json = set.gripper_json;
-    sel.rule = rule;
-    for (std::size_t i : chosen) {
-      sel.grasps.push_back({set.samples[i].index, set.samples[i].pose, set.scores.q[i], set.scores.r[i], set.scores.Q[i],
-                            set.scores.lambda.empty() ? -1.0 : set.scores.lambda[i], {}});
-      for (const auto& [name, values] : set.scores.columns) sel.grasps.back().measures.emplace_back(name, values[i]);
-    }
+    const io::GraspSelection sel = io::make_selection(set, chosen, o->db, rule);
     io::write_grasp_selection(o->output, sel);
     if (o->json) {
       std::cout << nlohmann::json{{"selected", chosen.size()}, {"robust", robust}, {"rule", rule}, {"output", o->output},

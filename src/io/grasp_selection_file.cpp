@@ -4,6 +4,7 @@
 #include "pinch/io/json_fields.h"
 #include "pinch/core/grasp_set.h"
 #include "pinch/io/atomic_file.h"
+#include "pinch/io/sha256.h"
 
 namespace pinch::io {
 
@@ -79,6 +80,23 @@ GraspSelection read_grasp_selection(const std::string& path) {
   }
   f.finish();
   return s;
+}
+
+GraspSelection make_selection(const core::GraspSet& set, const std::vector<std::size_t>& chosen, const std::string& database,
+                              const std::string& rule) {
+  GraspSelection sel;
+  sel.database = database;
+  if (!database.empty()) sel.database_sha256 = sha256_file(database);
+  sel.part_file = set.part_file;
+  sel.part_sha256 = set.part_sha256;
+  sel.gripper_json = set.gripper_json;
+  sel.rule = rule;
+  for (std::size_t i : chosen) {
+    sel.grasps.push_back({set.samples[i].index, set.samples[i].pose, set.scores.q[i], set.scores.r[i], set.scores.Q[i],
+                          set.scores.lambda.empty() ? -1.0 : set.scores.lambda[i], {}});
+    for (const auto& [name, values] : set.scores.columns) sel.grasps.back().measures.emplace_back(name, values[i]);
+  }
+  return sel;
 }
 
 }  // namespace pinch::io

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pinch/core/grasp.h"
+#include "pinch/core/grasp_set.h"
 
 namespace pinch::io {
 
@@ -22,6 +23,11 @@ struct GraspSelection {
   std::string rule;        ///< in words, e.g. "top 10% of 801 robust grasps by Q"
   std::vector<SelectedGrasp> grasps;  ///< best first
 };
+
+/// The samples `chosen` (best first) of a scored set, with q, r, Q, λ and every further measure; `database` (may be
+/// empty: a set made in memory) and its SHA-256 say where they came from, `rule` how they were chosen.
+GraspSelection make_selection(const core::GraspSet& set, const std::vector<std::size_t>& chosen, const std::string& database,
+                              const std::string& rule);
 
 /// {"format":"pinch-grasp-set","version":1,...}; transforms are 16 numbers, row-major T_part_gripper.
 void write_grasp_selection(const std::string& path, const GraspSelection& s);
