@@ -129,13 +129,7 @@ void write_trials_csv(const Report& rep, const Predictors& pr) {
 }
 
 void print_json(const Report& rep) {
-  const auto& r = rep.r;
-  const auto& s = rep.s;
-  const auto& a = rep.a;
-  const auto& options = rep.options;
-  const auto& other_engine = rep.other_engine;
-  const std::size_t picks = rep.picks;
-  const double secs = rep.secs;
+  const auto& [a, r, s, options, picks, secs, head, other_engine] = rep;
   nlohmann::json outcomes, checks = nlohmann::json::object();
   for (std::size_t k = 0; k < s.trial_outcomes.size(); ++k) outcomes[std::string(bin_picking::kPickOutcomeNames[k])] = s.trial_outcomes[k];
   for (std::size_t c = 0; c < s.checks.size(); ++c) {
@@ -164,13 +158,7 @@ void print_json(const Report& rep) {
 }
 
 void print_text(const Report& rep) {
-  const auto& r = rep.r;
-  const auto& s = rep.s;
-  const auto& a = rep.a;
-  const auto& options = rep.options;
-  const auto& other_engine = rep.other_engine;
-  const std::size_t picks = rep.picks;
-  const double secs = rep.secs;
+  const auto& [a, r, s, options, picks, secs, head, other_engine] = rep;
   std::printf("picks       %zu piles x %d parts, %zu picks in %.1f s\n", r.piles.size(), a.spec.piles.pile.count, picks, secs);
   std::printf("%-44s %-26s %-26s\n", "", "{G}", "{N}");
   std::printf("%-44s %-26.2f %-26.2f  paired t p = %.3g\n", "valid picking options per pile (mean)", options.mean_a, options.mean_b,
