@@ -71,7 +71,7 @@ pinch_module(core
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
           src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/grasp_db_measures.cpp src/io/stl_writer.cpp src/io/collada_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
-          src/io/pile_file.cpp src/io/field_formats.cpp src/io/acronym_file.cpp
+          src/io/pile_file.cpp src/io/field_formats.cpp src/io/acronym_file.cpp src/io/batch_manifest.cpp
   DEPS pinch_core
   PRIVATE_DEPS assimp::assimp ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_include_directories(pinch_io PRIVATE ${HDF5_C_INCLUDE_DIRS})
@@ -157,7 +157,10 @@ endif()
 add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
   src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_clear.cpp src/cli/cmd_describe_gripper.cpp src/cli/physics_flags.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/experiment_picks.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
-  src/cli/cmd_suggest_skeleton.cpp src/cli/field_export.cpp)
+  src/cli/cmd_suggest_skeleton.cpp src/cli/field_export.cpp src/cli/cmd_batch.cpp src/cli/batch_job.cpp)
+# pinch batch shares its jobs over MPI ranks (Debian's OpenMPI) when mpirun starts it
+find_package(MPI REQUIRED COMPONENTS C)
+target_link_libraries(pinch PRIVATE MPI::MPI_C)
 target_link_libraries(pinch PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe CLI11::CLI11 nlohmann_json::nlohmann_json)
 # -O1: the verbs only parse flags and call the libraries, and CLI11's templates cost -O3 a third more compile time
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare -O1)

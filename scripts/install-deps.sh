@@ -29,6 +29,7 @@ PKGS=(
   xvfb xauth             # tests: the real GLFW window under a virtual X server
   clang-14 libclang-rt-14-dev  # tests: libFuzzer targets and the sanitizer runtimes clang needs
   python3 python3-dev pybind11-dev  # python: the pinch module, built against Debian's own python3
+  libopenmpi-dev openmpi-bin  # cli: pinch batch over MPI ranks (mpirun)
   python3-numpy python3-h5py python3-yaml  # python and tests: numpy arrays; the exports read back as the field's tools read them
 )
 # apt-get update only when the package lists are missing or older than a day

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_info(app);
   pinch::cli::add_generate(app);
   pinch::cli::add_export(app);
+  pinch::cli::add_batch(app);
   pinch::cli::add_select(app);
   pinch::cli::add_pile(app);
   pinch::cli::add_evaluate(app);

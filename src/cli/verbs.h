@@ -7,6 +7,7 @@ namespace pinch::cli {
 void add_info(CLI::App& app);
 void add_generate(CLI::App& app);
 void add_export(CLI::App& app);
+void add_batch(CLI::App& app);
 void add_make_conrod(CLI::App& app);
 void add_make_test_parts(CLI::App& app);
 void add_select(CLI::App& app);

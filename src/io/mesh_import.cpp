@@ -136,7 +136,10 @@ RawMesh read_with_assimp(const std::string& path) {
     if (why.empty()) why = "not a readable mesh";
     throw core::InputError(path, "mesh", why);
   };
-  const aiScene* scene = check(importer.ReadFile(path, 0));
+  // assimp's OBJ reader fails on a path with ".." in it ("File read error"): it gets the path with them resolved
+  std::error_code ec;
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+  const aiScene* scene = check(importer.ReadFile(ec ? path : resolved.string(), 0));
   for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
     const aiMesh* am = scene->mMeshes[k];
     if (!am || (am->mNumFaces && !am->mFaces) || (am->mNumVertices && !am->mVertices))

@@ -1,6 +1,7 @@
 // Every supported mesh format loads the same box; units convert; bad files give one clear error.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "pinch/core/error.h"
@@ -136,4 +137,17 @@ TEST(MeshImport, ACrashInsideAssimpIsARefusalAndTheProgramGoesOn) {
   // and a good file still reads afterwards, in full
   const auto conrod = io::import_mesh(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   EXPECT_EQ(conrod.mesh.triangles.size(), 2772u);
+}
+
+TEST(MeshImport, AnObjWithAMaterialLibraryReadsThroughAPathWithDotDot) {
+  // assimp's OBJ reader failed ("File read error") on such a path when the file names a material library
+  const std::string dir = test::temp_dir();
+  std::filesystem::create_directories(dir + "/sub");
+  std::ofstream(dir + "/sub/tetra.obj") << "mtllib not_there.mtl\nv 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\n"
+                                           "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  const auto direct = io::import_mesh(dir + "/sub/tetra.obj", io::Units::kMillimetre);
+  const auto dotted = io::import_mesh(dir + "/sub/../sub/tetra.obj", io::Units::kMillimetre);
+  EXPECT_EQ(direct.mesh.triangles.size(), 4u);
+  EXPECT_EQ(dotted.mesh.triangles.size(), 4u);
+  EXPECT_EQ(dotted.mesh.vertices, direct.mesh.vertices);
 }

@@ -144,3 +144,17 @@ write("mesh", "off_face_index_beyond.off", "OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0
 # found by fuzz_mesh (in CI): faces of no numbers after an "OFF4 4 0" header crash assimp's OFF reader with a SEGV.
 # No check before assimp can foresee every such fault, so assimp now reads in a child process (src/io/child_process)
 write("mesh", "off_assimp_segv.off", "OFF4 4 0\n0 0 0\n0 1 0\n0 0 1\n0 1 0\n \nf\n \nf\n ")
+
+# batch manifests: paths are relative to the manifest's folder (tests/data/bad/batch/)
+up = "../../../../"
+job = {"name": "conrod", "part": up + "assets/parts/conrod/conrod.stl", "skeleton": up + "assets/parts/conrod/skeleton.json"}
+batch = {"format": "pinch-batch", "version": 1, "defaults": {"units": "mm", "gripper": up + "assets/grippers/parallel_jaw_50.json"},
+         "jobs": [job]}
+variants("batch", batch, optional=("defaults",), long_lists_allowed=("jobs",))
+for name, change in (("name_with_slash", {"name": "../escape"}), ("name_empty", {"name": ""}), ("part_not_there", {"part": "nope.stl"}),
+                     ("skeleton_not_there", {"skeleton": "nope.json"}), ("piles_too_many", {"piles": 10**6}),
+                     ("count_zero", {"count": 0}), ("units_unknown", {"units": "furlong"}), ("params_bad", {"params": {"delta_d": -1}}),
+                     ("params_not_an_object", {"params": [1]}), ("picks_not_boolean", {"picks": 1}), ("unknown_field", {"colour": "red"})):
+    write("batch", name + ".json", json.dumps({**batch, "jobs": [{**job, **change}]}))
+write("batch", "names_twice.json", json.dumps({**batch, "jobs": [job, job]}))
+write("batch", "job_not_an_object.json", json.dumps({**batch, "jobs": [job, 3]}))
