@@ -66,3 +66,24 @@ TEST(Batch, RanksShareTheJobsAndGiveThePlainRunsBytesAndAResumeSkipsWhatIsDone) 
   EXPECT_NE(log.find("job         scan ("), std::string::npos) << log;
   EXPECT_EQ(io::read_file(shard), good);
 }
+
+TEST(Batch, SlurmArrayTasksShareTheJobsAndTheMergeGivesThePlainRunsBytes) {
+  const std::string dir = test::temp_dir(), manifest = manifest_in(dir), pinch = test::pinch_binary();
+  std::string log;
+  ASSERT_EQ(test::run(pinch + " batch " + manifest + " -o " + dir + "/plain -j 1", &log), 2) << log;
+  for (int task = 0; task < 3; ++task) {  // three tasks for four jobs: task 0 takes jobs 0 and 3
+    const std::string env = "SLURM_ARRAY_TASK_ID=" + std::to_string(10 + task) + " SLURM_ARRAY_TASK_MIN=10 SLURM_ARRAY_TASK_COUNT=3 ";
+    EXPECT_EQ(test::run(env + pinch + " batch " + manifest + " -o " + dir + "/array -j 1", &log), 0) << log;
+    EXPECT_NE(log.find(task == 0 ? "job         conrod (worker 0 of 3)" : task == 1 ? "job         conrod_suggested (worker 1 of 3)"
+                                                                           : "job         scan (worker 2 of 3)"),
+              std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir + "/array/summary.csv")) << "an array task does not merge";
+  }
+  ASSERT_EQ(test::run(pinch + " batch " + manifest + " -o " + dir + "/array --merge", &log), 2) << log;
+  for (const auto& e : fs::directory_iterator(dir + "/plain")) {
+    SCOPED_TRACE(e.path().string());
+    EXPECT_EQ(io::read_file(e.path().string()), io::read_file(dir + "/array/" + e.path().filename().string()));
+  }
+  EXPECT_NE(test::run("SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_COUNT=3 " + pinch + " batch " + manifest + " -o " + dir + "/bad", &log), 0);
+  EXPECT_NE(log.find("SLURM_ARRAY_TASK_ID"), std::string::npos) << log;
+}
