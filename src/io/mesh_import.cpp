@@ -335,9 +335,9 @@ void check_header(const std::string& path, std::uintmax_t bytes) {
 
 // assimp runs in a child process: Debian's assimp 5.2.5 has crashed (SEGV, failed assertions) and looped for ever
 // on malformed files found by fuzzing, and no amount of checking before it can rule out the next one. A child that
-// crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file: a
-// million-triangle STL (50 MB) takes about 3 s and 1 GB; the memory limit comes on top of what this process
-// already maps, which the child starts with.
+// crashes, hangs or runs away with memory becomes a one-line refusal. The limits scale with the file, since a large
+// mesh needs seconds and gigabytes to read; the memory limit comes on top of what this process already maps, which
+// the child starts with.
 RawMesh read_protected(const std::string& path, std::uintmax_t bytes) {
   ChildLimits limits;
   limits.seconds = 60.0 + 2.0 * static_cast<double>(bytes) / 1e6;

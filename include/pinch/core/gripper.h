@@ -27,7 +27,7 @@ struct GripperSpec {
   double palm_width = 90.0;        ///< along x
   double palm_depth = 40.0;        ///< along y
   double palm_height = 30.0;       ///< along z
-  /// Set for a gripper read from its maker's description (#16): its solids are these meshes, and the dimensions
+  /// Set for a gripper read from its maker's description: its solids are these meshes, and the dimensions
   /// above are their bounding boxes' (insertion_depth and pad_length give Psi_g's z range). Null: the box gripper.
   std::shared_ptr<const GripperMeshes> meshes;
 };

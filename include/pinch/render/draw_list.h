@@ -51,8 +51,8 @@ struct DrawList {
   std::vector<Label> labels;
 };
 
-/// While the view moves, the studio draws at most this many line glyphs: every k-th, so that orbiting 140,000
-/// samples stays above 30 fps on llvmpipe, whose cost grows with the number of segments; a still view draws them all.
+/// While the view moves, the studio draws at most this many line glyphs: every k-th, so that orbiting a dense set
+/// stays interactive on llvmpipe, whose cost grows with the number of segments; a still view draws them all.
 constexpr std::size_t kGlyphsWhileMoving = 30000;
 
 /// The list with every k-th line glyph, k the smallest stride that keeps at most `max_glyphs`, and a note in the
