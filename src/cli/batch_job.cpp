@@ -9,7 +9,6 @@
 #include "pinch/describe/gripper_file.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
-#include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
@@ -52,8 +51,8 @@ PileFigures rate_piles(const io::BatchJob& job, const geom::Part& part, const co
 }
 }  // namespace
 
-nlohmann::json run_batch_job(const io::BatchJob& job, const std::string& shard, int threads) {
-  nlohmann::json record{{"format", "pinch-batch-job"}, {"version", 1}, {"name", job.name}, {"inputs_sha256", job_inputs_sha256(job)},
+nlohmann::json run_batch_job(const io::BatchJob& job, const std::string& inputs_sha256, const std::string& shard, int threads) {
+  nlohmann::json record{{"format", "pinch-batch-job"}, {"version", 1}, {"name", job.name}, {"inputs_sha256", inputs_sha256},
                         {"part", job.part}, {"gripper", job.gripper}, {"skeleton", job.skeleton.empty() ? "suggest" : job.skeleton}};
   try {
     const core::GripperSpec gripper = describe::read_gripper_file(job.gripper);
@@ -68,8 +67,7 @@ nlohmann::json run_batch_job(const io::BatchJob& job, const std::string& shard, 
     const core::Skeleton skeleton = job.skeleton.empty() ? geom::suggest_skeleton(part, suggest).skeleton : io::read_skeleton(job.skeleton);
     grasp::GenerateOptions options;
     options.threads = threads;
-    core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params, options);
-    grasp::score_grasps(set, params, options);
+    const core::GraspSet set = grasp::generate_and_score(part, skeleton, gripper, params, options);
     io::write_grasp_db(shard, set);
     std::vector<Eigen::Isometry3d> top;
     for (std::size_t i : core::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);

@@ -61,12 +61,12 @@ std::string record_path(const std::string& dir, const io::BatchJob& j) { return 
 std::string shard_path(const std::string& dir, const io::BatchJob& j) { return dir + "/" + j.name + ".h5"; }
 
 // done: its record is there for the same inputs, without an error, and the shard it names has the checksum it recorded
-bool already_done(const std::string& dir, const io::BatchJob& j) {
+bool already_done(const std::string& dir, const io::BatchJob& j, const std::string& inputs_sha256) {
   std::error_code ec;
   if (!fs::is_regular_file(record_path(dir, j), ec)) return false;
   try {
     const auto r = nlohmann::json::parse(io::read_file(record_path(dir, j)));
-    if (r.at("inputs_sha256") != job_inputs_sha256(j)) return false;
+    if (r.at("inputs_sha256") != inputs_sha256) return false;
     if (r.contains("error")) return false;  // a failed job is tried again: the fix may be in Pinch, not the input
     return fs::is_regular_file(shard_path(dir, j), ec) && r.at("shard_sha256") == io::sha256_file(shard_path(dir, j));
   } catch (const std::exception&) {
@@ -78,12 +78,13 @@ void run_mine(const io::BatchManifest& m, const Opts& o, const Worker& w) {
   for (std::size_t i = 0; i < m.jobs.size(); ++i) {
     if (static_cast<int>(i % w.count) != w.index) continue;
     const io::BatchJob& j = m.jobs[i];
-    if (already_done(o.output, j)) {
+    const std::string inputs = job_inputs_sha256(j);  // reads every input file once
+    if (already_done(o.output, j, inputs)) {
       std::printf("job         %s: done before, checksums verified; skipped\n", j.name.c_str());
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const nlohmann::json record = run_batch_job(j, shard_path(o.output, j), o.threads);
+    const nlohmann::json record = run_batch_job(j, inputs, shard_path(o.output, j), o.threads);
     io::write_file_atomically(record_path(o.output, j), record.dump(1) + "\n");  // last: the job counts as done
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (record.contains("error"))

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "pinch/core/parallel.h"
+#include "pinch/grasp/hold_probability.h"
 #include "pinch/grasp/load_resistance.h"
 #include "pinch/grasp/measures.h"
 #include "pinch/grasp/quality.h"
@@ -79,6 +80,14 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
     // other threads' calls can land in this count too; the CLI scores one set at a time
     times->epsilon_fallbacks += epsilon_support_counts().fallbacks - fallbacks_before;
   }
+}
+
+core::GraspSet generate_and_score(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
+                                  const core::Params& params, const GenerateOptions& options) {
+  core::GraspSet set = generate_grasps(part, skeleton, gripper, params, options);
+  score_grasps(set, params, options);
+  if (params.draws > 0) set.scores.columns.emplace_back("p_hold", hold_probability(part, gripper, params, set, options));
+  return set;
 }
 
 }  // namespace pinch::grasp

@@ -17,7 +17,16 @@ inline py::array points_view(const std::vector<Eigen::Vector3d>& v, py::handle o
                    v.empty() ? nullptr : v.data()->data(), owner);
 }
 
-/// N×4×4 float64 over Eigen::Isometry3d (column-major 4×4 each): strides make row r, column c read (r, c).
+/// N×4×4 float64 over the Eigen::Isometry3d member `pose` of each element of `v` (column-major 4×4 each, one element
+/// `sizeof(T)` bytes after the last): strides make row r, column c read (r, c).
+template <class T>
+py::array poses_view(const std::vector<T>& v, const Eigen::Isometry3d T::*pose, py::handle owner) {
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  return py::array(py::dtype::of<double>(), {static_cast<py::ssize_t>(v.size()), py::ssize_t{4}, py::ssize_t{4}},
+                   {static_cast<py::ssize_t>(sizeof(T)), d, 4 * d}, v.empty() ? nullptr : (v[0].*pose).data(), owner);
+}
+
+/// The same over a vector of poses.
 inline py::array poses_view(const std::vector<Eigen::Isometry3d>& v, py::handle owner) {
   static_assert(sizeof(Eigen::Isometry3d) == 16 * sizeof(double));
   const auto d = static_cast<py::ssize_t>(sizeof(double));

@@ -40,11 +40,7 @@ void bind_database(py::module_& m) {
   py::class_<core::GraspSet>(m, "GraspSet", "A grasp database: every sample of the grid with its pose, contacts and measures.")
       .def("__len__", [](const core::GraspSet& s) { return s.samples.size(); })
       .def_property_readonly("poses", [](py::object self) {
-        const auto& s = self.cast<const core::GraspSet&>();
-        const auto d = static_cast<py::ssize_t>(sizeof(double));
-        return py::array(py::dtype::of<double>(), {static_cast<py::ssize_t>(s.samples.size()), py::ssize_t{4}, py::ssize_t{4}},
-                         {static_cast<py::ssize_t>(sizeof(core::GraspSample)), d, 4 * d},
-                         s.samples.empty() ? nullptr : s.samples[0].pose.data(), self);
+        return poses_view(self.cast<const core::GraspSet&>().samples, &core::GraspSample::pose, self);
       }, "N×4×4 T_part_gripper (part frame, mm; G: x pinching, z approach, origin the grasp point), a view")
       .def_property_readonly("status", [](const core::GraspSet& s) {
         std::vector<std::string> v;
@@ -73,11 +69,7 @@ void bind_selection(py::module_& m) {
   py::class_<io::GraspSelection>(m, "Selection", "The online set {G}: the top grasps, best first.")
       .def("__len__", [](const io::GraspSelection& s) { return s.grasps.size(); })
       .def_property_readonly("poses", [](py::object self) {
-        const auto& s = self.cast<const io::GraspSelection&>();
-        const auto d = static_cast<py::ssize_t>(sizeof(double));
-        return py::array(py::dtype::of<double>(), {static_cast<py::ssize_t>(s.grasps.size()), py::ssize_t{4}, py::ssize_t{4}},
-                         {static_cast<py::ssize_t>(sizeof(io::SelectedGrasp)), d, 4 * d},
-                         s.grasps.empty() ? nullptr : s.grasps[0].pose.data(), self);
+        return poses_view(self.cast<const io::GraspSelection&>().grasps, &io::SelectedGrasp::pose, self);
       }, "N×4×4 T_part_gripper, mm, a view")
       .def_property_readonly("Q", [](const io::GraspSelection& s) {
         std::vector<double> v;

@@ -14,7 +14,6 @@
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/grasp/generate.h"
-#include "pinch/grasp/hold_probability.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
@@ -120,12 +119,7 @@ core::GraspSet run_generation(const geom::Part& part, const core::Skeleton& skel
   options.threads = threads;
   options.cancel = &cancel;
   options.progress = [&](std::size_t d, std::size_t t) { done = d, total = t; };
-  auto job = std::async(std::launch::async, [&] {
-    core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params, options);
-    grasp::score_grasps(set, params, options);
-    if (params.draws > 0) set.scores.columns.emplace_back("p_hold", grasp::hold_probability(part, gripper, params, set, options));
-    return set;
-  });
+  auto job = std::async(std::launch::async, [&] { return grasp::generate_and_score(part, skeleton, gripper, params, options); });
   for (;;) {
     std::future_status s;
     {
