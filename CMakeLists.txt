@@ -142,6 +142,15 @@ pinch_module(render
   DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io pinch_describe
   PRIVATE_DEPS pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 
+# sensing: a depth camera over the pile (the renderer's depth read-back), its noise, and pose estimates through
+# Open3D (Debian's libopen3d-dev: clouds, FPFH features, DBSCAN, ICP), kept in one translation unit
+find_package(Open3D REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+pinch_module(sensing
+  SOURCES src/sensing/depth_camera.cpp src/sensing/depth_frame.cpp src/sensing/depth_noise.cpp src/sensing/pose_estimation.cpp
+  DEPS pinch_core pinch_io pinch_render pinch_geom_cgal
+  PRIVATE_DEPS Open3D::Open3D OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+
 # the pinch Python module, built against Debian's own python3 (not another interpreter on the PATH)
 if(PINCH_PYTHON)
   find_program(PINCH_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)

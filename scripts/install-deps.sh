@@ -31,6 +31,7 @@ PKGS=(
   python3 python3-dev pybind11-dev  # python: the pinch module, built against Debian's own python3
   libopenmpi-dev openmpi-bin  # cli: pinch batch over MPI ranks (mpirun)
   python3-numpy python3-h5py python3-yaml  # python and tests: numpy arrays; the exports read back as the field's tools read them
+  libopen3d-dev          # sensing: point clouds, FPFH features, DBSCAN segments and ICP for the sensed piles
 )
 # apt-get update only when the package lists are missing or older than a day
 if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then

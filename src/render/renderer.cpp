@@ -348,6 +348,31 @@ void Renderer::finish() const {
   glFinish();
 }
 
+std::vector<float> Renderer::read_depth(const DrawList& list, const Eigen::Matrix4d& view_projection) {
+  load_gl(context_);
+  const int w = context_.width(), h = context_.height();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(gl_->vao);
+  glViewport(0, 0, w, h);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_BLEND);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  const Eigen::Matrix4f vp = view_projection.cast<float>();
+  draw_batches(list, gl_->depth, gl_->buffers, false, [](const MeshBatch&) { return true; },
+               [&](const MeshBatch&, GLsizei n, GLsizei instances) {
+                 glUniformMatrix4fv(glGetUniformLocation(gl_->depth, "view_projection"), 1, GL_FALSE, vp.data());
+                 glDrawArraysInstanced(GL_TRIANGLES, 0, n, instances);
+               });
+  std::vector<float> rows(static_cast<std::size_t>(w) * h), depth(rows.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, rows.data());
+  for (int y = 0; y < h; ++y)  // GL's first row is the bottom one
+    std::copy_n(&rows[static_cast<std::size_t>(h - 1 - y) * w], w, &depth[static_cast<std::size_t>(y) * w]);
+  return depth;
+}
+
 Image Renderer::read_pixels() const {
   load_gl(context_);
   const int w = context_.width(), h = context_.height();

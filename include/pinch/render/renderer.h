@@ -34,6 +34,10 @@ class Renderer {
   void draw_kept(const DrawList& list, bool redraw);
   /// The framebuffer as RGBA8, top row first.
   Image read_pixels() const;
+  /// A depth camera's frame: every opaque mesh of `list` drawn depth-only into the default framebuffer with
+  /// `view_projection` (world frame, mm, to clip space), no anti-aliasing (a depth sample is one surface, never a
+  /// blend of two), read back as the window depth in [0, 1] per pixel, top row first; 1 where nothing was drawn.
+  std::vector<float> read_depth(const DrawList& list, const Eigen::Matrix4d& view_projection);
   /// Waits until the GPU (llvmpipe) has finished every command so far: the end of a frame, for timing.
   void finish() const;
   /// Where a world point lands, in pixels from the top left (for labels and tests).

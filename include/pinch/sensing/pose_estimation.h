@@ -1,0 +1,61 @@
+// Pose estimates of a pile's visible parts from its cloud: segmentation, then per segment a global registration of
+// the part model (FPFH features, RANSAC) refined by ICP, through Open3D.
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "pinch/core/mesh.h"
+#include "pinch/core/pile.h"
+
+namespace pinch::sensing {
+
+struct EstimationParams {
+  double voxel_mm = 0.0;          ///< cloud resolution; 0: the part's bounding-box diagonal / 50
+  double floor_margin_mm = 3.0;   ///< points this close to the ground (or to a wall) are the bin's, not a part's
+  int ransac_iterations = 20000;  ///< at most, per instance; fewer once 99.9 % confidence is reached
+  int max_instances = 40;         ///< per segment: parts touching each other form one segment
+  double min_fitness = 0.25;      ///< accepted when this share of the part's visible-side model points is matched
+  unsigned seed = 1;              ///< RANSAC's draws (our own generator: Open3D's is one per process)
+};
+
+/// One part found in the cloud. fitness: the share of the model's points that face the camera at the estimate
+/// and lie within 1.5 voxels of a scene point; inlier_rmse: the scene inliers' RMS distance to the model (mm).
+struct PoseEstimate {
+  Eigen::Isometry3d world_T_part = Eigen::Isometry3d::Identity();
+  double fitness = 0.0, inlier_rmse_mm = 0.0;
+  int inliers = 0;       ///< scene points explained by this estimate
+  bool accepted = false;  ///< fitness ≥ min_fitness
+};
+
+struct Estimation {
+  std::vector<PoseEstimate> estimates;  ///< accepted or not, in the order found
+  int cloud_points = 0, part_points = 0;  ///< the cloud, and what is left of it once the bin's points are removed
+  int segments = 0;
+  double voxel_mm = 0.0;
+  /// Points of the cloud (after the bin's are removed) that no accepted estimate explains: the unknown obstacles.
+  std::vector<Eigen::Vector3d> unexplained;
+};
+
+/// Estimates the poses of the copies of `part` in `cloud` (world frame, mm) seen from `eye`. Deterministic for
+/// the same inputs and seed, whatever the thread count (Open3D runs on one thread here).
+Estimation estimate_poses(const core::Mesh& part, const std::vector<Eigen::Vector3d>& cloud, const Eigen::Vector3d& eye,
+                          const core::BinWalls& walls, const EstimationParams& params = {});
+
+}  // namespace pinch::sensing
+
+namespace pinch::sensing {
+
+/// The rigid motions of the part frame that map the part onto itself within `tolerance_mm` (mean distance of its
+/// surface samples): identity, and the turns by 180°, 120°, 90° and 60° about its principal axes through its centroid
+/// that pass, closed under composition. A pose error is the smallest over them.
+std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double tolerance_mm);
+
+struct PoseError {
+  double translation_mm = 0.0, rotation_deg = 0.0;
+};
+/// The error of `estimate` against `truth` (both world_T_part), the smallest over the truth's symmetric poses
+/// truth · S; the translation is that of the part's centroid `centroid` (part frame).
+PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth,
+                     const std::vector<Eigen::Isometry3d>& symmetries, const Eigen::Vector3d& centroid);
+
+}  // namespace pinch::sensing

@@ -1,0 +1,73 @@
+// Pose estimation from the depth camera's cloud: a lone con-rod exactly, a pile's visible parts, symmetries.
+#include <gtest/gtest.h>
+
+#include "pinch/bin_picking/pile.h"
+#include "pinch/geom/conrod.h"
+#include "pinch/sensing/depth_frame.h"
+#include "pinch/sensing/pose_estimation.h"
+
+namespace pinch::sensing {
+namespace {
+
+const core::Mesh& conrod() {
+  static const core::Mesh m = geom::make_conrod_mesh(geom::ConrodSpec{});
+  return m;
+}
+
+Eigen::Vector3d centroid(const core::Mesh& m) {
+  const core::Bounds b = core::bounds(m);
+  return 0.5 * (b.min + b.max);
+}
+
+TEST(PoseEstimation, TheConrodsSymmetriesAreItsTwoFlips) {
+  const auto group = part_symmetries(conrod(), 0.3);
+  // mirror-symmetric about its mid-plane and about the plane through its long axis: together a half turn about the
+  // long axis; a half turn about any other axis swaps the big and the small end
+  EXPECT_EQ(group.size(), 2u);
+}
+
+TEST(PoseEstimation, ALoneConrodOnTheFloorIsFoundWithinHalfAMillimetreAndHalfADegree) {
+  const core::Mesh& part = conrod();
+  Eigen::Isometry3d truth = Eigen::Translation3d(12, -8, -core::bounds(part).min.z()) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
+  const DepthCamera cam = realsense_d435(700.0);
+  DepthRenderer renderer(cam.width, cam.height);
+  const DepthFrame f = renderer.render(cam, {&part, {truth}, {}});
+  const Estimation e = estimate_poses(part, point_cloud(f, cam), cam.world_T_camera.translation(), {});
+  ASSERT_GE(e.estimates.size(), 1u);
+  int accepted = 0;
+  for (const auto& est : e.estimates) accepted += est.accepted;
+  EXPECT_EQ(accepted, 1);
+  const PoseError err = pose_error(e.estimates[0].world_T_part, truth, part_symmetries(part, 0.3), centroid(part));
+  EXPECT_LT(err.translation_mm, 0.5);
+  EXPECT_LT(err.rotation_deg, 0.5);
+  EXPECT_GT(e.estimates[0].fitness, 0.8);
+}
+
+TEST(PoseEstimation, AnEmptyBinGivesNoEstimateAndTheSameSeedTheSameEstimates) {
+  const core::Mesh& part = conrod();
+  const DepthCamera cam = realsense_d435(700.0);
+  DepthRenderer renderer(cam.width, cam.height);
+  const DepthFrame empty = renderer.render(cam, {&part, {}, {}});
+  EXPECT_TRUE(estimate_poses(part, point_cloud(empty, cam), cam.world_T_camera.translation(), {}).estimates.empty());
+  const core::Pile pile = bin_picking::simulate_pile(part, geom::conrod_skeleton(geom::ConrodSpec{}), centroid(part), core::PileSpec{8, 3});
+  const DepthFrame f = renderer.render(cam, {&part, pile.poses, {}});
+  const auto cloud = point_cloud(f, cam);
+  const Estimation a = estimate_poses(part, cloud, cam.world_T_camera.translation(), {});
+  const Estimation b = estimate_poses(part, cloud, cam.world_T_camera.translation(), {});
+  ASSERT_EQ(a.estimates.size(), b.estimates.size());
+  for (std::size_t i = 0; i < a.estimates.size(); ++i)
+    EXPECT_TRUE(a.estimates[i].world_T_part.matrix() == b.estimates[i].world_T_part.matrix());
+  // most of the eight parts are found, each close to one true part
+  const auto sym = part_symmetries(part, 0.3);
+  int close = 0;
+  for (const auto& est : a.estimates) {
+    if (!est.accepted) continue;
+    double best = 1e9;
+    for (const auto& t : pile.poses) best = std::min(best, pose_error(est.world_T_part, t, sym, centroid(part)).translation_mm);
+    close += best < 2.0;
+  }
+  EXPECT_GE(close, 6);
+}
+
+}  // namespace
+}  // namespace pinch::sensing
