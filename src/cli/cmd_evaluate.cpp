@@ -18,14 +18,55 @@
 #include "grasp_sets.h"
 #include "part_args.h"
 #include "progress.h"
+#include "sensing_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
+
+namespace {
+
+// --sensed: the pile as the camera sees it, rated on the estimates; the true pile only scores the result
+void evaluate_sensed(const std::string& pile_path, const std::string& grasps, const std::string& gripper_file,
+                     const PartArgs& part_args, const SensingArgs& args, const bin_picking::EvaluateOptions& eo, bool json) {
+  const RatedPileInputs in = load_rated_pile_inputs(pile_path, grasps, gripper_file, part_args);
+  const sensing::DepthCamera camera = args.read_camera(in.pile);
+  const auto t0 = std::chrono::steady_clock::now();
+  sensing::Sensor sensor(camera, in.part.mesh);
+  const sensing::SensedPile s = sensor.sense(in.pile, args.options());
+  const sensing::SensedRating r = sensing::rate_sensed(in.part.mesh, s, in.pile, in.gripper, poses_of(in.set), eo);
+  const double seconds = seconds_since(t0);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < in.set.grasps.size(); ++i) names.push_back("G" + std::to_string(i));
+  nlohmann::json j{{"pile", pile_path}, {"candidates", eo.candidates},
+                   {"sensed", sensed_json(s, args, camera)},
+                   {"generated", {{"grasps", in.set.grasps.size()}, {"valid_options", r.sensed.valid_options()},
+                                  {"ranking", rating_json(r.sensed, names)}, {"blocked", blame_json(r.sensed)},
+                                  {"against_truth", sensed_rating_json(r)}, {"seconds", seconds}}}};
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("pile %s seen by %s (noise %s): %d of %zu parts visible, %zu estimated, recall %.2f\n", pile_path.c_str(),
+              camera.model.c_str(), args.noise.c_str(), s.visible(), in.pile.poses.size(), s.estimated.poses.size(), s.recall());
+  std::printf("{G} %zu grasps on the estimates: %d valid picking options (%.2f s in all); blocked: %s\n", in.set.grasps.size(),
+              r.sensed.valid_options(), seconds, blame_json(r.sensed).dump().c_str());
+  std::printf("  Kendall tau against the true poses' rating: %.3f over %d candidates\n", r.kendall_tau, r.compared);
+  for (std::size_t k = 0; k < r.sensed.ranked.size(); ++k) {
+    const int t = s.truth_of[r.sensed.ranked[k].part];
+    std::printf("  #%zu estimated part %2d (true part %2d)  %3zu free  best G%d\n", k + 1, r.sensed.ranked[k].part, t,
+                r.sensed.ranked[k].free_grasps.size(), r.sensed.ranked[k].best);
+  }
+  if (r.best_estimate >= 0)
+    std::printf("  the first option's gripper in the true pile: %s\n", collide::describe(r.best_in_truth).c_str());
+}
+
+}  // namespace
 
 void add_evaluate(CLI::App& app) {
   struct Opts {
     std::string pile, grasps, nominal, gripper;
     PartArgs part_args;
+    SensingArgs sensing;
     bin_picking::EvaluateOptions eval;
     bool json = false;
   };
@@ -40,8 +81,10 @@ void add_evaluate(CLI::App& app) {
   sub->add_option("--approach-path", o->eval.approach_path, "mm; > 0 also checks the gripper every 5 mm back along its approach");
   sub->add_option("--reach-cone", o->eval.reach_cone_deg, "deg; > 0 rejects approaches further than this from straight down");
   add_part_args(sub, o->part_args);
+  add_sensing_args(sub, o->sensing);
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
+    if (o->sensing.on()) return evaluate_sensed(o->pile, o->grasps, o->gripper, o->part_args, o->sensing, o->eval, o->json);
     const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
     const core::Pile& pile = in.pile;
     const io::GraspSelection& set = in.set;

@@ -35,11 +35,13 @@ core::GripperSpec gripper_of(const io::GraspSelection& s, const std::string& pat
 
 nlohmann::json blame_json(const bin_picking::PileRating& r) {
   using Kind = collide::Blocker::Kind;
-  std::size_t count[5] = {};
+  std::size_t count[6] = {};
   for (const auto& c : r.all)
     for (const collide::Blocker& b : c.blocked_by) ++count[static_cast<int>(b.kind)];
-  return {{"free", count[int(Kind::kFree)]}, {"ground", count[int(Kind::kGround)]}, {"wall", count[int(Kind::kWall)]},
-          {"unreachable", count[int(Kind::kUnreachable)]}, {"other_parts", count[int(Kind::kPart)]}};
+  nlohmann::json j{{"free", count[int(Kind::kFree)]}, {"ground", count[int(Kind::kGround)]}, {"wall", count[int(Kind::kWall)]},
+                   {"unreachable", count[int(Kind::kUnreachable)]}, {"other_parts", count[int(Kind::kPart)]}};
+  if (count[int(Kind::kSensed)] > 0) j["sensed_cloud"] = count[int(Kind::kSensed)];  // on sensed piles only
+  return j;
 }
 
 nlohmann::json rating_json(const bin_picking::PileRating& r, const std::vector<std::string>& names) {

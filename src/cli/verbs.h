@@ -13,6 +13,7 @@ void add_make_test_parts(CLI::App& app);
 void add_select(CLI::App& app);
 void add_pile(CLI::App& app);
 void add_evaluate(CLI::App& app);
+void add_sense(CLI::App& app);
 void add_pick(CLI::App& app);
 void add_clear(CLI::App& app);
 void add_experiment(CLI::App& app);

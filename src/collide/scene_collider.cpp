@@ -5,7 +5,9 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "part_bvh.h"
@@ -19,6 +21,7 @@ struct SceneCollider::Impl {
   GripperSolids solids;
   std::vector<Eigen::Isometry3d> poses;
   BinWalls walls;
+  HeightMap height_map;
 };
 
 struct PartModel::Impl {
@@ -69,6 +72,37 @@ std::array<Eigen::Vector3d, 8> corners(const Eigen::Isometry3d& T, const Eigen::
   for (int k = 0; k < 8; ++k) c[k] = T * Eigen::Vector3d((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(), (k & 4) ? h.z() : -h.z());
   return c;
 }
+// does the box (world_T_box, half extents h) meet a column's centre line, from the ground to the cell's top? The
+// slab test of the segment in the box's frame, over the cells under the box's footprint
+bool box_meets_columns(const HeightMap& m, const Eigen::Isometry3d& T, const Eigen::Vector3d& h) {
+  Eigen::AlignedBox3d world;
+  for (const auto& c : corners(T, h)) world.extend(c);
+  const int i0 = std::max(0, static_cast<int>(std::floor((world.min().x() - m.origin.x()) / m.cell)));
+  const int i1 = std::min(m.nx - 1, static_cast<int>(std::floor((world.max().x() - m.origin.x()) / m.cell)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((world.min().y() - m.origin.y()) / m.cell)));
+  const int j1 = std::min(m.ny - 1, static_cast<int>(std::floor((world.max().y() - m.origin.y()) / m.cell)));
+  const Eigen::Matrix3d Rt = T.linear().transpose();
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const float top = m.top[static_cast<std::size_t>(j) * m.nx + i];
+      if (top <= 0 || top < world.min().z()) continue;
+      const Eigen::Vector3d base(m.origin.x() + (i + 0.5) * m.cell, m.origin.y() + (j + 0.5) * m.cell, 0.0);
+      const Eigen::Vector3d p = Rt * (base - T.translation()), d = Rt * Eigen::Vector3d(0, 0, top);
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 3 && lo <= hi; ++k) {
+        if (std::abs(d[k]) < 1e-12) {
+          if (std::abs(p[k]) > h[k]) hi = -1;
+          continue;
+        }
+        double a = (-h[k] - p[k]) / d[k], b = (h[k] - p[k]) / d[k];
+        if (a > b) std::swap(a, b);
+        lo = std::max(lo, a), hi = std::min(hi, b);
+      }
+      if (lo <= hi) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 std::string_view name(Blocker::Kind kind) {
@@ -78,6 +112,7 @@ std::string_view name(Blocker::Kind kind) {
     case Blocker::Kind::kWall: return "wall";
     case Blocker::Kind::kUnreachable: return "unreachable";
     case Blocker::Kind::kPart: return "part";
+    case Blocker::Kind::kSensed: return "sensed";
   }
   return "unknown";
 }
@@ -89,6 +124,7 @@ std::string describe(const Blocker& b) {
     case Blocker::Kind::kWall: return "a bin wall";
     case Blocker::Kind::kUnreachable: return "a direction out of reach";
     case Blocker::Kind::kPart: return "part " + std::to_string(b.part);
+    case Blocker::Kind::kSensed: return "the sensed cloud";
   }
   return "unknown";
 }
@@ -122,7 +158,33 @@ Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ign
     impl_->manager.collide(&probe, &q, on_pair);
     if (q.hit >= 0) return of_query(q);
   }
+  if (!impl_->height_map.empty())
+    for (const core::GripperBox& box : impl_->solids.boxes)
+      if (box_meets_columns(impl_->height_map, world_T_gripper * Eigen::Translation3d(box.centre), box.half_extent))
+        return {Kind::kSensed};
   return {};
+}
+
+void SceneCollider::set_height_map(HeightMap map) { impl_->height_map = std::move(map); }
+
+HeightMap HeightMap::of_points(const std::vector<Eigen::Vector3d>& points, double cell) {
+  HeightMap m;
+  m.cell = cell;
+  Eigen::AlignedBox2d box;
+  for (const auto& p : points)
+    if (p.z() > 0) box.extend(p.head<2>());
+  if (box.isEmpty()) return m;
+  m.origin = box.min();
+  m.nx = static_cast<int>(box.sizes().x() / cell) + 1, m.ny = static_cast<int>(box.sizes().y() / cell) + 1;
+  m.top.assign(static_cast<std::size_t>(m.nx) * m.ny, 0.0f);
+  for (const auto& p : points) {
+    if (p.z() <= 0) continue;
+    const int i = std::min(m.nx - 1, static_cast<int>((p.x() - m.origin.x()) / cell));
+    const int j = std::min(m.ny - 1, static_cast<int>((p.y() - m.origin.y()) / cell));
+    float& t = m.top[static_cast<std::size_t>(j) * m.nx + i];
+    t = std::max(t, static_cast<float>(p.z()));
+  }
+  return m;
 }
 
 Blocker SceneCollider::part_blocker(int index, const Eigen::Isometry3d& world_T_part) const {

@@ -41,7 +41,7 @@ render::DrawList depth_scene(const SensedScene& scene, double ground_half_size) 
   Eigen::Matrix4f ground = Eigen::Matrix4f::Identity();
   ground.diagonal() << float(2 * ground_half_size), float(2 * ground_half_size), 1.0f, 1.0f;
   ground(2, 3) = -0.5f;  // its top face is the plane z = 0
-  add_instance(boxes, ground);
+  if (scene.ground) add_instance(boxes, ground);
   if (scene.walls.present) {
     const double h = scene.walls.half_width, t = kRenderedWallThickness, z = scene.walls.height;
     for (int side = 0; side < 4; ++side) {

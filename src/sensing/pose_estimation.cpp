@@ -9,10 +9,13 @@
 #include <open3d/pipelines/registration/TransformationEstimation.h>
 #include <omp.h>
 
+#include "pinch/core/parallel.h"
 #include "pinch/geom/mesh_queries.h"
+#include "point_pair_features.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -57,16 +60,30 @@ std::shared_ptr<o3g::PointCloud> part_points(const std::vector<Eigen::Vector3d>&
   return out;
 }
 
+struct View {
+  const DepthFrame& frame;
+  const DepthCamera& camera;
+};
+
 struct Features {
   std::shared_ptr<o3g::PointCloud> model, scene;
   std::vector<int> match;  ///< per scene point: the model point of the nearest FPFH feature
   std::unique_ptr<o3g::KDTreeFlann> model_tree;
+  double part_diagonal = 0.0;
+  Eigen::Vector3d model_centre = Eigen::Vector3d::Zero();  ///< the model points' bounding-box centre (part frame)
+  std::unique_ptr<PointPairModel> ppf;  ///< with EstimationParams::kPointPairs
+  OrientedPoints oriented_scene;
 };
 
-Features features(std::shared_ptr<o3g::PointCloud> model, std::shared_ptr<o3g::PointCloud> scene, const Eigen::Vector3d& eye, double voxel) {
+// the scene's normals (towards the camera); with `correspondences`, each scene point's nearest model point in
+// FPFH space, for RANSAC
+Features features(std::shared_ptr<o3g::PointCloud> model, std::shared_ptr<o3g::PointCloud> scene, const Eigen::Vector3d& eye,
+                  double voxel, bool correspondences) {
   Features f{model, scene, {}, nullptr};
   scene->EstimateNormals(o3g::KDTreeSearchParamHybrid(2.5 * voxel, 30));
   scene->OrientNormalsTowardsCameraLocation(eye);
+  f.model_tree = std::make_unique<o3g::KDTreeFlann>(*model);
+  if (!correspondences) return f;
   const o3g::KDTreeSearchParamHybrid fpfh_radius(5.0 * voxel, 100);
   const auto model_fpfh = o3r::ComputeFPFHFeature(*model, fpfh_radius), scene_fpfh = o3r::ComputeFPFHFeature(*scene, fpfh_radius);
   const o3g::KDTreeFlann feature_tree(*model_fpfh);
@@ -77,14 +94,13 @@ Features features(std::shared_ptr<o3g::PointCloud> model, std::shared_ptr<o3g::P
     feature_tree.SearchKNN(Eigen::VectorXd(scene_fpfh->data_.col(i)), 1, idx, d2);
     f.match[i] = idx[0];
   }
-  f.model_tree = std::make_unique<o3g::KDTreeFlann>(*model);
   return f;
 }
 
 // RANSAC over the feature correspondences of the `live` scene points: three at a time, kept when their edge
 // lengths agree on both sides, voted for by the correspondences within 2 voxels. Returns the kKeep hypotheses with
 // the most votes, best first: a flat face matches its model face in more than one way, and ICP tells them apart.
-constexpr int kKeep = 8;
+constexpr int kKeep = 32;
 struct Hypothesis {
   Eigen::Matrix4d model_T_scene;  ///< maps scene points onto the model
   int votes;
@@ -94,12 +110,17 @@ std::vector<Hypothesis> ransac(const Features& f, const std::vector<int>& live, 
   std::vector<Hypothesis> best;
   if (live.size() < 3) return best;
   std::uniform_int_distribution<std::size_t> pick(0, live.size() - 1);
-  const double tol2 = 4.0 * voxel * voxel;
+  const double tol2 = 4.0 * voxel * voxel, reach2 = f.part_diagonal * f.part_diagonal;
   long needed = p.ransac_iterations;
   for (long it = 0; it < needed && it < p.ransac_iterations; ++it) {
     Eigen::Matrix3d s, m;
-    int k[3] = {live[pick(rng)], live[pick(rng)], live[pick(rng)]};
-    if (k[0] == k[1] || k[1] == k[2] || k[0] == k[2]) continue;
+    // the second and third point within a part's size of the first: in a segment of many touching parts, three
+    // points drawn anywhere rarely lie on one part
+    int k[3] = {live[pick(rng)], -1, -1};
+    for (int c = 1; c < 3; ++c)
+      for (int tries = 0; tries < 16 && k[c] < 0; ++tries)
+        if (const int q = live[pick(rng)]; (f.scene->points_[q] - f.scene->points_[k[0]]).squaredNorm() < reach2) k[c] = q;
+    if (k[1] < 0 || k[2] < 0 || k[0] == k[1] || k[1] == k[2] || k[0] == k[2]) continue;
     for (int c = 0; c < 3; ++c) s.col(c) = f.scene->points_[k[c]], m.col(c) = f.model->points_[f.match[k[c]]];
     bool consistent = true;
     for (int a = 0; a < 3 && consistent; ++a) {
@@ -121,97 +142,241 @@ std::vector<Hypothesis> ransac(const Features& f, const std::vector<int>& live, 
   return best;
 }
 
-// point-to-plane ICP of the live points onto the model, at 2 voxels then at 1
+// the point-pair votes of the live points, as hypotheses
+std::vector<Hypothesis> ppf_hypotheses(const Features& f, const std::vector<int>& live, double voxel, int threads) {
+  std::vector<Hypothesis> out;
+  for (const PoseHypothesis& h : f.ppf->match(f.oriented_scene, live, 5, 0.1 * f.part_diagonal, threads)) {
+    out.push_back({h.scene_T_model.inverse().matrix(), static_cast<int>(h.votes)});
+    if (out.size() == 2 * kKeep) break;
+  }
+  (void)voxel;
+  return out;
+}
+
+// point-to-plane ICP onto the model, at 2 voxels then at 1, of the live points that can belong to the part at
+// `init` (within its bounding sphere): the rest of a segment of many parts only costs nearest-neighbour searches
 Eigen::Matrix4d refine(const Features& f, const std::vector<int>& live, const Eigen::Matrix4d& init, double voxel) {
-  std::vector<std::size_t> idx(live.begin(), live.end());
+  const Eigen::Vector3d centre = Eigen::Isometry3d(init).inverse() * f.model_centre;
+  const double reach = 0.5 * f.part_diagonal + 2 * voxel;
+  std::vector<std::size_t> idx;
+  for (int i : live)
+    if ((f.scene->points_[i] - centre).squaredNorm() < reach * reach) idx.push_back(static_cast<std::size_t>(i));
+  if (idx.size() < 3) return init;
   const auto source = f.scene->SelectByIndex(idx);
   Eigen::Matrix4d T = init;
   for (double d : {2.0 * voxel, 1.0 * voxel})
     T = o3r::RegistrationICP(*source, *f.model, d, T, o3r::TransformationEstimationPointToPlane(),
-                             o3r::ICPConvergenceCriteria(1e-7, 1e-7, 40)).transformation_;
+                             o3r::ICPConvergenceCriteria(1e-6, 1e-6, 20)).transformation_;
   return T;
 }
 
-// fitness: of the model points that face the camera at the estimate, the share with a scene point near them
-double fitness_of(const Features& f, const o3g::KDTreeFlann& scene_tree, const Eigen::Isometry3d& world_T_part,
-                  const Eigen::Vector3d& eye, double radius) {
-  int facing = 0, matched = 0;
-  std::vector<int> idx(1);
-  std::vector<double> d2(1);
+// What the depth image says of a pose: of the model points facing the camera there, those the image sees at
+// their depth (support), those it sees through, beyond them (violation: the part cannot be there), and the rest
+// hidden behind something nearer
+struct Consistency {
+  int facing = 0, support = 0, violation = 0;
+  double score() const { return support - 3.0 * violation; }
+};
+
+Consistency consistency(const Features& f, const View& view, const Eigen::Isometry3d& world_T_part, double tol) {
+  Consistency c;
+  const Eigen::Vector3d eye = view.camera.world_T_camera.translation();
   for (std::size_t i = 0; i < f.model->points_.size(); ++i) {
     const Eigen::Vector3d p = world_T_part * f.model->points_[i];
     if ((world_T_part.linear() * f.model->normals_[i]).dot(eye - p) <= 0) continue;
-    ++facing;
-    matched += scene_tree.SearchKNN(p, 1, idx, d2) > 0 && d2[0] < radius * radius;
+    ++c.facing;
+    const Eigen::Vector3d uvz = view.camera.project(p);
+    const long u = std::lround(uvz.x()), v = std::lround(uvz.y());
+    if (uvz.z() <= 0 || u < 0 || v < 0 || u >= view.frame.width || v >= view.frame.height) continue;
+    // over the pixel and its 8 neighbours: a point on a silhouette or a bore's rim rounds to either side of it
+    bool any = false, near = false, all_beyond = true;
+    for (long dv = -1; dv <= 1; ++dv)
+      for (long du = -1; du <= 1; ++du) {
+        const long x = u + du, y = v + dv;
+        if (x < 0 || y < 0 || x >= view.frame.width || y >= view.frame.height) continue;
+        const float seen = view.frame.at(int(x), int(y));
+        if (seen <= 0) continue;
+        any = true;
+        near = near || std::abs(seen - uvz.z()) <= tol;
+        all_beyond = all_beyond && seen > uvz.z() + tol;
+      }
+    if (!any) continue;
+    if (near) ++c.support;
+    else if (all_beyond) ++c.violation;
   }
-  return facing ? double(matched) / facing : 0.0;
+  return c;
 }
 
 struct Segment {
   std::vector<int> live;  ///< scene points not yet explained
 };
 
-// instances of the part in one segment, until RANSAC finds too few correspondences or two in a row are refused
-void estimate_segment(const Features& f, const o3g::KDTreeFlann& scene_tree, Segment seg, const Eigen::Vector3d& eye,
-                      double voxel, const EstimationParams& p, std::mt19937_64& rng, std::vector<PoseEstimate>& out,
-                      std::vector<char>& explained) {
-  const int min_points = std::max(10, static_cast<int>(0.03 * f.model->points_.size()));
-  int refused = 0;
+// the live points within 1.5 voxels of the model at T (model_T_scene), and the rest
+void split_inliers(const Features& f, const std::vector<int>& live, const Eigen::Matrix4d& T, double voxel,
+                   std::vector<int>& in, std::vector<int>& out, double& sum2) {
   std::vector<int> idx(1);
   std::vector<double> d2(1);
-  for (int n = 0; n < p.max_instances && static_cast<int>(seg.live.size()) >= min_points && refused < 2; ++n) {
+  const Eigen::Vector3d centre = Eigen::Isometry3d(T).inverse() * f.model_centre;
+  const double reach = 0.5 * f.part_diagonal + 2 * voxel;
+  in.clear(), out.clear(), sum2 = 0;
+  for (int i : live) {
+    if ((f.scene->points_[i] - centre).squaredNorm() > reach * reach) {
+      out.push_back(i);
+      continue;
+    }
+    const Eigen::Vector3d q = (T * f.scene->points_[i].homogeneous()).head<3>();
+    if (f.model_tree->SearchKNN(q, 1, idx, d2) > 0 && d2[0] < 2.25 * voxel * voxel) in.push_back(i), sum2 += d2[0];
+    else out.push_back(i);
+  }
+}
+
+// the hypotheses ranked by the depth image's consistency, the best few refined by ICP, the best refined one kept
+Eigen::Matrix4d best_hypothesis(const Features& f, const View& view, const std::vector<int>& live,
+                                std::vector<Hypothesis> hypotheses, double voxel, Consistency& best) {
+  const double tol = 1.5 * voxel;
+  auto world_T_part = [](const Eigen::Matrix4d& T) { return Eigen::Isometry3d(T).inverse(); };
+  std::vector<std::pair<double, int>> order;
+  for (int k = 0; k < static_cast<int>(hypotheses.size()); ++k)
+    order.push_back({-consistency(f, view, world_T_part(hypotheses[k].model_T_scene), tol).score(), k});
+  std::stable_sort(order.begin(), order.end());
+  Eigen::Matrix4d chosen = Eigen::Matrix4d::Identity();
+  best = {};
+  bool any = false;
+  for (std::size_t r = 0; r < std::min<std::size_t>(4, order.size()); ++r) {
+    const Eigen::Matrix4d T = refine(f, live, hypotheses[order[r].second].model_T_scene, voxel);
+    const Consistency c = consistency(f, view, world_T_part(T), tol);
+    if (!any || c.score() > best.score()) best = c, chosen = T, any = true;
+  }
+  return chosen;
+}
+
+// an estimate at T (model_T_scene) judged by the depth image, with its inliers among the live points
+PoseEstimate judged(const Features& f, const View& view, const std::vector<int>& live, const Eigen::Matrix4d& T,
+                    const Consistency& c, double voxel, const EstimationParams& p, int min_points,
+                    std::vector<int>& hit, std::vector<int>& rest) {
+  PoseEstimate e;
+  e.world_T_part = Eigen::Isometry3d(T).inverse();
+  double sum2 = 0;
+  split_inliers(f, live, T, voxel, hit, rest, sum2);
+  e.inliers = static_cast<int>(hit.size());
+  e.inlier_rmse_mm = e.inliers ? std::sqrt(sum2 / e.inliers) : 0.0;
+  e.fitness = c.facing ? double(c.support) / c.facing : 0.0;
+  e.consistency = c.support + c.violation ? double(c.support) / (c.support + c.violation) : 0.0;
+  e.accepted = e.fitness >= p.min_fitness && e.consistency >= p.min_consistency && e.inliers >= min_points;
+  return e;
+}
+
+int min_points_of(const Features& f) { return std::max(10, static_cast<int>(0.03 * f.model->points_.size())); }
+
+// RANSAC: one instance per search, until it finds too few correspondences or three in a row are refused
+void ransac_segment(const Features& f, const View& view, Segment seg, double voxel, const EstimationParams& p,
+                    std::mt19937_64& rng, std::vector<PoseEstimate>& out, std::vector<char>& explained) {
+  const int min_points = min_points_of(f);
+  int refused = 0;
+  for (int n = 0; n < p.max_instances && static_cast<int>(seg.live.size()) >= min_points && refused < 3; ++n) {
     const std::vector<Hypothesis> hypotheses = ransac(f, seg.live, voxel, p, rng);
     if (hypotheses.empty() || hypotheses.front().votes < min_points / 3) break;
-    PoseEstimate e;
-    std::vector<int> rest, hit;
-    double sum2 = 0;
-    for (const Hypothesis& h : hypotheses) {  // the refined hypothesis that explains the most points
-      const Eigen::Matrix4d T = refine(f, seg.live, h.model_T_scene, voxel);
-      std::vector<int> r, in;
-      double s2 = 0;
-      for (int i : seg.live) {
-        const Eigen::Vector3d q = (T * f.scene->points_[i].homogeneous()).head<3>();
-        if (f.model_tree->SearchKNN(q, 1, idx, d2) > 0 && d2[0] < 2.25 * voxel * voxel) in.push_back(i), s2 += d2[0];
-        else r.push_back(i);
-      }
-      if (in.size() <= hit.size()) continue;
-      hit = std::move(in), rest = std::move(r), sum2 = s2;
-      e.world_T_part = Eigen::Isometry3d(T).inverse();
-    }
-    e.inliers = static_cast<int>(hit.size());
-    e.inlier_rmse_mm = e.inliers ? std::sqrt(sum2 / e.inliers) : 0.0;
-    e.fitness = fitness_of(f, scene_tree, e.world_T_part, eye, 1.5 * voxel);
-    e.accepted = e.fitness >= p.min_fitness && e.inliers >= min_points;
+    Consistency c;
+    const Eigen::Matrix4d T = best_hypothesis(f, view, seg.live, hypotheses, voxel, c);
+    std::vector<int> hit, rest;
+    const PoseEstimate e = judged(f, view, seg.live, T, c, voxel, p, min_points, hit, rest);
     refused = e.accepted ? 0 : refused + 1;
     if (e.accepted)
       for (int i : hit) explained[i] = 1;
     out.push_back(e);
-    seg.live = std::move(rest);
+    seg.live = std::move(rest);  // a refused estimate's points too: RANSAC would find the same again
+  }
+}
+
+// point pairs: one vote gives hypotheses for every instance in the segment; the best refined ones are accepted in
+// turn, each only for the points no earlier one explains; a new vote over what is left while the last one found some
+void ppf_segment(const Features& f, const View& view, Segment seg, double voxel, const EstimationParams& p,
+                 std::vector<PoseEstimate>& out, std::vector<char>& explained) {
+  const int min_points = min_points_of(f);
+  const double tol = 1.5 * voxel;
+  auto world_T_part = [](const Eigen::Matrix4d& T) { return Eigen::Isometry3d(T).inverse(); };
+  for (int pass = 0, found = 1; found > 0 && static_cast<int>(seg.live.size()) >= min_points && pass < 8; ++pass) {
+    found = 0;
+    std::vector<Hypothesis> hypotheses = ppf_hypotheses(f, seg.live, voxel, p.threads);
+    std::vector<std::pair<double, int>> order;
+    for (int k = 0; k < static_cast<int>(hypotheses.size()); ++k)
+      order.push_back({-consistency(f, view, world_T_part(hypotheses[k].model_T_scene), tol).score(), k});
+    std::stable_sort(order.begin(), order.end());
+    struct Refined { Eigen::Matrix4d T; Consistency c; };
+    const std::size_t keep = std::min<std::size_t>(order.size(), 4 + seg.live.size() / std::max(1, 5 * min_points));
+    std::vector<Refined> refined(keep);
+    std::atomic<std::size_t> next{0};
+    core::run_workers(p.threads, keep, [&] {  // each hypothesis into its own slot
+      omp_set_num_threads(1);
+      for (std::size_t r; (r = next++) < keep;) {
+        const Eigen::Matrix4d T = refine(f, seg.live, hypotheses[order[r].second].model_T_scene, voxel);
+        refined[r] = {T, consistency(f, view, world_T_part(T), tol)};
+      }
+    });
+    std::stable_sort(refined.begin(), refined.end(), [](const Refined& a, const Refined& b) { return a.c.score() > b.c.score(); });
+    for (const Refined& r : refined) {
+      if (static_cast<int>(out.size()) >= p.max_instances * 4) break;
+      std::vector<int> hit, rest;
+      const PoseEstimate e = judged(f, view, seg.live, r.T, r.c, voxel, p, min_points, hit, rest);
+      if (e.inliers < min_points) continue;  // what it explains is taken already: the same part again
+      const Eigen::Vector3d centre = e.world_T_part * f.model_centre;
+      if (std::any_of(out.begin(), out.end(), [&](const PoseEstimate& o) {
+            return o.accepted && (o.world_T_part * f.model_centre - centre).norm() < 0.15 * f.part_diagonal;
+          }))
+        continue;  // the same part, shifted along itself
+      out.push_back(e);
+      if (!e.accepted) continue;
+      for (int i : hit) explained[i] = 1;
+      seg.live = std::move(rest);
+      ++found;
+    }
   }
 }
 
 }  // namespace
 
-Estimation estimate_poses(const core::Mesh& part, const std::vector<Eigen::Vector3d>& cloud, const Eigen::Vector3d& eye,
+Estimation estimate_poses(const core::Mesh& part, const DepthFrame& frame, const DepthCamera& camera,
                           const core::BinWalls& walls, const EstimationParams& p) {
   omp_set_num_threads(1);  // Open3D's parallel sums would make the bytes depend on the thread count
   Estimation est;
+  const std::vector<Eigen::Vector3d> cloud = point_cloud(frame, camera);
+  const Eigen::Vector3d eye = camera.world_T_camera.translation();
   est.cloud_points = static_cast<int>(cloud.size());
   const double voxel = est.voxel_mm = p.voxel_mm > 0 ? p.voxel_mm : core::bounds(part).diagonal() / 50.0;
   auto scene = part_points(cloud, walls, p.floor_margin_mm)->VoxelDownSample(voxel);
   est.part_points = static_cast<int>(scene->points_.size());
   if (scene->points_.size() < 10) return est;
-  const Features f = features(model_cloud(part, voxel, p.seed), scene, eye, voxel);
-  const o3g::KDTreeFlann scene_tree(*scene);
+  Features f = features(model_cloud(part, voxel, p.seed), scene, eye, voxel, p.method == EstimationParams::kFeatureRansac);
+  f.part_diagonal = core::bounds(part).diagonal();
+  f.model_centre = 0.5 * (core::bounds(part).min + core::bounds(part).max);
+  if (p.method == EstimationParams::kPointPairs) {
+    const auto coarse = model_cloud(part, 2 * voxel, p.seed);
+    f.ppf = std::make_unique<PointPairModel>(OrientedPoints{coarse->points_, coarse->normals_}, 2 * voxel, 12.0 * M_PI / 180, f.part_diagonal);
+    f.oriented_scene = {scene->points_, scene->normals_};
+  }
   const std::vector<int> labels = scene->ClusterDBSCAN(2.5 * voxel, 5, false);
   const int segments = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
   std::vector<Segment> segs(segments);
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (labels[i] >= 0) segs[labels[i]].live.push_back(static_cast<int>(i));
   est.segments = segments;
-  std::mt19937_64 rng(p.seed);
   std::vector<char> explained(scene->points_.size(), 0);
-  for (const Segment& s : segs) estimate_segment(f, scene_tree, s, eye, voxel, p, rng, est.estimates, explained);
+  const View view{frame, camera};
+  std::vector<std::vector<PoseEstimate>> found(segs.size());
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    std::mt19937_64 rng(p.seed + 7919u * static_cast<unsigned>(k));
+    if (p.method == EstimationParams::kPointPairs) ppf_segment(f, view, segs[k], voxel, p, found[k], explained);
+    else ransac_segment(f, view, segs[k], voxel, p, rng, found[k], explained);
+  }
+  for (auto& v : found) est.estimates.insert(est.estimates.end(), v.begin(), v.end());
+  // a part that another lies across is seen in two segments, and found in each: the estimate with more inliers stays
+  for (std::size_t a = 0; a < est.estimates.size(); ++a)
+    for (std::size_t b = 0; b < a && est.estimates[a].accepted; ++b) {
+      PoseEstimate &ea = est.estimates[a], &eb = est.estimates[b];
+      if (!eb.accepted || (ea.world_T_part * f.model_centre - eb.world_T_part * f.model_centre).norm() >= 0.15 * f.part_diagonal)
+        continue;
+      (ea.inliers > eb.inliers ? eb : ea).accepted = false;
+    }
   for (std::size_t i = 0; i < scene->points_.size(); ++i)
     if (!explained[i]) est.unexplained.push_back(scene->points_[i]);
   return est;

@@ -5,6 +5,7 @@
 #include "pinch/geom/conrod.h"
 #include "pinch/sensing/depth_frame.h"
 #include "pinch/sensing/pose_estimation.h"
+#include "pinch/sensing/sensed_pile.h"
 
 namespace pinch::sensing {
 namespace {
@@ -32,7 +33,7 @@ TEST(PoseEstimation, ALoneConrodOnTheFloorIsFoundWithinHalfAMillimetreAndHalfADe
   const DepthCamera cam = realsense_d435(700.0);
   DepthRenderer renderer(cam.width, cam.height);
   const DepthFrame f = renderer.render(cam, {&part, {truth}, {}});
-  const Estimation e = estimate_poses(part, point_cloud(f, cam), cam.world_T_camera.translation(), {});
+  const Estimation e = estimate_poses(part, f, cam, {});
   ASSERT_GE(e.estimates.size(), 1u);
   int accepted = 0;
   for (const auto& est : e.estimates) accepted += est.accepted;
@@ -40,7 +41,8 @@ TEST(PoseEstimation, ALoneConrodOnTheFloorIsFoundWithinHalfAMillimetreAndHalfADe
   const PoseError err = pose_error(e.estimates[0].world_T_part, truth, part_symmetries(part, 0.3), centroid(part));
   EXPECT_LT(err.translation_mm, 0.5);
   EXPECT_LT(err.rotation_deg, 0.5);
-  EXPECT_GT(e.estimates[0].fitness, 0.8);
+  EXPECT_GT(e.estimates[0].fitness, 0.6);  // the bores' walls face the camera but are hidden behind their rims
+  EXPECT_GT(e.estimates[0].consistency, 0.98);
 }
 
 TEST(PoseEstimation, AnEmptyBinGivesNoEstimateAndTheSameSeedTheSameEstimates) {
@@ -48,25 +50,27 @@ TEST(PoseEstimation, AnEmptyBinGivesNoEstimateAndTheSameSeedTheSameEstimates) {
   const DepthCamera cam = realsense_d435(700.0);
   DepthRenderer renderer(cam.width, cam.height);
   const DepthFrame empty = renderer.render(cam, {&part, {}, {}});
-  EXPECT_TRUE(estimate_poses(part, point_cloud(empty, cam), cam.world_T_camera.translation(), {}).estimates.empty());
+  EXPECT_TRUE(estimate_poses(part, empty, cam, {}).estimates.empty());
   const core::Pile pile = bin_picking::simulate_pile(part, geom::conrod_skeleton(geom::ConrodSpec{}), centroid(part), core::PileSpec{8, 3});
   const DepthFrame f = renderer.render(cam, {&part, pile.poses, {}});
-  const auto cloud = point_cloud(f, cam);
-  const Estimation a = estimate_poses(part, cloud, cam.world_T_camera.translation(), {});
-  const Estimation b = estimate_poses(part, cloud, cam.world_T_camera.translation(), {});
-  ASSERT_EQ(a.estimates.size(), b.estimates.size());
+  const Estimation a = estimate_poses(part, f, cam, {});
+  EstimationParams one;
+  one.threads = 1;
+  const Estimation b = estimate_poses(part, f, cam, {}, one);
+  ASSERT_EQ(a.estimates.size(), b.estimates.size());  // the same bytes on one thread and on every core
   for (std::size_t i = 0; i < a.estimates.size(); ++i)
     EXPECT_TRUE(a.estimates[i].world_T_part.matrix() == b.estimates[i].world_T_part.matrix());
-  // most of the eight parts are found, each close to one true part
-  const auto sym = part_symmetries(part, 0.3);
-  int close = 0;
-  for (const auto& est : a.estimates) {
-    if (!est.accepted) continue;
-    double best = 1e9;
-    for (const auto& t : pile.poses) best = std::min(best, pose_error(est.world_T_part, t, sym, centroid(part)).translation_mm);
-    close += best < 2.0;
-  }
-  EXPECT_GE(close, 6);
+  // the visible parts are found, each within 2 mm and 2° (the goal's median), partly hidden ones too
+  Sensor sensor(cam, part);
+  const SensedPile s = sensor.sense(pile, {});
+  EXPECT_GE(s.visible(), 6);
+  EXPECT_GE(s.recall(), 0.8);
+  for (const auto& t : s.truth)
+    if (t.estimate >= 0) {
+      EXPECT_LT(t.error.translation_mm, 2.0);
+      EXPECT_LT(t.error.rotation_deg, 2.0);
+    }
+  for (int t : s.truth_of) EXPECT_GE(t, 0) << "an estimate that names no part";
 }
 
 }  // namespace

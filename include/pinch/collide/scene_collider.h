@@ -16,16 +16,17 @@
 namespace pinch::collide {
 
 /// What blocks a gripper pose (or a moved part) in a pile: nothing, the ground, a bin wall, a direction out of the
-/// robot's reach (the online stage's reach cone), or a part of the pile.
+/// robot's reach (the online stage's reach cone), a part of the pile, or (on a sensed pile) the camera's points
+/// that no estimated part explains.
 struct Blocker {
-  enum class Kind : std::uint8_t { kFree, kGround, kWall, kUnreachable, kPart };
+  enum class Kind : std::uint8_t { kFree, kGround, kWall, kUnreachable, kPart, kSensed };
   Kind kind = Kind::kFree;
   int part = -1;  ///< with Kind::kPart: the part's index in the pile's order of addition
   static Blocker of_part(int index) { return {Kind::kPart, index}; }
   bool free() const { return kind == Kind::kFree; }
   bool operator==(const Blocker&) const = default;
 };
-/// "free", "ground", "wall", "unreachable" or "part" (the names the JSON outputs use).
+/// "free", "ground", "wall", "unreachable", "part" or "sensed" (the names the JSON outputs use).
 std::string_view name(Blocker::Kind kind);
 /// For messages: "nothing", "the ground", "a bin wall", "a direction out of reach" or "part N".
 std::string describe(const Blocker& b);
@@ -42,6 +43,18 @@ class PartModel {
   std::shared_ptr<Impl> impl_;
 };
 
+/// Columns from the ground up to the highest point in each cell of a square grid (world x-y, mm): the obstacles a
+/// depth camera sees but cannot name, with everything beneath a seen surface taken as solid.
+struct HeightMap {
+  double cell = 2.0;  ///< mm
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< the corner of cell (0, 0)
+  int nx = 0, ny = 0;
+  std::vector<float> top;  ///< mm per cell, row-major in x; 0: empty
+  /// The grid over the points' x-y extent, each cell at its highest point's z (points at or below z = 0 add nothing).
+  static HeightMap of_points(const std::vector<Eigen::Vector3d>& points, double cell);
+  bool empty() const { return top.empty(); }
+};
+
 class SceneCollider {
  public:
   /// As below, with the part's BVH built once elsewhere (a pile that is measured after every drop).
@@ -51,6 +64,9 @@ class SceneCollider {
   SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& world_T_parts, const core::GripperSpec& gripper,
                 const BinWalls& walls = {});
   ~SceneCollider();
+  /// Adds sensed obstacles: blocker() then also tests the gripper's boxes against the columns' centre lines
+  /// (Kind::kSensed, after the parts). part_blocker and the part queries do not see them.
+  void set_height_map(HeightMap map);
 
   /// The first obstacle the fully opened gripper at world_T_gripper hits, ignoring part `ignore` (the one being
   /// grasped); never Kind::kUnreachable.

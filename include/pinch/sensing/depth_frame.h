@@ -29,6 +29,7 @@ struct SensedScene {
   const core::Mesh* part = nullptr;
   std::vector<Eigen::Isometry3d> world_T_parts;
   core::BinWalls walls;
+  bool ground = true;  ///< false: the parts alone (what a part would cover with nothing in the way)
 };
 
 /// Wall thickness of the rendered bin (mm), outside its inner half width.

@@ -6,23 +6,33 @@
 
 #include "pinch/core/mesh.h"
 #include "pinch/core/pile.h"
+#include "pinch/sensing/depth_frame.h"
 
 namespace pinch::sensing {
 
 struct EstimationParams {
+  /// How pose hypotheses are found: point-pair-feature votes (Drost et al. 2010, the bin-picking classic), or
+  /// FPFH feature correspondences with RANSAC (Rusu et al. 2009, Open3D's global registration). Both are refined by
+  /// ICP and judged by the depth image.
+  enum Method { kPointPairs, kFeatureRansac };
+  Method method = kPointPairs;
   double voxel_mm = 0.0;          ///< cloud resolution; 0: the part's bounding-box diagonal / 50
   double floor_margin_mm = 3.0;   ///< points this close to the ground (or to a wall) are the bin's, not a part's
   int ransac_iterations = 20000;  ///< at most, per instance; fewer once 99.9 % confidence is reached
   int max_instances = 40;         ///< per segment: parts touching each other form one segment
-  double min_fitness = 0.25;      ///< accepted when this share of the part's visible-side model points is matched
+  double min_fitness = 0.25;      ///< accepted when at least this share of the model's camera-facing points is seen
+  double min_consistency = 0.9;   ///< and at most 10 % of those the image sees lie in front of what it sees there
   unsigned seed = 1;              ///< RANSAC's draws (our own generator: Open3D's is one per process)
+  int threads = 0;                ///< over the segments; 0: one per core (the result does not depend on it)
 };
 
-/// One part found in the cloud. fitness: the share of the model's points that face the camera at the estimate
-/// and lie within 1.5 voxels of a scene point; inlier_rmse: the scene inliers' RMS distance to the model (mm).
+/// One part found in the cloud, judged by the depth image: of the model points facing the camera at the estimate,
+/// `fitness` is the share the image sees at their depth (within 1.5 voxels), `consistency` the share of those seen
+/// at all that are not in front of what the image sees there (the image cannot see through a part).
+/// inlier_rmse: the scene inliers' RMS distance to the model (mm).
 struct PoseEstimate {
   Eigen::Isometry3d world_T_part = Eigen::Isometry3d::Identity();
-  double fitness = 0.0, inlier_rmse_mm = 0.0;
+  double fitness = 0.0, consistency = 0.0, inlier_rmse_mm = 0.0;
   int inliers = 0;       ///< scene points explained by this estimate
   bool accepted = false;  ///< fitness ≥ min_fitness
 };
@@ -36,9 +46,9 @@ struct Estimation {
   std::vector<Eigen::Vector3d> unexplained;
 };
 
-/// Estimates the poses of the copies of `part` in `cloud` (world frame, mm) seen from `eye`. Deterministic for
-/// the same inputs and seed, whatever the thread count (Open3D runs on one thread here).
-Estimation estimate_poses(const core::Mesh& part, const std::vector<Eigen::Vector3d>& cloud, const Eigen::Vector3d& eye,
+/// Estimates the poses of the copies of `part` in the depth frame `camera` took. Deterministic for the same inputs
+/// and seed, whatever the thread count (Open3D runs on one thread here).
+Estimation estimate_poses(const core::Mesh& part, const DepthFrame& frame, const DepthCamera& camera,
                           const core::BinWalls& walls, const EstimationParams& params = {});
 
 }  // namespace pinch::sensing

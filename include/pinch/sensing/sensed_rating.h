@@ -1,0 +1,39 @@
+// The online stage on a sensed pile: candidates rated on their estimated poses, with collisions against the other
+// estimates and a height map of the points no estimate explains; then scored against the true pile.
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "pinch/bin_picking/evaluate.h"
+#include "pinch/core/gripper.h"
+#include "pinch/core/mesh.h"
+#include "pinch/sensing/sensed_pile.h"
+
+namespace pinch::sensing {
+
+/// mm: the cells of the height map built from the unexplained points.
+inline constexpr double kHeightMapCell = 2.0;
+
+struct SensedRating {
+  bin_picking::PileRating sensed;  ///< parts are SensedPile::estimated's
+  bin_picking::PileRating truth;   ///< the true pile, every part a candidate (for the comparison)
+  /// Kendall's τ-b between the free-grasp counts of the sensed candidates named by an estimate and those of the
+  /// parts they name; NaN with fewer than two such candidates
+  double kendall_tau = 0.0;
+  int compared = 0;  ///< candidates in τ
+  /// The first sensed option (-1: none) and the true part it names (-1: a false estimate)
+  int best_estimate = -1, best_true_part = -1;
+  Eigen::Isometry3d best_gripper = Eigen::Isometry3d::Identity();  ///< world frame: the planned grasp of that option
+  collide::Blocker best_in_truth;  ///< what the planned gripper hits in the true pile, ignoring the part it names
+};
+
+/// Rates `sensed` for the grasp set (T_part_gripper, best first) with `options` (candidates: the top K estimates),
+/// and scores it against `truth`.
+SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const core::Pile& truth,
+                         const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
+                         const bin_picking::EvaluateOptions& options);
+
+/// Kendall's τ-b of paired values (ties in either list handled); NaN with fewer than two pairs or no untied pair.
+double kendall_tau_b(const std::vector<double>& a, const std::vector<double>& b);
+
+}  // namespace pinch::sensing

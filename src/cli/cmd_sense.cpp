@@ -1,0 +1,58 @@
+// pinch sense: what a depth camera over a pile sees: its depth image and cloud, the pose estimates, and how they
+// compare with the true pile.
+#include <cstdio>
+#include <iostream>
+
+#include "pinch/core/error.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/io/pile_file.h"
+#include "pinch/sensing/sensed_files.h"
+#include "part_args.h"
+#include "sensing_args.h"
+#include "verbs.h"
+
+namespace pinch::cli {
+
+void add_sense(CLI::App& app) {
+  struct Opts {
+    std::string pile, out, depth_png, cloud_ply;
+    PartArgs part_args;
+    SensingArgs sensing;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* sub = app.add_subcommand("sense", "Render a pile through a depth camera, add noise and estimate the parts' poses");
+  sub->add_option("pile", o->pile, "pile JSON")->required();
+  add_sensing_args(sub, o->sensing, true);
+  sub->add_option("-o,--output", o->out, "write the estimates (pinch-sensed-pile JSON)");
+  sub->add_option("--depth-png", o->depth_png, "write the noisy depth image as a PNG");
+  sub->add_option("--cloud-ply", o->cloud_ply, "write the noisy cloud (world frame, mm) as a binary PLY");
+  add_part_args(sub, o->part_args);
+  sub->add_flag("--json", o->json, "print the estimates as JSON");
+  sub->callback([o] {
+    const core::Pile pile = io::read_pile(o->pile);
+    const geom::Part part = o->part_args.load(pile.part_file);
+    if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
+      throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
+    const sensing::DepthCamera camera = o->sensing.read_camera(pile);
+    const sensing::SensingOptions options = o->sensing.options();
+    sensing::Sensor sensor(camera, part.mesh);
+    const sensing::SensedPile s = sensor.sense(pile, options);
+    const nlohmann::json j = sensed_json(s, o->sensing, camera);
+    if (!o->depth_png.empty()) sensing::write_depth_png(o->depth_png, s.frame);
+    if (!o->cloud_ply.empty()) sensing::write_cloud_ply(o->cloud_ply, sensing::point_cloud(s.frame, camera));
+    if (!o->out.empty()) io::write_file_atomically(o->out, j.dump(1) + "\n");
+    if (o->json) {
+      std::cout << j.dump(2) << "\n";
+      return;
+    }
+    std::printf("%s: %d of %zu parts visible, %zu estimates accepted, %d visible parts found (recall %.2f); %.2f s\n",
+                o->pile.c_str(), s.visible(), pile.poses.size(), s.estimated.poses.size(), s.found(), s.recall(),
+                s.seconds_render + s.seconds_estimate);
+    for (std::size_t t = 0; t < s.truth.size(); ++t)
+      if (s.truth[t].estimate >= 0)
+        std::printf("  part %2zu: %.2f mm, %.2f deg\n", t, s.truth[t].error.translation_mm, s.truth[t].error.rotation_deg);
+  });
+}
+
+}  // namespace pinch::cli
