@@ -148,7 +148,7 @@ find_package(Open3D REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 pinch_module(sensing
   SOURCES src/sensing/depth_camera.cpp src/sensing/depth_frame.cpp src/sensing/depth_noise.cpp src/sensing/pose_estimation.cpp
-          src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/point_pair_features.cpp
+          src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/point_pair_features.cpp src/sensing/depth_filter.cpp src/sensing/sensed_experiment.cpp
   DEPS pinch_core pinch_io pinch_render pinch_geom_cgal pinch_bin_picking pinch_collide
   PRIVATE_DEPS Open3D::Open3D OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
@@ -168,7 +168,7 @@ add_executable(pinch
   src/cli/main.cpp src/cli/progress.cpp src/cli/cmd_info.cpp src/cli/cmd_generate.cpp src/cli/cmd_export.cpp
   src/cli/cmd_make_conrod.cpp src/cli/cmd_make_test_parts.cpp src/cli/part_args.cpp src/cli/cmd_select.cpp src/cli/cmd_pile.cpp src/cli/cmd_pick.cpp src/cli/cmd_clear.cpp src/cli/cmd_describe_gripper.cpp src/cli/physics_flags.cpp src/cli/pick_frames.cpp src/cli/cmd_evaluate.cpp src/cli/cmd_experiment.cpp src/cli/experiment_picks.cpp src/cli/grasp_sets.cpp src/cli/cmd_render.cpp
   src/cli/cmd_suggest_skeleton.cpp src/cli/field_export.cpp src/cli/cmd_batch.cpp src/cli/batch_job.cpp
-  src/cli/cmd_sense.cpp src/cli/sensing_args.cpp)
+  src/cli/cmd_sense.cpp src/cli/sensing_args.cpp src/cli/cmd_sensed_experiment.cpp)
 # pinch batch shares its jobs over MPI ranks (Debian's OpenMPI) when mpirun starts it
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(pinch PRIVATE MPI::MPI_C)

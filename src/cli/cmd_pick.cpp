@@ -20,6 +20,7 @@
 #include "pick_frames.h"
 #include "plan_flag.h"
 #include "part_args.h"
+#include "sensing_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -28,6 +29,7 @@ namespace {
 struct Opts {
   std::string pile, skeleton, grasps, nominal, gripper, output, frames;
   PartArgs part_args;
+  SensingArgs sensing;
   bin_picking::EvaluateOptions eval;
   std::unique_ptr<PhysicsFlags> physics;
   std::unique_ptr<PlanFlag> plan;
@@ -72,7 +74,11 @@ struct Picker {
   }
 
   void pick(const char* name, int part, int g, const Eigen::Isometry3d& part_T_gripper, const io::GraspSelection* scores) {
-    const Eigen::Isometry3d world_T_gripper = in.pile.poses[part] * part_T_gripper;
+    pick_at(name, part, g, in.pile.poses[part] * part_T_gripper, scores);
+  }
+
+  // the gripper at a world pose (planned on the true pose, or on an estimate of it) picking true part `part`
+  void pick_at(const char* name, int part, int g, const Eigen::Isometry3d& world_T_gripper, const io::GraspSelection* scores) {
     const int every = o.frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / spec.time_step));
     const bin_picking::PickResult r = bin_picking::simulate_pick(model, in.pile, part, world_T_gripper, in.gripper, spec, every);
     if (!o.frames.empty())
@@ -105,17 +111,49 @@ struct Picker {
   }
 };
 
+// --sensed: the first option rated on the camera's estimates, its grasp planned on the estimate and executed in the
+// true pile, on the true part the estimate names (or, for a false estimate, the true part nearest the gripper)
+nlohmann::json pick_sensed(Picker& picker, const Opts& o) {
+  const sensing::DepthCamera camera = o.sensing.read_camera(picker.in.pile);
+  sensing::Sensor sensor(camera, picker.in.part.mesh);
+  const sensing::SensedPile s = sensor.sense(picker.in.pile, o.sensing.options());
+  const auto grasps = poses_of(picker.in.set);
+  const sensing::SensedRating r = sensing::rate_sensed(picker.in.part.mesh, s, picker.in.pile, picker.in.gripper, grasps, o.eval);
+  nlohmann::json j = sensed_rating_json(r);
+  j["visible"] = s.visible(), j["found"] = s.found();
+  if (r.best_estimate < 0) {
+    if (!o.json) std::printf("pick        G: no valid picking option on the estimates\n");
+    return j;
+  }
+  int part = r.best_true_part;
+  for (int p = 0; part < 0 && p < static_cast<int>(picker.in.pile.poses.size()); ++p)
+    if (part < 0 || (picker.in.pile.poses[p].translation() - r.best_gripper.translation()).norm() <
+                        (picker.in.pile.poses[part].translation() - r.best_gripper.translation()).norm())
+      part = p;
+  if (r.best_true_part >= 0) {
+    const auto& e = s.truth[r.best_true_part].error;
+    j["pose_error"] = {{"translation_mm", e.translation_mm}, {"rotation_deg", e.rotation_deg}};
+    if (!o.json) std::printf("sensed      estimated part %d is true part %d, off by %.2f mm and %.2f deg\n", r.best_estimate, part,
+                             e.translation_mm, e.rotation_deg);
+  }
+  picker.pick_at("G", part, r.sensed.ranked.front().best, r.best_gripper, &picker.in.set);
+  return j;
+}
+
 void run_pick(const Opts& o) {
   Picker picker(o);
-  picker.pick_with("G", poses_of(picker.in.set), &picker.in.set);
+  nlohmann::json sensed;
+  if (o.sensing.on()) sensed = pick_sensed(picker, o);
+  else picker.pick_with("G", poses_of(picker.in.set), &picker.in.set);
   if (!o.nominal.empty()) picker.pick_with("N", poses_of(io::read_nominal_grasps(o.nominal)), nullptr);
-  const nlohmann::json out{{"format", "pinch-picks"}, {"version", 1}, {"units", "mm"},
+  nlohmann::json out{{"format", "pinch-picks"}, {"version", 1}, {"units", "mm"},
                            {"frame", "world: z up, ground plane z = 0"}, {"pile", o.pile}, {"grasps", o.grasps},
                            {"nominal", o.nominal}, {"skeleton", o.skeleton}, {"candidates", o.eval.candidates},
                            {"plan", o.plan->describe()},
                            {"part_asked", o.part}, {"grasp_asked", o.grasp},
                            {"all", o.all}, {"gripper", nlohmann::json::parse(io::gripper_to_json(picker.in.gripper))},
                            {"physics", bin_picking::pick_spec_json(picker.spec)}, {"picks", picker.picks}};
+  if (o.sensing.on()) out["sensed"] = sensed, out["sensed"]["camera"] = o.sensing.camera, out["sensed"]["noise"] = o.sensing.noise;
   if (!o.output.empty()) io::write_file_atomically(o.output, out.dump(1) + "\n");
   if (o.json) {
     std::cout << nlohmann::json{{"picks", picker.tried}, {"succeeded", picker.succeeded}, {"output", o.output}}.dump(2) << "\n";
@@ -146,6 +184,7 @@ void add_pick(CLI::App& app) {
   sub->add_option("--output,-o", o->output, "picks JSON to write");
   sub->add_option("--frames", o->frames, "also write each pick as PNG images (0.1 s apart, 960x540) into this folder: G_0_000.png, ...");
   sub->add_flag("--json", o->json, "machine-readable summary");
+  add_sensing_args(sub, o->sensing);
   sub->callback([o] { run_pick(*o); });
 }
 

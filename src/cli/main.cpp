@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   pinch::cli::add_pile(app);
   pinch::cli::add_evaluate(app);
   pinch::cli::add_sense(app);
+  pinch::cli::add_sensed_experiment(app);
   pinch::cli::add_pick(app);
   pinch::cli::add_clear(app);
   pinch::cli::add_experiment(app);

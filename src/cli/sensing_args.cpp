@@ -67,7 +67,7 @@ nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args
           {"estimation", {{"method", "DBSCAN segments; FPFH (Open3D) correspondences; RANSAC (ours, seeded); point-to-plane ICP (Open3D)"},
                           {"voxel_mm", s.estimation.voxel_mm}, {"cloud_points", s.estimation.cloud_points},
                           {"part_points", s.estimation.part_points}, {"segments", s.estimation.segments},
-                          {"unexplained_points", s.estimation.unexplained.size()}}},
+                          {"unexplained_points", s.estimation.unexplained()}}},
           {"estimates", est}, {"estimated_pile", parts},
           {"truth", {{"visible", s.visible()}, {"found", s.found()}, {"recall", number_or_null(s.visible() ? s.recall() : NAN)},
                      {"parts", truth}}}};

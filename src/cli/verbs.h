@@ -14,6 +14,7 @@ void add_select(CLI::App& app);
 void add_pile(CLI::App& app);
 void add_evaluate(CLI::App& app);
 void add_sense(CLI::App& app);
+void add_sensed_experiment(CLI::App& app);
 void add_pick(CLI::App& app);
 void add_clear(CLI::App& app);
 void add_experiment(CLI::App& app);

@@ -74,7 +74,7 @@ std::array<Eigen::Vector3d, 8> corners(const Eigen::Isometry3d& T, const Eigen::
 }
 // does the box (world_T_box, half extents h) meet a column's centre line, from the ground to the cell's top? The
 // slab test of the segment in the box's frame, over the cells under the box's footprint
-bool box_meets_columns(const HeightMap& m, const Eigen::Isometry3d& T, const Eigen::Vector3d& h) {
+bool box_meets_columns(const HeightMap& m, const Eigen::Isometry3d& T, const Eigen::Vector3d& h, int ignore) {
   Eigen::AlignedBox3d world;
   for (const auto& c : corners(T, h)) world.extend(c);
   const int i0 = std::max(0, static_cast<int>(std::floor((world.min().x() - m.origin.x()) / m.cell)));
@@ -85,7 +85,7 @@ bool box_meets_columns(const HeightMap& m, const Eigen::Isometry3d& T, const Eig
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const float top = m.top[static_cast<std::size_t>(j) * m.nx + i];
-      if (top <= 0 || top < world.min().z()) continue;
+      if (top <= 0 || top < world.min().z() || (ignore >= 0 && m.owner[static_cast<std::size_t>(j) * m.nx + i] == ignore)) continue;
       const Eigen::Vector3d base(m.origin.x() + (i + 0.5) * m.cell, m.origin.y() + (j + 0.5) * m.cell, 0.0);
       const Eigen::Vector3d p = Rt * (base - T.translation()), d = Rt * Eigen::Vector3d(0, 0, top);
       double lo = 0, hi = 1;
@@ -160,14 +160,14 @@ Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ign
   }
   if (!impl_->height_map.empty())
     for (const core::GripperBox& box : impl_->solids.boxes)
-      if (box_meets_columns(impl_->height_map, world_T_gripper * Eigen::Translation3d(box.centre), box.half_extent))
+      if (box_meets_columns(impl_->height_map, world_T_gripper * Eigen::Translation3d(box.centre), box.half_extent, ignore))
         return {Kind::kSensed};
   return {};
 }
 
 void SceneCollider::set_height_map(HeightMap map) { impl_->height_map = std::move(map); }
 
-HeightMap HeightMap::of_points(const std::vector<Eigen::Vector3d>& points, double cell) {
+HeightMap HeightMap::of_points(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& owners, double cell) {
   HeightMap m;
   m.cell = cell;
   Eigen::AlignedBox2d box;
@@ -177,12 +177,14 @@ HeightMap HeightMap::of_points(const std::vector<Eigen::Vector3d>& points, doubl
   m.origin = box.min();
   m.nx = static_cast<int>(box.sizes().x() / cell) + 1, m.ny = static_cast<int>(box.sizes().y() / cell) + 1;
   m.top.assign(static_cast<std::size_t>(m.nx) * m.ny, 0.0f);
-  for (const auto& p : points) {
+  m.owner.assign(m.top.size(), -1);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector3d& p = points[k];
     if (p.z() <= 0) continue;
     const int i = std::min(m.nx - 1, static_cast<int>((p.x() - m.origin.x()) / cell));
     const int j = std::min(m.ny - 1, static_cast<int>((p.y() - m.origin.y()) / cell));
-    float& t = m.top[static_cast<std::size_t>(j) * m.nx + i];
-    t = std::max(t, static_cast<float>(p.z()));
+    const std::size_t c = static_cast<std::size_t>(j) * m.nx + i;
+    if (p.z() > m.top[c]) m.top[c] = static_cast<float>(p.z()), m.owner[c] = k < owners.size() ? owners[k] : -1;
   }
   return m;
 }

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <atomic>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 namespace pinch::sensing {
@@ -270,7 +271,7 @@ int min_points_of(const Features& f) { return std::max(10, static_cast<int>(0.03
 
 // RANSAC: one instance per search, until it finds too few correspondences or three in a row are refused
 void ransac_segment(const Features& f, const View& view, Segment seg, double voxel, const EstimationParams& p,
-                    std::mt19937_64& rng, std::vector<PoseEstimate>& out, std::vector<char>& explained) {
+                    std::mt19937_64& rng, std::vector<PoseEstimate>& out, std::vector<int>& owner) {
   const int min_points = min_points_of(f);
   int refused = 0;
   for (int n = 0; n < p.max_instances && static_cast<int>(seg.live.size()) >= min_points && refused < 3; ++n) {
@@ -282,7 +283,7 @@ void ransac_segment(const Features& f, const View& view, Segment seg, double vox
     const PoseEstimate e = judged(f, view, seg.live, T, c, voxel, p, min_points, hit, rest);
     refused = e.accepted ? 0 : refused + 1;
     if (e.accepted)
-      for (int i : hit) explained[i] = 1;
+      for (int i : hit) owner[i] = static_cast<int>(out.size());
     out.push_back(e);
     seg.live = std::move(rest);  // a refused estimate's points too: RANSAC would find the same again
   }
@@ -291,7 +292,7 @@ void ransac_segment(const Features& f, const View& view, Segment seg, double vox
 // point pairs: one vote gives hypotheses for every instance in the segment; the best refined ones are accepted in
 // turn, each only for the points no earlier one explains; a new vote over what is left while the last one found some
 void ppf_segment(const Features& f, const View& view, Segment seg, double voxel, const EstimationParams& p,
-                 std::vector<PoseEstimate>& out, std::vector<char>& explained) {
+                 std::vector<PoseEstimate>& out, std::vector<int>& owner) {
   const int min_points = min_points_of(f);
   const double tol = 1.5 * voxel;
   auto world_T_part = [](const Eigen::Matrix4d& T) { return Eigen::Isometry3d(T).inverse(); };
@@ -326,7 +327,7 @@ void ppf_segment(const Features& f, const View& view, Segment seg, double voxel,
         continue;  // the same part, shifted along itself
       out.push_back(e);
       if (!e.accepted) continue;
-      for (int i : hit) explained[i] = 1;
+      for (int i : hit) owner[i] = static_cast<int>(out.size()) - 1;
       seg.live = std::move(rest);
       ++found;
     }
@@ -360,25 +361,30 @@ Estimation estimate_poses(const core::Mesh& part, const DepthFrame& frame, const
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (labels[i] >= 0) segs[labels[i]].live.push_back(static_cast<int>(i));
   est.segments = segments;
-  std::vector<char> explained(scene->points_.size(), 0);
+  std::vector<int> owner(scene->points_.size(), -1);
   const View view{frame, camera};
-  std::vector<std::vector<PoseEstimate>> found(segs.size());
   for (std::size_t k = 0; k < segs.size(); ++k) {
     std::mt19937_64 rng(p.seed + 7919u * static_cast<unsigned>(k));
-    if (p.method == EstimationParams::kPointPairs) ppf_segment(f, view, segs[k], voxel, p, found[k], explained);
-    else ransac_segment(f, view, segs[k], voxel, p, rng, found[k], explained);
+    if (p.method == EstimationParams::kPointPairs) ppf_segment(f, view, segs[k], voxel, p, est.estimates, owner);
+    else ransac_segment(f, view, segs[k], voxel, p, rng, est.estimates, owner);
   }
-  for (auto& v : found) est.estimates.insert(est.estimates.end(), v.begin(), v.end());
-  // a part that another lies across is seen in two segments, and found in each: the estimate with more inliers stays
+  // a part that another lies across is seen in two segments, and found in each: the estimate with more inliers
+  // stays, and owns the other's points
+  std::vector<int> kept(est.estimates.size());
+  std::iota(kept.begin(), kept.end(), 0);
   for (std::size_t a = 0; a < est.estimates.size(); ++a)
     for (std::size_t b = 0; b < a && est.estimates[a].accepted; ++b) {
       PoseEstimate &ea = est.estimates[a], &eb = est.estimates[b];
       if (!eb.accepted || (ea.world_T_part * f.model_centre - eb.world_T_part * f.model_centre).norm() >= 0.15 * f.part_diagonal)
         continue;
-      (ea.inliers > eb.inliers ? eb : ea).accepted = false;
+      const bool a_stays = ea.inliers > eb.inliers;
+      (a_stays ? eb : ea).accepted = false;
+      kept[a_stays ? b : a] = static_cast<int>(a_stays ? a : b);
     }
-  for (std::size_t i = 0; i < scene->points_.size(); ++i)
-    if (!explained[i]) est.unexplained.push_back(scene->points_[i]);
+  est.points = scene->points_;
+  est.owner = owner;
+  for (int& o : est.owner)
+    if (o >= 0) o = kept[o];
   return est;
 }
 

@@ -44,10 +44,13 @@ SensedPile Sensor::sense(const core::Pile& pile, const SensingOptions& options) 
   } else {
     add_noise(out.frame, camera_, options.noise, options.seed, nullptr, options.noise_params);
   }
+  const DepthConditioning cond = options.conditioning.value_or(conditioning_for(options.noise));
+  out.floor_scale = condition_depth(out.frame, camera_, cond);
   out.seconds_render = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   EstimationParams ep = options.estimation;
   ep.seed = options.seed;
+  ep.floor_margin_mm = std::max(ep.floor_margin_mm, cond.floor_margin_mm);
   out.estimation = estimate_poses(part_, out.frame, camera_, pile.spec.walls, ep);
   out.seconds_estimate = seconds_since(t0);
   for (std::size_t i = 0; i < out.estimation.estimates.size(); ++i)

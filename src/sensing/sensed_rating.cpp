@@ -23,12 +23,26 @@ double kendall_tau_b(const std::vector<double>& a, const std::vector<double>& b)
   return denom > 0 ? (concordant - discordant) / denom : std::numeric_limits<double>::quiet_NaN();
 }
 
+core::GripperSpec with_clearance(const core::GripperSpec& g, double c) {
+  if (g.meshes) return g;
+  core::GripperSpec out = g;
+  out.max_opening -= 2 * c, out.finger_thickness += 2 * c;  // the fingers' centres stay, each face moves out by c
+  out.finger_width += 2 * c, out.finger_length += 2 * c, out.insertion_depth += c;
+  out.palm_width += 2 * c, out.palm_depth += 2 * c, out.palm_height += 2 * c;
+  return out;
+}
+
 SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const core::Pile& truth,
                          const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
-                         const bin_picking::EvaluateOptions& options) {
+                         const bin_picking::EvaluateOptions& options, double clearance) {
   SensedRating r;
-  collide::SceneCollider seen(part, sensed.estimated.poses, gripper, sensed.estimated.spec.walls);
-  seen.set_height_map(collide::HeightMap::of_points(sensed.estimation.unexplained, kHeightMapCell));
+  collide::SceneCollider seen(part, sensed.estimated.poses, with_clearance(gripper, clearance), sensed.estimated.spec.walls);
+  // every seen point, owned by the estimated part (pile index) that explains it: a candidate's own columns are
+  // ignored when its grasps are checked, everything else the camera saw is solid down to the floor
+  std::vector<int> pile_index(sensed.estimation.estimates.size(), -1), owners;
+  for (std::size_t k = 0; k < sensed.estimate_of.size(); ++k) pile_index[sensed.estimate_of[k]] = static_cast<int>(k);
+  for (int o : sensed.estimation.owner) owners.push_back(o >= 0 ? pile_index[o] : -1);
+  seen.set_height_map(collide::HeightMap::of_points(sensed.estimation.points, owners, kHeightMapCell));
   r.sensed = bin_picking::evaluate_pile(seen, sensed.estimated, grasps, options);
   const collide::SceneCollider real(part, truth.poses, gripper, truth.spec.walls);
   bin_picking::EvaluateOptions all = options;

@@ -43,15 +43,18 @@ class PartModel {
   std::shared_ptr<Impl> impl_;
 };
 
-/// Columns from the ground up to the highest point in each cell of a square grid (world x-y, mm): the obstacles a
-/// depth camera sees but cannot name, with everything beneath a seen surface taken as solid.
+/// Columns from the ground up to the highest point in each cell of a square grid (world x-y, mm): what a depth
+/// camera sees, with everything beneath a seen surface taken as solid. Each cell's top belongs to a part of the
+/// scene (its index) or to nothing known (-1); a query ignoring part i ignores the columns i tops.
 struct HeightMap {
   double cell = 2.0;  ///< mm
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< the corner of cell (0, 0)
   int nx = 0, ny = 0;
   std::vector<float> top;  ///< mm per cell, row-major in x; 0: empty
-  /// The grid over the points' x-y extent, each cell at its highest point's z (points at or below z = 0 add nothing).
-  static HeightMap of_points(const std::vector<Eigen::Vector3d>& points, double cell);
+  std::vector<int> owner;  ///< per cell: the part whose point is the top, -1 for none
+  /// The grid over the points' x-y extent, each cell at its highest point's z and that point's owner (points at or
+  /// below z = 0 add nothing).
+  static HeightMap of_points(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& owners, double cell);
   bool empty() const { return top.empty(); }
 };
 

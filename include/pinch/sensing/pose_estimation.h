@@ -2,6 +2,7 @@
 // the part model (FPFH features, RANSAC) refined by ICP, through Open3D.
 #pragma once
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <vector>
 
 #include "pinch/core/mesh.h"
@@ -42,8 +43,11 @@ struct Estimation {
   int cloud_points = 0, part_points = 0;  ///< the cloud, and what is left of it once the bin's points are removed
   int segments = 0;
   double voxel_mm = 0.0;
-  /// Points of the cloud (after the bin's are removed) that no accepted estimate explains: the unknown obstacles.
-  std::vector<Eigen::Vector3d> unexplained;
+  /// The cloud's points once the bin's are removed (one per voxel), and the accepted estimate that explains each
+  /// (index into estimates; -1: none, an unknown obstacle).
+  std::vector<Eigen::Vector3d> points;
+  std::vector<int> owner;
+  int unexplained() const { return static_cast<int>(std::count(owner.begin(), owner.end(), -1)); }
 };
 
 /// Estimates the poses of the copies of `part` in the depth frame `camera` took. Deterministic for the same inputs

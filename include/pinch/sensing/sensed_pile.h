@@ -2,10 +2,12 @@
 // compare with the true pile: which true parts are visible, which estimate names which part, and the pose errors.
 #pragma once
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "pinch/core/pile.h"
 #include "pinch/sensing/depth_camera.h"
+#include "pinch/sensing/depth_filter.h"
 #include "pinch/sensing/depth_frame.h"
 #include "pinch/sensing/depth_noise.h"
 #include "pinch/sensing/pose_estimation.h"
@@ -16,6 +18,8 @@ struct SensingOptions {
   NoiseModel noise = NoiseModel::kNone;
   unsigned seed = 1;  ///< the noise's draws and the estimation's
   NoiseParams noise_params;
+  /// the cell's conditioning of the noisy frame; default: conditioning_for(noise)
+  std::optional<DepthConditioning> conditioning;
   EstimationParams estimation;
   /// a true part is visible when at least this share of the pixels it would cover alone are its own in the frame
   double min_visible_share = 0.25;
@@ -33,7 +37,8 @@ struct TruePartView {
 };
 
 struct SensedPile {
-  DepthFrame frame;       ///< the frame with noise
+  DepthFrame frame;       ///< the frame with noise, as conditioned
+  double floor_scale = 1.0;  ///< what the conditioning divided the depths by
   Estimation estimation;  ///< every estimate, accepted or not
   /// The accepted estimates as a pile, lowest centroid first (so the last ones are the top of the pile, as the
   /// last added are in a simulated pile); its spec and part are the true pile's.
@@ -58,6 +63,7 @@ class Sensor {
   /// The ideal frame of the pile, without noise.
   DepthFrame ideal(const core::Pile& pile);
   const DepthCamera& camera() const { return camera_; }
+  const core::Mesh& part() const { return part_; }
   const std::vector<Eigen::Isometry3d>& symmetries() const { return symmetries_; }
   const Eigen::Vector3d& centroid() const { return centroid_; }
 

@@ -1,5 +1,5 @@
 // The online stage on a sensed pile: candidates rated on their estimated poses, with collisions against the other
-// estimates and a height map of the points no estimate explains; then scored against the true pile.
+// estimates and a height map of everything the camera saw but the candidate itself; then scored against the truth.
 #pragma once
 #include <Eigen/Geometry>
 #include <vector>
@@ -11,8 +11,15 @@
 
 namespace pinch::sensing {
 
-/// mm: the cells of the height map built from the unexplained points.
+/// mm: the cells of the height map built from the sensed points.
 inline constexpr double kHeightMapCell = 2.0;
+/// mm the box gripper is grown by on every side for the checks on estimates: a pose estimate is off by a few
+/// tenths of a millimetre, and a grasp that only just clears a neighbour on the estimate hits it in the bin.
+inline constexpr double kSensedClearance = 1.0;
+
+/// The box gripper grown by `clearance` on every side, its grasp point where it was (a described hand as it is:
+/// its meshes are checked as they are).
+core::GripperSpec with_clearance(const core::GripperSpec& gripper, double clearance);
 
 struct SensedRating {
   bin_picking::PileRating sensed;  ///< parts are SensedPile::estimated's
@@ -31,7 +38,7 @@ struct SensedRating {
 /// and scores it against `truth`.
 SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const core::Pile& truth,
                          const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
-                         const bin_picking::EvaluateOptions& options);
+                         const bin_picking::EvaluateOptions& options, double clearance = kSensedClearance);
 
 /// Kendall's τ-b of paired values (ties in either list handled); NaN with fewer than two pairs or no untied pair.
 double kendall_tau_b(const std::vector<double>& a, const std::vector<double>& b);
