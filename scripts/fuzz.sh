@@ -23,7 +23,7 @@ esac
 # inputs per target: about 20 s each on this 2-core machine, but mesh (it forks a child for assimp: about 100 s) and
 # grasp_db (about 85 s)
 declare -A inputs=([mesh]=400 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
-  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=200000 [batch]=20000)
+  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=200000 [batch]=20000 [camera]=30000)
 # PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
 # sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
 # the fuzzers get a folder of their own, without the tests
@@ -36,11 +36,12 @@ cmake --build "$build" -j 2 --target pinch_fuzzers
 
 seeds=$build/seeds
 rm -rf "$seeds" && mkdir -p "$seeds"
-for t in mesh skeleton gripper params nominal scene pile grasp_db description hand batch; do mkdir -p "$seeds/$t"; done
+for t in mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera; do mkdir -p "$seeds/$t"; done
 conrod=assets/parts/conrod
 cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
 cp "$conrod/nominal.json" "$seeds/nominal/"
+cp assets/cameras/*.json "$seeds/camera/"
 echo '{"format":"pinch-params","version":1,"delta_d":3,"epsilon":3,"alpha":2,"mu":0.5}' >"$seeds/params/table1.json"
 # mesh seeds: the first byte picks the format (0 STL, 1 OBJ, 2 PLY, 3 OFF). The hard parts of make-test-parts are
 # not among them: each of their mutations goes through the whole repair (4 inputs a second here, so the target
@@ -59,7 +60,7 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 # whatever folder the clone is in
 sed -i "s#\"$PWD/#\"#g" "$seeds/scene/scene.json"
 # and every hand-made bad file of the same kind
-for t in skeleton gripper params nominal scene pile batch; do cp tests/data/bad/$t/* "$seeds/$t/"; done
+for t in skeleton gripper params nominal scene pile batch camera; do cp tests/data/bad/$t/* "$seeds/$t/"; done
 cp tests/data/bad/db/* "$seeds/grasp_db/"
 # descriptions: the first byte picks the reader (0 URDF, 1 xacro, 2 SDF); the real hands of ../shared and the bad ones
 real=../shared/grippers/real
@@ -98,7 +99,7 @@ fuzz_one() {
 }
 # two lanes, one per core: the slow readers (mesh forks a child per input, description expands macros) in one, the
 # rest in the other; each target tries a fixed list of inputs, so running beside another changes only its rate
-targets=(${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand batch})
+targets=(${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera})
 lane() {
   for t in "$@"; do fuzz_one "$t" || return 1; done
 }

@@ -21,7 +21,7 @@ set(PINCH_TESTS
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
   studio/studio_test.cpp studio/studio_pick_test.cpp studio/studio_gripper_test.cpp studio/session_file_test.cpp studio/inspect_filter_test.cpp studio/moving_view_test.cpp studio/document_test.cpp render/view_options_test.cpp render/image_quality_test.cpp
   cli/batch_test.cpp cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp cli/pick_cli_test.cpp
-  sensing/depth_camera_test.cpp sensing/pose_estimation_test.cpp)
+  sensing/depth_camera_test.cpp sensing/pose_estimation_test.cpp sensing/sensed_rating_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_sensing pinch_geom_cgal pinch_studio pinch_render pinch_bin_picking pinch_collide pinch_describe GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)

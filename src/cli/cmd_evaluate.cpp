@@ -46,6 +46,7 @@ void evaluate_sensed(const std::string& pile_path, const std::string& grasps, co
     std::cout << j.dump(2) << "\n";
     return;
   }
+  if (const std::string none = no_part_visible(s); !none.empty()) std::printf("%s\n", none.c_str());
   std::printf("pile %s seen by %s (noise %s): %d of %zu parts visible, %zu estimated, recall %.2f\n", pile_path.c_str(),
               camera.model.c_str(), args.noise.c_str(), s.visible(), in.pile.poses.size(), s.estimated.poses.size(), s.recall());
   std::printf("{G} %zu grasps on the estimates: %d valid picking options (%.2f s in all); blocked: %s\n", in.set.grasps.size(),

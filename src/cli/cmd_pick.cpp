@@ -122,7 +122,8 @@ nlohmann::json pick_sensed(Picker& picker, const Opts& o) {
   nlohmann::json j = sensed_rating_json(r);
   j["visible"] = s.visible(), j["found"] = s.found();
   if (r.best_estimate < 0) {
-    if (!o.json) std::printf("pick        G: no valid picking option on the estimates\n");
+    const std::string none = no_part_visible(s);
+    if (!o.json) std::printf("pick        G: %s\n", none.empty() ? "no valid picking option on the estimates" : none.c_str());
     return j;
   }
   int part = r.best_true_part;

@@ -46,6 +46,7 @@ void add_sense(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return;
     }
+    if (const std::string none = no_part_visible(s); !none.empty()) std::printf("%s\n", none.c_str());
     std::printf("%s: %d of %zu parts visible, %zu estimates accepted, %d visible parts found (recall %.2f); %.2f s\n",
                 o->pile.c_str(), s.visible(), pile.poses.size(), s.estimated.poses.size(), s.found(), s.recall(),
                 s.seconds_render + s.seconds_estimate);

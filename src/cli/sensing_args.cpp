@@ -73,6 +73,13 @@ nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args
                      {"parts", truth}}}};
 }
 
+std::string no_part_visible(const sensing::SensedPile& s) {
+  if (!s.estimated.poses.empty()) return "";
+  if (s.estimation.part_points == 0) return "no part visible: the camera sees nothing above the bin's floor";
+  return "no part visible: nothing the camera sees above the floor (" + std::to_string(s.estimation.part_points) +
+         " points) matches the part";
+}
+
 nlohmann::json sensed_rating_json(const sensing::SensedRating& r) {
   nlohmann::json j{{"valid_options", r.sensed.valid_options()}, {"kendall_tau", number_or_null(r.kendall_tau)},
                    {"compared_candidates", r.compared}, {"best_estimated_part", r.best_estimate}, {"best_true_part", r.best_true_part}};

@@ -26,6 +26,9 @@ void add_sensing_args(CLI::App* sub, SensingArgs& args, bool required = false);
 /// The estimates and their score against the true pile: poses (world frame, w x y z), fitness, the true part
 /// each names and its error; the visible parts, recall, the parameters and timings.
 nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args, const sensing::DepthCamera& camera);
+/// "no part visible: ..." when the camera found no part (nothing above the bin's floor, or nothing it could
+/// match), else empty.
+std::string no_part_visible(const sensing::SensedPile& s);
 /// The sensed rating's comparison with the truth: τ, the first option, and what its gripper hits in the true pile.
 nlohmann::json sensed_rating_json(const sensing::SensedRating& r);
 

@@ -30,6 +30,7 @@ std::string command_for(const std::string& kind, const std::string& file, const 
   if (kind == "db") return "select " + file + " --top 10% -o " + out;
   if (kind == "description" || kind == "hand") return "describe-gripper " + file;
   if (kind == "batch") return "batch " + file + " -o " + out;
+  if (kind == "camera") return "sense " + fixtures + "/pile.json --units mm --camera " + file + " -o " + out;
   return "";
 }
 }  // namespace
@@ -92,5 +93,5 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
   for (const auto& [kind, n] : tried) total += n, std::printf("bad %-8s %3d files refused\n", kind.c_str(), n);
   std::printf("bad inputs in all: %d\n", total);
   EXPECT_GE(total, 200);
-  EXPECT_EQ(tried.size(), 11u);
+  EXPECT_EQ(tried.size(), 12u);
 }

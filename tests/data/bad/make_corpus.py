@@ -158,3 +158,22 @@ for name, change in (("name_with_slash", {"name": "../escape"}), ("name_empty", 
     write("batch", name + ".json", json.dumps({**batch, "jobs": [{**job, **change}]}))
 write("batch", "names_twice.json", json.dumps({**batch, "jobs": [job, job]}))
 write("batch", "job_not_an_object.json", json.dumps({**batch, "jobs": [job, 3]}))
+
+# depth cameras (pinch sense --camera): a preset and every field over it
+camera = {"format": "pinch-camera", "version": 1, "units": "mm", "preset": "d435",
+          "intrinsics": {"model": "Intel RealSense D435", "width": 1280, "height": 720, "fx": 645.0, "fy": 645.0,
+                         "cx": 639.5, "cy": 359.5, "near_mm": 280.0, "far_mm": 3000.0, "baseline_mm": 50.0},
+          "pose": {"frame": "world", "quaternion_order": "w x y z", "position_mm": [0.0, 0.0, 700.0],
+                   "quaternion_wxyz": [0.0, 1.0, 0.0, 0.0]}}
+variants("camera", camera, optional=("units", "preset", "intrinsics", "pose"))
+for name, change in (("fx_zero", {"fx": 0.0}), ("fy_negative", {"fy": -645.0}), ("near_beyond_far", {"near_mm": 900.0, "far_mm": 800.0}),
+                     ("near_zero", {"near_mm": 0.0}), ("width_zero", {"width": 0}), ("height_huge", {"height": 10**6}),
+                     ("centre_outside", {"cx": 5000.0}), ("baseline_negative", {"baseline_mm": -1.0}),
+                     ("width_not_integer", {"width": 12.5}), ("unknown_field", {"focal": 3.0})):
+    write("camera", name + ".json", json.dumps({**camera, "intrinsics": {**camera["intrinsics"], **change}}))
+for name, change in (("below_ground", {"position_mm": [0.0, 0.0, -10.0]}), ("not_unit_quaternion", {"quaternion_wxyz": [1.0, 1.0, 0.0, 0.0]}),
+                     ("position_short", {"position_mm": [0.0, 700.0]}), ("frame_not_world", {"frame": "camera"}),
+                     ("quaternion_order_xyzw", {"quaternion_order": "x y z w"})):
+    write("camera", name + ".json", json.dumps({**camera, "pose": {**camera["pose"], **change}}))
+write("camera", "preset_unknown.json", json.dumps({**camera, "preset": "kinect"}))
+write("camera", "units_metres.json", json.dumps({**camera, "units": "m"}))

@@ -1,0 +1,78 @@
+// Rating on estimates: Kendall's τ-b, the height map's columns as obstacles, the clearance, and the sensed verbs
+// as a user runs them (the same bytes twice, a pile nobody can see).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "pinch/collide/scene_collider.h"
+#include "pinch/io/atomic_file.h"
+#include "pinch/sensing/sensed_rating.h"
+#include "support/test_paths.h"
+
+namespace pinch::sensing {
+namespace {
+
+TEST(SensedRating, KendallsTauBCountsConcordantPairsAndTies) {
+  EXPECT_DOUBLE_EQ(kendall_tau_b({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0);
+  EXPECT_DOUBLE_EQ(kendall_tau_b({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);
+  EXPECT_NEAR(kendall_tau_b({1, 2, 3, 4}, {1, 3, 2, 4}), 4.0 / 6.0, 1e-12);  // 5 concordant, 1 discordant
+  // one tie in a: (3 − 2) / √((5)(6)) with pairs (1,2) tied in a only
+  EXPECT_NEAR(kendall_tau_b({1, 1, 2, 3}, {1, 2, 3, 4}), 5.0 / std::sqrt(5.0 * 6.0), 1e-12);
+  EXPECT_TRUE(std::isnan(kendall_tau_b({1}, {2})));
+}
+
+TEST(SensedRating, AColumnUnderTheFingersBlocksThemUnlessItIsTheCandidatesOwn) {
+  core::Mesh none;
+  core::GripperSpec g;
+  collide::SceneCollider scene(none, {}, g);
+  // one 2 mm column 50 mm tall at x = 30 (under finger 2 of a gripper centred at the origin: its inner face at x = 25)
+  scene.set_height_map(collide::HeightMap::of_points({{30.0, 0.0, 50.0}}, {7}, 2.0));
+  const auto at = [](double z) { return Eigen::Isometry3d(Eigen::Translation3d(0, 0, z) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())); };
+  // gripper z points down: its fingertips are insertion_depth (10 mm) below the grasp point
+  EXPECT_TRUE(scene.blocker(at(70.0), -1).free());
+  EXPECT_EQ(scene.blocker(at(55.0), -1).kind, collide::Blocker::Kind::kSensed);
+  EXPECT_TRUE(scene.blocker(at(55.0), 7).free()) << "the candidate's own column";
+  // grown by 1 mm the gripper meets a column 0.5 mm outside its finger's outer face
+  collide::SceneCollider near(none, {}, with_clearance(g, 1.0));
+  near.set_height_map(collide::HeightMap::of_points({{33.5, 0.0, 50.0}}, {-1}, 1.0));
+  EXPECT_EQ(near.blocker(at(55.0), -1).kind, collide::Blocker::Kind::kSensed);
+  collide::SceneCollider exact(none, {}, g);
+  exact.set_height_map(collide::HeightMap::of_points({{33.5, 0.0, 50.0}}, {-1}, 1.0));
+  EXPECT_TRUE(exact.blocker(at(55.0), -1).free());
+}
+
+TEST(SensedCli, SensesEvaluatesAndPicksFromTheCameraTheSameBytesTwiceAndSaysWhenNothingIsVisible) {
+  const std::string dir = test::temp_dir(), pinch = test::pinch_binary();
+  const std::string part = test::source_path("assets/parts/conrod/conrod.stl"), skel = test::source_path("assets/parts/conrod/skeleton.json");
+  const std::string cam = test::source_path("assets/cameras/d435_overhead.json");
+  std::string out;
+  ASSERT_EQ(test::run(pinch + " generate " + part + " --units mm -s " + skel + " -g " + test::source_path("assets/grippers/parallel_jaw_50.json") +
+                          " -o " + dir + "/g.h5", &out), 0) << out;  // Table I
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &out), 0) << out;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --count 10 --seed 1 -o " + dir + "/pile.json", &out), 0) << out;
+  const std::string sense = pinch + " sense " + dir + "/pile.json --units mm --camera " + cam + " --noise nguyen --sensor-seed 3";
+  ASSERT_EQ(test::run(sense + " -o " + dir + "/a.json --depth-png " + dir + "/d.png --cloud-ply " + dir + "/c.ply", &out), 0) << out;
+  ASSERT_EQ(test::run(sense + " -o " + dir + "/b.json", &out), 0) << out;
+  EXPECT_EQ(io::read_file(dir + "/a.json"), io::read_file(dir + "/b.json"));
+  const auto j = nlohmann::json::parse(io::read_file(dir + "/a.json"));
+  EXPECT_EQ(j["format"], "pinch-sensed-pile");
+  EXPECT_EQ(j["quaternion_order"], "w x y z");
+  EXPECT_GE(j["truth"]["recall"].get<double>(), 0.6);
+  EXPECT_EQ(io::read_file(dir + "/c.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  ASSERT_EQ(test::run(pinch + " evaluate " + dir + "/pile.json --units mm --grasps " + dir + "/top.json --sensed " + cam + " --json", &out), 0) << out;
+  const auto e = nlohmann::json::parse(out);
+  EXPECT_GE(e["generated"]["valid_options"].get<int>(), 1);
+  ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --sensed " + cam +
+                          " -o " + dir + "/picks.json", &out), 0) << out;
+  const auto p = nlohmann::json::parse(io::read_file(dir + "/picks.json"));
+  ASSERT_EQ(p["picks"].size(), 1u);
+  EXPECT_EQ(p["sensed"]["noise"], "none");
+  // a camera looking up sees nothing: a clear message, no crash, exit 0
+  io::write_file_atomically(dir + "/up.json", R"({"format": "pinch-camera", "version": 1, "pose": {"position_mm": [0, 0, 700], "quaternion_wxyz": [1, 0, 0, 0]}})");
+  ASSERT_EQ(test::run(pinch + " sense " + dir + "/pile.json --units mm --camera " + dir + "/up.json", &out), 0) << out;
+  EXPECT_NE(out.find("no part visible"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace pinch::sensing
