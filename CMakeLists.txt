@@ -148,7 +148,7 @@ find_package(Open3D REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 pinch_module(sensing
   SOURCES src/sensing/depth_camera.cpp src/sensing/depth_frame.cpp src/sensing/depth_noise.cpp src/sensing/pose_estimation.cpp
-          src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/point_pair_features.cpp src/sensing/depth_filter.cpp src/sensing/sensed_experiment.cpp
+          src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/point_pair_features.cpp src/sensing/depth_filter.cpp src/sensing/sensed_experiment.cpp src/sensing/sensed_figures.cpp
   DEPS pinch_core pinch_io pinch_render pinch_geom_cgal pinch_bin_picking pinch_collide
   PRIVATE_DEPS Open3D::Open3D OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
@@ -185,10 +185,10 @@ target_compile_definitions(pinch_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER
 set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h")
 target_link_libraries(pinch_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW pinch_glad)
 target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVATE /usr/include/imgui/backends)
-add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/studio_files.cpp src/studio/studio_jobs.cpp src/studio/studio_pick.cpp src/studio/studio_panels.cpp src/studio/document.cpp src/studio/commands.cpp src/studio/script.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
+add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/studio_files.cpp src/studio/studio_jobs.cpp src/studio/studio_pick.cpp src/studio/studio_sensed_view.cpp src/studio/studio_panels.cpp src/studio/document.cpp src/studio/commands.cpp src/studio/script.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
   src/studio/generation_worker.cpp src/studio/session_file.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
-target_link_libraries(pinch_studio PUBLIC pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(pinch_studio PUBLIC pinch_sensing pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 add_executable(pinch-studio src/studio/main.cpp)
 target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)

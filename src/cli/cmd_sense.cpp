@@ -6,6 +6,7 @@
 #include "pinch/core/error.h"
 #include "pinch/io/atomic_file.h"
 #include "pinch/io/pile_file.h"
+#include "pinch/sensing/sensed_figures.h"
 #include "pinch/sensing/sensed_files.h"
 #include "part_args.h"
 #include "sensing_args.h"
@@ -15,7 +16,7 @@ namespace pinch::cli {
 
 void add_sense(CLI::App& app) {
   struct Opts {
-    std::string pile, out, depth_png, cloud_ply;
+    std::string pile, out, depth_png, cloud_ply, overlay_png, cloud_png, size = "1280x720";
     PartArgs part_args;
     SensingArgs sensing;
     bool json = false;
@@ -27,6 +28,9 @@ void add_sense(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "write the estimates (pinch-sensed-pile JSON)");
   sub->add_option("--depth-png", o->depth_png, "write the noisy depth image as a PNG");
   sub->add_option("--cloud-ply", o->cloud_ply, "write the noisy cloud (world frame, mm) as a binary PLY");
+  sub->add_option("--overlay-png", o->overlay_png, "render the estimates over the true parts (green: within 2 mm and 2 deg)");
+  sub->add_option("--cloud-png", o->cloud_png, "render the cloud, coloured by height");
+  sub->add_option("--size", o->size, "WIDTHxHEIGHT of the rendered figures")->capture_default_str();
   add_part_args(sub, o->part_args);
   sub->add_flag("--json", o->json, "print the estimates as JSON");
   sub->callback([o] {
@@ -41,6 +45,15 @@ void add_sense(CLI::App& app) {
     const nlohmann::json j = sensed_json(s, o->sensing, camera);
     if (!o->depth_png.empty()) sensing::write_depth_png(o->depth_png, s.frame);
     if (!o->cloud_ply.empty()) sensing::write_cloud_ply(o->cloud_ply, sensing::point_cloud(s.frame, camera));
+    if (!o->overlay_png.empty() || !o->cloud_png.empty()) {
+      int w = 0, h = 0;
+      if (std::sscanf(o->size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+        throw core::InputError("--size", "", "expected WIDTHxHEIGHT, each 16 to 8192");
+      if (!o->overlay_png.empty()) sensing::render_png(sensing::overlay_draw_list(part.mesh, pile, s), w, h, o->overlay_png);
+      if (!o->cloud_png.empty())
+        sensing::render_png(sensing::cloud_draw_list(sensing::point_cloud(s.frame, camera), sensing::pile_view(part.mesh, pile), 4.0), w, h,
+                            o->cloud_png);
+    }
     if (!o->out.empty()) io::write_file_atomically(o->out, j.dump(1) + "\n");
     if (o->json) {
       std::cout << j.dump(2) << "\n";

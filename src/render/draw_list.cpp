@@ -10,6 +10,19 @@
 
 namespace pinch::render {
 
+MeshBatch mesh_batch(const core::Mesh& mesh) {
+  MeshBatch b;
+  for (const auto& f : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[f[0]], c1 = mesh.vertices[f[1]], c2 = mesh.vertices[f[2]];
+    const Eigen::Vector3d n = (c1 - a).cross(c2 - a).normalized();
+    for (const auto& v : {a, c1, c2}) {
+      b.positions.push_back(v.cast<float>());
+      b.normals.push_back(n.cast<float>());
+    }
+  }
+  return b;
+}
+
 Eigen::Matrix4d Camera::view() const {
   const Eigen::Vector3d f = (target - eye).normalized(), s = f.cross(up).normalized(), u = s.cross(f);
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();

@@ -13,19 +13,6 @@
 
 namespace pinch::render {
 
-MeshBatch mesh_batch(const core::Mesh& mesh) {
-  MeshBatch b;
-  for (const auto& f : mesh.triangles) {
-    const Eigen::Vector3d a = mesh.vertices[f[0]], c1 = mesh.vertices[f[1]], c2 = mesh.vertices[f[2]];
-    const Eigen::Vector3d n = (c1 - a).cross(c2 - a).normalized();
-    for (const auto& v : {a, c1, c2}) {
-      b.positions.push_back(v.cast<float>());
-      b.normals.push_back(n.cast<float>());
-    }
-  }
-  return b;
-}
-
 namespace {
 // the open gripper: the box gripper's boxes, or a described hand's meshes; each solid k at world_T_solid[k], about
 // its bounding box's centre (as core::open_gripper_solids gives them)

@@ -18,7 +18,6 @@ struct LayerTarget {
   core::GripperSpec gripper;
 };
 
-MeshBatch mesh_batch(const core::Mesh& mesh);
 void add_part_layer(const Scene& s, const SceneData& d, LayerTarget& t);
 void add_skeleton_layer(const SceneData& d, LayerTarget& t);
 void add_glyph_layer(const Scene& s, const SceneData& d, LayerTarget& t);

@@ -16,16 +16,6 @@ int DepthFrame::valid_pixels() const {
 
 namespace {
 
-render::MeshBatch triangles_of(const core::Mesh& mesh) {
-  render::MeshBatch b;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      b.positions.push_back(mesh.vertices[t[k]].cast<float>());
-      b.normals.push_back(Eigen::Vector3f::UnitZ());  // the depth pass reads no normals
-    }
-  return b;
-}
-
 void add_instance(render::MeshBatch& b, const Eigen::Matrix4f& pose) {
   b.instance_poses.push_back(pose);
   b.instance_colours.push_back(Eigen::Vector4f(1, 1, 1, 1));
@@ -34,7 +24,7 @@ void add_instance(render::MeshBatch& b, const Eigen::Matrix4f& pose) {
 // the ground as a square far wider than any view of it, and each bin wall as a scaled unit cube
 render::DrawList depth_scene(const SensedScene& scene, double ground_half_size) {
   render::DrawList list;
-  render::MeshBatch part = triangles_of(*scene.part);
+  render::MeshBatch part = render::mesh_batch(*scene.part);
   for (const auto& T : scene.world_T_parts) add_instance(part, T.matrix().cast<float>());
   list.meshes.push_back(std::move(part));
   render::MeshBatch boxes = render::unit_cube();

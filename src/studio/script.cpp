@@ -199,6 +199,23 @@ const ScriptCommand kScriptCommands[] = {
        s.app.wait_for_pick();
        return s.ok_unless_error();
      }},
+    {"sense", "CAMERA.json [none|dexnet|nguyen|dropout] [estimates|cloud|truth] (the pile seen by a depth camera)", [](Script& s, Args& a) {
+       const std::string camera = word(a);
+       std::string noise = "none", show = "estimates";
+       a >> noise >> show;
+       try {
+         s.app.sensed_panel.noise = static_cast<int>(sensing::noise_model(noise));
+       } catch (const std::invalid_argument& e) {
+         return s.fail(e.what());
+       }
+       if (show != "estimates" && show != "cloud" && show != "truth") return s.fail("expected estimates, cloud or truth");
+       s.app.sensed_panel.show = show == "cloud" ? SensedPanel::Show::kCloud : show == "truth" ? SensedPanel::Show::kTruth : SensedPanel::Show::kEstimates;
+       std::snprintf(s.app.sensed_panel.camera_path, sizeof s.app.sensed_panel.camera_path, "%s", camera.c_str());
+       s.app.sense_pile();
+       s.app.wait_for_sensing();
+       s.app.touch();
+       return s.ok_unless_error();
+     }},
     {"pick-time", "SECONDS (the pick's clock: the frame shown, playing stopped)", [](Script& s, Args& a) {
        double t = 0.0;
        if (!(a >> t) || !std::isfinite(t)) return s.fail("expected a time in seconds");

@@ -134,7 +134,7 @@ void StudioApp::rebuild() {
       }
       render::Scene ps = scene;
       ps.inspect = -1;
-      list_ = render::build_draw_list(ps, pd);
+      if (picking || !sensed_draw_list(list_)) list_ = render::build_draw_list(ps, pd);
       if (picking) {
         const bin_picking::PickFrame& f = pick_->result.frames[pick_frame_];
         char text[96];
@@ -262,6 +262,7 @@ void StudioApp::frame() {
   poll_worker();
   poll_pile();
   poll_pick();
+  poll_sensing();
   advance_pick(ImGui::GetIO().DeltaTime);
   poll_suggestion();
   autosave();

@@ -22,6 +22,7 @@
 #include "session_file.h"
 #include "skeleton_editor.h"
 #include "status.h"
+#include "studio_sensed.h"
 
 namespace pinch::studio {
 
@@ -118,6 +119,13 @@ class StudioApp {
   /// The frame shown: the last one at or before `time` (s, the pick's clock; the approach is negative).
   void show_pick_at(double time);
   std::size_t pick_frame() const { return pick_frame_; }
+
+  /// Sensed piles (beyond the paper): the pile seen by the panel's depth camera with its noise on a worker thread;
+  /// the pile view then shows the estimates over the true parts, or the cloud.
+  void sense_pile();
+  void wait_for_sensing();
+  SensedPanel sensed_panel;
+  const std::optional<SensedResult>& sensed() const { return sensed_; }
   bool pick_playing = false;
   /// The outcome in words: what happened, the figures that decided it and their tolerances.
   std::string pick_summary() const;
@@ -207,6 +215,12 @@ class StudioApp {
   void poll_pick();
   void advance_pick(double seconds);  ///< while playing: the clock moves on by the frame's time
   void ui_pick();                     ///< the pick's controls in the pile panel
+  Job<SensedResult> sense_job_;
+  std::optional<SensedResult> sensed_;
+  void poll_sensing();
+  void ui_sensed();                   ///< the depth camera's controls in the pile panel
+  std::string sensed_summary() const;
+  bool sensed_draw_list(render::DrawList& list) const;  ///< false: the pile view as it is
   Job<geom::SkeletonSuggestion> suggest_job_;
   void poll_suggestion();
   std::optional<PileResult> pile_;

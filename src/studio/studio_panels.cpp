@@ -86,6 +86,7 @@ void StudioApp::ui_inspector() {
   if (busy && ImGui::SmallButton("cancel pile")) pile_job_.cancel();
   ImGui::ProgressBar(busy ? float(pile_job_.progress()) : 0.0f, ImVec2(-1, 0), busy ? pile_job_.stage() : "");
   ui_pick();
+  ui_sensed();
   ImGui::Separator();
   if (doc.data.database && scene.inspect >= 0 && scene.inspect < static_cast<long>(doc.data.database->samples.size())) {
     const auto& g = doc.data.database->samples[scene.inspect];

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "pinch/core/mesh.h"
+
 namespace pinch::render {
 
 /// Look-at camera, world frame, mm; vertical field of view in degrees.
@@ -58,6 +60,9 @@ constexpr std::size_t kGlyphsWhileMoving = 30000;
 /// The list with every k-th line glyph, k the smallest stride that keeps at most `max_glyphs`, and a note in the
 /// overlay saying so; every other layer as it is. The list itself when it has no more than `max_glyphs`.
 DrawList thin_glyphs(const DrawList& list, std::size_t max_glyphs);
+
+/// A mesh as flat-shaded triangles (its face normals), with no instance yet.
+MeshBatch mesh_batch(const core::Mesh& mesh);
 
 /// A unit cube [-0.5, 0.5]^3 as 12 flat triangles: the building block of boxes and glyphs.
 MeshBatch unit_cube();
