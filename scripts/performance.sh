@@ -14,7 +14,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out" docs/performance.md.tmp' EXIT
 
 ./build/tests/pinch_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json \
-  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_GenerateConrodWithHand|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25|BM_LoadResistanceConrodSet|BM_HoldProbabilityConrod100Draws' \
+  --benchmark_filter='BM_EpsilonSupport|BM_GenerateAndScoreConrod|BM_GenerateConrodWithHand|BM_EvaluatePile|BM_SimulatePile25|BM_RenderConrodRobustGlyphs|BM_StudioFrame|BM_PickConrodPile25|BM_LoadResistanceConrodSet|BM_HoldProbabilityConrod100Draws|BM_DepthFrameWithNoise|BM_PoseEstimationPile25|BM_SensedEvaluation' \
   >"$out/bench.json" 2>/dev/null
 # qhull is slow: one run of it, for the speed-up column
 ./build/tests/pinch_bench --benchmark_filter='BM_EpsilonQhull' --benchmark_format=json >"$out/qhull.json" 2>/dev/null
@@ -93,6 +93,9 @@ rows += [
     ("studio frame, 140k samples shown, view resting (kept scene image + UI)", f"{ms('BM_StudioFrame140kSamplesResting/real_time'):.1f} ms ({1000 / ms('BM_StudioFrame140kSamplesResting/real_time'):.0f} fps, all {runs['BM_StudioFrame140kSamplesResting/real_time']['drawn']:,.0f})", ">= 30 fps", ms('BM_StudioFrame140kSamplesResting/real_time') <= 1000 / 30),
     ("studio frame, 140k samples rebuilt and drawn every frame (a view option changed)", f"{ms('BM_StudioFrame140kSamplesRedrawn/real_time'):.1f} ms", "-", True),
     ("studio frame while generation runs (UI latency)", f"{ms('BM_StudioFrameWhileGenerating/iterations:100/real_time'):.1f} ms", "-", True),
+    ("one 1280x720 depth frame with Dex-Net's noise (D435 over a 25-part con-rod pile)", f"{ms('BM_DepthFrameWithNoise/iterations:10/real_time'):.0f} ms", "<= 100 ms", ms('BM_DepthFrameWithNoise/iterations:10/real_time') <= 100),
+    ("pose estimation of a 25-part con-rod pile, 2 cores", f"{ms('BM_PoseEstimationPile25/iterations:3/real_time') / 1000:.2f} s, {runs['BM_PoseEstimationPile25/iterations:3/real_time']['accepted']:.0f} parts", "<= 2 s", ms('BM_PoseEstimationPile25/iterations:3/real_time') <= 2000),
+    ("a sensed evaluation end to end (render, estimate, rate)", f"{ms('BM_SensedEvaluation/iterations:3/real_time') / 1000:.2f} s", "<= 3 s", ms('BM_SensedEvaluation/iterations:3/real_time') <= 3000),
 ]
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.machine())
 commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip() or "unknown"

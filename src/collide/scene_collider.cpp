@@ -84,8 +84,10 @@ bool box_meets_columns(const HeightMap& m, const Eigen::Isometry3d& T, const Eig
   const Eigen::Matrix3d Rt = T.linear().transpose();
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
-      const float top = m.top[static_cast<std::size_t>(j) * m.nx + i];
-      if (top <= 0 || top < world.min().z() || (ignore >= 0 && m.owner[static_cast<std::size_t>(j) * m.nx + i] == ignore)) continue;
+      float top = m.top[static_cast<std::size_t>(j) * m.nx + i];
+      if (ignore >= 0 && m.owner[static_cast<std::size_t>(j) * m.nx + i] == ignore)
+        top = ignore < static_cast<int>(m.owner_floor.size()) ? m.owner_floor[ignore] : 0.0f;
+      if (top <= 0 || top < world.min().z()) continue;
       const Eigen::Vector3d base(m.origin.x() + (i + 0.5) * m.cell, m.origin.y() + (j + 0.5) * m.cell, 0.0);
       const Eigen::Vector3d p = Rt * (base - T.translation()), d = Rt * Eigen::Vector3d(0, 0, top);
       double lo = 0, hi = 1;

@@ -1,6 +1,7 @@
 // Rating on estimated poses and its comparison with the true pile's rating.
 #include "pinch/sensing/sensed_rating.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,18 +33,52 @@ core::GripperSpec with_clearance(const core::GripperSpec& g, double c) {
   return out;
 }
 
+bool confident_estimate(const SensedPile& s, int k) {
+  const PoseEstimate& e = s.estimation.estimates[s.estimate_of[k]];
+  return e.fitness >= kPlanFitness && e.consistency >= kPlanConsistency;
+}
+
+std::vector<int> planning_order(const SensedPile& s) {
+  std::vector<int> order;
+  for (bool confident : {false, true})
+    for (int k = 0; k < static_cast<int>(s.estimated.poses.size()); ++k)
+      if (confident_estimate(s, k) == confident) order.push_back(k);
+  return order;
+}
+
 SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const core::Pile& truth,
                          const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
                          const bin_picking::EvaluateOptions& options, double clearance) {
   SensedRating r;
-  collide::SceneCollider seen(part, sensed.estimated.poses, with_clearance(gripper, clearance), sensed.estimated.spec.walls);
-  // every seen point, owned by the estimated part (pile index) that explains it: a candidate's own columns are
+  // the estimates in planning order: those not confident enough to pick first (obstacles only), then the
+  // confident ones lowest first, so that the last K are the top K candidates
+  const std::vector<int> order = planning_order(sensed);
+  const int confident = static_cast<int>(std::count_if(order.begin(), order.end(), [&](int k) { return confident_estimate(sensed, k); }));
+  core::Pile plan = sensed.estimated;
+  std::vector<int> plan_index(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) plan.poses[i] = sensed.estimated.poses[order[i]], plan_index[order[i]] = static_cast<int>(i);
+  collide::SceneCollider seen(part, plan.poses, with_clearance(gripper, clearance), plan.spec.walls);
+  // every seen point, owned by the estimated part (plan index) that explains it: a candidate's own columns are
   // ignored when its grasps are checked, everything else the camera saw is solid down to the floor
   std::vector<int> pile_index(sensed.estimation.estimates.size(), -1), owners;
-  for (std::size_t k = 0; k < sensed.estimate_of.size(); ++k) pile_index[sensed.estimate_of[k]] = static_cast<int>(k);
+  for (std::size_t k = 0; k < sensed.estimate_of.size(); ++k) pile_index[sensed.estimate_of[k]] = plan_index[k];
   for (int o : sensed.estimation.owner) owners.push_back(o >= 0 ? pile_index[o] : -1);
-  seen.set_height_map(collide::HeightMap::of_points(sensed.estimation.points, owners, kHeightMapCell));
-  r.sensed = bin_picking::evaluate_pile(seen, sensed.estimated, grasps, options);
+  collide::HeightMap map = collide::HeightMap::of_points(sensed.estimation.points, owners, kHeightMapCell);
+  for (const auto& T : plan.poses) {
+    float lowest = 1e30f;
+    for (const auto& v : part.vertices) lowest = std::min(lowest, static_cast<float>((T * v).z()));
+    map.owner_floor.push_back(std::max(0.0f, lowest));
+  }
+  seen.set_height_map(std::move(map));
+  bin_picking::EvaluateOptions eo = options;
+  eo.candidates = std::min(options.candidates, confident);
+  r.sensed = bin_picking::evaluate_pile(seen, plan, grasps, eo);
+  for (auto* list : {&r.sensed.all, &r.sensed.ranked})  // back to SensedPile::estimated's indices
+    for (auto& c : *list) {
+      c.part = order[c.part];
+      for (auto& b : c.blocked_by)
+        if (b.kind == collide::Blocker::Kind::kPart) b.part = order[b.part];
+    }
   const collide::SceneCollider real(part, truth.poses, gripper, truth.spec.walls);
   bin_picking::EvaluateOptions all = options;
   all.candidates = static_cast<int>(truth.poses.size());

@@ -45,13 +45,15 @@ class PartModel {
 
 /// Columns from the ground up to the highest point in each cell of a square grid (world x-y, mm): what a depth
 /// camera sees, with everything beneath a seen surface taken as solid. Each cell's top belongs to a part of the
-/// scene (its index) or to nothing known (-1); a query ignoring part i ignores the columns i tops.
+/// scene (its index) or to nothing known (-1); a query ignoring part i lowers the columns i tops to i's floor:
+/// what lies under a part seen from above is unknown, so the space below its lowest point stays solid.
 struct HeightMap {
   double cell = 2.0;  ///< mm
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< the corner of cell (0, 0)
   int nx = 0, ny = 0;
   std::vector<float> top;  ///< mm per cell, row-major in x; 0: empty
   std::vector<int> owner;  ///< per cell: the part whose point is the top, -1 for none
+  std::vector<float> owner_floor;  ///< per part: its lowest point's z (mm); absent: its own columns are ignored
   /// The grid over the points' x-y extent, each cell at its highest point's z and that point's owner (points at or
   /// below z = 0 add nothing).
   static HeightMap of_points(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& owners, double cell);

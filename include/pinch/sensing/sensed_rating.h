@@ -17,6 +17,15 @@ inline constexpr double kHeightMapCell = 2.0;
 /// tenths of a millimetre, and a grasp that only just clears a neighbour on the estimate hits it in the bin.
 inline constexpr double kSensedClearance = 1.0;
 
+/// A cell picks only the parts it is sure of: estimates the image sees at least 40 % of (fitness) and sees through
+/// at most 2 % of (consistency). The others stay obstacles.
+inline constexpr double kPlanFitness = 0.4;
+inline constexpr double kPlanConsistency = 0.98;
+/// Whether estimated part k (SensedPile::estimated's index) may be picked.
+bool confident_estimate(const SensedPile& s, int k);
+/// The estimated parts in planning order: the unconfident ones, then the confident ones, each lowest first.
+std::vector<int> planning_order(const SensedPile& s);
+
 /// The box gripper grown by `clearance` on every side, its grasp point where it was (a described hand as it is:
 /// its meshes are checked as they are).
 core::GripperSpec with_clearance(const core::GripperSpec& gripper, double clearance);
@@ -34,8 +43,8 @@ struct SensedRating {
   collide::Blocker best_in_truth;  ///< what the planned gripper hits in the true pile, ignoring the part it names
 };
 
-/// Rates `sensed` for the grasp set (T_part_gripper, best first) with `options` (candidates: the top K estimates),
-/// and scores it against `truth`.
+/// Rates `sensed` for the grasp set (T_part_gripper, best first) with `options` (candidates: the top K confident
+/// estimates; part indices in the result are SensedPile::estimated's), and scores it against `truth`.
 SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const core::Pile& truth,
                          const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
                          const bin_picking::EvaluateOptions& options, double clearance = kSensedClearance);
