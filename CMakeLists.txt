@@ -145,12 +145,13 @@ pinch_module(render
 # sensing: a depth camera over the pile (the renderer's depth read-back), its noise, and pose estimates through
 # Open3D (Debian's libopen3d-dev: clouds, FPFH features, DBSCAN, ICP), kept in one translation unit
 find_package(Open3D REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 pinch_module(sensing
   SOURCES src/sensing/depth_camera.cpp src/sensing/depth_frame.cpp src/sensing/depth_noise.cpp src/sensing/pose_estimation.cpp
           src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/point_pair_features.cpp src/sensing/depth_filter.cpp src/sensing/sensed_experiment.cpp src/sensing/sensed_figures.cpp
   DEPS pinch_core pinch_io pinch_render pinch_geom_cgal pinch_bin_picking pinch_collide
-  PRIVATE_DEPS Open3D::Open3D OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS Open3D::Open3D gomp nlohmann_json::nlohmann_json)
+# gomp: Open3D's OpenMP runtime (GCC's), called directly to keep Open3D on one thread; a clang build that asked for
+# OpenMP itself would get LLVM's runtime instead, whose setting does not reach Open3D's threads
 
 # the pinch Python module, built against Debian's own python3 (not another interpreter on the PATH)
 if(PINCH_PYTHON)

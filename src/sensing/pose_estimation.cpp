@@ -7,7 +7,6 @@
 #include <open3d/pipelines/registration/Feature.h>
 #include <open3d/pipelines/registration/Registration.h>
 #include <open3d/pipelines/registration/TransformationEstimation.h>
-#include <omp.h>
 
 #include "pinch/core/parallel.h"
 #include "pinch/geom/mesh_queries.h"
@@ -19,6 +18,9 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+
+// Open3D's OpenMP runtime (libgomp): one thread for its loops, whatever compiler built this file
+extern "C" void omp_set_num_threads(int);
 
 namespace pinch::sensing {
 
