@@ -70,18 +70,10 @@ core::Pile read_pile(const std::string& path) {
     JsonFields e(parts[i], path, prefix);
     if (e.integer("order", 0, 100000) != static_cast<long>(i)) e.fail("order", "parts must be listed in the order of addition");
     const Eigen::Vector3d t = vec3(e.raw("position"), path, e.name("position"));
-    const auto& q = e.raw("quaternion_wxyz");
-    if (!q.is_array() || q.size() != 4) e.fail("quaternion_wxyz", "expected [w, x, y, z]");
-    double v[4];
-    for (int k = 0; k < 4; ++k) {
-      if (!q[k].is_number()) e.fail("quaternion_wxyz", "expected numbers");
-      v[k] = q[k].get<double>();
-    }
-    const Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
-    if (!std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-6) e.fail("quaternion_wxyz", "not a unit quaternion");
+    const Eigen::Matrix3d R = quaternion_wxyz(e, "quaternion_wxyz");
     e.finish();
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = quat.normalized().toRotationMatrix();
+    T.linear() = R;
     T.translation() = t;
     p.poses.push_back(T);
   }

@@ -105,16 +105,7 @@ Eigen::Isometry3d read_pose(io::JsonFields& f, const std::string& path) {
   f.string_or("optical_frame", "");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = io::vec3(f.raw("position_mm"), path, f.name("position_mm"));
-  const auto& q = f.raw("quaternion_wxyz");
-  if (!q.is_array() || q.size() != 4) f.fail("quaternion_wxyz", "expected [w, x, y, z]");
-  double v[4];
-  for (int k = 0; k < 4; ++k) {
-    if (!q[k].is_number()) f.fail("quaternion_wxyz", "expected numbers");
-    v[k] = q[k].get<double>();
-  }
-  const Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
-  if (!std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-6) f.fail("quaternion_wxyz", "not a unit quaternion");
-  T.linear() = quat.normalized().toRotationMatrix();
+  T.linear() = io::quaternion_wxyz(f, "quaternion_wxyz");
   f.finish();
   return T;
 }

@@ -1,6 +1,7 @@
 // Strict reading of one JSON object: typed fields, finite numbers, and an error for every unknown key.
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -91,6 +92,20 @@ inline Eigen::Vector3d vec3(const nlohmann::json& v, const std::string& file, co
     if (!std::isfinite(out[k])) throw core::InputError(file, field, "NaN or infinite");
   }
   return out;
+}
+
+/// A unit quaternion given as [w, x, y, z] in field `key` of `f`, as a rotation. Throws InputError naming the field.
+inline Eigen::Matrix3d quaternion_wxyz(JsonFields& f, const std::string& key) {
+  const auto& q = f.raw(key);
+  if (!q.is_array() || q.size() != 4) f.fail(key, "expected [w, x, y, z]");
+  double v[4];
+  for (int k = 0; k < 4; ++k) {
+    if (!q[k].is_number()) f.fail(key, "expected numbers");
+    v[k] = q[k].get<double>();
+  }
+  const Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
+  if (!std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-6) f.fail(key, "not a unit quaternion");
+  return quat.normalized().toRotationMatrix();
 }
 
 /// Parses text as JSON, reporting the byte offset of a syntax error.
