@@ -1,13 +1,28 @@
 // The bin-clearing loop (clear.h): rate, pick, settle, until empty or stuck.
 #include "pinch/bin_picking/clear.h"
 
-#include <set>
-#include <utility>
 
 namespace pinch::bin_picking {
 
 ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface, const core::Pile& pile,
-                      const std::vector<Eigen::Isometry3d>& grasps, const core::GripperSpec& gripper, const ClearSpec& spec) {
+                      const std::vector<Eigen::Isometry3d>& grasps, const core::GripperSpec& gripper, const ClearSpec& spec,
+                      const ClearPlanner& planner) {
+  // the true poses' plan: the first valid option's first free grasp that has not failed on that part
+  const ClearPlanner on_true_poses = [&](const core::Pile& bin, const std::vector<int>& original,
+                                         const std::set<std::pair<int, int>>& failed) {
+    PlannedPick p;
+    const collide::SceneCollider scene(surface, bin.poses, gripper, bin.spec.walls);
+    const PileRating rating = evaluate_pile(scene, bin, grasps, spec.evaluate);
+    for (const CandidateRating& option : rating.ranked) {
+      for (int g : option.best_first())
+        if (!failed.count({original[option.part], g})) {
+          p.part = option.part, p.grasp = g, p.world_T_gripper = bin.poses[option.part] * grasps[g];
+          return p;
+        }
+    }
+    return p;
+  };
+  const ClearPlanner& plan = planner ? planner : on_true_poses;
   ClearResult out;
   out.parts = static_cast<int>(pile.poses.size());
   const int max_attempts = spec.max_attempts > 0 ? spec.max_attempts : 2 * out.parts;
@@ -20,18 +35,10 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     if (bin.poses.empty()) { out.stop = ClearStop::kEmpty; break; }
     if (static_cast<int>(out.attempts.size()) >= max_attempts) { out.stop = ClearStop::kAttemptLimit; break; }
     if (in_a_row >= spec.max_failures_in_a_row) { out.stop = ClearStop::kFailuresInARow; break; }
-    int part = -1, grasp = -1;
-    {
-      const collide::SceneCollider scene(surface, bin.poses, gripper, bin.spec.walls);
-      const PileRating rating = evaluate_pile(scene, bin, grasps, spec.evaluate);
-      for (const CandidateRating& option : rating.ranked) {
-        for (int g : option.best_first())
-          if (!failed.count({original[option.part], g})) { part = option.part, grasp = g; break; }
-        if (part >= 0) break;
-      }
-    }
+    const PlannedPick next = plan(bin, original, failed);
+    const int part = next.part, grasp = next.grasp;
     if (part < 0) { out.stop = ClearStop::kNoOption; break; }
-    const PickResult r = simulate_pick(model, bin, part, bin.poses[part] * grasps[grasp], gripper, spec.pick, 0, true);
+    const PickResult r = simulate_pick(model, bin, part, next.world_T_gripper, gripper, spec.pick, 0, true);
     out.attempts.push_back({original[part], grasp, static_cast<int>(bin.poses.size()), r.outcome});
     ++out.outcomes[static_cast<int>(r.outcome)];
     bin.poses = r.after;

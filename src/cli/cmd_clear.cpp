@@ -13,6 +13,7 @@
 #include "part_args.h"
 #include "physics_flags.h"
 #include "plan_flag.h"
+#include "sensing_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -33,6 +34,7 @@ void add_clear(CLI::App& app) {
   struct Opts {
     std::string pile, skeleton, grasps, nominal, gripper, output;
     PartArgs part_args;
+    SensingArgs sensing;
     bin_picking::ClearSpec spec;
     std::unique_ptr<PhysicsFlags> physics;
     std::unique_ptr<PlanFlag> plan;
@@ -53,6 +55,7 @@ void add_clear(CLI::App& app) {
   o->plan = std::make_unique<PlanFlag>(sub);
   o->physics = std::make_unique<PhysicsFlags>(sub);
   add_part_args(sub, o->part_args);
+  add_sensing_args(sub, o->sensing);
   sub->add_option("--output,-o", o->output, "clearing JSON to write");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
@@ -60,11 +63,17 @@ void add_clear(CLI::App& app) {
     const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
     const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
     const bin_picking::PartPileModels models(in.part, skeleton);
+    std::unique_ptr<sensing::Sensor> sensor;  // --sensed: every pick planned on what the camera sees of the bin
+    if (o->sensing.on()) sensor = std::make_unique<sensing::Sensor>(o->sensing.read_camera(in.pile), in.part.mesh);
+    const sensing::SensingOptions sensing = o->sensing.on() ? o->sensing.options() : sensing::SensingOptions{};
     nlohmann::json sets;
     auto clear_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps) {
       bin_picking::ClearSpec spec = o->spec;
       spec.evaluate = o->plan->apply(spec.evaluate, in.part, in.gripper, spec.pick, grasps);
-      const bin_picking::ClearResult r = bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, spec);
+      const bin_picking::ClearResult r =
+          sensor ? bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, spec,
+                                          sensing::sensed_planner(*sensor, in.gripper, grasps, spec.evaluate, sensing))
+                 : bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, spec);
       sets[name] = clear_json(r);
       if (o->json) return;
       std::printf("clear       %s: %d of %d parts (%.0f %%) in %zu picks, stopped: %s\n", name, r.cleared, r.parts,
@@ -77,13 +86,14 @@ void add_clear(CLI::App& app) {
     };
     clear_with("G", poses_of(in.set));
     if (!o->nominal.empty()) clear_with("N", poses_of(io::read_nominal_grasps(o->nominal)));
-    const nlohmann::json out{{"format", "pinch-clear"}, {"version", 1}, {"units", "mm"},
+    nlohmann::json out{{"format", "pinch-clear"}, {"version", 1}, {"units", "mm"},
                              {"frame", "world: z up, ground plane z = 0"}, {"pile", o->pile}, {"grasps", o->grasps},
                              {"nominal", o->nominal}, {"skeleton", o->skeleton}, {"candidates", o->spec.evaluate.candidates},
                              {"plan", o->plan->describe()},
                              {"max_failures_in_a_row", o->spec.max_failures_in_a_row}, {"max_attempts", o->spec.max_attempts},
                              {"gripper", nlohmann::json::parse(io::gripper_to_json(in.gripper))},
                              {"physics", bin_picking::pick_spec_json(o->spec.pick)}, {"sets", sets}};
+    if (o->sensing.on()) out["sensed"] = {{"camera", o->sensing.camera}, {"noise", o->sensing.noise}, {"seed", o->sensing.seed}};
     if (!o->output.empty()) io::write_file_atomically(o->output, out.dump(1) + "\n");
     if (o->json) std::cout << nlohmann::json{{"sets", sets}, {"output", o->output}}.dump(2) << "\n";
     else if (!o->output.empty()) std::printf("wrote       %s\n", o->output.c_str());

@@ -126,11 +126,7 @@ nlohmann::json pick_sensed(Picker& picker, const Opts& o) {
     if (!o.json) std::printf("pick        G: %s\n", none.empty() ? "no valid picking option on the estimates" : none.c_str());
     return j;
   }
-  int part = r.best_true_part;
-  for (int p = 0; part < 0 && p < static_cast<int>(picker.in.pile.poses.size()); ++p)
-    if (part < 0 || (picker.in.pile.poses[p].translation() - r.best_gripper.translation()).norm() <
-                        (picker.in.pile.poses[part].translation() - r.best_gripper.translation()).norm())
-      part = p;
+  const int part = sensing::true_part_of(s, r.best_estimate, picker.in.pile, r.best_gripper);
   if (r.best_true_part >= 0) {
     const auto& e = s.truth[r.best_true_part].error;
     j["pose_error"] = {{"translation_mm", e.translation_mm}, {"rotation_deg", e.rotation_deg}};

@@ -27,14 +27,6 @@ bool held(const bin_picking::PileModel& model, const core::Pile& pile, int part,
   return bin_picking::simulate_pick(model, pile, part, world_T_gripper, gripper, spec).outcome == bin_picking::PickOutcome::kSuccess;
 }
 
-// the true part a planned grasp of a false estimate would meet: the one whose centre is nearest the gripper
-int nearest_part(const core::Pile& pile, const Eigen::Vector3d& at) {
-  int best = -1;
-  for (int p = 0; p < static_cast<int>(pile.poses.size()); ++p)
-    if (best < 0 || (pile.poses[p].translation() - at).norm() < (pile.poses[best].translation() - at).norm()) best = p;
-  return best;
-}
-
 void tally_pile(const SensedPile& s, const SensedRating& r, SensedNoiseResult& row) {
   row.visible += s.visible();
   row.found += s.found();
@@ -76,7 +68,7 @@ SensedExperimentResult run_sensed_experiment(const bin_picking::PartPileModels& 
       if (!spec.picks) continue;
       bool sensed_held = false;
       if (r.best_estimate >= 0) {
-        const int part = r.best_true_part >= 0 ? r.best_true_part : nearest_part(pile, r.best_gripper.translation());
+        const int part = true_part_of(s, r.best_estimate, pile, r.best_gripper);
         sensed_held = held(model, pile, part, r.best_gripper, gripper, spec.pick);
       }
       row.true_held += true_held, row.sensed_held += sensed_held;

@@ -101,4 +101,32 @@ SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const
   return r;
 }
 
+int true_part_of(const SensedPile& sensed, int estimated_part, const core::Pile& truth, const Eigen::Isometry3d& world_T_gripper) {
+  if (const int t = sensed.truth_of[estimated_part]; t >= 0) return t;
+  int best = -1;
+  for (int p = 0; p < static_cast<int>(truth.poses.size()); ++p)
+    if (best < 0 || (truth.poses[p].translation() - world_T_gripper.translation()).norm() <
+                        (truth.poses[best].translation() - world_T_gripper.translation()).norm())
+      best = p;
+  return best;
+}
+
+bin_picking::ClearPlanner sensed_planner(Sensor& sensor, const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
+                                         const bin_picking::EvaluateOptions& options, const SensingOptions& sensing) {
+  return [&sensor, &gripper, &grasps, options, sensing](const core::Pile& bin, const std::vector<int>& original,
+                                                       const std::set<std::pair<int, int>>& failed) {
+    bin_picking::PlannedPick p;
+    if (bin.poses.empty()) return p;
+    const SensedPile s = sensor.sense(bin, sensing);
+    const SensedRating r = rate_sensed(sensor.part(), s, bin, gripper, grasps, options);
+    for (const auto& option : r.sensed.ranked)
+      for (int g : option.best_first()) {
+        const Eigen::Isometry3d at = s.estimated.poses[option.part] * grasps[g];
+        const int t = true_part_of(s, option.part, bin, at);
+        if (t >= 0 && !failed.count({original[t], g})) return bin_picking::PlannedPick{t, g, at};
+      }
+    return p;
+  };
+}
+
 }  // namespace pinch::sensing

@@ -68,6 +68,11 @@ TEST(SensedCli, SensesEvaluatesAndPicksFromTheCameraTheSameBytesTwiceAndSaysWhen
   const auto p = nlohmann::json::parse(io::read_file(dir + "/picks.json"));
   ASSERT_EQ(p["picks"].size(), 1u);
   EXPECT_EQ(p["sensed"]["noise"], "none");
+  ASSERT_EQ(test::run(pinch + " clear " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --sensed " + cam +
+                          " --max-attempts 2 -o " + dir + "/clear.json", &out), 0) << out;
+  const auto c = nlohmann::json::parse(io::read_file(dir + "/clear.json"));
+  EXPECT_EQ(c["sensed"]["camera"], cam);
+  EXPECT_GE(c["sets"]["G"]["attempts"].size(), 1u);
   // a camera looking up sees nothing: a clear message, no crash, exit 0
   io::write_file_atomically(dir + "/up.json", R"({"format": "pinch-camera", "version": 1, "pose": {"position_mm": [0, 0, 700], "quaternion_wxyz": [1, 0, 0, 0]}})");
   ASSERT_EQ(test::run(pinch + " sense " + dir + "/pile.json --units mm --camera " + dir + "/up.json", &out), 0) << out;

@@ -1,6 +1,9 @@
 // Clearing a bin (beyond the paper): the best option picked again and again, the pile settling after each pick.
 #pragma once
 #include <array>
+#include <functional>
+#include <set>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -37,11 +40,24 @@ struct ClearResult {
   double cleared_share() const { return parts ? double(cleared) / parts : 0.0; }
 };
 
+/// A pick planned for the bin as it is: the part (the bin's index), the grasp (the set's index) and the gripper's
+/// world pose; part -1: no option.
+struct PlannedPick {
+  int part = -1, grasp = -1;
+  Eigen::Isometry3d world_T_gripper = Eigen::Isometry3d::Identity();
+};
+/// Plans the next pick in `bin`, whose parts are `original`'s of the first pile, skipping the (original part,
+/// grasp) pairs that failed before. The default plans on the true poses (below); a sensed cell plans on estimates.
+using ClearPlanner = std::function<PlannedPick(const core::Pile& bin, const std::vector<int>& original,
+                                               const std::set<std::pair<int, int>>& failed)>;
+
 /// Picks `pile` empty with `grasps` (T_part_gripper, best first): each time the first valid option's first free
 /// grasp that has not failed on that part before; a success takes the part out, and after every pick the pile is left
 /// to come to rest. Stops when the bin is empty, no option is left, or at the spec's limits. `surface` is the part's
-/// surface for the gripper's checks (as in evaluate_pile). Deterministic.
+/// surface for the gripper's checks (as in evaluate_pile). `planner`, when given, chooses each pick instead.
+/// Deterministic.
 ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface, const core::Pile& pile,
-                      const std::vector<Eigen::Isometry3d>& grasps, const core::GripperSpec& gripper, const ClearSpec& spec);
+                      const std::vector<Eigen::Isometry3d>& grasps, const core::GripperSpec& gripper, const ClearSpec& spec,
+                      const ClearPlanner& planner = {});
 
 }  // namespace pinch::bin_picking

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/core/gripper.h"
 #include "pinch/core/mesh.h"
@@ -48,6 +49,16 @@ struct SensedRating {
 SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const core::Pile& truth,
                          const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
                          const bin_picking::EvaluateOptions& options, double clearance = kSensedClearance);
+
+/// The true part a pick planned at `world_T_gripper` on `sensed` meets: the one its estimate names, or for a false
+/// estimate the true part whose origin is nearest the gripper.
+int true_part_of(const SensedPile& sensed, int estimated_part, const core::Pile& truth, const Eigen::Isometry3d& world_T_gripper);
+
+/// `pinch clear --sensed`: each pick planned on what `sensor` sees of the bin as it is (the sensed rating's options,
+/// each's free grasps best first, skipping those that failed on the part they meet). Keeps references to its
+/// arguments.
+bin_picking::ClearPlanner sensed_planner(Sensor& sensor, const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
+                                         const bin_picking::EvaluateOptions& options, const SensingOptions& sensing);
 
 /// Kendall's τ-b of paired values (ties in either list handled); NaN with fewer than two pairs or no untied pair.
 double kendall_tau_b(const std::vector<double>& a, const std::vector<double>& b);
