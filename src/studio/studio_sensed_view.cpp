@@ -71,8 +71,9 @@ bool StudioApp::sensed_draw_list(render::DrawList& list) const {
 }
 
 void StudioApp::ui_sensed() {
+  if (!pile_) return;  // a depth camera looks at a pile: nothing to show before there is one
   const bool busy = sense_job_.running();
-  ImGui::BeginDisabled(busy || !pile_);
+  ImGui::BeginDisabled(busy);
   ImGui::InputText("camera", sensed_panel.camera_path, sizeof sensed_panel.camera_path);
   const char* noises[] = {"no noise", "Dex-Net 2.0", "Nguyen et al. 2012", "dropout"};
   ImGui::Combo("noise", &sensed_panel.noise, noises, 4);
