@@ -22,7 +22,10 @@ namespace {
 
 nlohmann::json row_json(const sensing::SensedNoiseResult& r) {
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  const sensing::DepthConditioning c = sensing::conditioning_for(r.noise);
   return {{"noise", sensing::name(r.noise)},
+          {"conditioning", {{"floor_scale", c.floor_scale}, {"smoothing_radius_px", c.smoothing_radius_px},
+                            {"smoothing_range_mm", c.smoothing_range_mm}, {"floor_margin_mm", c.floor_margin_mm}}},
           {"pose_error", {{"translation_mm", {{"median", num(sensing::quantile(r.translation_mm, 0.5))}, {"p90", num(sensing::quantile(r.translation_mm, 0.9))}}},
                           {"rotation_deg", {{"median", num(sensing::quantile(r.rotation_deg, 0.5))}, {"p90", num(sensing::quantile(r.rotation_deg, 0.9))}}}}},
           {"visible", r.visible}, {"found", r.found}, {"recall", r.recall()}, {"false_estimates", r.false_estimates},
@@ -102,7 +105,7 @@ void add_sensed_experiment(CLI::App& app) {
     const nlohmann::json j{{"format", "pinch-sensed-experiment"}, {"version", 1}, {"part", o->part}, {"grasps", o->grasps},
                            {"camera", {{"file", o->sensing.camera}, {"model", camera.model}}}, {"piles", res.piles},
                            {"count", o->spec.pile.count}, {"seed", o->spec.pile.seed}, {"candidates", o->spec.evaluate.candidates},
-                           {"picks", o->spec.picks}, {"rows", rows}};
+                           {"picks", o->spec.picks}, {"parameters", sensing_parameters_json(o->sensing)}, {"rows", rows}};
     if (!o->out.empty()) io::write_file_atomically(o->out, j.dump(1) + "\n");
     std::cout << table(res);
     std::printf("%d piles of %d parts in %.0f s\n", res.piles, o->spec.pile.count, seconds_since(t0));

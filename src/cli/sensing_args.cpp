@@ -1,6 +1,7 @@
 // The depth-camera options, and the sensed pile's JSON.
 #include "sensing_args.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pinch/core/error.h"
@@ -41,6 +42,21 @@ nlohmann::json pose_json(const Eigen::Isometry3d& T) {
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 }  // namespace
 
+nlohmann::json sensing_parameters_json(const SensingArgs& args) {
+  const sensing::SensingOptions o = args.options();
+  const sensing::DepthConditioning c = o.conditioning.value_or(sensing::conditioning_for(o.noise));
+  const sensing::EstimationParams& e = o.estimation;
+  return {{"conditioning", {{"floor_scale", c.floor_scale}, {"smoothing_radius_px", c.smoothing_radius_px},
+                            {"smoothing_range_mm", c.smoothing_range_mm}}},
+          {"estimation", {{"method", e.method == sensing::EstimationParams::kPointPairs ? "point pairs" : "FPFH + RANSAC"},
+                          {"voxel_mm", e.voxel_mm > 0 ? nlohmann::json(e.voxel_mm) : nlohmann::json("part diagonal / 50")},
+                          {"floor_margin_mm", std::max(e.floor_margin_mm, c.floor_margin_mm)}, {"min_fitness", e.min_fitness},
+                          {"min_consistency", e.min_consistency}}},
+          {"visibility", {{"min_visible_share", o.min_visible_share}, {"match_share", o.match_share}}},
+          {"planning", {{"candidate_min_fitness", sensing::kPlanFitness}, {"candidate_min_consistency", sensing::kPlanConsistency},
+                        {"clearance_mm", sensing::kSensedClearance}, {"height_map_cell_mm", sensing::kHeightMapCell}}}};
+}
+
 nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args, const sensing::DepthCamera& camera) {
   nlohmann::json est = nlohmann::json::array();
   for (std::size_t k = 0; k < s.estimation.estimates.size(); ++k) {
@@ -63,7 +79,7 @@ nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args
   return {{"format", "pinch-sensed-pile"}, {"version", 1}, {"units", "mm"},
           {"frame", "world: z up, ground plane z = 0; pose = world_T_part"}, {"quaternion_order", "w x y z"},
           {"camera", {{"file", args.camera}, {"model", camera.model}, {"width", camera.width}, {"height", camera.height}}},
-          {"noise", args.noise}, {"seed", args.seed},
+          {"noise", args.noise}, {"seed", args.seed}, {"parameters", sensing_parameters_json(args)},
           {"estimation", {{"method", "DBSCAN segments; FPFH (Open3D) correspondences; RANSAC (ours, seeded); point-to-plane ICP (Open3D)"},
                           {"voxel_mm", s.estimation.voxel_mm}, {"cloud_points", s.estimation.cloud_points},
                           {"part_points", s.estimation.part_points}, {"segments", s.estimation.segments},

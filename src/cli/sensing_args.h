@@ -23,6 +23,8 @@ struct SensingArgs {
 /// Adds --sensed (or a required --camera when `required`), --noise and --sensor-seed.
 void add_sensing_args(CLI::App* sub, SensingArgs& args, bool required = false);
 
+/// Every parameter the sensing used: the conditioning, the estimation's thresholds, the scoring's and the planning's.
+nlohmann::json sensing_parameters_json(const SensingArgs& args);
 /// The estimates and their score against the true pile: poses (world frame, w x y z), fitness, the true part
 /// each names and its error; the visible parts, recall, the parameters and timings.
 nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args, const sensing::DepthCamera& camera);
