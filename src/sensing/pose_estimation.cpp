@@ -82,7 +82,8 @@ struct Features {
 // FPFH space, for RANSAC
 Features features(std::shared_ptr<o3g::PointCloud> model, std::shared_ptr<o3g::PointCloud> scene, const Eigen::Vector3d& eye,
                   double voxel, bool correspondences) {
-  Features f{model, scene, {}, nullptr};
+  Features f;
+  f.model = model, f.scene = scene;
   scene->EstimateNormals(o3g::KDTreeSearchParamHybrid(2.5 * voxel, 30));
   scene->OrientNormalsTowardsCameraLocation(eye);
   f.model_tree = std::make_unique<o3g::KDTreeFlann>(*model);
@@ -146,13 +147,12 @@ std::vector<Hypothesis> ransac(const Features& f, const std::vector<int>& live, 
 }
 
 // the point-pair votes of the live points, as hypotheses
-std::vector<Hypothesis> ppf_hypotheses(const Features& f, const std::vector<int>& live, double voxel, int threads) {
+std::vector<Hypothesis> ppf_hypotheses(const Features& f, const std::vector<int>& live, int threads) {
   std::vector<Hypothesis> out;
   for (const PoseHypothesis& h : f.ppf->match(f.oriented_scene, live, 5, 0.1 * f.part_diagonal, threads)) {
     out.push_back({h.scene_T_model.inverse().matrix(), static_cast<int>(h.votes)});
     if (out.size() == 2 * kKeep) break;
   }
-  (void)voxel;
   return out;
 }
 
@@ -253,8 +253,8 @@ Eigen::Matrix4d best_hypothesis(const Features& f, const View& view, const std::
   return chosen;
 }
 
-// an estimate at T (model_T_scene) judged by the depth image, with its inliers among the live points
-PoseEstimate judged(const Features& f, const View& view, const std::vector<int>& live, const Eigen::Matrix4d& T,
+// an estimate at T (model_T_scene) with the depth image's verdict `c` on it, and its inliers among the live points
+PoseEstimate judged(const Features& f, const std::vector<int>& live, const Eigen::Matrix4d& T,
                     const Consistency& c, double voxel, const EstimationParams& p, int min_points,
                     std::vector<int>& hit, std::vector<int>& rest) {
   PoseEstimate e;
@@ -282,7 +282,7 @@ void ransac_segment(const Features& f, const View& view, Segment seg, double vox
     Consistency c;
     const Eigen::Matrix4d T = best_hypothesis(f, view, seg.live, hypotheses, voxel, c);
     std::vector<int> hit, rest;
-    const PoseEstimate e = judged(f, view, seg.live, T, c, voxel, p, min_points, hit, rest);
+    const PoseEstimate e = judged(f, seg.live, T, c, voxel, p, min_points, hit, rest);
     refused = e.accepted ? 0 : refused + 1;
     if (e.accepted)
       for (int i : hit) owner[i] = static_cast<int>(out.size());
@@ -300,7 +300,7 @@ void ppf_segment(const Features& f, const View& view, Segment seg, double voxel,
   auto world_T_part = [](const Eigen::Matrix4d& T) { return Eigen::Isometry3d(T).inverse(); };
   for (int pass = 0, found = 1; found > 0 && static_cast<int>(seg.live.size()) >= min_points && pass < 8; ++pass) {
     found = 0;
-    std::vector<Hypothesis> hypotheses = ppf_hypotheses(f, seg.live, voxel, p.threads);
+    std::vector<Hypothesis> hypotheses = ppf_hypotheses(f, seg.live, p.threads);
     std::vector<std::pair<double, int>> order;
     for (int k = 0; k < static_cast<int>(hypotheses.size()); ++k)
       order.push_back({-consistency(f, view, world_T_part(hypotheses[k].model_T_scene), tol).score(), k});
@@ -320,7 +320,7 @@ void ppf_segment(const Features& f, const View& view, Segment seg, double voxel,
     for (const Refined& r : refined) {
       if (static_cast<int>(out.size()) >= p.max_instances * 4) break;
       std::vector<int> hit, rest;
-      const PoseEstimate e = judged(f, view, seg.live, r.T, r.c, voxel, p, min_points, hit, rest);
+      const PoseEstimate e = judged(f, seg.live, r.T, r.c, voxel, p, min_points, hit, rest);
       if (e.inliers < min_points) continue;  // what it explains is taken already: the same part again
       const Eigen::Vector3d centre = e.world_T_part * f.model_centre;
       if (std::any_of(out.begin(), out.end(), [&](const PoseEstimate& o) {

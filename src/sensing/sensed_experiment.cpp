@@ -2,7 +2,6 @@
 #include "pinch/sensing/sensed_experiment.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -57,13 +56,11 @@ SensedExperimentResult run_sensed_experiment(const bin_picking::PartPileModels& 
       true_held = held(model, pile, b.part, pile.poses[b.part] * grasps[b.best], gripper, spec.pick);
     }
     for (SensedNoiseResult& row : out.rows) {
-      const auto t0 = std::chrono::steady_clock::now();
       SensingOptions so;
       so.noise = row.noise;
       so.seed = ps.seed;
       const SensedPile s = sensor.sense(pile, so);
       const SensedRating r = rate_sensed(sensor.part(), s, pile, gripper, grasps, spec.evaluate);
-      row.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       tally_pile(s, r, row);
       if (!spec.picks) continue;
       bool sensed_held = false;

@@ -38,12 +38,9 @@ SensedPile Sensor::sense(const core::Pile& pile, const SensingOptions& options) 
   auto t0 = std::chrono::steady_clock::now();
   const DepthFrame ideal_frame = ideal(pile);
   out.frame = ideal_frame;
-  if (options.noise == NoiseModel::kDropout) {
-    const DepthFrame second = renderer_->render(camera_.second_viewpoint(), {&part_, pile.poses, pile.spec.walls});
-    add_noise(out.frame, camera_, options.noise, options.seed, &second, options.noise_params);
-  } else {
-    add_noise(out.frame, camera_, options.noise, options.seed, nullptr, options.noise_params);
-  }
+  std::optional<DepthFrame> second;  // only the dropout's shadow needs the second viewpoint's frame
+  if (options.noise == NoiseModel::kDropout) second = renderer_->render(camera_.second_viewpoint(), {&part_, pile.poses, pile.spec.walls});
+  add_noise(out.frame, camera_, options.noise, options.seed, second ? &*second : nullptr, options.noise_params);
   const DepthConditioning cond = options.conditioning.value_or(conditioning_for(options.noise));
   out.floor_scale = condition_depth(out.frame, camera_, cond);
   out.seconds_render = seconds_since(t0);

@@ -27,7 +27,6 @@ struct SensedNoiseResult {
   std::vector<double> kendall_tau;  ///< per pile with two or more compared candidates
   int true_held = 0, sensed_held = 0, true_only = 0, sensed_only = 0;  ///< best-option picks
   double mcnemar_p = 1.0;
-  double seconds = 0.0;  ///< sensing and rating, summed over the piles
   double recall() const { return visible ? double(found) / visible : 0.0; }
 };
 
