@@ -45,15 +45,14 @@ find_package(CGAL REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(Threads REQUIRED)
 
-# the Python module links every library into one shared object, so they are position-independent (not in the
-# sanitizer builds, which have no module: an instrumented module would need the sanitizer preloaded into python3)
+# the Python module links every library into one shared object (not in the sanitizer builds, which have no module:
+# an instrumented module would need the sanitizer preloaded into python3)
 option(PINCH_PYTHON "build the pinch Python module (pybind11) into build/python/" ON)
 if(PINCH_SANITIZE OR PINCH_FUZZ)
   set(PINCH_PYTHON OFF)
 endif()
-if(PINCH_PYTHON)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
+# position-independent everywhere: the plugins below link these libraries into shared objects
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # one library per module; third-party libraries are linked PRIVATE so they cannot leak upwards
 function(pinch_module name)
@@ -66,8 +65,29 @@ endfunction()
 
 pinch_module(core
   SOURCES src/core/mesh.cpp src/core/parallel.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp src/core/param_table.cpp
+          src/core/backend.cpp
   DEPS Eigen3::Eigen
-  PRIVATE_DEPS Threads::Threads)
+  PRIVATE_DEPS Threads::Threads ${CMAKE_DL_LIBS})
+# where a program that is not beside the plugins (tests/, python/) finds them: this build folder
+set_source_files_properties(src/core/backend.cpp PROPERTIES COMPILE_DEFINITIONS PINCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+
+# plugins: libraries that cost every process their loading and static initialisers (Open3D with VTK and embree,
+# sdformat's regular expressions, Mesa's LLVM) are opened on first use instead (core/backend.h); OSMesa is a system
+# library opened the same way. A plugin links what it needs of ours statically and exports only its entry points.
+function(pinch_plugin name)
+  cmake_parse_arguments(P "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(pinch_${name} MODULE ${P_SOURCES})
+  target_link_libraries(pinch_${name} PRIVATE ${P_DEPS})
+  target_link_options(pinch_${name} PRIVATE -Wl,--exclude-libs,ALL)
+  target_compile_options(pinch_${name} PRIVATE -Wall -Wextra -Wno-sign-compare)
+  set_target_properties(pinch_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_dependencies(pinch_plugins pinch_${name})
+endfunction()
+add_custom_target(pinch_plugins)
+# every program that may open a plugin: built after them
+function(pinch_uses_plugins target)
+  add_dependencies(${target} pinch_plugins)
+endfunction()
 pinch_module(io
   SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
           src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/grasp_db_measures.cpp src/io/stl_writer.cpp src/io/collada_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
@@ -81,10 +101,11 @@ find_package(urdfdom REQUIRED)
 find_package(sdformat12 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 pinch_module(describe
-  SOURCES src/describe/xacro_expression.cpp src/describe/xacro.cpp src/describe/urdf_reader.cpp src/describe/sdf_reader.cpp
+  SOURCES src/describe/xacro_expression.cpp src/describe/xacro.cpp src/describe/urdf_reader.cpp
           src/describe/gripper_description.cpp src/describe/gripper_model.cpp src/describe/gripper_file.cpp src/describe/box_gripper_urdf.cpp
   DEPS pinch_core pinch_io
-  PRIVATE_DEPS nlohmann_json::nlohmann_json urdfdom::urdfdom_model sdformat12::sdformat12 tinyxml2::tinyxml2)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json urdfdom::urdfdom_model tinyxml2::tinyxml2)
+pinch_plugin(sdformat SOURCES src/describe/sdf_reader.cpp DEPS pinch_describe sdformat12::sdformat12)
 pinch_module(collide
   SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp
   DEPS pinch_core
@@ -140,16 +161,19 @@ pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
           src/render/renderer.cpp src/render/gl_targets.cpp src/render/scene.cpp src/render/scene_layers.cpp src/render/glyph_geometry.cpp src/render/view_options.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
   DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io pinch_describe
-  PRIVATE_DEPS pinch_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS pinch_glad PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+target_include_directories(pinch_render PRIVATE ${OSMESA_INCLUDE_DIRS})  # OSMesa's header; its library is opened on first use
 
 # sensing: a depth camera over the pile (the renderer's depth read-back), its noise, and pose estimates through
 # Open3D (Debian's libopen3d-dev: clouds, FPFH features, DBSCAN, ICP), kept in one translation unit
 find_package(Open3D REQUIRED)
 pinch_module(sensing
-  SOURCES src/sensing/depth_camera.cpp src/sensing/depth_frame.cpp src/sensing/depth_noise.cpp src/sensing/pose_estimation.cpp
-          src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/point_pair_features.cpp src/sensing/depth_filter.cpp src/sensing/sensed_experiment.cpp src/sensing/sensed_figures.cpp
+  SOURCES src/sensing/depth_camera.cpp src/sensing/depth_frame.cpp src/sensing/depth_noise.cpp src/sensing/pose_estimation_host.cpp
+          src/sensing/sensed_pile.cpp src/sensing/sensed_rating.cpp src/sensing/sensed_files.cpp src/sensing/depth_filter.cpp src/sensing/sensed_experiment.cpp src/sensing/sensed_figures.cpp
   DEPS pinch_core pinch_io pinch_render pinch_geom_cgal pinch_bin_picking pinch_collide
-  PRIVATE_DEPS Open3D::Open3D gomp nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+pinch_plugin(open3d SOURCES src/sensing/pose_estimation.cpp src/sensing/point_pair_features.cpp
+  DEPS pinch_sensing pinch_geom_cgal pinch_core Open3D::Open3D gomp)
 # gomp: Open3D's OpenMP runtime (GCC's), called directly to keep Open3D on one thread; a clang build that asked for
 # OpenMP itself would get LLVM's runtime instead, whose setting does not reach Open3D's threads
 
@@ -161,6 +185,7 @@ if(PINCH_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(pinch_python NO_EXTRAS src/python/module.cpp src/python/offline.cpp src/python/databases.cpp src/python/online.cpp)
   set_target_properties(pinch_python PROPERTIES OUTPUT_NAME pinch LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  pinch_uses_plugins(pinch_python)
   target_link_libraries(pinch_python PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe
     nlohmann_json::nlohmann_json)
 endif()
@@ -176,6 +201,7 @@ target_link_libraries(pinch PRIVATE MPI::MPI_C)
 target_link_libraries(pinch PRIVATE pinch_sensing pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe CLI11::CLI11 nlohmann_json::nlohmann_json)
 # -O1: the verbs only parse flags and call the libraries, and CLI11's templates cost -O3 a third more compile time
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare -O1)
+pinch_uses_plugins(pinch)
 
 # pinch-studio: Dear ImGui (Debian's libimgui-dev) with the backend sources Debian ships, compiled here against
 # glad so that the same UI renders in a GLFW window and under OSMesa
@@ -193,6 +219,7 @@ target_link_libraries(pinch_studio PUBLIC pinch_sensing pinch_render pinch_bin_p
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 add_executable(pinch-studio src/studio/main.cpp)
 target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)
+pinch_uses_plugins(pinch-studio)
 target_compile_options(pinch-studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 
 if(PINCH_BUILD_TESTS)

@@ -23,6 +23,7 @@ set(PINCH_TESTS
   cli/batch_test.cpp cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp cli/pick_cli_test.cpp
   sensing/depth_camera_test.cpp sensing/pose_estimation_test.cpp sensing/sensed_rating_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
+pinch_uses_plugins(pinch_tests)
 target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_sensing pinch_geom_cgal pinch_studio pinch_render pinch_bin_picking pinch_collide pinch_describe GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)
 # -O1: the work a test asserts on runs in the libraries (-O3); the test files' own code compiles in half the time
@@ -38,6 +39,7 @@ gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)
 add_executable(pinch_thread_tests threads/threads_test.cpp ${PROJECT_SOURCE_DIR}/src/studio/generation_worker.cpp)
+pinch_uses_plugins(pinch_thread_tests)
 target_include_directories(pinch_thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)
 target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin_picking pinch_grasp pinch_io GTest::gtest_main Threads::Threads)
 gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -45,6 +47,7 @@ gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_picking_bench.cpp bench/render_bench.cpp
   bench/studio_bench.cpp bench/real_part_bench.cpp bench/pick_bench.cpp bench/sensing_bench.cpp)
 target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_sensing pinch_studio pinch_render pinch_bin_picking benchmark::benchmark)
+pinch_uses_plugins(pinch_bench)
 
 # the README's and docs/' relative links and images resolve (a moved page or figure fails here, not for a reader)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "description_readers.h"
+#include "pinch/core/backend.h"
 #include "pinch/core/error.h"
 
 namespace pinch::describe {
@@ -84,7 +85,12 @@ GripperDescription read_gripper_description(const std::string& path, const Packa
     std::ostringstream s;
     s << in.rdbuf();
     check_link_count(s.str(), path);
-    return read_sdf_file(path, packages);
+    // sdformat is a plugin: linked into every program, its static initialisers would compile regular expressions in
+    // every process, hands or none
+    using Accessor = void* (*)();
+    static const auto read_sdf = reinterpret_cast<decltype(&read_sdf_file)>(
+        reinterpret_cast<Accessor>(core::plugin_symbol("sdformat", "pinch_plugin_read_sdf_file"))());
+    return read_sdf(path, packages);
   }
   std::string xml;
   if (ext == ".xacro") {

@@ -1,4 +1,5 @@
-// SDF through sdformat: link poses resolved in the model frame, joints turned into parent -> joint -> child steps.
+// SDF through sdformat (the plugin libpinch_sdformat.so): link poses resolved in the model frame, joints turned into
+// parent -> joint -> child steps.
 #include <sdf/Console.hh>
 #include <sdf/sdf.hh>
 
@@ -183,3 +184,7 @@ GripperDescription read_sdf_file(const std::string& path, const PackageMap& pack
 }
 
 }  // namespace pinch::describe
+
+extern "C" __attribute__((visibility("default"))) void* pinch_plugin_read_sdf_file() {
+  return reinterpret_cast<void*>(&pinch::describe::read_sdf_file);
+}

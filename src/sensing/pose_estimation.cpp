@@ -1,6 +1,7 @@
-// Pose estimation through Open3D: the bin's points removed, DBSCAN segments, FPFH features, our RANSAC over
-// feature correspondences, point-to-plane ICP; each segment yields instances until none is found.
-#include "pinch/sensing/pose_estimation.h"
+// Pose estimation through Open3D (the plugin libpinch_open3d.so): the bin's points removed, DBSCAN segments, FPFH
+// features, our RANSAC over feature correspondences, point-to-plane ICP; each segment yields instances until none is
+// found.
+#include "pose_estimation_plugin.h"
 
 #include <open3d/geometry/KDTreeFlann.h>
 #include <open3d/geometry/PointCloud.h>
@@ -338,8 +339,8 @@ void ppf_segment(const Features& f, const View& view, Segment seg, double voxel,
 
 }  // namespace
 
-Estimation estimate_poses(const core::Mesh& part, const DepthFrame& frame, const DepthCamera& camera,
-                          const core::BinWalls& walls, const EstimationParams& p) {
+Estimation estimate_poses_open3d(const core::Mesh& part, const DepthFrame& frame, const DepthCamera& camera,
+                                 const core::BinWalls& walls, const EstimationParams& p) {
   omp_set_num_threads(1);  // Open3D's parallel sums would make the bytes depend on the thread count
   Estimation est;
   const std::vector<Eigen::Vector3d> cloud = point_cloud(frame, camera);
@@ -402,7 +403,7 @@ bool same_motion(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 
 }  // namespace
 
-std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double tolerance_mm) {
+std::vector<Eigen::Isometry3d> part_symmetries_open3d(const core::Mesh& part, double tolerance_mm) {
   const double diag = core::bounds(part).diagonal();
   const auto samples = model_cloud(part, diag / 100.0, 7);
   const geom::MeshQueries surface(part);
@@ -439,16 +440,11 @@ std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double to
   return group;
 }
 
-PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth,
-                     const std::vector<Eigen::Isometry3d>& symmetries, const Eigen::Vector3d& centroid) {
-  PoseError best{1e300, 1e300};
-  for (const auto& S : symmetries) {
-    const Eigen::Isometry3d t = truth * S;
-    const double dt = (estimate * centroid - t * centroid).norm();
-    const double dr = Eigen::AngleAxisd(t.linear().transpose() * estimate.linear()).angle() * 180.0 / M_PI;
-    if (dr + dt < best.rotation_deg + best.translation_mm) best = {dt, dr};
-  }
-  return best;
-}
-
 }  // namespace pinch::sensing
+
+extern "C" __attribute__((visibility("default"))) void* pinch_plugin_estimate_poses() {
+  return reinterpret_cast<void*>(&pinch::sensing::estimate_poses_open3d);
+}
+extern "C" __attribute__((visibility("default"))) void* pinch_plugin_part_symmetries() {
+  return reinterpret_cast<void*>(&pinch::sensing::part_symmetries_open3d);
+}

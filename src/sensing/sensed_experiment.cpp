@@ -43,7 +43,11 @@ SensedExperimentResult run_sensed_experiment(const bin_picking::PartPileModels& 
   const bin_picking::PileModel& model = models.model;
   SensedExperimentResult out;
   out.piles = spec.piles;
-  for (NoiseModel n : spec.noises) out.rows.push_back({n});
+  for (NoiseModel n : spec.noises) {
+    SensedNoiseResult row;
+    row.noise = n;
+    out.rows.push_back(row);
+  }
   for (int i = 0; i < spec.piles; ++i) {
     core::PileSpec ps = spec.pile;
     ps.seed = spec.pile.seed + static_cast<unsigned>(i);

@@ -3,6 +3,7 @@ set(PINCH_FUZZ_TARGETS mesh skeleton gripper params nominal scene pile grasp_db 
 add_custom_target(pinch_fuzzers)
 foreach(t ${PINCH_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
+  pinch_uses_plugins(fuzz_${t})
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${t} PRIVATE pinch_geom_cgal pinch_geom pinch_io)  # geom_cgal: load_part repairs
   add_dependencies(pinch_fuzzers fuzz_${t})
