@@ -107,7 +107,7 @@ pinch_module(describe
   PRIVATE_DEPS nlohmann_json::nlohmann_json urdfdom::urdfdom_model tinyxml2::tinyxml2)
 pinch_plugin(sdformat SOURCES src/describe/sdf_reader.cpp DEPS pinch_describe sdformat12::sdformat12)
 pinch_module(collide
-  SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp
+  SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp src/collide/triangle_tree.cpp
   DEPS pinch_core
   PRIVATE_DEPS fcl)
 pinch_module(geom

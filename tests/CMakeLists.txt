@@ -14,7 +14,7 @@ set(PINCH_TESTS
   io/mesh_import_test.cpp io/units_guess_test.cpp io/child_process_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
   geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp geom/skeleton_suggestion_test.cpp
   geom/mesh_repair_test.cpp geom/skeleton_refine_test.cpp geom/hard_parts_test.cpp
-  collide/gripper_collider_test.cpp
+  collide/gripper_collider_test.cpp collide/scene_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp grasp/load_resistance_test.cpp grasp/measures_test.cpp
   describe/gripper_description_test.cpp describe/gripper_model_test.cpp bin_picking/evaluate_test.cpp bin_picking/pick_test.cpp bin_picking/mujoco_pick_test.cpp bin_picking/clear_test.cpp bin_picking/prediction_statistics_test.cpp bin_picking/statistics_test.cpp bin_picking/pile_test.cpp bin_picking/hull_contact_test.cpp bin_picking/penetration_test.cpp

@@ -1,4 +1,5 @@
-// FCL broadphase over the pile's parts; analytic half-space tests for the ground and the walls.
+// FCL broadphase over the pile's parts; analytic half-space tests for the ground and the walls; the box gripper's
+// boxes against each part's triangle tree.
 #include "pinch/collide/scene_collider.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -11,11 +12,16 @@
 #include <limits>
 
 #include "part_bvh.h"
+#include "triangle_tree.h"
 
 namespace pinch::collide {
 
 struct SceneCollider::Impl {
   std::shared_ptr<fcl::BVHModel<fcl::OBBd>> part;
+  std::shared_ptr<const TriangleTree> tree;
+  std::vector<Eigen::AlignedBox3d> world_boxes;  ///< per part: its vertices' bounds in the world
+  std::vector<Eigen::Isometry3d> part_T_world;
+  bool solid_boxes = false;  ///< the box gripper: its solids are boxes, tested against the triangle trees
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   GripperSolids solids;
@@ -26,9 +32,15 @@ struct SceneCollider::Impl {
 
 struct PartModel::Impl {
   std::shared_ptr<fcl::BVHModel<fcl::OBBd>> bvh;
+  std::shared_ptr<const TriangleTree> tree;
+  std::vector<Eigen::Vector3d> vertices;
 };
 
-PartModel::PartModel(const core::Mesh& part) : impl_(std::make_shared<Impl>()) { impl_->bvh = make_part_bvh(part); }
+PartModel::PartModel(const core::Mesh& part) : impl_(std::make_shared<Impl>()) {
+  impl_->bvh = make_part_bvh(part);
+  impl_->tree = std::make_shared<const TriangleTree>(part);
+  impl_->vertices = part.vertices;
+}
 PartModel::~PartModel() = default;
 
 SceneCollider::SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& poses,
@@ -39,8 +51,15 @@ SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Is
                              const core::GripperSpec& gripper, const BinWalls& walls)
     : impl_(new Impl) {
   impl_->part = model.impl_->bvh;
+  impl_->tree = model.impl_->tree;
   impl_->poses = poses;
   impl_->walls = walls;
+  for (const auto& T : poses) {
+    Eigen::AlignedBox3d box;
+    for (const auto& v : model.impl_->vertices) box.extend(T * v);
+    impl_->world_boxes.push_back(box);
+    impl_->part_T_world.push_back(T.inverse());
+  }
   std::vector<fcl::CollisionObjectd*> raw;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(impl_->part, poses[i]));
@@ -50,6 +69,7 @@ SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Is
   impl_->manager.registerObjects(raw);
   impl_->manager.setup();
   impl_->solids = make_gripper_solids(gripper);
+  impl_->solid_boxes = !gripper.meshes;
 }
 
 SceneCollider::~SceneCollider() = default;
@@ -146,25 +166,48 @@ Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ign
     const core::GripperBox& box = impl_->solids.boxes[k];
     const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(box.centre);
     Blocker hit;
-    for (const auto& c : corners(T, box.half_extent))
-      if (!(hit = below(c)).free()) break;
+    if (!impl_->walls.present) {  // only the ground: a corner below it exactly when the lowest one is
+      if (T.translation().z() - T.linear().row(2).cwiseAbs().dot(box.half_extent) < 0.0) hit = {Kind::kGround};
+    } else {
+      for (const auto& c : corners(T, box.half_extent))
+        if (!(hit = below(c)).free()) break;
+    }
     if (hit.free()) continue;
     if (impl_->solids.vertices[k].empty()) return hit;
     for (const auto& v : impl_->solids.vertices[k])
       if (const Blocker h = below(world_T_gripper * v); !h.free()) return h;
   }
-  for (int k = 0; k < 3; ++k) {
-    fcl::CollisionObjectd probe(impl_->solids.shapes[k], world_T_gripper * Eigen::Translation3d(impl_->solids.offsets[k]));
-    probe.computeAABB();
-    Query q{ignore};
-    impl_->manager.collide(&probe, &q, on_pair);
-    if (q.hit >= 0) return of_query(q);
-  }
+  for (int k = 0; k < 3; ++k)
+    if (const int part = impl_->solid_boxes ? box_hit(k, world_T_gripper, ignore) : solid_hit(k, world_T_gripper, ignore); part >= 0)
+      return Blocker::of_part(part);
   if (!impl_->height_map.empty())
     for (const core::GripperBox& box : impl_->solids.boxes)
       if (box_meets_columns(impl_->height_map, world_T_gripper * Eigen::Translation3d(box.centre), box.half_extent, ignore))
         return {Kind::kSensed};
   return {};
+}
+
+// the lowest-numbered part (not `ignore`) that box solid k meets: the first part whose bounds the box's own bounds
+// overlap, and whose triangles it meets
+int SceneCollider::box_hit(int k, const Eigen::Isometry3d& world_T_gripper, int ignore) const {
+  const core::GripperBox& solid = impl_->solids.boxes[k];
+  const Eigen::Isometry3d world_T_box = world_T_gripper * Eigen::Translation3d(solid.centre);
+  const Eigen::Vector3d extent = world_T_box.linear().cwiseAbs() * solid.half_extent;
+  const Eigen::AlignedBox3d probe(world_T_box.translation() - extent, world_T_box.translation() + extent);
+  for (int i = 0; i < static_cast<int>(impl_->world_boxes.size()); ++i)
+    if (i != ignore && impl_->world_boxes[i].intersects(probe) &&
+        impl_->tree->meets_box(impl_->part_T_world[i] * world_T_box, solid.half_extent))
+      return i;
+  return -1;
+}
+
+// a described hand's solid k (its mesh) through FCL's broadphase and mesh-mesh test: the first part found
+int SceneCollider::solid_hit(int k, const Eigen::Isometry3d& world_T_gripper, int ignore) const {
+  fcl::CollisionObjectd probe(impl_->solids.shapes[k], world_T_gripper * Eigen::Translation3d(impl_->solids.offsets[k]));
+  probe.computeAABB();
+  Query q{ignore};
+  impl_->manager.collide(&probe, &q, on_pair);
+  return q.hit;
 }
 
 void SceneCollider::set_height_map(HeightMap map) { impl_->height_map = std::move(map); }

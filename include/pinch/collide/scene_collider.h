@@ -74,7 +74,8 @@ class SceneCollider {
   void set_height_map(HeightMap map);
 
   /// The first obstacle the fully opened gripper at world_T_gripper hits, ignoring part `ignore` (the one being
-  /// grasped); never Kind::kUnreachable.
+  /// grasped); never Kind::kUnreachable. Solid by solid (finger 1, finger 2, palm); of the parts one solid meets,
+  /// the box gripper's names the lowest-numbered, a described hand's the first FCL's broadphase finds.
   Blocker blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
 
   /// The same for a moved copy of part `index` (for the buried test): does it hit any other part?
@@ -88,6 +89,8 @@ class SceneCollider {
   std::vector<std::array<int, 2>> intersecting_triangles(int a, int b) const;
 
  private:
+  int box_hit(int solid, const Eigen::Isometry3d& world_T_gripper, int ignore) const;
+  int solid_hit(int solid, const Eigen::Isometry3d& world_T_gripper, int ignore) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
