@@ -13,9 +13,7 @@ struct ExperimentWorker : PartPileModels {
   core::Pile pile(const core::PileSpec& spec, int i, bool measure) const {
     core::PileSpec ps = spec;
     ps.seed = spec.seed + static_cast<unsigned>(i);
-    core::Pile pile = simulate_pile(model, ps);
-    if (measure) measure_penetration(model, pile);
-    return pile;
+    return simulate_pile(model, ps, measure);
   }
 };
 

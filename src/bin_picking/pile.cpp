@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "hull_contact.h"
@@ -74,8 +75,8 @@ namespace {
 // moving, and each step costs every contact in the pile.
 class Dropper {
  public:
-  Dropper(const PileModel::Impl& m, const core::PileSpec& spec)
-      : m_(m), spec_(spec), physics_(m, spec.walls), rng_(spec.seed), body_T_part_(Eigen::Translation3d(-m.centre_of_mass)) {
+  Dropper(const PileModel::Impl& m, const core::PileSpec& spec, bool measure)
+      : m_(m), spec_(spec), measure_(measure), physics_(m, spec.walls), rng_(spec.seed), body_T_part_(Eigen::Translation3d(-m.centre_of_mass)) {
     physics_.part_shape->calculateLocalInertia(kMass, inertia_);
   }
 
@@ -86,12 +87,14 @@ class Dropper {
         std::unique_ptr<btRigidBody> body = falling_body(state.get());
         physics_.world.addRigidBody(body.get());
         settle(*body);
+        depths_.reset();
         const bool redrop = attempt + 1 < kMaxDrops && too_deep(*body);
         physics_.world.removeRigidBody(body.get());
         if (redrop) {
           ++redrops_;
           continue;
         }
+        if (measure_) measure(*body);
         freeze(std::move(state), std::move(body));
         break;
       }
@@ -99,6 +102,8 @@ class Dropper {
     pile.spec = spec_;
     pile.redrops = redrops_;
     pile.poses = resting_;
+    pile.max_penetration = max_penetration_;
+    pile.touching_pairs = touching_pairs_;
     return pile;
   }
 
@@ -149,15 +154,23 @@ class Dropper {
     physics_.world.contactTest(&body, deepest);
     return deepest.depth > kMaxHullOverlap * kMetre || (deepest.depth > 0 && mesh_penetration(body) > kMaxMeshPenetration);
   }
-  // the new part's deepest true-mesh interpenetration with the resting ones, mm
-  double mesh_penetration(const btRigidBody& body) const {
+  // the new part's true-mesh interpenetration with each resting one it touches, mm; kept for measure()
+  double mesh_penetration(const btRigidBody& body) {
     std::vector<Eigen::Isometry3d> poses = resting_;
     poses.push_back(to_eigen(body.getWorldTransform()) * body_T_part_);
     const collide::SceneCollider scene(m_.part, poses, core::GripperSpec{});
     const int n = static_cast<int>(resting_.size());
+    depths_.emplace();
     double d = 0.0;
-    for (int j : scene.parts_touching(n)) d = std::max(d, m_.gauge.depth(scene, poses, j, n));
+    for (int j : scene.parts_touching(n)) d = std::max(d, depths_->emplace_back(m_.gauge.depth(scene, poses, j, n)));
     return d;
+  }
+  // the resting part's pairs with those below it, as measure_penetration counts them afterwards: the drop test's
+  // depths when it took them, else taken now
+  void measure(const btRigidBody& body) {
+    if (!depths_) mesh_penetration(body);
+    touching_pairs_ += static_cast<int>(depths_->size());
+    for (double d : *depths_) max_penetration_ = std::max(max_penetration_, d);
   }
   void freeze(std::unique_ptr<btDefaultMotionState> state, std::unique_ptr<btRigidBody> body) {
     body->setMassProps(0, btVector3(0, 0, 0));
@@ -175,6 +188,7 @@ class Dropper {
 
   const PileModel::Impl& m_;
   const core::PileSpec& spec_;
+  const bool measure_;
   PhysicsWorld physics_;
   std::mt19937 rng_;
   std::uniform_real_distribution<double> uni_{0.0, 1.0};
@@ -184,10 +198,15 @@ class Dropper {
   double top_ = 0.0;
   int redrops_ = 0;
   std::vector<Eigen::Isometry3d> resting_;  // world_T_part of the parts frozen so far
+  std::optional<std::vector<double>> depths_;  // this drop's true-mesh depths against the parts it touches
+  double max_penetration_ = 0.0;
+  int touching_pairs_ = 0;
 };
 }  // namespace
 
-core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec) { return Dropper(*model.impl_, spec).pile(); }
+core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec, bool measure) {
+  return Dropper(*model.impl_, spec, measure).pile();
+}
 
 namespace {
 void measure_in(const collide::SceneCollider& scene, const PenetrationGauge& gauge, core::Pile& pile) {

@@ -41,9 +41,8 @@ void add_pile(CLI::App& app) {
     const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const auto t0 = std::chrono::steady_clock::now();
     const bin_picking::PileModel model(part.solid(), skel, part.report.centre_of_mass);
-    core::Pile pile = bin_picking::simulate_pile(model, o->spec);
+    core::Pile pile = bin_picking::simulate_pile(model, o->spec, true);  // with its interpenetration
     const double sim = seconds_since(t0);
-    bin_picking::measure_penetration(model, pile);
     pile.part_file = part.file;
     pile.part_sha256 = part.sha256;
     io::write_pile(o->output, pile);

@@ -33,8 +33,7 @@ void bind_pile(py::module_& m) {
     spec.seed = seed;
     py::gil_scoped_release free;
     const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
-    core::Pile pile = bin_picking::simulate_pile(model, spec);
-    bin_picking::measure_penetration(model, pile);
+    core::Pile pile = bin_picking::simulate_pile(model, spec, true);
     pile.part_file = part.file;
     pile.part_sha256 = part.sha256;
     return pile;

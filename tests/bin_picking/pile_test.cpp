@@ -111,6 +111,24 @@ TEST(Pile, RestingPartsBarelyInterpenetrate) {
   EXPECT_LT(p.max_penetration, 1.5);
 }
 
+TEST(Pile, PenetrationTakenWhilePartsComeToRestIsWhatMeasuringAfterwardsGives) {
+  // the drops' own depths against measure_penetration's pass over the finished pile: the same pairs, the same depth
+  const bin_picking::PileModel model(conrod().mesh, skeleton(), conrod().report.centre_of_mass);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    core::PileSpec spec;
+    spec.seed = seed;
+    const core::Pile measured = bin_picking::simulate_pile(model, spec, true);
+    core::Pile after = bin_picking::simulate_pile(model, spec);
+    EXPECT_EQ(after.touching_pairs, 0);
+    bin_picking::measure_penetration(model, after);
+    EXPECT_GT(after.touching_pairs, 5) << "a pile, not parts lying apart";
+    EXPECT_EQ(measured.touching_pairs, after.touching_pairs) << seed;
+    EXPECT_EQ(measured.max_penetration, after.max_penetration) << seed;
+    ASSERT_EQ(measured.poses.size(), after.poses.size());
+    for (std::size_t i = 0; i < after.poses.size(); ++i) EXPECT_TRUE(measured.poses[i].matrix() == after.poses[i].matrix());
+  }
+}
+
 TEST(Pile, SameSeedSamePileAndPartsRestOnTheGround) {
   core::PileSpec spec;
   spec.count = 6;

@@ -65,8 +65,9 @@ class PartPileModels {
 
 /// Simulates the pile (Bullet, fixed 1/120 s steps, single-threaded: the same seed gives the same pile). Parts drop
 /// one at a time; each settles and is then frozen; a drop that rests with hulls overlapping by over 1 mm, or true
-/// meshes by over 1.4 mm, is made again. Penetration is left for measure_penetration.
-core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec);
+/// meshes by over 1.4 mm, is made again. With `measure`, the pile's max_penetration and touching_pairs are what
+/// measure_penetration gives, taken as the parts come to rest (the drop test has most of them already).
+core::Pile simulate_pile(const PileModel& model, const core::PileSpec& spec, bool measure = false);
 /// The same, building the model for this one pile. `centre_of_mass` is the part's, in the part frame.
 core::Pile simulate_pile(const core::Mesh& mesh, const core::Skeleton& skeleton, const Eigen::Vector3d& centre_of_mass,
                          const core::PileSpec& spec);
