@@ -1,4 +1,5 @@
-// Benchmarks of the online stage: one 25-part pile simulation, and one pile evaluation with {G} and {N} on one core.
+// Benchmarks of the online stage: one 25-part pile simulation, the pile's cost against its size, and one pile
+// evaluation with {G} and {N} on one core.
 #include <benchmark/benchmark.h>
 
 #include "pinch/describe/gripper_file.h"
@@ -36,6 +37,16 @@ static void BM_SimulatePile25(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SimulatePile25)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// the simulation alone (the model built once, as an experiment's piles share it) at 25, 50 and 100 parts
+static void BM_SimulatePileOfSize(benchmark::State& state) {
+  const auto& f = fixture();
+  static const bin_picking::PileModel model(f.part.mesh, f.skeleton, f.part.report.centre_of_mass);
+  core::PileSpec spec;
+  spec.count = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(bin_picking::simulate_pile(model, spec));
+}
+BENCHMARK(BM_SimulatePileOfSize)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 static void BM_EvaluatePile(benchmark::State& state) {
   const auto& f = fixture();
