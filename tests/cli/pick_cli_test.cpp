@@ -93,7 +93,7 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   const std::string nominal = test::source_path("assets/parts/conrod/nominal.json");
   make_pile_and_set(dir, "--seed 5 --count 8", "50%");
   std::string out;
-  const std::string quick = " --lift-height 20 --hold-time 0.2";  // short picks: this runs under the sanitizers too
+  const std::string quick = " --lift-height 20 --hold-time 0.2";  // short picks: the whole clear and experiment run fast
   const std::string clear = pinch + " clear " + dir + "/pile.json --units mm -s " + kSkeleton + " --grasps " + dir + "/top.json --nominal " + nominal + quick;
   ASSERT_EQ(test::run(clear + " -o " + dir + "/clear.json", &out), 0) << out;
   const auto j = nlohmann::json::parse(io::read_file(dir + "/clear.json"));
