@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "pinch/core/pile_params.h"
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/error.h"
@@ -42,7 +43,7 @@ void add_pile_options(CLI::App* sub, Opts& o) {
   sub->add_option("--gripper", o.gripper, "gripper JSON (default: the grasp set's)");
   sub->add_option("--params,-p", o.params, "parameters JSON, for the q of the nominal grasps (defaults: Table I)");
   sub->add_option("--piles", o.spec.piles, "piles")->check(CLI::Range(2, 100000))->capture_default_str();
-  sub->add_option("--count,-n", o.spec.pile.count, "parts per pile")->check(CLI::Range(1, core::kMaxPileParts))->capture_default_str();
+  sub->add_option("--count,-n", o.spec.pile.count, "parts per pile")->check(CLI::Range(core::kPileCount.lo, core::kPileCount.hi))->capture_default_str();
   sub->add_option("--candidates,-k", o.spec.evaluate.candidates, "candidates per pile")->capture_default_str();
   sub->add_option("--seed", o.spec.pile.seed, "seed of the first pile; pile i uses seed + i")->capture_default_str();
   sub->add_flag("--bin", o.spec.pile.walls.present, "piles in a bin with walls");

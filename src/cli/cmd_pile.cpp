@@ -8,6 +8,7 @@
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/error.h"
+#include "pinch/core/pile_params.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/single_grasp.h"
 #include "pinch/io/atomic_file.h"
@@ -28,11 +29,11 @@ void add_pile(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("pile", "Simulate a random pile with Bullet (parts dropped one at a time) and write it");
   sub->add_option("part", o->part, "part mesh")->required();
   sub->add_option("--skeleton,-s", o->skeleton, "skeleton JSON (also splits the part into convex pieces)")->required();
-  sub->add_option("--count,-n", o->spec.count, "parts")->check(CLI::Range(1, core::kMaxPileParts))->capture_default_str();
+  sub->add_option("--count,-n", o->spec.count, core::kPileCount.help)->check(CLI::Range(core::kPileCount.lo, core::kPileCount.hi))->capture_default_str();
   sub->add_option("--seed", o->spec.seed, "random seed")->capture_default_str();
   sub->add_flag("--bin", o->spec.walls.present, "drop into a bin with walls (half width and height below)");
-  sub->add_option("--bin-half-width", o->spec.walls.half_width, "mm")->capture_default_str();
-  sub->add_option("--bin-height", o->spec.walls.height, "mm")->capture_default_str();
+  for (const auto& r : core::kBinParams)
+    sub->add_option(r.flag, o->spec.walls.*r.field, core::help_with_default(r))->check(CLI::Range(r.lo, r.hi));
   add_part_args(sub, o->part_args);
   sub->add_option("--output,-o", o->output, "pile JSON to write")->required();
   sub->add_flag("--json", o->json, "machine-readable summary");

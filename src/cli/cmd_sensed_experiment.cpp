@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "pinch/core/pile_params.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/error.h"
 #include "pinch/io/atomic_file.h"
@@ -68,7 +69,7 @@ void add_sensed_experiment(CLI::App& app) {
   sub->add_option("--camera", o->sensing.camera, "depth camera JSON (pinch-camera)")->required();
   sub->add_option("--noise-models", o->noises, "comma-separated: none, dexnet, nguyen, dropout")->capture_default_str();
   sub->add_option("--piles", o->spec.piles, "piles")->check(CLI::Range(1, 100000))->capture_default_str();
-  sub->add_option("--count,-n", o->spec.pile.count, "parts per pile")->check(CLI::Range(1, core::kMaxPileParts))->capture_default_str();
+  sub->add_option("--count,-n", o->spec.pile.count, "parts per pile")->check(CLI::Range(core::kPileCount.lo, core::kPileCount.hi))->capture_default_str();
   sub->add_option("--seed", o->spec.pile.seed, "seed of the first pile; pile i uses seed + i (and so does its noise)")->capture_default_str();
   sub->add_option("--candidates,-k", o->spec.evaluate.candidates, "candidates per pile")->capture_default_str();
   sub->add_flag("--bin", o->spec.pile.walls.present, "piles in a bin with walls");

@@ -16,7 +16,7 @@ PhysicsFlags::PhysicsFlags(CLI::App* sub, bool allow_both) : values_(std::size(b
   for (std::size_t k = 0; k < values_.size(); ++k) {
     const bin_picking::PickParam& p = bin_picking::kPickParams[k];
     values_[k] = defaults.*p.field;
-    if (p.flag) sub->add_option(p.flag, values_[k], std::string(p.help) + " (default " + core::short_number(values_[k]) + ")");
+    if (p.flag) sub->add_option(p.flag, values_[k], core::help_with_default(p));
   }
 }
 
@@ -24,8 +24,7 @@ bin_picking::PickSpec PhysicsFlags::spec() const {
   bin_picking::PickSpec s;
   for (std::size_t k = 0; k < values_.size(); ++k) {
     const bin_picking::PickParam& p = bin_picking::kPickParams[k];
-    if (!(values_[k] >= p.lo && values_[k] <= p.hi))
-      throw core::InputError("", p.flag ? p.flag : p.key, "must be a number from " + core::short_number(p.lo) + " to " + core::short_number(p.hi));
+    if (const auto why = core::why_not(p, values_[k], false)) throw core::InputError("", p.flag ? p.flag : p.key, *why);
     s.*p.field = values_[k];
   }
   s.engine = engine_ == "mujoco" ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet;

@@ -11,7 +11,7 @@ namespace {
 std::string number(double v) { return short_number(v); }
 }  // namespace
 
-std::optional<std::string> why_not(const RealParam& p, double v, bool allow_derived) {
+std::optional<std::string> why_not(const ParamInfo& p, double v, bool allow_derived) {
   if (p.derived && allow_derived && std::isnan(v)) return std::nullopt;
   if (v >= p.lo && v <= p.hi) return std::nullopt;  // false for NaN
   return "must be a number from " + number(p.lo) + " to " + number(p.hi) + (*p.unit ? std::string(" ") + p.unit : "");
@@ -23,9 +23,8 @@ std::optional<std::string> why_not(const IntParam& p, long v) {
          std::to_string(p.hi);
 }
 
-std::string help_with_default(const RealParam& p) {
+std::string help_with_default(const ParamInfo& p, double d) {
   const std::string unit = *p.unit ? std::string(" ") + p.unit : "";
-  const double d = Params{}.*p.field;
   std::string h = std::string(p.help) + (unit.empty() ? "" : "," + unit);
   if (!std::isnan(d)) h += " (default " + number(d) + unit + ")";
   return h + "; " + number(p.lo) + " to " + number(p.hi);

@@ -1,6 +1,8 @@
 // The batch manifest's strict reader (batch_manifest.h).
 #include "pinch/io/batch_manifest.h"
 
+#include "pinch/core/pile_params.h"
+
 #include <filesystem>
 #include <set>
 
@@ -57,7 +59,8 @@ BatchJob read_job(const json& entry, const json& defaults, const std::string& fi
     parse_params(job.params_json, file + " (" + f.name("params") + ")");
   }
   job.piles = static_cast<int>(f.has("piles") ? f.integer("piles", 0, kMaxBatchPiles) : 0);
-  job.count = static_cast<int>(f.has("count") ? f.integer("count", 1, core::kMaxPileParts) : 25);
+  job.count = static_cast<int>(f.has(core::kPileCount.key) ? f.integer(core::kPileCount.key, core::kPileCount.lo, core::kPileCount.hi)
+                                                             : core::PileSpec{}.count);
   job.seed = static_cast<unsigned>(f.has("seed") ? f.integer("seed", 0, 4294967295L - kMaxBatchPiles) : 1);
   job.picks = f.boolean_or("picks", false);
   f.finish();

@@ -1,6 +1,8 @@
 // JSON reader and writer of piles.
 #include "pinch/io/pile_file.h"
 
+#include "pinch/core/pile_params.h"
+
 #include "pinch/io/json_fields.h"
 #include "pinch/io/atomic_file.h"
 
@@ -40,14 +42,12 @@ core::Pile read_pile(const std::string& path) {
     part.finish();
   }
   p.spec.seed = static_cast<unsigned>(f.integer("seed", 0, 4294967295L));
-  p.spec.count = static_cast<int>(f.integer("count", 1, core::kMaxPileParts));
-  p.spec.drop_radius = f.number_or("drop_radius", p.spec.drop_radius, 0.0, 1e5);
-  p.spec.drop_clearance = f.number_or("drop_clearance", p.spec.drop_clearance, 0.0, 1e5);
+  p.spec.count = static_cast<int>(f.integer(core::kPileCount.key, core::kPileCount.lo, core::kPileCount.hi));
+  for (const auto& r : core::kPileParams) p.spec.*r.field = f.number_or(r.key, p.spec.*r.field, r.lo, r.hi);
   if (f.has("bin")) {
     JsonFields b(f.raw("bin"), path, "bin");
     p.spec.walls.present = b.boolean_or("present", p.spec.walls.present);
-    p.spec.walls.half_width = b.number_or("half_width", p.spec.walls.half_width, 1.0, 1e5);
-    p.spec.walls.height = b.number_or("height", p.spec.walls.height, 0.0, 1e5);
+    for (const auto& r : core::kBinParams) p.spec.walls.*r.field = b.number_or(r.key, p.spec.walls.*r.field, r.lo, r.hi);
     b.finish();
   }
   if (f.has("penetration")) {

@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "arrays.h"
+#include "pinch/core/pile_params.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/bin_picking/pile.h"
@@ -26,8 +27,7 @@ void bind_pile(py::module_& m) {
       .def("write", [](const core::Pile& p, const std::string& path) { io::write_pile(path, p); }, py::arg("path"));
   m.def("read_pile", &io::read_pile, py::arg("path"));
   m.def("make_pile", [](const geom::Part& part, const core::Skeleton& skeleton, int count, unsigned seed) {
-    if (count < 1 || count > core::kMaxPileParts)
-      throw core::InputError("", "count", "expected 1 to " + std::to_string(core::kMaxPileParts) + " parts");
+    if (const auto why = core::why_not(core::kPileCount, count)) throw core::InputError("", "count", *why);
     core::PileSpec spec;
     spec.count = count;
     spec.seed = seed;

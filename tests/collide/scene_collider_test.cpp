@@ -12,36 +12,32 @@
 using namespace pinch;
 
 namespace {
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(x, y, z);
-  return T;
-}
+using Move = Eigen::Translation3d;
 }  // namespace
 
 TEST(SceneCollider, BoxGripperAgainstAPartsTrianglesAsTheDimensionsSay) {
   const core::GripperSpec g;  // 50 mm opening, 8 mm fingers, fingertips at z = +10, palm from z = -90 down
   const core::Mesh bar = test::box_mesh({0, 0, 0}, {30, 10, 10});
-  const Eigen::Isometry3d lifted = at(0, 0, 200);  // clear of the ground
+  const Eigen::Isometry3d lifted(Move(0, 0, 200));  // clear of the ground
   const collide::SceneCollider scene(bar, {lifted}, g);
-  EXPECT_TRUE(scene.blocker(lifted * at(0, 0, 0), -1).free());   // the bar between the fingers
-  EXPECT_TRUE(scene.blocker(lifted * at(0, 0, 0), 0).free());
-  EXPECT_EQ(scene.blocker(lifted * at(-12, 0, 0), -1), collide::Blocker::of_part(0));  // its side in finger 2
-  EXPECT_TRUE(scene.blocker(lifted * at(-12, 0, 0), 0).free());  // the grasped part is ignored
-  EXPECT_EQ(scene.blocker(lifted * at(0, 0, 100), -1), collide::Blocker::of_part(0));  // in the palm
+  EXPECT_TRUE(scene.blocker(lifted * Move(0, 0, 0), -1).free());   // the bar between the fingers
+  EXPECT_TRUE(scene.blocker(lifted * Move(0, 0, 0), 0).free());
+  EXPECT_EQ(scene.blocker(lifted * Move(-12, 0, 0), -1), collide::Blocker::of_part(0));  // its side in finger 2
+  EXPECT_TRUE(scene.blocker(lifted * Move(-12, 0, 0), 0).free());  // the grasped part is ignored
+  EXPECT_EQ(scene.blocker(lifted * Move(0, 0, 100), -1), collide::Blocker::of_part(0));  // in the palm
   // finger 2's inner face (x = 25) moved to 0.1 mm short of the bar's side (x = 15), and to 0.1 mm into it
-  EXPECT_TRUE(scene.blocker(lifted * at(-(25 - 15) + 0.1, 0, 0), -1).free());
-  EXPECT_FALSE(scene.blocker(lifted * at(-(25 - 15) - 0.1, 0, 0), -1).free());
+  EXPECT_TRUE(scene.blocker(lifted * Move(-(25 - 15) + 0.1, 0, 0), -1).free());
+  EXPECT_FALSE(scene.blocker(lifted * Move(-(25 - 15) - 0.1, 0, 0), -1).free());
   // the lowest-numbered of two parts a finger meets
-  const collide::SceneCollider two(bar, {at(0, 0, 200), at(0, 0, 200.5)}, g);
-  EXPECT_EQ(two.blocker(lifted * at(-12, 0, 0), -1), collide::Blocker::of_part(0));
-  EXPECT_EQ(two.blocker(lifted * at(-12, 0, 0), 0), collide::Blocker::of_part(1));
+  const collide::SceneCollider two(bar, {Eigen::Isometry3d(Move(0, 0, 200)), Eigen::Isometry3d(Move(0, 0, 200.5))}, g);
+  EXPECT_EQ(two.blocker(lifted * Move(-12, 0, 0), -1), collide::Blocker::of_part(0));
+  EXPECT_EQ(two.blocker(lifted * Move(-12, 0, 0), 0), collide::Blocker::of_part(1));
 }
 
 TEST(SceneCollider, BoxGripperAgreesWithFclOnRandomPosesAboutTheConrod) {
   const core::Mesh part = io::import_mesh(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre).mesh;
   const core::GripperSpec g;
-  const Eigen::Isometry3d world_T_part = at(0, 0, 300) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  const Eigen::Isometry3d world_T_part = Move(0, 0, 300) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
   const collide::SceneCollider scene(part, {world_T_part}, g);
   const collide::GripperCollider fcl(part, g);
   const core::Bounds b = core::bounds(part);
