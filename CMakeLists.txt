@@ -65,7 +65,7 @@ endfunction()
 
 pinch_module(core
   SOURCES src/core/mesh.cpp src/core/parallel.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp src/core/param_table.cpp
-          src/core/backend.cpp
+          src/core/backend.cpp src/core/atomic_file.cpp
   DEPS Eigen3::Eigen
   PRIVATE_DEPS Threads::Threads ${CMAKE_DL_LIBS})
 # where a program that is not beside the plugins (tests/, python/) finds them: this build folder
@@ -89,7 +89,7 @@ function(pinch_uses_plugins target)
   add_dependencies(${target} pinch_plugins)
 endfunction()
 pinch_module(io
-  SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/atomic_file.cpp src/io/sha256.cpp src/io/json_files.cpp
+  SOURCES src/io/mesh_import.cpp src/io/child_process.cpp src/io/sha256.cpp src/io/json_files.cpp
           src/io/hdf5_file.cpp src/io/grasp_db.cpp src/io/grasp_db_measures.cpp src/io/stl_writer.cpp src/io/collada_writer.cpp src/io/nominal_file.cpp src/io/grasp_selection_file.cpp
           src/io/pile_file.cpp src/io/field_formats.cpp src/io/acronym_file.cpp src/io/batch_manifest.cpp
   DEPS pinch_core
@@ -160,9 +160,15 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pinch_module(render
   SOURCES src/render/osmesa_context.cpp src/render/image.cpp src/render/colour_map.cpp src/render/draw_list.cpp
           src/render/renderer.cpp src/render/gl_targets.cpp src/render/scene.cpp src/render/scene_layers.cpp src/render/glyph_geometry.cpp src/render/view_options.cpp src/render/glfw_context.cpp ${CMAKE_BINARY_DIR}/shader_sources.cpp
-  DEPS pinch_core pinch_geom pinch_geom_cgal pinch_io pinch_describe
-  PRIVATE_DEPS pinch_glad PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+  DEPS pinch_core pinch_geom pinch_geom_cgal
+  PRIVATE_DEPS pinch_glad PkgConfig::GLFW PkgConfig::STB)
 target_include_directories(pinch_render PRIVATE ${OSMESA_INCLUDE_DIRS})  # OSMesa's header; its library is opened on first use
+
+# scene: a scene's file and the files it names, loaded for render (which reads no file itself)
+pinch_module(scene
+  SOURCES src/scene/scene_file.cpp
+  DEPS pinch_render pinch_io pinch_describe pinch_geom_cgal
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # sensing: a depth camera over the pile (the renderer's depth read-back), its noise, and pose estimates through
 # Open3D (Debian's libopen3d-dev: clouds, FPFH features, DBSCAN, ICP), kept in one translation unit
@@ -186,7 +192,7 @@ if(PINCH_PYTHON)
   pybind11_add_module(pinch_python NO_EXTRAS src/python/module.cpp src/python/offline.cpp src/python/databases.cpp src/python/online.cpp)
   set_target_properties(pinch_python PROPERTIES OUTPUT_NAME pinch LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   pinch_uses_plugins(pinch_python)
-  target_link_libraries(pinch_python PRIVATE pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe
+  target_link_libraries(pinch_python PRIVATE pinch_scene pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe
     nlohmann_json::nlohmann_json)
 endif()
 
@@ -198,7 +204,7 @@ add_executable(pinch
 # pinch batch shares its jobs over MPI ranks (Debian's OpenMPI) when mpirun starts it
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(pinch PRIVATE MPI::MPI_C)
-target_link_libraries(pinch PRIVATE pinch_sensing pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(pinch PRIVATE pinch_sensing pinch_scene pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe CLI11::CLI11 nlohmann_json::nlohmann_json)
 # -O1: the verbs only parse flags and call the libraries, and CLI11's templates cost -O3 a third more compile time
 target_compile_options(pinch PRIVATE -Wall -Wextra -Wno-sign-compare -O1)
 pinch_uses_plugins(pinch)
@@ -215,7 +221,7 @@ target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVAT
 add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/studio_files.cpp src/studio/studio_jobs.cpp src/studio/studio_pick.cpp src/studio/studio_sensed_view.cpp src/studio/studio_panels.cpp src/studio/document.cpp src/studio/commands.cpp src/studio/script.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
   src/studio/generation_worker.cpp src/studio/session_file.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
-target_link_libraries(pinch_studio PUBLIC pinch_sensing pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(pinch_studio PUBLIC pinch_sensing pinch_scene pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)
 add_executable(pinch-studio src/studio/main.cpp)
 target_link_libraries(pinch-studio PRIVATE pinch_studio CLI11::CLI11)

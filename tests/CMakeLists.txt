@@ -24,7 +24,7 @@ set(PINCH_TESTS
   sensing/depth_camera_test.cpp sensing/pose_estimation_test.cpp sensing/sensed_rating_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
 pinch_uses_plugins(pinch_tests)
-target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_sensing pinch_geom_cgal pinch_studio pinch_render pinch_bin_picking pinch_collide pinch_describe GTest::gtest_main)
+target_link_libraries(pinch_tests PRIVATE pinch_test_support pinch_sensing pinch_scene pinch_geom_cgal pinch_studio pinch_render pinch_bin_picking pinch_collide pinch_describe GTest::gtest_main)
 add_dependencies(pinch_tests pinch pinch-studio)
 # -O1: the work a test asserts on runs in the libraries (-O3); the test files' own code compiles in half the time
 target_compile_options(pinch_tests PRIVATE -O1)
@@ -46,7 +46,7 @@ gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 
 add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_picking_bench.cpp bench/render_bench.cpp
   bench/studio_bench.cpp bench/real_part_bench.cpp bench/pick_bench.cpp bench/sensing_bench.cpp)
-target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_sensing pinch_studio pinch_render pinch_bin_picking benchmark::benchmark)
+target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_sensing pinch_scene pinch_studio pinch_render pinch_bin_picking benchmark::benchmark)
 pinch_uses_plugins(pinch_bench)
 
 # the README's and docs/' relative links and images resolve (a moved page or figure fails here, not for a reader)

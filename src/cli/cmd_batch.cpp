@@ -12,7 +12,7 @@
 
 #include "batch_job.h"
 #include "pinch/core/error.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/batch_manifest.h"
 #include "pinch/io/sha256.h"
 #include "verbs.h"
@@ -65,7 +65,7 @@ bool already_done(const std::string& dir, const io::BatchJob& j, const std::stri
   std::error_code ec;
   if (!fs::is_regular_file(record_path(dir, j), ec)) return false;
   try {
-    const auto r = nlohmann::json::parse(io::read_file(record_path(dir, j)));
+    const auto r = nlohmann::json::parse(core::read_file(record_path(dir, j)));
     if (r.at("inputs_sha256") != inputs_sha256) return false;
     if (r.contains("error")) return false;  // a failed job is tried again: the fix may be in Pinch, not the input
     return fs::is_regular_file(shard_path(dir, j), ec) && r.at("shard_sha256") == io::sha256_file(shard_path(dir, j));
@@ -85,7 +85,7 @@ void run_mine(const io::BatchManifest& m, const Opts& o, const Worker& w) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     const nlohmann::json record = run_batch_job(j, inputs, shard_path(o.output, j), o.threads);
-    io::write_file_atomically(record_path(o.output, j), record.dump(1) + "\n");  // last: the job counts as done
+    core::write_file_atomically(record_path(o.output, j), record.dump(1) + "\n");  // last: the job counts as done
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (record.contains("error"))
       std::printf("job         %s: failed in %.1f s: %s\n", j.name.c_str(), s, record["error"].get<std::string>().c_str());
@@ -108,7 +108,7 @@ int merge(const io::BatchManifest& m, const Opts& o) {
   for (const io::BatchJob& j : m.jobs) {
     std::error_code ec;
     if (!fs::is_regular_file(record_path(o.output, j), ec)) return -1;
-    const auto r = nlohmann::json::parse(io::read_file(record_path(o.output, j)));
+    const auto r = nlohmann::json::parse(core::read_file(record_path(o.output, j)));
     auto field = [&](const char* k) { return r.contains(k) ? r[k].dump() : std::string(); };
     c << j.name << ',' << field("part") << ',' << field("gripper") << ',' << field("skeleton") << ',' << field("units") << ','
       << field("samples") << ',' << field("with_contacts") << ',' << field("robust") << ',' << field("selected") << ','
@@ -116,7 +116,7 @@ int merge(const io::BatchManifest& m, const Opts& o) {
       << field("shard_sha256") << ',' << field("error") << '\n';
     failed += r.contains("error");
   }
-  io::write_file_atomically(o.output + "/summary.csv", c.str());
+  core::write_file_atomically(o.output + "/summary.csv", c.str());
   std::printf("summary     %s/summary.csv: %zu jobs, %d failed\n", o.output.c_str(), m.jobs.size(), failed);
   return failed;
 }

@@ -6,7 +6,7 @@
 #include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/pick_param_table.h"
 #include "pinch/bin_picking/pile.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "grasp_sets.h"
@@ -94,7 +94,7 @@ void add_clear(CLI::App& app) {
                              {"gripper", nlohmann::json::parse(io::gripper_to_json(in.gripper))},
                              {"physics", bin_picking::pick_spec_json(o->spec.pick)}, {"sets", sets}};
     if (o->sensing.on()) out["sensed"] = {{"camera", o->sensing.camera}, {"noise", o->sensing.noise}, {"seed", o->sensing.seed}};
-    if (!o->output.empty()) io::write_file_atomically(o->output, out.dump(1) + "\n");
+    if (!o->output.empty()) core::write_file_atomically(o->output, out.dump(1) + "\n");
     if (o->json) std::cout << nlohmann::json{{"sets", sets}, {"output", o->output}}.dump(2) << "\n";
     else if (!o->output.empty()) std::printf("wrote       %s\n", o->output.c_str());
   });

@@ -8,7 +8,7 @@
 #include "pinch/describe/gripper_description.h"
 #include "pinch/describe/box_gripper_urdf.h"
 #include "pinch/describe/gripper_file.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_files.h"
 #include "verbs.h"
 
@@ -29,8 +29,8 @@ void describe_gripper_file(const Opts& o) {
   if (!o.box_urdf.empty()) {
     if (g.meshes) throw core::InputError(o.path, "version", "--write-urdf writes the box gripper (version 1) as URDF");
     std::filesystem::create_directories(o.box_urdf);
-    io::write_file_atomically(o.box_urdf + "/box_gripper.urdf", describe::box_gripper_urdf(g));
-    io::write_file_atomically(o.box_urdf + "/box_gripper.json", describe::box_gripper_file(g, "box_gripper.urdf"));
+    core::write_file_atomically(o.box_urdf + "/box_gripper.urdf", describe::box_gripper_urdf(g));
+    core::write_file_atomically(o.box_urdf + "/box_gripper.json", describe::box_gripper_file(g, "box_gripper.urdf"));
     std::printf("wrote       %s/box_gripper.urdf and box_gripper.json\n", o.box_urdf.c_str());
     return;
   }

@@ -11,7 +11,7 @@
 #include "pinch/core/error.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/single_grasp.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -115,7 +115,7 @@ void write_experiment_csv(const Opts& o, const geom::Part& part, std::size_t gra
   for (std::size_t i = 0; i < r.piles.size(); ++i)
     s << i << ',' << r.piles[i].seed << ',' << r.piles[i].valid_generated << ',' << r.piles[i].valid_nominal << ','
       << r.piles[i].max_penetration << ',' << r.piles[i].touching_pairs << '\n';
-  io::write_file_atomically(o.csv, s.str());
+  core::write_file_atomically(o.csv, s.str());
 }
 
 // the paper's experiment: valid picking options per pile, {G} against {N}

@@ -8,7 +8,7 @@
 #include "pinch/core/error.h"
 #include "pinch/grasp/load_resistance.h"
 #include "pinch/grasp/quality.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "field_export.h"
 #include <filesystem>
@@ -102,12 +102,12 @@ std::string to_csv(const core::GraspSet& set) {
 // the field's formats that cannot hold a comment get a sidecar OUTPUT.pinch.json saying what made them
 void write_with_sidecar(const std::string& path, const std::string& bytes, const io::FieldExport& e, const char* format,
                         const char* frame) {
-  io::write_file_atomically(path, bytes);
+  core::write_file_atomically(path, bytes);
   const nlohmann::json about{{"format", "pinch-export-about"}, {"version", 1}, {"export_format", format}, {"database", e.database},
                              {"part_file", e.part_file}, {"gripper", e.hand.name}, {"grasps", e.grasps.size()},
                              {"order", "best first by " + e.score_name}, {"score", e.score_name}, {"success", e.success_rule},
                              {"frame", frame}};
-  io::write_file_atomically(path + ".pinch.json", about.dump(2) + "\n");
+  core::write_file_atomically(path + ".pinch.json", about.dump(2) + "\n");
 }
 
 void write_graspnet(const std::string& path, const io::FieldExport& e) {
@@ -121,11 +121,11 @@ void write_vgn(const std::string& path, const io::FieldExport& e) {
                      "z approach; width = jaw gap at the contacts; label = the success rule");
 }
 void write_acronym(const std::string& path, const io::FieldExport& e) { io::write_acronym(path, e); }
-void write_moveit(const std::string& path, const io::FieldExport& e) { io::write_file_atomically(path, io::moveit_grasps_yaml(e)); }
+void write_moveit(const std::string& path, const io::FieldExport& e) { core::write_file_atomically(path, io::moveit_grasps_yaml(e)); }
 void write_moveit_gripper(const std::string& path, const io::FieldExport& e) {
-  io::write_file_atomically(path, io::moveit_gripper_yaml(e));
+  core::write_file_atomically(path, io::moveit_gripper_yaml(e));
 }
-void write_graspit(const std::string& path, const io::FieldExport& e) { io::write_file_atomically(path, io::graspit_world_xml(e)); }
+void write_graspit(const std::string& path, const io::FieldExport& e) { core::write_file_atomically(path, io::graspit_world_xml(e)); }
 
 // The export formats: a new one is a writer above and its row here (its name is the --format choice). Pinch's own
 // take the whole database; the field's take its grasps with contacts, best first, as field_export makes them.
@@ -156,7 +156,7 @@ void run_export(const Opts& o) {
   const core::GraspSet set = io::read_grasp_db(o.db);
   for (const ExportFormat& f : kExportFormats) {
     if (o.format != f.name) continue;
-    if (f.own) return io::write_file_atomically(o.output, f.own(set));
+    if (f.own) return core::write_file_atomically(o.output, f.own(set));
     io::FieldExport e = field_export(set, o.db, o.field);
     e.frame_id = o.frame_id;
     e.scene_id = o.scene_id.empty() ? std::filesystem::path(set.part_file).stem().string() : o.scene_id;

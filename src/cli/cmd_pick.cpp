@@ -10,7 +10,7 @@
 #include "pinch/core/error.h"
 #include "pinch/core/short_number.h"
 #include "pinch/geom/part.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -151,7 +151,7 @@ void run_pick(const Opts& o) {
                            {"all", o.all}, {"gripper", nlohmann::json::parse(io::gripper_to_json(picker.in.gripper))},
                            {"physics", bin_picking::pick_spec_json(picker.spec)}, {"picks", picker.picks}};
   if (o.sensing.on()) out["sensed"] = sensed, out["sensed"]["camera"] = o.sensing.camera, out["sensed"]["noise"] = o.sensing.noise;
-  if (!o.output.empty()) io::write_file_atomically(o.output, out.dump(1) + "\n");
+  if (!o.output.empty()) core::write_file_atomically(o.output, out.dump(1) + "\n");
   if (o.json) {
     std::cout << nlohmann::json{{"picks", picker.tried}, {"succeeded", picker.succeeded}, {"output", o.output}}.dump(2) << "\n";
     return;

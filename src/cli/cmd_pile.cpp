@@ -11,7 +11,7 @@
 #include "pinch/core/pile_params.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/single_grasp.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"

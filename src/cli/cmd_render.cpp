@@ -8,6 +8,7 @@
 #include "pinch/core/error.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "pinch/scene/scene_file.h"
 #include "verbs.h"
 
 namespace pinch::cli {
@@ -44,7 +45,7 @@ void parse_view_flags(Opts& o) {
 render::Scene resolved_scene(const Opts& o, const CLI::App* sub) {
   render::Scene s = o.scene;
   if (!o.scene_file.empty()) {
-    s = render::read_scene(o.scene_file);
+    s = scene::read_scene(o.scene_file);
     if (!grasp::find_measure(s.colour_by))
       throw core::InputError(o.scene_file, "colour_by", "expected a measure: " + grasp::measure_names());
     // command-line options given explicitly win over the file
@@ -77,7 +78,7 @@ void run_render(Opts& o, const CLI::App* sub) {
   parse_view_flags(o);
   const render::Scene s = resolved_scene(o, sub);
   const auto t0 = std::chrono::steady_clock::now();
-  render::SceneData data = render::load_scene_data(s);
+  render::SceneData data = scene::load_scene_data(s);
   if (data.pile && data.pile_selection) {
     std::vector<Eigen::Isometry3d> poses;
     for (const auto& g : data.pile_selection->grasps) poses.push_back(g.pose);
@@ -89,7 +90,7 @@ void run_render(Opts& o, const CLI::App* sub) {
   render::Renderer renderer(*ctx);
   renderer.draw(list);
   render::write_png(o.output, renderer.read_pixels());
-  if (!o.save_scene.empty()) render::write_scene(o.save_scene, s);
+  if (!o.save_scene.empty()) scene::write_scene(o.save_scene, s);
   std::printf("rendered    %dx%d in %.2f s (%s)\nwrote       %s\n", s.width, s.height,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), ctx->name(), o.output.c_str());
 }

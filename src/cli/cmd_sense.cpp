@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "pinch/core/error.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/pile_file.h"
 #include "pinch/sensing/sensed_figures.h"
 #include "pinch/sensing/sensed_files.h"
@@ -54,7 +54,7 @@ void add_sense(CLI::App& app) {
         sensing::render_png(sensing::cloud_draw_list(sensing::point_cloud(s.frame, camera), sensing::pile_view(part.mesh, pile), 4.0), w, h,
                             o->cloud_png);
     }
-    if (!o->out.empty()) io::write_file_atomically(o->out, j.dump(1) + "\n");
+    if (!o->out.empty()) core::write_file_atomically(o->out, j.dump(1) + "\n");
     if (o->json) {
       std::cout << j.dump(2) << "\n";
       return;

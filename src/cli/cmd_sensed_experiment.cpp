@@ -8,7 +8,7 @@
 #include "pinch/core/pile_params.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/error.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/sensing/sensed_experiment.h"
 #include "grasp_sets.h"
@@ -107,7 +107,7 @@ void add_sensed_experiment(CLI::App& app) {
                            {"camera", {{"file", o->sensing.camera}, {"model", camera.model}}}, {"piles", res.piles},
                            {"count", o->spec.pile.count}, {"seed", o->spec.pile.seed}, {"candidates", o->spec.evaluate.candidates},
                            {"picks", o->spec.picks}, {"parameters", sensing_parameters_json(o->sensing)}, {"rows", rows}};
-    if (!o->out.empty()) io::write_file_atomically(o->out, j.dump(1) + "\n");
+    if (!o->out.empty()) core::write_file_atomically(o->out, j.dump(1) + "\n");
     std::cout << table(res);
     std::printf("%d piles of %d parts in %.0f s\n", res.piles, o->spec.pile.count, seconds_since(t0));
   });

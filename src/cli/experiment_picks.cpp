@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "pinch/bin_picking/pick_param_table.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "grasp_sets.h"
 #include "progress.h"
 
@@ -107,7 +107,7 @@ void write_piles_csv(const Report& rep) {
     else
       c << ",,,,\n";
   }
-  io::write_file_atomically(a.csv, c.str());
+  core::write_file_atomically(a.csv, c.str());
 }
 
 void write_trials_csv(const Report& rep, const Predictors& pr) {
@@ -125,7 +125,7 @@ void write_trials_csv(const Report& rep, const Predictors& pr) {
     c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
       << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << ','
       << (t.other >= 0 ? bin_picking::name(static_cast<bin_picking::PickOutcome>(t.other)) : "") << '\n';
-  io::write_file_atomically(a.trials_csv, c.str());
+  core::write_file_atomically(a.trials_csv, c.str());
 }
 
 void print_json(const Report& rep) {

@@ -6,7 +6,7 @@
 
 #include "pinch/core/error.h"
 #include "pinch/core/gripper_dimensions.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_fields.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/sha256.h"
@@ -202,7 +202,7 @@ core::GripperSpec parse_gripper_file(const std::string& text, const std::string&
 }
 
 core::GripperSpec read_gripper_file(const std::string& path, GripperModelFacts* facts) {
-  return parse_gripper_file(io::read_file(path), path, std::filesystem::path(path).parent_path().string(), facts);
+  return parse_gripper_file(core::read_file(path), path, std::filesystem::path(path).parent_path().string(), facts);
 }
 
 }  // namespace pinch::describe

@@ -2,7 +2,7 @@
 #include <array>
 
 #include "hdf5_file.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/field_formats.h"
 
 namespace pinch::io {
@@ -32,7 +32,7 @@ void text(hid_t file, const std::string& name, const std::string& value, const s
 
 void write_acronym(const std::string& path, const FieldExport& e) {
   h5::QuietErrors quiet;
-  AtomicOutput out(path);
+  core::AtomicOutput out(path);
   {
     h5::Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);

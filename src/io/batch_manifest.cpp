@@ -7,7 +7,7 @@
 #include <set>
 
 #include "pinch/core/pile.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_fields.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/mesh_import.h"
@@ -70,7 +70,7 @@ BatchJob read_job(const json& entry, const json& defaults, const std::string& fi
 }  // namespace
 
 BatchManifest read_batch_manifest(const std::string& path) {
-  const json j = parse_json(read_file(path), path);
+  const json j = parse_json(core::read_file(path), path);
   JsonFields f(j, path);
   f.expect_header("pinch-batch");
   const json defaults = f.has("defaults") ? f.raw("defaults") : json::object();

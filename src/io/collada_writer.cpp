@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 namespace pinch::io {
 
@@ -43,7 +43,7 @@ void write_collada(const std::string& path, const core::Mesh& mesh, const std::s
          "      <node id=\"part-node\"><instance_geometry url=\"#part\"/></node>\n"
          "    </visual_scene>\n  </library_visual_scenes>\n"
          "  <scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
-  write_file_atomically(path, out);
+  core::write_file_atomically(path, out);
 }
 
 }  // namespace pinch::io

@@ -9,7 +9,7 @@
 #include "grasp_db_measures.h"
 #include "hdf5_file.h"
 #include "pinch/core/param_table.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/sha256.h"
 
 namespace pinch::io {
@@ -123,7 +123,7 @@ void write_quality(h5::Writer& w, const core::GraspSet& set) {
 
 // The user block: a line with the SHA-256 of everything after it, so a truncated or damaged file is refused before
 // libhdf5 parses it (libhdf5 can crash on corrupt metadata).
-void write_checksum(const std::string& path, const AtomicOutput& out) {
+void write_checksum(const std::string& path, const core::AtomicOutput& out) {
   std::error_code ec;
   if (std::filesystem::file_size(out.temp_path(), ec) < kUserBlock || ec)
     throw core::InputError(path, "", "HDF5 wrote a file without its user block");
@@ -138,7 +138,7 @@ void write_checksum(const std::string& path, const AtomicOutput& out) {
 
 void write_grasp_db(const std::string& path, const core::GraspSet& set) {
   h5::QuietErrors quiet;
-  AtomicOutput out(path);
+  core::AtomicOutput out(path);
   {
     h5::Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
     H5Pset_userblock(fcpl, kUserBlock);  // room for the checksum line, written once HDF5 has closed the file

@@ -3,7 +3,7 @@
 
 #include "pinch/io/json_fields.h"
 #include "pinch/core/grasp_set.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/sha256.h"
 
 namespace pinch::io {
@@ -24,11 +24,11 @@ void write_grasp_selection(const std::string& path, const GraspSelection& s) {
     if (g.lambda >= 0.0) j["grasps"].back()["lambda"] = g.lambda;
     for (const auto& [name, value] : g.measures) j["grasps"].back()["measures"][name] = value;
   }
-  write_file_atomically(path, j.dump(1) + "\n");
+  core::write_file_atomically(path, j.dump(1) + "\n");
 }
 
 GraspSelection read_grasp_selection(const std::string& path) {
-  const nlohmann::json j = parse_json(read_file(path), path);
+  const nlohmann::json j = parse_json(core::read_file(path), path);
   JsonFields f(j, path);
   f.expect_part_frame_header("pinch-grasp-set");
   f.string_or("conventions", "");

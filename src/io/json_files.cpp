@@ -6,7 +6,7 @@
 #include "pinch/core/gripper_dimensions.h"
 #include "pinch/core/param_table.h"
 #include "pinch/io/json_fields.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 namespace pinch::io {
 
@@ -112,8 +112,8 @@ std::string params_to_json(const core::Params& p) {
   return j.dump(2) + "\n";
 }
 
-core::Skeleton read_skeleton(const std::string& path) { return parse_skeleton(read_file(path), path); }
-core::Params read_params(const std::string& path) { return parse_params(read_file(path), path); }
-void write_skeleton(const std::string& path, const core::Skeleton& s) { write_file_atomically(path, skeleton_to_json(s)); }
+core::Skeleton read_skeleton(const std::string& path) { return parse_skeleton(core::read_file(path), path); }
+core::Params read_params(const std::string& path) { return parse_params(core::read_file(path), path); }
+void write_skeleton(const std::string& path, const core::Skeleton& s) { core::write_file_atomically(path, skeleton_to_json(s)); }
 
 }  // namespace pinch::io

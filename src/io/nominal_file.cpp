@@ -2,7 +2,7 @@
 #include "pinch/io/nominal_file.h"
 
 #include "pinch/io/json_fields.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 namespace pinch::io {
 
@@ -49,7 +49,7 @@ std::vector<NominalGraspEntry> parse_nominal_grasps(const std::string& array_tex
 }
 
 std::vector<NominalGraspEntry> read_nominal_grasps(const std::string& path) {
-  const nlohmann::json j = parse_json(read_file(path), path);
+  const nlohmann::json j = parse_json(core::read_file(path), path);
   JsonFields f(j, path);
   f.expect_part_frame_header("pinch-nominal-grasps");
   f.string_or("part", "");
@@ -70,7 +70,7 @@ void write_nominal_grasps(const std::string& path, const std::vector<NominalGras
                            {"point", {g.point.x(), g.point.y(), g.point.z()}},
                            {"approach", {g.approach.x(), g.approach.y(), g.approach.z()}},
                            {"pinch", {g.pinch.x(), g.pinch.y(), g.pinch.z()}}});
-  write_file_atomically(path, j.dump(2) + "\n");
+  core::write_file_atomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace pinch::io

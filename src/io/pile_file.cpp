@@ -4,7 +4,7 @@
 #include "pinch/core/pile_params.h"
 
 #include "pinch/io/json_fields.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 namespace pinch::io {
 
@@ -24,11 +24,11 @@ void write_pile(const std::string& path, const core::Pile& p) {
     const Eigen::Vector3d t = p.poses[i].translation();
     j["parts"].push_back({{"order", i}, {"position", {t.x(), t.y(), t.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}});
   }
-  write_file_atomically(path, j.dump(1) + "\n");
+  core::write_file_atomically(path, j.dump(1) + "\n");
 }
 
 core::Pile read_pile(const std::string& path) {
-  const nlohmann::json j = parse_json(read_file(path), path);
+  const nlohmann::json j = parse_json(core::read_file(path), path);
   JsonFields f(j, path);
   f.expect_header("pinch-pile");
   if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");

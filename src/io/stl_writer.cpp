@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 namespace pinch::io {
 
@@ -24,7 +24,7 @@ void write_stl(const std::string& path, const core::Mesh& mesh, const std::strin
       for (int k = 0; k < 3; ++k) put_f32(mesh.vertices[mesh.triangles[t][c]][k]);
     out.append(2, '\0');
   }
-  write_file_atomically(path, out);
+  core::write_file_atomically(path, out);
 }
 
 }  // namespace pinch::io

@@ -2,12 +2,13 @@
 #include <pybind11/stl.h>
 
 #include "arrays.h"
-#include "pinch/core/pile_params.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/error.h"
+#include "pinch/core/pile_params.h"
+#include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/pile_file.h"
 #include "pinch/render/gl_context.h"
 #include "pinch/render/renderer.h"

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "pinch/core/error.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 namespace pinch::render {
 
@@ -18,7 +18,7 @@ void write_png(const std::string& path, const Image& image) {
   stbi_write_png_to_func([](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), size); },
                          &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4);
   if (bytes.empty()) throw core::InputError(path, "image", "PNG encoding failed");
-  io::write_file_atomically(path, bytes);
+  core::write_file_atomically(path, bytes);
 }
 
 Image read_png(const std::string& path) {

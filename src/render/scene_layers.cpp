@@ -99,7 +99,7 @@ Glyphs database_glyphs(const Scene& s, const core::GraspSet& set) {
   return out;
 }
 
-Glyphs selection_glyphs(const Scene& s, const io::GraspSelection& set) {
+Glyphs selection_glyphs(const Scene& s, const core::GraspSelection& set) {
   Glyphs out;
   auto& [glyphs, contacts, inspected] = out;
   for (const auto& g : set.grasps)

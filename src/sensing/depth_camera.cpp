@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_fields.h"
 
 namespace pinch::sensing {
@@ -113,7 +113,7 @@ Eigen::Isometry3d read_pose(io::JsonFields& f, const std::string& path) {
 }  // namespace
 
 DepthCamera read_camera(const std::string& path) {
-  const nlohmann::json j = io::parse_json(io::read_file(path), path);
+  const nlohmann::json j = io::parse_json(core::read_file(path), path);
   io::JsonFields f(j, path);
   f.expect_header("pinch-camera");
   if (f.string_or("units", "mm") != "mm") f.fail("units", "only \"mm\" is supported");
@@ -145,7 +145,7 @@ void write_camera(const std::string& path, const DepthCamera& c) {
                    {"pose", {{"frame", "world"}, {"optical_frame", "x right, y down, z along the view (OpenCV)"},
                              {"quaternion_order", "w x y z"}, {"position_mm", {t.x(), t.y(), t.z()}},
                              {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}}}};
-  io::write_file_atomically(path, j.dump(1) + "\n");
+  core::write_file_atomically(path, j.dump(1) + "\n");
 }
 
 }  // namespace pinch::sensing

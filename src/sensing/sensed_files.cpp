@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/render/colour_map.h"
 #include "pinch/render/image.h"
 
@@ -35,7 +35,7 @@ void write_cloud_ply(const std::string& path, const std::vector<Eigen::Vector3d>
     const float xyz[3] = {float(points[i].x()), float(points[i].y()), float(points[i].z())};
     std::memcpy(&out[head + i * 12], xyz, 12);  // x86 and ARM Linux are little-endian
   }
-  io::write_file_atomically(path, out);
+  core::write_file_atomically(path, out);
 }
 
 }  // namespace pinch::sensing

@@ -1,4 +1,5 @@
 // Strict reader of the studio's session file.
+#include "pinch/scene/scene_file.h"
 #include "session_file.h"
 
 #include <filesystem>
@@ -33,7 +34,7 @@ SessionFile parse_session(const std::string& text, const std::string& file) {
   if (f.has("view")) {
     io::JsonFields v(f.raw("view"), file, "view");
     render::Scene view;
-    render::read_display_fields(v, view);
+    scene::read_display_fields(v, view);
     v.finish();
     s.view = view;
   }

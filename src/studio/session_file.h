@@ -10,6 +10,7 @@
 #include "pinch/core/skeleton.h"
 #include "pinch/io/nominal_file.h"
 #include "pinch/render/scene.h"
+#include "pinch/scene/scene_file.h"
 
 namespace pinch::studio {
 
@@ -19,7 +20,7 @@ struct SessionFile {
   core::GripperSpec gripper;
   core::Params params;
   std::vector<io::NominalGraspEntry> nominal;  ///< part frame, mm
-  /// The display settings a session keeps: only the fields render::read_display_fields reads are set (the rest of
+  /// The display settings a session keeps: only the fields scene::read_display_fields reads are set (the rest of
   /// the scene follows from the part and the grasps).
   std::optional<render::Scene> view;
   std::string database;                        ///< the grasp database beside the session file, if saved with one

@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "pinch/grasp/select.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/render/colour_map.h"
 
@@ -174,7 +174,7 @@ void StudioApp::autosave() {
     std::string now = doc.session_json(scene).dump();
     if (now != autosaved_session_) {
       try {
-        io::write_file_atomically(session_autosave_path(), now + "\n");
+        core::write_file_atomically(session_autosave_path(), now + "\n");
         autosaved_session_ = std::move(now);
       } catch (const std::exception& e) {
         status.error(std::string("autosave: ") + e.what());

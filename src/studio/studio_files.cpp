@@ -12,7 +12,7 @@
 
 #include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
 
@@ -41,7 +41,7 @@ bool StudioApp::open_part(const std::string& path, const std::string& units) {
     // the rest of the last session on this part (gripper, parameters, nominal grasps, view), as autosaved
     if (const std::string s = session_autosave_path(); std::filesystem::exists(s)) {
       try {
-        const SessionFile session = parse_session(io::read_file(s), s);
+        const SessionFile session = parse_session(core::read_file(s), s);
         doc.gripper = session.gripper, doc.params = session.params, doc.nominal = session.nominal;
         if (session.view) apply_session_view(*session.view);
         status.text += "; recovered the autosaved session " + s;
@@ -79,7 +79,7 @@ void StudioApp::remember(const std::string& part) {
     std::filesystem::create_directories(state_dir());
     std::string text;
     for (const auto& r : recent) text += r + "\n";
-    io::write_file_atomically((std::filesystem::path(state_dir()) / "recent.txt").string(), text);
+    core::write_file_atomically((std::filesystem::path(state_dir()) / "recent.txt").string(), text);
   } catch (const std::exception&) {
     // a read-only home loses the list, nothing else
   }
@@ -135,7 +135,7 @@ bool StudioApp::save_session(const std::string& path) {
       io::write_grasp_db(path + ".h5", *doc.data.database);
       j["database"] = std::filesystem::path(path + ".h5").filename().string();
     }
-    io::write_file_atomically(path, j.dump(1) + "\n");
+    core::write_file_atomically(path, j.dump(1) + "\n");
     saved_revision_ = doc.editor.revision();
     status.info("saved session " + path);
     return true;
@@ -148,7 +148,7 @@ bool StudioApp::save_session(const std::string& path) {
 bool StudioApp::load_session(const std::string& path) {
   try {
     // everything is checked before anything of the open session is replaced
-    const SessionFile session = parse_session(io::read_file(path), path);
+    const SessionFile session = parse_session(core::read_file(path), path);
     std::optional<core::GraspSet> db;
     if (!session.database.empty())
       db = io::read_grasp_db((std::filesystem::path(path).parent_path() / session.database).string());

@@ -9,6 +9,7 @@
 #include "pinch/io/json_files.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "pinch/scene/scene_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -36,7 +37,7 @@ void render_frames(benchmark::State& state, const std::string& filter) {
   s.grasps = conrod_db();
   s.filter = *render::parse_glyph_filter(filter);
   s.part_alpha = 0.35;
-  const render::DrawList list = render::build_draw_list(s);
+  const render::DrawList list = scene::load_and_build(s);
   auto ctx = render::make_osmesa_context(1280, 720);
   render::Renderer r(*ctx);
   for (auto _ : state) {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -40,7 +40,7 @@ TEST(Batch, RanksShareTheJobsAndGiveThePlainRunsBytesAndAResumeSkipsWhatIsDone) 
   std::string log;
   ASSERT_EQ(test::run(pinch + " batch " + manifest + " -o " + dir + "/plain -j 1", &log), 2) << log;
   EXPECT_NE(log.find("1 job(s) failed"), std::string::npos) << log;
-  const std::string summary = io::read_file(dir + "/plain/summary.csv");
+  const std::string summary = core::read_file(dir + "/plain/summary.csv");
   EXPECT_NE(summary.find("\nconrod,"), std::string::npos);
   EXPECT_NE(summary.find("not_a_mesh"), std::string::npos);
   EXPECT_NE(summary.find("manifest.json: mesh: "), std::string::npos) << "the bad job's error is in the summary:\n" << summary;
@@ -50,7 +50,7 @@ TEST(Batch, RanksShareTheJobsAndGiveThePlainRunsBytesAndAResumeSkipsWhatIsDone) 
     int files = 0;
     for (const auto& e : fs::directory_iterator(dir + "/plain")) {
       SCOPED_TRACE(e.path().string());
-      EXPECT_EQ(io::read_file(e.path().string()), io::read_file(out + "/" + e.path().filename().string()));
+      EXPECT_EQ(core::read_file(e.path().string()), core::read_file(out + "/" + e.path().filename().string()));
       ++files;
     }
     EXPECT_EQ(files, 1 + 3 * 2 + 1) << "summary, three shards with their records, the bad job's record";
@@ -60,11 +60,11 @@ TEST(Batch, RanksShareTheJobsAndGiveThePlainRunsBytesAndAResumeSkipsWhatIsDone) 
   EXPECT_EQ(log.find("samples"), std::string::npos) << log;
   EXPECT_NE(log.find("not_a_mesh: failed"), std::string::npos) << log;
   // a damaged shard is made again, to the same bytes
-  const std::string shard = dir + "/plain/scan.h5", good = io::read_file(shard);
+  const std::string shard = dir + "/plain/scan.h5", good = core::read_file(shard);
   std::ofstream(shard, std::ios::app) << "damage";
   ASSERT_EQ(test::run(pinch + " batch " + manifest + " -o " + dir + "/plain -j 1", &log), 2) << log;
   EXPECT_NE(log.find("job         scan ("), std::string::npos) << log;
-  EXPECT_EQ(io::read_file(shard), good);
+  EXPECT_EQ(core::read_file(shard), good);
 }
 
 TEST(Batch, SlurmArrayTasksShareTheJobsAndTheMergeGivesThePlainRunsBytes) {
@@ -82,7 +82,7 @@ TEST(Batch, SlurmArrayTasksShareTheJobsAndTheMergeGivesThePlainRunsBytes) {
   ASSERT_EQ(test::run(pinch + " batch " + manifest + " -o " + dir + "/array --merge", &log), 2) << log;
   for (const auto& e : fs::directory_iterator(dir + "/plain")) {
     SCOPED_TRACE(e.path().string());
-    EXPECT_EQ(io::read_file(e.path().string()), io::read_file(dir + "/array/" + e.path().filename().string()));
+    EXPECT_EQ(core::read_file(e.path().string()), core::read_file(dir + "/array/" + e.path().filename().string()));
   }
   EXPECT_NE(test::run("SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_COUNT=3 " + pinch + " batch " + manifest + " -o " + dir + "/bad", &log), 0);
   EXPECT_NE(log.find("SLURM_ARRAY_TASK_ID"), std::string::npos) << log;

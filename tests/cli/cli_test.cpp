@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <fstream>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "support/test_paths.h"
@@ -37,7 +37,7 @@ TEST(Cli, GenerateThenExport) {
   EXPECT_EQ(n, j["positions"].get<std::size_t>() * j["n_theta"].get<std::size_t>() * j["n_phi"].get<std::size_t>());
   EXPECT_EQ(io::read_grasp_db(dir + "/db.h5").samples.size(), n);
   ASSERT_EQ(test::run(cmd("export " + dir + "/db.h5 -f json -o " + dir + "/db.json"), &out), 0) << out;
-  const auto e = nlohmann::json::parse(io::read_file(dir + "/db.json"));
+  const auto e = nlohmann::json::parse(core::read_file(dir + "/db.json"));
   EXPECT_EQ(e["grasps"].size(), n);
   EXPECT_EQ(e["grasps"][0]["quaternion_wxyz"].size(), 4u);
   EXPECT_TRUE(e["grasps"][0].contains("Q"));
@@ -97,11 +97,11 @@ TEST(Cli, InterruptedGenerateLeavesThePreviousDatabase) {
   const std::string base = cmd("generate " + test::source_path("assets/parts/conrod/conrod_scan.stl") + " -s " + kSkeleton +
                                  " -g " + kGripper + " --units mm -o " + db);
   ASSERT_EQ(test::run(base + " --delta-d 9", &out), 0) << out;
-  const std::string before = io::read_file(db);
+  const std::string before = core::read_file(db);
   // a dense run, interrupted a moment in: the old file must survive, with no temporary left beside it
   const int rc = test::run("timeout --preserve-status -s INT 1 " + base + " --delta-d 0.05 --delta-theta 0.3 --delta-phi 0.3", &out);
   EXPECT_EQ(rc, 130) << out;
-  EXPECT_EQ(io::read_file(db), before);
+  EXPECT_EQ(core::read_file(db), before);
   for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "db.h5");
 }
 

@@ -7,7 +7,7 @@
 
 #include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/pick.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/render/image.h"
 #include "support/test_paths.h"
 
@@ -34,7 +34,7 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   const std::string pick = pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --nominal " +
                            test::source_path("assets/parts/conrod/nominal.json");
   ASSERT_EQ(test::run(pick + " -o " + dir + "/picks.json", &out), 0) << out;
-  const auto j = nlohmann::json::parse(io::read_file(dir + "/picks.json"));
+  const auto j = nlohmann::json::parse(core::read_file(dir + "/picks.json"));
   EXPECT_EQ(j["format"], "pinch-picks");
   EXPECT_EQ(j["physics"]["density_kg_m3"], 7850.0);
   EXPECT_EQ(j["physics"]["mu"], 0.5);
@@ -50,7 +50,7 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
                                  "/top.json --lift-height 20 --hold-time 0.2";
   ASSERT_EQ(test::run(short_pick + " -o " + dir + "/a.json", &out), 0) << out;
   ASSERT_EQ(test::run(short_pick + " --frames " + dir + "/frames -o " + dir + "/b.json", &out), 0) << out;
-  EXPECT_EQ(io::read_file(dir + "/a.json"), io::read_file(dir + "/b.json"));
+  EXPECT_EQ(core::read_file(dir + "/a.json"), core::read_file(dir + "/b.json"));
   std::vector<std::string> pngs;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/frames")) pngs.push_back(e.path().filename().string());
   std::sort(pngs.begin(), pngs.end());
@@ -62,7 +62,7 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   EXPECT_NE(first.rgba, last.rgba) << "the gripper and the part moved";
   // one part with one grasp, as asked, free or not (the approach is checked all the same)
   ASSERT_EQ(test::run(short_pick + " --part 0 --grasp 0 -o " + dir + "/one.json", &out), 0) << out;
-  const auto one = nlohmann::json::parse(io::read_file(dir + "/one.json"));
+  const auto one = nlohmann::json::parse(core::read_file(dir + "/one.json"));
   ASSERT_EQ(one["picks"].size(), 1u);
   EXPECT_EQ(one["picks"][0]["part"], 0);
   EXPECT_EQ(one["picks"][0]["grasp"], 0);
@@ -73,8 +73,8 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   // the same pick in MuJoCo: its own engine line in the physics, the same bytes twice
   ASSERT_EQ(test::run(short_pick + " --engine mujoco -o " + dir + "/m1.json", &out), 0) << out;
   ASSERT_EQ(test::run(short_pick + " --engine mujoco -o " + dir + "/m2.json", &out), 0) << out;
-  EXPECT_EQ(io::read_file(dir + "/m1.json"), io::read_file(dir + "/m2.json"));
-  const auto m = nlohmann::json::parse(io::read_file(dir + "/m1.json"));
+  EXPECT_EQ(core::read_file(dir + "/m1.json"), core::read_file(dir + "/m2.json"));
+  const auto m = nlohmann::json::parse(core::read_file(dir + "/m1.json"));
   EXPECT_NE(m["physics"]["engine"].get<std::string>().find("MuJoCo"), std::string::npos);
   EXPECT_NE(test::run(short_pick + " --engine both -o " + dir + "/bad.json", &out), 0) << "both: the experiment's only";
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad.json"));
@@ -96,7 +96,7 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   const std::string quick = " --lift-height 20 --hold-time 0.2";  // short picks: the whole clear and experiment run fast
   const std::string clear = pinch + " clear " + dir + "/pile.json --units mm -s " + kSkeleton + " --grasps " + dir + "/top.json --nominal " + nominal + quick;
   ASSERT_EQ(test::run(clear + " -o " + dir + "/clear.json", &out), 0) << out;
-  const auto j = nlohmann::json::parse(io::read_file(dir + "/clear.json"));
+  const auto j = nlohmann::json::parse(core::read_file(dir + "/clear.json"));
   EXPECT_EQ(j["format"], "pinch-clear");
   EXPECT_EQ(j["physics"]["lift_height_mm"], 20.0);
   for (const char* set : {"G", "N"}) {
@@ -126,16 +126,16 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   EXPECT_EQ(s["clearance"]["piles"], 1);
   for (const char* key : {"lift_check", "approach_path", "reach_cone"}) EXPECT_TRUE(s["checks"].contains(key)) << key;
   ASSERT_EQ(test::run(experiment + " -j 2 --csv " + dir + "/b.csv --trials-csv " + dir + "/tb.csv", &out), 0) << out;
-  EXPECT_EQ(io::read_file(dir + "/a.csv"), io::read_file(dir + "/b.csv"));
-  EXPECT_EQ(io::read_file(dir + "/ta.csv"), io::read_file(dir + "/tb.csv"));
+  EXPECT_EQ(core::read_file(dir + "/a.csv"), core::read_file(dir + "/b.csv"));
+  EXPECT_EQ(core::read_file(dir + "/ta.csv"), core::read_file(dir + "/tb.csv"));
   EXPECT_NE(out.find("ROC AUC"), std::string::npos) << out;
   // planned for hold: the same bytes on one or two threads, and the plan written into the file
   ASSERT_EQ(test::run(experiment + " --plan-for-hold -j 1 --csv " + dir + "/pa.csv", &out), 0) << out;
   ASSERT_EQ(test::run(experiment + " --plan-for-hold -j 2 --csv " + dir + "/pb.csv", &out), 0) << out;
-  EXPECT_EQ(io::read_file(dir + "/pa.csv"), io::read_file(dir + "/pb.csv"));
-  EXPECT_NE(io::read_file(dir + "/pa.csv").find("options by lambda as it lies"), std::string::npos);
-  EXPECT_EQ(io::read_file(dir + "/a.csv").find("options by lambda as it lies"), std::string::npos);
+  EXPECT_EQ(core::read_file(dir + "/pa.csv"), core::read_file(dir + "/pb.csv"));
+  EXPECT_NE(core::read_file(dir + "/pa.csv").find("options by lambda as it lies"), std::string::npos);
+  EXPECT_EQ(core::read_file(dir + "/a.csv").find("options by lambda as it lies"), std::string::npos);
   ASSERT_EQ(test::run(clear + " --plan-for-hold -o " + dir + "/planned.json", &out), 0) << out;
-  EXPECT_EQ(nlohmann::json::parse(io::read_file(dir + "/planned.json"))["plan"].get<std::string>().rfind("for hold", 0), 0u);
+  EXPECT_EQ(nlohmann::json::parse(core::read_file(dir + "/planned.json"))["plan"].get<std::string>().rfind("for hold", 0), 0u);
   EXPECT_EQ(j["plan"], "the paper's");
 }

@@ -8,7 +8,7 @@ foreach(t ${PINCH_FUZZ_TARGETS})
   target_link_libraries(fuzz_${t} PRIVATE pinch_geom_cgal pinch_geom pinch_io)  # geom_cgal: load_part repairs
   add_dependencies(pinch_fuzzers fuzz_${t})
 endforeach()
-target_link_libraries(fuzz_scene PRIVATE pinch_render)
+target_link_libraries(fuzz_scene PRIVATE pinch_scene)
 target_link_libraries(fuzz_camera PRIVATE pinch_sensing)
 target_link_libraries(fuzz_description PRIVATE pinch_describe)
 target_link_libraries(fuzz_gripper PRIVATE pinch_describe)

@@ -6,7 +6,7 @@
 #include "pinch/geom/conrod.h"
 #include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/mesh_import.h"
 #include "pinch/io/sha256.h"

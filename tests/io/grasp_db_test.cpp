@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "pinch/core/error.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/sha256.h"
 #include "support/test_paths.h"
@@ -97,13 +97,13 @@ TEST(GraspDb, RewriteIsByteIdentical) {
   const std::string dir = test::temp_dir();
   io::write_grasp_db(dir + "/a.h5", small_set());
   io::write_grasp_db(dir + "/b.h5", small_set());
-  EXPECT_EQ(io::read_file(dir + "/a.h5"), io::read_file(dir + "/b.h5"));
+  EXPECT_EQ(core::read_file(dir + "/a.h5"), core::read_file(dir + "/b.h5"));
 }
 
 TEST(GraspDb, DamagedFilesAreRefused) {
   const std::string dir = test::temp_dir();
   io::write_grasp_db(dir + "/good.h5", small_set());
-  const std::string bytes = io::read_file(dir + "/good.h5");
+  const std::string bytes = core::read_file(dir + "/good.h5");
   std::ofstream(dir + "/truncated.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   std::ofstream(dir + "/garbage.h5", std::ios::binary) << "not hdf5 at all";
   std::ofstream(dir + "/empty.h5", std::ios::binary);
@@ -121,10 +121,10 @@ TEST(GraspDb, DamagedFilesAreRefused) {
 TEST(GraspDb, FailedWriteLeavesThePreviousFile) {
   const std::string dir = test::temp_dir();
   io::write_grasp_db(dir + "/db.h5", small_set());
-  const std::string before = io::read_file(dir + "/db.h5");
+  const std::string before = core::read_file(dir + "/db.h5");
   core::GraspSet bad = small_set();
   EXPECT_THROW(io::write_grasp_db(dir + "/no-such-folder/db.h5", bad), core::InputError);
-  EXPECT_EQ(io::read_file(dir + "/db.h5"), before);
+  EXPECT_EQ(core::read_file(dir + "/db.h5"), before);
   for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "db.h5") << "no temporaries left";
 }
 
@@ -139,6 +139,6 @@ TEST(Sha256, StreamedFromAnOffsetEqualsTheHashOfTheTail) {
   std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   for (std::size_t from : {std::size_t{0}, std::size_t{1}, std::size_t{512}, std::size_t{1} << 20, bytes.size() - 1, bytes.size()})
     EXPECT_EQ(io::sha256_file(path, from), io::sha256_hex(bytes.substr(from))) << "from " << from;
-  EXPECT_EQ(io::read_file(path), bytes);
+  EXPECT_EQ(core::read_file(path), bytes);
   EXPECT_THROW(io::sha256_file(path + ".missing"), core::InputError);
 }

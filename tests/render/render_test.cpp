@@ -5,6 +5,7 @@
 #include "pinch/geom/part.h"
 #include "pinch/render/colour_map.h"
 #include "pinch/render/renderer.h"
+#include "pinch/io/grasp_selection_file.h"
 #include "pinch/render/scene.h"
 #include "support/render_fixtures.h"
 #include "support/test_paths.h"

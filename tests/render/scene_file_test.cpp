@@ -6,6 +6,7 @@
 
 #include "pinch/core/error.h"
 #include "pinch/render/scene.h"
+#include "pinch/scene/scene_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -16,7 +17,7 @@ std::string refused_field(const std::string& text) {
   const std::string path = test::temp_dir() + "/scene.json";
   std::ofstream(path) << text;
   try {
-    render::read_scene(path);
+    scene::read_scene(path);
     return "accepted";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.file(), path);
@@ -48,7 +49,7 @@ TEST(SceneFile, EveryWrongFieldIsNamed) {
 TEST(SceneFile, RelativePathsAreTakenFromTheFilesFolder) {
   const std::string dir = test::temp_dir(), path = dir + "/scene.json";
   std::ofstream(path) << kHead + R"("part": "parts/p.stl", "skeleton": "/abs/s.json", "inspect": -2, "candidates": 4})";
-  const render::Scene s = render::read_scene(path);
+  const render::Scene s = scene::read_scene(path);
   EXPECT_EQ(s.part, dir + "/parts/p.stl");
   EXPECT_EQ(s.skeleton, "/abs/s.json");
   EXPECT_EQ(s.inspect, render::kInspectBest);

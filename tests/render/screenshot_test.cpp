@@ -10,6 +10,7 @@
 #include "pinch/io/json_files.h"
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "pinch/scene/scene_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -19,7 +20,7 @@ constexpr int kChannelTolerance = 8;        // llvmpipe versions differ by a few
 constexpr double kAllowedFraction = 0.005;  // of pixels beyond the tolerance
 
 void check_screenshot(const std::string& name, const render::Scene& scene) {
-  const render::DrawList list = render::build_draw_list(scene);
+  const render::DrawList list = scene::load_and_build(scene);
   auto ctx = render::make_osmesa_context(scene.width, scene.height);
   render::Renderer r(*ctx);
   r.draw(list);
@@ -76,7 +77,7 @@ TEST(Screenshot, ComparisonCatchesAChangedCamera) {
   render::Scene s = conrod_scene();
   s.part_alpha = 0.35;
   s.view = render::ViewDirection::kFront;
-  const render::DrawList list = render::build_draw_list(s);
+  const render::DrawList list = scene::load_and_build(s);
   auto ctx = render::make_osmesa_context(s.width, s.height);
   render::Renderer r(*ctx);
   r.draw(list);
@@ -93,8 +94,8 @@ TEST(Screenshot, SceneFileRoundTrip) {
   s.camera = render::Camera{{200, -150, 120}, {0, 60, 0}, {0, 0, 1}, 40};
   s.part_alpha = 0.5;
   const std::string path = test::temp_dir() + "/scene.json";
-  render::write_scene(path, s);
-  const render::Scene t = render::read_scene(path);
+  scene::write_scene(path, s);
+  const render::Scene t = scene::read_scene(path);
   EXPECT_EQ(t.part, s.part);
   EXPECT_EQ(t.skeleton, s.skeleton);
   EXPECT_EQ(t.width, 480);
@@ -143,7 +144,7 @@ TEST(Screenshot, GraspFilesAreDrawnAsGlyphsSizedByQuality) {
   s.grasps = path;
   s.grid = false;
   s.legend = false;
-  const render::DrawList list = render::build_draw_list(s);
+  const render::DrawList list = scene::load_and_build(s);
   auto ctx = render::make_osmesa_context(s.width, s.height);
   render::Renderer r(*ctx);
   r.draw(list);

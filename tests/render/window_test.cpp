@@ -5,6 +5,7 @@
 
 #include "pinch/render/renderer.h"
 #include "pinch/render/scene.h"
+#include "pinch/scene/scene_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -18,7 +19,7 @@ TEST(Window, GlfwWindowDrawsWhatOsmesaDraws) {
   s.units = "mm";
   s.skeleton = test::source_path("assets/parts/conrod/skeleton.json");
   s.part_alpha = 0.35;
-  const render::DrawList list = render::build_draw_list(s);
+  const render::DrawList list = scene::load_and_build(s);
   render::Image off, window;
   {
     auto ctx = render::make_osmesa_context(s.width, s.height);

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pinch/collide/scene_collider.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/sensing/sensed_rating.h"
 #include "support/test_paths.h"
 
@@ -54,27 +54,27 @@ TEST(SensedCli, SensesEvaluatesAndPicksFromTheCameraTheSameBytesTwiceAndSaysWhen
   const std::string sense = pinch + " sense " + dir + "/pile.json --units mm --camera " + cam + " --noise nguyen --sensor-seed 3";
   ASSERT_EQ(test::run(sense + " -o " + dir + "/a.json --depth-png " + dir + "/d.png --cloud-ply " + dir + "/c.ply", &out), 0) << out;
   ASSERT_EQ(test::run(sense + " -o " + dir + "/b.json", &out), 0) << out;
-  EXPECT_EQ(io::read_file(dir + "/a.json"), io::read_file(dir + "/b.json"));
-  const auto j = nlohmann::json::parse(io::read_file(dir + "/a.json"));
+  EXPECT_EQ(core::read_file(dir + "/a.json"), core::read_file(dir + "/b.json"));
+  const auto j = nlohmann::json::parse(core::read_file(dir + "/a.json"));
   EXPECT_EQ(j["format"], "pinch-sensed-pile");
   EXPECT_EQ(j["quaternion_order"], "w x y z");
   EXPECT_GE(j["truth"]["recall"].get<double>(), 0.6);
-  EXPECT_EQ(io::read_file(dir + "/c.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_EQ(core::read_file(dir + "/c.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   ASSERT_EQ(test::run(pinch + " evaluate " + dir + "/pile.json --units mm --grasps " + dir + "/top.json --sensed " + cam + " --json", &out), 0) << out;
   const auto e = nlohmann::json::parse(out);
   EXPECT_GE(e["generated"]["valid_options"].get<int>(), 1);
   ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --sensed " + cam +
                           " -o " + dir + "/picks.json", &out), 0) << out;
-  const auto p = nlohmann::json::parse(io::read_file(dir + "/picks.json"));
+  const auto p = nlohmann::json::parse(core::read_file(dir + "/picks.json"));
   ASSERT_EQ(p["picks"].size(), 1u);
   EXPECT_EQ(p["sensed"]["noise"], "none");
   ASSERT_EQ(test::run(pinch + " clear " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --sensed " + cam +
                           " --max-attempts 2 -o " + dir + "/clear.json", &out), 0) << out;
-  const auto c = nlohmann::json::parse(io::read_file(dir + "/clear.json"));
+  const auto c = nlohmann::json::parse(core::read_file(dir + "/clear.json"));
   EXPECT_EQ(c["sensed"]["camera"], cam);
   EXPECT_GE(c["sets"]["G"]["attempts"].size(), 1u);
   // a camera looking up sees nothing: a clear message, no crash, exit 0
-  io::write_file_atomically(dir + "/up.json", R"({"format": "pinch-camera", "version": 1, "pose": {"position_mm": [0, 0, 700], "quaternion_wxyz": [1, 0, 0, 0]}})");
+  core::write_file_atomically(dir + "/up.json", R"({"format": "pinch-camera", "version": 1, "pose": {"position_mm": [0, 0, 700], "quaternion_wxyz": [1, 0, 0, 0]}})");
   ASSERT_EQ(test::run(pinch + " sense " + dir + "/pile.json --units mm --camera " + dir + "/up.json", &out), 0) << out;
   EXPECT_NE(out.find("no part visible"), std::string::npos) << out;
 }

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/render/image.h"
 #include "support/test_paths.h"
 
@@ -29,7 +29,7 @@ TEST(StudioPick, ThePilesBestOptionIsPickedAsTheCommandLinePicksItAndPlayedFromT
   ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 10% -o " + dir + "/top.json", &cli), 0) << cli;
   ASSERT_EQ(test::run(pinch + " pile " + part + " --units mm -s " + skel + " --seed 1 -o " + dir + "/pile.json", &cli), 0) << cli;
   ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json -o " + dir + "/picks.json", &cli), 0) << cli;
-  const auto p = nlohmann::json::parse(io::read_file(dir + "/picks.json"))["picks"][0];
+  const auto p = nlohmann::json::parse(core::read_file(dir + "/picks.json"))["picks"][0];
   const std::string expected = "pick: part " + std::to_string(p["part"].get<int>()) + " " + p["outcome"].get<std::string>() + ":";
   EXPECT_EQ(out.substr(at, expected.size()), expected) << out;
 

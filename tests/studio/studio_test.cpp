@@ -12,7 +12,7 @@
 #include "generation_worker.h"
 #include "orbit_camera.h"
 #include "pinch/describe/gripper_file.h"
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -161,7 +161,7 @@ TEST(Studio, AutosavedSkeletonSurvivesAKillAndComesBackWithThePart) {
   EXPECT_NEAR(s.nodes[1].y(), 100.0, 0.2);
   // and the session's settings: the changed delta_d came back too
   EXPECT_NE(out.find("recovered the autosaved session"), std::string::npos) << out;
-  EXPECT_EQ(nlohmann::json::parse(io::read_file(dir + "/session.json"))["params"]["delta_d"].get<double>(), 7.0);
+  EXPECT_EQ(nlohmann::json::parse(core::read_file(dir + "/session.json"))["params"]["delta_d"].get<double>(), 7.0);
 }
 
 TEST(Studio, InspectNominalAndPileAgreeWithTheCommandLine) {
@@ -319,7 +319,7 @@ TEST(Studio, WholeLoopOnARealPartWithKeysAndButtonsOnly) {
   ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + script + " --size 800x600", &out), 0) << out;
   EXPECT_NE(out.find("suggested 1 segments"), std::string::npos) << out;  // a bolt's skeleton is its axis
   EXPECT_NE(out.find("valid picking options"), std::string::npos) << out;
-  const auto j = nlohmann::json::parse(io::read_file(dir + "/bolt.pinch.json"));
+  const auto j = nlohmann::json::parse(core::read_file(dir + "/bolt.pinch.json"));
   EXPECT_EQ(j["nominal"].size(), 1u);
   EXPECT_GT(io::read_grasp_db(dir + "/bolt.pinch.json.h5").scores.count(core::GraspScores::kRobust), 100u);
 }

@@ -1,5 +1,6 @@
-// A scene to render: plain data naming the files and view options, saved as JSON; the studio and `pinch render`
-// both turn it into a DrawList with build_draw_list, so they show literally the same scenes.
+// A scene to render: plain data naming the files and view options (its file and its loading: scene/scene_file.h);
+// the studio and `pinch render` both turn it into a DrawList with build_draw_list, so they show literally the same
+// scenes.
 #pragma once
 #include <array>
 #include <optional>
@@ -10,13 +11,9 @@
 #include "pinch/core/pile.h"
 #include "pinch/core/skeleton.h"
 #include "pinch/geom/part.h"
-#include "pinch/io/grasp_selection_file.h"
+#include "pinch/core/grasp_selection.h"
 #include "pinch/render/draw_list.h"
 #include "pinch/render/view_options.h"
-
-namespace pinch::io {
-class JsonFields;
-}
 
 namespace pinch::render {
 
@@ -53,36 +50,22 @@ struct Scene {
   bool grid = true, legend = true;
 };
 
-/// Reads the display fields a studio session keeps too (filter, colour_by, part_alpha, wireframe, top_percent) from
-/// one JSON object into `scene`, each checked; absent ones keep the scene's values. Throws InputError naming the field.
-void read_display_fields(io::JsonFields& fields, Scene& scene);
-
-/// Strict reader and atomic writer of {"format": "pinch-scene", "version": 1, ...}; paths in the file are taken
-/// relative to the file's folder. Throws InputError(path, field, why).
-Scene read_scene(const std::string& path);
-void write_scene(const std::string& path, const Scene& scene);
-
 /// What a scene's files hold, loaded once: the studio keeps its own (an edited skeleton, a fresh grasp set) and
 /// rebuilds the draw list from it; `pinch render` loads it from the files.
 struct SceneData {
   std::optional<geom::Part> part;
   std::optional<core::Skeleton> skeleton;
   std::optional<core::GraspSet> database;
-  std::optional<io::GraspSelection> selection;
+  std::optional<core::GraspSelection> selection;
   std::optional<core::Pile> pile;
-  std::optional<io::GraspSelection> pile_selection;
+  std::optional<core::GraspSelection> pile_selection;
   std::optional<core::PileOptions> pile_options;  ///< the pile rated with pile_selection (bin_picking::shown_options)
   std::optional<core::GripperSpec> gripper;  ///< default: the one recorded with the grasps
   /// A gripper in motion (a simulated pick): world_T_solid of its three solids in core::open_gripper_solids' order,
   /// each drawn about its own centre; with a pile, drawn instead of the first option's open gripper.
   std::optional<std::array<Eigen::Isometry3d, 3>> gripper_solids;
 };
-/// Loads every file the scene names. Throws InputError naming the file and field.
-SceneData load_scene_data(const Scene& scene);
-
 /// The geometry of the scene's layers from loaded data; the scene's file names are only used in messages.
 DrawList build_draw_list(const Scene& scene, const SceneData& data);
-/// load_scene_data, then build_draw_list.
-DrawList build_draw_list(const Scene& scene);
 
 }  // namespace pinch::render

@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-namespace pinch::io {
+namespace pinch::core {
 
 /// Holds a temporary path next to `target`; commit() renames it over the target, the destructor removes it otherwise.
 class AtomicOutput {
@@ -25,4 +25,4 @@ void write_file_atomically(const std::string& path, const std::string& content);
 /// Reads a whole file; throws InputError(path, "", why) when missing or unreadable.
 std::string read_file(const std::string& path);
 
-}  // namespace pinch::io
+}  // namespace pinch::core

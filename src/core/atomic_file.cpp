@@ -1,5 +1,5 @@
 // Temporary-then-rename file output, and whole-file reads with clear errors.
-#include "pinch/io/atomic_file.h"
+#include "pinch/core/atomic_file.h"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 
 #include "pinch/core/error.h"
 
-namespace pinch::io {
+namespace pinch::core {
 
 AtomicOutput::AtomicOutput(std::string target) : target_(std::move(target)) {
   temp_ = target_ + ".tmp." + std::to_string(::getpid());
@@ -56,4 +56,4 @@ std::string read_file(const std::string& path) {
   return bytes;
 }
 
-}  // namespace pinch::io
+}  // namespace pinch::core
