@@ -38,8 +38,8 @@ target_link_libraries(pinch_tests PRIVATE PkgConfig::BULLET PkgConfig::CLP)
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)
+# no plugin: the threaded paths read no SDF hand and estimate no pose, and the ThreadSanitizer stage need not build them
 add_executable(pinch_thread_tests threads/threads_test.cpp ${PROJECT_SOURCE_DIR}/src/studio/generation_worker.cpp)
-pinch_uses_plugins(pinch_thread_tests)
 target_include_directories(pinch_thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)
 target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin_picking pinch_grasp pinch_io GTest::gtest_main Threads::Threads)
 gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
