@@ -87,9 +87,7 @@ GripperDescription read_gripper_description(const std::string& path, const Packa
     check_link_count(s.str(), path);
     // sdformat is a plugin: linked into every program, its static initialisers would compile regular expressions in
     // every process, hands or none
-    using Accessor = void* (*)();
-    static const auto read_sdf = reinterpret_cast<decltype(&read_sdf_file)>(
-        reinterpret_cast<Accessor>(core::plugin_symbol("sdformat", "pinch_plugin_read_sdf_file"))());
+    static const auto read_sdf = core::plugin_function<decltype(&read_sdf_file)>("sdformat", "pinch_plugin_read_sdf_file");
     return read_sdf(path, packages);
   }
   std::string xml;

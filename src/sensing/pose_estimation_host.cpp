@@ -5,22 +5,14 @@
 
 namespace pinch::sensing {
 
-namespace {
-template <typename F>
-F plugin_function(const char* accessor) {
-  using Accessor = void* (*)();
-  return reinterpret_cast<F>(reinterpret_cast<Accessor>(core::plugin_symbol("open3d", accessor))());
-}
-}  // namespace
-
 Estimation estimate_poses(const core::Mesh& part, const DepthFrame& frame, const DepthCamera& camera,
                           const core::BinWalls& walls, const EstimationParams& params) {
-  static const auto f = plugin_function<decltype(&estimate_poses_open3d)>("pinch_plugin_estimate_poses");
+  static const auto f = core::plugin_function<decltype(&estimate_poses_open3d)>("open3d", "pinch_plugin_estimate_poses");
   return f(part, frame, camera, walls, params);
 }
 
 std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double tolerance_mm) {
-  static const auto f = plugin_function<decltype(&part_symmetries_open3d)>("pinch_plugin_part_symmetries");
+  static const auto f = core::plugin_function<decltype(&part_symmetries_open3d)>("open3d", "pinch_plugin_part_symmetries");
   return f(part, tolerance_mm);
 }
 

@@ -10,6 +10,14 @@ namespace pinch::core {
 /// kept open. Throws std::runtime_error, one line naming the library and where it looked.
 void* plugin_symbol(const std::string& name, const char* symbol);
 
+/// The C++ function of type F that plugin `name`'s entry point `accessor` (a C function taking nothing) returns the
+/// address of.
+template <typename F>
+F plugin_function(const std::string& name, const char* accessor) {
+  using Accessor = void* (*)();
+  return reinterpret_cast<F>(reinterpret_cast<Accessor>(plugin_symbol(name, accessor))());
+}
+
 /// The same for a system library by its file name (e.g. libOSMesa.so.8), found by the dynamic loader's search.
 void* system_symbol(const std::string& file, const char* symbol);
 
