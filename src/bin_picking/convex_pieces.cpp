@@ -1,5 +1,7 @@
-// Convex pieces of a part for the physics, from its skeleton: the surface split by nearest segment, then merged.
+// Convex pieces of a part for the physics, from its skeleton: the surface split by nearest segment, merged, cut.
 #include "pinch/bin_picking/pile.h"
+
+#include "concave_split.h"
 
 #include <LinearMath/btConvexHullComputer.h>
 
@@ -11,6 +13,15 @@ namespace pinch::bin_picking {
 
 namespace {
 struct Piece { Eigen::Vector3d a, b; };  // a stretch of skeleton, part frame, mm
+
+constexpr double kSampleSpacing = 3.0;  // mm between the surface samples the pieces are made of
+// a piece's hull may lie at most this far (mm) from its surface samples before it is cut: where the pads close, the
+// physics' part must be the part, not its limbs' hull
+constexpr double kBridgeGap = 4.0;
+// neighbouring pieces whose joint hull adds at most this share of their volumes are one limb, and one hull: a pad
+// that straddles the cut between two pieces of a straight shank gets, in Bullet as in MuJoCo, contacts whose
+// normal is the cut's face, along the shank, which hold a part the pads' friction would not
+constexpr double kFreeMerge = 0.03;
 
 std::vector<std::array<Eigen::Vector3d, 2>> pieces_ends(const std::vector<Piece>& pieces) {
   std::vector<std::array<Eigen::Vector3d, 2>> ends;
@@ -44,9 +55,9 @@ Hull hull_of(const std::vector<Eigen::Vector3d>& cloud) {
 }  // namespace
 
 void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
-                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces) {
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share) {
   const int n = static_cast<int>(clouds.size());
-  if (n <= max_pieces) return;
+  if (n <= max_pieces && free_share <= 0.0) return;
   // two pieces are neighbours when they share an end (a node, or a cut within a segment): only neighbours merge,
   // so a merged hull never bridges a bore or the gap between two limbs
   std::vector<std::vector<char>> touching(n, std::vector<char>(n, 0));
@@ -70,12 +81,13 @@ void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (touching[i][j]) reprice(i, j);
-  for (int left = n; left > max_pieces; --left) {
+  for (int left = n; left > 1; --left) {
     int bi = -1, bj = -1;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
         if (alive[i] && alive[j] && touching[i][j] && (bi < 0 || price[i][j] < price[bi][bj])) bi = i, bj = j;
     if (bi < 0) break;  // what is left has no neighbours (a skeleton in several pieces)
+    if (left <= max_pieces && price[bi][bj] > free_share * (hulls[bi].volume + hulls[bj].volume)) break;
     hulls[bi] = joint(bi, bj);
     clouds[bi].insert(clouds[bi].end(), clouds[bj].begin(), clouds[bj].end());
     clouds[bj].clear();
@@ -103,7 +115,7 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
   std::vector<Eigen::Vector3d> samples = mesh.vertices;
   for (const auto& f : mesh.triangles) {
     const Eigen::Vector3d a = mesh.vertices[f[0]], b = mesh.vertices[f[1]], c = mesh.vertices[f[2]];
-    const int n = static_cast<int>(std::ceil(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}) / 3.0));
+    const int n = static_cast<int>(std::ceil(std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()}) / kSampleSpacing));
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) samples.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
   }
@@ -125,9 +137,11 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
       nearest = std::min(nearest, dist[p]);
     }
     for (std::size_t p = 0; p < pieces.size(); ++p)
-      if (dist[p] <= nearest + 3.0) out[p].push_back(v);
+      if (dist[p] <= nearest + kSampleSpacing) out[p].push_back(v);
   }
-  merge_adjacent_pieces(out, pieces_ends(pieces), max_pieces);
+  std::vector<std::array<Eigen::Vector3d, 2>> ends = pieces_ends(pieces);
+  split_concave_pieces(out, ends, kBridgeGap, 0.5 * kSampleSpacing, out.size() + kMaxConcaveCuts);
+  merge_adjacent_pieces(out, ends, max_pieces, kFreeMerge);
   out.erase(std::remove_if(out.begin(), out.end(), [](const auto& c) { return c.size() < 9; }), out.end());
   return out;
 }

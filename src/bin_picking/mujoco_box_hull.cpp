@@ -18,6 +18,30 @@ struct Projection {
   double lo, hi;
 };
 
+// The separating-axis candidates: the box's face normals, the hull's (`face_axes` counts both), and the box's edges
+// crossed with the hull's: without those, two edges passing skew to each other are taken for a contact while a gap
+// lies between them, and a pad stopped millimetres short of the part.
+template <class Rotation>
+std::vector<Eigen::Vector3d> candidate_axes(const Rotation& R1, const std::vector<Eigen::Vector3d>& p, const int* f, int nf,
+                                            std::size_t& face_axes) {
+  using Eigen::Vector3d;
+  std::vector<Vector3d> axes{R1.col(0), R1.col(1), R1.col(2)};
+  for (int k = 0; k < nf; ++k) {
+    const Vector3d n = (p[f[3 * k + 1]] - p[f[3 * k]]).cross(p[f[3 * k + 2]] - p[f[3 * k]]);
+    if (n.norm() > 1e-12) axes.push_back(n.normalized());
+  }
+  face_axes = axes.size();
+  for (int k = 0; k < nf; ++k)
+    for (int e = 0; e < 3; ++e) {
+      const Vector3d edge = p[f[3 * k + (e + 1) % 3]] - p[f[3 * k + e]];
+      for (int b = 0; b < 3; ++b) {
+        const Vector3d n = R1.col(b).cross(edge);
+        if (n.norm() > 1e-9 * edge.norm()) axes.push_back(n.normalized());
+      }
+    }
+  return axes;
+}
+
 int box_hull(const mjModel* m, const mjData* d, mjContact* con, int g_box, int g_mesh, mjtNum margin) {
   using Eigen::Vector3d;
   const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R1(d->geom_xmat + 9 * g_box), R2(d->geom_xmat + 9 * g_mesh);
@@ -27,13 +51,8 @@ int box_hull(const mjModel* m, const mjData* d, mjContact* con, int g_box, int g
   const int nv = m->mesh_vertnum[mesh];
   std::vector<Vector3d> p(nv);
   for (int i = 0; i < nv; ++i) p[i] = c2 + R2 * Vector3d(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-  const int* f = m->mesh_face + 3 * m->mesh_faceadr[mesh];
-  const int nf = m->mesh_facenum[mesh];
-  std::vector<Vector3d> axes{R1.col(0), R1.col(1), R1.col(2)};
-  for (int k = 0; k < nf; ++k) {
-    const Vector3d n = (p[f[3 * k + 1]] - p[f[3 * k]]).cross(p[f[3 * k + 2]] - p[f[3 * k]]);
-    if (n.norm() > 1e-12) axes.push_back(n.normalized());
-  }
+  std::size_t face_axes = 0;
+  const std::vector<Vector3d> axes = candidate_axes(R1, p, m->mesh_face + 3 * m->mesh_faceadr[mesh], m->mesh_facenum[mesh], face_axes);
   auto hull_on = [&](const Vector3d& n) {
     Projection r{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     for (const auto& q : p) r.lo = std::min(r.lo, q.dot(n)), r.hi = std::max(r.hi, q.dot(n));
@@ -64,7 +83,7 @@ int box_hull(const mjModel* m, const mjData* d, mjContact* con, int g_box, int g
   for (int k = 0; k < 8; ++k) {
     const Vector3d q = c1 + R1 * Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
     bool inside = true;
-    for (std::size_t a = 3; a < axes.size() && inside; ++a) inside = q.dot(axes[a]) <= hull_on(axes[a]).hi + margin;
+    for (std::size_t a = 3; a < face_axes && inside; ++a) inside = q.dot(axes[a]) <= hull_on(axes[a]).hi + margin;
     if (inside) points.push_back({q, q.dot(normal) - hull.lo});
   }
   // a corner of one on the other's surface is found from both sides: once is enough

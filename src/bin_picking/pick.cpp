@@ -126,15 +126,16 @@ void BulletPick::add_bodies(const std::vector<int>& neighbours) {
 // (a linkage's knuckles, which swing out of the way as it closes, are not modelled; its pads slide along x here,
 // not along their path)
 btCollisionShape* BulletPick::solid(int k) const {
-  if (!gripper_.meshes) {
-    const core::GripperBox& b = solids_[k];
-    auto* s = new btBoxShape(btVector3(b.half_extent.x(), b.half_extent.y(), b.half_extent.z()) * btScalar(kMetre));
-    s->initializePolyhedralFeatures();  // face contacts by clipping (the whole pad), as the part's hulls have
-    return s;
-  }
+  // the box gripper's solids are hulls too, of their corners: a box against the part's hulls went through Bullet's
+  // own convex test (box against hull), which let a finger sink about 5 mm into a hull (a 22 mm section gripped at 12 mm), while
+  // hull against hull goes through hull_contact's separating axes
+  std::vector<Eigen::Vector3d> corners;
+  const core::GripperBox& b = solids_[k];
+  for (int c = 0; !gripper_.meshes && c < 8; ++c)
+    corners.push_back(b.centre + Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1).cwiseProduct(b.half_extent));
   auto* hull = new btConvexHullShape();
-  for (const auto& v : k == 2 ? gripper_.meshes->solids[2].vertices : gripper_.meshes->pads[k].vertices) {
-    const Eigen::Vector3d x = (v - solids_[k].centre) * kMetre;
+  for (const auto& v : gripper_.meshes ? (k == 2 ? gripper_.meshes->solids[2].vertices : gripper_.meshes->pads[k].vertices) : corners) {
+    const Eigen::Vector3d x = (v - b.centre) * kMetre;
     hull->addPoint(btVector3(btScalar(x.x()), btScalar(x.y()), btScalar(x.z())), false);
   }
   hull->recalcLocalAabb();

@@ -1,6 +1,6 @@
 // Simulated picks, analytic cases: a steel box held or slipping as 2μF compares with its weight, a long bar gripped
 // far from its centre of mass turning out, an approach through a neighbour failing before any physics; and on the
-// con-rod, grasps with q = 0 failing more often than the top 10 % by Q.
+// con-rod, planned picks holding when λ as the part lies is at least 1, and the fingers closing where the contacts are.
 #include <gtest/gtest.h>
 
 #include "pinch/bin_picking/grasp_loads.h"
@@ -120,51 +120,50 @@ TEST(Pick, AnApproachThroughANeighbourFailsOnTheApproach) {
             bin_picking::PickOutcome::kSuccess);
 }
 
-TEST(Pick, OnTheConrodGraspsWithZeroStabilitySucceedLessOftenThanTheTopTenPercent) {
+TEST(Pick, OnTheConrodPlannedPicksHoldAsTheLoadMeasureSays) {
 #if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
   // a statistic over tens of picks: 15 minutes under ASan, where the analytic cases above and the pick CLI test
   // already run every line of the pick; it runs in the suite's first (Release) stage
   GTEST_SKIP() << "statistical: run in the Release stage";
 #endif
-  // the CAD con-rod's grasps on two 25-part piles: every free grasp of every option, up to 20 picks a group
+  // the CAD con-rod's grasps on two 25-part piles: every third free grasp of every option the planner for hold
+  // leaves, 20 picks a group, for the top 10 % by Q and for grasps of q = 0 (every 8th feasible one: about as many)
   const ScoredConrod c;
-  const geom::Part& part = c.part;
-  const core::Skeleton& skeleton = c.skeleton;
-  const core::GripperSpec& gripper = c.gripper;
-  const core::Params& params = c.params;
-  const core::GraspSet& set = c.set;
   std::vector<Eigen::Isometry3d> top, zero;
-  for (std::size_t i : grasp::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);
-  // every 8th feasible sample with q = 0: as many as the top 10 % has, about, not thousands to rate on every pile
-  for (std::size_t i = 0, n = 0; i < set.samples.size(); ++i)
-    if (set.samples[i].status == core::GraspStatus::kContacts && set.scores.q[i] == 0.0 && n++ % 8 == 0)
-      zero.push_back(set.samples[i].pose);
-  ASSERT_GT(top.size(), 10u);
-  ASSERT_GT(zero.size(), 10u);
-  std::printf("%zu grasps in the top 10 %%, %zu with q = 0\n", top.size(), zero.size());
-  const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  for (std::size_t i : grasp::top_by_quality(c.set, 10.0)) top.push_back(c.set.samples[i].pose);
+  for (std::size_t i = 0, n = 0; i < c.set.samples.size(); ++i)
+    if (c.set.samples[i].status == core::GraspStatus::kContacts && c.set.scores.q[i] == 0.0 && n++ % 8 == 0)
+      zero.push_back(c.set.samples[i].pose);
+  const bin_picking::PileModel model(c.part.solid(), c.skeleton, c.part.report.centre_of_mass);
   constexpr int kPiles = 2, kPicks = 10;
-  auto success_rate = [&](const std::vector<Eigen::Isometry3d>& grasps, int& tried) {
-    int succeeded = 0;
-    tried = 0;
-    for (unsigned seed = 1; seed <= kPiles; ++seed) {
+  int held[2][2] = {{0, 0}, {0, 0}}, tried[2][2] = {{0, 0}, {0, 0}};  // [q = 0 or top 10 %][λ as it lies < 1 or ≥ 1]
+  for (int set = 0; set < 2; ++set) {
+    const std::vector<Eigen::Isometry3d>& grasps = set ? top : zero;
+    const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, c.params.epsilon, {}, grasps);
+    for (unsigned seed = 1, n = 0; seed <= kPiles; ++seed) {
       core::PileSpec spec;
       spec.seed = seed;
       const core::Pile pile = bin_picking::simulate_pile(model, spec);
-      const collide::SceneCollider scene(part.mesh, pile.poses, gripper);
-      for (const auto& option : bin_picking::evaluate_pile(scene, pile, grasps).ranked)
-        for (std::size_t k = 0; k < option.free_grasps.size() && tried < kPicks * static_cast<int>(seed); k += 3, ++tried)
-          succeeded += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[option.free_grasps[k]],
-                                                  gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
+      const collide::SceneCollider scene(c.part.mesh, pile.poses, c.gripper);
+      // as the planner for hold would pick them: buried parts and sideways approaches taken out
+      for (const auto& option : bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads)).ranked)
+        for (std::size_t k = 0; k < option.free_grasps.size() && n < kPicks * seed; k += 3, ++n) {
+          const int g = option.free_grasps[k];
+          const bool holds = loads.in_pile(g, pile.poses[option.part].linear()).lambda >= 1.0;
+          held[set][holds] += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[g],
+                                                         c.gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
+          ++tried[set][holds];
+        }
     }
-    return tried ? double(succeeded) / tried : 0.0;
-  };
-  int n_top = 0, n_zero = 0;
-  const double top_rate = success_rate(top, n_top), zero_rate = success_rate(zero, n_zero);
-  std::printf("top 10 %% by Q: %.2f of %d picks succeeded; q = 0: %.2f of %d\n", top_rate, n_top, zero_rate, n_zero);
-  ASSERT_GE(n_top, kPicks);
-  ASSERT_GE(n_zero, kPicks);
-  EXPECT_GT(top_rate, zero_rate);
+  }
+  const auto rate = [&](int set) { return double(held[set][0] + held[set][1]) / (tried[set][0] + tried[set][1]); };
+  const double below = double(held[0][0] + held[1][0]) / (tried[0][0] + tried[1][0]);
+  const double above = double(held[0][1] + held[1][1]) / (tried[0][1] + tried[1][1]);
+  std::printf("held: top 10 %% by Q %.2f, q = 0 %.2f; lambda < 1 %.2f of %d, lambda >= 1 %.2f of %d\n", rate(1), rate(0),
+              below, tried[0][0] + tried[1][0], above, tried[0][1] + tried[1][1]);
+  ASSERT_GE(tried[0][0] + tried[1][0], 5);
+  ASSERT_GE(tried[0][1] + tried[1][1], 5);
+  EXPECT_GT(above, below + 0.4) << "the load measure's verdict is the pick's";
 }
 
 TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsTheyLie) {
@@ -194,4 +193,41 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
     EXPECT_DOUBLE_EQ(c.lambda, largest) << "its best grasp is its free grasp of largest lambda";
     EXPECT_DOUBLE_EQ(loads.in_pile(c.best, pile.poses[c.part].linear()).lambda, largest);
   }
+}
+
+// Each engine's fingers stop where the grasp's contacts are: the con-rod lying flat on the ground, gripped
+// from above by the top grasps whose approach is within 20° of the part's -z, closes at the width its contacts span along the pinching
+// axis. (Bullet's own box-against-hull test let a box finger sink about 5 mm into the con-rod's hulls: such a grasp
+// closed at 12 mm on a 22 mm section.)
+TEST(Pick, BothEnginesCloseOnTheConrodAtTheWidthItsContactsSpan) {
+#if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)
+  GTEST_SKIP() << "run in the Release stage";  // the con-rod's generation and a dozen picks: minutes under ASan
+#endif
+  const ScoredConrod c;
+  const bin_picking::PileModel model(c.part.solid(), c.skeleton, c.part.report.centre_of_mass);
+  core::Pile pile;
+  pile.poses = {Eigen::Isometry3d(Eigen::Translation3d(0, 0, 11))};  // its faces at z = ±11 mm in its frame
+  int checked = 0;
+  const auto ranked = core::top_by_quality(c.set, 100.0);
+  for (std::size_t rank = 0; rank < ranked.size(); ++rank) {
+    const std::size_t i = ranked[rank];
+    const core::GraspSample& s = c.set.samples[i];
+    if (s.pose.linear().col(2).dot(-Eigen::Vector3d::UnitZ()) < std::cos(0.35) || checked == 6) continue;
+    double lo = 1e9, hi = -1e9;
+    for (std::uint32_t k = s.contact_begin; k < s.contact_begin + s.contact_count; ++k) {
+      const double x = (c.set.contacts[k].point - s.pose.translation()).dot(s.pose.linear().col(0));
+      lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+    for (const auto engine : {bin_picking::PickEngine::kBullet, bin_picking::PickEngine::kMujoco}) {
+      bin_picking::PickSpec spec;
+      spec.engine = engine;
+      const auto r = bin_picking::simulate_pick(model, pile, 0, pile.poses[0] * s.pose, c.gripper, spec);
+      SCOPED_TRACE("grasp " + std::to_string(rank) + (engine == bin_picking::PickEngine::kBullet ? " Bullet" : " MuJoCo"));
+      EXPECT_NE(r.outcome, bin_picking::PickOutcome::kCollidedOnApproach);
+      // MuJoCo's soft contacts give way under the pads' 40 N: it closes on the 30 mm box at 28.6 mm
+      EXPECT_NEAR(r.grip_width, hi - lo, engine == bin_picking::PickEngine::kBullet ? 1.0 : 3.0) << name(r.outcome);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
 }

@@ -27,7 +27,9 @@ const core::Skeleton& skeleton() {
 
 TEST(Pile, ConvexPiecesCoverTheSolid) {
   const auto pieces = bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton());
-  ASSERT_EQ(pieces.size(), 7u);  // shank in 3, three chords, the crown
+  // the skeleton's 7 (shank in 3, three chords, the crown), cut where they bridged, merged back to the cap: the
+  // crown apart from the shank, the shank one piece, the ring in four
+  ASSERT_EQ(pieces.size(), static_cast<std::size_t>(bin_picking::kMaxConvexPieces));
   // each piece's hull as its support values in 300 directions (a polytope that contains the hull): a point of
   // the solid outside all of them is uncovered. Without the skeleton in each cloud the big end's wall was.
   std::vector<Eigen::Vector3d> dirs;
@@ -56,6 +58,22 @@ TEST(Pile, ConvexPiecesCoverTheSolid) {
       }
   EXPECT_GT(inside, 5000);
   EXPECT_EQ(uncovered, 0) << "of " << inside << " grid points inside the part";
+}
+
+TEST(Pile, NoPieceBridgesFromTheBigEndOntoTheShank) {
+  // the skeleton's shank segment starts at the big end's crown, so its first piece took the crown's samples and its
+  // hull was a wedge from the crown's width to the shank's: MuJoCo's pads closing on a 21 mm section of the shank
+  // stopped at 33 mm. Every piece that reaches the shank between the crown (y = 30 mm) and the small end lies
+  // within the shank's width.
+  for (const auto& piece : bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton())) {
+    bool on_shank = false;
+    double widest = 0.0;
+    for (const auto& p : piece) {
+      on_shank |= p.y() > 35.0 && p.y() < 100.0;
+      widest = std::max(widest, std::abs(p.x()));
+    }
+    if (on_shank) EXPECT_LT(widest, 12.0);
+  }
 }
 
 TEST(Pile, ManyPiecesMergeAlongStraightRunsBeforeCorners) {

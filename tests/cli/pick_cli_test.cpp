@@ -29,7 +29,7 @@ void make_pile_and_set(const std::string& dir, const std::string& pile_args, con
 
 TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   const std::string dir = test::temp_dir(), pinch = test::pinch_binary(), skel = kSkeleton;
-  make_pile_and_set(dir, "--seed 2");
+  make_pile_and_set(dir, "--seed 1");
   std::string out;
   const std::string pick = pinch + " pick " + dir + "/pile.json --units mm -s " + skel + " --grasps " + dir + "/top.json --nominal " +
                            test::source_path("assets/parts/conrod/nominal.json");

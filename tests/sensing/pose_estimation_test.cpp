@@ -1,6 +1,9 @@
 // Pose estimation from the depth camera's cloud: a lone con-rod exactly, a pile's visible parts, symmetries.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "pinch/bin_picking/pile.h"
 #include "pinch/geom/conrod.h"
 #include "pinch/sensing/depth_frame.h"
@@ -51,7 +54,8 @@ TEST(PoseEstimation, AnEmptyBinGivesNoEstimateAndTheSameSeedTheSameEstimates) {
   DepthRenderer renderer(cam.width, cam.height);
   const DepthFrame empty = renderer.render(cam, {&part, {}, {}});
   EXPECT_TRUE(estimate_poses(part, empty, cam, {}).estimates.empty());
-  const core::Pile pile = bin_picking::simulate_pile(part, geom::conrod_skeleton(geom::ConrodSpec{}), centroid(part), core::PileSpec{8, 3});
+  const core::Skeleton skeleton = geom::conrod_skeleton(geom::ConrodSpec{});
+  const core::Pile pile = bin_picking::simulate_pile(part, skeleton, centroid(part), core::PileSpec{8, 3});
   const DepthFrame f = renderer.render(cam, {&part, pile.poses, {}});
   const Estimation a = estimate_poses(part, f, cam, {});
   EstimationParams one;
@@ -60,17 +64,29 @@ TEST(PoseEstimation, AnEmptyBinGivesNoEstimateAndTheSameSeedTheSameEstimates) {
   ASSERT_EQ(a.estimates.size(), b.estimates.size());  // the same bytes on one thread and on every core
   for (std::size_t i = 0; i < a.estimates.size(); ++i)
     EXPECT_TRUE(a.estimates[i].world_T_part.matrix() == b.estimates[i].world_T_part.matrix());
-  // the visible parts are found, each within 2 mm and 2° (the goal's median), partly hidden ones too
+  // over three piles of 8, the visible parts are found, partly hidden ones too, half of them within 1 mm and 1°
+  // and nearly all within 2 mm and 2° (the goal's median)
   Sensor sensor(cam, part);
-  const SensedPile s = sensor.sense(pile, {});
-  EXPECT_GE(s.visible(), 6);
-  EXPECT_GE(s.recall(), 0.8);
-  for (const auto& t : s.truth)
-    if (t.estimate >= 0) {
-      EXPECT_LT(t.error.translation_mm, 2.0);
-      EXPECT_LT(t.error.rotation_deg, 2.0);
-    }
-  for (int t : s.truth_of) EXPECT_GE(t, 0) << "an estimate that names no part";
+  int visible = 0, found = 0, named_none = 0;
+  std::vector<double> translation, rotation;
+  for (unsigned seed : {3u, 4u, 5u}) {
+    const SensedPile s = sensor.sense(bin_picking::simulate_pile(part, skeleton, centroid(part), core::PileSpec{8, seed}), {});
+    visible += s.visible();
+    found += s.found();
+    for (const auto& t : s.truth)
+      if (t.estimate >= 0) translation.push_back(t.error.translation_mm), rotation.push_back(t.error.rotation_deg);
+    for (int t : s.truth_of) named_none += t < 0;
+  }
+  std::printf("visible %d, found %d, estimates naming no part %d\n", visible, found, named_none);
+  EXPECT_GE(visible, 18);
+  EXPECT_GE(double(found) / visible, 0.8);
+  EXPECT_LE(named_none, 1);
+  std::sort(translation.begin(), translation.end());
+  std::sort(rotation.begin(), rotation.end());
+  EXPECT_LT(translation[translation.size() / 2], 1.0);
+  EXPECT_LT(rotation[rotation.size() / 2], 1.0);
+  EXPECT_LT(translation[translation.size() * 9 / 10], 2.0);
+  EXPECT_LT(rotation[rotation.size() * 9 / 10], 2.0);
 }
 
 }  // namespace

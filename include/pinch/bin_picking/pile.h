@@ -14,24 +14,30 @@
 
 namespace pinch::bin_picking {
 
-/// Convex pieces a part has at most in the physics (the con-rod has 7, so its piles are not changed by the cap).
+/// Convex pieces a part has at most in the physics (each costs the pile's drops hull pairs), and how many cuts of
+/// pieces that bridge a concavity are made before neighbours are merged back to that many.
 inline constexpr int kMaxConvexPieces = 8;
+inline constexpr int kMaxConcaveCuts = 6;
 
 /// Convex pieces for the physics: the part's surface (vertices and points every 3 mm) split by nearest skeleton
 /// segment, segments cut into pieces of at most `max_piece_length` mm, each piece's convex hull. Why: the skeleton
 /// already says how the part decomposes into roughly convex limbs, so no general decomposition is needed and bores
-/// stay open between limbs. A skeleton of many short segments (a suggested one on a bracket: 35) would give as many
-/// hulls, and a pile's contact tests grow with the square of that count, so neighbouring pieces are merged until at
-/// most `max_pieces` are left (merge_adjacent_pieces).
+/// stay open between limbs. The pieces whose hulls bridge a concavity (where the skeleton leaves a region to a
+/// neighbouring limb's piece, as the con-rod's big end crown to the shank) are cut, worst first, at most
+/// kMaxConcaveCuts times (concave_split.h). A skeleton of many short segments (a suggested one on a bracket: 35)
+/// would give as many hulls, and a pile's contact tests grow with the square of that count, so neighbouring pieces
+/// are then merged until at most `max_pieces` are left, and on while a merge adds next to no volume: a straight
+/// limb is one hull (merge_adjacent_pieces).
 std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,
                                                                  double max_piece_length = 30.0,
                                                                  int max_pieces = kMaxConvexPieces);
 
 /// Merges neighbouring clouds (those whose pieces share an end; `ends` are each cloud's two skeleton ends, mm) until at
 /// most `max_pieces` are left, each time the pair whose joint hull adds the least volume beyond their own hulls (so
-/// straight runs merge first and corners last). Ties go to the lowest indices: the result is deterministic.
+/// straight runs merge first and corners last), and on below the cap while that joint hull adds at most `free_share`
+/// of the two hulls' volume. Ties go to the lowest indices: the result is deterministic.
 void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
-                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces);
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share = 0.0);
 
 /// What every pile of one part needs of it, built once: the convex pieces' reduced hulls, the part's FCL BVH and
 /// the true-mesh penetration gauge. One thread at a time: every scene made from it makes FCL collision objects on

@@ -1,0 +1,18 @@
+// Cutting convex pieces that bridge a concavity (convex_pieces.cpp's refinement of the skeleton's pieces).
+#pragma once
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace pinch::bin_picking {
+
+/// Clouds (pieces' surface samples, mm) whose convex hull has a face farther than `gap` mm from every sample (it
+/// spans a bore, a notch, or the bend where two limbs meet) are cut in two across one of their principal axes, where
+/// the two hulls hold the least volume, worst first (the cut that fills in the most volume), the halves again, until
+/// there are `max_pieces` clouds or no hull bridges. A piece's halves take its place in the order and its `ends`
+/// (so that merge_adjacent_pieces sees them as neighbours), and keep the samples up to `overlap` mm past the cut.
+void split_concave_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds, std::vector<std::array<Eigen::Vector3d, 2>>& ends,
+                          double gap, double overlap, std::size_t max_pieces);
+
+}  // namespace pinch::bin_picking
