@@ -7,26 +7,32 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <unordered_map>
 
 namespace pinch::bin_picking {
 
 namespace {
 
+// The cube of side `cell` a point lies in, and that cube packed in one integer (21 bits an axis).
+Eigen::Vector3i cell_of(const Eigen::Vector3d& p, double cell) { return (p / cell).array().floor().cast<int>(); }
+std::int64_t pack(const Eigen::Vector3i& c) {
+  return (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) | (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) |
+         static_cast<std::int64_t>(c.z() & 0x1fffff);
+}
+
 // The cloud's points bucketed in cubes of the gap tolerance: whether any point lies within that distance of a
 // query costs the 27 cubes around it, not the whole cloud.
 class PointGrid {
  public:
   PointGrid(const std::vector<Eigen::Vector3d>& cloud, double cell) : cloud_(cloud), cell_(cell) {
-    for (std::size_t i = 0; i < cloud.size(); ++i) cells_[key(cell_of(cloud[i]))].push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < cloud.size(); ++i) cells_[pack(cell_of(cloud[i], cell_))].push_back(static_cast<int>(i));
   }
   bool any_within(const Eigen::Vector3d& q, double r) const {
-    const Eigen::Vector3i c = cell_of(q);
+    const Eigen::Vector3i c = cell_of(q, cell_);
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+          const auto it = cells_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
           if (it == cells_.end()) continue;
           for (int i : it->second)
             if ((cloud_[i] - q).squaredNorm() <= r * r) return true;
@@ -35,55 +41,38 @@ class PointGrid {
   }
 
  private:
-  Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
-  static std::int64_t key(const Eigen::Vector3i& c) {
-    return (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) | (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) |
-           static_cast<std::int64_t>(c.z() & 0x1fffff);
-  }
   const std::vector<Eigen::Vector3d>& cloud_;
   const double cell_;
   std::unordered_map<std::int64_t, std::vector<int>> cells_;
 };
 
-// Volume of the cloud's hull (mm³) and whether any of its faces lies farther than `gap` from every point of the
-// cloud: at each face's centroid and half way from it to each corner.
-struct HullCheck {
-  double volume = 0.0;
-  bool bridges = false;
-};
-HullCheck check_hull(const std::vector<Eigen::Vector3d>& cloud, double gap, bool want_bridges) {
+// Whether any face of the cloud's hull lies farther than `gap` from every point of the cloud: at each face's
+// centroid and half way from it to each corner.
+bool hull_bridges(const std::vector<Eigen::Vector3d>& cloud, double gap) {
   btConvexHullComputer hull;
   hull.compute(&cloud[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(cloud.size()), 0, 0);
-  HullCheck out;
-  std::unique_ptr<PointGrid> grid;
-  if (want_bridges) grid = std::make_unique<PointGrid>(cloud, gap);
+  const PointGrid grid(cloud, gap);
   auto at = [&](int v) { return Eigen::Vector3d(hull.vertices[v].x(), hull.vertices[v].y(), hull.vertices[v].z()); };
   for (int f = 0; f < hull.faces.size(); ++f) {
     const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
     std::vector<Eigen::Vector3d> corners{at(first->getSourceVertex())};
     for (const auto* e = first->getNextEdgeOfFace(); e != first; e = e->getNextEdgeOfFace()) corners.push_back(at(e->getSourceVertex()));
-    for (std::size_t k = 1; k + 1 < corners.size(); ++k) out.volume += corners[0].dot(corners[k].cross(corners[k + 1])) / 6.0;
-    if (!grid || out.bridges) continue;
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const auto& c : corners) centroid += c / static_cast<double>(corners.size());
-    out.bridges = !grid->any_within(centroid, gap);
-    for (std::size_t k = 0; k < corners.size() && !out.bridges; ++k) out.bridges = !grid->any_within(0.5 * (centroid + corners[k]), gap);
+    if (!grid.any_within(centroid, gap)) return true;
+    for (const auto& c : corners)
+      if (!grid.any_within(0.5 * (centroid + c), gap)) return true;
   }
-  out.volume = std::abs(out.volume);
-  return out;
+  return false;
 }
 
-// One point of the cloud per cube of `cell` mm (the first in the cloud's order): within cell·√3 of every point
-// of the cloud, which is what the gap test and the pricing of cuts need, at a fraction of a dense cloud's points.
+// One point of the cloud per cube of `cell` mm (the first in the cloud's order): enough to price cuts by, at a
+// fraction of a dense cloud's points.
 std::vector<Eigen::Vector3d> thinned(const std::vector<Eigen::Vector3d>& cloud, double cell) {
   std::unordered_map<std::int64_t, char> seen;
   std::vector<Eigen::Vector3d> out;
-  for (const auto& p : cloud) {
-    const Eigen::Vector3i c = (p / cell).array().floor().cast<int>();
-    const std::int64_t k = (static_cast<std::int64_t>(c.x() & 0x1fffff) << 42) |
-                           (static_cast<std::int64_t>(c.y() & 0x1fffff) << 21) | static_cast<std::int64_t>(c.z() & 0x1fffff);
-    if (seen.emplace(k, 1).second) out.push_back(p);
-  }
+  for (const auto& p : cloud)
+    if (seen.emplace(pack(cell_of(p, cell)), 1).second) out.push_back(p);
   return out;
 }
 
@@ -117,7 +106,7 @@ Cut best_cut(const std::vector<Eigen::Vector3d>& cloud, double volume, std::size
       std::array<std::vector<Eigen::Vector3d>, 2> halves;
       for (const auto& p : cloud) halves[cut.below(p) ? 0 : 1].push_back(p);
       if (halves[0].size() < min_points || halves[1].size() < min_points) continue;
-      const double v0 = check_hull(halves[0], 1.0, false).volume, v1 = check_hull(halves[1], 1.0, false).volume;
+      const double v0 = hull_of(halves[0]).volume, v1 = hull_of(halves[1]).volume;
       // a half with next to no volume is a sheet of one face's samples, not a limb
       if (std::min(v0, v1) < kLeastVolume * volume) continue;
       if (v0 + v1 < best_volume) best_volume = v0 + v1, best = {n, cut.offset, volume - v0 - v1};
@@ -138,8 +127,8 @@ void split_concave_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds, std
     std::array<Eigen::Vector3d, 2> ends;
   };
   auto plan = [&](Piece& p) {
-    const bool bridges = p.sparse.size() >= 2 * kMinPoints && check_hull(p.cloud, gap, true).bridges;
-    p.cut = bridges ? best_cut(p.sparse, check_hull(p.sparse, gap, false).volume, kMinPoints) : Cut{};
+    const bool bridges = p.sparse.size() >= 2 * kMinPoints && hull_bridges(p.cloud, gap);
+    p.cut = bridges ? best_cut(p.sparse, hull_of(p.sparse).volume, kMinPoints) : Cut{};
   };
   std::vector<Piece> pieces;
   for (std::size_t i = 0; i < clouds.size(); ++i) {

@@ -7,6 +7,15 @@
 
 namespace pinch::bin_picking {
 
+/// The convex hull of a cloud (mm): its volume, mm³ (0 for a flat or tiny cloud), and the cloud's points that are
+/// its vertices, which stand for the cloud in every later hull (the hull of a union is the hull of its parts'
+/// vertices). Defined in convex_pieces.cpp, which merges pieces by it.
+struct Hull {
+  double volume = 0.0;
+  std::vector<Eigen::Vector3d> vertices;
+};
+Hull hull_of(const std::vector<Eigen::Vector3d>& cloud);
+
 /// Clouds (pieces' surface samples, mm) whose convex hull has a face farther than `gap` mm from every sample (it
 /// spans a bore, a notch, or the bend where two limbs meet) are cut in two across one of their principal axes, where
 /// the two hulls hold the least volume, worst first (the cut that fills in the most volume), the halves again, until

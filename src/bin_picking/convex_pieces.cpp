@@ -29,12 +29,8 @@ std::vector<std::array<Eigen::Vector3d, 2>> pieces_ends(const std::vector<Piece>
   return ends;
 }
 
-// the convex hull of a cloud: its volume, mm^3 (0 for a flat or tiny cloud), and the cloud's points that are its
-// vertices, which stand for the cloud in every later hull (the hull of a union is the hull of its parts' vertices)
-struct Hull {
-  double volume = 0.0;
-  std::vector<Eigen::Vector3d> vertices;
-};
+}  // namespace
+
 Hull hull_of(const std::vector<Eigen::Vector3d>& cloud) {
   btConvexHullComputer hull;
   hull.compute(&cloud[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(cloud.size()), 0, 0);
@@ -52,7 +48,6 @@ Hull hull_of(const std::vector<Eigen::Vector3d>& cloud) {
   for (int k = 0; k < hull.original_vertex_index.size(); ++k) h.vertices.push_back(cloud[hull.original_vertex_index[k]]);
   return h;
 }
-}  // namespace
 
 void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
                            const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share) {

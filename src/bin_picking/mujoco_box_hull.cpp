@@ -31,8 +31,10 @@ std::vector<Eigen::Vector3d> candidate_axes(const Rotation& R1, const std::vecto
     if (n.norm() > 1e-12) axes.push_back(n.normalized());
   }
   face_axes = axes.size();
+  // each edge of the closed hull is in two faces, once each way: taken where it runs to the higher vertex
   for (int k = 0; k < nf; ++k)
     for (int e = 0; e < 3; ++e) {
+      if (f[3 * k + e] > f[3 * k + (e + 1) % 3]) continue;
       const Vector3d edge = p[f[3 * k + (e + 1) % 3]] - p[f[3 * k + e]];
       for (int b = 0; b < 3; ++b) {
         const Vector3d n = R1.col(b).cross(edge);
