@@ -51,7 +51,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 asan_skips='^(StudioPick\.|StudioGripper\.|RealMeshes\.|Pile\.ConvexPiecesCoverTheSolid|Studio\.InspectNominalAndPile'
 asan_skips+='|EdgeCases\.AMillionTriangleMesh|Measures\.HoldProbabilityIsTheSameBytes|SkeletonSuggestion\.EveryClosedRealPart'
 asan_skips+='|ConrodQuality\.SupportMethodMatchesQhull|Batch\.|SensedCli\.|StudioSensed\.|Determinism\.'
-asan_skips+='|PickCli\.ClearsAPileAndRunsThePickExperiment)'
+asan_skips+='|PickCli\.|Pile\.PenetrationTakenWhilePartsComeToRest|PoseEstimation\.AnEmptyBinGivesNoEstimate)'
 run_ctest build-asan -E "$asan_skips"
 unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 
