@@ -17,7 +17,7 @@ set(PINCH_TESTS
   collide/gripper_collider_test.cpp collide/scene_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp grasp/load_resistance_test.cpp grasp/measures_test.cpp
-  describe/gripper_description_test.cpp describe/gripper_model_test.cpp bin_picking/evaluate_test.cpp bin_picking/pick_test.cpp bin_picking/mujoco_pick_test.cpp bin_picking/clear_test.cpp bin_picking/prediction_statistics_test.cpp bin_picking/statistics_test.cpp bin_picking/pile_test.cpp bin_picking/hull_contact_test.cpp bin_picking/penetration_test.cpp
+  describe/gripper_description_test.cpp describe/gripper_model_test.cpp bin_picking/evaluate_test.cpp bin_picking/pick_test.cpp bin_picking/mujoco_pick_test.cpp bin_picking/mujoco_box_hull_test.cpp bin_picking/clear_test.cpp bin_picking/prediction_statistics_test.cpp bin_picking/statistics_test.cpp bin_picking/pile_test.cpp bin_picking/hull_contact_test.cpp bin_picking/penetration_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
   studio/studio_test.cpp studio/studio_pick_test.cpp studio/studio_sensed_test.cpp studio/studio_gripper_test.cpp studio/session_file_test.cpp studio/inspect_filter_test.cpp studio/moving_view_test.cpp studio/document_test.cpp render/view_options_test.cpp render/image_quality_test.cpp
   cli/batch_test.cpp cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp cli/pick_cli_test.cpp
@@ -30,10 +30,11 @@ add_dependencies(pinch_tests pinch pinch-studio)
 target_compile_options(pinch_tests PRIVATE -O1)
 # the io module's child-process runner and the bin module's hull contacts are tested directly
 target_include_directories(pinch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/src/bin_picking ${PROJECT_SOURCE_DIR}/src/describe)
-# the hull-contact test compares with Bullet's own separating-axis test, the load test with COIN-OR's LP solver
+# the hull-contact test compares with Bullet's own separating-axis test, the load test with COIN-OR's LP solver;
+# the box-hull test loads its own MuJoCo scenes
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
-target_link_libraries(pinch_tests PRIVATE PkgConfig::BULLET PkgConfig::CLP)
+target_link_libraries(pinch_tests PRIVATE PkgConfig::BULLET PkgConfig::CLP mujoco::mujoco)
 # 1200 s: the any-part loop runs 23 parts end to end, three times slower under AddressSanitizer
 gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 

@@ -54,8 +54,6 @@ Eigen::Vector3d box_inertia(const std::vector<std::vector<btVector3>>& hulls, do
 
 void quiet_warning(const char*) {}
 
-struct ModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
-struct DataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
 
 // The gripper's bodies, the jaws' coupling and the actuators, closing `x`'s worldbody.
 void gripper_xml(std::ostringstream& x, const Eigen::Isometry3d& world_T_gripper, const core::GripperSpec& gripper,
@@ -64,9 +62,11 @@ void gripper_xml(std::ostringstream& x, const Eigen::Isometry3d& world_T_gripper
   const double a = core::pad_contact_radius(gripper) * kM, mu = spec.mu;
   // collision bits: the ground and walls 1, the pads 2, the parts both: the pads touch parts only (the approach
   // check has kept the open gripper clear of the ground and the walls; a wrist resting on its fingertips would drag
-  // them along the ground). The pads' soft contact: μ tangential, (2/3)μa torsional (a uniformly pressed disc), a rolling (the pressure's
-  // centre at the disc's rim), the load measure's three limits
-  const std::string pad_friction = num(mu) + " " + num(2.0 / 3.0 * mu * a) + " " + num(a);
+  // them along the ground). The pads' soft contact: μ tangential; torsion from the contact points' spread over the
+  // patch (mujoco_box_hull.cpp puts a one-point contact's on a disc of radius a), each point's own torsional
+  // coefficient negligible, as a resolved patch would count its torque twice; a rolling (the pressure's centre at
+  // the disc's rim)
+  const std::string pad_friction = num(mu) + " " + num(1e-4 * mu * a) + " " + num(a);
   auto solid_geom = [&](int k, const char* extra) {
     // a described hand's palm is its hull; every pad is its bounding box, whose contacts with the part's pieces
     // mujoco_box_hull.cpp computes
@@ -162,12 +162,7 @@ std::string scene_xml(const PileModel::Impl& m, const core::Pile& pile, const st
 
 }  // namespace
 
-struct MujocoScene {
-  std::unique_ptr<mjModel, ModelDeleter> model;
-  std::unique_ptr<mjData, DataDeleter> data;
-};
-
-static MujocoScene load_scene(const std::string& xml, const core::Pile& pile) {
+MujocoScene load_scene(const std::string& xml, const core::Pile& pile) {
   // MuJoCo's hooks are process globals: set once, before any pick's step reads them on any thread. Warnings
   // (contact buffer, instability) are read from mjData, not printed
   static std::once_flag hooks;

@@ -2,11 +2,24 @@
 #pragma once
 #include <mujoco/mujoco.h>
 
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "pick_common.h"
 
 namespace pinch::bin_picking {
+
+struct ModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
+struct DataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
+struct MujocoScene {
+  std::unique_ptr<mjModel, ModelDeleter> model;
+  std::unique_ptr<mjData, DataDeleter> data;
+};
+
+/// A scene's model and data from its MJCF text, with Pinch's MuJoCo hooks set (the box-hull contacts, warnings
+/// kept quiet). Throws core::InputError naming `pile`'s part file when MuJoCo cannot build it.
+MujocoScene load_scene(const std::string& xml, const core::Pile& pile);
 
 /// Makes MuJoCo's box-mesh pairs (pads and walls against the part's pieces) use mujoco_box_hull.cpp's test.
 void use_box_hull_contacts();

@@ -38,8 +38,8 @@ TEST(MujocoPick, ABoxGraspedAcrossTwoFacesWithMuHalfIsLiftedAndHeld) {
   EXPECT_EQ(r.outcome, PickOutcome::kSuccess) << name(r.outcome) << " lifted " << r.lifted << " slip " << r.hold_slip;
   EXPECT_NEAR(r.lifted, 100.0, 5.0);
   EXPECT_LT(r.hold_slip, 1.0);
-  // MuJoCo's soft contacts give way under 40 N: the pads press about 1.2 mm into the box's one hull
-  EXPECT_NEAR(r.grip_width, 30.0, 3.0);
+  // MuJoCo's soft contacts give way under 40 N: spread over the pads' patches, a fraction of a millimetre
+  EXPECT_NEAR(r.grip_width, 30.0, 1.0);
 }
 
 TEST(MujocoPick, WithLittleFrictionTheBoxSlipsBelowItsWeightOverTwoMuAndHoldsAboveIt) {
