@@ -7,19 +7,24 @@ namespace pinch::bin_picking {
 ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface, const core::Pile& pile,
                       const std::vector<Eigen::Isometry3d>& grasps, const core::GripperSpec& gripper, const ClearSpec& spec,
                       const ClearPlanner& planner) {
-  // the true poses' plan: the first valid option's first free grasp that has not failed on that part
+  // the true poses' plan: the first valid option's first free grasp that has not failed on that part; a part that
+  // failed since the last part came out only when no other part has such a grasp (tried again at once, in much the
+  // same pose, it mostly fails again and ends the clearing)
+  std::set<int> failed_parts;  // pile indices of the parts that failed since the last success
   const ClearPlanner on_true_poses = [&](const core::Pile& bin, const std::vector<int>& original,
                                          const std::set<std::pair<int, int>>& failed) {
     PlannedPick p;
     const collide::SceneCollider scene(surface, bin.poses, gripper, bin.spec.walls);
     const PileRating rating = evaluate_pile(scene, bin, grasps, spec.evaluate);
-    for (const CandidateRating& option : rating.ranked) {
-      for (int g : option.best_first())
-        if (!failed.count({original[option.part], g})) {
-          p.part = option.part, p.grasp = g, p.world_T_gripper = bin.poses[option.part] * grasps[g];
-          return p;
-        }
-    }
+    for (const bool retry : {false, true})
+      for (const CandidateRating& option : rating.ranked) {
+        if (failed_parts.count(original[option.part]) != static_cast<std::size_t>(retry)) continue;
+        for (int g : option.best_first())
+          if (!failed.count({original[option.part], g})) {
+            p.part = option.part, p.grasp = g, p.world_T_gripper = bin.poses[option.part] * grasps[g];
+            return p;
+          }
+      }
     return p;
   };
   const ClearPlanner& plan = planner ? planner : on_true_poses;
@@ -45,11 +50,13 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     if (r.outcome == PickOutcome::kSuccess) {
       ++out.cleared;
       in_a_row = 0;
+      failed_parts.clear();
       bin.poses.erase(bin.poses.begin() + part);
       original.erase(original.begin() + part);
     } else {
       ++in_a_row;
       failed.insert({original[part], grasp});
+      failed_parts.insert(original[part]);
     }
   }
   out.left = bin.poses;

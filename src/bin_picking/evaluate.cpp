@@ -33,9 +33,7 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
       for (int g : c.free_grasps)
         if (const double l = options.loads->in_pile(g, pile.poses[part].linear()).lambda; l > c.lambda) c.lambda = l, c.best = g;
     if (options.lift_check > 0.0) {
-      Eigen::Isometry3d lifted = pile.poses[part];
-      lifted.translation().z() += options.lift_check;
-      c.pinned = !scene.part_blocker(part, lifted).free();
+      c.pinned = !scene.lift_blocker(part, options.lift_check).free();
     }
     out.all.push_back(c);
   }

@@ -242,14 +242,15 @@ Blocker SceneCollider::part_blocker(int index, const Eigen::Isometry3d& world_T_
   return of_query(q);
 }
 
-std::vector<int> SceneCollider::parts_touching(int index) const {
+namespace {
+// every part of the scene whose true mesh the probe intersects, but `ignore`, in increasing order
+std::vector<int> parts_hit(fcl::DynamicAABBTreeCollisionManagerd& manager, fcl::CollisionObjectd& probe, int ignore) {
   struct All {
     int ignore;
     std::vector<int> hits;
-  } all{index, {}};
-  fcl::CollisionObjectd probe(impl_->part, impl_->poses[index]);
+  } all{ignore, {}};
   probe.computeAABB();
-  impl_->manager.collide(&probe, &all, [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  manager.collide(&probe, &all, [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
     auto* q = static_cast<All*>(data);
     const int i = part_hit(a, b, q->ignore);
     if (i >= 0) q->hits.push_back(i);
@@ -257,6 +258,25 @@ std::vector<int> SceneCollider::parts_touching(int index) const {
   });
   std::sort(all.hits.begin(), all.hits.end());
   return all.hits;
+}
+}  // namespace
+
+std::vector<int> SceneCollider::parts_touching(int index) const {
+  fcl::CollisionObjectd probe(impl_->part, impl_->poses[index]);
+  return parts_hit(impl_->manager, probe, index);
+}
+
+Blocker SceneCollider::lift_blocker(int index, double height) const {
+  auto moved = [&](double dz) {
+    Eigen::Isometry3d T = impl_->poses[index];
+    T.translation().z() += dz;
+    fcl::CollisionObjectd probe(impl_->part, T);
+    return parts_hit(impl_->manager, probe, index);
+  };
+  const std::vector<int> up = moved(height), down = moved(-height);
+  for (int j : up)
+    if (!std::binary_search(down.begin(), down.end(), j)) return Blocker::of_part(j);
+  return {};
 }
 
 std::vector<std::array<int, 2>> SceneCollider::intersecting_triangles(int a, int b) const {

@@ -71,3 +71,20 @@ TEST(Clear, BoxesThatSlipStopTheLoopAndComeBackToRestOnTheGround) {
   spec.max_attempts = 1;
   EXPECT_EQ(row.clear(spec).stop, bin_picking::ClearStop::kAttemptLimit);
 }
+
+TEST(Clear, APartThatFailedWaitsUntilEveryOtherPartHasBeenTried) {
+  Row row(3);
+  // a second grasp on each box, the first turned half a turn about its approach: the same pinch, fingers swapped
+  row.grasps.push_back(row.grasps[0] * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  bin_picking::ClearSpec spec;
+  spec.pick.mu = 0.05;
+  spec.pick.finger_force = 10.0;  // every pick slips
+  spec.max_failures_in_a_row = 10;
+  const bin_picking::ClearResult r = row.clear(spec);
+  EXPECT_EQ(r.stop, bin_picking::ClearStop::kAttemptLimit) << "twice as many picks as boxes";
+  std::vector<int> order;
+  for (const auto& a : r.attempts) order.push_back(a.part);
+  // the last box added first, then the others before its second grasp; each grasp is tried once on each box
+  EXPECT_EQ(order, (std::vector<int>{2, 1, 0, 2, 1, 0}));
+  for (std::size_t k = 3; k < r.attempts.size(); ++k) EXPECT_NE(r.attempts[k].grasp, r.attempts[k - 3].grasp) << k;
+}

@@ -109,7 +109,9 @@ TEST(Evaluate, OptionsRankByFreeGraspsOrByTheLoadResistanceOfTheirBestGrasp) {
 TEST(Evaluate, WallsAndPinnedParts) {
   const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
   core::Pile pile;
-  pile.poses = {at(0, 0, 5), at(0, 30, 5), at(0, 15, 15)};  // part 2 lies across the gap, on top of both
+  // part 2 lies across the gap, on top of both; part 3 lies beside part 0, 1 mm into it (as a pile's physics leaves
+  // parts)
+  pile.poses = {at(0, 0, 5), at(0, 30, 5), at(0, 15, 15), at(0, -19, 5)};
   core::BinWalls walls;
   walls.present = true;
   walls.half_width = 35.0;
@@ -119,9 +121,16 @@ TEST(Evaluate, WallsAndPinnedParts) {
   // lifted 5 mm, part 0 hits part 2 resting on it; part 2 is free to go
   EXPECT_FALSE(scene.part_blocker(0, at(0, 0, 10)).free());
   EXPECT_EQ(scene.part_blocker(2, at(0, 15, 20)), collide::Blocker{});
-  bin_picking::EvaluateOptions o{3, 5.0};
+  EXPECT_EQ(scene.lift_blocker(0, 5.0), collide::Blocker::of_part(2));
+  EXPECT_EQ(scene.lift_blocker(1, 5.0), collide::Blocker::of_part(2));
+  EXPECT_EQ(scene.lift_blocker(2, 5.0), collide::Blocker{});
+  // part 3, lifted, still overlaps part 0 beside it, as it does lowered: it rubs along part 0, nothing holds it down
+  EXPECT_EQ(scene.part_blocker(3, at(0, -19, 10)), collide::Blocker::of_part(0));
+  EXPECT_EQ(scene.lift_blocker(3, 5.0), collide::Blocker{});
+  EXPECT_EQ(scene.lift_blocker(0, 5.0), collide::Blocker::of_part(2)) << "part 3 beside it does not pin it either";
+  bin_picking::EvaluateOptions o{4, 5.0};
   const auto r = bin_picking::evaluate_pile(scene, pile, {top_down(40)}, o);
-  for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part != 2) << "part " << c.part;
+  for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part == 0 || c.part == 1) << "part " << c.part;
 }
 
 TEST(Evaluate, ApproachPathAndReachCone) {

@@ -78,8 +78,14 @@ class SceneCollider {
   /// the box gripper's names the lowest-numbered, a described hand's the first FCL's broadphase finds.
   Blocker blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
 
-  /// The same for a moved copy of part `index` (for the buried test): does it hit any other part?
+  /// The same for a moved copy of part `index`: does it hit any other part? (lift_blocker is the online stage's
+  /// buried test.)
   Blocker part_blocker(int index, const Eigen::Isometry3d& world_T_part) const;
+
+  /// The first other part (lowest-numbered) that pins part `index` for a lift of `height` (mm): moved straight up
+  /// by that much it hits the neighbour, moved as far down it does not. A neighbour in both ways lies beside it, in
+  /// touch or interpenetrating as the physics left them, and rubs along it rather than holding it down.
+  Blocker lift_blocker(int index, double height) const;
 
   /// Every other part whose true mesh intersects part `index` where it lies, in increasing order.
   std::vector<int> parts_touching(int index) const;
