@@ -127,7 +127,8 @@ TEST(Pick, OnTheConrodPlannedPicksHoldAsTheLoadMeasureSays) {
   GTEST_SKIP() << "statistical: run in the Release stage";
 #endif
   // the CAD con-rod's grasps on two 25-part piles: every third free grasp of every option the planner for hold
-  // leaves, 20 picks a group, for the top 10 % by Q and for grasps of q = 0 (every 8th feasible one: about as many)
+  // leaves, up to 5 a pile of λ < 0.8 and 5 of λ ≥ 1, for the top 10 % by Q and for grasps of q = 0 (every 8th
+  // feasible one: about as many)
   const ScoredConrod c;
   std::vector<Eigen::Isometry3d> top, zero;
   for (std::size_t i : grasp::top_by_quality(c.set, 10.0)) top.push_back(c.set.samples[i].pose);
@@ -135,31 +136,35 @@ TEST(Pick, OnTheConrodPlannedPicksHoldAsTheLoadMeasureSays) {
     if (c.set.samples[i].status == core::GraspStatus::kContacts && c.set.scores.q[i] == 0.0 && n++ % 8 == 0)
       zero.push_back(c.set.samples[i].pose);
   const bin_picking::PileModel model(c.part.solid(), c.skeleton, c.part.report.centre_of_mass);
-  constexpr int kPiles = 2, kPicks = 10;
-  int held[2][2] = {{0, 0}, {0, 0}}, tried[2][2] = {{0, 0}, {0, 0}};  // [q = 0 or top 10 %][λ as it lies < 1 or ≥ 1]
+  constexpr int kPiles = 2, kPicks = 5;  // a pile, a set and a verdict of λ
+  int held[2][2] = {{0, 0}, {0, 0}}, tried[2][2] = {{0, 0}, {0, 0}};  // [q = 0 or top 10 %][λ as it lies < 0.8 or ≥ 1]
   for (int set = 0; set < 2; ++set) {
     const std::vector<Eigen::Isometry3d>& grasps = set ? top : zero;
     const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, c.params.epsilon, {}, grasps);
-    for (unsigned seed = 1, n = 0; seed <= kPiles; ++seed) {
+    for (unsigned seed = 1; seed <= kPiles; ++seed) {
       core::PileSpec spec;
       spec.seed = seed;
       const core::Pile pile = bin_picking::simulate_pile(model, spec);
       const collide::SceneCollider scene(c.part.mesh, pile.poses, c.gripper);
+      int in_pile[2] = {0, 0};
       // as the planner for hold would pick them: buried parts and sideways approaches taken out
       for (const auto& option : bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads)).ranked)
-        for (std::size_t k = 0; k < option.free_grasps.size() && n < kPicks * seed; k += 3, ++n) {
+        for (std::size_t k = 0; k < option.free_grasps.size(); k += 3) {
           const int g = option.free_grasps[k];
-          const bool holds = loads.in_pile(g, pile.poses[option.part].linear()).lambda >= 1.0;
+          // λ ≥ 1 against λ < 0.8: between the two a part held within the tolerances turns slowly, and holds or not
+          const double lambda = loads.in_pile(g, pile.poses[option.part].linear()).lambda;
+          const bool holds = lambda >= 1.0;
+          if (in_pile[holds] == kPicks || (lambda >= 0.8 && !holds)) continue;
           held[set][holds] += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[g],
                                                          c.gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
-          ++tried[set][holds];
+          ++tried[set][holds], ++in_pile[holds];
         }
     }
   }
   const auto rate = [&](int set) { return double(held[set][0] + held[set][1]) / (tried[set][0] + tried[set][1]); };
   const double below = double(held[0][0] + held[1][0]) / (tried[0][0] + tried[1][0]);
   const double above = double(held[0][1] + held[1][1]) / (tried[0][1] + tried[1][1]);
-  std::printf("held: top 10 %% by Q %.2f, q = 0 %.2f; lambda < 1 %.2f of %d, lambda >= 1 %.2f of %d\n", rate(1), rate(0),
+  std::printf("held: top 10 %% by Q %.2f, q = 0 %.2f; lambda < 0.8 %.2f of %d, lambda >= 1 %.2f of %d\n", rate(1), rate(0),
               below, tried[0][0] + tried[1][0], above, tried[0][1] + tried[1][1]);
   ASSERT_GE(tried[0][0] + tried[1][0], 5);
   ASSERT_GE(tried[0][1] + tried[1][1], 5);
