@@ -9,22 +9,33 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
                       const ClearPlanner& planner) {
   // the true poses' plan: the first valid option's first free grasp that has not failed on that part; a part that
   // failed since the last part came out only when no other part has such a grasp (tried again at once, in much the
-  // same pose, it mostly fails again and ends the clearing)
+  // same pose, it mostly fails again and ends the clearing). With no option left that passes the lift check, the
+  // pinned candidates are rated as if none were: a cell that stops picks nothing, and a pinned part picked often
+  // comes out from under a light neighbour or shifts the pile so that the next rating finds an option.
   std::set<int> failed_parts;  // pile indices of the parts that failed since the last success
   const ClearPlanner on_true_poses = [&](const core::Pile& bin, const std::vector<int>& original,
                                          const std::set<std::pair<int, int>>& failed) {
-    PlannedPick p;
     const collide::SceneCollider scene(surface, bin.poses, gripper, bin.spec.walls);
-    const PileRating rating = evaluate_pile(scene, bin, grasps, spec.evaluate);
-    for (const bool retry : {false, true})
-      for (const CandidateRating& option : rating.ranked) {
-        if (failed_parts.count(original[option.part]) != static_cast<std::size_t>(retry)) continue;
-        for (int g : option.best_first())
-          if (!failed.count({original[option.part], g})) {
-            p.part = option.part, p.grasp = g, p.world_T_gripper = bin.poses[option.part] * grasps[g];
-            return p;
-          }
-      }
+    const auto first_untried = [&](const PileRating& rating) {
+      PlannedPick p;
+      for (const bool retry : {false, true})
+        for (const CandidateRating& option : rating.ranked) {
+          if (failed_parts.count(original[option.part]) != static_cast<std::size_t>(retry)) continue;
+          for (int g : option.best_first())
+            if (!failed.count({original[option.part], g})) {
+              p.part = option.part, p.grasp = g, p.world_T_gripper = bin.poses[option.part] * grasps[g];
+              return p;
+            }
+        }
+      return p;
+    };
+    PlannedPick p = first_untried(evaluate_pile(scene, bin, grasps, spec.evaluate));
+    if (p.part < 0 && spec.evaluate.lift_check > 0.0) {
+      EvaluateOptions pinned_too = spec.evaluate;
+      pinned_too.lift_check = 0.0;
+      p = first_untried(evaluate_pile(scene, bin, grasps, pinned_too));
+      p.pinned = p.part >= 0;
+    }
     return p;
   };
   const ClearPlanner& plan = planner ? planner : on_true_poses;
@@ -44,7 +55,7 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     const int part = next.part, grasp = next.grasp;
     if (part < 0) { out.stop = ClearStop::kNoOption; break; }
     const PickResult r = simulate_pick(model, bin, part, next.world_T_gripper, gripper, spec.pick, 0, true);
-    out.attempts.push_back({original[part], grasp, static_cast<int>(bin.poses.size()), r.outcome});
+    out.attempts.push_back({original[part], grasp, static_cast<int>(bin.poses.size()), r.outcome, next.pinned});
     ++out.outcomes[static_cast<int>(r.outcome)];
     bin.poses = r.after;
     if (r.outcome == PickOutcome::kSuccess) {

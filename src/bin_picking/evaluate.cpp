@@ -26,6 +26,7 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
       if (blocked.free()) blocked = scene.blocker(T, part);
       for (double back = 5.0; blocked.free() && back <= options.approach_path + 1e-9; back += 5.0)
         blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), part);
+      if (blocked.free() && options.closing_check) blocked = scene.closing_blocker(T, part);
       if (blocked.free()) c.free_grasps.push_back(static_cast<int>(g));
     }
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
@@ -54,6 +55,7 @@ EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, 
   base.order = OptionOrder::kLoadResistance;
   base.lift_check = lift_check;
   base.reach_cone_deg = reach_cone_deg;
+  base.closing_check = true;
   return base;
 }
 

@@ -16,7 +16,8 @@ namespace {
 
 // the evaluation with check c turned on at `value`
 EvaluateOptions with_check(EvaluateOptions e, int c, double value) {
-  (c == 0 ? e.lift_check : c == 1 ? e.approach_path : e.reach_cone_deg) = value;
+  if (c == 3) e.closing_check = value > 0.0;
+  else (c == 0 ? e.lift_check : c == 1 ? e.approach_path : e.reach_cone_deg) = value;
   return e;
 }
 
@@ -196,7 +197,7 @@ PickExperimentSummary summarize(const PickExperimentResult& r,
   PickExperimentSummary s;
   int g_options = 0, g_held = 0, n_options = 0, n_held = 0, picks = 0, held = 0;
   std::vector<double> clear_g, clear_n;
-  std::array<int, 3> best_options{}, best_held{};
+  std::array<int, kChecks> best_options{}, best_held{};
   for (const PilePicks& p : r.piles) {
     if (p.best_generated >= 0) ++g_options, g_held += p.best_generated;
     if (p.best_nominal >= 0) ++n_options, n_held += p.best_nominal;

@@ -8,6 +8,7 @@
 #include "pinch/bin_picking/pile.h"
 #include "pinch/core/atomic_file.h"
 #include "pinch/io/json_files.h"
+#include "pinch/io/pile_file.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "grasp_sets.h"
 #include "part_args.h"
@@ -23,16 +24,33 @@ nlohmann::json clear_json(const bin_picking::ClearResult& r) {
   nlohmann::json outcomes, attempts = nlohmann::json::array();
   for (std::size_t k = 0; k < r.outcomes.size(); ++k) outcomes[std::string(bin_picking::kPickOutcomeNames[k])] = r.outcomes[k];
   for (const auto& a : r.attempts)
-    attempts.push_back({{"part", a.part}, {"grasp", a.grasp}, {"parts_left", a.left}, {"outcome", bin_picking::name(a.outcome)}});
+    attempts.push_back({{"part", a.part}, {"grasp", a.grasp}, {"parts_left", a.left}, {"outcome", bin_picking::name(a.outcome)},
+                        {"pinned", a.pinned}});
   return {{"parts", r.parts}, {"cleared", r.cleared}, {"cleared_share", r.cleared_share()}, {"stop", bin_picking::name(r.stop)},
           {"outcomes", outcomes}, {"attempts", attempts}};
+}
+
+// The bin as the clearing left it, a pile of its own (its parts in their order of addition, their interpenetration
+// measured again); an emptied bin is no pile and writes no file.
+void write_left(const std::string& path, const core::Pile& pile, const bin_picking::ClearResult& r,
+                const bin_picking::PileModel& model) {
+  if (r.left.empty()) {
+    std::printf("left        the bin is empty: %s not written\n", path.c_str());
+    return;
+  }
+  core::Pile left = pile;
+  left.poses = r.left;
+  left.spec.count = static_cast<int>(r.left.size());
+  bin_picking::measure_penetration(model, left);
+  io::write_pile(path, left);
+  std::printf("wrote       %s (the %zu parts left)\n", path.c_str(), r.left.size());
 }
 
 }  // namespace
 
 void add_clear(CLI::App& app) {
   struct Opts {
-    std::string pile, skeleton, grasps, nominal, gripper, output;
+    std::string pile, skeleton, grasps, nominal, gripper, output, left;
     PartArgs part_args;
     SensingArgs sensing;
     bin_picking::ClearSpec spec;
@@ -57,6 +75,7 @@ void add_clear(CLI::App& app) {
   add_part_args(sub, o->part_args);
   add_sensing_args(sub, o->sensing);
   sub->add_option("--output,-o", o->output, "clearing JSON to write");
+  sub->add_option("--left", o->left, "pile JSON to write: the parts {G}'s clearing left in the bin, as they lie");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
     o->spec.pick = o->physics->spec();
@@ -75,6 +94,7 @@ void add_clear(CLI::App& app) {
                                           sensing::sensed_planner(*sensor, in.gripper, grasps, spec.evaluate, sensing))
                  : bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, spec);
       sets[name] = clear_json(r);
+      if (name == std::string("G") && !o->left.empty()) write_left(o->left, in.pile, r, models.model);
       if (o->json) return;
       std::printf("clear       %s: %d of %d parts (%.0f %%) in %zu picks, stopped: %s\n", name, r.cleared, r.parts,
                   100.0 * r.cleared_share(), r.attempts.size(), std::string(bin_picking::name(r.stop)).c_str());

@@ -81,6 +81,7 @@ void add_evaluate(CLI::App& app) {
   sub->add_option("--lift-check", o->eval.lift_check, "mm; > 0 also eliminates pinned candidates (lifted this far they hit a neighbour, lowered as far they do not)");
   sub->add_option("--approach-path", o->eval.approach_path, "mm; > 0 also checks the gripper every 5 mm back along its approach");
   sub->add_option("--reach-cone", o->eval.reach_cone_deg, "deg; > 0 rejects approaches further than this from straight down");
+  sub->add_flag("--closing-check", o->eval.closing_check, "also eliminates grasps with another part between the open fingers, where they close");
   add_part_args(sub, o->part_args);
   add_sensing_args(sub, o->sensing);
   sub->add_flag("--json", o->json, "machine-readable output");

@@ -57,7 +57,7 @@ void add_pile_options(CLI::App* sub, Opts& o) {
 
 void add_pick_options(CLI::App* sub, Opts& o) {
   sub->add_flag("--picks", o.picks, "also pick in Bullet: best options, every {G} option, the prediction set's grasps, cleared bins, "
-                "each check's column (the three checks then set their columns, default 5 mm, 100 mm, 60 deg; beyond the paper)");
+                "each check's column (--lift-check, --approach-path and --reach-cone then set theirs, default 5 mm, 100 mm, 60 deg; the closing check is on; beyond the paper)");
   sub->add_option("--picks-per-pile", o.pick.spec.picks_per_pile, "--picks: prediction-set grasps picked per pile")
       ->check(CLI::Range(0, 10000))->capture_default_str();
   sub->add_option("--clear-piles", o.pick.spec.clear_piles, "--picks: the first this many piles are also cleared with {G} and {N}")

@@ -38,9 +38,9 @@ std::string header(const geom::Part& part, const PickExperimentArgs& a, std::siz
     << s.piles.piles << " x " << s.piles.pile.count << " parts from seed " << s.piles.pile.seed << ", candidates "
     << s.piles.evaluate.candidates << ", picks_per_pile " << s.picks_per_pile << ", clear_piles " << s.clear_piles
     << ", max_failures_in_a_row " << s.max_failures_in_a_row << ", checks lift_check " << s.checks[0] << " mm approach_path "
-    << s.checks[1] << " mm reach_cone " << s.checks[2] << " deg, option's grasp "
+    << s.checks[1] << " mm reach_cone " << s.checks[2] << " deg closing_check " << s.checks[3] << ", option's grasp "
     << (s.rank_by_load || s.plan_for_hold ? "largest lambda as it lies" : "first free in set order") << ", options "
-    << (s.plan_for_hold ? "by lambda as it lies, lift_check and reach_cone applied" : "by free grasps (the paper's)") << ", physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
+    << (s.plan_for_hold ? "by lambda as it lies, lift_check, reach_cone and closing_check applied" : "by free grasps (the paper's)") << ", physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
   return h.str();
 }
 

@@ -25,6 +25,7 @@ struct SceneCollider::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   GripperSolids solids;
+  core::GripperBox closing;  ///< gripper frame: the space the open fingers sweep as they close
   std::vector<Eigen::Isometry3d> poses;
   BinWalls walls;
   HeightMap height_map;
@@ -42,6 +43,19 @@ PartModel::PartModel(const core::Mesh& part) : impl_(std::make_shared<Impl>()) {
   impl_->vertices = part.vertices;
 }
 PartModel::~PartModel() = default;
+
+namespace {
+// the space between the open fingers' inner faces, as long and as wide as both fingers reach (gripper frame)
+core::GripperBox closing_space(const core::GripperSpec& gripper) {
+  const std::array<core::GripperBox, 3> open = core::open_gripper_solids(gripper);
+  const auto lo = [&](int k) -> Eigen::Vector3d { return open[k].centre - open[k].half_extent; };
+  const auto hi = [&](int k) -> Eigen::Vector3d { return open[k].centre + open[k].half_extent; };
+  Eigen::Vector3d from = lo(0).cwiseMax(lo(1)), to = hi(0).cwiseMin(hi(1));
+  from.x() = hi(0).x(), to.x() = lo(1).x();
+  return {0.5 * (from + to), (0.5 * (to - from)).cwiseMax(0.0)};
+}
+
+}  // namespace
 
 SceneCollider::SceneCollider(const core::Mesh& part, const std::vector<Eigen::Isometry3d>& poses,
                              const core::GripperSpec& gripper, const BinWalls& walls)
@@ -70,6 +84,7 @@ SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Is
   impl_->manager.setup();
   impl_->solids = make_gripper_solids(gripper);
   impl_->solid_boxes = !gripper.meshes;
+  impl_->closing = closing_space(gripper);
 }
 
 SceneCollider::~SceneCollider() = default;
@@ -187,18 +202,27 @@ Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ign
   return {};
 }
 
-// the lowest-numbered part (not `ignore`) that box solid k meets: the first part whose bounds the box's own bounds
+// the lowest-numbered part (not `ignore`) that a box meets: the first part whose bounds the box's own bounds
 // overlap, and whose triangles it meets
-int SceneCollider::box_hit(int k, const Eigen::Isometry3d& world_T_gripper, int ignore) const {
-  const core::GripperBox& solid = impl_->solids.boxes[k];
-  const Eigen::Isometry3d world_T_box = world_T_gripper * Eigen::Translation3d(solid.centre);
-  const Eigen::Vector3d extent = world_T_box.linear().cwiseAbs() * solid.half_extent;
+int SceneCollider::box_part(const Eigen::Isometry3d& world_T_box, const Eigen::Vector3d& half_extent, int ignore) const {
+  const Eigen::Vector3d extent = world_T_box.linear().cwiseAbs() * half_extent;
   const Eigen::AlignedBox3d probe(world_T_box.translation() - extent, world_T_box.translation() + extent);
   for (int i = 0; i < static_cast<int>(impl_->world_boxes.size()); ++i)
     if (i != ignore && impl_->world_boxes[i].intersects(probe) &&
-        impl_->tree->meets_box(impl_->part_T_world[i] * world_T_box, solid.half_extent))
+        impl_->tree->meets_box(impl_->part_T_world[i] * world_T_box, half_extent))
       return i;
   return -1;
+}
+
+int SceneCollider::box_hit(int k, const Eigen::Isometry3d& world_T_gripper, int ignore) const {
+  const core::GripperBox& solid = impl_->solids.boxes[k];
+  return box_part(world_T_gripper * Eigen::Translation3d(solid.centre), solid.half_extent, ignore);
+}
+
+Blocker SceneCollider::closing_blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const {
+  if ((impl_->closing.half_extent.array() <= 0.0).any()) return {};
+  const int part = box_part(world_T_gripper * Eigen::Translation3d(impl_->closing.centre), impl_->closing.half_extent, ignore);
+  return part >= 0 ? Blocker::of_part(part) : Blocker{};
 }
 
 // a described hand's solid k (its mesh) through FCL's broadphase and mesh-mesh test: the first part found

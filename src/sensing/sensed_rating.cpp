@@ -123,7 +123,7 @@ bin_picking::ClearPlanner sensed_planner(Sensor& sensor, const core::GripperSpec
       for (int g : option.best_first()) {
         const Eigen::Isometry3d at = s.estimated.poses[option.part] * grasps[g];
         const int t = true_part_of(s, option.part, bin, at);
-        if (t >= 0 && !failed.count({original[t], g})) return bin_picking::PlannedPick{t, g, at};
+        if (t >= 0 && !failed.count({original[t], g})) return bin_picking::PlannedPick{t, g, false, at};
       }
     return p;
   };

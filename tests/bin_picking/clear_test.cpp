@@ -88,3 +88,25 @@ TEST(Clear, APartThatFailedWaitsUntilEveryOtherPartHasBeenTried) {
   EXPECT_EQ(order, (std::vector<int>{2, 1, 0, 2, 1, 0}));
   for (std::size_t k = 3; k < r.attempts.size(); ++k) EXPECT_NE(r.attempts[k].grasp, r.attempts[k - 3].grasp) << k;
 }
+
+TEST(Clear, WithEveryOptionPinnedThePinnedPartIsTriedAndSaidSo) {
+  Row row(0);
+  // box 1 on the ground along x; box 0 across its far end, on top of it (x 10..40 against box 1's -30..30), clear
+  // of the fingers at box 1's centre (x -8..8); only box 1 is a candidate
+  Eigen::Isometry3d across(Eigen::Translation3d(25, 0, kSize[2] * 1.5));
+  across.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  row.pile.poses = {across, Eigen::Isometry3d(Eigen::Translation3d(0, 0, kSize[2] / 2))};
+  bin_picking::ClearSpec spec;
+  spec.evaluate.candidates = 1;
+  spec.max_attempts = 1;
+  const bin_picking::ClearResult plain = row.clear(spec);
+  ASSERT_EQ(plain.attempts.size(), 1u);
+  EXPECT_EQ(plain.attempts[0].part, 1);
+  EXPECT_FALSE(plain.attempts[0].pinned) << "no lift check: nothing is pinned";
+  spec.evaluate.lift_check = 5.0;  // lifted 5 mm, box 1 hits box 0
+  const bin_picking::ClearResult pinned = row.clear(spec);
+  ASSERT_EQ(pinned.attempts.size(), 1u) << "no option passes the lift check, and the pinned one is tried";
+  EXPECT_EQ(pinned.attempts[0].part, 1);
+  EXPECT_TRUE(pinned.attempts[0].pinned);
+  EXPECT_EQ(pinned.attempts[0].grasp, plain.attempts[0].grasp);
+}

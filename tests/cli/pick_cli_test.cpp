@@ -8,6 +8,7 @@
 #include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/pick.h"
 #include "pinch/core/atomic_file.h"
+#include "pinch/io/pile_file.h"
 #include "pinch/render/image.h"
 #include "support/test_paths.h"
 
@@ -95,8 +96,16 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   std::string out;
   const std::string quick = " --lift-height 20 --hold-time 0.2";  // short picks: the whole clear and experiment run fast
   const std::string clear = pinch + " clear " + dir + "/pile.json --units mm -s " + kSkeleton + " --grasps " + dir + "/top.json --nominal " + nominal + quick;
-  ASSERT_EQ(test::run(clear + " -o " + dir + "/clear.json", &out), 0) << out;
+  ASSERT_EQ(test::run(clear + " -o " + dir + "/clear.json --left " + dir + "/left.json", &out), 0) << out;
   const auto j = nlohmann::json::parse(core::read_file(dir + "/clear.json"));
+  // the parts {G}'s clearing left are a pile again, in their order of addition
+  if (j["sets"]["G"]["cleared"] != 8) {
+    const core::Pile left = io::read_pile(dir + "/left.json");
+    EXPECT_EQ(static_cast<int>(left.poses.size()), 8 - j["sets"]["G"]["cleared"].get<int>());
+    EXPECT_EQ(left.spec.count, static_cast<int>(left.poses.size()));
+  } else {
+    EXPECT_FALSE(std::filesystem::exists(dir + "/left.json")) << "an emptied bin is no pile";
+  }
   EXPECT_EQ(j["format"], "pinch-clear");
   EXPECT_EQ(j["physics"]["lift_height_mm"], 20.0);
   for (const char* set : {"G", "N"}) {
@@ -124,7 +133,7 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   EXPECT_EQ(s["piles"], 2);
   EXPECT_GE(s["prediction"]["trials"].get<int>(), 2);
   EXPECT_EQ(s["clearance"]["piles"], 1);
-  for (const char* key : {"lift_check", "approach_path", "reach_cone"}) EXPECT_TRUE(s["checks"].contains(key)) << key;
+  for (const char* key : {"lift_check", "approach_path", "reach_cone", "closing_check"}) EXPECT_TRUE(s["checks"].contains(key)) << key;
   ASSERT_EQ(test::run(experiment + " -j 2 --csv " + dir + "/b.csv --trials-csv " + dir + "/tb.csv", &out), 0) << out;
   EXPECT_EQ(core::read_file(dir + "/a.csv"), core::read_file(dir + "/b.csv"));
   EXPECT_EQ(core::read_file(dir + "/ta.csv"), core::read_file(dir + "/tb.csv"));

@@ -59,3 +59,23 @@ TEST(SceneCollider, BoxGripperAgreesWithFclOnRandomPosesAboutTheConrod) {
   EXPECT_GT(hits, draws / 10);
   EXPECT_LT(hits, draws * 9 / 10);
 }
+
+TEST(SceneCollider, ClosingBlockerSeesAPartBetweenTheOpenFingers) {
+  const core::GripperSpec g;  // fingers' inner faces at x = +-25, 16 mm wide (y), from z = +10 back to z = -90
+  const core::Mesh cube = test::box_mesh({0, 0, 0}, {8, 8, 8});
+  const Eigen::Isometry3d at(Move(0, 0, 200));
+  const auto closing = [&](const Eigen::Isometry3d& neighbour) {
+    const collide::SceneCollider scene(cube, {at, neighbour}, g);
+    EXPECT_TRUE(scene.blocker(at, 0).free()) << "the open fingers are clear of both";
+    return scene.closing_blocker(at, 0);
+  };
+  EXPECT_EQ(closing(at * Move(15, 0, 0)), collide::Blocker::of_part(1));   // beside the grasped cube, before finger 2
+  EXPECT_EQ(closing(at * Move(-15, 0, -50)), collide::Blocker::of_part(1));  // between the plates, above the pads
+  EXPECT_TRUE(closing(at * Move(15, 30, 0)).free());    // beside the fingers, not between them
+  EXPECT_TRUE(closing(at * Move(0, 0, 20)).free());     // past the fingertips
+  EXPECT_TRUE(closing(at * Move(40, 0, 0)).free());     // outside finger 2
+  // the grasped part itself is not an obstacle, and without it ignored it is
+  const collide::SceneCollider alone(cube, {at}, g);
+  EXPECT_TRUE(alone.closing_blocker(at, 0).free());
+  EXPECT_EQ(alone.closing_blocker(at, -1), collide::Blocker::of_part(0));
+}

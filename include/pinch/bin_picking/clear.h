@@ -28,6 +28,7 @@ struct ClearAttempt {
   int grasp = 0;  ///< index into the grasp set
   int left = 0;   ///< parts in the bin before this pick
   PickOutcome outcome = PickOutcome::kSuccess;
+  bool pinned = false;  ///< no option passed the lift check: the part was picked from under a neighbour
 };
 
 struct ClearResult {
@@ -41,9 +42,10 @@ struct ClearResult {
 };
 
 /// A pick planned for the bin as it is: the part (the bin's index), the grasp (the set's index) and the gripper's
-/// world pose; part -1: no option.
+/// world pose; part -1: no option. `pinned`: only a candidate that fails the lift check was left.
 struct PlannedPick {
   int part = -1, grasp = -1;
+  bool pinned = false;
   Eigen::Isometry3d world_T_gripper = Eigen::Isometry3d::Identity();
 };
 /// Plans the next pick in `bin`, whose parts are `original`'s of the first pile, skipping the (original part,
@@ -52,8 +54,8 @@ using ClearPlanner = std::function<PlannedPick(const core::Pile& bin, const std:
                                                const std::set<std::pair<int, int>>& failed)>;
 
 /// Picks `pile` empty with `grasps` (T_part_gripper, best first): each time the first valid option's first free
-/// grasp that has not failed on that part before; a success takes the part out, and after every pick the pile is left
-/// to come to rest. Stops when the bin is empty, no option is left, or at the spec's limits. `surface` is the part's
+/// grasp that has not failed on that part before (with a lift check and no option passing it, the best pinned one);
+/// a success takes the part out, and after every pick the pile is left to come to rest. Stops when the bin is empty, no option is left, or at the spec's limits. `surface` is the part's
 /// surface for the gripper's checks (as in evaluate_pile). `planner`, when given, chooses each pick instead.
 /// Deterministic.
 ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface, const core::Pile& pile,

@@ -29,6 +29,7 @@ struct EvaluateOptions {
   double lift_check = 0.0;      ///< mm; > 0: a candidate that, lifted this far along world +z, hits a neighbour is pinned
   double approach_path = 0.0;   ///< mm; > 0: the open gripper is also checked every 5 mm back along -a to this distance
   double reach_cone_deg = 0.0;  ///< deg; > 0: approach directions further than this from straight down are unreachable
+  bool closing_check = false;   ///< also eliminates a grasp with another part where the pads close (closing_blocker)
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
   const struct GraspLoads* loads = nullptr;
@@ -49,7 +50,8 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
 inline constexpr double kPlanLiftCheck = 5.0;   ///< mm: the planner's lift check
 inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach cone
 /// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
-/// as the part lies (`loads`: the set's contact patches), and the lift check and the reach cone applied to them.
+/// as the part lies (`loads`: the set's contact patches), and the lift check, the reach cone and the closing check
+/// applied to them.
 EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
                                  double reach_cone_deg = kPlanReachCone);
 

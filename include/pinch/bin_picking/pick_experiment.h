@@ -15,7 +15,10 @@
 namespace pinch::bin_picking {
 
 /// The beyond-the-paper checks that get a column: each is turned on alone over the experiment's evaluation.
-inline constexpr std::array<std::string_view, 3> kCheckNames{"lift_check", "approach_path", "reach_cone"};
+/// closing_check: the space the fingers sweep as they close (collide::SceneCollider::closing_blocker); on when its
+/// setting is > 0.
+inline constexpr std::array<std::string_view, 4> kCheckNames{"lift_check", "approach_path", "reach_cone", "closing_check"};
+inline constexpr std::size_t kChecks = kCheckNames.size();
 
 struct PickExperimentSpec {
   ExperimentSpec piles;           ///< piles, their spec, the evaluation the options come from, threads
@@ -23,12 +26,12 @@ struct PickExperimentSpec {
   int picks_per_pile = 20;        ///< grasps of the prediction set picked per pile (at least), spread over its order
   int clear_piles = 20;           ///< the first this many piles are also cleared with {G} and with {N}
   int max_failures_in_a_row = 5;  ///< clearing stops after this many failed picks in a row
-  std::array<double, 3> checks{kPlanLiftCheck, 100.0, kPlanReachCone};  ///< the checks' settings, in kCheckNames' order: mm, mm, deg
+  std::array<double, kChecks> checks{kPlanLiftCheck, 100.0, kPlanReachCone, 1.0};  ///< the checks' settings, in kCheckNames' order: mm, mm, deg, on
   double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ is computed from
   /// each option's best grasp is the free grasp with the largest λ as the part lies, not the set's first free one
   bool rank_by_load = false;
   /// beyond the paper, a planner for picks that hold: options ranked by λ as the part lies (rank_by_load on), and
-  /// the lift check and the reach cone (checks[0], checks[2]) applied to the options themselves
+  /// the lift check, the reach cone and the closing check applied to the options themselves
   bool plan_for_hold = false;
   /// the prediction set's picks are made in both engines: `pick.engine` gives every outcome, the other engine a
   /// second outcome for each trial (agreement, Cohen's κ, and the measures' AUC on its labels)
@@ -57,7 +60,7 @@ struct PilePicks {
   PickOutcome outcome_generated = PickOutcome::kSuccess, outcome_nominal = PickOutcome::kSuccess;
   int option_picks = 0, option_successes = 0;  ///< every {G} option's best grasp picked
   int picks = 0;                               ///< simulated in this pile, clearing included
-  std::array<CheckEffect, 3> checks;
+  std::array<CheckEffect, kChecks> checks;
   bool cleared = false;                        ///< this pile was also cleared
   ClearResult clear_generated, clear_nominal;
 };
@@ -92,7 +95,7 @@ struct PickExperimentSummary {
   Estimate trial_success;
   std::array<int, kPickOutcomeNames.size()> trial_outcomes{};
   struct Check { int removed = 0, removed_succeeded = 0, kept = 0, kept_succeeded = 0; Estimate best; };
-  std::array<Check, 3> checks;
+  std::array<Check, kChecks> checks;
   Estimate option_success;                      ///< over every {G} option's best-grasp pick
 };
 /// `scores`: each a name and the prediction set's score by grasp index (higher predicting success).

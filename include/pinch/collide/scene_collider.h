@@ -78,6 +78,11 @@ class SceneCollider {
   /// the box gripper's names the lowest-numbered, a described hand's the first FCL's broadphase finds.
   Blocker blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
 
+  /// The first other part (lowest-numbered) in the space the fingers sweep as they close from fully open: between
+  /// their inner faces, as long and as wide as both reach. The grasped part lies there; another part there stops a
+  /// finger short of it or is squeezed with it, which the open gripper's test cannot see.
+  Blocker closing_blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
+
   /// The same for a moved copy of part `index`: does it hit any other part? (lift_blocker is the online stage's
   /// buried test.)
   Blocker part_blocker(int index, const Eigen::Isometry3d& world_T_part) const;
@@ -95,6 +100,7 @@ class SceneCollider {
   std::vector<std::array<int, 2>> intersecting_triangles(int a, int b) const;
 
  private:
+  int box_part(const Eigen::Isometry3d& world_T_box, const Eigen::Vector3d& half_extent, int ignore) const;
   int box_hit(int solid, const Eigen::Isometry3d& world_T_gripper, int ignore) const;
   int solid_hit(int solid, const Eigen::Isometry3d& world_T_gripper, int ignore) const;
   struct Impl;
