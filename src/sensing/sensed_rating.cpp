@@ -114,18 +114,17 @@ int true_part_of(const SensedPile& sensed, int estimated_part, const core::Pile&
 bin_picking::ClearPlanner sensed_planner(Sensor& sensor, const core::GripperSpec& gripper, const std::vector<Eigen::Isometry3d>& grasps,
                                          const bin_picking::EvaluateOptions& options, const SensingOptions& sensing) {
   return [&sensor, &gripper, &grasps, options, sensing](const core::Pile& bin, const std::vector<int>& original,
-                                                       const std::set<std::pair<int, int>>& failed) {
-    bin_picking::PlannedPick p;
-    if (bin.poses.empty()) return p;
+                                                       const bin_picking::ClearHistory& history) {
+    if (bin.poses.empty()) return bin_picking::PlannedPick{};
     const SensedPile s = sensor.sense(bin, sensing);
-    const SensedRating r = rate_sensed(sensor.part(), s, bin, gripper, grasps, options);
-    for (const auto& option : r.sensed.ranked)
-      for (int g : option.best_first()) {
-        const Eigen::Isometry3d at = s.estimated.poses[option.part] * grasps[g];
-        const int t = true_part_of(s, option.part, bin, at);
-        if (t >= 0 && !failed.count({original[t], g})) return bin_picking::PlannedPick{t, g, false, at};
-      }
-    return p;
+    // planned on the estimate, executed on the true part nearest it
+    const bin_picking::PlacePick place = [&](const bin_picking::CandidateRating& option, int g) {
+      const Eigen::Isometry3d at = s.estimated.poses[option.part] * grasps[g];
+      return std::pair<int, Eigen::Isometry3d>{true_part_of(s, option.part, bin, at), at};
+    };
+    return bin_picking::plan_or_pinned(options, [&](const bin_picking::EvaluateOptions& o) {
+      return bin_picking::first_untried(rate_sensed(sensor.part(), s, bin, gripper, grasps, o).sensed, original, history, place);
+    });
   };
 }
 

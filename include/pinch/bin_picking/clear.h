@@ -48,10 +48,27 @@ struct PlannedPick {
   bool pinned = false;
   Eigen::Isometry3d world_T_gripper = Eigen::Isometry3d::Identity();
 };
-/// Plans the next pick in `bin`, whose parts are `original`'s of the first pile, skipping the (original part,
-/// grasp) pairs that failed before. The default plans on the true poses (below); a sensed cell plans on estimates.
-using ClearPlanner = std::function<PlannedPick(const core::Pile& bin, const std::vector<int>& original,
-                                               const std::set<std::pair<int, int>>& failed)>;
+/// What a clearing has tried: the (original part, grasp) picks that failed, never tried again, and the original
+/// parts that failed since the last success, tried only when no other part has an untried grasp (tried again at
+/// once, in much the same pose, a part mostly fails again and ends the clearing).
+struct ClearHistory {
+  std::set<std::pair<int, int>> failed;
+  std::set<int> failed_parts;
+};
+/// Plans the next pick in `bin`, whose parts are `original`'s of the first pile, by the history's rules. The
+/// default plans on the true poses (below); a sensed cell plans on estimates.
+using ClearPlanner = std::function<PlannedPick(const core::Pile& bin, const std::vector<int>& original, const ClearHistory& history)>;
+
+/// Where an option's grasp g would be picked: the bin's part (-1: none) and the gripper's world pose.
+using PlacePick = std::function<std::pair<int, Eigen::Isometry3d>(const CandidateRating& option, int grasp)>;
+/// The history's choice from a rating: the first option's first grasp (best first) not failed on its part, the
+/// options whose part failed since the last success after all others.
+PlannedPick first_untried(const PileRating& rating, const std::vector<int>& original, const ClearHistory& history,
+                          const PlacePick& place);
+/// `plan` with `options`; with a lift check and nothing found, `plan` again with the lift check off, the pick then
+/// marked pinned: a cell that stops picks nothing, and a pinned part often comes out from under a light neighbour
+/// or shifts the pile so that the next rating finds an option.
+PlannedPick plan_or_pinned(const EvaluateOptions& options, const std::function<PlannedPick(const EvaluateOptions&)>& plan);
 
 /// Picks `pile` empty with `grasps` (T_part_gripper, best first): each time the first valid option's first free
 /// grasp that has not failed on that part before (with a lift check and no option passing it, the best pinned one);
