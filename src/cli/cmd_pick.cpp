@@ -87,6 +87,14 @@ struct Picker {
                      {"lifted_mm", r.lifted}, {"hold_slip_mm", r.hold_slip}, {"hold_rotation_deg", r.hold_rotation},
                      {"grip_width_mm", r.grip_width}, {"mass_kg", r.mass}};
     if (scores) p["q"] = scores->grasps[g].q, p["r"] = scores->grasps[g].r, p["Q"] = scores->grasps[g].Q;
+    std::string load;  // planned for hold: λ for the part as it lies, and the limit that binds
+    if (const bin_picking::GraspLoads* loads = o.plan->loads()) {
+      const grasp::LoadResistance l = loads->in_pile(g, in.pile.poses[part].linear());
+      p["lambda_pile"] = l.lambda, p["binding_limit"] = grasp::name(l.binding);
+      char text[64];
+      std::snprintf(text, sizeof text, ", lambda %.2f (%s)", l.lambda, std::string(grasp::name(l.binding)).c_str());
+      load = text;
+    }
     if (r.outcome == bin_picking::PickOutcome::kCollidedOnApproach)
       p["blocker"] = r.blocker.kind == collide::Blocker::Kind::kPart ? nlohmann::json(r.blocker.part)
                                                                      : nlohmann::json(collide::name(r.blocker.kind));
@@ -95,8 +103,9 @@ struct Picker {
     ++tried;
     succeeded += r.outcome == bin_picking::PickOutcome::kSuccess;
     if (!o.json)
-      std::printf("pick        %s: part %d with grasp %d: %s (lifted %.1f mm, moved %.2f mm and %.2f deg against the fingers)\n",
-                  name, part, g, std::string(bin_picking::name(r.outcome)).c_str(), r.lifted, r.hold_slip, r.hold_rotation);
+      std::printf("pick        %s: part %d with grasp %d: %s (lifted %.1f mm, moved %.2f mm and %.2f deg against the fingers%s)\n",
+                  name, part, g, std::string(bin_picking::name(r.outcome)).c_str(), r.lifted, r.hold_slip, r.hold_rotation,
+                  load.c_str());
   }
 
   // the best option's best grasp, or with --all every free grasp of every option

@@ -17,7 +17,7 @@ class PlanFlag {
   explicit PlanFlag(CLI::App* sub) {
     sub->add_flag("--plan-for-hold", on_,
                   "rank the options by the load resistance lambda of their best free grasp as the part lies, and pick "
-                  "that grasp; lift check and reach cone on (beyond the paper)");
+                  "that grasp; lift check, reach cone and closing check on (beyond the paper)");
   }
   /// `base`, planned for hold when the flag is given (the contact patches of `grasps` with Table I's ε are kept here,
   /// so the options stay valid as long as this object); `base` unchanged otherwise.
@@ -29,7 +29,11 @@ class PlanFlag {
     return bin_picking::planned_for_hold(base, loads_.back().get());
   }
   /// The "plan" entry of the picks and clearing files.
-  const char* describe() const { return on_ ? "for hold: options by lambda as the part lies, lift check and reach cone" : "the paper's"; }
+  const char* describe() const {
+    return on_ ? "for hold: options by lambda as the part lies, lift check, reach cone and closing check" : "the paper's";
+  }
+  /// The contact patches of the set the last apply() planned for, or null without the flag.
+  const bin_picking::GraspLoads* loads() const { return loads_.empty() ? nullptr : loads_.back().get(); }
 
  private:
   bool on_ = false;

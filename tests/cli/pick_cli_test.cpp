@@ -7,6 +7,7 @@
 
 #include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/pick.h"
+#include "pinch/grasp/load_resistance.h"
 #include "pinch/core/atomic_file.h"
 #include "pinch/io/pile_file.h"
 #include "pinch/render/image.h"
@@ -52,6 +53,15 @@ TEST(PickCli, PicksTheBestOptionAndRecordsThePhysicsThatMadeTheOutcome) {
   ASSERT_EQ(test::run(short_pick + " -o " + dir + "/a.json", &out), 0) << out;
   ASSERT_EQ(test::run(short_pick + " --frames " + dir + "/frames -o " + dir + "/b.json", &out), 0) << out;
   EXPECT_EQ(core::read_file(dir + "/a.json"), core::read_file(dir + "/b.json"));
+  // planned for hold, each pick says its λ as the part lies and the limit that binds; the paper's plan does not
+  ASSERT_EQ(test::run(short_pick + " --plan-for-hold -o " + dir + "/c.json", &out), 0) << out;
+  const auto planned = nlohmann::json::parse(core::read_file(dir + "/c.json"))["picks"];
+  ASSERT_GE(planned.size(), 1u);
+  EXPECT_GT(planned[0]["lambda_pile"].get<double>(), 0.0);
+  EXPECT_NE(std::find(grasp::kBindingLimitNames.begin(), grasp::kBindingLimitNames.end(), planned[0]["binding_limit"].get<std::string>()),
+            grasp::kBindingLimitNames.end());
+  EXPECT_NE(out.find(", lambda "), std::string::npos) << out;
+  EXPECT_FALSE(nlohmann::json::parse(core::read_file(dir + "/a.json"))["picks"][0].contains("lambda_pile"));
   std::vector<std::string> pngs;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/frames")) pngs.push_back(e.path().filename().string());
   std::sort(pngs.begin(), pngs.end());
