@@ -72,7 +72,8 @@ PlannedPick plan_or_pinned(const EvaluateOptions& options, const std::function<P
 
 /// Picks `pile` empty with `grasps` (T_part_gripper, best first): each time the first valid option's first free
 /// grasp that has not failed on that part before (with a lift check and no option passing it, the best pinned one);
-/// a success takes the part out, and after every pick the pile is left to come to rest. Stops when the bin is empty, no option is left, or at the spec's limits. `surface` is the part's
+/// a success takes the part out, and after every pick the pile is left to come to rest. Stops when the bin is
+/// empty, no option is left, or at the spec's limits. `surface` is the part's
 /// surface for the gripper's checks (as in evaluate_pile). `planner`, when given, chooses each pick instead.
 /// Deterministic.
 ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface, const core::Pile& pile,

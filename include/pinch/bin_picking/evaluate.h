@@ -29,7 +29,7 @@ struct EvaluateOptions {
   double lift_check = 0.0;      ///< mm; > 0: a candidate that, lifted this far along world +z, hits a neighbour is pinned
   double approach_path = 0.0;   ///< mm; > 0: the open gripper is also checked every 5 mm back along -a to this distance
   double reach_cone_deg = 0.0;  ///< deg; > 0: approach directions further than this from straight down are unreachable
-  bool closing_check = false;   ///< also eliminates a grasp with another part where the pads close (closing_blocker)
+  bool closing_check = false;   ///< also eliminates a grasp with another part between the open fingers (closing_blocker)
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
   const struct GraspLoads* loads = nullptr;
