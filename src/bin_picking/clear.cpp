@@ -4,10 +4,11 @@
 
 namespace pinch::bin_picking {
 
-PlannedPick first_untried(const PileRating& rating, const std::vector<int>& original, const ClearHistory& history,
-                          const PlacePick& place) {
+namespace {
+PlannedPick first_untried_of(const std::vector<CandidateRating>& options, const std::vector<int>& original,
+                             const ClearHistory& history, const PlacePick& place) {
   for (const bool retry : {false, true})
-    for (const CandidateRating& option : rating.ranked)
+    for (const CandidateRating& option : options)
       for (int g : option.best_first()) {
         const auto [part, at] = place(option, g);
         if (part < 0 || history.failed_parts.count(original[part]) != static_cast<std::size_t>(retry)) continue;
@@ -15,13 +16,13 @@ PlannedPick first_untried(const PileRating& rating, const std::vector<int>& orig
       }
   return {};
 }
+}  // namespace
 
-PlannedPick plan_or_pinned(const EvaluateOptions& options, const std::function<PlannedPick(const EvaluateOptions&)>& plan) {
-  PlannedPick p = plan(options);
-  if (p.part >= 0 || options.lift_check <= 0.0) return p;
-  EvaluateOptions pinned_too = options;
-  pinned_too.lift_check = 0.0;
-  p = plan(pinned_too);
+PlannedPick first_untried(const PileRating& rating, const std::vector<int>& original, const ClearHistory& history,
+                          const PlacePick& place) {
+  PlannedPick p = first_untried_of(rating.ranked, original, history, place);
+  if (p.part >= 0) return p;
+  p = first_untried_of(rating.pinned, original, history, place);
   p.pinned = p.part >= 0;
   return p;
 }
@@ -35,9 +36,7 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     const PlacePick place = [&](const CandidateRating& option, int g) {
       return std::pair<int, Eigen::Isometry3d>{option.part, bin.poses[option.part] * grasps[g]};
     };
-    return plan_or_pinned(spec.evaluate, [&](const EvaluateOptions& o) {
-      return first_untried(evaluate_pile(scene, bin, grasps, o), original, history, place);
-    });
+    return first_untried(evaluate_pile(scene, bin, grasps, spec.evaluate), original, history, place);
   };
   const ClearPlanner& plan = planner ? planner : on_true_poses;
   ClearResult out;

@@ -39,8 +39,9 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     out.all.push_back(c);
   }
   for (const auto& c : out.all)
-    if (!c.free_grasps.empty() && !(options.lift_check > 0.0 && c.pinned)) out.ranked.push_back(c);
+    if (!c.free_grasps.empty()) (options.lift_check > 0.0 && c.pinned ? out.pinned : out.ranked).push_back(c);
   rank_options(out.ranked, options.loads ? options.order : OptionOrder::kMostFreeGrasps);
+  rank_options(out.pinned, options.loads ? options.order : OptionOrder::kMostFreeGrasps);
   return out;
 }
 

@@ -31,16 +31,15 @@ nlohmann::json clear_json(const bin_picking::ClearResult& r) {
 }
 
 // The bin as the clearing left it, a pile of its own (its parts in their order of addition, their interpenetration
-// measured again); an emptied bin is no pile and writes no file. Returns the line that says which.
-std::string write_left(const std::string& path, const core::Pile& pile, const bin_picking::ClearResult& r,
-                       const bin_picking::PileModel& model) {
-  if (r.left.empty()) return "left        the bin is empty: " + path + " not written";
+// measured again); an emptied bin is no pile and writes no file.
+void write_left(const std::string& path, const core::Pile& pile, const bin_picking::ClearResult& r,
+                const bin_picking::PileModel& model) {
+  if (r.left.empty()) return;
   core::Pile left = pile;
   left.poses = r.left;
   left.spec.count = static_cast<int>(r.left.size());
   bin_picking::measure_penetration(model, left);
   io::write_pile(path, left);
-  return "wrote       " + path + " (the " + std::to_string(r.left.size()) + " parts left)";
 }
 
 }  // namespace
@@ -83,7 +82,7 @@ void add_clear(CLI::App& app) {
     if (o->sensing.on()) sensor = std::make_unique<sensing::Sensor>(o->sensing.read_camera(in.pile), in.part.mesh);
     const sensing::SensingOptions sensing = o->sensing.on() ? o->sensing.options() : sensing::SensingOptions{};
     nlohmann::json sets;
-    std::string left_line;
+    std::size_t left_parts = 0;  // in the --left pile; none: not written
     auto clear_with = [&](const char* name, const std::vector<Eigen::Isometry3d>& grasps) {
       bin_picking::ClearSpec spec = o->spec;
       spec.evaluate = o->plan->apply(spec.evaluate, in.part, in.gripper, spec.pick, grasps);
@@ -92,7 +91,7 @@ void add_clear(CLI::App& app) {
                                           sensing::sensed_planner(*sensor, in.gripper, grasps, spec.evaluate, sensing))
                  : bin_picking::clear_bin(models.model, models.surface(), in.pile, grasps, in.gripper, spec);
       sets[name] = clear_json(r);
-      if (name == std::string("G") && !o->left.empty()) left_line = write_left(o->left, in.pile, r, models.model);
+      if (name == std::string("G") && !o->left.empty()) write_left(o->left, in.pile, r, models.model), left_parts = r.left.size();
       if (o->json) return;
       std::printf("clear       %s: %d of %d parts (%.0f %%) in %zu picks, stopped: %s\n", name, r.cleared, r.parts,
                   100.0 * r.cleared_share(), r.attempts.size(), std::string(bin_picking::name(r.stop)).c_str());
@@ -114,12 +113,12 @@ void add_clear(CLI::App& app) {
     if (o->sensing.on()) out["sensed"] = {{"camera", o->sensing.camera}, {"noise", o->sensing.noise}, {"seed", o->sensing.seed}};
     if (!o->output.empty()) core::write_file_atomically(o->output, out.dump(1) + "\n");
     if (o->json) {
-      const bool left_written = left_line.rfind("wrote", 0) == 0;  // an emptied bin writes no pile
-      std::cout << nlohmann::json{{"sets", sets}, {"output", o->output}, {"left", left_written ? o->left : ""}}.dump(2) << "\n";
-    } else if (!o->output.empty()) {
-      std::printf("wrote       %s\n", o->output.c_str());
+      std::cout << nlohmann::json{{"sets", sets}, {"output", o->output}, {"left", left_parts ? o->left : ""}}.dump(2) << "\n";
+      return;
     }
-    if (!o->json && !left_line.empty()) std::printf("%s\n", left_line.c_str());
+    if (!o->output.empty()) std::printf("wrote       %s\n", o->output.c_str());
+    if (left_parts) std::printf("wrote       %s (the %zu parts left)\n", o->left.c_str(), left_parts);
+    else if (!o->left.empty()) std::printf("left        the bin is empty: %s not written\n", o->left.c_str());
   });
 }
 

@@ -73,7 +73,7 @@ SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const
   bin_picking::EvaluateOptions eo = options;
   eo.candidates = std::min(options.candidates, confident);
   r.sensed = bin_picking::evaluate_pile(seen, plan, grasps, eo);
-  for (auto* list : {&r.sensed.all, &r.sensed.ranked})  // back to SensedPile::estimated's indices
+  for (auto* list : {&r.sensed.all, &r.sensed.ranked, &r.sensed.pinned})  // back to SensedPile::estimated's indices
     for (auto& c : *list) {
       c.part = order[c.part];
       for (auto& b : c.blocked_by)
@@ -122,9 +122,7 @@ bin_picking::ClearPlanner sensed_planner(Sensor& sensor, const core::GripperSpec
       const Eigen::Isometry3d at = s.estimated.poses[option.part] * grasps[g];
       return std::pair<int, Eigen::Isometry3d>{true_part_of(s, option.part, bin, at), at};
     };
-    return bin_picking::plan_or_pinned(options, [&](const bin_picking::EvaluateOptions& o) {
-      return bin_picking::first_untried(rate_sensed(sensor.part(), s, bin, gripper, grasps, o).sensed, original, history, place);
-    });
+    return bin_picking::first_untried(rate_sensed(sensor.part(), s, bin, gripper, grasps, options).sensed, original, history, place);
   };
 }
 

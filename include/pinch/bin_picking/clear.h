@@ -61,14 +61,12 @@ using ClearPlanner = std::function<PlannedPick(const core::Pile& bin, const std:
 
 /// Where an option's grasp g would be picked: the bin's part (-1: none) and the gripper's world pose.
 using PlacePick = std::function<std::pair<int, Eigen::Isometry3d>(const CandidateRating& option, int grasp)>;
-/// The history's choice from a rating: the first option's first grasp (best first) not failed on its part, the
-/// options whose part failed since the last success after all others.
+/// The history's choice from a rating: the first valid option's first grasp (best first) not failed on its part,
+/// the options whose part failed since the last success after all others; with none, the same among the options
+/// the lift check pins, the pick then marked pinned: a cell that stops picks nothing, and a pinned part often comes
+/// out from under a light neighbour or shifts the pile so that the next rating finds an option.
 PlannedPick first_untried(const PileRating& rating, const std::vector<int>& original, const ClearHistory& history,
                           const PlacePick& place);
-/// `plan` with `options`; with a lift check and nothing found, `plan` again with the lift check off, the pick then
-/// marked pinned: a cell that stops picks nothing, and a pinned part often comes out from under a light neighbour
-/// or shifts the pile so that the next rating finds an option.
-PlannedPick plan_or_pinned(const EvaluateOptions& options, const std::function<PlannedPick(const EvaluateOptions&)>& plan);
 
 /// Picks `pile` empty with `grasps` (T_part_gripper, best first): each time the first valid option's first free
 /// grasp that has not failed on that part before (with a lift check and no option passing it, the best pinned one);

@@ -39,6 +39,7 @@ struct EvaluateOptions {
 
 struct PileRating {
   std::vector<CandidateRating> ranked;  ///< valid picking options only, in EvaluateOptions::order (ties: later part first)
+  std::vector<CandidateRating> pinned;  ///< with a lift check: the candidates with free grasps it pins, in the same order
   std::vector<CandidateRating> all;     ///< every candidate, in pile order
   int valid_options() const { return static_cast<int>(ranked.size()); }
 };
