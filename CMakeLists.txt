@@ -114,6 +114,7 @@ pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp src/geom/inside.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
           src/geom/hex_nut.cpp src/geom/messy_variants.cpp src/geom/hard_parts.cpp src/geom/skeleton_refine.cpp src/geom/repair_report.cpp
+          src/geom/convex_hull_2d.cpp
   DEPS pinch_core pinch_io)
 # the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it

@@ -9,6 +9,8 @@
 #include <limits>
 #include <vector>
 
+#include "pinch/geom/convex_hull_2d.h"
+
 namespace pinch::bin_picking {
 
 namespace {
@@ -92,25 +94,6 @@ std::vector<Point> vertex_contacts(const Shapes& s, const std::vector<Eigen::Vec
 }
 
 using Polygon = std::vector<Eigen::Vector2d>;
-
-// counter-clockwise convex hull (Andrew's monotone chain), for the hull face that several triangles make
-Polygon convex_polygon(Polygon q) {
-  std::sort(q.begin(), q.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  if (q.size() < 3) return q;
-  auto cross = [](const auto& o, const auto& a, const auto& b) { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); };
-  Polygon out(2 * q.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    while (k >= 2 && cross(out[k - 2], out[k - 1], q[i]) <= 0) --k;
-    out[k++] = q[i];
-  }
-  for (std::size_t i = q.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(out[k - 2], out[k - 1], q[i]) <= 0) --k;
-    out[k++] = q[i];
-  }
-  out.resize(k - 1);
-  return out;
-}
 
 // Sutherland-Hodgman, one edge: the part of `subject` where the affine `side` is not negative
 template <class Side>
@@ -206,7 +189,7 @@ std::vector<Point> face_contacts(const Shapes& s, const Eigen::Vector3d& normal,
   auto at_box = [&](const Vector3d& on) { return box_n.dot(box_at - on) / box_n.dot(normal); };
   auto at_hull = [&](const Vector3d& on) { return hull_n.dot(corners[0] - on) / hull_n.dot(normal); };
   auto lift = [&](const Vector2d& x) { return Vector3d(t1 * x.x() + t2 * x.y()); };
-  const Polygon patch = clip_half_plane(clip_polygon(convex_polygon(hull_face), convex_polygon(box_face)), [&](const Vector2d& x) {
+  const Polygon patch = clip_half_plane(clip_polygon(geom::convex_hull_2d(hull_face), geom::convex_hull_2d(box_face)), [&](const Vector2d& x) {
     return at_box(lift(x)) - at_hull(lift(x)) + margin;
   });
   std::vector<Point> points;

@@ -54,7 +54,6 @@ Eigen::Vector3d box_inertia(const std::vector<std::vector<btVector3>>& hulls, do
 
 void quiet_warning(const char*) {}
 
-
 // The gripper's bodies, the jaws' coupling and the actuators, closing `x`'s worldbody.
 void gripper_xml(std::ostringstream& x, const Eigen::Isometry3d& world_T_gripper, const core::GripperSpec& gripper,
                  const PickSpec& spec) {

@@ -1,6 +1,8 @@
 // Band contacts at the extrema of the clipped cross-section, with exact equal-normal reduction.
 #include "pinch/grasp/contacts.h"
 
+#include "pinch/geom/convex_hull_2d.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,29 +19,6 @@ struct BandPoint {
   Eigen::Vector3d normal;  // inward, part frame
 };
 
-double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// corners of the convex hull (Andrew's monotone chain), collinear points dropped, deterministic order
-std::vector<Eigen::Vector2d> hull_corners(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
-  p.erase(std::unique(p.begin(), p.end(), [](const auto& a, const auto& b) { return (a - b).norm() < 1e-12; }), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 1e-12) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 1e-12) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 void emit_reduced(const std::vector<BandPoint>& pts, const Eigen::Isometry3d& pose, std::uint8_t finger,
                   std::vector<core::Contact>& out) {
   std::vector<char> used(pts.size(), 0);
@@ -51,7 +30,7 @@ void emit_reduced(const std::vector<BandPoint>& pts, const Eigen::Isometry3d& po
         used[j] = 1;
         group.push_back(pts[j].x);
       }
-    for (const auto& x : hull_corners(group))
+    for (const auto& x : geom::convex_hull_2d(group))
       out.push_back({pose * Eigen::Vector3d(x.x(), 0.0, x.y()), pts[i].normal, finger});
   }
 }
