@@ -128,7 +128,7 @@ if(PINCH_SANITIZE OR PINCH_FUZZ)
   target_compile_options(pinch_geom_cgal PRIVATE -O1)
 endif()
 pinch_module(grasp
-  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp src/grasp/load_resistance.cpp src/grasp/measures.cpp src/grasp/hold_probability.cpp
+  SOURCES src/grasp/sampling_grid.cpp src/grasp/contacts.cpp src/grasp/generate.cpp src/grasp/quality.cpp src/grasp/expanding_polytope.cpp src/grasp/robustness.cpp src/grasp/score.cpp src/grasp/single_grasp.cpp src/grasp/diagnosis.cpp src/grasp/load_resistance.cpp src/grasp/contact_patch.cpp src/grasp/measures.cpp src/grasp/hold_probability.cpp
   DEPS pinch_core pinch_geom pinch_io
   PRIVATE_DEPS pinch_collide Qhull::qhull_r Threads::Threads)
 

@@ -62,7 +62,7 @@ std::vector<double> hold_probability(const geom::Part& part, const core::Gripper
         m.mu = std::max(0.0, nominal.mu * (1.0 + params.sigma_mu * z.mu));
         m.mass = std::max(0.0, nominal.mass * (1.0 + params.sigma_mass * z.mass));
         m.centre_of_mass = nominal.centre_of_mass + params.sigma_com * z.centre_of_mass;
-        held += load_resistance(contacts.data(), contacts.size(), pose, straight_down_gravity(pose), m).lambda >= 1.0;
+        held += load_resistance(contacts.data(), contacts.size(), pose, {}, straight_down_gravity(pose), m).lambda >= 1.0;
       }
       p[i] = double(held) / double(params.draws);
       const std::size_t n = ++done;

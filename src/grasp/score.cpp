@@ -57,7 +57,7 @@ void score_grasps(core::GraspSet& set, const core::Params& params, const Generat
       s.q[i] = q.q;
       s.reason[i] = static_cast<std::uint8_t>(q.reason);
       if (q.q > 0.0) s.flags[i] |= core::GraspScores::kStable;
-      const LoadResistance lr = load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose,
+      const LoadResistance lr = load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose, {},
                                                 straight_down_gravity(g.pose), load);
       s.lambda[i] = lr.lambda;
       s.binding[i] = static_cast<std::uint8_t>(lr.binding);

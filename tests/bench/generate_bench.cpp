@@ -91,7 +91,7 @@ static void BM_LoadResistanceConrodSet(benchmark::State& state) {
   for (auto _ : state)
     for (const auto& g : set.samples)
       if (g.status == core::GraspStatus::kContacts)
-        sum += grasp::load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose,
+        sum += grasp::load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose, {},
                                       grasp::straight_down_gravity(g.pose), model).lambda;
   benchmark::DoNotOptimize(sum);
   state.counters["with_contacts"] = static_cast<double>(set.count(core::GraspStatus::kContacts));

@@ -37,7 +37,7 @@ LoadModel model(double mass) {
 
 grasp::LoadResistance lambda_of(const std::vector<core::Contact>& c, const Eigen::Vector3d& gravity, const LoadModel& m,
                                 const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity()) {
-  return grasp::load_resistance(c.data(), c.size(), pose, gravity, m);
+  return grasp::load_resistance(c.data(), c.size(), pose, {}, gravity, m);
 }
 
 }  // namespace
@@ -55,7 +55,7 @@ TEST(LoadResistance, BarGrippedOffItsCentreOfMassIsHeldByTorsionAlone) {
     m.centre_of_mass = Eigen::Vector3d(0, d, 0);  // across the gripper plane: gravity twists it about the pinching axis
     const auto r = lambda_of(faces_at_x(10.0), Eigen::Vector3d::UnitZ(), m);
     const double torsion_limit = 2.0 * (2.0 / 3.0) * m.mu * m.pad_radius * m.grip_force;  // N·mm, both pads
-    EXPECT_NEAR(r.lambda, torsion_limit / (m.mass * kG * d), 1e-12) << d;
+    EXPECT_NEAR(r.lambda, torsion_limit / (m.mass * kG * d), 1e-7 * r.lambda) << d;  // the patches' radii are floats
     EXPECT_EQ(r.binding, BindingLimit::kTorsion) << d;
   }
 }
@@ -108,12 +108,13 @@ TEST(LoadResistance, MovingTheWholeGraspRigidlyChangesNothing) {
 namespace {
 
 // The same model as an LP over the pads' forces, with each disc limit replaced by a regular K-gon: inscribed
-// (inner) or circumscribed (outer). Variables: λ, N1, N2, t1(2), t2(2), τ1, τ2, m1(2), m2(2).
-double lp_lambda(const Eigen::Vector3d& f, const Eigen::Vector3d& M, const Eigen::Vector3d& x, const LoadModel& m, int K,
-                 bool outer) {
+// (inner) or circumscribed (outer). Variables: λ, N1, N2, t1(2), t2(2), τ1, τ2, m1(2), m2(2). Pad j's patch has
+// torsion radius b_j and tilt radius c_j.
+double lp_lambda(const Eigen::Vector3d& f, const Eigen::Vector3d& M, const Eigen::Vector3d& x, const LoadModel& m,
+                 const std::array<core::PadPatch, 2>& pads, int K, bool outer) {
   Eigen::Vector3d e1 = x.unitOrthogonal(), e2 = x.cross(e1);
   enum { L, N1, N2, T1, T2 = T1 + 2, TAU1 = T2 + 2, TAU2, M1, M2 = M1 + 2, kVars = M2 + 2 };
-  const double mu_t = (2.0 / 3.0) * m.mu * m.pad_radius, shrink = outer ? 1.0 : std::cos(M_PI / K);
+  const double shrink = outer ? 1.0 : std::cos(M_PI / K);
   std::vector<std::vector<std::pair<int, double>>> rows;
   std::vector<double> lo, hi;
   auto row = [&](std::vector<std::pair<int, double>> r, double l, double h) { rows.push_back(std::move(r)), lo.push_back(l), hi.push_back(h); };
@@ -130,9 +131,10 @@ double lp_lambda(const Eigen::Vector3d& f, const Eigen::Vector3d& M, const Eigen
     for (int k = 0; k < K; ++k) {
       const double cs = std::cos(2 * M_PI * k / K), sn = std::sin(2 * M_PI * k / K);
       row({{(j == 0 ? T1 : T2), cs}, {(j == 0 ? T1 : T2) + 1, sn}, {n, -m.mu * shrink}}, -COIN_DBL_MAX, 0);
-      row({{(j == 0 ? M1 : M2), cs}, {(j == 0 ? M1 : M2) + 1, sn}, {n, -m.pad_radius * shrink}}, -COIN_DBL_MAX, 0);
+      row({{(j == 0 ? M1 : M2), cs}, {(j == 0 ? M1 : M2) + 1, sn}, {n, -pads[j].tilt_radius * shrink}}, -COIN_DBL_MAX, 0);
     }
     const int tau = j == 0 ? TAU1 : TAU2;
+    const double mu_t = m.mu * pads[j].torsion_radius;
     row({{tau, 1}, {n, -mu_t}}, -COIN_DBL_MAX, 0);
     row({{tau, -1}, {n, -mu_t}}, -COIN_DBL_MAX, 0);
   }
@@ -160,7 +162,7 @@ double lp_lambda(const Eigen::Vector3d& f, const Eigen::Vector3d& M, const Eigen
 
 }  // namespace
 
-TEST(LoadResistance, ClosedFormLiesBetweenTheInnerAndOuterLinearProgramsOnRandomTwoPadGrasps) {
+TEST(LoadResistance, ClosedFormLiesBetweenTheInnerAndOuterLinearProgramsOnRandomTwoPatchGrasps) {
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.2, 1.0);
   constexpr int K = 512;
@@ -169,12 +171,14 @@ TEST(LoadResistance, ClosedFormLiesBetweenTheInnerAndOuterLinearProgramsOnRandom
     LoadModel m = model(pos(rng) * 3.0);
     m.grip_force = 80.0 * pos(rng);
     m.mu = pos(rng);
-    m.pad_radius = 10.0 * pos(rng);
+    // two patches of their own sizes: a pad on a narrow rib beside one on a broad face
+    std::array<core::PadPatch, 2> pads;
+    for (auto& p : pads) p = {1.0f, float(8.0 * pos(rng)), float(10.0 * pos(rng))};
     const Eigen::Vector3d x = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     const Eigen::Vector3d f = 10.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
     const Eigen::Vector3d M = 300.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    const double closed = grasp::load_resistance_closed_form(f, M, x, m).lambda;
-    const double inner = lp_lambda(f, M, x, m, K, false), outer = lp_lambda(f, M, x, m, K, true);
+    const double closed = grasp::load_resistance_closed_form(f, M, x, pads, m).lambda;
+    const double inner = lp_lambda(f, M, x, m, pads, K, false), outer = lp_lambda(f, M, x, m, pads, K, true);
     EXPECT_LE(inner, closed * (1 + 1e-7)) << trial;
     EXPECT_GE(outer, closed * (1 - 1e-7)) << trial;
     EXPECT_NEAR(inner, closed, 2.0 * gap * closed) << trial;

@@ -100,7 +100,7 @@ TEST(Measures, LambdaOfAGeneratedSetIsTheClosedFormOfItsOwnContacts) {
       continue;
     }
     ++contacts;
-    const auto lr = grasp::load_resistance(g.set.contacts.data() + s.contact_begin, s.contact_count, s.pose,
+    const auto lr = grasp::load_resistance(g.set.contacts.data() + s.contact_begin, s.contact_count, s.pose, {},
                                            s.pose.linear().col(2), model);
     EXPECT_EQ(sc.lambda[i], lr.lambda);
     holding += sc.lambda[i] >= 1.0;
@@ -108,6 +108,29 @@ TEST(Measures, LambdaOfAGeneratedSetIsTheClosedFormOfItsOwnContacts) {
   // the con-rod, steel, at 40 N: some of its grasps hold it and some do not
   EXPECT_GT(holding, 0u);
   EXPECT_LT(holding, contacts);
+}
+
+TEST(Measures, LambdaPatchIsTheClosedFormOverEachGraspsOwnPatches) {
+  const Generated& g = conrod_set();
+  const auto column = std::find_if(g.set.scores.columns.begin(), g.set.scores.columns.end(),
+                                   [](const auto& c) { return c.first == "lambda_patch"; });
+  ASSERT_NE(column, g.set.scores.columns.end());
+  const grasp::LoadModel model = grasp::load_model(g.set, g.params);
+  std::size_t below = 0, above = 0;
+  for (std::size_t i = 0; i < g.set.samples.size(); ++i) {
+    const auto& s = g.set.samples[i];
+    if (s.status != core::GraspStatus::kContacts) continue;
+    ASSERT_GT(s.pads[0].area, 0.0f);
+    ASSERT_GT(s.pads[1].area, 0.0f);
+    const double patch = grasp::load_resistance(g.set.contacts.data() + s.contact_begin, s.contact_count, s.pose, s.pads,
+                                                s.pose.linear().col(2), model).lambda;
+    EXPECT_EQ(column->second[i], patch);
+    below += patch < g.set.scores.lambda[i] * (1 - 1e-6);
+    above += patch > g.set.scores.lambda[i] * (1 + 1e-6);
+  }
+  // pads on ribs and edges press less than the pad-sized disc, pads flat on the shank's faces more
+  EXPECT_GT(below, 0u);
+  EXPECT_GT(above, 0u);
 }
 
 TEST(Measures, HoldProbabilityIsTheSameBytesOnOneAndTwoThreadsAndTheVerdictWithoutNoise) {

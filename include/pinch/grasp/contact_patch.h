@@ -1,0 +1,51 @@
+// The pads' contact patches: where each pad of a closed parallel-jaw grasp presses the part, found on a grid.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "pinch/core/grasp.h"
+#include "pinch/core/grasp_set.h"
+#include "pinch/core/params.h"
+#include "pinch/core/gripper.h"
+#include "pinch/core/mesh.h"
+
+namespace pinch::grasp {
+
+using core::kPatchCells;
+
+/// The patch of a uniformly pressed disc of radius a: torsion radius (2/3)a, tilt radius a, area πa².
+core::PadPatch disc_patch(double a);
+
+/// Radius of the smallest ball about the grasp point that holds both pads' faces over Psi_g's band and the fingers'
+/// width: the triangles farther away cannot touch a pad.
+double pad_reach(const core::GripperSpec& gripper);
+
+/// Both pads' patches (finger 1 at -x, finger 2 at +x) of the gripper at `pose` (T_part_gripper) closed on the part
+/// to `gap` (mm; where a linkage hand's pads have moved along z). Each pad's face is a kPatchCells² grid over the
+/// fingers' width (y) and Psi_g's band (z). Per cell, the part's surface nearest that pad along x is where the pad
+/// meets it as it closes; the patch is the cells whose surface lies within `epsilon` of the first the pad meets
+/// (the soft-finger tolerance of the contacts, so that a pad on a curved face presses a band, not a line). Which way
+/// a face is wound does not matter: a double-sided export gives the same patch. A pad that meets no cell centre (a
+/// feature thinner than a cell) presses one cell. Only the triangles in `near` are looked at.
+std::array<core::PadPatch, 2> pad_patches(const core::Mesh& mesh, const std::vector<int>& near, const Eigen::Isometry3d& pose,
+                                          const core::GripperSpec& gripper, double gap, double epsilon);
+
+/// The triangles of `near` as pad_patches reads them: their corners and bounding spheres (centre, radius), part
+/// frame. The sampler makes them once per skeleton position, for all its orientations.
+struct PatchCandidates {
+  std::vector<std::array<Eigen::Vector3d, 3>> corners;
+  std::vector<Eigen::Vector4d> spheres;
+};
+PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>& near);
+std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, const Eigen::Isometry3d& pose,
+                                          const core::GripperSpec& gripper, double gap, double epsilon);
+
+/// λ straight down with each pad pressing its own patch (GraspSample::pads), one value per sample of a scored set:
+/// the registry's lambda_patch (measures.h). λ itself keeps the pad-sized disc, as both engines' pads have it where
+/// they touch at a point.
+std::vector<double> lambda_patch_column(const core::GraspSet& set, const core::Params& params);
+
+/// The contacts' extent along the pinching axis (the pose's x), mm: how far the pads have closed.
+double contact_gap(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose);
+
+}  // namespace pinch::grasp
