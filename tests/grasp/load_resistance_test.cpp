@@ -55,7 +55,7 @@ TEST(LoadResistance, BarGrippedOffItsCentreOfMassIsHeldByTorsionAlone) {
     m.centre_of_mass = Eigen::Vector3d(0, d, 0);  // across the gripper plane: gravity twists it about the pinching axis
     const auto r = lambda_of(faces_at_x(10.0), Eigen::Vector3d::UnitZ(), m);
     const double torsion_limit = 2.0 * (2.0 / 3.0) * m.mu * m.pad_radius * m.grip_force;  // N·mm, both pads
-    EXPECT_NEAR(r.lambda, torsion_limit / (m.mass * kG * d), 1e-7 * r.lambda) << d;  // the patches' radii are floats
+    EXPECT_NEAR(r.lambda, torsion_limit / (m.mass * kG * d), 1e-12) << d;
     EXPECT_EQ(r.binding, BindingLimit::kTorsion) << d;
   }
 }
