@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
+#include "pinch/geom/cross_section.h"
 #include "pinch/grasp/load_resistance.h"
 
 namespace pinch::grasp {
@@ -97,12 +99,12 @@ core::PadPatch summarise(const std::vector<double>& h, const PadGrid& g, double 
     for (const auto& c : rims) reach = std::max(reach, (c - centroid).dot(u) + 0.5 * (g.hy * std::abs(u.x()) + g.hz * std::abs(u.y())));
     tilt = std::min(tilt, reach);
   }
-  return {float(double(cells.size()) * g.hy * g.hz), float(torsion), float(tilt)};
+  return {double(cells.size()) * g.hy * g.hz, torsion, tilt};
 }
 
 }  // namespace
 
-core::PadPatch disc_patch(double a) { return {float(M_PI * a * a), float((2.0 / 3.0) * a), float(a)}; }
+core::PadPatch disc_patch(double a) { return {M_PI * a * a, (2.0 / 3.0) * a, a}; }
 
 double pad_reach(const core::GripperSpec& gripper) {
   return std::hypot(core::grasp_region_radius(gripper), 0.5 * gripper.finger_width);
@@ -156,14 +158,26 @@ std::array<core::PadPatch, 2> pad_patches(const core::Mesh& mesh, const std::vec
   return pad_patches(patch_candidates(mesh, near), pose, gripper, gap, epsilon);
 }
 
-std::vector<double> lambda_patch_column(const core::GraspSet& set, const core::Params& params) {
+std::vector<double> lambda_patch(const geom::Part& part, const core::GripperSpec& gripper, const core::Params& params,
+                                 const core::GraspSet& set) {
   const LoadModel model = load_model(set, params);
+  const double reach = pad_reach(gripper) + 1e-6;
   std::vector<double> out(set.samples.size(), 0.0);
-  for (std::size_t i = 0; i < set.samples.size(); ++i) {
-    const core::GraspSample& g = set.samples[i];
-    if (g.status != core::GraspStatus::kContacts) continue;
-    out[i] = load_resistance(set.contacts.data() + g.contact_begin, g.contact_count, g.pose, g.pads, straight_down_gravity(g.pose),
-                             model).lambda;
+  // the samples of one skeleton position share its point, so its triangles are gathered once (the scan through the
+  // whole mesh is what a grasp would cost otherwise)
+  std::map<std::pair<int, int>, std::vector<std::size_t>> positions;
+  for (std::size_t i = 0; i < set.samples.size(); ++i)
+    if ((set.scores.flags[i] & core::GraspScores::kRobust) && set.samples[i].status == core::GraspStatus::kContacts)
+      positions[{set.samples[i].index.segment, set.samples[i].index.i_d}].push_back(i);
+  for (const auto& [position, samples] : positions) {
+    const PatchCandidates near =
+        patch_candidates(part.mesh, geom::triangles_near(part.mesh, set.samples[samples.front()].pose.translation(), reach));
+    for (std::size_t i : samples) {
+      const core::GraspSample& g = set.samples[i];
+      const core::Contact* contacts = set.contacts.data() + g.contact_begin;
+      const auto pads = pad_patches(near, g.pose, gripper, contact_gap(contacts, g.contact_count, g.pose), params.epsilon);
+      out[i] = load_resistance(contacts, g.contact_count, g.pose, pads, straight_down_gravity(g.pose), model).lambda;
+    }
   }
   return out;
 }

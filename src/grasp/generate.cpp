@@ -8,7 +8,6 @@
 #include <thread>
 
 #include "pinch/collide/gripper_collider.h"
-#include "pinch/grasp/contact_patch.h"
 #include "pinch/core/error.h"
 #include "pinch/core/parallel.h"
 #include "pinch/geom/average_radius.h"
@@ -77,10 +76,9 @@ struct PositionContext {
   const geom::Part& part;
   const core::GridShape& grid;
   const core::Params& params;
-  const core::GripperSpec& gripper;
   const collide::GripperCollider collider;
   const core::GraspRegion region;
-  const double reach;  // the pads' reach: triangles farther from the skeleton point cannot be touched
+  const double reach;  // the grasp region's radius: triangles farther from the skeleton point cannot be touched
   std::vector<SegmentFrame> frames;
 };
 
@@ -93,7 +91,6 @@ bool evaluate_position(const PositionContext& c, int s, int i_d, core::GraspSet&
   const core::GridShape& grid = c.grid;
   const double d = i_d * grid.delta_d;
   const std::vector<int> near = geom::triangles_near(c.part.mesh, c.frames[s].origin + d * c.frames[s].t, c.reach);
-  const PatchCandidates candidates = patch_candidates(c.part.mesh, near);
   std::vector<geom::SectionSegment> section;
   for (int it = 0; it < grid.n_theta; ++it) {
     if (options.cancel && options.cancel->load()) return false;
@@ -118,9 +115,6 @@ bool evaluate_position(const PositionContext& c, int s, int i_d, core::GraspSet&
       if (g.status != core::GraspStatus::kContacts) contacts.resize(before);
       g.contact_begin = static_cast<std::uint32_t>(before);  // local for now, made global by assemble_contacts
       g.contact_count = static_cast<std::uint32_t>(contacts.size() - before);
-      if (g.status == core::GraspStatus::kContacts)
-        g.pads = pad_patches(candidates, g.pose, c.gripper, contact_gap(contacts.data() + before, g.contact_count, g.pose),
-                             c.params.epsilon);
       const auto t3 = Clock::now();
       times.slicing += std::chrono::duration<double>(t2 - t1).count();
       times.contacts += std::chrono::duration<double>(t3 - t2).count();
@@ -172,8 +166,8 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   for (int s = 0; s < static_cast<int>(set.grid.n_d.size()); ++s)
     for (int i = 0; i < set.grid.n_d[s]; ++i) positions.emplace_back(s, i);
   std::vector<std::vector<core::Contact>> contacts_of(positions.size());
-  PositionContext context{part, set.grid, params, gripper, collide::GripperCollider(part.mesh, gripper),
-                          core::grasp_region(gripper), pad_reach(gripper) * (1.0 + 1e-9) + 1e-9, {}};
+  PositionContext context{part, set.grid, params, collide::GripperCollider(part.mesh, gripper), core::grasp_region(gripper),
+                          core::grasp_region_radius(gripper) * (1.0 + 1e-9) + 1e-9, {}};
   for (int s = 0; s < static_cast<int>(skeleton.segments.size()); ++s) context.frames.push_back(segment_frame(skeleton, s));
 
   std::atomic<std::size_t> next{0}, done{0};

@@ -4,30 +4,24 @@
 #include <cmath>
 #include <limits>
 
+#include "pinch/grasp/contact_patch.h"
+
 
 namespace pinch::grasp {
 
-namespace {
-
-// A pad's limits in double precision: the patches are stored as floats, the disc is exact.
-struct PadRadii {
-  double torsion, tilt;
-};
-PadRadii radii(const core::PadPatch& p) { return {p.torsion_radius, p.tilt_radius}; }
-PadRadii disc_radii(double a) { return {(2.0 / 3.0) * a, a}; }
-
-LoadResistance closed_form(const Eigen::Vector3d& force, const Eigen::Vector3d& moment, const Eigen::Vector3d& pinch_axis,
-                           const std::array<PadRadii, 2>& pads, const LoadModel& model) {
+LoadResistance load_resistance_closed_form(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
+                                           const Eigen::Vector3d& pinch_axis, const std::array<core::PadPatch, 2>& pads,
+                                           const LoadModel& model) {
   const Eigen::Vector3d x = pinch_axis.normalized();
   const double f_x = std::abs(force.dot(x)), f_t = (force - force.dot(x) * x).norm();
   const double m_x = std::abs(moment.dot(x)), m_t = (moment - moment.dot(x) * x).norm();
   const double F = model.grip_force, mu = model.mu;
-  const PadRadii& off = force.dot(x) > 0.0 ? pads[0] : pads[1];  // the pad the load along x unloads
-  const double b = pads[0].torsion + pads[1].torsion, c = pads[0].tilt + pads[1].tilt;
+  const core::PadPatch& off = force.dot(x) > 0.0 ? pads[0] : pads[1];  // the pad the load along x unloads
+  const double b = pads[0].torsion_radius + pads[1].torsion_radius, c = pads[0].tilt_radius + pads[1].tilt_radius;
   // each limit as (numerator, denominator): λ ≤ numerator / denominator
   const std::array<std::pair<double, double>, 4> limits{{{2.0 * mu * F, f_t + mu * f_x},
-                                                          {mu * b * F, m_x + mu * off.torsion * f_x},
-                                                          {c * F, m_t + off.tilt * f_x},
+                                                          {mu * b * F, m_x + mu * off.torsion_radius * f_x},
+                                                          {c * F, m_t + off.tilt_radius * f_x},
                                                           {F, f_x}}};
   LoadResistance out{kUnloadedLambda, BindingLimit::kUnloaded};
   const double scale = std::max(0.5 * c, 1e-9);
@@ -41,18 +35,10 @@ LoadResistance closed_form(const Eigen::Vector3d& force, const Eigen::Vector3d& 
   return out;
 }
 
-}  // namespace
-
-LoadResistance load_resistance_closed_form(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
-                                           const Eigen::Vector3d& pinch_axis, const std::array<core::PadPatch, 2>& pads,
-                                           const LoadModel& model) {
-  return closed_form(force, moment, pinch_axis, {radii(pads[0]), radii(pads[1])}, model);
-}
-
 LoadResistance load_resistance_closed_form(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
                                            const Eigen::Vector3d& pinch_axis, const LoadModel& model) {
-  const PadRadii disc = disc_radii(model.pad_radius);
-  return closed_form(force, moment, pinch_axis, {disc, disc}, model);
+  const core::PadPatch disc = disc_patch(model.pad_radius);
+  return load_resistance_closed_form(force, moment, pinch_axis, {disc, disc}, model);
 }
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> load_wrench(const Eigen::Vector3d& origin, const Eigen::Vector3d& gravity_direction,
@@ -81,9 +67,10 @@ PinchLine pinch_line(const core::Contact* contacts, std::size_t count, const Eig
 LoadResistance load_resistance(const PinchLine& line, const Eigen::Vector3d& gravity_direction, const LoadModel& model) {
   if (!line.valid) return {};
   const auto [f, m] = load_wrench(line.origin, gravity_direction, model);
-  std::array<PadRadii, 2> pads;
-  for (int j = 0; j < 2; ++j) pads[j] = line.pads[j].area > 0.0f ? radii(line.pads[j]) : disc_radii(model.pad_radius);
-  return closed_form(f, m, line.axis, pads, model);
+  std::array<core::PadPatch, 2> pads = line.pads;
+  for (core::PadPatch& p : pads)
+    if (!(p.area > 0.0)) p = disc_patch(model.pad_radius);
+  return load_resistance_closed_form(f, m, line.axis, pads, model);
 }
 
 LoadResistance load_resistance(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose,

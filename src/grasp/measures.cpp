@@ -1,8 +1,6 @@
 // The built-in rows of the measure registry and its lookups (measures.h).
 #include "pinch/grasp/measures.h"
 
-#include "pinch/grasp/contact_patch.h"
-
 namespace pinch::grasp {
 
 namespace {
@@ -24,10 +22,11 @@ std::vector<Measure>& registry() {
        "Monte-Carlo probability that lambda >= 1 when pose, μ, mass and centre of mass are perturbed "
        "(hold_probability.h)",
        nullptr},
-      {"lambda_patch", "", "lambda's inputs and each pad's contact patch (contact_patch.h)", "no contacts on both fingers",
+      {"lambda_patch", "", "the mesh, the gripper and lambda's inputs",
+       "not robust (not computed), or no contacts on both fingers",
        "load resistance with each pad's torsion and tilt limits from its contact patch instead of the pad-sized disc, "
-       "gravity along the approach; >= 1 holds",
-       lambda_patch_column},
+       "gravity along the approach (contact_patch.h); >= 1 holds",
+       nullptr},
   };
   return r;
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "pinch/grasp/contact_patch.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 
@@ -60,6 +61,7 @@ void GenerationWorker::start(const geom::Part& part, const core::Skeleton& skele
       }
       o.progress = [this](std::size_t d, std::size_t t) { done_ = t + d, total_ = 2 * t; };
       grasp::score_grasps(set, params, o);
+      set.scores.columns.emplace_back("lambda_patch", grasp::lambda_patch(part, gripper, params, set));
       std::lock_guard<std::mutex> lock(mutex_);
       result_ = std::move(set);
     } catch (const grasp::Cancelled&) {

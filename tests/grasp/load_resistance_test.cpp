@@ -173,7 +173,7 @@ TEST(LoadResistance, ClosedFormLiesBetweenTheInnerAndOuterLinearProgramsOnRandom
     m.mu = pos(rng);
     // two patches of their own sizes: a pad on a narrow rib beside one on a broad face
     std::array<core::PadPatch, 2> pads;
-    for (auto& p : pads) p = {1.0f, float(8.0 * pos(rng)), float(10.0 * pos(rng))};
+    for (auto& p : pads) p = {1.0, 8.0 * pos(rng), 10.0 * pos(rng)};
     const Eigen::Vector3d x = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     const Eigen::Vector3d f = 10.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
     const Eigen::Vector3d M = 300.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));

@@ -10,6 +10,9 @@
 #include "pinch/geom/part.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/hold_probability.h"
+#include "pinch/grasp/contact_patch.h"
+#include "pinch/grasp/contacts.h"
+#include "pinch/geom/cross_section.h"
 #include "pinch/grasp/load_resistance.h"
 #include "pinch/grasp/measures.h"
 #include "pinch/grasp/score.h"
@@ -110,23 +113,29 @@ TEST(Measures, LambdaOfAGeneratedSetIsTheClosedFormOfItsOwnContacts) {
   EXPECT_LT(holding, contacts);
 }
 
-TEST(Measures, LambdaPatchIsTheClosedFormOverEachGraspsOwnPatches) {
+TEST(Measures, LambdaPatchIsTheClosedFormOverEachRobustGraspsOwnPatches) {
   const Generated& g = conrod_set();
-  const auto column = std::find_if(g.set.scores.columns.begin(), g.set.scores.columns.end(),
-                                   [](const auto& c) { return c.first == "lambda_patch"; });
-  ASSERT_NE(column, g.set.scores.columns.end());
+  const std::vector<double> column = grasp::lambda_patch(g.part, g.gripper, g.params, g.set);
+  ASSERT_EQ(column.size(), g.set.samples.size());
   const grasp::LoadModel model = grasp::load_model(g.set, g.params);
   std::size_t below = 0, above = 0;
+  std::vector<geom::SectionSegment> section;
+  std::vector<core::Contact> contacts;
   for (std::size_t i = 0; i < g.set.samples.size(); ++i) {
     const auto& s = g.set.samples[i];
-    if (s.status != core::GraspStatus::kContacts) continue;
-    ASSERT_GT(s.pads[0].area, 0.0f);
-    ASSERT_GT(s.pads[1].area, 0.0f);
-    const double patch = grasp::load_resistance(g.set.contacts.data() + s.contact_begin, s.contact_count, s.pose, s.pads,
-                                                s.pose.linear().col(2), model).lambda;
-    EXPECT_EQ(column->second[i], patch);
-    below += patch < g.set.scores.lambda[i] * (1 - 1e-6);
-    above += patch > g.set.scores.lambda[i] * (1 + 1e-6);
+    if (!(g.set.scores.flags[i] & core::GraspScores::kRobust)) {
+      EXPECT_EQ(column[i], 0.0);
+      continue;
+    }
+    // the patches found again from scratch, where contacts_at slices the part
+    ASSERT_EQ(grasp::contacts_at(g.part.mesh, g.gripper, s.pose, g.params.epsilon, section, contacts), core::GraspStatus::kContacts);
+    const auto pads = grasp::pad_patches(g.part.mesh, geom::triangles_near(g.part.mesh, s.pose.translation(), 1e3), s.pose, g.gripper,
+                                         grasp::contact_gap(contacts.data(), contacts.size(), s.pose), g.params.epsilon);
+    ASSERT_GT(pads[0].area, 0.0);
+    ASSERT_GT(pads[1].area, 0.0);
+    EXPECT_EQ(column[i], grasp::load_resistance(contacts.data(), contacts.size(), s.pose, pads, s.pose.linear().col(2), model).lambda);
+    below += column[i] < g.set.scores.lambda[i] * (1 - 1e-6);
+    above += column[i] > g.set.scores.lambda[i] * (1 + 1e-6);
   }
   // pads on ribs and edges press less than the pad-sized disc, pads flat on the shank's faces more
   EXPECT_GT(below, 0u);

@@ -36,14 +36,13 @@ struct Contact {
 /// patch, the torque about the pad's normal is at most μN·torsion_radius (the patch's mean distance from its
 /// centroid: (2/3)a on a disc of radius a), and the centre of pressure can move tilt_radius from the centroid
 /// whichever way (the patch's least reach from it: a on the disc). Area 0: not found (grasp/contact_patch.h).
-/// Floats: every sample of the grid carries two.
 /// Cells along each side of the grid a pad's patch is found on: the smallest patch the model resolves is one cell.
 inline constexpr int kPatchCells = 12;
 
 struct PadPatch {
-  float area = 0.0f;            ///< mm²
-  float torsion_radius = 0.0f;  ///< mm
-  float tilt_radius = 0.0f;     ///< mm
+  double area = 0.0;            ///< mm²
+  double torsion_radius = 0.0;  ///< mm
+  double tilt_radius = 0.0;     ///< mm
 };
 
 struct GraspSample {
@@ -52,7 +51,6 @@ struct GraspSample {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< gripper frame G in the part frame (T_part_gripper)
   GraspStatus status = GraspStatus::kEmpty;
   std::uint32_t contact_begin = 0, contact_count = 0;  ///< range in GraspSet::contacts
-  std::array<PadPatch, 2> pads{};  ///< fingers 1 and 2, with contacts only (found by the sampler, not stored in files)
 };
 
 }  // namespace pinch::core

@@ -6,6 +6,7 @@
 #include "pinch/core/grasp.h"
 #include "pinch/core/grasp_set.h"
 #include "pinch/core/params.h"
+#include "pinch/geom/part.h"
 #include "pinch/core/gripper.h"
 #include "pinch/core/mesh.h"
 
@@ -40,10 +41,12 @@ PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>&
 std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, const Eigen::Isometry3d& pose,
                                           const core::GripperSpec& gripper, double gap, double epsilon);
 
-/// λ straight down with each pad pressing its own patch (GraspSample::pads), one value per sample of a scored set:
-/// the registry's lambda_patch (measures.h). λ itself keeps the pad-sized disc, as both engines' pads have it where
-/// they touch at a point.
-std::vector<double> lambda_patch_column(const core::GraspSet& set, const core::Params& params);
+/// The registry's lambda_patch (measures.h): for the robust samples of a scored set (others get 0), λ straight down
+/// with each pad pressing its own patch, found where the grasp's contacts are. λ itself keeps the pad-sized disc, as
+/// both engines' pads have it where they touch at a point. Robust samples only, as p_hold: the patches cost more than
+/// the rest of λ, and a planner's sets are drawn from the robust ones.
+std::vector<double> lambda_patch(const geom::Part& part, const core::GripperSpec& gripper, const core::Params& params,
+                                 const core::GraspSet& set);
 
 /// The contacts' extent along the pinching axis (the pose's x), mm: how far the pads have closed.
 double contact_gap(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose);
