@@ -9,7 +9,7 @@ grasp::LoadResistance GraspLoads::in_pile(std::size_t g, const Eigen::Matrix3d& 
   return grasp::load_resistance(lines[g], world_R_part.transpose() * Eigen::Vector3d(0, 0, -1), model);
 }
 
-GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, const PickSpec& spec,
+GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, double epsilon, const PickSpec& spec,
                             const std::vector<Eigen::Isometry3d>& grasps) {
   GraspLoads out;
   out.model.grip_force = spec.finger_force;
@@ -21,7 +21,7 @@ GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gri
   std::vector<geom::SectionSegment> section;
   std::vector<core::Contact> contacts;
   for (const Eigen::Isometry3d& pose : grasps) {
-    const bool ok = grasp::contacts_at(part.mesh, gripper, pose, spec.epsilon, section, contacts) == core::GraspStatus::kContacts;
+    const bool ok = grasp::contacts_at(part.mesh, gripper, pose, epsilon, section, contacts) == core::GraspStatus::kContacts;
     out.lines.push_back(ok ? grasp::pinch_line(contacts.data(), contacts.size(), pose) : grasp::PinchLine{});
   }
   return out;

@@ -176,9 +176,9 @@ PickExperimentResult run_pick_experiment(const geom::Part& part, const core::Ske
   std::atomic<std::size_t> done{0};
   // every set's contact patches, once: λ of each trial, and the best grasps when ranked by load
   const Sets sets{gripper, generated, nominal, predict, spec,
-                  make_grasp_loads(part, gripper, spec.pick, generated),
-                  make_grasp_loads(part, gripper, spec.pick, nominal),
-                  predict.empty() ? GraspLoads{} : make_grasp_loads(part, gripper, spec.pick, predict)};
+                  make_grasp_loads(part, gripper, spec.epsilon, spec.pick, generated),
+                  make_grasp_loads(part, gripper, spec.epsilon, spec.pick, nominal),
+                  predict.empty() ? GraspLoads{} : make_grasp_loads(part, gripper, spec.epsilon, spec.pick, predict)};
   auto worker = [&] {
     const ExperimentWorker w(part, skeleton);
     for (int i; (i = next++) < piles;) {

@@ -91,7 +91,7 @@ void run_picks(Opts& o, const io::GraspSelection& set, const core::GripperSpec& 
   PickExperimentArgs& a = o.pick;
   a.spec.pick = o.physics->spec();
   a.spec.both_engines = o.physics->both();
-  a.spec.pick.epsilon = params.epsilon;  // the pads' patches as generation found them
+  a.spec.epsilon = params.epsilon;
   a.spec.piles = o.spec;
   const double settings[] = {o.spec.evaluate.lift_check, o.spec.evaluate.approach_path, o.spec.evaluate.reach_cone_deg};
   for (int c = 0; c < 3; ++c)

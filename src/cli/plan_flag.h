@@ -25,7 +25,7 @@ class PlanFlag {
                                      const bin_picking::PickSpec& spec, const std::vector<Eigen::Isometry3d>& grasps) {
     if (!on_) return base;
     loads_.push_back(std::make_unique<bin_picking::GraspLoads>(
-        bin_picking::make_grasp_loads(part, gripper, spec, grasps)));
+        bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, spec, grasps)));
     return bin_picking::planned_for_hold(base, loads_.back().get());
   }
   /// The "plan" entry of the picks and clearing files.

@@ -35,14 +35,14 @@ std::pair<int, int> cell_span(double lo, double hi, double origin, double per) {
   return {first, last};
 }
 
-// How far out towards pad k the triangle (gripper frame) lies over the cell centres it covers (sign[k]·x: -x for
-// finger 1, +x for finger 2), the largest per cell kept in out[k] and over all cells in top[k]. Column by column:
+// How far out towards pad k the triangle (gripper frame) lies over the cell centres it covers (kSign[k]·x: -x for
+// finger 1, +x for finger 2), the largest per cell kept in `out` and over all cells in `top`. Column by column:
 // where the column's line crosses the triangle, then the plane's x at each cell centre in that stretch.
 constexpr std::array<double, 2> kSign{-1.0, 1.0};
 void rasterise(const std::array<Eigen::Vector3d, 3>& p, const PadGrid& g, int k, std::vector<double>& out, double& top) {
   const double sign = kSign[k];
   std::array<Eigen::Vector2d, 3> q;
-  for (int k = 0; k < 3; ++k) q[k] = {p[k].y(), p[k].z()};
+  for (int v = 0; v < 3; ++v) q[v] = {p[v].y(), p[v].z()};
   const double area = cross(q[1] - q[0], q[2] - q[0]);
   if (std::abs(area) < 1e-12) return;  // edge-on to the pads: its neighbours carry the surface
   // x = x0 + gy (y - y0) + gz (z - z0) over the triangle's plane

@@ -140,7 +140,7 @@ TEST(Pick, OnTheConrodPlannedPicksHoldAsTheLoadMeasureSays) {
   int held[2][2] = {{0, 0}, {0, 0}}, tried[2][2] = {{0, 0}, {0, 0}};  // [q = 0 or top 10 %][λ as it lies < 0.8 or ≥ 1]
   for (int set = 0; set < 2; ++set) {
     const std::vector<Eigen::Isometry3d>& grasps = set ? top : zero;
-    const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, {}, grasps);
+    const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, c.params.epsilon, {}, grasps);
     for (unsigned seed = 1; seed <= kPiles; ++seed) {
       core::PileSpec spec;
       spec.seed = seed;
@@ -180,7 +180,7 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
   spec.seed = 2;
   const core::Pile pile = bin_picking::simulate_pile(model, spec);
   const collide::SceneCollider scene(c.part.mesh, pile.poses, c.gripper);
-  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, {}, grasps);
+  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(c.part, c.gripper, c.params.epsilon, {}, grasps);
   const bin_picking::PileRating paper = bin_picking::evaluate_pile(scene, pile, grasps);
   const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
   ASSERT_GE(planned.valid_options(), 2);

@@ -10,9 +10,9 @@
 
 namespace pinch::bin_picking {
 
-/// The load model of the picks (PickSpec's density, μ, finger force and lift acceleration) and, per grasp of a set,
-/// its pinching line (the midpoint of its two contact centroids, its pinching axis and its pads' patches, in the
-/// part frame; invalid without contacts on both fingers: λ = 0).
+/// The load model of the picks (PickSpec's density, μ, finger force and lift acceleration, the gripper's pad radius)
+/// and, per grasp of a set, its pinching line (the midpoint of its two contact centroids and its pinching axis, in
+/// the part frame; invalid without contacts on both fingers: λ = 0).
 struct GraspLoads {
   grasp::LoadModel model;
   std::vector<grasp::PinchLine> lines;
@@ -20,9 +20,8 @@ struct GraspLoads {
   grasp::LoadResistance in_pile(std::size_t g, const Eigen::Matrix3d& world_R_part) const;
 };
 
-/// Contacts and pad patches of each grasp (T_part_gripper) by the same code as generation, with the soft-finger
-/// tolerance spec.epsilon (mm).
-GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, const PickSpec& spec,
+/// Contacts of each grasp (T_part_gripper) by the same code as generation, with the soft-finger tolerance ε (mm).
+GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, double epsilon, const PickSpec& spec,
                             const std::vector<Eigen::Isometry3d>& grasps);
 
 }  // namespace pinch::bin_picking

@@ -25,7 +25,6 @@ inline std::string_view name(PickEngine e) { return kPickEngineNames[static_cast
 /// output of `pinch pick`.
 struct PickSpec {
   double density = core::kDefaultDensity;  ///< kg/m³ of the part; its mass is this times the mesh's volume
-  double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ reads
   double mu = core::kDefaultMu;  ///< Coulomb friction between part and fingers, as in q's model (parts on parts: μ²)
   double finger_force = core::kDefaultGripForce;  ///< N: each finger's force limit while closing and holding
   /// m/s²: only λ's load (grasp_loads.h) uses it; the simulated lift starts at its speed at once

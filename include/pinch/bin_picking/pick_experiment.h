@@ -27,6 +27,7 @@ struct PickExperimentSpec {
   int clear_piles = 20;           ///< the first this many piles are also cleared with {G} and with {N}
   int max_failures_in_a_row = 5;  ///< clearing stops after this many failed picks in a row
   std::array<double, kChecks> checks{kPlanLiftCheck, 100.0, kPlanReachCone, 1.0};  ///< the checks' settings, in kCheckNames' order: mm, mm, deg, on
+  double epsilon = core::Params{}.epsilon;  ///< mm: the soft-finger tolerance of the contacts λ is computed from
   /// each option's best grasp is the free grasp with the largest λ as the part lies, not the set's first free one
   bool rank_by_load = false;
   /// beyond the paper, a planner for picks that hold: options ranked by λ as the part lies (rank_by_load on), and

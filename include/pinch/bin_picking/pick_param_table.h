@@ -27,7 +27,6 @@ inline constexpr PickParam kPickParams[] = {
     {{"hold_rotation_deg", nullptr, "hold rotation", "deg", 0, 180, false, "how far the part may turn against the fingers and still be held"}, &PickSpec::hold_rotation},
     {{"finger_mass_kg", nullptr, "finger mass", "kg", 0.001, 100, false, "each finger's mass"}, &PickSpec::finger_mass},
     {{"settle_time_s", nullptr, "settle time", "s", 0, 60, false, "how long the pile may take to come to rest after a pick"}, &PickSpec::settle_time},
-    {{"epsilon_mm", nullptr, "epsilon", "mm", 0, 1e4, false, "the soft-finger tolerance of the contacts lambda reads"}, &PickSpec::epsilon},
     {{"lift_acceleration_m_s2", nullptr, "lift acceleration", "m/s²", 0, core::kLiftAccelerationMax, false, "the lift's acceleration, added to g in lambda's load"}, &PickSpec::lift_acceleration},
 };
 

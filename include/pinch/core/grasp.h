@@ -36,9 +36,6 @@ struct Contact {
 /// patch, the torque about the pad's normal is at most μN·torsion_radius (the patch's mean distance from its
 /// centroid: (2/3)a on a disc of radius a), and the centre of pressure can move tilt_radius from the centroid
 /// whichever way (the patch's least reach from it: a on the disc). Area 0: not found (grasp/contact_patch.h).
-/// Cells along each side of the grid a pad's patch is found on: the smallest patch the model resolves is one cell.
-inline constexpr int kPatchCells = 12;
-
 struct PadPatch {
   double area = 0.0;            ///< mm²
   double torsion_radius = 0.0;  ///< mm

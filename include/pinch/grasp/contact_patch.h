@@ -5,14 +5,15 @@
 
 #include "pinch/core/grasp.h"
 #include "pinch/core/grasp_set.h"
-#include "pinch/core/params.h"
-#include "pinch/geom/part.h"
 #include "pinch/core/gripper.h"
 #include "pinch/core/mesh.h"
+#include "pinch/core/params.h"
+#include "pinch/geom/part.h"
 
 namespace pinch::grasp {
 
-using core::kPatchCells;
+/// Cells along each side of the grid a pad's patch is found on: the smallest patch the model resolves is one cell.
+inline constexpr int kPatchCells = 12;
 
 /// The patch of a uniformly pressed disc of radius a: torsion radius (2/3)a, tilt radius a, area πa².
 core::PadPatch disc_patch(double a);
@@ -32,7 +33,7 @@ std::array<core::PadPatch, 2> pad_patches(const core::Mesh& mesh, const std::vec
                                           const core::GripperSpec& gripper, double gap, double epsilon);
 
 /// The triangles of `near` as pad_patches reads them: their corners and bounding spheres (centre, radius), part
-/// frame. The sampler makes them once per skeleton position, for all its orientations.
+/// frame. lambda_patch makes them once per skeleton position, for all its orientations.
 struct PatchCandidates {
   std::vector<std::array<Eigen::Vector3d, 3>> corners;
   std::vector<Eigen::Vector4d> spheres;
