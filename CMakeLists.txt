@@ -219,8 +219,11 @@ target_compile_definitions(pinch_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER
 set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-include;glad/gl.h")
 target_link_libraries(pinch_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW pinch_glad)
 target_include_directories(pinch_imgui_backends PUBLIC /usr/include/imgui PRIVATE /usr/include/imgui/backends)
-add_library(pinch_studio STATIC src/studio/studio_app.cpp src/studio/studio_files.cpp src/studio/studio_jobs.cpp src/studio/studio_pick.cpp src/studio/studio_sensed_view.cpp src/studio/studio_panels.cpp src/studio/document.cpp src/studio/commands.cpp src/studio/script.cpp src/studio/part_line_and_hints.cpp src/studio/orbit_camera.cpp src/studio/skeleton_editor.cpp
-  src/studio/generation_worker.cpp src/studio/session_file.cpp)
+add_library(pinch_studio STATIC src/studio/session_files.cpp src/studio/session_jobs.cpp src/studio/session_piles.cpp
+  src/studio/generation_job.cpp src/studio/document.cpp src/studio/session_file.cpp src/studio/skeleton_editor.cpp
+  src/studio/viewport.cpp src/studio/orbit_camera.cpp
+  src/studio/panel_menu_and_browser.cpp src/studio/panel_parameters.cpp src/studio/panel_inspector.cpp src/studio/panel_skeleton_and_status.cpp
+  src/studio/studio_app.cpp src/studio/commands.cpp src/studio/script.cpp)
 target_include_directories(pinch_studio PUBLIC ${PROJECT_SOURCE_DIR}/src/studio)
 target_link_libraries(pinch_studio PUBLIC pinch_sensing pinch_scene pinch_render pinch_bin_picking pinch_collide pinch_grasp pinch_geom_cgal pinch_imgui_backends Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(pinch_studio PRIVATE -Wall -Wextra -Wno-sign-compare)

@@ -19,7 +19,7 @@ set(PINCH_TESTS
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp grasp/load_resistance_test.cpp grasp/measures_test.cpp grasp/contact_patch_test.cpp
   describe/gripper_description_test.cpp describe/gripper_model_test.cpp bin_picking/evaluate_test.cpp bin_picking/pick_test.cpp bin_picking/mujoco_pick_test.cpp bin_picking/mujoco_box_hull_test.cpp bin_picking/clear_test.cpp bin_picking/prediction_statistics_test.cpp bin_picking/statistics_test.cpp bin_picking/pile_test.cpp bin_picking/hull_contact_test.cpp bin_picking/penetration_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
-  studio/studio_test.cpp studio/studio_pick_test.cpp studio/studio_sensed_test.cpp studio/studio_gripper_test.cpp studio/session_file_test.cpp studio/inspect_filter_test.cpp studio/moving_view_test.cpp studio/document_test.cpp render/view_options_test.cpp render/image_quality_test.cpp
+  studio/studio_test.cpp studio/studio_pick_test.cpp studio/studio_sensed_test.cpp studio/studio_gripper_test.cpp studio/session_file_test.cpp studio/session_test.cpp studio/inspect_filter_test.cpp studio/moving_view_test.cpp studio/document_test.cpp render/view_options_test.cpp render/image_quality_test.cpp
   cli/batch_test.cpp cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp cli/pick_cli_test.cpp
   sensing/depth_camera_test.cpp sensing/pose_estimation_test.cpp sensing/sensed_rating_test.cpp)
 add_executable(pinch_tests ${PINCH_TESTS})
@@ -40,7 +40,7 @@ gtest_discover_tests(pinch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 
 # the threaded paths alone, small enough to build and run under ThreadSanitizer (PINCH_SANITIZE=thread)
 # no plugin: the threaded paths read no SDF hand and estimate no pose, and the ThreadSanitizer stage need not build them
-add_executable(pinch_thread_tests threads/threads_test.cpp ${PROJECT_SOURCE_DIR}/src/studio/generation_worker.cpp)
+add_executable(pinch_thread_tests threads/threads_test.cpp ${PROJECT_SOURCE_DIR}/src/studio/generation_job.cpp)
 target_include_directories(pinch_thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)
 target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin_picking pinch_grasp pinch_io GTest::gtest_main Threads::Threads)
 gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

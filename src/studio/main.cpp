@@ -25,15 +25,15 @@ int run_window(const std::string& part, const std::string& units, const std::str
   ImGui::CreateContext();
   ImGui::StyleColorsLight();
   studio::StudioApp app(*ctx, ctx->width(), ctx->height());
-  app.doc.gripper = gripper;
+  app.session.doc.gripper = gripper;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   glfwSetWindowUserPointer(window, &app);
   glfwSetDropCallback(window, [](GLFWwindow* win, int n, const char** paths) {
-    if (n > 0) static_cast<studio::StudioApp*>(glfwGetWindowUserPointer(win))->open_part(paths[0]);
+    if (n > 0) static_cast<studio::StudioApp*>(glfwGetWindowUserPointer(win))->session.open_part(paths[0]);
   });
-  if (!part.empty()) app.open_part(part, units);
-  if (!skeleton.empty()) app.open_skeleton(skeleton);
+  if (!part.empty()) app.session.open_part(part, units);
+  if (!skeleton.empty()) app.session.open_skeleton(skeleton);
   glfwSwapInterval(1);
   for (int f = 0; !app.quit && (frames <= 0 || f < frames); ++f) {
     glfwPollEvents();
@@ -52,7 +52,7 @@ int run_window(const std::string& part, const std::string& units, const std::str
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window);
   }
-  std::printf("status      %s\n", app.status.text.c_str());
+  std::printf("status      %s\n", app.session.status.text.c_str());
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -30,7 +30,7 @@ struct Script {
   std::string error;
   void frame() { headless_frame(app, w, h); }
   bool fail(const std::string& why) { return error = why, false; }
-  bool ok_unless_error() { return app.status.failed() ? fail(app.status.text) : true; }
+  bool ok_unless_error() { return app.session.status.failed() ? fail(app.session.status.text) : true; }
   void click(double x, double y, int button) {
     ImGuiIO& io = ImGui::GetIO();
     io.MousePos = ImVec2(float(x), float(y));
@@ -41,7 +41,7 @@ struct Script {
     frame();
   }
   /// A world point's pixel: ImGui floors the mouse position, so half a pixel more makes that the nearest pixel.
-  Eigen::Vector2d pixel(const Eigen::Vector3d& p) const { return app.project(p) + Eigen::Vector2d(0.5, 0.5); }
+  Eigen::Vector2d pixel(const Eigen::Vector3d& p) const { return app.viewport.project(p) + Eigen::Vector2d(0.5, 0.5); }
 };
 
 using Args = std::istringstream;
@@ -60,15 +60,15 @@ std::string word(Args& a) {
 const ScriptCommand kScriptCommands[] = {
     {"open", "PART [UNITS]", [](Script& s, Args& a) {
        const std::string p = word(a), units = word(a);
-       return s.app.open_part(p, units.empty() ? "auto" : units) || s.fail(s.app.status.text);
+       return s.app.session.open_part(p, units.empty() ? "auto" : units) || s.fail(s.app.session.status.text);
      }},
-    {"skeleton", "FILE", [](Script& s, Args& a) { return s.app.open_skeleton(word(a)) || s.fail(s.app.status.text); }},
+    {"skeleton", "FILE", [](Script& s, Args& a) { return s.app.session.open_skeleton(word(a)) || s.fail(s.app.session.status.text); }},
     {"gripper", "FILE|box", [](Script& s, Args& a) {
        const std::string file = word(a);
-       if (file == "box") return s.app.use_box_gripper(), true;
-       return s.app.open_gripper(file) || s.fail(s.app.status.text);
+       if (file == "box") return s.app.session.use_box_gripper(), true;
+       return s.app.session.open_gripper(file) || s.fail(s.app.session.status.text);
      }},
-    {"save-skeleton", "FILE", [](Script& s, Args& a) { return s.app.save_skeleton(word(a)) || s.fail(s.app.status.text); }},
+    {"save-skeleton", "FILE", [](Script& s, Args& a) { return s.app.session.save_skeleton(word(a)) || s.fail(s.app.session.status.text); }},
     {"view", "iso|top|front|camera", [](Script& s, Args& a) {
        const auto v = render::parse_view_direction(word(a));
        if (!v) return s.fail("view: " + render::expected_view_directions());
@@ -91,7 +91,7 @@ const ScriptCommand kScriptCommands[] = {
     {"orbit", "DX DY (pixels)", [](Script& s, Args& a) {
        double x, y;
        if (!(a >> x >> y)) return s.fail("expected dx dy (pixels)");
-       s.app.camera.orbit(x, y);
+       s.app.viewport.camera.orbit(x, y);
        return true;
      }},
     {"drag-world", "X0 Y0 Z0 X1 Y1 Z1 (mm)", [](Script& s, Args& a) {
@@ -144,33 +144,33 @@ const ScriptCommand kScriptCommands[] = {
        const core::RealParam* r = core::find_real_param(name);
        if (!r) return s.fail("unknown parameter " + name);
        if (const auto why = core::why_not(*r, v, false)) return s.fail(name + ": " + *why);
-       s.app.doc.edit([&] { s.app.doc.params.*r->field = v; });
+       s.app.session.doc.edit([&] { s.app.session.doc.params.*r->field = v; });
        return true;
      }},
     {"filter", "all|feasible|stable|robust|top", [](Script& s, Args& a) {
        const auto f = render::parse_glyph_filter(word(a));
        if (!f) return s.fail("filter: " + render::expected_glyph_filters());
-       s.app.scene.filter = *f;
-       s.app.touch();
+       s.app.session.scene.filter = *f;
+       s.app.session.touch();
        return true;
      }},
     {"generate", "", [](Script& s, Args&) {
-       s.app.generate();
+       s.app.session.generate();
        s.frame();
-       s.app.wait_for_generation();
+       s.app.session.wait_for_generation();
        return s.ok_unless_error();
      }},
     {"wait", "(for the jobs a key or button started)", [](Script& s, Args&) {
-       s.app.wait_for_suggestion();
-       s.app.wait_for_generation();
-       s.app.wait_for_pile();
-       s.app.wait_for_pick();
+       s.app.session.wait_for_suggestion();
+       s.app.session.wait_for_generation();
+       s.app.session.wait_for_pile();
+       s.app.session.wait_for_pick();
        s.frame();
        return true;
      }},
     {"suggest", "", [](Script& s, Args&) {
-       s.app.suggest_skeleton();
-       s.app.wait_for_suggestion();
+       s.app.session.suggest_skeleton();
+       s.app.session.wait_for_suggestion();
        return s.ok_unless_error();
      }},
     {"mode", "inspect|skeleton", [](Script& s, Args& a) {
@@ -180,23 +180,23 @@ const ScriptCommand kScriptCommands[] = {
        else return s.fail("expected inspect or skeleton");
        return true;
      }},
-    {"inspect-best", "", [](Script& s, Args&) { return s.app.inspect_best(), true; }},
-    {"add-nominal", "", [](Script& s, Args&) { return s.app.add_nominal() || s.fail(s.app.status.text); }},
-    {"save-nominal", "FILE", [](Script& s, Args& a) { return s.app.save_nominal(word(a)) || s.fail(s.app.status.text); }},
+    {"inspect-best", "", [](Script& s, Args&) { return s.app.session.inspect_best(), true; }},
+    {"add-nominal", "", [](Script& s, Args&) { return s.app.session.add_nominal() || s.fail(s.app.session.status.text); }},
+    {"save-nominal", "FILE", [](Script& s, Args& a) { return s.app.session.save_nominal(word(a)) || s.fail(s.app.session.status.text); }},
     {"pile", "[SEED]", [](Script& s, Args& a) {
        unsigned seed = 1;
        a >> seed;
-       s.app.make_pile(seed);
-       s.app.wait_for_pile();
+       s.app.session.make_pile(seed);
+       s.app.session.wait_for_pile();
        return s.ok_unless_error();
      }},
     {"pick", "[bullet|mujoco] (the pile's best option, in Bullet unless told; then played from its start)", [](Script& s, Args& a) {
        std::string engine = "bullet";
        a >> engine;
        if (engine != "bullet" && engine != "mujoco") return s.fail("expected bullet or mujoco");
-       s.app.pick_engine = engine == "mujoco" ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet;
-       s.app.pick_best();
-       s.app.wait_for_pick();
+       s.app.session.pick_engine = engine == "mujoco" ? bin_picking::PickEngine::kMujoco : bin_picking::PickEngine::kBullet;
+       s.app.session.pick_best();
+       s.app.session.wait_for_pick();
        return s.ok_unless_error();
      }},
     {"sense", "CAMERA.json [none|dexnet|nguyen|dropout] [estimates|cloud|truth] (the pile seen by a depth camera)", [](Script& s, Args& a) {
@@ -204,39 +204,40 @@ const ScriptCommand kScriptCommands[] = {
        std::string noise = "none", show = "estimates";
        a >> noise >> show;
        try {
-         s.app.sensed_panel.noise = static_cast<int>(sensing::noise_model(noise));
+         s.app.inspector.noise = static_cast<int>(sensing::noise_model(noise));
        } catch (const std::invalid_argument& e) {
          return s.fail(e.what());
        }
        if (show != "estimates" && show != "cloud" && show != "truth") return s.fail("expected estimates, cloud or truth");
-       s.app.sensed_panel.show = show == "cloud" ? SensedPanel::Show::kCloud : show == "truth" ? SensedPanel::Show::kTruth : SensedPanel::Show::kEstimates;
-       std::snprintf(s.app.sensed_panel.camera_path, sizeof s.app.sensed_panel.camera_path, "%s", camera.c_str());
-       s.app.sense_pile();
-       s.app.wait_for_sensing();
-       s.app.touch();
+       s.app.session.sensed_show = show == "cloud" ? SensedShow::kCloud : show == "truth" ? SensedShow::kTruth : SensedShow::kEstimates;
+       // the panel's fields show what the script chose, as if typed there
+       std::snprintf(s.app.inspector.camera_path, sizeof s.app.inspector.camera_path, "%s", camera.c_str());
+       s.app.session.sense_pile(camera, static_cast<sensing::NoiseModel>(s.app.inspector.noise));
+       s.app.session.wait_for_sensing();
+       s.app.session.touch();
        return s.ok_unless_error();
      }},
     {"pick-time", "SECONDS (the pick's clock: the frame shown, playing stopped)", [](Script& s, Args& a) {
        double t = 0.0;
        if (!(a >> t) || !std::isfinite(t)) return s.fail("expected a time in seconds");
-       s.app.pick_playing = false;
-       s.app.show_pick_at(t);
-       s.app.touch();
+       s.app.session.pick_playing = false;
+       s.app.session.show_pick_at(t);
+       s.app.session.touch();
        return true;
      }},
     {"show-pile", "on|off", [](Script& s, Args& a) {
-       s.app.show_pile = word(a) != "off";
-       s.app.touch();
+       s.app.session.show_pile = word(a) != "off";
+       s.app.session.touch();
        return true;
      }},
     {"open-recent", "K", [](Script& s, Args& a) {
        std::size_t k = 0;
        a >> k;
-       if (k >= s.app.recent.size()) return s.fail("no recent part " + std::to_string(k));
-       return s.app.open_part(s.app.recent[k]) || s.fail(s.app.status.text);
+       if (k >= s.app.session.recent.size()) return s.fail("no recent part " + std::to_string(k));
+       return s.app.session.open_part(s.app.session.recent[k]) || s.fail(s.app.session.status.text);
      }},
-    {"save-session", "FILE", [](Script& s, Args& a) { return s.app.save_session(word(a)) || s.fail(s.app.status.text); }},
-    {"load-session", "FILE", [](Script& s, Args& a) { return s.app.load_session(word(a)) || s.fail(s.app.status.text); }},
+    {"save-session", "FILE", [](Script& s, Args& a) { return s.app.session.save_session(word(a)) || s.fail(s.app.session.status.text); }},
+    {"load-session", "FILE", [](Script& s, Args& a) { return s.app.session.load_session(word(a)) || s.fail(s.app.session.status.text); }},
     {"kill", "(as a user's kill -9: tests check that the autosave survives it)", [](Script&, Args&) {
        std::fflush(stdout);
        std::raise(SIGKILL);
@@ -252,7 +253,7 @@ const ScriptCommand kScriptCommands[] = {
        const std::string p = word(a);
        s.frame();
        s.frame();
-       render::write_png(p, s.app.screenshot());
+       render::write_png(p, s.app.viewport.screenshot());
        std::printf("screenshot  %s\n", p.c_str());
        return true;
      }},
@@ -280,7 +281,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini: the same script, the same layout
   ImGui::StyleColorsLight();
   StudioApp app(*ctx, w, h);
-  app.doc.gripper = gripper;
+  app.session.doc.gripper = gripper;
   ImGui_ImplOpenGL3_Init("#version 330 core");
   map_keys(ImGui::GetIO());
   Script script{app, w, h, {}};
@@ -288,7 +289,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
   std::string line, shown;
   int number = 0, status = 0;
   while (status == 0 && std::getline(in, line)) {
-    if (app.status.text != shown) std::printf("status      %s\n", (shown = app.status.text).c_str());
+    if (app.session.status.text != shown) std::printf("status      %s\n", (shown = app.session.status.text).c_str());
     ++number;
     Args args(line);
     std::string name;
@@ -303,7 +304,7 @@ int run_script(const std::string& path, int w, int h, const core::GripperSpec& g
       status = 2;
     }
   }
-  if (app.status.text != shown) std::printf("status      %s\n", app.status.text.c_str());
+  if (app.session.status.text != shown) std::printf("status      %s\n", app.session.status.text.c_str());
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
   return status;

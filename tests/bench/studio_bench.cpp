@@ -22,18 +22,18 @@ static void studio_frame_all_samples(benchmark::State& state, double delta_d, Vi
   core::Params params;
   params.delta_d = delta_d;
   state.counters["samples"] = static_cast<double>(studio.generate(params));
-  studio.app->scene.filter = render::GlyphFilter::kAll;
+  studio.app->session.scene.filter = render::GlyphFilter::kAll;
   auto frame = [&] {
     studio.frame();
-    studio.app->finish();  // glFinish: the frame is drawn (a window would swap here; reading pixels back is not part of it)
+    studio.app->viewport.finish();  // glFinish: the frame is drawn (a window would swap here; reading pixels back is not part of it)
   };
   frame();  // builds the draw list once
   for (auto _ : state) {
-    if (view == View::kOrbiting) studio.app->camera.orbit(2.0, 0.0);
-    if (view == View::kRedrawn) studio.app->touch();
+    if (view == View::kOrbiting) studio.app->viewport.camera.orbit(2.0, 0.0);
+    if (view == View::kRedrawn) studio.app->session.touch();
     frame();
   }
-  state.counters["drawn"] = static_cast<double>(studio.app->drawn_glyphs());
+  state.counters["drawn"] = static_cast<double>(studio.app->viewport.drawn_glyphs());
 }
 static void BM_StudioFrameAllSamples(benchmark::State& state) { studio_frame_all_samples(state, 3.0); }
 BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -56,22 +56,22 @@ static void BM_StudioFrameWhileGenerating(benchmark::State& state) {
   ImGui::GetIO().IniFilename = nullptr;
   studio::StudioApp app(*ctx, 1280, 720);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  app.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
-  app.doc.gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
-  app.doc.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
+  app.session.open_part(test::source_path("assets/parts/conrod/conrod.stl"), "mm");
+  app.session.doc.gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  app.session.doc.editor.reset(io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")));
   auto frame = [&] {
     studio::headless_frame(app, 1280, 720);
-    benchmark::DoNotOptimize(app.screenshot());
+    benchmark::DoNotOptimize(app.viewport.screenshot());
   };
   frame();
   for (auto _ : state) {
     state.PauseTiming();
-    if (!app.generating()) app.generate();
+    if (!app.session.generating()) app.session.generate();
     state.ResumeTiming();
-    app.camera.orbit(2.0, 0.0);
+    app.viewport.camera.orbit(2.0, 0.0);
     frame();
   }
-  app.wait_for_generation();
+  app.session.wait_for_generation();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
 }

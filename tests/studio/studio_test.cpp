@@ -9,7 +9,7 @@
 
 #include <thread>
 
-#include "generation_worker.h"
+#include "generation_job.h"
 #include "orbit_camera.h"
 #include "pinch/describe/gripper_file.h"
 #include "pinch/core/atomic_file.h"
@@ -258,27 +258,27 @@ TEST(Studio, ShiftDragMovesANodeInsideThePartInOneUndoStep) {
   EXPECT_NEAR(undone.nodes[1].y(), 100.0, 0.3) << "one Ctrl+Z undoes the whole drag";
 }
 
-TEST(Studio, GlyphsStreamFromTheWorkerAsSamplesAreEvaluated) {
-  // the worker's preview holds every sample with contacts while sampling, then the stable ones as they are
+TEST(Studio, GlyphsStreamFromTheGenerationJobAsSamplesAreEvaluated) {
+  // the job's preview holds every sample with contacts while sampling, then the stable ones as they are
   // scored; at the end it is exactly the finished set's stable grasps, with their q
   const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
   core::Params params;
   params.delta_d = 8.0;
-  studio::GenerationWorker worker;
+  studio::Job<core::GraspSet> job;
+  auto stream = std::make_shared<studio::GenerationPreview>();
   io::GraspSelection preview;
   std::size_t version = 0, updates = 0, largest = 0;
-  worker.start(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-               describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), params);
-  while (worker.running()) {
-    if (worker.take_preview(preview, version)) ++updates, largest = std::max(largest, preview.grasps.size());
+  job.start(studio::generation_work(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
+                                    describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), params, stream));
+  while (!job.ready()) {
+    if (stream->take(preview, version)) ++updates, largest = std::max(largest, preview.grasps.size());
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  worker.wait();
-  const auto set = worker.take_result();
-  ASSERT_TRUE(set) << worker.take_error();
-  ASSERT_TRUE(worker.take_preview(preview, version) || updates > 0);
+  const auto set = job.take();
+  ASSERT_TRUE(set);
+  ASSERT_TRUE(stream->take(preview, version) || updates > 0);
   EXPECT_GT(updates, 1u);
-  EXPECT_FALSE(worker.take_preview(preview, version));  // nothing new since
+  EXPECT_FALSE(stream->take(preview, version));  // nothing new since
   const auto& sc = set->scores;
   ASSERT_EQ(preview.grasps.size(), sc.count(core::GraspScores::kStable));
   EXPECT_LE(largest, set->feasible());

@@ -26,8 +26,8 @@ struct HeadlessStudio {
     ImGui::GetIO().IniFilename = nullptr;
     app = std::make_unique<studio::StudioApp>(*ctx, w, h);
     ImGui_ImplOpenGL3_Init("#version 330 core");
-    app->open_part(source_path("assets/parts/conrod/conrod.stl"), "mm");
-    app->doc.editor.reset(io::read_skeleton(source_path("assets/parts/conrod/skeleton.json")));
+    app->session.open_part(source_path("assets/parts/conrod/conrod.stl"), "mm");
+    app->session.doc.editor.reset(io::read_skeleton(source_path("assets/parts/conrod/skeleton.json")));
   }
   /// Generates and scores the con-rod with `params` into the app's database (once per delta_d in a process: a
   /// benchmark's repetitions share it); returns its sample count.
@@ -35,14 +35,14 @@ struct HeadlessStudio {
     static std::map<double, core::GraspSet> made;
     auto it = made.find(params.delta_d);
     if (it == made.end()) {
-      core::GraspSet set = grasp::generate_grasps(*app->doc.data.part, app->doc.editor.skeleton(),
+      core::GraspSet set = grasp::generate_grasps(*app->session.doc.data.part, app->session.doc.editor.skeleton(),
                                                   describe::read_gripper_file(source_path("assets/grippers/parallel_jaw_50.json")), params);
       grasp::score_grasps(set, params);
       it = made.emplace(params.delta_d, std::move(set)).first;
     }
-    app->doc.data.database = it->second;
-    app->touch();
-    return app->doc.data.database->samples.size();
+    app->session.doc.data.database = it->second;
+    app->session.touch();
+    return app->session.doc.data.database->samples.size();
   }
   void frame() { studio::headless_frame(*app, width, height); }
   ~HeadlessStudio() {

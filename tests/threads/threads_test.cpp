@@ -1,12 +1,12 @@
 // The threaded paths, small enough to run under ThreadSanitizer: parallel generation and scoring, the studio's
-// generation worker (streamed preview, cancel, restart) and the parallel experiment. Results must not depend on
+// generation job (streamed preview, cancel, restart) and the parallel experiment. Results must not depend on
 // the number of threads.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <thread>
 
-#include "generation_worker.h"
+#include "generation_job.h"
 #include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/grasp/generate.h"
@@ -42,32 +42,33 @@ TEST(Threads, GenerateAndScoreGiveTheSameSetOnOneOrTwoThreads) {
   EXPECT_EQ(sets[0].scores.flags, sets[1].scores.flags);
 }
 
-TEST(Threads, WorkerStreamsCancelsAndRestartsWhileTheUiReads) {
+TEST(Threads, GenerationJobStreamsCancelsAndRestartsWhileTheUiReads) {
   const geom::Part part = conrod();
   core::Params p;
   p.delta_d = 8.0;
-  studio::GenerationWorker worker;
+  studio::Job<core::GraspSet> job;
+  auto stream = std::make_shared<studio::GenerationPreview>();
   io::GraspSelection preview;
   std::size_t version = 0;
-  worker.start(part, skeleton(), gripper(), p);
-  // the UI thread reads progress and previews while the worker writes them, then cancels half-way
-  for (int k = 0; k < 20 && worker.running(); ++k) {
-    worker.take_preview(preview, version);
-    (void)worker.progress(), (void)worker.samples_per_second(), (void)worker.stage();
+  ASSERT_TRUE(job.start(studio::generation_work(part, skeleton(), gripper(), p, stream)));
+  // the UI thread reads progress and previews while the job writes them, then cancels half-way
+  for (int k = 0; k < 20 && !job.ready(); ++k) {
+    stream->take(preview, version);
+    (void)job.progress(), (void)job.rate(), (void)job.stage();
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  worker.cancel();
-  worker.wait();
-  (void)worker.take_result();
-  (void)worker.take_error();
+  job.cancel();
+  job.wait();
+  EXPECT_FALSE(job.take());  // a cancelled job's result is dropped, whether it finished or stopped
+  EXPECT_FALSE(job.running());
   // a second run to the end: its result is the stable grasps the preview streamed
-  worker.start(part, skeleton(), gripper(), p);
-  while (worker.running()) worker.take_preview(preview, version);
-  worker.wait();
-  const auto set = worker.take_result();
+  ASSERT_TRUE(job.start(studio::generation_work(part, skeleton(), gripper(), p, stream)));
+  while (!job.ready()) stream->take(preview, version);
+  const auto set = job.take();
   ASSERT_TRUE(set);
-  worker.take_preview(preview, version);
+  stream->take(preview, version);
   EXPECT_EQ(preview.grasps.size(), set->scores.count(core::GraspScores::kStable));
+  EXPECT_GT(preview.grasps.size(), 0u);
 }
 
 TEST(Threads, ExperimentGivesTheSameResultsOnOneOrTwoThreads) {
