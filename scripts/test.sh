@@ -40,7 +40,7 @@ echo "== 2/4 the test suite under AddressSanitizer and UBSan"
 # clang with -DPINCH_FUZZ=ON: ASan, UBSan and libFuzzer's coverage hooks, so that stage 4 links its fuzzers against
 # these same libraries instead of compiling them a third time (the hooks cost the tests little)
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DPINCH_FUZZ=ON
-cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests pinch_thread_tests
+cmake --build build-asan -j 2 --target pinch pinch-studio pinch_tests
 # leaks inside Mesa's llvmpipe, LLVM and X11 are theirs, not ours (tests/sanitizers/lsan.supp)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
@@ -51,7 +51,11 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 asan_skips='^(StudioPick\.|StudioGripper\.|RealMeshes\.|Pile\.ConvexPiecesCoverTheSolid|Studio\.InspectNominalAndPile'
 asan_skips+='|EdgeCases\.AMillionTriangleMesh|Measures\.HoldProbabilityIsTheSameBytes|SkeletonSuggestion\.EveryClosedRealPart'
 asan_skips+='|ConrodQuality\.SupportMethodMatchesQhull|Batch\.|SensedCli\.|StudioSensed\.|Determinism\.'
-asan_skips+='|PickCli\.|Pile\.PenetrationTakenWhilePartsComeToRest|PoseEstimation\.AnEmptyBinGivesNoEstimate)'
+asan_skips+='|PickCli\.|Pile\.PenetrationTakenWhilePartsComeToRest|PoseEstimation\.AnEmptyBinGivesNoEstimate'
+# the statistical and thread-count tests run once: the picks' and piles' statistics in stage 1, the threaded paths
+# under ThreadSanitizer in stage 3
+asan_skips+='|Threads\.|Pick\.ThePlannerForHold|Pile\.RestingPartsBarelyInterpenetrate|Penetration\.EqualsTheBruteForceDepthOnPiles'
+asan_skips+='|Experiment\.SameResultsWithOneOrTwoThreads)'
 run_ctest build-asan -E "$asan_skips"
 unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 
