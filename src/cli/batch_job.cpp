@@ -67,7 +67,8 @@ nlohmann::json run_batch_job(const io::BatchJob& job, const std::string& inputs_
     const core::Skeleton skeleton = job.skeleton.empty() ? geom::suggest_skeleton(part, suggest).skeleton : io::read_skeleton(job.skeleton);
     grasp::GenerateOptions options;
     options.threads = threads;
-    const core::GraspSet set = grasp::generate_and_score(part, skeleton, gripper, params, options);
+    core::GraspSet set = grasp::generate_and_score(part, skeleton, gripper, params, options);
+    io::record_inputs(set, io::units_name(part.units), skeleton, gripper, params);
     io::write_grasp_db(shard, set);
     std::vector<Eigen::Isometry3d> top;
     for (std::size_t i : core::top_by_quality(set, 10.0)) top.push_back(set.samples[i].pose);

@@ -123,6 +123,7 @@ Generated generate_and_score(const Opts& o, const Inputs& in) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     r.set = grasp::generate_grasps(in.part, in.skeleton, in.gripper, in.params, options, &r.times);
+    io::record_inputs(r.set, io::units_name(in.part.units), in.skeleton, in.gripper, in.params);
     bar.finish();
     Progress qbar("quality", "grasps", !o.json);
     options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };

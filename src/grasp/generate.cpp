@@ -15,7 +15,6 @@
 #include "pinch/geom/inside.h"
 #include "pinch/grasp/contacts.h"
 #include "pinch/grasp/sampling_grid.h"
-#include "pinch/io/json_files.h"
 
 namespace pinch::grasp {
 
@@ -49,26 +48,16 @@ std::vector<std::string> check_skeleton(const geom::Part& part, const core::Skel
 
 namespace {
 
-// Stage 1: what the set records of its inputs, with the parameters as the grid used them (R, the angular steps
-// after the sample budget, the pad radius).
-void stamp_inputs(core::GraspSet& set, const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
-                  const core::Params& params) {
-  core::Params used = params;
-  used.average_radius = set.grid.average_radius;
-  used.delta_theta = set.grid.delta_theta;
-  used.delta_phi = set.grid.delta_phi;
-  used.pad_radius = std::isfinite(params.pad_radius) ? params.pad_radius : core::pad_contact_radius(gripper);
+// Stage 1: what scoring needs of the part and the gripper (the centre of mass, the torque scale, the volume, the pad
+// radius resolved) and which part it is. The inputs' JSON is the caller's to record (io::record_inputs).
+void stamp_inputs(core::GraspSet& set, const geom::Part& part, const core::GripperSpec& gripper, const core::Params& params) {
   set.part_file = part.file;
   set.part_sha256 = part.sha256;
-  set.part_units = io::units_name(part.units);
   set.repair_json = part.repair.to_json();
-  set.skeleton_json = io::skeleton_to_json(skeleton);
-  set.gripper_json = io::gripper_to_json(gripper);
-  set.params_json = io::params_to_json(used);
   set.centre_of_mass = part.report.centre_of_mass;
   set.max_radius = part.report.max_radius;
   set.volume = part.report.volume;
-  set.pad_radius = used.pad_radius;
+  set.pad_radius = std::isfinite(params.pad_radius) ? params.pad_radius : core::pad_contact_radius(gripper);
 }
 
 // What every position's evaluation shares: the part, the open gripper's collider and the grid's frames.
@@ -158,7 +147,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   if (set.grid.paper_total > kMaxSamples)
     throw core::InputError("", "delta_d", "the grid has " + std::to_string(set.grid.paper_total) + " samples, more than the limit of " +
                                               std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps");
-  stamp_inputs(set, part, skeleton, gripper, params);
+  stamp_inputs(set, part, gripper, params);
   set.samples.resize(set.grid.total);
 
   // one work item per skeleton position (segment, i_d): all its orientations share one near-triangle list

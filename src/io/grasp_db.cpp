@@ -137,6 +137,9 @@ void write_checksum(const std::string& path, const core::AtomicOutput& out) {
 }  // namespace
 
 void write_grasp_db(const std::string& path, const core::GraspSet& set) {
+  // a set whose inputs were not recorded could not be read back as what made it
+  if (set.gripper_json.empty() || set.params_json.empty() || set.skeleton_json.empty())
+    throw std::logic_error(path + ": the grasp set records no inputs (io::record_inputs was not called)");
   h5::QuietErrors quiet;
   core::AtomicOutput out(path);
   {

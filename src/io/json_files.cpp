@@ -1,6 +1,8 @@
 // Readers and writers of skeleton, gripper and parameter JSON, strict about every field.
 #include "pinch/io/json_files.h"
 
+#include "pinch/core/grasp_set.h"
+
 #include <cmath>
 
 #include "pinch/core/gripper_dimensions.h"
@@ -62,6 +64,19 @@ std::string skeleton_to_json(const core::Skeleton& s) {
   j["segments"] = json::array();
   for (const auto& e : s.segments) j["segments"].push_back({e[0], e[1]});
   return j.dump(2) + "\n";
+}
+
+void record_inputs(core::GraspSet& set, const char* part_units, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
+                   const core::Params& params) {
+  core::Params used = params;
+  used.average_radius = set.grid.average_radius;
+  used.delta_theta = set.grid.delta_theta;
+  used.delta_phi = set.grid.delta_phi;
+  used.pad_radius = set.pad_radius;
+  set.part_units = part_units;
+  set.skeleton_json = skeleton_to_json(skeleton);
+  set.gripper_json = gripper_to_json(gripper);
+  set.params_json = params_to_json(used);
 }
 
 std::string gripper_to_json(const core::GripperSpec& g) {

@@ -119,7 +119,11 @@ core::GraspSet run_generation(const geom::Part& part, const core::Skeleton& skel
   options.threads = threads;
   options.cancel = &cancel;
   options.progress = [&](std::size_t d, std::size_t t) { done = d, total = t; };
-  auto job = std::async(std::launch::async, [&] { return grasp::generate_and_score(part, skeleton, gripper, params, options); });
+  auto job = std::async(std::launch::async, [&] {
+    core::GraspSet set = grasp::generate_and_score(part, skeleton, gripper, params, options);
+    io::record_inputs(set, io::units_name(part.units), skeleton, gripper, params);
+    return set;
+  });
   for (;;) {
     std::future_status s;
     {

@@ -7,6 +7,7 @@
 #include "pinch/grasp/contact_patch.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
+#include "pinch/io/json_files.h"
 
 namespace pinch::studio {
 
@@ -26,6 +27,7 @@ Job<core::GraspSet>::Work generation_work(const geom::Part& part, const core::Sk
       });
     };
     core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params, o);
+    io::record_inputs(set, io::units_name(part.units), skeleton, gripper, params);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (seconds > 0) control.rate = double(set.samples.size()) / seconds;
     control.stage = "quality";

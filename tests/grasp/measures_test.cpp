@@ -44,8 +44,9 @@ const Generated& conrod_set() {
   static const Generated g = [] {
     Generated out{geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre),
                   describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{}, {}};
-    out.set = grasp::generate_grasps(out.part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-                                     out.gripper, out.params);
+    const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+    out.set = grasp::generate_grasps(out.part, skeleton, out.gripper, out.params);
+    io::record_inputs(out.set, "mm", skeleton, out.gripper, out.params);  // the test writes it
     grasp::score_grasps(out.set, out.params);
     return out;
   }();

@@ -7,6 +7,7 @@
 #include "pinch/core/error.h"
 #include "pinch/core/atomic_file.h"
 #include "pinch/io/grasp_db.h"
+#include "pinch/io/json_files.h"
 #include "pinch/io/sha256.h"
 #include "support/test_paths.h"
 
@@ -126,6 +127,30 @@ TEST(GraspDb, FailedWriteLeavesThePreviousFile) {
   EXPECT_THROW(io::write_grasp_db(dir + "/no-such-folder/db.h5", bad), core::InputError);
   EXPECT_EQ(core::read_file(dir + "/db.h5"), before);
   for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "db.h5") << "no temporaries left";
+}
+
+TEST(GraspDb, ASetThatRecordsNoInputsIsRefusedAndRecordInputsResolvesTheGrid) {
+  const std::string dir = test::temp_dir();
+  core::GraspSet bare = small_set();
+  bare.gripper_json.clear(), bare.params_json.clear(), bare.skeleton_json.clear();
+  EXPECT_THROW(io::write_grasp_db(dir + "/bare.h5", bare), std::logic_error);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bare.h5"));
+  // recorded: the parameters as the grid used them, whatever the caller's said
+  bare.pad_radius = 4.5;
+  core::Params asked;  // R, Δθ and Δφ derived (NaN), the pad radius too
+  core::Skeleton skeleton;
+  skeleton.nodes = {{0, 0, 0}, {6, 0, 0}};
+  skeleton.segments = {{0, 1}};
+  io::record_inputs(bare, "in", skeleton, core::GripperSpec{}, asked);
+  EXPECT_EQ(bare.part_units, "in");
+  const core::Params used = io::parse_params(bare.params_json, "params");
+  EXPECT_EQ(used.average_radius, 3.0);
+  EXPECT_EQ(used.delta_theta, 1.0);
+  EXPECT_EQ(used.delta_phi, 1.0);
+  EXPECT_EQ(used.pad_radius, 4.5);
+  EXPECT_EQ(io::parse_skeleton(bare.skeleton_json, "skeleton").nodes.size(), 2u);
+  io::write_grasp_db(dir + "/recorded.h5", bare);
+  EXPECT_EQ(io::read_grasp_db(dir + "/recorded.h5").params_json, bare.params_json);
 }
 
 // The streamed hash (databases are hashed from their user block on, without being held in memory) against the

@@ -14,8 +14,9 @@ namespace pinch::grasp {
 void score_grasps(core::GraspSet& set, const core::Params& params, const GenerateOptions& options = {},
                   PhaseTimes* times = nullptr);
 
-/// What `pinch generate` writes: generate_grasps, score_grasps, and p_hold (hold_probability) when params.draws > 0.
-/// options.progress counts each phase's own units from 0 again.
+/// What `pinch generate` computes: generate_grasps, score_grasps, lambda_patch, and p_hold (hold_probability) when
+/// params.draws > 0. options.progress counts each phase's own units from 0 again. A set to be written records its
+/// inputs first (io::record_inputs).
 core::GraspSet generate_and_score(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
                                   const core::Params& params, const GenerateOptions& options = {});
 
