@@ -2,7 +2,7 @@
 # Measures every performance target on this machine and writes docs/performance.md: one Markdown table of
 # benchmark medians (Google Benchmark, 3 repetitions), pinch generate's wall time and peak memory, and the
 # 100-pile experiment and the 100-pile pick experiment end to end, with the date, the machine and the commit.
-# The targets are issue #28's. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick] (--quick: 10 piles instead of 100,
+# The targets are the table's last columns. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick] (--quick: 10 piles instead of 100,
 # and the figure scaled to 100).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -58,7 +58,7 @@ static void BM_GenerateAndScoreConrod(benchmark::State& state) {
 BENCHMARK(BM_GenerateAndScoreConrod)->Arg(120)->Arg(60)->Arg(30)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_GenerateAndScoreConrod)->Arg(15)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-// The whole offline stage with each gripper of assets/grippers (#16: a mesh hand at most twice the box's time), on 2
+// The whole offline stage with each gripper of assets/grippers (a mesh hand should cost at most twice the box), on 2
 // threads with Table I's parameters. Arg: 0 box, 1 Franka hand, 2 Schunk WSG 50, 3 Robotiq 2F-85.
 static void BM_GenerateConrodWithHand(benchmark::State& state) {
   static const char* files[] = {"parallel_jaw_50", "franka_hand", "schunk_wsg_50", "robotiq_2f_85"};

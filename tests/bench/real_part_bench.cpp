@@ -1,4 +1,4 @@
-// Benchmarks on real parts (#13): the true-mesh interpenetration of a 25-part pile of a 20,000-triangle part, the
+// Benchmarks on real parts: the true-mesh interpenetration of a 25-part pile of a 20,000-triangle part, the
 // whole pile, and generation with the suggested skeleton. The parts are read from ../shared/parts/real.
 #include <benchmark/benchmark.h>
 

@@ -38,8 +38,8 @@ static void studio_frame_all_samples(benchmark::State& state, double delta_d, Vi
 static void BM_StudioFrameAllSamples(benchmark::State& state) { studio_frame_all_samples(state, 3.0); }
 BENCHMARK(BM_StudioFrameAllSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Issue #13's figure: over 140,000 samples, every one shown. The CAD con-rod at delta_d = 1.3 mm has about as many
-// as the power drill of the issue (140,556) with Table I's.
+// A large scanned part's whole set, every sample shown: the CAD con-rod at delta_d = 1.3 mm has over 140,000 samples,
+// as a power drill's scan has with Table I's parameters.
 static void BM_StudioFrame140kSamples(benchmark::State& state) { studio_frame_all_samples(state, 1.3); }
 BENCHMARK(BM_StudioFrame140kSamples)->Unit(benchmark::kMillisecond)->UseRealTime();
 // the same view at rest: all 146,970 glyphs in the kept image; and drawn again every frame, as when it comes to rest

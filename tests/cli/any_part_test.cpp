@@ -1,4 +1,4 @@
-// Any part a user brings (#13): the project's messy variants of the hex nut and the con-rod, and every part of
+// Any part a user brings: the project's messy variants of the hex nut and the con-rod, and every part of
 // ../shared/parts/real, through info -> suggest-skeleton -> generate -> select -> pile -> evaluate with Table I's
 // parameters (piles of 12 parts to stay fast). Each reaches a non-empty online set {G}, or is refused in one line saying why.
 #include <gtest/gtest.h>

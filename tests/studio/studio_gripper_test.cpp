@@ -1,4 +1,4 @@
-// pinch-studio with a real hand (#16): the gripper panel's file opened by script, the grasps generated with it equal
+// pinch-studio with a real hand: the gripper panel's file opened by script, the grasps generated with it equal
 // to `pinch generate -g` with the same file, the hand's meshes drawn at the inspected grasp, and a session that
 // keeps the described gripper.
 #include <gtest/gtest.h>
