@@ -97,15 +97,16 @@ fuzz_one() {
   corpus=$(ls "$work" | sort | sha1sum | cut -c1-12)
   printf '%-10s %12s %10s %14s\n' "$t" "$runs" "$rate" "$corpus" >"$build/fuzz_$t.row"
 }
-# two lanes, one per core: the slow readers (mesh forks a child per input, description expands macros) in one, the
-# rest in the other; each target tries a fixed list of inputs, so running beside another changes only its rate
+# two lanes, one per core, of about equal time: the two slowest targets (mesh forks a child per input, grasp_db opens
+# HDF5 files) in one, the rest in the other; each target tries a fixed list of inputs, so running beside another
+# changes only its rate
 targets=(${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera})
 lane() {
   for t in "$@"; do fuzz_one "$t" || return 1; done
 }
 slow=() fast=()
 for t in "${targets[@]}"; do
-  case "$t" in mesh | description) slow+=("$t") ;; *) fast+=("$t") ;; esac
+  case "$t" in mesh | grasp_db) slow+=("$t") ;; *) fast+=("$t") ;; esac
 done
 lane "${slow[@]}" &
 slow_lane=$!

@@ -55,7 +55,9 @@ asan_skips+='|PickCli\.|Pile\.PenetrationTakenWhilePartsComeToRest|PoseEstimatio
 # the statistical and thread-count tests run once: the picks' and piles' statistics in stage 1, the threaded paths
 # under ThreadSanitizer in stage 3
 asan_skips+='|Threads\.|Pick\.ThePlannerForHold|Pile\.RestingPartsBarelyInterpenetrate|Penetration\.EqualsTheBruteForceDepthOnPiles'
-asan_skips+='|Experiment\.SameResultsWithOneOrTwoThreads)'
+asan_skips+='|Experiment\.SameResultsWithOneOrTwoThreads|pinch_thread_tests_NOT_BUILT'
+# the studio's whole loop on a real part by keys and buttons: its other scripts run here, this one in stage 1
+asan_skips+='|Studio\.WholeLoopOnARealPartWithKeysAndButtonsOnly)'
 run_ctest build-asan -E "$asan_skips"
 unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 

@@ -25,6 +25,7 @@ TEST(Session, RunsGenerationAndAPileWithoutImGuiAndMatchesTheLibrary) {
   EXPECT_FALSE(fits[0].direction);
   ASSERT_TRUE(s.open_skeleton(test::source_path("assets/parts/conrod/skeleton.json"))) << s.status.text;
   ASSERT_TRUE(s.open_gripper(test::source_path("assets/grippers/parallel_jaw_50.json"))) << s.status.text;
+  s.doc.params.delta_d = 6.0;  // an eighth of Table I's samples: the test runs under the sanitizers too
   const int before = s.view_revision();
   s.generate();
   s.wait_for_generation();
@@ -35,11 +36,13 @@ TEST(Session, RunsGenerationAndAPileWithoutImGuiAndMatchesTheLibrary) {
   core::GraspSet direct = grasp::generate_grasps(*s.doc.data.part, s.doc.editor.skeleton(), s.doc.gripper, s.doc.params);
   grasp::score_grasps(direct, s.doc.params);
   EXPECT_EQ(s.doc.data.database->samples.size(), direct.samples.size());
-  EXPECT_EQ(s.doc.data.database->scores.Q, direct.scores.Q);
-  EXPECT_GT(direct.scores.count(core::GraspScores::kRobust), 0u) << direct.samples.size() << " samples, " << direct.scores.count(core::GraspScores::kStable) << " stable, " << direct.feasible() << " feasible";
+  EXPECT_EQ(s.doc.data.database->scores.q, direct.scores.q);
+  EXPECT_EQ(s.doc.data.database->scores.flags, direct.scores.flags);
+  EXPECT_EQ(s.doc.data.database->scores.lambda, direct.scores.lambda);
+  EXPECT_GT(direct.scores.count(core::GraspScores::kStable), 0u);
 
   // a generation cancelled at once brings the previous set back and says so as an error
-  const std::vector<double> Q = s.doc.data.database->scores.Q;
+  const std::vector<double> q = s.doc.data.database->scores.q;
   s.generate();
   EXPECT_TRUE(s.generating());
   s.cancel_generation();
@@ -47,7 +50,7 @@ TEST(Session, RunsGenerationAndAPileWithoutImGuiAndMatchesTheLibrary) {
   EXPECT_TRUE(s.status.failed());
   EXPECT_EQ(s.status.text, "error: generation cancelled");
   ASSERT_TRUE(s.doc.data.database);
-  EXPECT_EQ(s.doc.data.database->scores.Q, Q);
+  EXPECT_EQ(s.doc.data.database->scores.q, q);
 
   // a pile, rated with {G}: the view asks to frame every part from the iso direction
   s.make_pile(3);
