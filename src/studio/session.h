@@ -146,10 +146,37 @@ class Session {
 
  private:
   std::string state_dir() const;
+  /// The state folder's file of `kind` ("skeleton", "session") for the open part, named by its content hash.
+  std::string state_file(const char* kind) const;
   void remember(const std::string& part);
   void apply_session_view(const render::Scene& view);  ///< its display fields only
   void recover_autosaves();
   void fit(std::optional<render::ViewDirection> direction, std::vector<Eigen::Isometry3d> poses);
+  /// Runs `action` (returning whether it did what it was asked); what it throws goes to the status line as an error
+  /// and gives false. Every file operation goes through it.
+  template <class Action>
+  bool reporting_errors(Action&& action) {
+    try {
+      return action();
+    } catch (const std::exception& e) {
+      status.error(e.what());
+      return false;
+    }
+  }
+  /// Collects a finished pile, pick or sensing job: `taken` gets its result; a cancelled one says `cancelled` on the
+  /// status line, a failed one its error after `what` ("pick: ..."). The view redraws unless it was cancelled.
+  template <class T, class Taken>
+  void collect(Job<T>& job, const std::string& what, const std::string& cancelled, Taken&& taken) {
+    if (!job.ready()) return;
+    try {
+      auto result = job.take();
+      if (!result) return status.info(cancelled);
+      taken(std::move(*result));
+    } catch (const std::exception& e) {
+      status.error(what + ": " + e.what());
+    }
+    touch();
+  }
   void poll_generation();
   void poll_suggestion();
   void poll_pile();

@@ -30,7 +30,7 @@ void Session::fit(std::optional<render::ViewDirection> direction, std::vector<Ei
 }
 
 bool Session::open_part(const std::string& path, const std::string& units) {
-  try {
+  return reporting_errors([&] {
     doc.data.part = geom::load_part(path, io::parse_units(units));
     scene.part = path;
     scene.units = units;
@@ -45,10 +45,7 @@ bool Session::open_part(const std::string& path, const std::string& units) {
     autosaved_revision_ = doc.editor.revision();
     autosaved_session_ = doc.data.part ? doc.session_json(scene).dump() : "";
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 // what the last session on this part left (skeleton; gripper, parameters, nominal grasps, view), as autosaved
@@ -80,10 +77,12 @@ std::string Session::state_dir() const {
   return (std::filesystem::temp_directory_path() / "pinch").string();
 }
 
-std::string Session::autosave_path() const {
+std::string Session::state_file(const char* kind) const {
   if (!doc.data.part) return "";
-  return (std::filesystem::path(state_dir()) / ("skeleton-" + doc.data.part->sha256.substr(0, 16) + ".json")).string();
+  return (std::filesystem::path(state_dir()) / (std::string(kind) + "-" + doc.data.part->sha256.substr(0, 16) + ".json")).string();
 }
+
+std::string Session::autosave_path() const { return state_file("skeleton"); }
 
 void Session::remember(const std::string& part) {
   const std::string abs = std::filesystem::absolute(part).lexically_normal().string();
@@ -108,13 +107,10 @@ void Session::apply_session_view(const render::Scene& v) {
   scene.top_percent = v.top_percent;
 }
 
-std::string Session::session_autosave_path() const {
-  if (!doc.data.part) return "";
-  return (std::filesystem::path(state_dir()) / ("session-" + doc.data.part->sha256.substr(0, 16) + ".json")).string();
-}
+std::string Session::session_autosave_path() const { return state_file("session"); }
 
 bool Session::save_session(const std::string& path) {
-  try {
+  return reporting_errors([&] {
     if (!doc.data.part) throw std::runtime_error("no part to save a session of");
     nlohmann::json j = doc.session_json(scene);
     if (doc.data.database) {
@@ -125,14 +121,11 @@ bool Session::save_session(const std::string& path) {
     saved_revision_ = doc.editor.revision();
     status.info("saved session " + path);
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 bool Session::load_session(const std::string& path) {
-  try {
+  return reporting_errors([&] {
     // everything is checked before anything of the open session is replaced
     const SessionFile session = parse_session(core::read_file(path), path);
     std::optional<core::GraspSet> db;
@@ -150,38 +143,29 @@ bool Session::load_session(const std::string& path) {
     status.info("session " + path);
     touch();
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 bool Session::open_skeleton(const std::string& path) {
-  try {
+  return reporting_errors([&] {
     doc.editor.reset(io::read_skeleton(path));
     doc.reset_history();
     skeleton_path = path;
     saved_revision_ = doc.editor.revision();
     status.info("skeleton " + path);
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 bool Session::open_gripper(const std::string& path) {
-  try {
+  return reporting_errors([&] {
     const core::GripperSpec g = describe::read_gripper_file(path);
     doc.edit([&] { doc.gripper = g; });
     touch();
     if (std::find(gripper_files.begin(), gripper_files.end(), path) == gripper_files.end()) gripper_files.push_back(path);
     status.info("gripper " + g.name + (g.meshes ? " (described)" : "") + ": generate again to use it");
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 void Session::use_box_gripper() {
@@ -191,7 +175,7 @@ void Session::use_box_gripper() {
 }
 
 bool Session::save_skeleton(const std::string& path) {
-  try {
+  return reporting_errors([&] {
     core::Skeleton s = doc.editor.skeleton();
     if (doc.data.part) s.part_file = doc.data.part->file, s.part_sha256 = doc.data.part->sha256;
     io::write_skeleton(path, s);
@@ -199,21 +183,15 @@ bool Session::save_skeleton(const std::string& path) {
     saved_revision_ = doc.editor.revision();
     status.info("saved " + path);
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 bool Session::save_nominal(const std::string& path) {
-  try {
+  return reporting_errors([&] {
     io::write_nominal_grasps(path, doc.nominal, doc.data.part ? doc.data.part->file : "");
     status.info("saved " + path);
     return true;
-  } catch (const std::exception& e) {
-    status.error(e.what());
-    return false;
-  }
+  });
 }
 
 // the skeleton and the session's settings, each written when it changed since the last autosave

@@ -8,6 +8,7 @@
 #include "pinch/bin_picking/pile.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/grasp/select.h"
+#include "pinch/io/grasp_selection_file.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/sensing/sensed_figures.h"
 
@@ -22,14 +23,7 @@ void Session::make_pile(unsigned seed) {
     return status.error("a pile needs a part and a generated grasp set");
   if (doc.editor.skeleton().segments.empty()) return status.error("a pile needs the skeleton (its convex pieces)");
   pile_seed = seed;
-  io::GraspSelection top;
-  for (std::size_t i : grasp::top_by_quality(*doc.data.database, 10.0)) {
-    const auto& g = doc.data.database->samples[i];
-    const auto& sc = doc.data.database->scores;
-    top.grasps.push_back({g.index, g.pose, sc.q[i], sc.r[i], sc.Q[i]});
-  }
-  top.gripper_json = doc.data.database->gripper_json;
-  top.rule = "top 10% by Q";
+  io::GraspSelection top = io::make_selection(*doc.data.database, grasp::top_by_quality(*doc.data.database, 10.0), "", "top 10% by Q");
   status.info("simulating pile " + std::to_string(seed));
   pile_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, nominal = doc.nominal,
                    top = std::move(top), seed, candidates = scene.candidates](JobControl& control) {
@@ -67,21 +61,16 @@ void Session::wait_for_pile() {
 }
 
 void Session::poll_pile() {
-  if (!pile_job_.ready()) return;
-  try {
-    auto taken = pile_job_.take();
-    if (!taken) return status.info("pile " + std::to_string(pile_seed) + " cancelled");
-    pile_ = std::move(taken);
+  if (!pile_job_.ready()) return;  // polled every frame: its messages are made only once it is done
+  collect(pile_job_, "pile", "pile " + std::to_string(pile_seed) + " cancelled", [this](PileResult r) {
+    pile_ = std::move(r);
     pick_.reset();  // a pick belongs to the pile it was made in
     pick_playing = false;
     fit(render::ViewDirection::kIso, pile_->pile.poses);  // frame the whole pile
     status.info("pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
-             std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)");
+                std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)");
     show_pile = true;
-  } catch (const std::exception& e) {
-    status.error(std::string("pile: ") + e.what());
-  }
-  touch();
+  });
 }
 
 void Session::pick_best() {
@@ -110,19 +99,13 @@ void Session::wait_for_pick() {
 }
 
 void Session::poll_pick() {
-  if (!pick_job_.ready()) return;
-  try {
-    auto taken = pick_job_.take();
-    if (!taken) return status.info("pick cancelled");
-    pick_ = std::move(taken);
+  collect(pick_job_, "pick", "pick cancelled", [this](PickPlayback p) {
+    pick_ = std::move(p);
     show_pile = true;
     pick_playing = true;
     show_pick_at(pick_->result.frames.empty() ? 0.0 : pick_->result.frames.front().time);
     status.info("pick: " + pick_summary());
-  } catch (const std::exception& e) {
-    status.error(std::string("pick: ") + e.what());
-  }
-  touch();
+  });
 }
 
 void Session::show_pick_at(double time) {
@@ -193,17 +176,11 @@ void Session::wait_for_sensing() {
 }
 
 void Session::poll_sensing() {
-  if (!sense_job_.ready()) return;
-  try {
-    auto taken = sense_job_.take();
-    if (!taken) return status.info("sensing cancelled");
-    sensed_ = std::move(taken);
+  collect(sense_job_, "sensing", "sensing cancelled", [this](SensedResult r) {
+    sensed_ = std::move(r);
     show_pile = true;
     status.info("sensed: " + sensed_summary());
-  } catch (const std::exception& e) {
-    status.error(std::string("sensing: ") + e.what());
-  }
-  touch();
+  });
 }
 
 std::string Session::sensed_summary() const {

@@ -13,10 +13,7 @@ StudioApp::StudioApp(render::GlContext& context, int width, int height) : viewpo
   session.on_fit = [this](const FitRequest& request) { viewport.fit(session.doc, request); };
 }
 
-void StudioApp::set_view(render::ViewDirection view) {
-  viewport.camera.standard(view);
-  viewport.fit(session.doc, {{}, {Eigen::Isometry3d::Identity()}});
-}
+void StudioApp::set_view(render::ViewDirection view) { viewport.fit(session.doc, {view, {Eigen::Isometry3d::Identity()}}); }
 
 void StudioApp::inspect_at(double x, double y) {
   const Document& doc = session.doc;

@@ -10,8 +10,8 @@
 namespace pinch::studio {
 
 void Viewport::fit(const Document& doc, const FitRequest& request) {
+  if (request.direction) camera.standard(*request.direction);  // a view direction turns the camera even with no part
   if (!doc.data.part) return;
-  if (request.direction) camera.standard(*request.direction);
   // at most about 4,000 points of the part's surface at each pose
   const auto& poses = request.poses;
   const auto& v = doc.data.part->mesh.vertices;

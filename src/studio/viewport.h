@@ -23,7 +23,8 @@ class Viewport {
   void resize(int width, int height) { width_ = width, height_ = height; }
   int width() const { return width_; }
   int height() const { return height_; }
-  /// Frames the part of `doc` as `request` asks, inside the free viewport.
+  /// Turns the camera to the request's direction, if any, then frames the part of `doc` at its poses inside the free
+  /// viewport.
   void fit(const Document& doc, const FitRequest& request);
   /// The area the default panels leave (pixels from the top left).
   Eigen::AlignedBox2d free_viewport() const;
