@@ -80,7 +80,9 @@ nlohmann::json sensed_json(const sensing::SensedPile& s, const SensingArgs& args
           {"frame", "world: z up, ground plane z = 0; pose = world_T_part"}, {"quaternion_order", "w x y z"},
           {"camera", {{"file", args.camera}, {"model", camera.model}, {"width", camera.width}, {"height", camera.height}}},
           {"noise", args.noise}, {"seed", args.seed}, {"parameters", sensing_parameters_json(args)},
-          {"estimation", {{"method", "DBSCAN segments; FPFH (Open3D) correspondences; RANSAC (ours, seeded); point-to-plane ICP (Open3D)"},
+          {"estimation", {{"method", args.options().estimation.method == sensing::EstimationParams::kPointPairs
+                                         ? "DBSCAN segments (Open3D); point-pair feature votes (ours); point-to-plane ICP (Open3D)"
+                                         : "DBSCAN segments (Open3D); FPFH (Open3D) correspondences; RANSAC (ours, seeded); point-to-plane ICP (Open3D)"},
                           {"voxel_mm", s.estimation.voxel_mm}, {"cloud_points", s.estimation.cloud_points},
                           {"part_points", s.estimation.part_points}, {"segments", s.estimation.segments},
                           {"unexplained_points", s.estimation.unexplained()}}},

@@ -18,12 +18,12 @@ std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double to
 
 PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth,
                      const std::vector<Eigen::Isometry3d>& symmetries, const Eigen::Vector3d& centroid) {
-  PoseError best{1e300, 1e300};
+  PoseError best{1e300, 1e300, Eigen::Isometry3d::Identity()};
   for (const auto& S : symmetries) {
     const Eigen::Isometry3d t = truth * S;
     const double dt = (estimate * centroid - t * centroid).norm();
     const double dr = Eigen::AngleAxisd(t.linear().transpose() * estimate.linear()).angle() * 180.0 / M_PI;
-    if (dr + dt < best.rotation_deg + best.translation_mm) best = {dt, dr};
+    if (dr + dt < best.rotation_deg + best.translation_mm) best = {dt, dr, S};
   }
   return best;
 }

@@ -82,7 +82,12 @@ SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const
   const collide::SceneCollider real(part, truth.poses, gripper, truth.spec.walls);
   bin_picking::EvaluateOptions all = options;
   all.candidates = static_cast<int>(truth.poses.size());
-  r.truth = bin_picking::evaluate_pile(real, truth, grasps, all);
+  // each named part in the frame its estimate found: a symmetric part's grasp set is not symmetric, so grasp g on
+  // truth · S is another grasp of the same surface than g on truth
+  core::Pile as_found = truth;
+  for (std::size_t t = 0; t < truth.poses.size(); ++t)
+    if (sensed.truth[t].estimate >= 0) as_found.poses[t] = truth.poses[t] * sensed.truth[t].error.symmetry;
+  r.truth = bin_picking::evaluate_pile(real, as_found, grasps, all);
   std::vector<double> on_estimate, on_truth;
   for (const auto& c : r.sensed.all)
     if (const int t = sensed.truth_of[c.part]; t >= 0) {

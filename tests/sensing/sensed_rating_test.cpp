@@ -5,8 +5,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "pinch/bin_picking/pile.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/atomic_file.h"
+#include "pinch/describe/gripper_file.h"
+#include "pinch/geom/part.h"
+#include "pinch/grasp/generate.h"
+#include "pinch/grasp/score.h"
+#include "pinch/grasp/select.h"
+#include "pinch/io/json_files.h"
 #include "pinch/sensing/sensed_rating.h"
 #include "support/test_paths.h"
 
@@ -40,6 +47,44 @@ TEST(SensedRating, AColumnUnderTheFingersBlocksThemUnlessItIsTheCandidatesOwn) {
   collide::SceneCollider exact(none, {}, g);
   exact.set_height_map(collide::HeightMap::of_points({{33.5, 0.0, 50.0}}, {-1}, 1.0));
   EXPECT_TRUE(exact.blocker(at(55.0), -1).free());
+}
+
+// The con-rod's half turn about its long axis maps it onto itself, but its grasp set is not symmetric: a pile whose
+// true poses are all turned by it is the same pile, and the sensed rating's comparison must not change.
+TEST(SensedRating, ThePilesTrueRatingIsTakenInTheSymmetricFrameTheEstimateFound) {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+  const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::Params params;  // Table I
+  core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params);
+  grasp::score_grasps(set, params);
+  std::vector<Eigen::Isometry3d> grasps;
+  for (std::size_t i : grasp::top_by_quality(set, 10.0)) grasps.push_back(set.samples[i].pose);
+  const core::Pile pile = bin_picking::simulate_pile(part.mesh, skeleton, part.report.centre_of_mass, core::PileSpec{});
+  Sensor sensor(read_camera(test::source_path("assets/cameras/d435_overhead.json")), part.mesh);
+  ASSERT_EQ(sensor.symmetries().size(), 2u);
+  const Eigen::Isometry3d& flip = sensor.symmetries()[0].isApprox(Eigen::Isometry3d::Identity()) ? sensor.symmetries()[1] : sensor.symmetries()[0];
+  const SensedPile s = sensor.sense(pile, {});
+  core::Pile turned = pile;
+  SensedPile s_turned = s;
+  const core::Bounds b = core::bounds(part.mesh);
+  for (std::size_t t = 0; t < pile.poses.size(); ++t) {
+    turned.poses[t] = pile.poses[t] * flip;
+    if (const int e = s.truth[t].estimate; e >= 0)
+      s_turned.truth[t].error = pose_error(s.estimated.poses[e], turned.poses[t], sensor.symmetries(), 0.5 * (b.min + b.max));
+  }
+  const SensedRating a = rate_sensed(part.mesh, s, pile, gripper, grasps, {}), c = rate_sensed(part.mesh, s_turned, turned, gripper, grasps, {});
+  ASSERT_GE(a.compared, 5);
+  int named = 0;
+  for (std::size_t t = 0; t < pile.poses.size(); ++t)
+    if (s.truth[t].estimate >= 0) {
+      ++named;
+      EXPECT_EQ(a.truth.all[t].free_grasps, c.truth.all[t].free_grasps) << "part " << t;
+    }
+  EXPECT_GE(named, a.compared);
+  EXPECT_DOUBLE_EQ(a.kendall_tau, c.kendall_tau);
+  // no noise and estimates a few tenths of a millimetre off: the sensed counts rank the candidates as the true ones do
+  EXPECT_GE(a.kendall_tau, 0.8);
 }
 
 TEST(SensedCli, SensesEvaluatesAndPicksFromTheCameraTheSameBytesTwiceAndSaysWhenNothingIsVisible) {

@@ -66,6 +66,9 @@ std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double to
 
 struct PoseError {
   double translation_mm = 0.0, rotation_deg = 0.0;
+  /// the part's symmetry S (part frame) the error was measured against: truth · S is the true pose the estimate
+  /// found, the same surface as truth, with the part frame the estimate's grasps are placed in
+  Eigen::Isometry3d symmetry = Eigen::Isometry3d::Identity();
 };
 /// The error of `estimate` against `truth` (both world_T_part), the smallest over the truth's symmetric poses
 /// truth · S; the translation is that of the part's centroid `centroid` (part frame).

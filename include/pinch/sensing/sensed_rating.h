@@ -33,7 +33,9 @@ core::GripperSpec with_clearance(const core::GripperSpec& gripper, double cleara
 
 struct SensedRating {
   bin_picking::PileRating sensed;  ///< parts are SensedPile::estimated's
-  bin_picking::PileRating truth;   ///< the true pile, every part a candidate (for the comparison)
+  /// the true pile, every part a candidate (for the comparison), each part an estimate names in the symmetric
+  /// pose that estimate found
+  bin_picking::PileRating truth;
   /// Kendall's τ-b between the free-grasp counts of the sensed candidates named by an estimate and those of the
   /// parts they name; NaN with fewer than two such candidates
   double kendall_tau = 0.0;
