@@ -64,7 +64,7 @@ function(pinch_module name)
 endfunction()
 
 pinch_module(core
-  SOURCES src/core/mesh.cpp src/core/parallel.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp src/core/param_table.cpp
+  SOURCES src/core/mesh.cpp src/core/parallel.cpp src/core/skeleton.cpp src/core/gripper.cpp src/core/grasp.cpp src/core/grasp_set.cpp src/core/grasp_selection.cpp src/core/param_table.cpp
           src/core/backend.cpp src/core/atomic_file.cpp
   DEPS Eigen3::Eigen
   PRIVATE_DEPS Threads::Threads ${CMAKE_DL_LIBS})

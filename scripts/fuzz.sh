@@ -23,7 +23,7 @@ esac
 # inputs per target: about 20 s each on this 2-core machine, but mesh (it forks a child for assimp: about 100 s) and
 # grasp_db (about 85 s)
 declare -A inputs=([mesh]=400 [skeleton]=12000 [gripper]=70000 [params]=100000 [nominal]=25000 [scene]=20000
-  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=200000 [batch]=20000 [camera]=30000)
+  [pile]=16000 [grasp_db]=50000 [description]=2500 [hand]=200000 [batch]=20000 [camera]=30000 [grasp_set]=20000)
 # PINCH_FUZZ_BUILD names a build folder configured with -DPINCH_FUZZ=ON already (scripts/test.sh passes its
 # sanitizer build, which is instrumented for libFuzzer too, so CI compiles the libraries once for both); without it
 # the fuzzers get a folder of their own, without the tests
@@ -36,7 +36,7 @@ cmake --build "$build" -j 2 --target pinch_fuzzers
 
 seeds=$build/seeds
 rm -rf "$seeds" && mkdir -p "$seeds"
-for t in mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera; do mkdir -p "$seeds/$t"; done
+for t in mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera grasp_set; do mkdir -p "$seeds/$t"; done
 conrod=assets/parts/conrod
 cp "$conrod/skeleton.json" "$seeds/skeleton/"
 cp assets/grippers/*.json "$seeds/gripper/"
@@ -53,6 +53,7 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 # outputs of the real program: a small database, a pile, a scene
 ./build/pinch generate "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" -g assets/grippers/parallel_jaw_50.json \
   --delta-d 12 -o "$seeds/grasp_db/conrod.h5" >/dev/null
+./build/pinch select "$seeds/grasp_db/conrod.h5" --top 20% --symmetric -o "$seeds/grasp_set/set.json" >/dev/null
 ./build/pinch pile "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --count 3 --seed 1 -o "$seeds/pile/pile.json" >/dev/null
 ./build/pinch render --part "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --size 64x48 -o $build/seed.png \
   --save-scene "$seeds/scene/scene.json" >/dev/null
@@ -60,7 +61,7 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 # whatever folder the clone is in
 sed -i "s#\"$PWD/#\"#g" "$seeds/scene/scene.json"
 # and every hand-made bad file of the same kind
-for t in skeleton gripper params nominal scene pile batch camera; do cp tests/data/bad/$t/* "$seeds/$t/"; done
+for t in skeleton gripper params nominal scene pile batch camera grasp_set; do cp tests/data/bad/$t/* "$seeds/$t/"; done
 cp tests/data/bad/db/* "$seeds/grasp_db/"
 # descriptions: the first byte picks the reader (0 URDF, 1 xacro, 2 SDF); the real hands of ../shared and the bad ones
 real=../shared/grippers/real
@@ -100,7 +101,7 @@ fuzz_one() {
 # two lanes, one per core, of about equal time: the two slowest targets (mesh forks a child per input, grasp_db opens
 # HDF5 files) in one, the rest in the other; each target tries a fixed list of inputs, so running beside another
 # changes only its rate
-targets=(${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera})
+targets=(${PINCH_FUZZ_TARGETS:-mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera grasp_set})
 lane() {
   for t in "$@"; do fuzz_one "$t" || return 1; done
 }

@@ -9,18 +9,39 @@
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/io/sha256.h"
 #include "pinch/grasp/diagnosis.h"
+#include "pinch/sensing/pose_estimation.h"
+#include "part_args.h"
 #include "verbs.h"
 
 namespace pinch::cli {
 
+namespace {
+
+/// The part the database was generated from, as it was read then, and the set closed under its symmetries.
+void close_under_part_symmetries(io::GraspSelection& sel, const core::GraspSet& set, const std::string& db) {
+  PartArgs args;
+  args.units = set.part_units.empty() ? "auto" : set.part_units;
+  const geom::Part part = args.load(set.part_file);
+  if (!set.part_sha256.empty() && part.sha256 != set.part_sha256)
+    throw core::InputError(db, "/inputs/part_sha256", "the part file " + set.part_file + " changed since the database was made");
+  core::close_under_symmetries(sel, sensing::part_symmetries(part.mesh));
+  sel.rule += sel.symmetries.empty() ? ", no symmetry of the part found"
+                                     : ", closed under the part's " + std::to_string(sel.symmetries.size()) +
+                                           (sel.symmetries.size() == 1 ? " turn" : " turns") + " onto itself";
+}
+
+}  // namespace
+
 void add_select(CLI::App& app) {
-  struct Opts { std::string db, top = "10%", by = "Q", output; bool json = false; };
+  struct Opts { std::string db, top = "10%", by = "Q", output; bool json = false, symmetric = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("select", "Write the top grasps by Q (the online set {G}) from a scored database");
   sub->add_option("database", o->db, "grasp database (HDF5) written by generate")->required();
   sub->add_option("--top", o->top, "share of the robust grasps (\"10%\") or a count (\"428\")")->capture_default_str();
   sub->add_option("--by", o->by, "the measure to rank by: " + grasp::measure_names())->capture_default_str();
   sub->add_option("--output,-o", o->output, "grasp-set JSON to write")->required();
+  sub->add_flag("--symmetric", o->symmetric, "close the set under the part's symmetries: each grasp followed by its "
+                                             "images on the part turned onto itself (the part file the database records)");
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
     const core::GraspSet set = io::read_grasp_db(o->db);
@@ -52,14 +73,17 @@ void add_select(CLI::App& app) {
     if (chosen.empty())
       throw core::InputError(o->db, "/grasps/quality/flags", "no robust grasp to select (" +
                                                               grasp::explain_no_robust(set, set.scores.rho) + ")");
-    const io::GraspSelection sel = io::make_selection(set, chosen, o->db, rule);
+    io::GraspSelection sel = io::make_selection(set, chosen, o->db, rule);
+    if (o->symmetric) close_under_part_symmetries(sel, set, o->db);
     io::write_grasp_selection(o->output, sel);
     if (o->json) {
-      std::cout << nlohmann::json{{"selected", chosen.size()}, {"robust", robust}, {"rule", rule}, {"output", o->output},
+      std::cout << nlohmann::json{{"selected", chosen.size()}, {"robust", robust}, {"rule", sel.rule}, {"output", o->output},
+                                  {"grasps", sel.grasps.size()}, {"symmetries", sel.symmetries.size()},
                                   {"paper", {{"robust", 4284}, {"selected", 428}}}}.dump(2) << "\n";
     } else {
-      std::printf("selected    %zu grasps: %s (paper: 10%% of 4284 gave 428)\nwrote       %s\n", chosen.size(), rule.c_str(),
-                  o->output.c_str());
+      std::printf("selected    %zu grasps: %s (paper: 10%% of 4284 gave 428)\n", chosen.size(), rule.c_str());
+      if (o->symmetric) std::printf("symmetric   %zu grasps with their images under the part's turns onto itself (%zu)\n", sel.grasps.size(), sel.symmetries.size());
+      std::printf("wrote       %s\n", o->output.c_str());
     }
   });
 }

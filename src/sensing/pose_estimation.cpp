@@ -407,16 +407,30 @@ std::vector<Eigen::Isometry3d> part_symmetries_open3d(const core::Mesh& part, do
   const double diag = core::bounds(part).diagonal();
   const auto samples = model_cloud(part, diag / 100.0, 7);
   const geom::MeshQueries surface(part);
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : samples->points_) centroid += p;
-  centroid /= std::max<std::size_t>(1, samples->points_.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : samples->points_) cov += (p - centroid) * (p - centroid).transpose();
+  // the surface's exact area moments, not the samples': a symmetric mesh gives its axes to rounding, and the turns
+  // found close grasp sets, where a tenth of a degree off would move every image grasp
+  double area = 0.0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (const auto& f : part.triangles) {
+    const Eigen::Vector3d &a = part.vertices[f[0]], &b = part.vertices[f[1]], &c = part.vertices[f[2]];
+    const double A = 0.5 * (b - a).cross(c - a).norm();
+    const Eigen::Vector3d s = a + b + c;
+    area += A, first += A / 3.0 * s;
+    second += A / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  const Eigen::Vector3d centroid = area > 0 ? Eigen::Vector3d(first / area) : Eigen::Vector3d::Zero();
+  const Eigen::Matrix3d cov = second - area * centroid * centroid.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(cov);
+  // at most about 4,000 of the samples, and a turn given up once its sum of distances is past the tolerance: a
+  // query far from the surface walks much of the tree, and a many-toothed gear's surface has 10^5 samples
+  const std::size_t stride = std::max<std::size_t>(1, samples->points_.size() / 4000);
+  const std::size_t used = (samples->points_.size() + stride - 1) / stride;
   auto fits = [&](const Eigen::Isometry3d& S) {
     double sum = 0;
-    for (const auto& p : samples->points_) sum += surface.distance(S * p);
-    return sum / std::max<std::size_t>(1, samples->points_.size()) < tolerance_mm;
+    for (std::size_t i = 0; i < samples->points_.size(); i += stride)
+      if ((sum += surface.distance(S * samples->points_[i])) >= tolerance_mm * used) return false;
+    return used > 0;
   };
   std::vector<Eigen::Isometry3d> group{Eigen::Isometry3d::Identity()};
   auto add = [&](const Eigen::Isometry3d& S) {

@@ -16,6 +16,10 @@ std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double to
   return f(part, tolerance_mm);
 }
 
+std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part) {
+  return part_symmetries(part, 0.002 * core::bounds(part).diagonal());
+}
+
 PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth,
                      const std::vector<Eigen::Isometry3d>& symmetries, const Eigen::Vector3d& centroid) {
   PoseError best{1e300, 1e300, Eigen::Isometry3d::Identity()};

@@ -26,7 +26,7 @@ Sensor::Sensor(const DepthCamera& camera, const core::Mesh& part)
     : camera_(camera), part_(part), renderer_(std::make_unique<DepthRenderer>(camera.width, camera.height)) {
   const core::Bounds b = core::bounds(part);
   centroid_ = 0.5 * (b.min + b.max);
-  symmetries_ = part_symmetries(part, 0.002 * b.diagonal());
+  symmetries_ = part_symmetries(part);
 }
 
 Sensor::~Sensor() = default;

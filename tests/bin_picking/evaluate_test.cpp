@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "pinch/bin_picking/evaluate.h"
+#include "pinch/core/grasp_selection.h"
+#include "pinch/sensing/pose_estimation.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -152,4 +154,40 @@ TEST(Evaluate, ApproachPathAndReachCone) {
   const auto r = bin_picking::evaluate_pile(scene, pile, {top_down(16), tilted}, o);
   EXPECT_EQ(r.all[0].blocked_by[0], collide::Blocker{});
   EXPECT_EQ(r.all[0].blocked_by[1], collide::Blocker{collide::Blocker::Kind::kUnreachable});
+}
+
+// A grasp set closed under the part's symmetries rates a part the same whichever of its symmetric poses it lies
+// in; the set as generated loses its grasps when the part lies upside down.
+TEST(Evaluate, ASetClosedUnderThePartsSymmetriesRatesEverySymmetricPoseAlike) {
+  const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
+  const std::vector<Eigen::Isometry3d> turns = sensing::part_symmetries(bar);
+  ASSERT_EQ(turns.size(), 4u);  // the identity and the half turns about the bar's three axes
+  core::GraspSelection set;
+  set.grasps.push_back({{0, 0, 0, 0}, top_down(15.0), 0.1, 1.0, 0.5, 2.0, {}});
+  set.grasps.push_back({{0, 1, 0, 0}, at(20, 0, 0) * top_down(15.0), 0.1, 1.0, 0.4, 2.0, {}});
+  core::close_under_symmetries(set, turns);
+  ASSERT_EQ(set.grasps.size(), 8u);
+  ASSERT_EQ(set.symmetries.size(), 3u);
+  for (std::size_t i = 0; i < set.grasps.size(); ++i) {
+    const auto& g = set.grasps[i];
+    EXPECT_EQ(g.symmetry, static_cast<int>(i % 4)) << "each grasp, then its three images";
+    const Eigen::Isometry3d generated = set.grasps[i - i % 4].pose;
+    const Eigen::Isometry3d expected = g.symmetry ? set.symmetries[g.symmetry - 1] * generated : generated;
+    EXPECT_TRUE(g.pose.isApprox(expected, 1e-12));
+    EXPECT_EQ(g.Q, set.grasps[i - i % 4].Q);
+  }
+  std::vector<Eigen::Isometry3d> generated{set.grasps[0].pose, set.grasps[4].pose}, closed;
+  for (const auto& g : set.grasps) closed.push_back(g.pose);
+  const core::GripperSpec gripper;
+  for (const Eigen::Isometry3d& S : turns) {
+    core::Pile pile;
+    pile.poses = {at(0, 0, 5) * S};  // the same bar in the same place, its frame turned
+    const collide::SceneCollider scene(bar, pile.poses, gripper);
+    const auto free_of = [&](const std::vector<Eigen::Isometry3d>& grasps) {
+      return bin_picking::evaluate_pile(scene, pile, grasps, {}).all.at(0).free_grasps.size();
+    };
+    EXPECT_EQ(free_of(closed), 4u) << "each grasp from above in two of its four images, whichever way up";
+    const bool upright = (S.linear() * Eigen::Vector3d::UnitZ()).z() > 0;
+    EXPECT_EQ(free_of(generated), upright ? 2u : 0u);
+  }
 }

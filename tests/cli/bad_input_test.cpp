@@ -27,6 +27,7 @@ std::string command_for(const std::string& kind, const std::string& file, const 
     return "evaluate " + fixtures + "/pile.json --units mm --grasps " + fixtures + "/set.json --nominal " + file;
   if (kind == "scene") return "render " + file + " -o " + out;
   if (kind == "pile") return "evaluate " + file + " --units mm --grasps " + fixtures + "/set.json";
+  if (kind == "grasp_set") return "evaluate " + fixtures + "/pile.json --units mm --grasps " + file;
   if (kind == "db") return "select " + file + " --top 10% -o " + out;
   if (kind == "description" || kind == "hand") return "describe-gripper " + file;
   if (kind == "batch") return "batch " + file + " -o " + out;
@@ -93,5 +94,5 @@ TEST(BadInput, EveryCorpusFileIsRefusedCleanly) {
   for (const auto& [kind, n] : tried) total += n, std::printf("bad %-8s %3d files refused\n", kind.c_str(), n);
   std::printf("bad inputs in all: %d\n", total);
   EXPECT_GE(total, 200);
-  EXPECT_EQ(tried.size(), 12u);
+  EXPECT_EQ(tried.size(), 13u);
 }

@@ -1,5 +1,5 @@
 # libFuzzer targets, one per input type (configure with clang and -DPINCH_FUZZ=ON; scripts/fuzz.sh runs them)
-set(PINCH_FUZZ_TARGETS mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera)
+set(PINCH_FUZZ_TARGETS mesh skeleton gripper params nominal scene pile grasp_db description hand batch camera grasp_set)
 add_custom_target(pinch_fuzzers)
 foreach(t ${PINCH_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)

@@ -5,6 +5,7 @@
 #include "pinch/core/error.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
+#include "pinch/io/grasp_selection_file.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -78,4 +79,23 @@ TEST(JsonFiles, BundledAssetsParse) {
     EXPECT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
     EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
   }
+}
+
+TEST(JsonFiles, AGraspSetClosedUnderSymmetriesRoundTrips) {
+  core::GraspSelection set;
+  Eigen::Isometry3d g = Eigen::Translation3d(1, 39.5, -2) * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized());
+  set.grasps.push_back({{0, 5, 10, 1}, g, 0.027, 201.9, 0.21, 5.7, {{"p_hold", 0.9}}});
+  const Eigen::Isometry3d turn(Eigen::Translation3d(0, 32.7, 0) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()) *
+                               Eigen::Translation3d(0, -32.7, 0));
+  core::close_under_symmetries(set, {Eigen::Isometry3d::Identity(), turn});
+  const std::string path = test::temp_dir() + "/set.json";
+  io::write_grasp_selection(path, set);
+  const core::GraspSelection back = io::read_grasp_selection(path);
+  ASSERT_EQ(back.grasps.size(), 2u);
+  ASSERT_EQ(back.symmetries.size(), 1u);
+  EXPECT_TRUE(back.symmetries[0].isApprox(turn, 1e-15));
+  EXPECT_EQ(back.grasps[0].symmetry, 0);
+  EXPECT_EQ(back.grasps[1].symmetry, 1);
+  EXPECT_TRUE(back.grasps[1].pose.isApprox(turn * g, 1e-15));
+  EXPECT_EQ(back.grasps[1].measures, set.grasps[0].measures);
 }

@@ -63,6 +63,8 @@ namespace pinch::sensing {
 /// surface samples): identity, and the turns by 180°, 120°, 90° and 60° about its principal axes through its centroid
 /// that pass, closed under composition. A pose error is the smallest over them.
 std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part, double tolerance_mm);
+/// The part's symmetries at the tolerance the pose error and the closed grasp sets use: 0.2 % of its diagonal.
+std::vector<Eigen::Isometry3d> part_symmetries(const core::Mesh& part);
 
 struct PoseError {
   double translation_mm = 0.0, rotation_deg = 0.0;

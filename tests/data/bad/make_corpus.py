@@ -109,6 +109,20 @@ variants("pile", pile, optional=("frame",))
 write("pile", "count_mismatch.json", json.dumps({**pile, "count": 5}))
 write("pile", "zero_quaternion.json", json.dumps({**pile, "parts": [{"order": 0, "position": [0, 0, 5], "quaternion_wxyz": [0, 0, 0, 0]}] * 2}))
 
+turn = [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]  # the con-rod's half turn about its long axis
+grasp = {"index": [0, 5, 10, 1], "transform": [1, 0, 0, 0, 0, -1, 0, 39.5, 0, 0, -1, 0, 0, 0, 0, 1],
+         "q": 0.027, "r": 201.9, "Q": 0.21, "lambda": 5.7}
+grasp_set = {"format": "pinch-grasp-set", "version": 1, "units": "mm", "frame": "part", "conventions": "", "rule": "by hand",
+             "symmetries": [turn], "grasps": [grasp, {**grasp, "symmetry": 1}]}
+variants("grasp_set", grasp_set, optional=("conventions", "rule", "symmetries"), long_lists_allowed=("grasps",))
+write("grasp_set", "symmetry_out_of_range.json", json.dumps({**grasp_set, "grasps": [{**grasp, "symmetry": 2}]}))
+write("grasp_set", "symmetry_without_symmetries.json", json.dumps({**{k: v for k, v in grasp_set.items() if k != "symmetries"}}))
+write("grasp_set", "symmetry_negative.json", json.dumps({**grasp_set, "grasps": [{**grasp, "symmetry": -1}]}))
+write("grasp_set", "symmetry_a_mirror.json", json.dumps({**grasp_set, "symmetries": [[-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]]}))
+write("grasp_set", "symmetry_not_rigid.json", json.dumps({**grasp_set, "symmetries": [[2] + turn[1:]]}))
+write("grasp_set", "transform_nan.json", json.dumps({**grasp_set, "grasps": [{**grasp, "transform": [math.nan] * 16}]}))
+write("grasp_set", "Q_above_one.json", json.dumps({**grasp_set, "grasps": [{**grasp, "Q": 1.5}]}))
+
 # grasp databases (HDF5 behind a checksum line) and meshes: binary files
 write("db", "empty.h5", b"")
 write("db", "garbage.h5", bytes(range(256)) * 64)
