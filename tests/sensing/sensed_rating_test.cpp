@@ -103,6 +103,7 @@ TEST(SensedCli, SensesEvaluatesAndPicksFromTheCameraTheSameBytesTwiceAndSaysWhen
   const auto j = nlohmann::json::parse(core::read_file(dir + "/a.json"));
   EXPECT_EQ(j["format"], "pinch-sensed-pile");
   EXPECT_EQ(j["quaternion_order"], "w x y z");
+  EXPECT_NE(j["estimation"]["method"].get<std::string>().find("point-pair feature votes"), std::string::npos) << "the default method";
   EXPECT_GE(j["truth"]["recall"].get<double>(), 0.6);
   EXPECT_EQ(core::read_file(dir + "/c.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   ASSERT_EQ(test::run(pinch + " evaluate " + dir + "/pile.json --units mm --grasps " + dir + "/top.json --sensed " + cam + " --json", &out), 0) << out;
