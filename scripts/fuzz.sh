@@ -53,7 +53,10 @@ printf '\x03OFF\n4 4 0\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 1 2 3
 # outputs of the real program: a small database, a pile, a scene
 ./build/pinch generate "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" -g assets/grippers/parallel_jaw_50.json \
   --delta-d 12 -o "$seeds/grasp_db/conrod.h5" >/dev/null
-./build/pinch select "$seeds/grasp_db/conrod.h5" --top 20% --symmetric -o "$seeds/grasp_set/set.json" >/dev/null
+# a grasp set needs robust grasps, which the coarse seed database above has none of: Table I's, 5 %, closed
+./build/pinch generate "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" -g assets/grippers/parallel_jaw_50.json \
+  -o "$build/table1.h5" >/dev/null
+./build/pinch select "$build/table1.h5" --top 5% --symmetric -o "$seeds/grasp_set/set.json" >/dev/null
 ./build/pinch pile "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --count 3 --seed 1 -o "$seeds/pile/pile.json" >/dev/null
 ./build/pinch render --part "$conrod/conrod.stl" --units mm -s "$conrod/skeleton.json" --size 64x48 -o $build/seed.png \
   --save-scene "$seeds/scene/scene.json" >/dev/null
