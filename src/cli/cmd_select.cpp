@@ -21,9 +21,7 @@ namespace {
 void close_under_part_symmetries(io::GraspSelection& sel, const core::GraspSet& set, const std::string& db) {
   PartArgs args;
   args.units = set.part_units.empty() ? "auto" : set.part_units;
-  const geom::Part part = args.load(set.part_file);
-  if (!set.part_sha256.empty() && part.sha256 != set.part_sha256)
-    throw core::InputError(db, "/inputs/part_sha256", "the part file " + set.part_file + " changed since the database was made");
+  const geom::Part part = args.load_recorded(set.part_file, set.part_sha256, db, "/inputs/part_sha256", "database");
   core::close_under_symmetries(sel, sensing::part_symmetries(part.mesh));
   sel.rule += sel.symmetries.empty() ? ", no symmetry of the part found"
                                      : ", closed under the part's " + std::to_string(sel.symmetries.size()) +

@@ -35,9 +35,7 @@ void add_sense(CLI::App& app) {
   sub->add_flag("--json", o->json, "print the estimates as JSON");
   sub->callback([o] {
     const core::Pile pile = io::read_pile(o->pile);
-    const geom::Part part = o->part_args.load(pile.part_file);
-    if (!pile.part_sha256.empty() && pile.part_sha256 != part.sha256)
-      throw core::InputError(o->pile, "part.sha256", "the part file changed since the pile was made");
+    const geom::Part part = o->part_args.load_recorded(pile.part_file, pile.part_sha256, o->pile, "part.sha256", "pile");
     const sensing::DepthCamera camera = o->sensing.read_camera(pile);
     const sensing::SensingOptions options = o->sensing.options();
     sensing::Sensor sensor(camera, part.mesh);

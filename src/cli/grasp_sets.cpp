@@ -59,9 +59,7 @@ RatedPileInputs load_rated_pile_inputs(const std::string& pile_path, const std::
                                        const std::string& gripper_override, const PartArgs& part_args) {
   RatedPileInputs in{io::read_pile(pile_path), io::read_grasp_selection(grasps_path), {}, {}};
   in.gripper = gripper_of(in.set, grasps_path, gripper_override);
-  in.part = part_args.load(in.pile.part_file, in.gripper.max_opening);
-  if (!in.pile.part_sha256.empty() && in.pile.part_sha256 != in.part.sha256)
-    throw core::InputError(pile_path, "part.sha256", "the part file changed since the pile was made");
+  in.part = part_args.load_recorded(in.pile.part_file, in.pile.part_sha256, pile_path, "part.sha256", "pile", in.gripper.max_opening);
   return in;
 }
 

@@ -1,6 +1,8 @@
 // The shared part options: one place for their names, help and limits.
 #include "part_args.h"
 
+#include "pinch/core/error.h"
+
 namespace pinch::cli {
 
 geom::LoadOptions PartArgs::options(double opening_mm) const {
@@ -15,6 +17,14 @@ geom::LoadOptions PartArgs::options(double opening_mm) const {
 
 geom::Part PartArgs::load(const std::string& path, double opening_mm) const {
   return geom::load_part(path, options(opening_mm));
+}
+
+geom::Part PartArgs::load_recorded(const std::string& path, const std::string& sha256, const std::string& recorder,
+                                   const std::string& field, const std::string& kind, double opening_mm) const {
+  geom::Part part = load(path, opening_mm);
+  if (!sha256.empty() && part.sha256 != sha256)
+    throw core::InputError(recorder, field, "the part file " + path + " changed since the " + kind + " was made");
+  return part;
 }
 
 void add_part_args(CLI::App* sub, PartArgs& a) {
