@@ -111,7 +111,7 @@ pinch_module(collide
   DEPS pinch_core
   PRIVATE_DEPS fcl)
 pinch_module(geom
-  SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp src/geom/inside.cpp
+  SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp src/geom/triangle_index.cpp src/geom/inside.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp
           src/geom/hex_nut.cpp src/geom/messy_variants.cpp src/geom/hard_parts.cpp src/geom/skeleton_refine.cpp src/geom/repair_report.cpp
           src/geom/convex_hull_2d.cpp

@@ -66,16 +66,6 @@ bool hull_bridges(const std::vector<Eigen::Vector3d>& cloud, double gap) {
   return false;
 }
 
-// One point of the cloud per cube of `cell` mm (the first in the cloud's order): enough to price cuts by, at a
-// fraction of a dense cloud's points.
-std::vector<Eigen::Vector3d> thinned(const std::vector<Eigen::Vector3d>& cloud, double cell) {
-  std::unordered_map<std::int64_t, char> seen;
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& p : cloud)
-    if (seen.emplace(pack(cell_of(p, cell)), 1).second) out.push_back(p);
-  return out;
-}
-
 struct Cut {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< zero: no cut
   double offset = 0.0;
@@ -116,6 +106,14 @@ Cut best_cut(const std::vector<Eigen::Vector3d>& cloud, double volume, std::size
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> thinned(const std::vector<Eigen::Vector3d>& cloud, double cell) {
+  std::unordered_map<std::int64_t, char> seen;
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& p : cloud)
+    if (seen.emplace(pack(cell_of(p, cell)), 1).second) out.push_back(p);
+  return out;
+}
 
 void split_concave_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds, std::vector<std::array<Eigen::Vector3d, 2>>& ends,
                           double gap, double overlap, std::size_t max_pieces) {

@@ -16,6 +16,10 @@ struct Hull {
 };
 Hull hull_of(const std::vector<Eigen::Vector3d>& cloud);
 
+/// One point of the cloud per cube of `cell` mm (the first in the cloud's order): enough to price cuts by, at a
+/// fraction of a dense cloud's points.
+std::vector<Eigen::Vector3d> thinned(const std::vector<Eigen::Vector3d>& cloud, double cell);
+
 /// Clouds (pieces' surface samples, mm) whose convex hull has a face farther than `gap` mm from every sample (it
 /// spans a bore, a notch, or the bend where two limbs meet) are cut in two across one of their principal axes, where
 /// the two hulls hold the least volume, worst first (the cut that fills in the most volume), the halves again, until

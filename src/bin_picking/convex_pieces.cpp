@@ -15,6 +15,11 @@ namespace {
 struct Piece { Eigen::Vector3d a, b; };  // a stretch of skeleton, part frame, mm
 
 constexpr double kSampleSpacing = 3.0;  // mm between the surface samples the pieces are made of
+// a dense scan gives a few samples per triangle, millions in all, and its pieces' hulls took minutes: past this
+// many, one sample per cube of kDenseCell mm stands for the surface (a CAD part or a scan of some 100k triangles
+// stays below it, and its pieces are what they were)
+constexpr std::size_t kMostSamples = 1'000'000;
+constexpr double kDenseCell = 0.5;
 // a piece's hull may lie at most this far (mm) from its surface samples before it is cut: where the pads close, the
 // physics' part must be the part, not its limbs' hull
 constexpr double kBridgeGap = 4.0;
@@ -114,6 +119,7 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) samples.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
   }
+  if (samples.size() > kMostSamples) samples = thinned(samples, kDenseCell);
   // each piece's cloud holds its own stretch of skeleton too: the surface samples nearest to a piece may be two
   // separate sheets (the outside of the big end and its bore), and the hull of those alone leaves the wall between
   // them uncovered; with the skeleton inside, the hull reaches from the surface in to the skeleton

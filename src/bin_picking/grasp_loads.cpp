@@ -20,8 +20,9 @@ GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gri
   out.model.centre_of_mass = part.report.centre_of_mass;
   std::vector<geom::SectionSegment> section;
   std::vector<core::Contact> contacts;
+  const geom::TriangleIndex triangles(part.mesh);
   for (const Eigen::Isometry3d& pose : grasps) {
-    const bool ok = grasp::contacts_at(part.mesh, gripper, pose, epsilon, section, contacts) == core::GraspStatus::kContacts;
+    const bool ok = grasp::contacts_at(triangles, gripper, pose, epsilon, section, contacts) == core::GraspStatus::kContacts;
     out.lines.push_back(ok ? grasp::pinch_line(contacts.data(), contacts.size(), pose) : grasp::PinchLine{});
   }
   return out;

@@ -56,14 +56,19 @@ bool clip_to_box(Eigen::Vector2d& a, Eigen::Vector2d& b, double x0, double x1, d
   return true;
 }
 
+TriangleBall triangle_ball(const core::Mesh& mesh, int t) {
+  const auto& f = mesh.triangles[t];
+  const Eigen::Vector3d c = (mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0;
+  double r = 0.0;
+  for (int k = 0; k < 3; ++k) r = std::max(r, (mesh.vertices[f[k]] - c).norm());
+  return {c, r};
+}
+
 std::vector<int> triangles_near(const core::Mesh& mesh, const Eigen::Vector3d& centre, double radius) {
   std::vector<int> out;
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
-    const auto& f = mesh.triangles[t];
-    const Eigen::Vector3d c = (mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0;
-    double r = 0.0;
-    for (int k = 0; k < 3; ++k) r = std::max(r, (mesh.vertices[f[k]] - c).norm());
-    if ((c - centre).norm() <= radius + r) out.push_back(t);
+    const TriangleBall b = triangle_ball(mesh, t);
+    if ((b.c - centre).norm() <= radius + b.r) out.push_back(t);
   }
   return out;
 }

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <set>
+#include <unordered_set>
 #include <cstdint>
 #include <unordered_map>
 
@@ -18,12 +18,22 @@ struct CellHash {
     return static_cast<std::size_t>(u(c[0]) * 73856093ULL ^ u(c[1]) * 19349663ULL ^ u(c[2]) * 83492791ULL);
   }
 };
+struct TriangleHash {
+  std::size_t operator()(const std::array<int, 3>& t) const {
+    return (static_cast<std::size_t>(t[0]) * 0x9E3779B97F4A7C15ULL) ^ (static_cast<std::size_t>(t[1]) * 0xC2B2AE3D27D4EB4FULL) ^
+           static_cast<std::size_t>(t[2]);
+  }
+};
 }  // namespace
 
 WeldResult weld(const core::Mesh& mesh, double relative_tolerance) {
   WeldResult out;
   const double tol = std::max(relative_tolerance * core::bounds(mesh).diagonal(), 1e-12);
-  std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> grid;
+  // each cell's kept vertices as a list threaded through `next`, in the order they were kept: a vector per cell
+  // cost a scan's millions of cells an allocation each
+  std::unordered_map<std::array<long long, 3>, int, CellHash> head;
+  head.reserve(mesh.vertices.size());
+  std::vector<int> next, tail_of;
   std::vector<int> remap(mesh.vertices.size());
   auto cell_of = [&](const Eigen::Vector3d& p) {
     return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / tol)),
@@ -37,21 +47,25 @@ WeldResult weld(const core::Mesh& mesh, double relative_tolerance) {
     for (int dx = -1; dx <= 1 && found < 0; ++dx)
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
         for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == grid.end()) continue;
-          for (int k : it->second)
+          auto it = head.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == head.end()) continue;
+          for (int k = it->second; k >= 0; k = next[k])
             if ((out.mesh.vertices[k] - p).norm() <= tol) { found = k; break; }
         }
     if (found < 0) {
       found = static_cast<int>(out.mesh.vertices.size());
       out.mesh.vertices.push_back(p);
-      grid[c].push_back(found);
+      next.push_back(-1);
+      tail_of.push_back(found);
+      const auto [it, first] = head.try_emplace(c, found);
+      if (!first) next[tail_of[it->second]] = found, tail_of[it->second] = found;  // the list's tail, kept at its head
     } else {
       ++out.merged_vertices;
     }
     remap[i] = found;
   }
-  std::set<std::array<int, 3>> seen;
+  std::unordered_set<std::array<int, 3>, TriangleHash> seen;
+  seen.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     const Eigen::Vector3i f(remap[t[0]], remap[t[1]], remap[t[2]]);
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) { ++out.degenerate_triangles; continue; }

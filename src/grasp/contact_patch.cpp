@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "pinch/geom/cross_section.h"
 #include "pinch/grasp/load_resistance.h"
@@ -125,6 +126,12 @@ PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>&
   return out;
 }
 
+PatchCandidates patch_candidates(const core::Mesh& mesh, geom::TriangleIndex::Near near) {
+  PatchCandidates out = patch_candidates(mesh, near.triangles);
+  out.clusters = std::move(near);
+  return out;
+}
+
 std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, const Eigen::Isometry3d& pose,
                                           const core::GripperSpec& gripper, double gap, double epsilon) {
   const core::GraspRegion region = core::grasp_region(gripper);
@@ -136,11 +143,22 @@ std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, con
   const Eigen::Matrix3d R = gripper_T_part.linear();
   const Eigen::Vector3d o = gripper_T_part.translation();
   const double y_lo = g.y0, y_hi = g.y0 + kN * g.hy, z_lo = g.z0, z_hi = g.z0 + kN * g.hz;
-  for (std::size_t t = 0; t < candidates.corners.size(); ++t) {
-    // most triangles near the grasp point miss the pads' faces: by their bounding spheres, then their corners
-    const Eigen::Vector4d& s = candidates.spheres[t];
-    const double yc = R.row(1).dot(s.head<3>()) + o.y(), zc = R.row(2).dot(s.head<3>()) + o.z();
-    if (yc + s.w() < y_lo || yc - s.w() > y_hi || zc + s.w() < z_lo || zc - s.w() > z_hi) continue;
+  // most triangles near the grasp point miss the pads' faces: by their clusters' balls, their own, then their corners
+  const auto misses = [&](const Eigen::Vector4d& s, double slack) {
+    const double yc = R.row(1).dot(s.head<3>()) + o.y(), zc = R.row(2).dot(s.head<3>()) + o.z(), w = s.w() + slack;
+    return yc + w < y_lo || yc - w > y_hi || zc + w < z_lo || zc - w > z_hi;
+  };
+  thread_local std::vector<int> order;
+  if (candidates.clusters.balls.empty()) {
+    order.resize(candidates.corners.size());
+    std::iota(order.begin(), order.end(), 0);
+  } else {
+    // a cluster ball holds all its corners: missing the faces by more than rounding, all of them miss
+    const double slack = 1e-9 * (1.0 + o.norm() + std::abs(y_lo) + std::abs(y_hi) + std::abs(z_lo) + std::abs(z_hi));
+    geom::TriangleIndex::select(candidates.clusters, [&](const Eigen::Vector4d& b) { return !misses(b, b.w() * 1e-9 + slack); }, order);
+  }
+  for (int t : order) {
+    if (misses(candidates.spheres[t], 0.0)) continue;
     const auto& c = candidates.corners[t];
     std::array<Eigen::Vector3d, 3> p;
     for (int k = 0; k < 3; ++k) p[k] = gripper_T_part * c[k];
@@ -169,9 +187,10 @@ std::vector<double> lambda_patch(const geom::Part& part, const core::GripperSpec
   for (std::size_t i = 0; i < set.samples.size(); ++i)
     if ((set.scores.flags[i] & core::GraspScores::kRobust) && set.samples[i].status == core::GraspStatus::kContacts)
       positions[{set.samples[i].index.segment, set.samples[i].index.i_d}].push_back(i);
+  const geom::TriangleIndex triangles(part.mesh);
   for (const auto& [position, samples] : positions) {
     const PatchCandidates near =
-        patch_candidates(part.mesh, geom::triangles_near(part.mesh, set.samples[samples.front()].pose.translation(), reach));
+        patch_candidates(part.mesh, triangles.near_clusters(set.samples[samples.front()].pose.translation(), reach));
     for (std::size_t i : samples) {
       const core::GraspSample& g = set.samples[i];
       const core::Contact* contacts = set.contacts.data() + g.contact_begin;

@@ -92,13 +92,14 @@ core::GraspStatus find_contacts(const std::vector<geom::SectionSegment>& section
   return core::GraspStatus::kContacts;
 }
 
-core::GraspStatus contacts_at(const core::Mesh& mesh, const core::GripperSpec& gripper, const Eigen::Isometry3d& pose,
+core::GraspStatus contacts_at(const geom::TriangleIndex& triangles, const core::GripperSpec& gripper, const Eigen::Isometry3d& pose,
                               double epsilon, std::vector<geom::SectionSegment>& section, std::vector<core::Contact>& out) {
   section.clear();
   out.clear();
-  geom::slice_plane(mesh, geom::triangles_near(mesh, pose.translation(), core::grasp_region_radius(gripper) + 1e-6), pose,
-                    section);
-  return find_contacts(section, mesh, pose, core::grasp_region(gripper), epsilon, out);
+  thread_local std::vector<int> cut;
+  triangles.near_crossing(pose.translation(), core::grasp_region_radius(gripper) + 1e-6, pose.translation(), pose.linear().col(1), cut);
+  geom::slice_plane(triangles.mesh(), cut, pose, section);
+  return find_contacts(section, triangles.mesh(), pose, core::grasp_region(gripper), epsilon, out);
 }
 
 }  // namespace pinch::grasp

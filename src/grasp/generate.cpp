@@ -13,6 +13,7 @@
 #include "pinch/geom/average_radius.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/geom/inside.h"
+#include "pinch/geom/triangle_index.h"
 #include "pinch/grasp/contacts.h"
 #include "pinch/grasp/sampling_grid.h"
 
@@ -68,6 +69,7 @@ struct PositionContext {
   const collide::GripperCollider collider;
   const core::GraspRegion region;
   const double reach;  // the grasp region's radius: triangles farther from the skeleton point cannot be touched
+  const geom::TriangleIndex triangles;
   std::vector<SegmentFrame> frames;
 };
 
@@ -79,8 +81,9 @@ bool evaluate_position(const PositionContext& c, int s, int i_d, core::GraspSet&
   using Clock = std::chrono::steady_clock;
   const core::GridShape& grid = c.grid;
   const double d = i_d * grid.delta_d;
-  const std::vector<int> near = geom::triangles_near(c.part.mesh, c.frames[s].origin + d * c.frames[s].t, c.reach);
+  const geom::TriangleIndex::Near near = c.triangles.near_clusters(c.frames[s].origin + d * c.frames[s].t, c.reach);
   std::vector<geom::SectionSegment> section;
+  std::vector<int> cut;  // the near triangles the orientation's plane may cut
   for (int it = 0; it < grid.n_theta; ++it) {
     if (options.cancel && options.cancel->load()) return false;
     for (int ip = 0; ip < grid.n_phi; ++ip) {
@@ -97,7 +100,8 @@ bool evaluate_position(const PositionContext& c, int s, int i_d, core::GraspSet&
       times.collision += std::chrono::duration<double>(t1 - t0).count();
       if (hit) { g.status = core::GraspStatus::kCollision; continue; }
       section.clear();
-      geom::slice_plane(c.part.mesh, near, g.pose, section);
+      geom::TriangleIndex::crossing(near, g.pose.translation(), g.pose.linear().col(1), cut);
+      geom::slice_plane(c.part.mesh, cut, g.pose, section);
       const auto t2 = Clock::now();
       const std::size_t before = contacts.size();
       g.status = find_contacts(section, c.part.mesh, g.pose, c.region, c.params.epsilon, contacts);
@@ -156,7 +160,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
     for (int i = 0; i < set.grid.n_d[s]; ++i) positions.emplace_back(s, i);
   std::vector<std::vector<core::Contact>> contacts_of(positions.size());
   PositionContext context{part, set.grid, params, collide::GripperCollider(part.mesh, gripper), core::grasp_region(gripper),
-                          core::grasp_region_radius(gripper) * (1.0 + 1e-9) + 1e-9, {}};
+                          core::grasp_region_radius(gripper) * (1.0 + 1e-9) + 1e-9, geom::TriangleIndex(part.mesh), {}};
   for (int s = 0; s < static_cast<int>(skeleton.segments.size()); ++s) context.frames.push_back(segment_frame(skeleton, s));
 
   std::atomic<std::size_t> next{0}, done{0};

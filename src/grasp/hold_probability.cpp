@@ -41,6 +41,7 @@ std::vector<double> hold_probability(const geom::Part& part, const core::Gripper
     if (set.scores.flags[i] & core::GraspScores::kRobust) todo.push_back(i);
   std::vector<double> p(set.samples.size(), 0.0);
   const collide::GripperCollider collider(part.mesh, gripper);
+  const geom::TriangleIndex triangles(part.mesh);
   const LoadModel nominal = load_model(set, params);
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
@@ -57,7 +58,7 @@ std::vector<double> hold_probability(const geom::Part& part, const core::Gripper
         Eigen::Isometry3d pose = set.samples[i].pose * Eigen::Translation3d(params.sigma_translation * z.translation);
         if (rot.norm() > 0.0) pose.rotate(Eigen::AngleAxisd(rot.norm(), rot.normalized()));
         if (collider.collides(pose)) continue;
-        if (contacts_at(part.mesh, gripper, pose, params.epsilon, section, contacts) != core::GraspStatus::kContacts) continue;
+        if (contacts_at(triangles, gripper, pose, params.epsilon, section, contacts) != core::GraspStatus::kContacts) continue;
         LoadModel m = nominal;
         m.mu = std::max(0.0, nominal.mu * (1.0 + params.sigma_mu * z.mu));
         m.mass = std::max(0.0, nominal.mass * (1.0 + params.sigma_mass * z.mass));

@@ -15,7 +15,7 @@ SingleGrasp evaluate_grasp(const geom::Part& part, const core::GripperSpec& grip
     return out;
   }
   std::vector<geom::SectionSegment> section;
-  out.status = contacts_at(part.mesh, gripper, pose, params.epsilon, section, out.contacts);
+  out.status = contacts_at(geom::TriangleIndex(part.mesh), gripper, pose, params.epsilon, section, out.contacts);
   if (out.status != core::GraspStatus::kContacts) {
     out.contacts.clear();
     return out;

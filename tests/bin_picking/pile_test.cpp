@@ -7,6 +7,7 @@
 #include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
+#include "pinch/geom/weld.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
@@ -23,6 +24,42 @@ const core::Skeleton& skeleton() {
   static const core::Skeleton s = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
   return s;
 }
+
+// Each piece's hull as its support values in 300 directions (a polytope that contains the hull).
+std::vector<Eigen::Vector3d> directions() {
+  std::vector<Eigen::Vector3d> dirs;
+  for (int k = 0; k < 300; ++k) {
+    const double z = 1 - 2 * (k + 0.5) / 300, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
+    dirs.emplace_back(std::cos(a) * r, std::sin(a) * r, z);
+  }
+  return dirs;
+}
+std::vector<std::vector<double>> supports(const std::vector<std::vector<Eigen::Vector3d>>& pieces) {
+  const auto dirs = directions();
+  std::vector<std::vector<double>> support(pieces.size(), std::vector<double>(dirs.size(), -1e300));
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (const auto& v : pieces[p])
+      for (std::size_t k = 0; k < dirs.size(); ++k) support[p][k] = std::max(support[p][k], dirs[k].dot(v));
+  return support;
+}
+
+// Every triangle cut in four at its edges' midpoints, `levels` times: the same surface, ever denser.
+core::Mesh subdivided(core::Mesh m, int levels) {
+  for (int l = 0; l < levels; ++l) {
+    core::Mesh out;
+    for (const auto& t : m.triangles) {
+      const Eigen::Vector3d a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+      const Eigen::Vector3d ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+      for (const auto& tri : {std::array{a, ab, ca}, std::array{ab, b, bc}, std::array{ca, bc, c}, std::array{ab, bc, ca}}) {
+        const int base = static_cast<int>(out.vertices.size());
+        out.vertices.insert(out.vertices.end(), tri.begin(), tri.end());
+        out.triangles.emplace_back(base, base + 1, base + 2);
+      }
+    }
+    m = std::move(out);
+  }
+  return m;
+}
 }  // namespace
 
 TEST(Pile, ConvexPiecesCoverTheSolid) {
@@ -30,17 +67,10 @@ TEST(Pile, ConvexPiecesCoverTheSolid) {
   // the skeleton's 7 (shank in 3, three chords, the crown), cut where they bridged, merged back to the cap: the
   // crown apart from the shank, the shank one piece, the ring in four
   ASSERT_EQ(pieces.size(), static_cast<std::size_t>(bin_picking::kMaxConvexPieces));
-  // each piece's hull as its support values in 300 directions (a polytope that contains the hull): a point of
-  // the solid outside all of them is uncovered. Without the skeleton in each cloud the big end's wall was.
-  std::vector<Eigen::Vector3d> dirs;
-  for (int k = 0; k < 300; ++k) {
-    const double z = 1 - 2 * (k + 0.5) / 300, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
-    dirs.emplace_back(std::cos(a) * r, std::sin(a) * r, z);
-  }
-  std::vector<std::vector<double>> support(pieces.size(), std::vector<double>(dirs.size(), -1e300));
-  for (std::size_t p = 0; p < pieces.size(); ++p)
-    for (const auto& v : pieces[p])
-      for (std::size_t k = 0; k < dirs.size(); ++k) support[p][k] = std::max(support[p][k], dirs[k].dot(v));
+  // a point of the solid outside all the pieces' support polytopes is uncovered. Without the skeleton in each
+  // cloud the big end's wall was.
+  const auto dirs = directions();
+  const auto support = supports(pieces);
   const core::Bounds box = core::bounds(conrod().mesh);
   int inside = 0, uncovered = 0;
   for (double x = box.min.x() + 0.5; x < box.max.x(); x += 2.0)
@@ -58,6 +88,21 @@ TEST(Pile, ConvexPiecesCoverTheSolid) {
       }
   EXPECT_GT(inside, 5000);
   EXPECT_EQ(uncovered, 0) << "of " << inside << " grid points inside the part";
+}
+
+TEST(Pile, ADenseScansPiecesAreThoseOfItsCoarseSurface) {
+  // the con-rod cut to 710k triangles gives some 2.5 million surface samples, thinned to one per 0.5 mm cube for
+  // the hulls: the pieces must be as many, and each hull's extent in every direction within that cube's diagonal
+  const geom::WeldResult dense = geom::weld(subdivided(conrod().mesh, 4));
+  ASSERT_GT(dense.mesh.triangles.size(), 700'000u);
+  const auto coarse = supports(bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton()));
+  const auto fine = supports(bin_picking::skeleton_convex_pieces(dense.mesh, skeleton()));
+  ASSERT_EQ(fine.size(), coarse.size());
+  double worst = 0.0;
+  for (std::size_t p = 0; p < coarse.size(); ++p)
+    for (std::size_t k = 0; k < coarse[p].size(); ++k) worst = std::max(worst, std::abs(fine[p][k] - coarse[p][k]));
+  EXPECT_LT(worst, 0.5 * std::sqrt(3.0) + 1e-9);
+  EXPECT_GT(worst, 1e-6);  // thinned: the dense pieces are not the coarse pieces to the bit
 }
 
 TEST(Pile, NoPieceBridgesFromTheBigEndOntoTheShank) {

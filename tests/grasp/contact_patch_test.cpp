@@ -102,7 +102,7 @@ TEST(ContactPatch, ABarHeldOffItsCentreOfMassTurnsAtItsOwnPatchesTorsionalLimit)
   std::vector<core::Contact> contacts;
   std::array<core::PadPatch, 2> pads;
   const Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  ASSERT_EQ(grasp::contacts_at(bar, g, pose, 3.0, section, contacts), core::GraspStatus::kContacts);
+  ASSERT_EQ(grasp::contacts_at(geom::TriangleIndex(bar), g, pose, 3.0, section, contacts), core::GraspStatus::kContacts);
   pads = patches(bar, pose);
   grasp::LoadModel m;
   m.grip_force = 40.0, m.mu = 0.5, m.mass = 0.8, m.gravity = 9.81;

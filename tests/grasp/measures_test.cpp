@@ -129,7 +129,7 @@ TEST(Measures, LambdaPatchIsTheClosedFormOverEachRobustGraspsOwnPatches) {
       continue;
     }
     // the patches found again from scratch, where contacts_at slices the part
-    ASSERT_EQ(grasp::contacts_at(g.part.mesh, g.gripper, s.pose, g.params.epsilon, section, contacts), core::GraspStatus::kContacts);
+    ASSERT_EQ(grasp::contacts_at(geom::TriangleIndex(g.part.mesh), g.gripper, s.pose, g.params.epsilon, section, contacts), core::GraspStatus::kContacts);
     const auto pads = grasp::pad_patches(g.part.mesh, geom::triangles_near(g.part.mesh, s.pose.translation(), 1e3), s.pose, g.gripper,
                                          grasp::contact_gap(contacts.data(), contacts.size(), s.pose), g.params.epsilon);
     ASSERT_GT(pads[0].area, 0.0);

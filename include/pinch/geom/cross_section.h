@@ -21,6 +21,13 @@ void slice_plane(const core::Mesh& mesh, const std::vector<int>& candidates, con
 /// Clips segment [a, b] to the box [x0, x1] x [z0, z1] (Liang-Barsky); false when nothing is left.
 bool clip_to_box(Eigen::Vector2d& a, Eigen::Vector2d& b, double x0, double x1, double z0, double z1);
 
+/// Triangle t's centroid and the distance to its farthest corner: the ball triangles_near tests it by.
+struct TriangleBall {
+  Eigen::Vector3d c;
+  double r;
+};
+TriangleBall triangle_ball(const core::Mesh& mesh, int t);
+
 /// Triangles that may touch the ball of `radius` about `centre` (conservative: by each triangle's bounding sphere).
 std::vector<int> triangles_near(const core::Mesh& mesh, const Eigen::Vector3d& centre, double radius);
 

@@ -9,6 +9,7 @@
 #include "pinch/core/mesh.h"
 #include "pinch/core/params.h"
 #include "pinch/geom/part.h"
+#include "pinch/geom/triangle_index.h"
 
 namespace pinch::grasp {
 
@@ -33,12 +34,15 @@ std::array<core::PadPatch, 2> pad_patches(const core::Mesh& mesh, const std::vec
                                           const core::GripperSpec& gripper, double gap, double epsilon);
 
 /// The triangles of `near` as pad_patches reads them: their corners and bounding spheres (centre, radius), part
-/// frame. lambda_patch makes them once per skeleton position, for all its orientations.
+/// frame. lambda_patch makes them once per skeleton position, for all its orientations. From a cluster query, the
+/// clusters too: a pad then looks only at the clusters whose balls reach its face.
 struct PatchCandidates {
   std::vector<std::array<Eigen::Vector3d, 3>> corners;
   std::vector<Eigen::Vector4d> spheres;
+  geom::TriangleIndex::Near clusters;  ///< empty, or the query the triangles came from
 };
 PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>& near);
+PatchCandidates patch_candidates(const core::Mesh& mesh, geom::TriangleIndex::Near near);
 std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, const Eigen::Isometry3d& pose,
                                           const core::GripperSpec& gripper, double gap, double epsilon);
 

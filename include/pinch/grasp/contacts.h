@@ -5,6 +5,7 @@
 #include "pinch/core/gripper.h"
 #include "pinch/core/grasp.h"
 #include "pinch/geom/cross_section.h"
+#include "pinch/geom/triangle_index.h"
 
 namespace pinch::grasp {
 
@@ -25,7 +26,8 @@ core::GraspStatus find_contacts(const std::vector<geom::SectionSegment>& section
 /// The contacts of the gripper at `pose` (T_part_gripper) on its own: the part sliced in the gripper plane near the
 /// grasp point, then find_contacts. `section` is the caller's scratch space; `out` is cleared first. What a single
 /// grasp, the Monte Carlo's draws and the pile's loads compute (the dense sampler shares one slice list per position).
-core::GraspStatus contacts_at(const core::Mesh& mesh, const core::GripperSpec& gripper, const Eigen::Isometry3d& pose,
+/// `triangles` indexes the part's mesh: a caller with many poses builds it once.
+core::GraspStatus contacts_at(const geom::TriangleIndex& triangles, const core::GripperSpec& gripper, const Eigen::Isometry3d& pose,
                               double epsilon, std::vector<geom::SectionSegment>& section, std::vector<core::Contact>& out);
 
 }  // namespace pinch::grasp

@@ -1,0 +1,157 @@
+// Median-split triangle clusters and their conservative ball and plane tests.
+#include "pinch/geom/triangle_index.h"
+
+#include "pinch/geom/cross_section.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cmath>
+#include <numeric>
+
+namespace pinch::geom {
+
+namespace {
+
+// Splits order[begin, end) at the median of the centroids along their widest axis until kClusterSize or fewer
+// are left: compact clusters, where a run of a space-filling curve would now and then jump across the part.
+void split(std::vector<int>& order, int begin, int end, const std::vector<Eigen::Vector3d>& centroid, int leaf) {
+  if (end - begin <= leaf) return;
+  Eigen::Vector3d lo = centroid[order[begin]], hi = lo;
+  for (int i = begin; i < end; ++i) lo = lo.cwiseMin(centroid[order[i]]), hi = hi.cwiseMax(centroid[order[i]]);
+  int axis;
+  (hi - lo).maxCoeff(&axis);
+  // a median that is a multiple of the leaf size: every cluster but the last is full
+  const int mid = begin + ((end - begin) / 2 + leaf - 1) / leaf * leaf;
+  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, [&](int a, int b) {
+    return centroid[a][axis] != centroid[b][axis] ? centroid[a][axis] < centroid[b][axis] : a < b;
+  });
+  split(order, begin, mid, centroid, leaf);
+  split(order, mid, end, centroid, leaf);
+}
+
+// Rounding in the distances compared is some 1e-16 of them: a relative slack far above it keeps every test
+// conservative, and far below any gap that matters.
+constexpr double kSlack = 1e-9;
+
+// Every corner lies within the ball's radius of its centre: past it the plane leaves them all strictly on one side.
+bool may_cut(const Eigen::Vector4d& ball, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d offset = ball.head<3>() - origin;
+  return std::abs(offset.dot(normal)) <= ball[3] + kSlack * (offset.norm() + ball[3]);
+}
+
+}  // namespace
+
+TriangleIndex::TriangleIndex(const core::Mesh& mesh) : mesh_(&mesh) {
+  const int n = static_cast<int>(mesh.triangles.size());
+  std::vector<Eigen::Vector3d> centroid(n);
+  for (int t = 0; t < n; ++t) {
+    const auto& f = mesh.triangles[t];
+    centroid[t] = (mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0;
+  }
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  split(order_, 0, n, centroid, kClusterSize);
+  for (int begin = 0; begin < n; begin += kClusterSize) {
+    const int end = std::min(n, begin + kClusterSize);
+    core::Bounds box;
+    for (int i = begin; i < end; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d& v = mesh.vertices[mesh.triangles[order_[i]][k]];
+        box.min = box.min.cwiseMin(v), box.max = box.max.cwiseMax(v);
+      }
+    const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
+    double corner = 0.0, reach = 0.0;
+    for (int i = begin; i < end; ++i) {
+      const TriangleBall tb = triangle_ball(mesh, order_[i]);
+      reach = std::max(reach, (tb.c - centre).norm() + tb.r);
+      for (int k = 0; k < 3; ++k) corner = std::max(corner, (mesh.vertices[mesh.triangles[order_[i]][k]] - centre).norm());
+    }
+    balls_.emplace_back(centre.x(), centre.y(), centre.z(), corner * (1 + kSlack));
+    reach_.push_back(reach * (1 + kSlack));
+  }
+}
+
+template <class Also, class Keep>
+void TriangleIndex::visit(const Eigen::Vector3d& centre, double radius, Also&& also, Keep&& keep) const {
+  const int n = static_cast<int>(order_.size());
+  for (std::size_t c = 0; c < balls_.size(); ++c) {
+    const double gap = (balls_[c].head<3>() - centre).norm(), slack = kSlack * (gap + radius + reach_[c]);
+    // a triangle of the cluster passes only if gap - |its centroid - cluster centre| <= radius + its r
+    if (gap - reach_[c] > radius + slack || !also(balls_[c])) continue;
+    // and surely passes if gap + |its centroid - cluster centre| <= radius
+    const bool inside = gap + reach_[c] + slack <= radius;
+    const int begin = static_cast<int>(c) * kClusterSize, end = std::min(n, begin + kClusterSize);
+    for (int i = begin; i < end; ++i) {
+      if (inside) { keep(c, order_[i]); continue; }
+      const TriangleBall tb = triangle_ball(*mesh_, order_[i]);
+      if ((tb.c - centre).norm() <= radius + tb.r) keep(c, order_[i]);
+    }
+  }
+}
+
+namespace {
+// A set of small integers as bits: marking is O(1) and reading them back in ascending order skips 64 at a time,
+// so a query returns its answer sorted without sorting it.
+struct Bits {
+  std::vector<std::uint64_t> words;
+  void reset(std::size_t n) { words.assign((n + 63) / 64, 0); }
+  void set(std::size_t i) { words[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  template <class F>
+  void each(F&& f) const {
+    for (std::size_t w = 0; w < words.size(); ++w)
+      for (std::uint64_t b = words[w]; b; b &= b - 1) f(static_cast<int>(w * 64 + static_cast<std::size_t>(std::countr_zero(b))));
+  }
+};
+}  // namespace
+
+TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, double radius) const {
+  Near out;
+  thread_local Bits kept;
+  thread_local std::vector<int> position;  // of each kept triangle in out.triangles
+  kept.reset(mesh_->triangles.size());
+  if (position.size() < mesh_->triangles.size()) position.resize(mesh_->triangles.size());
+  std::size_t last = balls_.size();
+  visit(centre, radius, [](const Eigen::Vector4d&) { return true; }, [&](std::size_t c, int t) {
+    if (c != last) out.balls.push_back(balls_[c]), out.members.emplace_back(), last = c;
+    out.members.back().push_back(t);
+    kept.set(static_cast<std::size_t>(t));
+  });
+  kept.each([&](int t) { position[t] = static_cast<int>(out.triangles.size()), out.triangles.push_back(t); });
+  for (auto& m : out.members)
+    for (int& t : m) t = position[t];
+  return out;
+}
+
+std::vector<int> TriangleIndex::near(const Eigen::Vector3d& centre, double radius) const {
+  return near_clusters(centre, radius).triangles;
+}
+
+void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,
+                                  const Eigen::Vector3d& normal, std::vector<int>& out) const {
+  thread_local Bits kept;
+  kept.reset(mesh_->triangles.size());
+  visit(centre, radius, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal); },
+        [&](std::size_t, int t) { kept.set(static_cast<std::size_t>(t)); });
+  out.clear();
+  kept.each([&](int t) { out.push_back(t); });
+}
+
+void TriangleIndex::select(const Near& near, const std::function<bool(const Eigen::Vector4d&)>& keep,
+                           std::vector<int>& positions) {
+  thread_local Bits take;
+  take.reset(near.triangles.size());
+  for (std::size_t c = 0; c < near.balls.size(); ++c)
+    if (keep(near.balls[c]))
+      for (int i : near.members[c]) take.set(static_cast<std::size_t>(i));
+  positions.clear();
+  take.each([&](int i) { positions.push_back(i); });
+}
+
+void TriangleIndex::crossing(const Near& near, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
+                             std::vector<int>& out) {
+  select(near, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal); }, out);
+  for (int& i : out) i = near.triangles[i];
+}
+
+}  // namespace pinch::geom
