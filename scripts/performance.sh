@@ -2,7 +2,7 @@
 # Measures every performance target on this machine and writes docs/performance.md: one Markdown table of
 # benchmark medians (Google Benchmark, 3 repetitions), pinch generate's wall time and peak memory, and the
 # 100-pile experiment and the 100-pile pick experiment end to end, with the date, the machine and the commit.
-# The targets are the table's last columns. Takes about 8 minutes on 2 cores. Usage: scripts/performance.sh [--quick] (--quick: 10 piles instead of 100,
+# The targets are the table's last columns. Takes about 10 minutes on 2 cores. Usage: scripts/performance.sh [--quick] (--quick: 10 piles instead of 100,
 # and the figure scaled to 100).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +24,15 @@ for part in conrod conrod_scan; do
   ./build/pinch generate "$conrod/$part.stl" --units mm -s "$conrod/skeleton.json" \
     --gripper assets/grippers/parallel_jaw_50.json -o "$out/$part.h5" --json >"$out/$part.json"
 done
+# a fine scanner's export: the scan-like con-rod with every triangle cut in sixteen (1.15 million triangles)
+./build/pinch make-test-parts --dense -o "$out/parts" >/dev/null
+start=$(date +%s.%N)
+./build/pinch generate "$out/parts/conrod_scan_dense.stl" --units mm -s "$conrod/skeleton.json" \
+  --gripper assets/grippers/parallel_jaw_50.json -o "$out/dense.h5" --json >"$out/conrod_scan_dense.json"
+echo "$start $(date +%s.%N)" >"$out/dense_generate_time"
+start=$(date +%s.%N)
+./build/pinch pile "$out/parts/conrod_scan_dense.stl" --units mm -s "$conrod/skeleton.json" --seed 1 -o "$out/dense_pile.json" >/dev/null
+echo "$start $(date +%s.%N)" >"$out/dense_pile_time"
 ./build/pinch select "$out/conrod_scan.h5" --top 10% -o "$out/top10.json" >/dev/null
 start=$(date +%s.%N)
 ./build/pinch experiment "$conrod/conrod_scan.stl" --units mm -s "$conrod/skeleton.json" --grasps "$out/top10.json" \
@@ -54,7 +63,11 @@ def in_ms(b):
     return b["real_time"] * {"ms": 1.0, "us": 1e-3, "ns": 1e-6, "s": 1e3}[b["time_unit"]]
 def ms(name):
     return in_ms(runs[name])
-gen = {p: json.load(open(f"{out}/{p}.json")) for p in ("conrod", "conrod_scan")}
+gen = {p: json.load(open(f"{out}/{p}.json")) for p in ("conrod", "conrod_scan", "conrod_scan_dense")}
+start, end = open(f"{out}/dense_pile_time").read().split()
+dense_pile_s = float(end) - float(start)
+start, end = open(f"{out}/dense_generate_time").read().split()
+dense_generate_s = float(end) - float(start)
 start, end, piles = open(f"{out}/experiment_time").read().split()
 experiment_s = (float(end) - float(start)) * 100 / int(piles)
 start, end, _ = open(f"{out}/picks_time").read().split()
@@ -87,7 +100,10 @@ for p, label, wall, memory in (("conrod", "CAD", 0.5, 300), ("conrod_scan", "sca
     j = gen[p]
     rows.append((f"pinch generate, {label} con-rod: wall, peak memory", f"{j['seconds']:.2f} s, {j['peak_memory_mb']:.0f} MB",
                  f"<= {wall:g} s, <= {memory} MB", j["seconds"] <= wall and j["peak_memory_mb"] <= memory))
+j = gen["conrod_scan_dense"]
 rows += [
+    ("pinch generate, the same scan at 1.15 million triangles (make-test-parts --dense): process wall (of it generating), peak memory", f"{dense_generate_s:.1f} s ({j['seconds']:.1f} s), {j['peak_memory_mb']:.0f} MB", "< 60 s", dense_generate_s < 60),
+    ("pinch pile of it, seed 1, end to end", f"{dense_pile_s:.1f} s", "< 60 s", dense_pile_s < 60),
     ("evaluate one pile, 15 candidates x (428 + 6) grasps, one core", f"{ms('BM_EvaluatePile/428/real_time'):.1f} ms", "<= 2 ms", ms('BM_EvaluatePile/428/real_time') <= 2),
     ("simulate one 25-part pile (CAD con-rod)", f"{ms('BM_SimulatePile25/iterations:3/real_time') / 1000:.2f} s", "<= 0.2 s", ms('BM_SimulatePile25/iterations:3/real_time') <= 200),
     ("pile cost against its size, 25 -> 50 -> 100 parts (the model built once)", f"{size_s[25]:.2f}, {size_s[50]:.2f}, {size_s[100]:.2f} s: n^{pile_exponent:.2f}", "<= n^1.2", pile_exponent <= 1.2),
@@ -95,7 +111,8 @@ rows += [
     ("one simulated pick, 25-part CAD con-rod pile, one core", f"{ms('BM_PickConrodPile25/0/iterations:5/real_time'):.0f} ms", "<= 50 ms", ms('BM_PickConrodPile25/0/iterations:5/real_time') <= 50),
     ("the same pick in MuJoCo, one core", f"{ms('BM_PickConrodPile25/1/iterations:5/real_time'):.0f} ms", "<= 100 ms", ms('BM_PickConrodPile25/1/iterations:5/real_time') <= 100),
     ("λ of every sample with contacts, CAD con-rod, Table I, one thread: share of generation + scoring", f"{ms('BM_LoadResistanceConrodSet/real_time'):.2f} ms: {100 * ms('BM_LoadResistanceConrodSet/real_time') / ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time'):.2f} %", "<= 20 %", ms('BM_LoadResistanceConrodSet/real_time') <= 0.2 * ms('BM_GenerateAndScoreConrod/30/iterations:3/real_time')),
-    ("p_hold, 100 draws over the CAD con-rod's robust set, 2 threads", f"{ms('BM_HoldProbabilityConrod100Draws/iterations:3/real_time') / 1000:.2f} s", "<= 10 s", ms('BM_HoldProbabilityConrod100Draws/iterations:3/real_time') <= 10000),
+    ("p_hold, 100 draws over the CAD con-rod's robust set, 2 threads", f"{ms('BM_HoldProbabilityConrod100Draws/0/iterations:3/real_time') / 1000:.2f} s", "<= 10 s", ms('BM_HoldProbabilityConrod100Draws/0/iterations:3/real_time') <= 10000),
+    ("the same over the scan-like con-rod's (71,780 triangles)", f"{ms('BM_HoldProbabilityConrod100Draws/1/iterations:3/real_time') / 1000:.2f} s", "<= 10 s", ms('BM_HoldProbabilityConrod100Draws/1/iterations:3/real_time') <= 10000),
     (f"100-pile pick experiment, CAD con-rod, 2 cores{'' if int(piles) == 100 else f' ({piles} piles scaled)'}", f"{picks_s:.0f} s, {picks['picks']} picks, {picks['prediction']['trials']} behind the AUCs", "<= 300 s, >= 2,000", picks_s <= 300 and picks['prediction']['trials'] * 100 / int(piles) >= 2000),
     ("headless 1280x720 frame, con-rod + robust glyphs (multisampled, shadows)", f"{ms('BM_RenderConrodRobustGlyphs/real_time'):.1f} ms", "<= 50 ms", ms('BM_RenderConrodRobustGlyphs/real_time') <= 50),
     ("studio frame, all samples shown, orbiting: median, slowest of the 3 repetitions", f"{ms('BM_StudioFrameAllSamples/real_time'):.1f} ms ({1000 / ms('BM_StudioFrameAllSamples/real_time'):.0f} fps), {slowest('BM_StudioFrameAllSamples/real_time'):.1f} ms", "<= 16.7 ms in every run", slowest('BM_StudioFrameAllSamples/real_time') <= 1000 / 60),

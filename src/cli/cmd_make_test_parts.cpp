@@ -13,12 +13,13 @@
 namespace pinch::cli {
 
 void add_make_test_parts(CLI::App& app) {
-  struct Opts { std::string dir = "out/test-parts"; unsigned seed = 1; };
+  struct Opts { std::string dir = "out/test-parts"; unsigned seed = 1; bool dense = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("make-test-parts",
                                      "Write the hex nut (M6, mm), messy variants of it and of the CAD con-rod, and the hard parts (STL, COLLADA)");
   sub->add_option("--output-dir,-o", o->dir, "folder to write into")->capture_default_str();
   sub->add_option("--seed", o->seed, "seed of the random damage")->capture_default_str();
+  sub->add_flag("--dense", o->dense, "also the scan-like con-rod as a fine scanner exports it: 1.15 million triangles, 57 MB");
   sub->callback([o] {
     namespace fs = std::filesystem;
     fs::create_directories(o->dir);
@@ -36,6 +37,11 @@ void add_make_test_parts(CLI::App& app) {
     for (const auto& h : geom::hard_parts(clean[1].second, clean[0].second, o->seed)) {
       const std::string f = geom::write_hard_part(h, o->dir);
       std::printf("%-44s %s (%s)\n", f.c_str(), h.what.c_str(), h.units.c_str());
+    }
+    if (o->dense) {
+      const std::string f = (fs::path(o->dir) / "conrod_scan_dense.stl").string();
+      io::write_stl(f, geom::subdivided(geom::make_scanned_conrod_mesh({}, {}), 2), "pinch scan-like con-rod, each triangle cut in 16, mm");
+      std::printf("%-44s %s (mm)\n", f.c_str(), "the scan-like con-rod, each triangle cut in sixteen: 1.15 million triangles");
     }
   });
 }

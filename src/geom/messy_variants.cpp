@@ -2,6 +2,7 @@
 #include "pinch/geom/messy_variants.h"
 
 #include <algorithm>
+#include <array>
 #include <random>
 
 namespace pinch::geom {
@@ -73,6 +74,25 @@ std::vector<MessyVariant> messy_variants(const core::Mesh& clean, unsigned seed)
     out.push_back({name, scaled, unit, std::string("the clean part in ") + name});
   }
   return out;
+}
+
+core::Mesh subdivided(core::Mesh m, int levels) {
+  for (int l = 0; l < levels; ++l) {
+    core::Mesh out;
+    out.vertices.reserve(12 * m.triangles.size());
+    out.triangles.reserve(4 * m.triangles.size());
+    for (const auto& t : m.triangles) {
+      const Eigen::Vector3d a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+      const Eigen::Vector3d ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+      for (const auto& tri : {std::array{a, ab, ca}, std::array{ab, b, bc}, std::array{ca, bc, c}, std::array{ab, bc, ca}}) {
+        const int base = static_cast<int>(out.vertices.size());
+        out.vertices.insert(out.vertices.end(), tri.begin(), tri.end());
+        out.triangles.emplace_back(base, base + 1, base + 2);
+      }
+    }
+    m = std::move(out);
+  }
+  return m;
 }
 
 }  // namespace pinch::geom

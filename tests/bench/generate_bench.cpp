@@ -98,9 +98,10 @@ static void BM_LoadResistanceConrodSet(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadResistanceConrodSet)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// p_hold with 100 draws over the CAD con-rod's robust set (Table I), 2 threads.
+// p_hold with 100 draws over the CAD (0) or scan-like (1) con-rod's robust set (Table I), 2 threads.
 static void BM_HoldProbabilityConrod100Draws(benchmark::State& state) {
-  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
+  const std::string file = state.range(0) ? "assets/parts/conrod/conrod_scan.stl" : "assets/parts/conrod/conrod.stl";
+  const geom::Part part = geom::load_part(test::source_path(file), io::Units::kMillimetre);
   const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
   core::Params params;
   auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")), gripper,
@@ -112,6 +113,6 @@ static void BM_HoldProbabilityConrod100Draws(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(grasp::hold_probability(part, gripper, params, set, o));
   state.counters["robust"] = static_cast<double>(set.scores.count(core::GraspScores::kRobust));
 }
-BENCHMARK(BM_HoldProbabilityConrod100Draws)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_HoldProbabilityConrod100Draws)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -7,6 +7,7 @@
 #include "pinch/geom/inside.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
+#include "pinch/geom/messy_variants.h"
 #include "pinch/geom/weld.h"
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
@@ -43,23 +44,6 @@ std::vector<std::vector<double>> supports(const std::vector<std::vector<Eigen::V
   return support;
 }
 
-// Every triangle cut in four at its edges' midpoints, `levels` times: the same surface, ever denser.
-core::Mesh subdivided(core::Mesh m, int levels) {
-  for (int l = 0; l < levels; ++l) {
-    core::Mesh out;
-    for (const auto& t : m.triangles) {
-      const Eigen::Vector3d a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
-      const Eigen::Vector3d ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-      for (const auto& tri : {std::array{a, ab, ca}, std::array{ab, b, bc}, std::array{ca, bc, c}, std::array{ab, bc, ca}}) {
-        const int base = static_cast<int>(out.vertices.size());
-        out.vertices.insert(out.vertices.end(), tri.begin(), tri.end());
-        out.triangles.emplace_back(base, base + 1, base + 2);
-      }
-    }
-    m = std::move(out);
-  }
-  return m;
-}
 }  // namespace
 
 TEST(Pile, ConvexPiecesCoverTheSolid) {
@@ -93,7 +77,7 @@ TEST(Pile, ConvexPiecesCoverTheSolid) {
 TEST(Pile, ADenseScansPiecesAreThoseOfItsCoarseSurface) {
   // the con-rod cut to 710k triangles gives some 2.5 million surface samples, thinned to one per 0.5 mm cube for
   // the hulls: the pieces must be as many, and each hull's extent in every direction within that cube's diagonal
-  const geom::WeldResult dense = geom::weld(subdivided(conrod().mesh, 4));
+  const geom::WeldResult dense = geom::weld(geom::subdivided(conrod().mesh, 4));
   ASSERT_GT(dense.mesh.triangles.size(), 700'000u);
   const auto coarse = supports(bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton()));
   const auto fine = supports(bin_picking::skeleton_convex_pieces(dense.mesh, skeleton()));

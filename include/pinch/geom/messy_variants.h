@@ -22,4 +22,8 @@ struct MessyVariant {
 /// of the size), inches and metres (scaled to those units).
 std::vector<MessyVariant> messy_variants(const core::Mesh& clean, unsigned seed = 1);
 
+/// Every triangle cut in four at its edges' midpoints, `levels` times, each its own three vertices: the same
+/// surface, as densely as a fine scanner exports it (the scan-like con-rod twice over: 1.15 million triangles).
+core::Mesh subdivided(core::Mesh mesh, int levels);
+
 }  // namespace pinch::geom
