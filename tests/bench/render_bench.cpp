@@ -19,9 +19,11 @@ namespace {
 const std::string& conrod_db() {
   static const std::string path = [] {
     const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod.stl"), io::Units::kMillimetre);
-    core::GraspSet set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")),
-                                                describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
+    const core::Skeleton skeleton = io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json"));
+    const core::GripperSpec gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+    core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, core::Params{});
     grasp::score_grasps(set, core::Params{});
+    io::record_inputs(set, "mm", skeleton, gripper, core::Params{});  // as pinch generate does before it writes
     const std::string p = test::temp_dir() + "/conrod.h5";
     io::write_grasp_db(p, set);
     return p;
