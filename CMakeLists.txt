@@ -193,7 +193,7 @@ if(PINCH_PYTHON)
   pybind11_add_module(pinch_python NO_EXTRAS src/python/module.cpp src/python/offline.cpp src/python/databases.cpp src/python/online.cpp)
   set_target_properties(pinch_python PROPERTIES OUTPUT_NAME pinch LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   pinch_uses_plugins(pinch_python)
-  target_link_libraries(pinch_python PRIVATE pinch_scene pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe
+  target_link_libraries(pinch_python PRIVATE pinch_sensing pinch_scene pinch_render pinch_bin_picking pinch_grasp pinch_geom_cgal pinch_geom pinch_io pinch_describe
     nlohmann_json::nlohmann_json)
 endif()
 

@@ -23,9 +23,6 @@ void close_under_part_symmetries(io::GraspSelection& sel, const core::GraspSet& 
   args.units = set.part_units.empty() ? "auto" : set.part_units;
   const geom::Part part = args.load_recorded(set.part_file, set.part_sha256, db, "/inputs/part_sha256", "database");
   core::close_under_symmetries(sel, sensing::part_symmetries(part.mesh));
-  sel.rule += sel.symmetries.empty() ? ", no symmetry of the part found"
-                                     : ", closed under the part's " + std::to_string(sel.symmetries.size()) +
-                                           (sel.symmetries.size() == 1 ? " turn" : " turns") + " onto itself";
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // A grasp set closed under its part's symmetries.
 #include "pinch/core/grasp_selection.h"
 
+#include <string>
+
 namespace pinch::core {
 
 void close_under_symmetries(GraspSelection& set, const std::vector<Eigen::Isometry3d>& symmetries) {
@@ -20,6 +22,9 @@ void close_under_symmetries(GraspSelection& set, const std::vector<Eigen::Isomet
   }
   set.grasps = std::move(closed);
   set.symmetries.insert(set.symmetries.end(), turns.begin(), turns.end());
+  set.rule += turns.empty() ? ", no symmetry of the part found"
+                            : ", closed under the part's " + std::to_string(turns.size()) + (turns.size() == 1 ? " turn" : " turns") +
+                                  " onto itself";
 }
 
 }  // namespace pinch::core

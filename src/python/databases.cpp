@@ -9,6 +9,8 @@
 #include "pinch/grasp/measures.h"
 #include "pinch/io/grasp_db.h"
 #include "pinch/io/grasp_selection_file.h"
+#include "pinch/geom/part.h"
+#include "pinch/sensing/pose_estimation.h"
 
 namespace pinch::python {
 
@@ -79,15 +81,22 @@ void bind_selection(py::module_& m) {
       .def_readonly("rule", &io::GraspSelection::rule)
       .def("write", [](const io::GraspSelection& s, const std::string& path) { io::write_grasp_selection(path, s); }, py::arg("path"));
   m.def("read_selection", &io::read_grasp_selection, py::arg("path"));
-  m.def("select", [](const core::GraspSet& set, double top_percent, const std::string& by, const std::string& database) {
+  m.def("select", [](const core::GraspSet& set, double top_percent, const std::string& by, const std::string& database,
+                     const geom::Part* symmetric_part) {
     if (!set.scores.present()) throw core::InputError(database, "quality", "the set has no quality scores");
     if (!(top_percent > 0 && top_percent <= 100)) throw core::InputError("", "top_percent", "expected 0 < share <= 100");
+    if (symmetric_part && !set.part_sha256.empty() && symmetric_part->sha256 != set.part_sha256)
+      throw core::InputError(symmetric_part->file, "symmetric_part", "not the part the set was generated from (its SHA-256 differs)");
     const std::vector<std::size_t> chosen = core::top_by_measure(set, by, top_percent);
     char rule[128];
     std::snprintf(rule, sizeof rule, "top %g%% of %zu robust grasps by %s", top_percent, set.scores.count(core::GraspScores::kRobust), by.c_str());
-    return io::make_selection(set, chosen, database, rule);
-  }, py::arg("set"), py::arg("top_percent") = 10.0, py::arg("by") = "Q", py::arg("database") = "",
-        "pinch select --top P%: the top share of the robust grasps by a measure; `database` names the file the set was read from.");
+    io::GraspSelection selection = io::make_selection(set, chosen, database, rule);
+    if (symmetric_part) core::close_under_symmetries(selection, sensing::part_symmetries(symmetric_part->mesh));
+    return selection;
+  }, py::arg("set"), py::arg("top_percent") = 10.0, py::arg("by") = "Q", py::arg("database") = "", py::arg("symmetric_part") = nullptr,
+        "pinch select --top P% [--symmetric]: the top share of the robust grasps by a measure; `database` names the file the set was "
+        "read from; with `symmetric_part` (the part it was generated from) each grasp is followed by its images under the part's "
+        "turns onto itself.");
 }
 }  // namespace
 

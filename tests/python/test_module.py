@@ -65,6 +65,25 @@ class Pipeline(unittest.TestCase):
         self.assertTrue(with_contacts)
         self.assertFalse(np.isnan(pts[with_contacts[0], 0]).any())
 
+    def test_select_closed_under_the_parts_half_turn(self):
+        top = pinch.select(self.set, top_percent=10.0, database=self.db)
+        closed = pinch.select(self.set, top_percent=10.0, database=self.db, symmetric_part=self.part)
+        self.assertEqual(len(closed), 2 * len(top), "the con-rod has one turn onto itself: each grasp and its image")
+        self.assertIn("closed under the part's 1 turn onto itself", closed.rule)
+        np.testing.assert_allclose(closed.poses[0::2], top.poses)
+        # the image of each grasp is the same grasp with the part turned half about its long axis (y)
+        S = closed.poses[1] @ np.linalg.inv(closed.poses[0])
+        np.testing.assert_allclose(S[:3, :3], np.diag([-1.0, 1.0, -1.0]), atol=1e-6)
+        for k in range(0, len(closed), 2):
+            np.testing.assert_allclose(closed.poses[k + 1], S @ closed.poses[k], atol=1e-9)
+        cli = os.path.join(self.dir, "closed.json")
+        r = subprocess.run([PINCH, "select", self.db, "--top", "10%", "--symmetric", "-o", cli], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        np.testing.assert_allclose(pinch.read_selection(cli).poses, closed.poses, atol=1e-9)
+        other = pinch.load_part(os.path.join(CONROD, "conrod_scan.stl"), units="mm")
+        with self.assertRaises(pinch.InputError):
+            pinch.select(self.set, database=self.db, symmetric_part=other)
+
     def test_select_pile_evaluate_pick_and_render(self):
         top = pinch.select(self.set, top_percent=10.0, database=self.db)
         self.assertGreater(len(top), 0)

@@ -32,7 +32,7 @@ struct GraspSelection {
 /// Each grasp followed by its images S · T_part_gripper under `symmetries` (the identity skipped): the same grasp of
 /// the same surface with the part turned by S, so its measures are copied. A symmetric part's generated grasps are
 /// not symmetric (the θ grid and r's neighbourhoods are not), and a part lying with its other side up would
-/// otherwise have fewer of them.
+/// otherwise have fewer of them. The set's rule says how many turns closed it.
 void close_under_symmetries(GraspSelection& set, const std::vector<Eigen::Isometry3d>& symmetries);
 
 }  // namespace pinch::core
