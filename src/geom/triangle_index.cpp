@@ -15,19 +15,19 @@ namespace {
 
 // Splits order[begin, end) at the median of the centroids along their widest axis until kClusterSize or fewer
 // are left: compact clusters, where a run of a space-filling curve would now and then jump across the part.
-void split(std::vector<int>& order, int begin, int end, const std::vector<Eigen::Vector3d>& centroid, int leaf) {
+void split(std::vector<int>& order, int begin, int end, const std::vector<TriangleBall>& ball, int leaf) {
   if (end - begin <= leaf) return;
-  Eigen::Vector3d lo = centroid[order[begin]], hi = lo;
-  for (int i = begin; i < end; ++i) lo = lo.cwiseMin(centroid[order[i]]), hi = hi.cwiseMax(centroid[order[i]]);
+  Eigen::Vector3d lo = ball[order[begin]].c, hi = lo;
+  for (int i = begin; i < end; ++i) lo = lo.cwiseMin(ball[order[i]].c), hi = hi.cwiseMax(ball[order[i]].c);
   int axis;
   (hi - lo).maxCoeff(&axis);
   // a median that is a multiple of the leaf size: every cluster but the last is full
   const int mid = begin + ((end - begin) / 2 + leaf - 1) / leaf * leaf;
   std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, [&](int a, int b) {
-    return centroid[a][axis] != centroid[b][axis] ? centroid[a][axis] < centroid[b][axis] : a < b;
+    return ball[a].c[axis] != ball[b].c[axis] ? ball[a].c[axis] < ball[b].c[axis] : a < b;
   });
-  split(order, begin, mid, centroid, leaf);
-  split(order, mid, end, centroid, leaf);
+  split(order, begin, mid, ball, leaf);
+  split(order, mid, end, ball, leaf);
 }
 
 // Rounding in the distances compared is some 1e-16 of them: a relative slack far above it keeps every test
@@ -44,14 +44,11 @@ bool may_cut(const Eigen::Vector4d& ball, const Eigen::Vector3d& origin, const E
 
 TriangleIndex::TriangleIndex(const core::Mesh& mesh) : mesh_(&mesh) {
   const int n = static_cast<int>(mesh.triangles.size());
-  std::vector<Eigen::Vector3d> centroid(n);
-  for (int t = 0; t < n; ++t) {
-    const auto& f = mesh.triangles[t];
-    centroid[t] = (mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0;
-  }
+  std::vector<TriangleBall> ball(n);
+  for (int t = 0; t < n; ++t) ball[t] = triangle_ball(mesh, t);
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0);
-  split(order_, 0, n, centroid, kClusterSize);
+  split(order_, 0, n, ball, kClusterSize);
   for (int begin = 0; begin < n; begin += kClusterSize) {
     const int end = std::min(n, begin + kClusterSize);
     core::Bounds box;
@@ -63,7 +60,7 @@ TriangleIndex::TriangleIndex(const core::Mesh& mesh) : mesh_(&mesh) {
     const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
     double corner = 0.0, reach = 0.0;
     for (int i = begin; i < end; ++i) {
-      const TriangleBall tb = triangle_ball(mesh, order_[i]);
+      const TriangleBall& tb = ball[order_[i]];
       reach = std::max(reach, (tb.c - centre).norm() + tb.r);
       for (int k = 0; k < 3; ++k) corner = std::max(corner, (mesh.vertices[mesh.triangles[order_[i]][k]] - centre).norm());
     }
@@ -121,10 +118,6 @@ TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, 
   for (auto& m : out.members)
     for (int& t : m) t = position[t];
   return out;
-}
-
-std::vector<int> TriangleIndex::near(const Eigen::Vector3d& centre, double radius) const {
-  return near_clusters(centre, radius).triangles;
 }
 
 void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,

@@ -117,11 +117,9 @@ PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>&
   out.spheres.reserve(near.size());
   for (int t : near) {
     const auto& f = mesh.triangles[t];
-    const std::array<Eigen::Vector3d, 3> c{mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]};
-    const Eigen::Vector3d centre = (c[0] + c[1] + c[2]) / 3.0;
-    const double r = std::max({(c[0] - centre).norm(), (c[1] - centre).norm(), (c[2] - centre).norm()});
-    out.corners.push_back(c);
-    out.spheres.emplace_back(centre.x(), centre.y(), centre.z(), r);
+    out.corners.push_back({mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]});
+    const geom::TriangleBall b = geom::triangle_ball(mesh, t);
+    out.spheres.emplace_back(b.c.x(), b.c.y(), b.c.z(), b.r);
   }
   return out;
 }

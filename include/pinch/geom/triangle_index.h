@@ -18,9 +18,6 @@ class TriangleIndex {
   explicit TriangleIndex(const core::Mesh& mesh);  ///< keeps a reference: the mesh must outlive the index
   const core::Mesh& mesh() const { return *mesh_; }
 
-  /// triangles_near(mesh, centre, radius) (cross_section.h), ascending.
-  std::vector<int> near(const Eigen::Vector3d& centre, double radius) const;
-
   /// The triangles of one ball query kept in their clusters, for many plane queries through the same region.
   struct Near {
     std::vector<int> triangles;            ///< ascending: triangles_near's answer
