@@ -94,6 +94,46 @@ core::Mesh pinched_edge(const core::Mesh& clean, std::mt19937& rng) {
   return m;
 }
 
+// a scan's floating specks: kSpeckPatches small curved open patches and kSpeckTriangles lone triangles, 5 to
+// 15 mm outside the part's box, touching nothing; and one stray triangle stored back to back, a flat closed pillow
+// (CGAL's remeshing once crashed on one)
+core::Mesh scan_specks(const core::Mesh& clean, std::mt19937& rng) {
+  core::Mesh m = clean;
+  const core::Bounds b = core::bounds(clean);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> axis_of(0, 2);
+  auto outside = [&] {
+    const double x = u(rng), y = u(rng), z = u(rng);
+    Eigen::Vector3d p = b.min + (b.max - b.min).cwiseProduct(Eigen::Vector3d(x, y, z));
+    const int axis = axis_of(rng);
+    const double by = 5 + 10 * u(rng);
+    p[axis] = u(rng) < 0.5 ? b.min[axis] - by : b.max[axis] + by;
+    return p;
+  };
+  for (int k = 0; k < kSpeckPatches; ++k) {  // 3 x 3 quads on a paraboloid, 3 mm across
+    const Eigen::Vector3d c = outside();
+    const int base = static_cast<int>(m.vertices.size());
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const double x = i - 1.5, y = j - 1.5;
+        add_vertex(m, c + Eigen::Vector3d(x, y, (x * x + y * y) / 10));
+      }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int a = base + 4 * i + j;
+        m.triangles.emplace_back(a, a + 4, a + 5), m.triangles.emplace_back(a, a + 5, a + 1);
+      }
+  }
+  for (int k = 0; k < kSpeckTriangles; ++k) {
+    const Eigen::Vector3d c = outside();
+    m.triangles.emplace_back(add_vertex(m, c), add_vertex(m, c + Eigen::Vector3d(0.5, 0, 0)), add_vertex(m, c + Eigen::Vector3d(0, 0.5, 0)));
+  }
+  const Eigen::Vector3d far = b.max + Eigen::Vector3d(50, 0, 0);
+  const int a = add_vertex(m, far), c = add_vertex(m, far + Eigen::Vector3d(1, 0, 0)), d = add_vertex(m, far + Eigen::Vector3d(0, 1, 0));
+  m.triangles.emplace_back(a, c, d), m.triangles.emplace_back(a, d, c);
+  return m;
+}
+
 // a scanned drinking cup in metres: a revolved thin wall (outer, rim, inner, floor) and a rolled rim, a torus that
 // runs through the wall's top as a second, interpenetrating shell
 core::Mesh cup_metres() {
@@ -255,6 +295,9 @@ std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex
                  "a claw hammer of nine box shells in inches (COLLADA unit tag): interpenetrating, open loops, shared "
                  "edges, one shell doubled"});
   out.push_back({"dome_sheet_metres", dome_metres(), "m", "stl", "an open spherical cap 470 mm across and 140 mm tall, in metres"});
+  out.push_back({"conrod_scan_specks", scan_specks(conrod, rng), "mm", "stl",
+                 "the con-rod among a scan's floating specks: 30 small curved patches and 20 lone triangles around it, "
+                 "and a stray triangle stored back to back"});
   out.push_back({"gear_many_teeth", gear_many_teeth(), "mm", "stl", "a 32 mm spur gear with 48 teeth, 8 mm thick, finely meshed"});
   return out;
 }

@@ -1,6 +1,7 @@
 // Repair on import with CGAL's Polygon Mesh Processing and 3D alpha wrapping (one of the few CGAL translation units).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -16,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include "pinch/geom/mesh_report.h"
@@ -85,6 +87,67 @@ int count_self_intersections(const SurfaceMesh& sm) {
   int crossing = 0;
   for (const auto& [a, b] : pairs) crossing += !touch_at_a_corner(triangle(sm, a), triangle(sm, b));
   return crossing;
+}
+
+// The connected pieces that are stray (kStrayVolumeShare): closed, beside a closed piece that encloses volume,
+// enclosing at most that share of the largest one's, and touching no other piece (a fin or a tetrahedron pinched
+// onto the part at a split vertex is part of it). A pillow's two faces cancel exactly.
+struct StrayPieces {
+  std::vector<std::size_t> pieces;
+  int faces = 0;
+};
+StrayPieces stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
+  const std::size_t n = PMP::connected_components(sm, piece);
+  std::vector<double> volume6(n, 0.0);
+  std::vector<int> faces(n, 0);
+  std::vector<bool> closed(n, true);
+  if (n < 2) return {};
+  const Point origin = sm.point(*sm.vertices().begin());  // near the part: no cancellation far from the file's origin
+  for (auto f : sm.faces()) {
+    const K::Triangle_3 t = triangle(sm, f);
+    const K::Vector_3 a = t[0] - origin, b = t[1] - origin, c = t[2] - origin;
+    volume6[piece[f]] += CGAL::scalar_product(a, CGAL::cross_product(b, c));
+    ++faces[piece[f]];
+  }
+  for (auto h : sm.halfedges())
+    if (sm.is_border(h)) closed[piece[sm.face(sm.opposite(h))]] = false;
+  double largest = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (closed[i]) largest = std::max(largest, std::abs(volume6[i]));
+  std::vector<bool> candidate(n, false);
+  for (std::size_t i = 0; i < n; ++i) candidate[i] = largest > 0 && closed[i] && std::abs(volume6[i]) <= kStrayVolumeShare * largest;
+  auto piece_of = [&](SurfaceMesh::Vertex_index v) {
+    for (auto h : CGAL::halfedges_around_target(v, sm))
+      if (!sm.is_border(h)) return piece[sm.face(h)];
+    return n;
+  };
+  std::map<Point, std::vector<std::size_t>> corners;  // of the candidates: few, and none on a clean part
+  for (auto v : sm.vertices())
+    if (!sm.is_isolated(v))
+      if (const std::size_t i = piece_of(v); i < n && candidate[i]) corners[sm.point(v)].push_back(i);
+  if (!corners.empty())
+    for (auto v : sm.vertices()) {
+      if (sm.is_isolated(v)) continue;
+      const auto it = corners.find(sm.point(v));
+      if (it == corners.end()) continue;
+      const std::size_t own = piece_of(v);
+      for (std::size_t i : it->second)
+        if (i != own) candidate[i] = false;
+    }
+  StrayPieces out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (candidate[i]) out.pieces.push_back(i), out.faces += faces[i];
+  return out;
+}
+
+// the stray pieces, dropped from the mesh when `drop` (the piece map is a property of the mesh, hence not const)
+StrayPieces stray_pieces(SurfaceMesh& sm, bool drop) {
+  auto piece = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:piece", 0).first;
+  const StrayPieces stray = stray_pieces(sm, piece);
+  if (drop && !stray.pieces.empty()) PMP::remove_connected_components(sm, stray.pieces, piece);
+  sm.remove_property_map(piece);
+  if (drop) sm.collect_garbage();
+  return stray;
 }
 
 }  // namespace
@@ -166,6 +229,10 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
     ++r.holes_filled;
     r.fill_faces += static_cast<int>(added.size());
   }
+  // after the fills, which close a stray triangle or patch into a pillow
+  const StrayPieces stray = stray_pieces(sm, true);
+  r.stray_pieces += static_cast<int>(stray.pieces.size());
+  r.stray_faces += stray.faces;
   if (r.holes_filled > 0) r.fill_self_intersections = std::max(0, count_self_intersections(sm) - crossings_before);
   return sm;
 }
@@ -179,13 +246,15 @@ double wrap_distance(const SurfaceMesh& wrap, const SurfaceMesh& surface) {
 }  // namespace
 
 std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings, int known_crossings) {
-  const SurfaceMesh sm = to_surface_mesh(mesh);
+  SurfaceMesh sm = to_surface_mesh(mesh);
   if (sm.number_of_faces() != mesh.triangles.size())
     return std::to_string(mesh.triangles.size() - sm.number_of_faces()) + " faces do not fit a manifold surface";
   if (!CGAL::is_closed(sm)) return "the surface is not closed";
   int degenerate = 0;
   for (auto f : sm.faces()) degenerate += PMP::is_degenerate_triangle_face(f, sm);
   if (degenerate) return std::to_string(degenerate) + " faces have zero area";
+  if (const StrayPieces stray = stray_pieces(sm, false); !stray.pieces.empty())
+    return std::to_string(stray.pieces.size()) + " pieces enclose almost no volume";
   if (const int crossing = known_crossings >= 0 ? known_crossings : count_self_intersections(sm); crossing > benign_crossings)
     return std::to_string(crossing) + " pairs of faces cross" +
            (benign_crossings ? " (" + std::to_string(benign_crossings) + " of them where holes were filled)" : "");
@@ -217,7 +286,7 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   // have every edge on two faces, but CGAL's surfaces refuse such a vertex until the repair splits it
   SurfaceMesh sm;
   if (topology.closed || !o.repair) sm = to_surface_mesh(welded);  // built once: the test below and the kept surface
-  const bool sound = topology.closed && sm.number_of_faces() == welded.triangles.size();
+  const bool sound = topology.closed && sm.number_of_faces() == welded.triangles.size() && stray_pieces(sm, false).pieces.empty();
   if (sound || !o.repair) {
     // a closed, consistently wound mesh is kept as it is (order included); so is any mesh with --no-repair
     out.surface = welded;

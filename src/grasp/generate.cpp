@@ -28,7 +28,8 @@ core::GridShape plan_grid(const geom::Part& part, const core::Skeleton& skeleton
 std::vector<std::string> check_skeleton(const geom::Part& part, const core::Skeleton& skeleton, const core::Params& params,
                                         const std::string& skeleton_file) {
   std::vector<std::string> warnings;
-  const auto& b = part.report.bounds;
+  // a wrap stands a little off its surface, and a node may lie in that margin (a flat sheet's wrap is all margin)
+  const core::Bounds b = part.repair.wrapped ? core::bounds(part.solid()) : part.report.bounds;
   const double slack = 1e-6 * b.diagonal();
   for (std::size_t i = 0; i < skeleton.nodes.size(); ++i) {
     const Eigen::Vector3d& n = skeleton.nodes[i];

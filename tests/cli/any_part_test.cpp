@@ -27,14 +27,15 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/parts")) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  ASSERT_EQ(files.size(), 21u);  // the nut, 7 variants of each part, and the 6 hard parts
+  ASSERT_EQ(files.size(), 22u);  // the nut, 7 variants of each part, and the 7 hard parts
   if (std::filesystem::exists(test::shared_path("parts/real/SOURCES.md")))
     for (const char* f : {"conrod_ariac.stl", "regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj",
                           "bracket_wrs.stl", "housing_cap_wrs.stl", "shaft_d_wrs.stl", "plate_featuretype_trimesh.stl"})
       files.push_back(test::shared_path(std::string("parts/real/") + f));
   // make-test-parts' hard parts (hard_parts.h)
   const std::set<std::string> hard = {"conrod_pinched_edge", "coupling_double_sided", "cup_rolled_rim_metres",
-                                      "hammer_inch",         "dome_sheet_metres",     "gear_many_teeth"};
+                                      "hammer_inch",         "dome_sheet_metres",     "gear_many_teeth",
+                                      "conrod_scan_specks"};
   // the parts that truly cannot give a set, and the word their one-line refusal must hold
   const std::map<std::string, std::string> refusals = {
       {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them

@@ -30,11 +30,19 @@ std::map<std::string, geom::HardPart> hard() {
   }
   return out;
 }
+// each hard part as make-test-parts writes it (STL or COLLADA), read back as a user's file is
+std::vector<std::pair<std::string, std::string>> written_hard_parts() {
+  const std::string dir = test::temp_dir();
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& h : geom::hard_parts(geom::weld(geom::make_conrod_mesh({})).mesh, geom::make_hex_nut_mesh()))
+    files.emplace_back(h.name, geom::write_hard_part(h, dir));
+  return files;
+}
 }  // namespace
 
 TEST(HardParts, EachIsTheMeshClassItNames) {
   const auto parts = hard();
-  ASSERT_EQ(parts.size(), 6u);
+  ASSERT_EQ(parts.size(), 7u);
   // the pinched con-rod: one edge with four faces, and zero-area slivers the weld keeps (no two corners equal)
   const geom::WeldResult pinched = geom::weld(parts.at("conrod_pinched_edge").mesh);
   EXPECT_EQ(geom::analyse_mesh(pinched.mesh).non_manifold_edges, 1);
@@ -65,15 +73,33 @@ TEST(HardParts, EachIsTheMeshClassItNames) {
   EXPECT_TRUE(gear.closed);
   EXPECT_NEAR(core::bounds(parts.at("gear_many_teeth").mesh).size().x(), 32.0, 0.05);
   EXPECT_GT(gear.volume, 0.0);
+  // the specks: the con-rod's faces, then 18 per patch, one per lone triangle and the pillow's two
+  const core::Mesh conrod = geom::weld(geom::make_conrod_mesh({})).mesh;
+  const auto& specks = parts.at("conrod_scan_specks").mesh;
+  EXPECT_EQ(specks.triangles.size(), conrod.triangles.size() + 18 * geom::kSpeckPatches + geom::kSpeckTriangles + 2);
+  EXPECT_EQ(geom::analyse_mesh(geom::weld(specks).mesh).shells, 1 + geom::kSpeckPatches + geom::kSpeckTriangles + 1);
 }
 
-// each hard part as make-test-parts writes it (STL or COLLADA), read back as a user's file is
-std::vector<std::pair<std::string, std::string>> written_hard_parts() {
-  const std::string dir = test::temp_dir();
-  std::vector<std::pair<std::string, std::string>> files;
-  for (const auto& h : geom::hard_parts(geom::weld(geom::make_conrod_mesh({})).mesh, geom::make_hex_nut_mesh()))
-    files.emplace_back(h.name, geom::write_hard_part(h, dir));
-  return files;
+// A scan's specks are dropped, each counted, and what is left is the con-rod: its volume and its bounding box
+TEST(HardParts, AScansFloatingSpecksAreDroppedAndThePartIsWhole) {
+  const geom::Part clean = geom::make_part(geom::weld(geom::make_conrod_mesh({})).mesh, "conrod");
+  for (const auto& [name, file] : written_hard_parts()) {
+    if (name != "conrod_scan_specks") continue;
+    const geom::Part part = geom::load_part(file, io::Units::kAuto);
+    EXPECT_EQ(part.repair.stray_pieces, geom::kSpeckPatches + geom::kSpeckTriangles + 1);
+    // the fills close each speck first: a patch's 12-edge rim takes 10 faces, a lone triangle one, and the pillow,
+    // one of its faces dropped as a duplicate, is a lone triangle again
+    const int specks = geom::kSpeckPatches + geom::kSpeckTriangles + 1;
+    EXPECT_EQ(part.repair.duplicate_faces, 1);
+    EXPECT_EQ(part.repair.holes_filled, specks);
+    EXPECT_EQ(part.repair.fill_faces, 10 * geom::kSpeckPatches + geom::kSpeckTriangles + 1);
+    EXPECT_EQ(part.repair.stray_faces, 18 * geom::kSpeckPatches + geom::kSpeckTriangles + 1 + part.repair.fill_faces);
+    EXPECT_TRUE(part.report.closed);
+    EXPECT_FALSE(part.repair.wrapped);
+    EXPECT_NEAR(part.report.volume, clean.report.volume, 1e-6 * clean.report.volume);
+    EXPECT_LT((part.report.bounds.min - clean.report.bounds.min).norm(), 1e-4);
+    EXPECT_LT((part.report.bounds.max - clean.report.bounds.max).norm(), 1e-4);
+  }
 }
 
 TEST(HardParts, EverySuggestionTakesTheFallbackChainAndRepeats) {
@@ -86,7 +112,7 @@ TEST(HardParts, EverySuggestionTakesTheFallbackChainAndRepeats) {
       {"conrod_pinched_edge", "mean-curvature flow on an alpha wrap"}, {"cup_rolled_rim_metres", "mean-curvature flow on an alpha wrap"},
       {"coupling_double_sided", "mean-curvature flow"},  // its pinched corner split, it crosses nowhere
       {"hammer_inch", "mean-curvature flow on an alpha wrap"},
-      {"gear_many_teeth", "principal axis"}};
+      {"gear_many_teeth", "principal axis"}, {"conrod_scan_specks", "mean-curvature flow"}};
   for (const auto& [name, file] : written_hard_parts()) {
     SCOPED_TRACE(name);
     const geom::Part part = geom::load_part(file, io::Units::kAuto);
@@ -130,6 +156,16 @@ TEST(RemeshingDefect, NamesTheFirstDefectOfEachKind) {
   sliver.triangles.emplace_back(s, t[1], t[2]);
   sliver.triangles.emplace_back(t[1], s, t[0]);
   EXPECT_EQ(geom::remeshing_defect(sliver), "1 faces have zero area");
+  // a stray triangle stored back to back beside the box: closed, but a flat pillow isotropic remeshing crashes on
+  core::Mesh pillow = box;
+  const int p0 = static_cast<int>(pillow.vertices.size());
+  pillow.vertices.insert(pillow.vertices.end(), {{100, 0, 0}, {101, 0, 0}, {100, 1, 0}});
+  pillow.triangles.emplace_back(p0, p0 + 1, p0 + 2), pillow.triangles.emplace_back(p0, p0 + 2, p0 + 1);
+  EXPECT_EQ(geom::remeshing_defect(pillow), "1 pieces enclose almost no volume");
+  // repaired, the pillow is gone and the box is what is left
+  const geom::Part repaired = geom::make_part(pillow, "pillow");
+  EXPECT_EQ(repaired.repair.stray_pieces, 1);
+  EXPECT_NEAR(repaired.report.volume, 40.0 * 20 * 10, 1e-9);
   // two boxes through each other: closed and manifold, but crossing
   core::Mesh two = box;
   const core::Mesh other = test::box_mesh({20, 0, 0}, {20, 8, 8});  // x 10..30 through the first's x = 20 face

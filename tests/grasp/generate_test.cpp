@@ -94,6 +94,23 @@ TEST(Generate, SkeletonChecksNameTheField) {
   EXPECT_NE(warnings[0].find("segments[4]: shorter than delta_d"), std::string::npos);
 }
 
+// A flat sheet (no thickness) is wrapped, and a node in the wrap's margin is inside the solid: the bounding box it
+// is checked against is the solid's, not the sheet's flat one
+TEST(Generate, ANodeInAFlatSheetsWrapIsInsideItsBoundingBox) {
+  core::Mesh sheet;
+  sheet.vertices = {{0, 0, 0}, {60, 0, 0}, {60, 20, 0}, {0, 20, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const geom::Part part = geom::make_part(sheet, "sheet.stl");
+  ASSERT_TRUE(part.repair.wrapped);
+  ASSERT_EQ(part.report.bounds.size().z(), 0.0);
+  core::Skeleton s;
+  s.nodes = {{10, 10, 0.25 * part.repair.wrap_offset}, {50, 10, 0.25 * part.repair.wrap_offset}};
+  s.segments = {{0, 1}};
+  EXPECT_NO_THROW(grasp::check_skeleton(part, s, core::Params{}, "skel.json"));
+  s.nodes[1].z() = 3 * part.repair.wrap_offset;  // beyond the wrap too
+  EXPECT_THROW(grasp::check_skeleton(part, s, core::Params{}, "skel.json"), core::InputError);
+}
+
 TEST(Generate, CancelStopsEarly) {
   std::atomic<bool> cancel{true};
   grasp::GenerateOptions o;

@@ -7,6 +7,9 @@
 
 namespace pinch::geom {
 
+constexpr int kSpeckPatches = 30;    ///< conrod_scan_specks' small curved open patches (18 triangles each)
+constexpr int kSpeckTriangles = 20;  ///< and its lone triangles
+
 struct HardPart {
   std::string name;    ///< file stem, e.g. "conrod_pinched_edge"
   core::Mesh mesh;     ///< in the part's own units
@@ -21,7 +24,8 @@ struct HardPart {
 /// face twice, each pair in random order and winding, as a double-sided export), cup_rolled_rim_metres,
 /// hammer_inch (a claw hammer of nine interpenetrating box shells, in inches, COLLADA: open loops, shells that
 /// share edges, a doubled shell), dome_sheet_metres (an open spherical cap 470 mm across, 140 mm tall, in metres),
-/// gear_many_teeth (a 32 mm spur gear with 48 teeth, finely meshed, mm).
+/// conrod_scan_specks (the con-rod among kSpeckPatches + kSpeckTriangles floating specks and one back-to-back
+/// triangle, mm), gear_many_teeth (a 32 mm spur gear with 48 teeth, finely meshed, mm).
 std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex_nut, unsigned seed = 1);
 
 /// Writes `h` into `dir` as DIR/NAME.FORMAT (STL, or COLLADA with its unit declared) and returns the path.

@@ -25,6 +25,9 @@ struct RepairOptions {
 constexpr double kWrapAlphaDivisor = 40.0;  ///< alpha as a share of the bounding-box diagonal
 constexpr double kWrapHoleFactor = 1.5;     ///< alpha at least this many times the largest open hole
 constexpr double kWrapOffsetDivisor = 30.0;  ///< offset as a share of alpha (CGAL's own default ratio)
+/// A closed piece of the surface whose enclosed volume is at most this share of the largest piece's is a stray
+/// piece: a scan's floating speck, or a stray triangle the hole filling closed into a flat pillow.
+constexpr double kStrayVolumeShare = 1e-3;
 
 /// Every change the repair made, and what it found; zero means nothing of that kind.
 struct RepairReport {
@@ -41,6 +44,8 @@ struct RepairReport {
   /// solid is still right for the inside test (the overlaps cancel), but the suggested skeleton may suffer.
   int fill_self_intersections = 0;
   int holes_left = 0;           ///< boundary cycles too large to fill
+  int stray_pieces = 0;         ///< closed pieces beside the part enclosing almost no volume, dropped (kStrayVolumeShare)
+  int stray_faces = 0;          ///< the faces they had
   double largest_hole_left = 0.0;  ///< mm: bounding-box diagonal of the largest of them
   int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex
   bool wrapped = false;         ///< the mesh stayed open or broken: the solid is CGAL's alpha wrap of it
@@ -68,9 +73,10 @@ struct RepairResult {
 std::vector<int> self_intersecting_faces(const core::Mesh& mesh);
 
 /// What keeps `mesh` from being a surface that CGAL's remeshing and mean-curvature flow can take: "" when it is
-/// one (every face fits a manifold surface, it is closed, no face has zero area, at most `benign_crossings` pairs
-/// of faces cross), else the first defect found, e.g. "12 pairs of faces cross". Zero-area faces are what
-/// isotropic remeshing's relaxation divides by; crossing shells fold the flow onto itself. The crossings a hole
+/// one (every face fits a manifold surface, it is closed, no face has zero area, no piece is stray, at most
+/// `benign_crossings` pairs of faces cross), else the first defect found, e.g. "12 pairs of faces cross". Zero-area
+/// faces are what isotropic remeshing's relaxation divides by; a flat pillow is what it crashes on; crossing shells
+/// fold the flow onto itself. The crossings a hole
 /// fill made (RepairReport::fill_self_intersections) are benign: coplanar overlaps whose sides cancel.
 /// `known_crossings` >= 0 is the mesh's crossing count when the repair has already counted it (the costly test).
 std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings = 0, int known_crossings = -1);
