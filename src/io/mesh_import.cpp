@@ -11,6 +11,8 @@
 #include <cctype>
 #include <algorithm>
 #include <fstream>
+#include <iterator>
+#include <optional>
 #include <sstream>
 #include <functional>
 #include <cstdint>
@@ -120,6 +122,30 @@ struct RawMesh {
   std::uint64_t dropped = 0;
 };
 
+// An ASCII STL's text in lower case when any of it is upper case, else nullopt. STL's keywords are lower case, and
+// assimp's reader takes no other, but exporters write "SOLID ... FACET NORMAL ... VERTEX" (DEFORM-3D) or "Solid"
+// (Unity): lower-casing changes only the keywords, the solid's name and exponents' E, none of which Pinch keeps.
+std::optional<std::string> lowered_ascii_stl(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".stl") return std::nullopt;
+  std::ifstream f(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::size_t start = text.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || text.size() < start + 5) return std::nullopt;
+  std::string head = text.substr(start, 5);
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (head != "solid") return std::nullopt;
+  if (text.size() >= 84) {  // a binary STL whose 80-byte header happens to begin with "solid"
+    std::uint32_t n = 0;
+    std::memcpy(&n, text.data() + 80, 4);
+    if (text.size() == 84 + 50ull * n) return std::nullopt;
+  }
+  if (std::none_of(text.begin(), text.end(), [](unsigned char c) { return std::isupper(c); })) return std::nullopt;
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
 // Everything that touches assimp. It runs in a child process (import_mesh), so it only throws InputError for a
 // refusal; a crash, hang or runaway allocation inside assimp ends the child instead.
 RawMesh read_with_assimp(const std::string& path) {
@@ -139,7 +165,9 @@ RawMesh read_with_assimp(const std::string& path) {
   // assimp's OBJ reader fails on a path with ".." in it ("File read error"): it gets the path with them resolved
   std::error_code ec;
   const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
-  const aiScene* scene = check(importer.ReadFile(ec ? path : resolved.string(), 0));
+  const std::optional<std::string> lowered = lowered_ascii_stl(path);
+  const aiScene* scene = check(lowered ? importer.ReadFileFromMemory(lowered->data(), lowered->size(), 0, "stl")
+                                       : importer.ReadFile(ec ? path : resolved.string(), 0));
   for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
     const aiMesh* am = scene->mMeshes[k];
     if (!am || (am->mNumFaces && !am->mFaces) || (am->mNumVertices && !am->mVertices))

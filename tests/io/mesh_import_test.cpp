@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "pinch/core/error.h"
 #include "pinch/geom/part.h"
@@ -72,8 +73,27 @@ TEST(MeshImport, EveryFormatGivesTheSameClosedBox) {
   const std::vector<std::pair<std::string, std::string>> files = {
       {"box.obj", obj(s)}, {"box.off", off(s)}, {"box.ply", ply(s)}, {"box_ascii.stl", ascii_stl(s)}, {"box.dae", dae(s)}};
   for (const auto& [name, text] : files) write(dir + "/" + name, text);
+  // an ASCII STL in upper case (DEFORM-3D's "SOLID ... FACET NORMAL"), with CRLF line ends, and one in mixed case
+  std::string upper, mixed = ascii_stl(s);
+  for (char c : ascii_stl(s)) {
+    if (c == '\n') upper += '\r';
+    upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  for (const char* word : {"facet", "vertex"})
+    for (std::size_t at = mixed.find(word); at != std::string::npos; at = mixed.find(word, at + 1))
+      mixed[at] = static_cast<char>(std::toupper(static_cast<unsigned char>(mixed[at])));  // "Facet", "Vertex"
+  write(dir + "/box_upper.STL", upper);
+  write(dir + "/box_mixed.stl", "Solid" + mixed.substr(5));
   io::write_stl(dir + "/box_binary.stl", test::box_mesh({15, 15, 15}, {30, 30, 30}), "binary box");
-  for (const std::string name : {"box.obj", "box.off", "box.ply", "box_ascii.stl", "box.dae", "box_binary.stl"}) {
+  // a binary STL whose 80-byte header begins with "solid", as some exporters write: still binary
+  {
+    std::ifstream in(dir + "/box_binary.stl", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes.replace(0, 10, "solid BOX ");
+    write(dir + "/box_binary_solid.stl", bytes);
+  }
+  for (const std::string name : {"box.obj", "box.off", "box.ply", "box_ascii.stl", "box.dae", "box_binary.stl", "box_upper.STL",
+                                  "box_mixed.stl", "box_binary_solid.stl"}) {
     SCOPED_TRACE(name);
     const geom::Part p = geom::load_part(dir + "/" + name, io::Units::kMillimetre);
     EXPECT_TRUE(p.report.closed);

@@ -141,6 +141,7 @@ write("mesh", "nan_vertex.stl", b"\0" * 80 + struct.pack("<I", 1) + struct.pack(
 write("mesh", "inf_vertex.stl", b"\0" * 80 + struct.pack("<I", 1) + struct.pack("<12fH", 0, 0, 1, math.inf, 0, 0, 10, 0, 0, 0, 10, 0, 0))
 write("mesh", "degenerate_only.stl", b"\0" * 80 + struct.pack("<I", 1) + struct.pack("<12fH", 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0))
 write("mesh", "ascii_truncated.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0")
+write("mesh", "ascii_upper_truncated.stl", "SOLID X\r\n FACET NORMAL 0 0 1\r\n  OUTER LOOP\r\n   VERTEX 0 0 0\r\n   VERTEX 1 0")
 write("mesh", "ascii_words.stl", "solid x\n facet normal a b c\n  outer loop\n   vertex x y z\n")
 write("mesh", "obj_bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n")
 write("mesh", "obj_no_faces.obj", "v 0 0 0\nv 1 0 0\n")
