@@ -35,19 +35,24 @@ WeldResult weld(const core::Mesh& mesh, double relative_tolerance) {
   head.reserve(mesh.vertices.size());
   std::vector<int> next, tail_of;
   std::vector<int> remap(mesh.vertices.size());
+  // cells twice the tolerance wide: a vertex within the tolerance of p lies in p's cell or in the neighbour on the
+  // side of each axis p is nearer to, 8 cells to look in rather than 27
+  const double cell = 2 * tol;
   auto cell_of = [&](const Eigen::Vector3d& p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / tol)),
-                                    static_cast<long long>(std::floor(p.y() / tol)),
-                                    static_cast<long long>(std::floor(p.z() / tol))};
+    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / cell)),
+                                    static_cast<long long>(std::floor(p.y() / cell)),
+                                    static_cast<long long>(std::floor(p.z() / cell))};
   };
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const Eigen::Vector3d& p = mesh.vertices[i];
     const auto c = cell_of(p);
+    std::array<long long, 3> side;
+    for (int a = 0; a < 3; ++a) side[a] = p[a] / cell - static_cast<double>(c[a]) < 0.5 ? -1 : 1;
     int found = -1;
-    for (int dx = -1; dx <= 1 && found < 0; ++dx)
-      for (int dy = -1; dy <= 1 && found < 0; ++dy)
-        for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-          auto it = head.find({c[0] + dx, c[1] + dy, c[2] + dz});
+    for (int dx = 0; dx <= 1 && found < 0; ++dx)
+      for (int dy = 0; dy <= 1 && found < 0; ++dy)
+        for (int dz = 0; dz <= 1 && found < 0; ++dz) {
+          auto it = head.find({c[0] + dx * side[0], c[1] + dy * side[1], c[2] + dz * side[2]});
           if (it == head.end()) continue;
           for (int k = it->second; k >= 0; k = next[k])
             if ((out.mesh.vertices[k] - p).norm() <= tol) { found = k; break; }

@@ -1,6 +1,9 @@
 // Mass properties and topology against closed-form values, and the fallbacks for open or inside-out meshes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "pinch/geom/mesh_report.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/weld.h"
@@ -64,4 +67,26 @@ TEST(Weld, MergesNearDuplicatesAndDropsCollapsedTriangles) {
   EXPECT_EQ(w.mesh.vertices.size(), 8u);
   EXPECT_EQ(w.mesh.triangles.size(), 12u);
   EXPECT_TRUE(geom::analyse_mesh(w.mesh).closed);
+}
+
+// Wherever a vertex falls against the weld's grid, a copy within the tolerance joins it and one beyond does not:
+// 2,000 points spread over many cells, each with a copy 0.9 tolerances off along a random direction and one 1.1 off
+TEST(Weld, ACopyJoinsWithinTheToleranceWhereverItFallsOnTheGrid) {
+  core::Mesh soup;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double diagonal = std::sqrt(3.0) * 200, tol = 1e-3;  // points in a 200 mm cube; tolerance 1e-3 mm
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 2000; ++i) points.push_back(100.0 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+  points.push_back(Eigen::Vector3d::Constant(-100)), points.push_back(Eigen::Vector3d::Constant(100));  // the diagonal
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const int base = static_cast<int>(soup.vertices.size());
+    soup.vertices.insert(soup.vertices.end(), {p, p + 0.9 * tol * d, p - 1.1 * tol * d});
+    soup.triangles.emplace_back(base, base + 1, base + 2);
+  }
+  const auto w = geom::weld(soup, tol / diagonal);
+  EXPECT_EQ(w.merged_vertices, static_cast<int>(points.size()));  // every 0.9 copy, no 1.1 copy
+  EXPECT_EQ(w.mesh.vertices.size(), 2 * points.size());
+  EXPECT_EQ(w.degenerate_triangles, static_cast<int>(points.size()));
 }
