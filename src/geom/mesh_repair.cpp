@@ -96,7 +96,7 @@ struct StrayPieces {
   std::vector<std::size_t> pieces;
   int faces = 0;
 };
-StrayPieces stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
+StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
   const std::size_t n = PMP::connected_components(sm, piece);
   std::vector<double> volume6(n, 0.0);
   std::vector<int> faces(n, 0);
@@ -143,7 +143,7 @@ StrayPieces stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<Surfac
 // the stray pieces, dropped from the mesh when `drop` (the piece map is a property of the mesh, hence not const)
 StrayPieces stray_pieces(SurfaceMesh& sm, bool drop) {
   auto piece = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:piece", 0).first;
-  const StrayPieces stray = stray_pieces(sm, piece);
+  const StrayPieces stray = find_stray_pieces(sm, piece);
   if (drop && !stray.pieces.empty()) PMP::remove_connected_components(sm, stray.pieces, piece);
   sm.remove_property_map(piece);
   if (drop) sm.collect_garbage();
