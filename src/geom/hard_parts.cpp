@@ -296,8 +296,8 @@ std::vector<HardPart> hard_parts(const core::Mesh& conrod, const core::Mesh& hex
                  "edges, one shell doubled"});
   out.push_back({"dome_sheet_metres", dome_metres(), "m", "stl", "an open spherical cap 470 mm across and 140 mm tall, in metres"});
   out.push_back({"conrod_scan_specks", scan_specks(conrod, rng), "mm", "stl",
-                 "the con-rod among a scan's floating specks: 30 small curved patches and 20 lone triangles around it, "
-                 "and a stray triangle stored back to back"});
+                 "the con-rod among a scan's floating specks: " + std::to_string(kSpeckPatches) + " small curved patches and " +
+                     std::to_string(kSpeckTriangles) + " lone triangles around it, and a stray triangle stored back to back"});
   out.push_back({"gear_many_teeth", gear_many_teeth(), "mm", "stl", "a 32 mm spur gear with 48 teeth, 8 mm thick, finely meshed"});
   return out;
 }

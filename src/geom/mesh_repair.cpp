@@ -98,10 +98,10 @@ struct StrayPieces {
 };
 StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
   const std::size_t n = PMP::connected_components(sm, piece);
+  if (n < 2) return {};
   std::vector<double> volume6(n, 0.0);
   std::vector<int> faces(n, 0);
   std::vector<bool> closed(n, true);
-  if (n < 2) return {};
   const Point origin = sm.point(*sm.vertices().begin());  // near the part: no cancellation far from the file's origin
   for (auto f : sm.faces()) {
     const K::Triangle_3 t = triangle(sm, f);

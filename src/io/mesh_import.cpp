@@ -62,6 +62,12 @@ double scale_of(Units u) {
 }
 
 namespace {
+// `text` in lower case, byte by byte (file extensions, magic words, STL keywords)
+std::string lower_case(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
 // The PLY header grammar: "ply", "format ascii|binary_little_endian|binary_big_endian 1.0", then comment, obj_info,
 // "element NAME COUNT", "property TYPE NAME" and "property list TYPE TYPE NAME" lines, and "end_header". A vertex
 // element with x, y and z comes first; counts are bounded by the file size.
@@ -126,24 +132,25 @@ struct RawMesh {
 // assimp's reader takes no other, but exporters write "SOLID ... FACET NORMAL ... VERTEX" (DEFORM-3D) or "Solid"
 // (Unity): lower-casing changes only the keywords, the solid's name and exponents' E, none of which Pinch keeps.
 std::optional<std::string> lowered_ascii_stl(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".stl") return std::nullopt;
+  if (lower_case(std::filesystem::path(path).extension().string()) != ".stl") return std::nullopt;
+  // the file's head decides, so that a binary STL (a scan's hundreds of megabytes) is not read here as well
   std::ifstream f(path, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::string text(4096, '\0');
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(f.gcount()));
   const std::size_t start = text.find_first_not_of(" \t\r\n");
   if (start == std::string::npos || text.size() < start + 5) return std::nullopt;
-  std::string head = text.substr(start, 5);
-  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (head != "solid") return std::nullopt;
+  if (lower_case(text.substr(start, 5)) != "solid") return std::nullopt;
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   if (text.size() >= 84) {  // a binary STL whose 80-byte header happens to begin with "solid"
     std::uint32_t n = 0;
     std::memcpy(&n, text.data() + 80, 4);
-    if (text.size() == 84 + 50ull * n) return std::nullopt;
+    if (!ec && bytes == 84 + 50ull * n) return std::nullopt;
   }
+  text.append(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
   if (std::none_of(text.begin(), text.end(), [](unsigned char c) { return std::isupper(c); })) return std::nullopt;
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
+  return lower_case(std::move(text));
 }
 
 // Everything that touches assimp. It runs in a child process (import_mesh), so it only throws InputError for a
@@ -346,9 +353,7 @@ void check_header(const std::string& path, std::uintmax_t bytes) {
   f.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(f.gcount()));
   // assimp takes "ply" in any case ("pLy" too), so the check does
-  std::string magic = head.substr(0, 3);
-  for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (magic == "ply") check_ply_header(path, head, bytes);
+  if (lower_case(head.substr(0, 3)) == "ply") check_ply_header(path, head, bytes);
   // an OFF header's counts make assimp reserve memory before it reads a vertex: bound them by the file size
   if (head.rfind("OFF", 0) == 0 || head.rfind("COFF", 0) == 0 || head.rfind("NOFF", 0) == 0) {
     std::istringstream in(head.substr(head.find('\n') == std::string::npos ? head.size() : head.find('\n')));
@@ -400,9 +405,7 @@ RawMesh read_protected(const std::string& path, std::uintmax_t bytes) {
 // the file's units: COLLADA's own, the one given, or a guess from the mesh's size that the gripper could hold
 Units resolve_units(const std::string& path, Units units, double opening_mm, ImportedMesh& out) {
   const core::Mesh& m = out.mesh;
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".dae") {
+  if (lower_case(std::filesystem::path(path).extension().string()) == ".dae") {
     // COLLADA declares its unit and assimp has already scaled the numbers to metres
     if (units != Units::kAuto && units != Units::kMetre)
       out.warnings.push_back(std::string("--units ") + units_name(units) + " ignored: COLLADA files declare their own unit");
