@@ -31,8 +31,10 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     }
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
     if (options.loads)
-      for (int g : c.free_grasps)
-        if (const double l = options.loads->in_pile(g, pile.poses[part].linear()).lambda; l > c.lambda) c.lambda = l, c.best = g;
+      for (int g : c.free_grasps) {
+        const double l = c.free_lambda.emplace_back(options.loads->in_pile(g, pile.poses[part].linear()).lambda);
+        if (l > c.lambda) c.lambda = l, c.best = g;
+      }
     if (options.lift_check > 0.0) {
       c.pinned = !scene.lift_blocker(part, options.lift_check).free();
     }
@@ -49,6 +51,12 @@ std::vector<int> CandidateRating::best_first() const {
   std::vector<int> out = free_grasps;
   std::stable_partition(out.begin(), out.end(), [this](int g) { return g == best; });
   return out;
+}
+
+double CandidateRating::lambda_of(int g) const {
+  const auto it = std::find(free_grasps.begin(), free_grasps.end(), g);
+  const std::size_t i = static_cast<std::size_t>(it - free_grasps.begin());
+  return i < free_lambda.size() ? free_lambda[i] : -1.0;
 }
 
 EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, double lift_check, double reach_cone_deg) {

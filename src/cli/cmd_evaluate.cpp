@@ -78,7 +78,7 @@ void add_evaluate(CLI::App& app) {
   sub->add_option("--nominal", o->nominal, "also rate the nominal grasps {N} of this file");
   sub->add_option("--gripper", o->gripper, "gripper JSON (default: the one the grasp set was made with)");
   sub->add_option("--candidates,-k", o->eval.candidates, "the last K parts added are candidates")->capture_default_str();
-  sub->add_option("--lift-check", o->eval.lift_check, "mm; > 0 also eliminates pinned candidates (lifted this far they hit a neighbour, lowered as far they do not)");
+  sub->add_option("--lift-check", o->eval.lift_check, "mm; > 0 also eliminates pinned candidates (lifted up to this far, every 5 mm, they hit a neighbour that lowering them 5 mm does not)");
   sub->add_option("--approach-path", o->eval.approach_path, "mm; > 0 also checks the gripper every 5 mm back along its approach");
   sub->add_option("--reach-cone", o->eval.reach_cone_deg, "deg; > 0 rejects approaches further than this from straight down");
   sub->add_flag("--closing-check", o->eval.closing_check, "also eliminates grasps with another part between the open fingers, where they close");

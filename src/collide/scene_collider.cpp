@@ -297,10 +297,13 @@ Blocker SceneCollider::lift_blocker(int index, double height) const {
     fcl::CollisionObjectd probe(impl_->part, T);
     return parts_hit(impl_->manager, probe, index);
   };
-  const std::vector<int> up = moved(height), down = moved(-height);
-  for (int j : up)
-    if (!std::binary_search(down.begin(), down.end(), j)) return Blocker::of_part(j);
-  return {};
+  const double step = std::min(height, kLiftSweepStep);
+  const std::vector<int> beside = moved(-step);
+  for (double dz = step;; dz = std::min(height, dz + step)) {
+    for (int j : moved(dz))
+      if (!std::binary_search(beside.begin(), beside.end(), j)) return Blocker::of_part(j);
+    if (dz >= height) return {};
+  }
 }
 
 std::vector<std::array<int, 2>> SceneCollider::intersecting_triangles(int a, int b) const {

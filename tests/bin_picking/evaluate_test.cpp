@@ -135,6 +135,21 @@ TEST(Evaluate, WallsAndPinnedParts) {
   for (const auto& c : r.all) EXPECT_EQ(c.pinned, c.part == 0 || c.part == 1) << "part " << c.part;
 }
 
+TEST(Evaluate, TheLiftCheckSweepsTheWholeHeight) {
+  const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
+  core::Pile pile;
+  // part 0 on the ground (z 0..10); part 1 held 7 mm above it (z 17..27, 5 mm aside), as on a neighbour's rim; part 2 beside
+  // part 0, 1 mm into it. Lifted 30 mm, part 0 passes through part 1 from 7 mm on, and at the lift's end
+  // (z 30..40) it is clear of it again: a test at the end alone would let it through
+  pile.poses = {at(0, 0, 5), at(0, 5, 22), at(0, -19, 5)};
+  const collide::SceneCollider scene(bar, pile.poses, core::GripperSpec{}, core::BinWalls{});
+  EXPECT_EQ(scene.part_blocker(0, at(0, 0, 35)), collide::Blocker{}) << "the lift's end is clear";
+  EXPECT_EQ(scene.lift_blocker(0, 5.0), collide::Blocker{});
+  EXPECT_EQ(scene.lift_blocker(0, 8.0), collide::Blocker::of_part(1)) << "the last, shorter step is tested too";
+  EXPECT_EQ(scene.lift_blocker(0, 30.0), collide::Blocker::of_part(1));
+  EXPECT_EQ(scene.lift_blocker(2, 30.0), collide::Blocker{}) << "part 0 beside it rubs along; part 1 is not above it";
+}
+
 TEST(Evaluate, ApproachPathAndReachCone) {
   const core::Mesh bar = test::box_mesh({0, 0, 0}, {60, 20, 10});
   core::Pile pile;

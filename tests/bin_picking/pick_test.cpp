@@ -9,6 +9,7 @@
 #include "pinch/describe/gripper_file.h"
 #include "support/pick_parts.h"
 #include "support/test_paths.h"
+#include "pinch/bin_picking/clear.h"
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/geom/part.h"
 #include "pinch/grasp/generate.h"
@@ -191,13 +192,25 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
     EXPECT_FALSE(c.pinned);
     if (k > 0) EXPECT_LE(c.lambda, planned.ranked[k - 1].lambda);
     double largest = 0.0;
+    ASSERT_EQ(c.free_lambda.size(), c.free_grasps.size());
     for (int g : c.free_grasps) {
       largest = std::max(largest, loads.in_pile(g, pile.poses[c.part].linear()).lambda);
+      EXPECT_DOUBLE_EQ(c.lambda_of(g), loads.in_pile(g, pile.poses[c.part].linear()).lambda) << "grasp " << g;
       EXPECT_GE(-(pile.poses[c.part] * grasps[g]).linear().col(2).z(), std::cos(bin_picking::kPlanReachCone * M_PI / 180.0) - 1e-12);
     }
     EXPECT_DOUBLE_EQ(c.lambda, largest) << "its best grasp is its free grasp of largest lambda";
     EXPECT_DOUBLE_EQ(loads.in_pile(c.best, pile.poses[c.part].linear()).lambda, largest);
   }
+  EXPECT_EQ(paper.ranked.front().lambda_of(paper.ranked.front().best), -1.0) << "no loads, no lambda";
+  // the clearing's choice carries the λ it was chosen by (written on each attempt of a clearing file)
+  std::vector<int> original(pile.poses.size());
+  for (std::size_t i = 0; i < original.size(); ++i) original[i] = static_cast<int>(i);
+  const bin_picking::PlannedPick next = bin_picking::first_untried(
+      planned, original, {}, [&](const bin_picking::CandidateRating& o, int g) {
+        return std::pair<int, Eigen::Isometry3d>{o.part, pile.poses[o.part] * grasps[g]};
+      });
+  EXPECT_EQ(next.part, planned.ranked.front().part);
+  EXPECT_DOUBLE_EQ(next.lambda, planned.ranked.front().lambda);
 }
 
 // Each engine's fingers stop where the grasp's contacts are: the con-rod lying flat on the ground, gripped

@@ -29,6 +29,7 @@ struct ClearAttempt {
   int left = 0;   ///< parts in the bin before this pick
   PickOutcome outcome = PickOutcome::kSuccess;
   bool pinned = false;  ///< no option passed the lift check: the part was picked from under a neighbour
+  double lambda = -1.0; ///< planned for hold: λ of the grasp for the part as it lay (-1: not computed)
 };
 
 struct ClearResult {
@@ -47,6 +48,7 @@ struct PlannedPick {
   int part = -1, grasp = -1;
   bool pinned = false;
   Eigen::Isometry3d world_T_gripper = Eigen::Isometry3d::Identity();
+  double lambda = -1.0;  ///< planned for hold: λ of the grasp for the part as it lies (-1: not computed)
 };
 /// What a clearing has tried: the (original part, grasp) picks that failed, never tried again, and the original
 /// parts that failed since the last success, tried only when no other part has an untried grasp (tried again at

@@ -15,6 +15,9 @@ struct CandidateRating {
   int best = -1;                   ///< the first free grasp (the set is ordered best first), -1 if none
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
   double lambda = -1.0;            ///< with EvaluateOptions::loads: λ of `best` in the pile (-1: not computed)
+  std::vector<double> free_lambda; ///< with loads: λ of each free grasp in the pile, as free_grasps (else empty)
+  /// λ of free grasp g in the pile, -1 when not computed or g is not free
+  double lambda_of(int g) const;
   /// free_grasps with `best` first (the set's first free one, or with loads the one of largest λ), the rest in set order
   std::vector<int> best_first() const;
 };

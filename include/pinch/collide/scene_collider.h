@@ -60,6 +60,8 @@ struct HeightMap {
   bool empty() const { return top.empty(); }
 };
 
+inline constexpr double kLiftSweepStep = 5.0;  ///< mm between the lift check's tests, (a neighbour thinner than that can fall between two)
+
 class SceneCollider {
  public:
   /// As below, with the part's BVH built once elsewhere (a pile that is measured after every drop).
@@ -87,9 +89,10 @@ class SceneCollider {
   /// buried test.)
   Blocker part_blocker(int index, const Eigen::Isometry3d& world_T_part) const;
 
-  /// The first other part (lowest-numbered) that pins part `index` for a lift of `height` (mm): moved straight up
-  /// by that much it hits the neighbour, moved as far down it does not. A neighbour in both ways lies beside it, in
-  /// touch or interpenetrating as the physics left them, and rubs along it rather than holding it down.
+  /// The first other part (lowest-numbered) in the way of part `index` lifted straight up by `height` (mm): moved
+  /// up by every kLiftSweepStep to that height it hits the neighbour, moved one step down it does not. A neighbour
+  /// hit both ways lies beside it, in touch or interpenetrating as the physics left them, and rubs along it rather
+  /// than holding it down.
   Blocker lift_blocker(int index, double height) const;
 
   /// Every other part whose true mesh intersects part `index` where it lies, in increasing order.
