@@ -71,7 +71,8 @@ EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, 
 void rank_options(std::vector<CandidateRating>& options, OptionOrder order) {
   const bool by_load = order == OptionOrder::kLoadResistance;
   std::stable_sort(options.begin(), options.end(), [by_load](const CandidateRating& a, const CandidateRating& b) {
-    if (by_load && a.lambda != b.lambda) return a.lambda > b.lambda;
+    const double la = std::min(a.lambda, kLambdaEnough), lb = std::min(b.lambda, kLambdaEnough);
+    if (by_load && la != lb) return la > lb;
     return a.free_grasps.size() != b.free_grasps.size() ? a.free_grasps.size() > b.free_grasps.size() : a.part > b.part;
   });
 }

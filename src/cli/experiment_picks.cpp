@@ -11,6 +11,7 @@
 #include "pinch/bin_picking/pick_param_table.h"
 #include "pinch/core/atomic_file.h"
 #include "grasp_sets.h"
+#include "plan_flag.h"
 #include "progress.h"
 
 namespace pinch::cli {
@@ -39,8 +40,10 @@ std::string header(const geom::Part& part, const PickExperimentArgs& a, std::siz
     << s.piles.evaluate.candidates << ", picks_per_pile " << s.picks_per_pile << ", clear_piles " << s.clear_piles
     << ", max_failures_in_a_row " << s.max_failures_in_a_row << ", checks lift_check " << s.checks[0] << " mm approach_path "
     << s.checks[1] << " mm reach_cone " << s.checks[2] << " deg closing_check " << s.checks[3] << ", option's grasp "
-    << (s.rank_by_load || s.plan_for_hold ? "largest lambda as it lies" : "first free in set order") << ", options "
-    << (s.plan_for_hold ? "by lambda as it lies, lift_check, reach_cone and closing_check applied" : "by free grasps (the paper's)") << ", physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
+    << (s.rank_by_load || s.plan_for_hold ? "largest lambda as it lies" : "first free in set order") << ", "
+    << (s.plan_for_hold ? planned_for_hold_order() + ", lift_check, reach_cone and closing_check applied"
+                        : std::string("options by free grasps (the paper's)"))
+    << ", physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
   return h.str();
 }
 

@@ -2,7 +2,9 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
+#include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "pinch/bin_picking/evaluate.h"
@@ -12,12 +14,20 @@
 
 namespace pinch::cli {
 
+/// How the planner for hold orders the options, as output files record it.
+inline std::string planned_for_hold_order() {
+  char enough[32];
+  std::snprintf(enough, sizeof enough, "%g", bin_picking::kLambdaEnough);
+  return std::string("options by lambda as the part lies up to ") + enough + ", then by free grasps";
+}
+
 class PlanFlag {
  public:
   explicit PlanFlag(CLI::App* sub) {
     sub->add_flag("--plan-for-hold", on_,
-                  "rank the options by the load resistance lambda of their best free grasp as the part lies, and pick "
-                  "that grasp; lift check, reach cone and closing check on (beyond the paper)");
+                  "rank the options by the load resistance lambda of their best free grasp as the part lies (above 3, "
+                  "enough, by their free grasps), and pick that grasp; lift check, reach cone and closing check on "
+                  "(beyond the paper)");
   }
   /// `base`, planned for hold when the flag is given (the contact patches of `grasps` with Table I's ε are kept here,
   /// so the options stay valid as long as this object); `base` unchanged otherwise.
@@ -29,9 +39,7 @@ class PlanFlag {
     return bin_picking::planned_for_hold(base, loads_.back().get());
   }
   /// The "plan" entry of the picks and clearing files.
-  const char* describe() const {
-    return on_ ? "for hold: options by lambda as the part lies, lift check, reach cone and closing check" : "the paper's";
-  }
+  std::string describe() const { return on_ ? "for hold: " + planned_for_hold_order() + "; lift check, reach cone and closing check" : "the paper's"; }
   /// The contact patches of the set the last apply() planned for, or null without the flag.
   const bin_picking::GraspLoads* loads() const { return loads_.empty() ? nullptr : loads_.back().get(); }
 

@@ -106,6 +106,11 @@ TEST(Evaluate, OptionsRankByFreeGraspsOrByTheLoadResistanceOfTheirBestGrasp) {
   EXPECT_EQ(parts(options, bin_picking::OptionOrder::kMostFreeGrasps), (std::vector<int>{3, 5, 4, 6}));
   // for picks that hold: the largest λ first, then the same tie-breaks
   EXPECT_EQ(parts(options, bin_picking::OptionOrder::kLoadResistance), (std::vector<int>{5, 4, 3, 6}));
+  // λ beyond kLambdaEnough is enough: such options are equals, ranked by the paper's count
+  const double enough = bin_picking::kLambdaEnough;
+  const std::vector<bin_picking::CandidateRating> strong = {option(7, 1, 2.0 * enough), option(8, 4, 1.1 * enough),
+                                                            option(9, 9, 0.9 * enough), option(10, 4, enough)};
+  EXPECT_EQ(parts(strong, bin_picking::OptionOrder::kLoadResistance), (std::vector<int>{10, 8, 7, 9}));
 }
 
 TEST(Evaluate, WallsAndPinnedParts) {

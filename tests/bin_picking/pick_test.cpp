@@ -190,7 +190,8 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
     const bin_picking::CandidateRating& c = planned.ranked[k];
     SCOPED_TRACE("option " + std::to_string(k) + ", c.part " + std::to_string(c.part));
     EXPECT_FALSE(c.pinned);
-    if (k > 0) EXPECT_LE(c.lambda, planned.ranked[k - 1].lambda);
+    if (k > 0)
+      EXPECT_LE(std::min(c.lambda, bin_picking::kLambdaEnough), std::min(planned.ranked[k - 1].lambda, bin_picking::kLambdaEnough));
     double largest = 0.0;
     ASSERT_EQ(c.free_lambda.size(), c.free_grasps.size());
     for (int g : c.free_grasps) {

@@ -152,8 +152,8 @@ TEST(PickCli, ClearsAPileAndRunsThePickExperimentWithTheSameBytesOnOneOrTwoThrea
   ASSERT_EQ(test::run(experiment + " --plan-for-hold -j 1 --csv " + dir + "/pa.csv", &out), 0) << out;
   ASSERT_EQ(test::run(experiment + " --plan-for-hold -j 2 --csv " + dir + "/pb.csv", &out), 0) << out;
   EXPECT_EQ(core::read_file(dir + "/pa.csv"), core::read_file(dir + "/pb.csv"));
-  EXPECT_NE(core::read_file(dir + "/pa.csv").find("options by lambda as it lies"), std::string::npos);
-  EXPECT_EQ(core::read_file(dir + "/a.csv").find("options by lambda as it lies"), std::string::npos);
+  EXPECT_NE(core::read_file(dir + "/pa.csv").find("options by lambda as the part lies up to 3, then by free grasps"), std::string::npos);
+  EXPECT_EQ(core::read_file(dir + "/a.csv").find("options by lambda as the part lies"), std::string::npos);
   ASSERT_EQ(test::run(clear + " --plan-for-hold -o " + dir + "/planned.json", &out), 0) << out;
   EXPECT_EQ(nlohmann::json::parse(core::read_file(dir + "/planned.json"))["plan"].get<std::string>().rfind("for hold", 0), 0u);
   EXPECT_EQ(j["plan"], "the paper's");

@@ -36,7 +36,8 @@ struct EvaluateOptions {
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
   const struct GraspLoads* loads = nullptr;
-  /// kLoadResistance (needs loads): largest λ first, ties by the count of free grasps, then later part first
+  /// kLoadResistance (needs loads): largest λ first up to kLambdaEnough, ties by the count of free grasps, then
+  /// later part first
   OptionOrder order = OptionOrder::kMostFreeGrasps;
 };
 
@@ -51,6 +52,10 @@ struct PileRating {
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options = {});
 
+/// λ that is enough: above it the planner for hold ranks options as equals, by the paper's count of free grasps.
+/// Above about 3 a larger λ no longer makes a pick hold more often in either engine (the held share by λ in
+/// docs/picks.md); what makes such a pick fail is its neighbours, and the count says how clear of them it lies.
+inline constexpr double kLambdaEnough = 3.0;
 inline constexpr double kPlanLiftCheck = 5.0;   ///< mm: the planner's lift check
 inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach cone
 /// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
@@ -59,7 +64,8 @@ inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach co
 EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
                                  double reach_cone_deg = kPlanReachCone);
 
-/// Sorts valid options in `order` (kLoadResistance reads each option's CandidateRating::lambda).
+/// Sorts valid options in `order` (kLoadResistance reads each option's CandidateRating::lambda, capped at
+/// kLambdaEnough).
 void rank_options(std::vector<CandidateRating>& options, OptionOrder order);
 
 /// A rating as a scene shows it: options numbered, eliminated candidates marked, the first option's gripper
