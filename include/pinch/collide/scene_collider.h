@@ -60,7 +60,7 @@ struct HeightMap {
   bool empty() const { return top.empty(); }
 };
 
-inline constexpr double kLiftSweepStep = 5.0;  ///< mm between the lift check's tests, (a neighbour thinner than that can fall between two)
+inline constexpr double kLiftSweepStep = 5.0;  ///< mm between the lift check's tests (a neighbour thinner than that can fall between two)
 
 class SceneCollider {
  public:
