@@ -14,20 +14,25 @@
 
 namespace pinch::cli {
 
-/// How the planner for hold orders the options, as output files record it.
-inline std::string planned_for_hold_order() {
+/// bin_picking::kLambdaEnough as the help and the output files write it.
+inline std::string lambda_enough_text() {
   char enough[32];
   std::snprintf(enough, sizeof enough, "%g", bin_picking::kLambdaEnough);
-  return std::string("options by lambda as the part lies up to ") + enough + ", then by free grasps";
+  return enough;
+}
+/// How the planner for hold orders the options, as output files record it.
+inline std::string planned_for_hold_order() {
+  return "options by lambda as the part lies up to " + lambda_enough_text() + ", then by free grasps";
 }
 
 class PlanFlag {
  public:
   explicit PlanFlag(CLI::App* sub) {
     sub->add_flag("--plan-for-hold", on_,
-                  "rank the options by the load resistance lambda of their best free grasp as the part lies (above 3, "
-                  "enough, by their free grasps), and pick that grasp; lift check, reach cone and closing check on "
-                  "(beyond the paper)");
+                  "rank the options by the load resistance lambda of their best free grasp as the part lies (above " +
+                      lambda_enough_text() +
+                      ", enough, by their free grasps), and pick that grasp; lift check, reach cone and closing check "
+                      "on (beyond the paper)");
   }
   /// `base`, planned for hold when the flag is given (the contact patches of `grasps` with Table I's ε are kept here,
   /// so the options stay valid as long as this object); `base` unchanged otherwise.
