@@ -20,52 +20,6 @@ std::int64_t pack(const Eigen::Vector3i& c) {
          static_cast<std::int64_t>(c.z() & 0x1fffff);
 }
 
-// The cloud's points bucketed in cubes of the gap tolerance: whether any point lies within that distance of a
-// query costs the 27 cubes around it, not the whole cloud.
-class PointGrid {
- public:
-  PointGrid(const std::vector<Eigen::Vector3d>& cloud, double cell) : cloud_(cloud), cell_(cell) {
-    for (std::size_t i = 0; i < cloud.size(); ++i) cells_[pack(cell_of(cloud[i], cell_))].push_back(static_cast<int>(i));
-  }
-  bool any_within(const Eigen::Vector3d& q, double r) const {
-    const Eigen::Vector3i c = cell_of(q, cell_);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
-          if (it == cells_.end()) continue;
-          for (int i : it->second)
-            if ((cloud_[i] - q).squaredNorm() <= r * r) return true;
-        }
-    return false;
-  }
-
- private:
-  const std::vector<Eigen::Vector3d>& cloud_;
-  const double cell_;
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
-};
-
-// Whether any face of the cloud's hull lies farther than `gap` from every point of the cloud: at each face's
-// centroid and half way from it to each corner.
-bool hull_bridges(const std::vector<Eigen::Vector3d>& cloud, double gap) {
-  btConvexHullComputer hull;
-  hull.compute(&cloud[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(cloud.size()), 0, 0);
-  const PointGrid grid(cloud, gap);
-  auto at = [&](int v) { return Eigen::Vector3d(hull.vertices[v].x(), hull.vertices[v].y(), hull.vertices[v].z()); };
-  for (int f = 0; f < hull.faces.size(); ++f) {
-    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
-    std::vector<Eigen::Vector3d> corners{at(first->getSourceVertex())};
-    for (const auto* e = first->getNextEdgeOfFace(); e != first; e = e->getNextEdgeOfFace()) corners.push_back(at(e->getSourceVertex()));
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (const auto& c : corners) centroid += c / static_cast<double>(corners.size());
-    if (!grid.any_within(centroid, gap)) return true;
-    for (const auto& c : corners)
-      if (!grid.any_within(0.5 * (centroid + c), gap)) return true;
-  }
-  return false;
-}
-
 struct Cut {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< zero: no cut
   double offset = 0.0;
@@ -107,6 +61,43 @@ Cut best_cut(const std::vector<Eigen::Vector3d>& cloud, double volume, std::size
 
 }  // namespace
 
+PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& cloud, double cell) : cell_(cell) {
+  for (const auto& p : cloud) cells_[pack(cell_of(p, cell_))].push_back(p);
+}
+
+bool PointGrid::any_within(const Eigen::Vector3d& q, double r) const {
+  const Eigen::Vector3i c = cell_of(q, cell_);
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const auto it = cells_.find(pack(c + Eigen::Vector3i(dx, dy, dz)));
+        if (it == cells_.end()) continue;
+        for (const auto& p : it->second)
+          if ((p - q).squaredNorm() <= r * r) return true;
+      }
+  return false;
+}
+
+bool hull_bridges(const std::vector<Eigen::Vector3d>& points, const std::vector<const PointGrid*>& grids, double gap) {
+  btConvexHullComputer hull;
+  hull.compute(&points[0].x(), sizeof(Eigen::Vector3d), static_cast<int>(points.size()), 0, 0);
+  auto at = [&](int v) { return Eigen::Vector3d(hull.vertices[v].x(), hull.vertices[v].y(), hull.vertices[v].z()); };
+  auto near = [&](const Eigen::Vector3d& q) {
+    return std::any_of(grids.begin(), grids.end(), [&](const PointGrid* g) { return g->any_within(q, gap); });
+  };
+  for (int f = 0; f < hull.faces.size(); ++f) {
+    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
+    std::vector<Eigen::Vector3d> corners{at(first->getSourceVertex())};
+    for (const auto* e = first->getNextEdgeOfFace(); e != first; e = e->getNextEdgeOfFace()) corners.push_back(at(e->getSourceVertex()));
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& c : corners) centroid += c / static_cast<double>(corners.size());
+    if (!near(centroid)) return true;
+    for (const auto& c : corners)
+      if (!near(0.5 * (centroid + c))) return true;
+  }
+  return false;
+}
+
 std::vector<Eigen::Vector3d> thinned(const std::vector<Eigen::Vector3d>& cloud, double cell) {
   std::unordered_map<std::int64_t, char> seen;
   std::vector<Eigen::Vector3d> out;
@@ -125,7 +116,11 @@ void split_concave_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds, std
     std::array<Eigen::Vector3d, 2> ends;
   };
   auto plan = [&](Piece& p) {
-    const bool bridges = p.sparse.size() >= 2 * kMinPoints && hull_bridges(p.cloud, gap);
+    bool bridges = false;
+    if (p.sparse.size() >= 2 * kMinPoints) {
+      const PointGrid grid(p.cloud, gap);
+      bridges = hull_bridges(p.cloud, {&grid}, gap);
+    }
     p.cut = bridges ? best_cut(p.sparse, hull_of(p.sparse).volume, kMinPoints) : Cut{};
   };
   std::vector<Piece> pieces;

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace pinch::bin_picking {
@@ -15,6 +17,22 @@ struct Hull {
   std::vector<Eigen::Vector3d> vertices;
 };
 Hull hull_of(const std::vector<Eigen::Vector3d>& cloud);
+
+/// A cloud's points bucketed in cubes of `cell` mm: whether any lies within `r` ≤ `cell` of a query costs the 27
+/// cubes around it, not the whole cloud. Holds its own copy of the points.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Eigen::Vector3d>& cloud, double cell);
+  bool any_within(const Eigen::Vector3d& q, double r) const;
+
+ private:
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> cells_;
+};
+
+/// Whether a face of the convex hull of `points` lies farther than `gap` mm from every point the grids hold (tried
+/// at each face's centroid and half way from it to each corner): the hull spans a bore, a notch or a bend.
+bool hull_bridges(const std::vector<Eigen::Vector3d>& points, const std::vector<const PointGrid*>& grids, double gap);
 
 /// One point of the cloud per cube of `cell` mm (the first in the cloud's order): enough to price cuts by, at a
 /// fraction of a dense cloud's points.

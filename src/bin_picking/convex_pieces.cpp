@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
+#include <tuple>
 
 namespace pinch::bin_picking {
 
@@ -23,6 +25,11 @@ constexpr double kDenseCell = 0.5;
 // a piece's hull may lie at most this far (mm) from its surface samples before it is cut: where the pads close, the
 // physics' part must be the part, not its limbs' hull
 constexpr double kBridgeGap = 4.0;
+// a merge of two pieces is refused when their joint hull lies farther than this from both pieces' samples (unless
+// more than kMostConvexPieces would be left): merged into one hull, a big end's ring and the root of its shank
+// close the pads on phantom volume between them, and the part rotates out. Twice the cut's gap, so that a merge
+// does not undo a shallow cut, and a shank's shallow recess may still be one hull with it.
+constexpr double kMergeGap = 2.0 * kBridgeGap;
 // neighbouring pieces whose joint hull adds at most this share of their volumes are one limb, and one hull: a pad
 // that straddles the cut between two pieces of a straight shank gets, in Bullet as in MuJoCo, contacts whose
 // normal is the cut's face, along the shank, which hold a part the pads' friction would not
@@ -55,7 +62,8 @@ Hull hull_of(const std::vector<Eigen::Vector3d>& cloud) {
 }
 
 void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
-                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share) {
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share,
+                           double bridge_gap, int most_pieces) {
   const int n = static_cast<int>(clouds.size());
   if (n <= max_pieces && free_share <= 0.0) return;
   // two pieces are neighbours when they share an end (a node, or a cut within a segment): only neighbours merge,
@@ -69,29 +77,51 @@ void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
   // the points (the dense hulls had taken half of a 25-part pile's time)
   std::vector<Hull> hulls(n);
   for (int i = 0; i < n; ++i) hulls[i] = hull_of(clouds[i]);
+  std::vector<std::unique_ptr<PointGrid>> grids(n);
+  if (bridge_gap > 0.0)
+    for (int i = 0; i < n; ++i) grids[i] = std::make_unique<PointGrid>(clouds[i], bridge_gap);
   std::vector<char> alive(n, 1);
-  // the price of merging two: the volume their joint hull adds beyond their own (what the merge fills in)
+  // the price of merging two: the volume their joint hull adds beyond their own (what the merge fills in); and
+  // whether that hull bridges (-1: not yet asked)
   std::vector<std::vector<double>> price(n, std::vector<double>(n, 0.0));
+  std::vector<std::vector<int>> bridging(n, std::vector<int>(n, -1));
   auto joint = [&](int i, int j) {
     std::vector<Eigen::Vector3d> both = hulls[i].vertices;
     both.insert(both.end(), hulls[j].vertices.begin(), hulls[j].vertices.end());
     return hull_of(both);
   };
-  auto reprice = [&](int i, int j) { price[i][j] = price[j][i] = joint(i, j).volume - hulls[i].volume - hulls[j].volume; };
+  auto reprice = [&](int i, int j) {
+    price[i][j] = price[j][i] = joint(i, j).volume - hulls[i].volume - hulls[j].volume;
+    bridging[i][j] = bridging[j][i] = -1;
+  };
+  auto bridges = [&](int i, int j) {
+    if (bridging[i][j] < 0) bridging[i][j] = bridging[j][i] = hull_bridges(joint(i, j).vertices, {grids[i].get(), grids[j].get()}, bridge_gap);
+    return bridging[i][j] == 1;
+  };
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (touching[i][j]) reprice(i, j);
   for (int left = n; left > 1; --left) {
-    int bi = -1, bj = -1;
+    // the cheapest neighbours whose joint hull does not bridge, and only past most_pieces the cheapest of all
+    // (ties: the lowest indices)
+    std::vector<std::tuple<double, int, int>> candidates;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
-        if (alive[i] && alive[j] && touching[i][j] && (bi < 0 || price[i][j] < price[bi][bj])) bi = i, bj = j;
-    if (bi < 0) break;  // what is left has no neighbours (a skeleton in several pieces)
-    if (left <= max_pieces && price[bi][bj] > free_share * (hulls[bi].volume + hulls[bj].volume)) break;
+        if (alive[i] && alive[j] && touching[i][j]) candidates.emplace_back(price[i][j], i, j);
+    if (candidates.empty()) break;  // what is left has no neighbours (a skeleton in several pieces)
+    std::sort(candidates.begin(), candidates.end());
+    auto pick = bridge_gap > 0.0 ? std::find_if(candidates.begin(), candidates.end(),
+                                                [&](const auto& c) { return !bridges(std::get<1>(c), std::get<2>(c)); })
+                                 : candidates.begin();
+    if (pick == candidates.end() && left > most_pieces) pick = candidates.begin();
+    if (pick == candidates.end()) break;  // every merge would bridge, and the pieces are few enough
+    const auto [cost, bi, bj] = *pick;
+    if (left <= max_pieces && cost > free_share * (hulls[bi].volume + hulls[bj].volume)) break;
     hulls[bi] = joint(bi, bj);
     clouds[bi].insert(clouds[bi].end(), clouds[bj].begin(), clouds[bj].end());
     clouds[bj].clear();
     alive[bj] = 0;
+    if (bridge_gap > 0.0) grids[bi] = std::make_unique<PointGrid>(clouds[bi], bridge_gap), grids[bj].reset();
     for (int k = 0; k < n; ++k) {
       touching[bi][k] = touching[k][bi] |= touching[bj][k];
       touching[bj][k] = touching[k][bj] = 0;
@@ -142,7 +172,7 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
   }
   std::vector<std::array<Eigen::Vector3d, 2>> ends = pieces_ends(pieces);
   split_concave_pieces(out, ends, kBridgeGap, 0.5 * kSampleSpacing, out.size() + kMaxConcaveCuts);
-  merge_adjacent_pieces(out, ends, max_pieces, kFreeMerge);
+  merge_adjacent_pieces(out, ends, max_pieces, kFreeMerge, kMergeGap, std::max(max_pieces, kMostConvexPieces));
   out.erase(std::remove_if(out.begin(), out.end(), [](const auto& c) { return c.size() < 9; }), out.end());
   return out;
 }

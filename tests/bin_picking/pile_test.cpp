@@ -5,6 +5,7 @@
 #include "pinch/bin_picking/experiment.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/geom/inside.h"
+#include "pinch/geom/mesh_queries.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/geom/messy_variants.h"
@@ -138,13 +139,77 @@ TEST(Pile, ManyPiecesMergeAlongStraightRunsBeforeCorners) {
   EXPECT_EQ(apart.size(), 4u);
 }
 
+TEST(Pile, AMergeThatWouldBridgeAGapWaitsUntilThePiecesAreTooMany) {
+  // a U of 4 mm bars, 30 mm across: its arms' hull with the base fills the 22 mm gap between them
+  auto box = [](Eigen::Vector3d lo, Eigen::Vector3d hi) {  // its surface, sampled every 1 mm
+    std::vector<Eigen::Vector3d> c;
+    for (double x = lo.x(); x <= hi.x() + 1e-9; x += 1.0)
+      for (double y = lo.y(); y <= hi.y() + 1e-9; y += 1.0)
+        for (double z = lo.z(); z <= hi.z() + 1e-9; z += 1.0)
+          if (x - lo.x() < 1e-9 || hi.x() - x < 1e-9 || y - lo.y() < 1e-9 || hi.y() - y < 1e-9 || z - lo.z() < 1e-9 ||
+              hi.z() - z < 1e-9)
+            c.emplace_back(x, y, z);
+    return c;
+  };
+  const std::vector<std::vector<Eigen::Vector3d>> u = {
+      box({0, 0, 0}, {15, 4, 4}), box({15, 0, 0}, {30, 4, 4}), box({0, 4, 0}, {4, 30, 4}), box({26, 4, 0}, {30, 30, 4})};
+  const Eigen::Vector3d left(2, 2, 2), mid(15, 2, 2), right(28, 2, 2);
+  const std::vector<std::array<Eigen::Vector3d, 2>> ends = {
+      {left, mid}, {mid, right}, {left, Eigen::Vector3d(2, 28, 2)}, {right, Eigen::Vector3d(28, 28, 2)}};
+  auto merged = [&](int most) {
+    auto clouds = u;
+    bin_picking::merge_adjacent_pieces(clouds, ends, 1, 0.0, 4.0, most);
+    return clouds.size();
+  };
+  EXPECT_EQ(merged(4), 3u);  // the base's halves are one bar, the arms stay apart
+  EXPECT_EQ(merged(2), 2u);  // one merge across a corner, the cheapest, because 3 are too many
+  EXPECT_EQ(merged(0), 1u);
+  auto blind = u;  // without the gap, only the count decides
+  bin_picking::merge_adjacent_pieces(blind, ends, 1);
+  EXPECT_EQ(blind.size(), 1u);
+}
+
+// How far (mm) the deepest point of the pieces' hulls that is outside the solid lies from its surface: the
+// midpoints of pairs of each hull's support points in 100 directions, measured by CGAL's AABB tree.
+double deepest_phantom(const core::Mesh& solid, const std::vector<std::vector<Eigen::Vector3d>>& pieces) {
+  const geom::MeshQueries queries(solid);
+  std::vector<Eigen::Vector3d> dirs = directions();
+  dirs.resize(100);
+  double deepest = 0.0;
+  for (const auto& piece : pieces) {
+    std::vector<Eigen::Vector3d> corners;
+    for (const auto& d : dirs)
+      corners.push_back(*std::max_element(piece.begin(), piece.end(), [&](const auto& a, const auto& b) { return d.dot(a) < d.dot(b); }));
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      for (std::size_t j = i + 1; j < corners.size(); ++j) {
+        const Eigen::Vector3d m = 0.5 * (corners[i] + corners[j]);
+        if (!queries.inside(m)) deepest = std::max(deepest, queries.distance(m));
+      }
+  }
+  return deepest;
+}
+
+TEST(Pile, ASuggestedSkeletonsPiecesDoNotBridgeTheBigEndToTheShank) {
+  // merged down to 8, the suggested skeleton's 14 segments had one hull over the big end's ring and the shank's
+  // root, and the pads closed on the air between them. Its pieces now lie as close to the part as the bundled
+  // skeleton's do.
+  const core::Skeleton suggested = geom::suggest_skeleton(conrod()).skeleton;
+  ASSERT_GT(suggested.segments.size(), 8u);
+  const auto pieces = bin_picking::skeleton_convex_pieces(conrod().mesh, suggested);
+  EXPECT_LE(pieces.size(), static_cast<std::size_t>(bin_picking::kMostConvexPieces));
+  const double bundled = deepest_phantom(conrod().mesh, bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton()));
+  const double mine = deepest_phantom(conrod().mesh, pieces);
+  EXPECT_LT(mine, bundled + 1.0) << pieces.size() << " pieces";
+}
+
 TEST(Pile, ASkeletonOfManySegmentsGetsAtMostTheCapOfPieces) {
   const std::string path = test::shared_path("parts/real/bracket_wrs.stl");
   const geom::Part bracket = geom::load_part(path, io::Units::kMetre);
   const core::Skeleton skel = geom::suggest_skeleton(bracket).skeleton;
   ASSERT_GT(skel.segments.size(), 20u);
   const auto pieces = bin_picking::skeleton_convex_pieces(bracket.solid(), skel);
-  EXPECT_EQ(pieces.size(), static_cast<std::size_t>(bin_picking::kMaxConvexPieces));
+  EXPECT_GE(pieces.size(), static_cast<std::size_t>(bin_picking::kMaxConvexPieces));
+  EXPECT_LE(pieces.size(), static_cast<std::size_t>(bin_picking::kMostConvexPieces));
 }
 
 TEST(Pile, RestingPartsBarelyInterpenetrate) {

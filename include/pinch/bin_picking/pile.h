@@ -14,9 +14,11 @@
 
 namespace pinch::bin_picking {
 
-/// Convex pieces a part has at most in the physics (each costs the pile's drops hull pairs), and how many cuts of
-/// pieces that bridge a concavity are made before neighbours are merged back to that many.
+/// Convex pieces a part has in the physics (each costs the pile's drops hull pairs): neighbours are merged down to
+/// kMaxConvexPieces, and beyond that only while a merge does not bridge a gap, up to kMostConvexPieces whatever
+/// the merges bridge; and how many cuts of pieces that bridge a concavity are made before the merging.
 inline constexpr int kMaxConvexPieces = 8;
+inline constexpr int kMostConvexPieces = 12;
 inline constexpr int kMaxConcaveCuts = 6;
 
 /// Convex pieces for the physics: the part's surface (vertices and points every 3 mm) split by nearest skeleton
@@ -27,7 +29,8 @@ inline constexpr int kMaxConcaveCuts = 6;
 /// kMaxConcaveCuts times (concave_split.h). A skeleton of many short segments (a suggested one on a bracket: 35)
 /// would give as many hulls, and a pile's contact tests grow with the square of that count, so neighbouring pieces
 /// are then merged until at most `max_pieces` are left, and on while a merge adds next to no volume: a straight
-/// limb is one hull (merge_adjacent_pieces).
+/// limb is one hull (merge_adjacent_pieces). A merge whose hull would bridge a gap (twice the cuts' gap) is skipped
+/// while at most kMostConvexPieces are left, so a part may keep more than `max_pieces`.
 std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mesh& mesh, const core::Skeleton& skeleton,
                                                                  double max_piece_length = 30.0,
                                                                  int max_pieces = kMaxConvexPieces);
@@ -35,9 +38,12 @@ std::vector<std::vector<Eigen::Vector3d>> skeleton_convex_pieces(const core::Mes
 /// Merges neighbouring clouds (those whose pieces share an end; `ends` are each cloud's two skeleton ends, mm) until at
 /// most `max_pieces` are left, each time the pair whose joint hull adds the least volume beyond their own hulls (so
 /// straight runs merge first and corners last), and on below the cap while that joint hull adds at most `free_share`
-/// of the two hulls' volume. Ties go to the lowest indices: the result is deterministic.
+/// of the two hulls' volume. With a `bridge_gap` (mm), a merge whose joint hull has a face farther than that from both
+/// clouds' points is passed over for the next cheapest, and while at most `most_pieces` are left it is not made at
+/// all. Ties go to the lowest indices: the result is deterministic.
 void merge_adjacent_pieces(std::vector<std::vector<Eigen::Vector3d>>& clouds,
-                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share = 0.0);
+                           const std::vector<std::array<Eigen::Vector3d, 2>>& ends, int max_pieces, double free_share = 0.0,
+                           double bridge_gap = 0.0, int most_pieces = 0);
 
 /// What every pile of one part needs of it, built once: the convex pieces' reduced hulls, the part's FCL BVH and
 /// the true-mesh penetration gauge. One thread at a time: every scene made from it makes FCL collision objects on
