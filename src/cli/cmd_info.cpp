@@ -2,6 +2,8 @@
 #include <nlohmann/json.hpp>
 #include <iostream>
 
+#include "pinch/bin_picking/pieces_fit.h"
+#include "pinch/bin_picking/pile.h"
 #include "pinch/geom/average_radius.h"
 #include "pinch/geom/part.h"
 #include "pinch/io/json_files.h"
@@ -16,13 +18,19 @@ void add_info(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("info", "Report a part mesh: units, shells, closedness, volume, centre of mass, radii");
   sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE)")->required();
   add_part_args(sub, o->part_args);
-  sub->add_option("--skeleton", o->skeleton, "also report R, the mean surface distance to this skeleton");
+  sub->add_option("--skeleton", o->skeleton,
+                  "also report R, the mean surface distance to this skeleton, and the convex pieces it gives the physics");
   sub->add_flag("--json", o->json, "machine-readable output");
   sub->callback([o] {
     const geom::Part p = o->part_args.load(o->part);
     const auto& r = p.report;
     double R = -1.0;
-    if (!o->skeleton.empty()) R = geom::mean_surface_distance(p.mesh, io::read_skeleton(o->skeleton));
+    bin_picking::PiecesFit fit;
+    if (!o->skeleton.empty()) {
+      const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
+      R = geom::mean_surface_distance(p.mesh, skeleton);
+      if (p.has_solid()) fit = bin_picking::fit_of_pieces(p.solid(), bin_picking::skeleton_convex_pieces(p.solid(), skeleton));
+    }
     if (o->json) {
       nlohmann::json j{{"file", p.file}, {"sha256", p.sha256}, {"units", io::units_name(p.units)},
                        {"units_guessed", p.units_guessed}, {"vertices", r.vertices}, {"triangles", r.triangles},
@@ -36,6 +44,8 @@ void add_info(CLI::App& app) {
                        {"mean_radius_com_mm", r.mean_radius_com}, {"repair", nlohmann::json::parse(p.repair.to_json())},
                        {"warnings", p.warnings}};
       if (R >= 0) j["average_radius_skeleton_mm"] = R;
+      if (fit.pieces > 0)
+        j["convex_pieces"] = {{"count", fit.pieces}, {"hull_volume_mm3", fit.hull_volume}, {"deepest_outside_mm", fit.deepest_outside}};
       std::cout << j.dump(2) << "\n";
       return;
     }
@@ -60,6 +70,9 @@ void add_info(CLI::App& app) {
     std::printf("max radius      %.3f mm (largest centre-of-mass to vertex distance)\n", r.max_radius);
     std::printf("mean radius     %.3f mm (surface to centre of mass)\n", r.mean_radius_com);
     if (R >= 0) std::printf("average radius  %.3f mm (surface to skeleton: the R of dtheta = dd / R)\n", R);
+    if (fit.pieces > 0)
+      std::printf("physics         %d convex pieces, hulls %.2f x the solid's volume, reaching up to %.1f mm outside it "
+                  "(pads closing there close on air)\n", fit.pieces, fit.hull_volume / r.volume, fit.deepest_outside);
   });
 }
 

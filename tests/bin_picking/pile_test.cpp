@@ -3,6 +3,7 @@
 
 #include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/experiment.h"
+#include "pinch/bin_picking/pieces_fit.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/geom/inside.h"
 #include "pinch/geom/mesh_queries.h"
@@ -169,24 +170,9 @@ TEST(Pile, AMergeThatWouldBridgeAGapWaitsUntilThePiecesAreTooMany) {
   EXPECT_EQ(blind.size(), 1u);
 }
 
-// How far (mm) the deepest point of the pieces' hulls that is outside the solid lies from its surface: the
-// midpoints of pairs of each hull's support points in 100 directions, measured by CGAL's AABB tree.
+// How far (mm) the deepest point of the pieces' hulls that is outside the solid lies from its surface.
 double deepest_phantom(const core::Mesh& solid, const std::vector<std::vector<Eigen::Vector3d>>& pieces) {
-  const geom::MeshQueries queries(solid);
-  std::vector<Eigen::Vector3d> dirs = directions();
-  dirs.resize(100);
-  double deepest = 0.0;
-  for (const auto& piece : pieces) {
-    std::vector<Eigen::Vector3d> corners;
-    for (const auto& d : dirs)
-      corners.push_back(*std::max_element(piece.begin(), piece.end(), [&](const auto& a, const auto& b) { return d.dot(a) < d.dot(b); }));
-    for (std::size_t i = 0; i < corners.size(); ++i)
-      for (std::size_t j = i + 1; j < corners.size(); ++j) {
-        const Eigen::Vector3d m = 0.5 * (corners[i] + corners[j]);
-        if (!queries.inside(m)) deepest = std::max(deepest, queries.distance(m));
-      }
-  }
-  return deepest;
+  return bin_picking::fit_of_pieces(solid, pieces).deepest_outside;
 }
 
 TEST(Pile, ASuggestedSkeletonsPiecesDoNotBridgeTheBigEndToTheShank) {
@@ -200,6 +186,42 @@ TEST(Pile, ASuggestedSkeletonsPiecesDoNotBridgeTheBigEndToTheShank) {
   const double bundled = deepest_phantom(conrod().mesh, bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton()));
   const double mine = deepest_phantom(conrod().mesh, pieces);
   EXPECT_LT(mine, bundled + 1.0) << pieces.size() << " pieces";
+}
+
+TEST(Pile, APiecesFitIsExactForABoxAndAgreesWithTheTestsOwnMeasureOnTheConrod) {
+  // a 40 x 10 x 6 mm box along its skeleton: one hull, the box itself, nothing of it outside
+  const core::Mesh box = test::box_mesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(40, 10, 6));
+  core::Skeleton axis;
+  axis.nodes = {Eigen::Vector3d(-15, 0, 0), Eigen::Vector3d(15, 0, 0)};
+  axis.segments = {{0, 1}};
+  const bin_picking::PiecesFit one = bin_picking::fit_of_pieces(box, bin_picking::skeleton_convex_pieces(box, axis));
+  EXPECT_EQ(one.pieces, 1);
+  EXPECT_NEAR(one.hull_volume, 40.0 * 10.0 * 6.0, 1e-6);
+  EXPECT_LT(one.deepest_outside, 1e-6);
+  // the con-rod's pieces cover it (their hulls hold more than the solid) and reach out as far as deepest_phantom says
+  const auto pieces = bin_picking::skeleton_convex_pieces(conrod().mesh, skeleton());
+  const bin_picking::PiecesFit fit = bin_picking::fit_of_pieces(conrod().mesh, pieces);
+  EXPECT_EQ(fit.pieces, bin_picking::kMaxConvexPieces);
+  EXPECT_GT(fit.hull_volume, conrod().report.volume);
+  // the same depth from a 1 mm grid of the pieces' support polytopes (300 directions, a hair larger than the hulls):
+  // the deepest grid point outside the solid lies within a grid cell's diagonal of the estimate
+  const auto dirs = directions();
+  const auto support = supports(pieces);
+  const geom::MeshQueries queries(conrod().mesh);
+  const core::Bounds b = core::bounds(conrod().mesh);
+  double deepest = 0.0;
+  for (double x = b.min.x(); x < b.max.x(); x += 1.0)
+    for (double y = b.min.y(); y < b.max.y(); y += 1.0)
+      for (double z = b.min.z(); z < b.max.z(); z += 1.0) {
+        const Eigen::Vector3d q(x, y, z);
+        bool in_a_piece = false;
+        for (std::size_t p = 0; p < pieces.size() && !in_a_piece; ++p) {
+          in_a_piece = true;
+          for (std::size_t k = 0; k < dirs.size() && in_a_piece; ++k) in_a_piece = dirs[k].dot(q) <= support[p][k];
+        }
+        if (in_a_piece && !queries.inside(q)) deepest = std::max(deepest, queries.distance(q));
+      }
+  EXPECT_NEAR(fit.deepest_outside, deepest, std::sqrt(3.0));
 }
 
 TEST(Pile, ASkeletonOfManySegmentsGetsAtMostTheCapOfPieces) {

@@ -14,7 +14,6 @@
 using namespace pinch;
 
 namespace {
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 std::string last_line(const std::string& s) {
   const std::string t = s.substr(0, s.find_last_not_of('\n') + 1);
   return t.substr(t.find_last_of('\n') == std::string::npos ? 0 : t.find_last_of('\n') + 1);
@@ -55,6 +54,13 @@ TEST(RealMeshes, InfoSuggestGenerateAndRenderGiveOutputOrAClearRefusal) {
       s.segments = {{0, 1}};
       io::write_skeleton(skeleton, s);
     }
+    // the convex pieces the physics gets from it: at most the cap, covering the solid (their hulls hold more)
+    ASSERT_EQ(test::run(pinch + " info --json " + part + " --skeleton " + skeleton, &out), 0) << out;
+    const auto fit = nlohmann::json::parse(out.substr(out.find('{')))["convex_pieces"];
+    EXPECT_GE(fit["count"].get<int>(), 1);
+    EXPECT_LE(fit["count"].get<int>(), 12);
+    EXPECT_GE(fit["hull_volume_mm3"].get<double>(), info["volume_mm3"].get<double>() * (1 - 1e-9));
+    EXPECT_GE(fit["deepest_outside_mm"].get<double>(), 0.0);
     const std::string db = dir + "/grasps.h5";
     const int rc = test::run(pinch + " generate " + part + " -s " + skeleton + " -g " + gripper + " --delta-d 6 -o " + db + " --json", &out);
     std::string render = pinch + " render --part " + part + " -s " + skeleton + " --size 320x200 -o " + dir + "/view.png";
