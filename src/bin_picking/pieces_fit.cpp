@@ -5,29 +5,18 @@
 #include <cmath>
 
 #include "concave_split.h"
+#include "sphere_directions.h"
 #include "pinch/geom/mesh_queries.h"
 
 namespace pinch::bin_picking {
 
-namespace {
-constexpr int kDirections = 100;
-
-// kDirections unit vectors on a Fibonacci sphere
-std::vector<Eigen::Vector3d> directions() {
-  std::vector<Eigen::Vector3d> dirs;
-  for (int k = 0; k < kDirections; ++k) {
-    const double z = 1 - 2 * (k + 0.5) / kDirections, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
-    dirs.emplace_back(std::cos(a) * r, std::sin(a) * r, z);
-  }
-  return dirs;
-}
-}  // namespace
+constexpr int kDirections = 100;  // support directions of each hull whose points are paired
 
 PiecesFit fit_of_pieces(const core::Mesh& solid, const std::vector<std::vector<Eigen::Vector3d>>& pieces) {
   PiecesFit fit;
   fit.pieces = static_cast<int>(pieces.size());
   const geom::MeshQueries queries(solid);
-  const std::vector<Eigen::Vector3d> dirs = directions();
+  const std::vector<Eigen::Vector3d> dirs = sphere_directions(kDirections);
   for (const auto& piece : pieces) {
     if (piece.empty()) continue;
     fit.hull_volume += hull_of(piece).volume;

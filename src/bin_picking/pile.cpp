@@ -17,6 +17,7 @@
 #include "penetration_gauge.h"
 #include "physics_world.h"
 #include "pile_model_impl.h"
+#include "sphere_directions.h"
 
 namespace pinch::bin_picking {
 
@@ -51,9 +52,8 @@ PileModel::PileModel(const core::Mesh& solid, const core::Skeleton& skeleton, co
     // then its support points in 32 evenly spread directions: separating-axis tests cost faces times edges, and
     // 32 directions keep true-mesh overlaps in the pile under 1.5 mm (64 cost twice the time for 0.3 mm less)
     std::vector<double> support;
-    for (int k = 0; k < kHullDirections; ++k) {
-      const double z = 1 - 2 * (k + 0.5) / kHullDirections, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
-      const btVector3 v = full.localGetSupportingVertexWithoutMargin(btVector3(std::cos(a) * r, std::sin(a) * r, z));
+    for (const Eigen::Vector3d& d : sphere_directions(kHullDirections)) {
+      const btVector3 v = full.localGetSupportingVertexWithoutMargin(btVector3(d.x(), d.y(), d.z()));
       for (int c = 0; c < 3; ++c) support.push_back(v[c]);
     }
     btConvexHullComputer reduced;

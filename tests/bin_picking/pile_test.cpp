@@ -14,6 +14,7 @@
 #include "pinch/io/json_files.h"
 #include "pinch/io/nominal_file.h"
 #include "pinch/io/pile_file.h"
+#include "sphere_directions.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -29,14 +30,7 @@ const core::Skeleton& skeleton() {
 }
 
 // Each piece's hull as its support values in 300 directions (a polytope that contains the hull).
-std::vector<Eigen::Vector3d> directions() {
-  std::vector<Eigen::Vector3d> dirs;
-  for (int k = 0; k < 300; ++k) {
-    const double z = 1 - 2 * (k + 0.5) / 300, r = std::sqrt(1 - z * z), a = k * 2.39996322972865332;
-    dirs.emplace_back(std::cos(a) * r, std::sin(a) * r, z);
-  }
-  return dirs;
-}
+std::vector<Eigen::Vector3d> directions() { return bin_picking::sphere_directions(300); }
 std::vector<std::vector<double>> supports(const std::vector<std::vector<Eigen::Vector3d>>& pieces) {
   const auto dirs = directions();
   std::vector<std::vector<double>> support(pieces.size(), std::vector<double>(dirs.size(), -1e300));
