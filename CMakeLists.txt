@@ -136,7 +136,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(mujoco REQUIRED)
 pinch_module(bin_picking
-  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/clear.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/concave_split.cpp src/bin_picking/pieces_fit.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/prediction_statistics.cpp src/bin_picking/experiment.cpp src/bin_picking/pick_experiment.cpp src/bin_picking/grasp_loads.cpp src/bin_picking/pick_approach.cpp src/bin_picking/mujoco_pick.cpp src/bin_picking/mujoco_phases.cpp src/bin_picking/mujoco_box_hull.cpp
+  SOURCES src/bin_picking/pile.cpp src/bin_picking/physics_world.cpp src/bin_picking/pick.cpp src/bin_picking/clear.cpp src/bin_picking/convex_pieces.cpp src/bin_picking/concave_split.cpp src/bin_picking/pieces_fit.cpp src/bin_picking/penetration_gauge.cpp src/bin_picking/hull_contact.cpp src/bin_picking/evaluate.cpp src/bin_picking/statistics.cpp src/bin_picking/prediction_statistics.cpp src/bin_picking/experiment.cpp src/bin_picking/pick_experiment.cpp src/bin_picking/grasp_loads.cpp src/bin_picking/turn_to_down.cpp src/bin_picking/pick_approach.cpp src/bin_picking/mujoco_pick.cpp src/bin_picking/mujoco_phases.cpp src/bin_picking/mujoco_box_hull.cpp
   DEPS pinch_core pinch_collide pinch_geom pinch_geom_cgal pinch_grasp
   PRIVATE_DEPS PkgConfig::BULLET mujoco::mujoco)
 

@@ -17,7 +17,7 @@ set(PINCH_TESTS
   collide/gripper_collider_test.cpp collide/scene_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp grasp/load_resistance_test.cpp grasp/measures_test.cpp grasp/contact_patch_test.cpp
-  describe/gripper_description_test.cpp describe/gripper_model_test.cpp bin_picking/evaluate_test.cpp bin_picking/pick_test.cpp bin_picking/mujoco_pick_test.cpp bin_picking/mujoco_box_hull_test.cpp bin_picking/clear_test.cpp bin_picking/prediction_statistics_test.cpp bin_picking/statistics_test.cpp bin_picking/pile_test.cpp bin_picking/hull_contact_test.cpp bin_picking/penetration_test.cpp
+  describe/gripper_description_test.cpp describe/gripper_model_test.cpp bin_picking/evaluate_test.cpp bin_picking/pick_test.cpp bin_picking/turn_to_down_test.cpp bin_picking/mujoco_pick_test.cpp bin_picking/mujoco_box_hull_test.cpp bin_picking/clear_test.cpp bin_picking/prediction_statistics_test.cpp bin_picking/statistics_test.cpp bin_picking/pile_test.cpp bin_picking/hull_contact_test.cpp bin_picking/penetration_test.cpp
   render/render_test.cpp render/screenshot_test.cpp render/window_test.cpp render/scene_file_test.cpp
   studio/studio_test.cpp studio/studio_pick_test.cpp studio/studio_sensed_test.cpp studio/studio_gripper_test.cpp studio/session_file_test.cpp studio/session_test.cpp studio/inspect_filter_test.cpp studio/moving_view_test.cpp studio/document_test.cpp render/view_options_test.cpp render/image_quality_test.cpp
   cli/batch_test.cpp cli/cli_test.cpp cli/bad_input_test.cpp cli/determinism_test.cpp cli/real_meshes_test.cpp cli/edge_cases_test.cpp cli/any_part_test.cpp cli/pick_cli_test.cpp

@@ -2,39 +2,69 @@
 #include "pinch/bin_picking/evaluate.h"
 
 #include "pinch/bin_picking/grasp_loads.h"
+#include "pinch/bin_picking/turn_to_down.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace pinch::bin_picking {
 
+namespace {
+// What eliminates the open gripper at T on `part` under the options' checks, in the paper's order and then the extras'.
+collide::Blocker blocker_at(const collide::SceneCollider& scene, const Eigen::Isometry3d& T, int part, const EvaluateOptions& options) {
+  collide::Blocker blocked;
+  if (options.reach_cone_deg > 0.0) {
+    const double down = -T.linear().col(2).z();  // cosine between a and straight down
+    if (down < std::cos(options.reach_cone_deg * M_PI / 180.0)) blocked.kind = collide::Blocker::Kind::kUnreachable;
+  }
+  if (blocked.free()) blocked = scene.blocker(T, part);
+  for (double back = 5.0; blocked.free() && back <= options.approach_path + 1e-9; back += 5.0)
+    blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), part);
+  if (blocked.free() && options.closing_check) blocked = scene.closing_blocker(T, part);
+  return blocked;
+}
+
+// Grasp g, eliminated as sampled, turned toward straight down: free there with contacts on both fingers, it joins
+// the candidate's free grasps with its turned pose and λ.
+void try_turned(const collide::SceneCollider& scene, const core::Pile& pile, const Eigen::Isometry3d& grasp, int g,
+                const EvaluateOptions& options, CandidateRating& c) {
+  const GraspLoads& loads = *options.loads;
+  if (!loads.lines[g].valid) return;
+  const Eigen::Isometry3d& P = pile.poses[c.part];
+  const Eigen::Isometry3d T = P * grasp;
+  const Eigen::Isometry3d turned = turned_toward_down(T, P * loads.lines[g].origin, options.turn_to_down);
+  if (turned.isApprox(T, 0.0) || !blocker_at(scene, turned, c.part, options).free()) return;
+  const Eigen::Isometry3d part_T_gripper = P.inverse() * turned;
+  const grasp::PinchLine line = loads.line_at(part_T_gripper);
+  if (!line.valid) return;
+  c.blocked_by[g] = {};
+  c.free_grasps.push_back(g);
+  c.turned.emplace_back(g, part_T_gripper);
+  c.free_lambda.push_back(loads.in_pile(line, P.linear()).lambda);
+}
+}  // namespace
+
 PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& pile,
                          const std::vector<Eigen::Isometry3d>& grasps, const EvaluateOptions& options) {
   PileRating out;
   const int n = static_cast<int>(pile.poses.size());
+  const bool turn = options.turn_to_down > 0.0 && options.loads;
   for (int part = std::max(0, n - options.candidates); part < n; ++part) {
     CandidateRating c;
     c.part = part;
     c.blocked_by.resize(grasps.size());
     for (std::size_t g = 0; g < grasps.size(); ++g) {
-      const Eigen::Isometry3d T = pile.poses[part] * grasps[g];
-      collide::Blocker& blocked = c.blocked_by[g];
-      if (options.reach_cone_deg > 0.0) {
-        const double down = -T.linear().col(2).z();  // cosine between a and straight down
-        if (down < std::cos(options.reach_cone_deg * M_PI / 180.0)) blocked.kind = collide::Blocker::Kind::kUnreachable;
+      c.blocked_by[g] = blocker_at(scene, pile.poses[part] * grasps[g], part, options);
+      if (c.blocked_by[g].free()) {
+        c.free_grasps.push_back(static_cast<int>(g));
+        if (options.loads) c.free_lambda.push_back(options.loads->in_pile(g, pile.poses[part].linear()).lambda);
+      } else if (turn) {
+        try_turned(scene, pile, grasps[g], static_cast<int>(g), options, c);
       }
-      if (blocked.free()) blocked = scene.blocker(T, part);
-      for (double back = 5.0; blocked.free() && back <= options.approach_path + 1e-9; back += 5.0)
-        blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), part);
-      if (blocked.free() && options.closing_check) blocked = scene.closing_blocker(T, part);
-      if (blocked.free()) c.free_grasps.push_back(static_cast<int>(g));
     }
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
-    if (options.loads)
-      for (int g : c.free_grasps) {
-        const double l = c.free_lambda.emplace_back(options.loads->in_pile(g, pile.poses[part].linear()).lambda);
-        if (l > c.lambda) c.lambda = l, c.best = g;
-      }
+    for (std::size_t k = 0; k < c.free_lambda.size(); ++k)
+      if (c.free_lambda[k] > c.lambda) c.lambda = c.free_lambda[k], c.best = c.free_grasps[k];
     if (options.lift_check > 0.0) {
       c.pinned = !scene.lift_blocker(part, options.lift_check).free();
     }
@@ -46,6 +76,20 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
   rank_options(out.pinned, options.loads ? options.order : OptionOrder::kMostFreeGrasps);
   return out;
 }
+
+namespace {
+auto turned_entry(const std::vector<std::pair<int, Eigen::Isometry3d>>& turned, int g) {
+  const auto it = std::lower_bound(turned.begin(), turned.end(), g, [](const auto& t, int k) { return t.first < k; });
+  return it != turned.end() && it->first == g ? it : turned.end();
+}
+}  // namespace
+
+Eigen::Isometry3d CandidateRating::part_T_gripper(int g, const std::vector<Eigen::Isometry3d>& grasps) const {
+  const auto it = turned_entry(turned, g);
+  return it != turned.end() ? it->second : grasps[g];
+}
+
+bool CandidateRating::is_turned(int g) const { return turned_entry(turned, g) != turned.end(); }
 
 std::vector<int> CandidateRating::best_first() const {
   std::vector<int> out = free_grasps;
@@ -59,12 +103,15 @@ double CandidateRating::lambda_of(int g) const {
   return i < free_lambda.size() ? free_lambda[i] : -1.0;
 }
 
-EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, double lift_check, double reach_cone_deg) {
+EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, double lift_check, double reach_cone_deg,
+                                 double approach_path) {
   base.loads = loads;
   base.order = OptionOrder::kLoadResistance;
   base.lift_check = lift_check;
   base.reach_cone_deg = reach_cone_deg;
+  base.approach_path = approach_path;
   base.closing_check = true;
+  base.turn_to_down = kMostTurnToDown;
   return base;
 }
 
@@ -91,7 +138,7 @@ core::PileOptions shown_options(const PileRating& rating, const core::Pile& pile
   for (const auto& c : rating.all) shown.rank[c.part] = -1;
   for (std::size_t k = 0; k < rating.ranked.size(); ++k) shown.rank[rating.ranked[k].part] = static_cast<int>(k) + 1;
   if (!rating.ranked.empty() && rating.ranked[0].best >= 0)
-    shown.first_gripper = pile.poses[rating.ranked[0].part] * grasps[rating.ranked[0].best];
+    shown.first_gripper = pile.poses[rating.ranked[0].part] * rating.ranked[0].part_T_gripper(rating.ranked[0].best, grasps);
   return shown;
 }
 

@@ -6,7 +6,19 @@
 namespace pinch::bin_picking {
 
 grasp::LoadResistance GraspLoads::in_pile(std::size_t g, const Eigen::Matrix3d& world_R_part) const {
-  return grasp::load_resistance(lines[g], world_R_part.transpose() * Eigen::Vector3d(0, 0, -1), model);
+  return in_pile(lines[g], world_R_part);
+}
+
+grasp::LoadResistance GraspLoads::in_pile(const grasp::PinchLine& line, const Eigen::Matrix3d& world_R_part) const {
+  return grasp::load_resistance(line, world_R_part.transpose() * Eigen::Vector3d(0, 0, -1), model);
+}
+
+grasp::PinchLine GraspLoads::line_at(const Eigen::Isometry3d& part_T_gripper) const {
+  std::vector<geom::SectionSegment> section;
+  std::vector<core::Contact> contacts;
+  if (!triangles || grasp::contacts_at(*triangles, gripper, part_T_gripper, epsilon, section, contacts) != core::GraspStatus::kContacts)
+    return {};
+  return grasp::pinch_line(contacts.data(), contacts.size(), part_T_gripper);
 }
 
 GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, double epsilon, const PickSpec& spec,
@@ -18,13 +30,10 @@ GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gri
   out.model.mass = spec.density * part.report.volume * 1e-9;  // kg/m³ · mm³
   out.model.lift_acceleration = spec.lift_acceleration;
   out.model.centre_of_mass = part.report.centre_of_mass;
-  std::vector<geom::SectionSegment> section;
-  std::vector<core::Contact> contacts;
-  const geom::TriangleIndex triangles(part.mesh);
-  for (const Eigen::Isometry3d& pose : grasps) {
-    const bool ok = grasp::contacts_at(triangles, gripper, pose, epsilon, section, contacts) == core::GraspStatus::kContacts;
-    out.lines.push_back(ok ? grasp::pinch_line(contacts.data(), contacts.size(), pose) : grasp::PinchLine{});
-  }
+  out.triangles = std::make_shared<const geom::TriangleIndex>(part.mesh);
+  out.gripper = gripper;
+  out.epsilon = epsilon;
+  for (const Eigen::Isometry3d& pose : grasps) out.lines.push_back(out.line_at(pose));
   return out;
 }
 

@@ -35,6 +35,13 @@ double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const 
 // One Bullet pick after a free approach, in the phases simulate_pick_bullet runs: bodies (the part, the parts
 // that touch it, the still pile), the gripper (a driven palm and two motor-driven fingers), close, grip, lift and
 // hold, judge, settle. Each phase reads and writes the pick's state below; the order of Bullet calls is the pick.
+// Bullet's steps per spec step: enough that the grip force F moves the part (mass m) by at most kMostStepTravel in
+// one of them (F dt² / m), at most kMostSubsteps.
+int bullet_substeps(const PickSpec& spec, double mass) {
+  const double stable = std::sqrt(kMostStepTravel * kMetre * mass / std::max(spec.finger_force, 1e-9));  // s
+  return std::clamp(static_cast<int>(std::ceil(spec.time_step / stable - 1e-9)), 1, kMostSubsteps);
+}
+
 class BulletPick {
  public:
   BulletPick(const PileModel::Impl& m, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,
@@ -57,7 +64,7 @@ class BulletPick {
     return b->getLinearVelocity().length() < kLinearRest && b->getAngularVelocity().length() < kAngularRest;
   }
   void sleep_resting_neighbours();
-  void step();
+  void step(const Eigen::Vector3d& palm_move = Eigen::Vector3d::Zero());
   void couple_fingers();
   Eigen::Isometry3d part_pose(int i) const { return to_eigen(parts_[i]->getWorldTransform()) * part_T_body_.inverse(); }
   double grip_width() const { return sliders_[0]->getLinearPos() - sliders_[1]->getLinearPos(); }  // m the fingers closed
@@ -88,6 +95,7 @@ class BulletPick {
   std::array<btSliderConstraint*, 2> sliders_{};
   double time_ = 0.0;
   int step_count_ = 0;
+  const int substeps_ = bullet_substeps(spec_, result_.mass);
   std::vector<int> resting_steps_;
   // the grip
   btGeneric6DofSpring2Constraint* grip_joint_ = nullptr;
@@ -223,9 +231,17 @@ void BulletPick::couple_fingers() {
   sliders_[1]->setTargetLinMotorVelocity(btScalar(-v - kCoupling * asymmetry));
 }
 
-void BulletPick::step() {
-  couple_fingers();
-  world_.stepSimulation(btScalar(spec_.time_step), 0);
+// One of the spec's steps, in substeps_ of Bullet's; the driven palm moves by `palm_move` (mm, world) over it, a
+// substep's share at each.
+void BulletPick::step(const Eigen::Vector3d& palm_move) {
+  for (int k = 0; k < substeps_; ++k) {
+    if (!palm_move.isZero()) {
+      world_T_palm_ = Eigen::Translation3d(palm_move / substeps_) * world_T_palm_;
+      palm_->getMotionState()->setWorldTransform(to_bullet(world_T_palm_));
+    }
+    couple_fingers();
+    world_.stepSimulation(btScalar(spec_.time_step / substeps_), 0);
+  }
   time_ += spec_.time_step;
   ++step_count_;
   sleep_resting_neighbours();
@@ -323,11 +339,7 @@ void BulletPick::lift_hold_and_judge() {
   };
   bool broken = false, by_rotation = false;
   for (int k = 0, after = 0; k < lift_steps + hold_steps; ++k) {
-    if (k < lift_steps) {
-      world_T_palm_ = Eigen::Translation3d(up) * world_T_palm_;
-      palm_->getMotionState()->setWorldTransform(to_bullet(world_T_palm_));
-    }
-    step();
+    step(k < lift_steps ? up : Eigen::Vector3d::Zero());
     let_go_if_off_the_pads();
     if (k + 1 == lift_steps) record(true);
     const Drift d = drift();

@@ -56,17 +56,19 @@ class PileTrial {
     ++o_.picks;
     return simulate_pick(w_.model, pile_, p, pile_.poses[p] * part_T_gripper, s_.gripper, spec_.pick).outcome;
   }
-  // a grasp of {G} on a part is picked once, however many stages ask for it
-  PickOutcome pick_generated(int p, int grasp) {
-    auto it = picked_.find({p, grasp});
-    if (it == picked_.end()) it = picked_.emplace(std::make_pair(p, grasp), pick(p, s_.generated[grasp])).first;
-    return it->second;
+  // a grasp of {G} on a part, as sampled or turned, is picked once, however many stages ask for it
+  PickOutcome pick_generated(const CandidateRating& option, int grasp) {
+    const Eigen::Isometry3d pose = option.part_T_gripper(grasp, s_.generated);
+    const auto key = std::make_tuple(option.part, grasp, option.is_turned(grasp));
+    auto it = picked_.find(key);
+    if (it == picked_.end()) it = picked_.emplace(key, Picked{pick(option.part, pose), pose}).first;
+    return it->second.outcome;
   }
   void rate() {
     eval_ = spec_.piles.evaluate, eval_n_ = eval_;
     if (spec_.plan_for_hold) {
-      eval_ = planned_for_hold(eval_, &s_.loads_g, spec_.checks[0], spec_.checks[2]);
-      eval_n_ = planned_for_hold(eval_n_, &s_.loads_n, spec_.checks[0], spec_.checks[2]);
+      eval_ = planned_for_hold(eval_, &s_.loads_g, spec_.checks[0], spec_.checks[2], spec_.checks[1]);
+      eval_n_ = planned_for_hold(eval_n_, &s_.loads_n, spec_.checks[0], spec_.checks[2], spec_.checks[1]);
     } else if (spec_.rank_by_load) {
       eval_.loads = &s_.loads_g, eval_n_.loads = &s_.loads_n;
     }
@@ -79,14 +81,14 @@ class PileTrial {
   void pick_options() {
     for (const CandidateRating& option : g_.ranked) {
       ++o_.option_picks;
-      o_.option_successes += pick_generated(option.part, option.best) == PickOutcome::kSuccess;
+      o_.option_successes += pick_generated(option, option.best) == PickOutcome::kSuccess;
     }
     if (!g_.ranked.empty()) {
-      o_.outcome_generated = pick_generated(g_.ranked[0].part, g_.ranked[0].best);
+      o_.outcome_generated = pick_generated(g_.ranked[0], g_.ranked[0].best);
       o_.best_generated = o_.outcome_generated == PickOutcome::kSuccess;
     }
     if (!n_.ranked.empty()) {
-      o_.outcome_nominal = pick(n_.ranked[0].part, s_.nominal[n_.ranked[0].best]);
+      o_.outcome_nominal = pick(n_.ranked[0].part, n_.ranked[0].part_T_gripper(n_.ranked[0].best, s_.nominal));
       o_.best_nominal = o_.outcome_nominal == PickOutcome::kSuccess;
     }
   }
@@ -96,11 +98,11 @@ class PileTrial {
     CheckEffect& e = o_.checks[c];
     for (const CandidateRating& option : g_.ranked) {
       const bool kept = std::any_of(checked.ranked.begin(), checked.ranked.end(), [&](const CandidateRating& k) { return k.part == option.part; });
-      const bool held = pick_generated(option.part, option.best) == PickOutcome::kSuccess;
+      const bool held = pick_generated(option, option.best) == PickOutcome::kSuccess;
       (kept ? e.kept : e.removed) += 1;
       (kept ? e.kept_succeeded : e.removed_succeeded) += held;
     }
-    if (!checked.ranked.empty()) e.best = pick_generated(checked.ranked[0].part, checked.ranked[0].best) == PickOutcome::kSuccess;
+    if (!checked.ranked.empty()) e.best = pick_generated(checked.ranked[0], checked.ranked[0].best) == PickOutcome::kSuccess;
   }
   // the prediction set's free grasps over every option, in the set's order, picked at even steps through it;
   // when it is {G}, the picks above count and the rest are spread over the grasps not yet picked
@@ -109,18 +111,21 @@ class PileTrial {
     EvaluateOptions eval_p = eval_;
     if (spec_.rank_by_load || spec_.plan_for_hold) eval_p.loads = &s_.loads_p;
     const PileRating p = own ? g_ : evaluate_pile(scene_, pile_, s_.predict, eval_p);
-    std::vector<std::pair<int, int>> free;  // (grasp, part)
+    std::vector<std::tuple<int, int, const CandidateRating*>> free;  // (grasp, part, its option)
     for (const CandidateRating& option : p.ranked)
       for (int grasp : option.free_grasps)
-        if (!(own && picked_.count({option.part, grasp}))) free.emplace_back(grasp, option.part);
+        if (!(own && picked_.count(std::make_tuple(option.part, grasp, option.is_turned(grasp)))))
+          free.emplace_back(grasp, option.part, &option);
     std::sort(free.begin(), free.end());
     if (own)
-      for (const auto& [key, outcome] : picked_) mine_.push_back({i_, key.first, key.second, outcome});
+      for (const auto& [key, picked] : picked_)
+        mine_.push_back({i_, std::get<0>(key), std::get<1>(key), picked.outcome, 0.0, -1, std::get<2>(key), picked.pose});
     const std::size_t wanted = static_cast<std::size_t>(std::max(spec_.picks_per_pile, 0));
     const std::size_t k_max = std::min(wanted > mine_.size() ? wanted - mine_.size() : 0, free.size());
     for (std::size_t k = 0; k < k_max; ++k) {
-      const auto [grasp, at] = free[(2 * k + 1) * free.size() / (2 * k_max)];
-      mine_.push_back({i_, at, grasp, pick(at, trial_set()[grasp])});
+      const auto [grasp, at, option] = free[(2 * k + 1) * free.size() / (2 * k_max)];
+      const Eigen::Isometry3d pose = option->part_T_gripper(grasp, trial_set());
+      mine_.push_back({i_, at, grasp, pick(at, pose), 0.0, -1, option->is_turned(grasp), pose});
     }
   }
   const std::vector<Eigen::Isometry3d>& trial_set() const { return s_.predict.empty() ? s_.generated : s_.predict; }
@@ -129,10 +134,11 @@ class PileTrial {
     PickSpec other = spec_.pick;
     other.engine = spec_.pick.engine == PickEngine::kBullet ? PickEngine::kMujoco : PickEngine::kBullet;
     for (GraspTrial& t : mine_) {
-      t.lambda = s_.loads_trials().in_pile(t.grasp, pile_.poses[t.part].linear()).lambda;
+      const GraspLoads& loads = s_.loads_trials();
+      const Eigen::Matrix3d& R = pile_.poses[t.part].linear();
+      t.lambda = (t.turned ? loads.in_pile(loads.line_at(t.part_T_gripper), R) : loads.in_pile(t.grasp, R)).lambda;
       if (!spec_.both_engines) continue;
-      const Eigen::Isometry3d& part_T_gripper = trial_set()[t.grasp];
-      t.other = static_cast<int>(simulate_pick(w_.model, pile_, t.part, pile_.poses[t.part] * part_T_gripper, s_.gripper, other).outcome);
+      t.other = static_cast<int>(simulate_pick(w_.model, pile_, t.part, pile_.poses[t.part] * t.part_T_gripper, s_.gripper, other).outcome);
       ++o_.picks;
     }
     std::sort(mine_.begin(), mine_.end(),
@@ -160,7 +166,11 @@ class PileTrial {
   std::vector<GraspTrial>& mine_;
   EvaluateOptions eval_, eval_n_;
   PileRating g_, n_;
-  std::map<std::pair<int, int>, PickOutcome> picked_;  // (part, grasp of {G})
+  struct Picked {
+    PickOutcome outcome;
+    Eigen::Isometry3d pose;
+  };
+  std::map<std::tuple<int, int, bool>, Picked> picked_;  // (part, grasp of {G}, turned)
 };
 }  // namespace
 

@@ -25,7 +25,7 @@ nlohmann::json clear_json(const bin_picking::ClearResult& r) {
   for (std::size_t k = 0; k < r.outcomes.size(); ++k) outcomes[std::string(bin_picking::kPickOutcomeNames[k])] = r.outcomes[k];
   for (const auto& a : r.attempts) {
     attempts.push_back({{"part", a.part}, {"grasp", a.grasp}, {"parts_left", a.left}, {"outcome", bin_picking::name(a.outcome)},
-                        {"pinned", a.pinned}});
+                        {"pinned", a.pinned}, {"turned", a.turned}});
     if (a.lambda >= 0.0) attempts.back()["lambda"] = a.lambda;
   }
   return {{"parts", r.parts}, {"cleared", r.cleared}, {"cleared_share", r.cleared_share()}, {"stop", bin_picking::name(r.stop)},

@@ -73,12 +73,16 @@ struct Picker {
     return {c};
   }
 
-  void pick(const char* name, int part, int g, const Eigen::Isometry3d& part_T_gripper, const io::GraspSelection* scores) {
-    pick_at(name, part, g, in.pile.poses[part] * part_T_gripper, scores);
+  void pick(const char* name, const bin_picking::CandidateRating& option, int g, const std::vector<Eigen::Isometry3d>& grasps,
+            const io::GraspSelection* scores) {
+    const Eigen::Isometry3d part_T_gripper = option.part_T_gripper(g, grasps);
+    pick_at(name, option.part, g, in.pile.poses[option.part] * part_T_gripper, scores, option.is_turned(g) ? &part_T_gripper : nullptr);
   }
 
-  // the gripper at a world pose (planned on the true pose, or on an estimate of it) picking true part `part`
-  void pick_at(const char* name, int part, int g, const Eigen::Isometry3d& world_T_gripper, const io::GraspSelection* scores) {
+  // the gripper at a world pose (planned on the true pose, or on an estimate of it) picking true part `part`; `turned`:
+  // the grasp turned toward straight down, as T_part_gripper
+  void pick_at(const char* name, int part, int g, const Eigen::Isometry3d& world_T_gripper, const io::GraspSelection* scores,
+               const Eigen::Isometry3d* turned = nullptr) {
     const int every = o.frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / spec.time_step));
     const bin_picking::PickResult r = bin_picking::simulate_pick(model, in.pile, part, world_T_gripper, in.gripper, spec, every);
     if (!o.frames.empty())
@@ -87,9 +91,12 @@ struct Picker {
                      {"lifted_mm", r.lifted}, {"hold_slip_mm", r.hold_slip}, {"hold_rotation_deg", r.hold_rotation},
                      {"grip_width_mm", r.grip_width}, {"mass_kg", r.mass}};
     if (scores) p["q"] = scores->grasps[g].q, p["r"] = scores->grasps[g].r, p["Q"] = scores->grasps[g].Q;
+    p["turned"] = turned != nullptr;
+    p["approach_tilt_deg"] = std::acos(std::clamp(-world_T_gripper.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;  // from straight down
     std::string load;  // planned for hold: λ for the part as it lies, and the limit that binds
     if (const bin_picking::GraspLoads* loads = o.plan->loads()) {
-      const grasp::LoadResistance l = loads->in_pile(g, in.pile.poses[part].linear());
+      const Eigen::Matrix3d& R = in.pile.poses[part].linear();
+      const grasp::LoadResistance l = turned ? loads->in_pile(loads->line_at(*turned), R) : loads->in_pile(g, R);
       p["lambda_pile"] = l.lambda, p["binding_limit"] = grasp::name(l.binding);
       char text[64];
       std::snprintf(text, sizeof text, ", lambda %.2f (%s)", l.lambda, std::string(grasp::name(l.binding)).c_str());
@@ -103,8 +110,8 @@ struct Picker {
     ++tried;
     succeeded += r.outcome == bin_picking::PickOutcome::kSuccess;
     if (!o.json)
-      std::printf("pick        %s: part %d with grasp %d: %s (lifted %.1f mm, moved %.2f mm and %.2f deg against the fingers%s)\n",
-                  name, part, g, std::string(bin_picking::name(r.outcome)).c_str(), r.lifted, r.hold_slip, r.hold_rotation,
+      std::printf("pick        %s: part %d with grasp %d%s: %s (lifted %.1f mm, moved %.2f mm and %.2f deg against the fingers%s)\n",
+                  name, part, g, turned ? " turned toward straight down" : "", std::string(bin_picking::name(r.outcome)).c_str(), r.lifted, r.hold_slip, r.hold_rotation,
                   load.c_str());
   }
 
@@ -113,7 +120,7 @@ struct Picker {
     const auto ranked = options(grasps, scores != nullptr);
     for (const auto& option : ranked)
       for (int g : option.best_first()) {
-        pick(name, option.part, g, grasps[g], scores);
+        pick(name, option, g, grasps, scores);
         if (!o.all) return;
       }
     if (ranked.empty() && !o.json) std::printf("pick        %s: no valid picking option in this pile\n", name);

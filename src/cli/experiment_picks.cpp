@@ -41,7 +41,7 @@ std::string header(const geom::Part& part, const PickExperimentArgs& a, std::siz
     << ", max_failures_in_a_row " << s.max_failures_in_a_row << ", checks lift_check " << s.checks[0] << " mm approach_path "
     << s.checks[1] << " mm reach_cone " << s.checks[2] << " deg closing_check " << s.checks[3] << ", option's grasp "
     << (s.rank_by_load || s.plan_for_hold ? "largest lambda as it lies" : "first free in set order") << ", "
-    << (s.plan_for_hold ? planned_for_hold_order() + ", lift_check, reach_cone and closing_check applied"
+    << (s.plan_for_hold ? planned_for_hold_order() + "; " + planned_for_hold_checks()
                         : std::string("options by free grasps (the paper's)"))
     << ", physics " << bin_picking::pick_spec_json(s.pick).dump() << "\n";
   return h.str();

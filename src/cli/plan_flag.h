@@ -9,6 +9,7 @@
 
 #include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/grasp_loads.h"
+#include "pinch/bin_picking/turn_to_down.h"
 #include "pinch/core/params.h"
 #include "pinch/geom/part.h"
 
@@ -24,6 +25,13 @@ inline std::string lambda_enough_text() {
 inline std::string planned_for_hold_order() {
   return "options by lambda as the part lies up to " + lambda_enough_text() + ", then by free grasps";
 }
+/// What else the planner for hold does, as the help and the output files say it.
+inline std::string planned_for_hold_checks() {
+  char turn[32];
+  std::snprintf(turn, sizeof turn, "%g", bin_picking::kMostTurnToDown);
+  return "lift check, reach cone, approach path and closing check; a grasp they eliminate tried again turned toward "
+         "straight down by at most " + std::string(turn) + " rad";
+}
 
 class PlanFlag {
  public:
@@ -31,8 +39,7 @@ class PlanFlag {
     sub->add_flag("--plan-for-hold", on_,
                   "rank the options by the load resistance lambda of their best free grasp as the part lies (above " +
                       lambda_enough_text() +
-                      ", enough, by their free grasps), and pick that grasp; lift check, reach cone and closing check "
-                      "on (beyond the paper)");
+                      ", enough, by their free grasps), and pick that grasp; " + planned_for_hold_checks() + " (beyond the paper)");
   }
   /// `base`, planned for hold when the flag is given (the contact patches of `grasps` with Table I's ε are kept here,
   /// so the options stay valid as long as this object); `base` unchanged otherwise.
@@ -44,7 +51,7 @@ class PlanFlag {
     return bin_picking::planned_for_hold(base, loads_.back().get());
   }
   /// The "plan" entry of the picks and clearing files.
-  std::string describe() const { return on_ ? "for hold: " + planned_for_hold_order() + "; lift check, reach cone and closing check" : "the paper's"; }
+  std::string describe() const { return on_ ? "for hold: " + planned_for_hold_order() + "; " + planned_for_hold_checks() : "the paper's"; }
   /// The contact patches of the set the last apply() planned for, or null without the flag.
   const bin_picking::GraspLoads* loads() const { return loads_.empty() ? nullptr : loads_.back().get(); }
 

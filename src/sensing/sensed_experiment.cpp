@@ -57,7 +57,7 @@ SensedExperimentResult run_sensed_experiment(const bin_picking::PartPileModels& 
     bool true_held = false;
     if (spec.picks && !truth.ranked.empty()) {
       const auto& b = truth.ranked.front();
-      true_held = held(model, pile, b.part, pile.poses[b.part] * grasps[b.best], gripper, spec.pick);
+      true_held = held(model, pile, b.part, pile.poses[b.part] * b.part_T_gripper(b.best, grasps), gripper, spec.pick);
     }
     for (SensedNoiseResult& row : out.rows) {
       SensingOptions so;

@@ -100,7 +100,7 @@ SensedRating rate_sensed(const core::Mesh& part, const SensedPile& sensed, const
     const auto& best = r.sensed.ranked.front();
     r.best_estimate = best.part;
     r.best_true_part = sensed.truth_of[best.part];
-    r.best_gripper = sensed.estimated.poses[best.part] * grasps[best.best];
+    r.best_gripper = sensed.estimated.poses[best.part] * best.part_T_gripper(best.best, grasps);
     r.best_in_truth = real.blocker(r.best_gripper, r.best_true_part);
   }
   return r;
@@ -124,7 +124,7 @@ bin_picking::ClearPlanner sensed_planner(Sensor& sensor, const core::GripperSpec
     const SensedPile s = sensor.sense(bin, sensing);
     // planned on the estimate, executed on the true part nearest it
     const bin_picking::PlacePick place = [&](const bin_picking::CandidateRating& option, int g) {
-      const Eigen::Isometry3d at = s.estimated.poses[option.part] * grasps[g];
+      const Eigen::Isometry3d at = s.estimated.poses[option.part] * option.part_T_gripper(g, grasps);
       return std::pair<int, Eigen::Isometry3d>{true_part_of(s, option.part, bin, at), at};
     };
     return bin_picking::first_untried(rate_sensed(sensor.part(), s, bin, gripper, grasps, options).sensed, original, history, place);

@@ -48,7 +48,7 @@ void Session::make_pile(unsigned seed) {
     r.shown = bin_picking::shown_options(rated, r.pile, g);  // the view shows this rating, not another
     if (!rated.ranked.empty()) {
       r.best_part = rated.ranked[0].part;
-      r.best_grasp = r.pile.poses[r.best_part] * g[rated.ranked[0].best];
+      r.best_grasp = r.pile.poses[r.best_part] * rated.ranked[0].part_T_gripper(rated.ranked[0].best, g);
     }
     r.top = std::move(top);
     return r;

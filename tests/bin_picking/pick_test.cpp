@@ -5,6 +5,7 @@
 
 #include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/pick.h"
+#include "pinch/bin_picking/turn_to_down.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/describe/gripper_file.h"
 #include "support/pick_parts.h"
@@ -153,10 +154,10 @@ TEST(Pick, OnTheConrodPlannedPicksHoldAsTheLoadMeasureSays) {
         for (std::size_t k = 0; k < option.free_grasps.size(); k += 3) {
           const int g = option.free_grasps[k];
           // λ ≥ 1 against λ < 0.8: between the two a part held within the tolerances turns slowly, and holds or not
-          const double lambda = loads.in_pile(g, pile.poses[option.part].linear()).lambda;
+          const double lambda = option.lambda_of(g);
           const bool holds = lambda >= 1.0;
           if (in_pile[holds] == kPicks || (lambda >= 0.8 && !holds)) continue;
-          held[set][holds] += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * grasps[g],
+          held[set][holds] += bin_picking::simulate_pick(model, pile, option.part, pile.poses[option.part] * option.part_T_gripper(g, grasps),
                                                          c.gripper, {}).outcome == bin_picking::PickOutcome::kSuccess;
           ++tried[set][holds], ++in_pile[holds];
         }
@@ -185,7 +186,7 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
   const bin_picking::PileRating paper = bin_picking::evaluate_pile(scene, pile, grasps);
   const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
   ASSERT_GE(planned.valid_options(), 2);
-  EXPECT_LE(planned.valid_options(), paper.valid_options()) << "the lift check and the reach cone only take options away";
+  int turned = 0;
   for (std::size_t k = 0; k < planned.ranked.size(); ++k) {
     const bin_picking::CandidateRating& c = planned.ranked[k];
     SCOPED_TRACE("option " + std::to_string(k) + ", c.part " + std::to_string(c.part));
@@ -194,23 +195,34 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
       EXPECT_LE(std::min(c.lambda, bin_picking::kLambdaEnough), std::min(planned.ranked[k - 1].lambda, bin_picking::kLambdaEnough));
     double largest = 0.0;
     ASSERT_EQ(c.free_lambda.size(), c.free_grasps.size());
+    const Eigen::Matrix3d& R = pile.poses[c.part].linear();
     for (int g : c.free_grasps) {
-      largest = std::max(largest, loads.in_pile(g, pile.poses[c.part].linear()).lambda);
-      EXPECT_DOUBLE_EQ(c.lambda_of(g), loads.in_pile(g, pile.poses[c.part].linear()).lambda) << "grasp " << g;
-      EXPECT_GE(-(pile.poses[c.part] * grasps[g]).linear().col(2).z(), std::cos(bin_picking::kPlanReachCone * M_PI / 180.0) - 1e-12);
+      // a grasp free only turned toward straight down has the λ of its turned contacts, found again from the mesh
+      const Eigen::Isometry3d at = c.part_T_gripper(g, grasps);
+      const double lambda = (c.is_turned(g) ? loads.in_pile(loads.line_at(at), R) : loads.in_pile(g, R)).lambda;
+      largest = std::max(largest, lambda);
+      EXPECT_DOUBLE_EQ(c.lambda_of(g), lambda) << "grasp " << g;
+      const double down = -(pile.poses[c.part] * at).linear().col(2).z();
+      EXPECT_GE(down, std::cos(bin_picking::kPlanReachCone * M_PI / 180.0) - 1e-12);
+      if (!c.is_turned(g)) continue;
+      ++turned;
+      EXPECT_LE(Eigen::AngleAxisd(at.linear() * grasps[g].linear().transpose()).angle(), bin_picking::kMostTurnToDown + 1e-9);
+      EXPECT_GT(down, -(pile.poses[c.part] * grasps[g]).linear().col(2).z()) << "turned toward straight down";
     }
     EXPECT_DOUBLE_EQ(c.lambda, largest) << "its best grasp is its free grasp of largest lambda";
-    EXPECT_DOUBLE_EQ(loads.in_pile(c.best, pile.poses[c.part].linear()).lambda, largest);
+    EXPECT_DOUBLE_EQ(c.lambda_of(c.best), largest);
   }
+  EXPECT_GT(turned, 0) << "some grasps the checks eliminate as sampled are free turned";
   EXPECT_EQ(paper.ranked.front().lambda_of(paper.ranked.front().best), -1.0) << "no loads, no lambda";
   // the clearing's choice carries the λ it was chosen by (written on each attempt of a clearing file)
   std::vector<int> original(pile.poses.size());
   for (std::size_t i = 0; i < original.size(); ++i) original[i] = static_cast<int>(i);
   const bin_picking::PlannedPick next = bin_picking::first_untried(
       planned, original, {}, [&](const bin_picking::CandidateRating& o, int g) {
-        return std::pair<int, Eigen::Isometry3d>{o.part, pile.poses[o.part] * grasps[g]};
+        return std::pair<int, Eigen::Isometry3d>{o.part, pile.poses[o.part] * o.part_T_gripper(g, grasps)};
       });
   EXPECT_EQ(next.part, planned.ranked.front().part);
+  EXPECT_EQ(next.turned, planned.ranked.front().is_turned(planned.ranked.front().best));
   EXPECT_DOUBLE_EQ(next.lambda, planned.ranked.front().lambda);
 }
 
@@ -249,4 +261,32 @@ TEST(Pick, BothEnginesCloseOnTheConrodAtTheWidthItsContactsSpan) {
     ++checked;
   }
   EXPECT_EQ(checked, 6);
+}
+
+// A steel pin of 21 g lying on its side, squeezed at 40 N: at Bullet's 1/240 s the grip force would move it 33 mm in
+// one step, and it jittered between the pads until it was thrown out (an 18 mm screw of 38 g, likewise); cut into
+// substeps of at most kMostStepTravel, it is held, as MuJoCo holds it.
+TEST(Pick, ALightPinSqueezedAtFortyNewtonsIsHeldInBothEngines) {
+  const double r = 6.0, h = 24.0;
+  const core::Mesh pin = test::cylinder_mesh(r, h, 24);
+  core::Skeleton skeleton;
+  skeleton.nodes = {{0, 0, -0.4 * h}, {0, 0, 0.4 * h}};
+  skeleton.segments = {{0, 1}};
+  const bin_picking::PileModel model(pin, skeleton, Eigen::Vector3d::Zero());
+  core::Pile pile;  // its axis along world x, a side face on the ground
+  pile.poses = {Eigen::Translation3d(0, 0, r * std::cos(M_PI / 24)) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(M_PI / 24, Eigen::Vector3d::UnitZ())};
+  core::GripperSpec gripper;
+  gripper.insertion_depth = 3.0;  // the fingertips 3 mm above the ground
+  for (const auto engine : {bin_picking::PickEngine::kBullet, bin_picking::PickEngine::kMujoco}) {
+    bin_picking::PickSpec spec;
+    spec.engine = engine;
+    SCOPED_TRACE(engine == bin_picking::PickEngine::kBullet ? "bullet" : "mujoco");
+    const auto res = bin_picking::simulate_pick(model, pile, 0, test::top_down(pile.poses[0].translation()), gripper, spec);
+    EXPECT_NEAR(res.mass, 7850 * 12 * r * r * std::sin(M_PI / 12) * h * 1e-9, 1e-6 * res.mass) << "a 24-gon's area, 12 r² sin 15°";
+    EXPECT_EQ(res.outcome, bin_picking::PickOutcome::kSuccess) << bin_picking::name(res.outcome);
+    EXPECT_NEAR(res.lifted, spec.lift_height, 5.0);
+    // MuJoCo's soft contacts let the pads sink 2 mm into a pin they press along a line
+    if (engine == bin_picking::PickEngine::kBullet) EXPECT_NEAR(res.grip_width, 2 * r, 1.0) << "the pads stop on the pin's sides";
+  }
 }

@@ -1,6 +1,7 @@
 // Online candidate evaluation (paper §III): every grasp of a set placed on each candidate, checked against the pile.
 #pragma once
 #include <Eigen/Geometry>
+#include <utility>
 #include <vector>
 
 #include "pinch/collide/scene_collider.h"
@@ -16,6 +17,12 @@ struct CandidateRating {
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
   double lambda = -1.0;            ///< with EvaluateOptions::loads: λ of `best` in the pile (-1: not computed)
   std::vector<double> free_lambda; ///< with loads: λ of each free grasp in the pile, as free_grasps (else empty)
+  /// with EvaluateOptions::turn_to_down: the free grasps that are free only turned toward straight down, each with
+  /// the T_part_gripper it is picked with, ascending by grasp
+  std::vector<std::pair<int, Eigen::Isometry3d>> turned;
+  /// The pose free grasp g of `grasps` is picked with on this part: turned, or as in the set.
+  Eigen::Isometry3d part_T_gripper(int g, const std::vector<Eigen::Isometry3d>& grasps) const;
+  bool is_turned(int g) const;  ///< free grasp g is picked turned
   /// λ of free grasp g in the pile, -1 when not computed or g is not free
   double lambda_of(int g) const;
   /// free_grasps with `best` first (the set's first free one, or with loads the one of largest λ), the rest in set order
@@ -33,6 +40,9 @@ struct EvaluateOptions {
   double approach_path = 0.0;   ///< mm; > 0: the open gripper is also checked every 5 mm back along -a to this distance
   double reach_cone_deg = 0.0;  ///< deg; > 0: approach directions further than this from straight down are unreachable
   bool closing_check = false;   ///< also eliminates a grasp with another part between the open fingers (closing_blocker)
+  /// rad; > 0 (needs loads): a grasp that every check above eliminates as sampled is checked again turned toward a
+  /// straight-down pick by at most this (turn_to_down.h), its contacts and λ found again from the mesh
+  double turn_to_down = 0.0;
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
   const struct GraspLoads* loads = nullptr;
@@ -58,11 +68,15 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
 inline constexpr double kLambdaEnough = 3.0;
 inline constexpr double kPlanLiftCheck = 5.0;   ///< mm: the planner's lift check
 inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach cone
+/// mm: the planner's approach path check, as far back as a pick starts (PickSpec::standoff): a grasp free where it
+/// closes but reached past a neighbour's overhang ends as collided_on_approach
+inline constexpr double kPlanApproachPath = 100.0;
 /// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
-/// as the part lies (`loads`: the set's contact patches), and the lift check, the reach cone and the closing check
-/// applied to them.
+/// as the part lies (`loads`: the set's contact patches), and the lift check, the reach cone, the approach path and
+/// the closing check applied to them; a grasp they eliminate is tried turned toward straight down by at most
+/// kMostTurnToDown.
 EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
-                                 double reach_cone_deg = kPlanReachCone);
+                                 double reach_cone_deg = kPlanReachCone, double approach_path = kPlanApproachPath);
 
 /// Sorts valid options in `order` (kLoadResistance reads each option's CandidateRating::lambda, capped at
 /// kLambdaEnough).

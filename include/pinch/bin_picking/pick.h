@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pinch/bin_picking/evaluate.h"
 #include "pinch/bin_picking/pile.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/core/gripper.h"
@@ -33,7 +34,7 @@ struct PickSpec {
   double lift_speed = 100.0;      ///< mm/s, straight up (world +z)
   double lift_height = 100.0;     ///< mm
   double hold_time = 1.0;         ///< s, still, after the lift
-  double standoff = 100.0;        ///< mm: the approach starts this far back along -a
+  double standoff = kPlanApproachPath;  ///< mm: the approach starts this far back along -a (the planner checks that far)
   double approach_step = 2.0;     ///< mm between the approach path's collision checks
   double approach_speed = 100.0;  ///< mm/s: only how recorded frames show the approach (it is checked, not simulated)
   double time_step = 1.0 / 240.0; ///< s: Bullet's fixed step
@@ -43,6 +44,12 @@ struct PickSpec {
   double settle_time = 2.0;       ///< s: when asked, the most the pile is left to come to rest after the pick
   PickEngine engine = PickEngine::kBullet;
 };
+
+/// mm: Bullet's pick cuts each time_step into substeps so that the grip force F moves the part (mass m) by at most
+/// this in one of them (F dt² / m). Larger, a light part squeezed at 40 N jitters between the pads and is thrown out
+/// (an 18 mm screw of 38 g, at 1/240 s: 18 mm a step); the bundled con-rod (0.47 kg, 1.5 mm) takes one substep.
+inline constexpr double kMostStepTravel = 1.5;
+inline constexpr int kMostSubsteps = 16;  ///< a part of a few grams is picked at 16 substeps, not hundreds
 
 /// What happened. Every failure has its reason.
 enum class PickOutcome {

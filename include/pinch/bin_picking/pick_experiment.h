@@ -44,6 +44,8 @@ struct GraspTrial {
   PickOutcome outcome = PickOutcome::kSuccess;
   double lambda = 0.0;  ///< λ of the grasp for the part as it lay (grasp_loads.h)
   int other = -1;       ///< with both engines: the other engine's PickOutcome, as an int; -1 none
+  bool turned = false;  ///< picked turned toward straight down (EvaluateOptions::turn_to_down), not as in the set
+  Eigen::Isometry3d part_T_gripper = Eigen::Isometry3d::Identity();  ///< the pose it was picked with
 };
 
 /// One check's effect on {G}'s options in a pile.
