@@ -10,16 +10,19 @@
 namespace pinch::bin_picking {
 
 namespace {
-// What eliminates the open gripper at T on `part` under the options' checks, in the paper's order and then the extras'.
-collide::Blocker blocker_at(const collide::SceneCollider& scene, const Eigen::Isometry3d& T, int part, const EvaluateOptions& options) {
+// What eliminates the open gripper at T on `part` under the options' checks, in the paper's order and then the
+// extras'. At T the part itself is left out (a grasp of the set is feasible on it) unless `on_itself`: a turned
+// grasp was not checked against its own part. On the way in it is not: the gripper passes its overhangs too.
+collide::Blocker blocker_at(const collide::SceneCollider& scene, const Eigen::Isometry3d& T, int part, const EvaluateOptions& options,
+                            bool on_itself = false) {
   collide::Blocker blocked;
   if (options.reach_cone_deg > 0.0) {
     const double down = -T.linear().col(2).z();  // cosine between a and straight down
     if (down < std::cos(options.reach_cone_deg * M_PI / 180.0)) blocked.kind = collide::Blocker::Kind::kUnreachable;
   }
-  if (blocked.free()) blocked = scene.blocker(T, part);
+  if (blocked.free()) blocked = scene.blocker(T, on_itself ? -1 : part);
   for (double back = 5.0; blocked.free() && back <= options.approach_path + 1e-9; back += 5.0)
-    blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), part);
+    blocked = scene.blocker(T * Eigen::Translation3d(0, 0, -back), -1);
   if (blocked.free() && options.closing_check) blocked = scene.closing_blocker(T, part);
   return blocked;
 }
@@ -33,7 +36,7 @@ void try_turned(const collide::SceneCollider& scene, const core::Pile& pile, con
   const Eigen::Isometry3d& P = pile.poses[c.part];
   const Eigen::Isometry3d T = P * grasp;
   const Eigen::Isometry3d turned = turned_toward_down(T, P * loads.lines[g].origin, options.turn_to_down);
-  if (turned.isApprox(T, 0.0) || !blocker_at(scene, turned, c.part, options).free()) return;
+  if (turned.isApprox(T, 0.0) || !blocker_at(scene, turned, c.part, options, true).free()) return;
   const Eigen::Isometry3d part_T_gripper = P.inverse() * turned;
   const grasp::PinchLine line = loads.line_at(part_T_gripper);
   if (!line.valid) return;
@@ -55,13 +58,14 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     c.blocked_by.resize(grasps.size());
     for (std::size_t g = 0; g < grasps.size(); ++g) {
       c.blocked_by[g] = blocker_at(scene, pile.poses[part] * grasps[g], part, options);
-      if (c.blocked_by[g].free()) {
-        c.free_grasps.push_back(static_cast<int>(g));
-        if (options.loads) c.free_lambda.push_back(options.loads->in_pile(g, pile.poses[part].linear()).lambda);
-      } else if (turn) {
-        try_turned(scene, pile, grasps[g], static_cast<int>(g), options, c);
-      }
+      if (!c.blocked_by[g].free()) continue;
+      c.free_grasps.push_back(static_cast<int>(g));
+      if (options.loads) c.free_lambda.push_back(options.loads->in_pile(g, pile.poses[part].linear()).lambda);
     }
+    // turned only where no grasp is free as sampled: a turn that levels the pinching axis also tilts the pads
+    // against a flat part's faces, and on the CAD con-rod such grasps turned out in MuJoCo where sampled ones held
+    for (std::size_t g = 0; turn && c.free_grasps.empty() && g < grasps.size(); ++g)
+      try_turned(scene, pile, grasps[g], static_cast<int>(g), options, c);
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
     for (std::size_t k = 0; k < c.free_lambda.size(); ++k)
       if (c.free_lambda[k] > c.lambda) c.lambda = c.free_lambda[k], c.best = c.free_grasps[k];
@@ -118,6 +122,7 @@ EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, 
 void rank_options(std::vector<CandidateRating>& options, OptionOrder order) {
   const bool by_load = order == OptionOrder::kLoadResistance;
   std::stable_sort(options.begin(), options.end(), [by_load](const CandidateRating& a, const CandidateRating& b) {
+    if (a.turned.empty() != b.turned.empty()) return a.turned.empty();  // options of grasps as sampled first
     const double la = std::min(a.lambda, kLambdaEnough), lb = std::min(b.lambda, kLambdaEnough);
     if (by_load && la != lb) return la > lb;
     return a.free_grasps.size() != b.free_grasps.size() ? a.free_grasps.size() > b.free_grasps.size() : a.part > b.part;

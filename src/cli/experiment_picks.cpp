@@ -123,11 +123,11 @@ void write_trials_csv(const Report& rep, const Predictors& pr) {
   const auto& lambda = pr.lambda;
   const auto& near = pr.near;
   std::ostringstream c;
-  c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome,outcome_other_engine\n";
+  c << head << "pile,part,grasp,q,r,Q,lambda_down,lambda_pile,lever_mm,outcome,outcome_other_engine,turned\n";
   for (const auto& t : r.trials)
     c << t.pile << ',' << t.part << ',' << t.grasp << ',' << q[t.grasp] << ',' << rr[t.grasp] << ',' << Q[t.grasp] << ','
       << lambda[t.grasp] << ',' << t.lambda << ',' << -near[t.grasp] << ',' << bin_picking::name(t.outcome) << ','
-      << (t.other >= 0 ? bin_picking::name(static_cast<bin_picking::PickOutcome>(t.other)) : "") << '\n';
+      << (t.other >= 0 ? bin_picking::name(static_cast<bin_picking::PickOutcome>(t.other)) : "") << ',' << t.turned << '\n';
   core::write_file_atomically(a.trials_csv, c.str());
 }
 

@@ -91,3 +91,29 @@ TEST(TurnToDown, TheGroundBlocksATiltedGraspOfABoxAndThePlannerPicksItTurnedStra
   EXPECT_EQ(r.outcome, bin_picking::PickOutcome::kSuccess) << bin_picking::name(r.outcome);
   EXPECT_NEAR(r.grip_width, 30.0, 1.5);
 }
+
+// Turned grasps are the fallback: a part with a grasp free as sampled is picked as sampled, and an option of turned
+// grasps ranks after every option of sampled ones, whatever its λ.
+TEST(TurnToDown, APartWithAGraspFreeAsSampledIsNotTurnedAndTurnedOptionsRankLast) {
+  const test::BoxPart box({60, 30, 30});
+  const geom::Part part = geom::make_part(box.mesh, "box");
+  const core::GripperSpec gripper;
+  core::Pile pile;
+  pile.poses = {test::on_ground(box)};
+  const collide::SceneCollider scene(box.mesh, pile.poses, gripper);
+  const std::vector<Eigen::Isometry3d> grasps{pile.poses[0].inverse() * tilted({0, 0, 15}, 0.3),
+                                              pile.poses[0].inverse() * tilted({0, 0, 15}, 0.0)};
+  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, {}, grasps);
+  const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
+  ASSERT_EQ(planned.valid_options(), 1);
+  EXPECT_EQ(planned.ranked[0].free_grasps, std::vector<int>{1});
+  EXPECT_TRUE(planned.ranked[0].turned.empty());
+
+  std::vector<bin_picking::CandidateRating> options(3);
+  for (int k = 0; k < 3; ++k) options[k].part = k, options[k].free_grasps = {0}, options[k].lambda = 1.0 + k;
+  options[2].turned = {{0, Eigen::Isometry3d::Identity()}};  // the largest λ, but turned
+  bin_picking::rank_options(options, bin_picking::OptionOrder::kLoadResistance);
+  EXPECT_EQ(options[0].part, 1);
+  EXPECT_EQ(options[1].part, 0);
+  EXPECT_EQ(options[2].part, 2);
+}
