@@ -29,8 +29,8 @@ inline std::string planned_for_hold_order() {
 inline std::string planned_for_hold_checks() {
   char turn[32];
   std::snprintf(turn, sizeof turn, "%g", bin_picking::kMostTurnToDown);
-  return "lift check, reach cone, approach path and closing check; a grasp they eliminate tried again turned toward "
-         "straight down by at most " + std::string(turn) + " rad";
+  return "lift check, reach cone, approach path and closing check; on a part they leave no grasp, its grasps tried "
+         "again turned toward straight down by at most " + std::string(turn) + " rad, those options last";
 }
 
 class PlanFlag {

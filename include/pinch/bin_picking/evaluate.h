@@ -40,8 +40,9 @@ struct EvaluateOptions {
   double approach_path = 0.0;   ///< mm; > 0: the open gripper is also checked every 5 mm back along -a to this distance
   double reach_cone_deg = 0.0;  ///< deg; > 0: approach directions further than this from straight down are unreachable
   bool closing_check = false;   ///< also eliminates a grasp with another part between the open fingers (closing_blocker)
-  /// rad; > 0 (needs loads): a grasp that every check above eliminates as sampled is checked again turned toward a
-  /// straight-down pick by at most this (turn_to_down.h), its contacts and λ found again from the mesh
+  /// rad; > 0 (needs loads): on a candidate none of whose grasps is free as sampled, each is checked again turned
+  /// toward a straight-down pick by at most this (turn_to_down.h), its contacts and λ found again from the mesh; such
+  /// an option ranks after every option of grasps as sampled
   double turn_to_down = 0.0;
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
@@ -73,13 +74,13 @@ inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach co
 inline constexpr double kPlanApproachPath = 100.0;
 /// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
 /// as the part lies (`loads`: the set's contact patches), and the lift check, the reach cone, the approach path and
-/// the closing check applied to them; a grasp they eliminate is tried turned toward straight down by at most
-/// kMostTurnToDown.
+/// the closing check applied to them; on a part they leave no grasp, its grasps are tried turned toward straight
+/// down by at most kMostTurnToDown.
 EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
                                  double reach_cone_deg = kPlanReachCone, double approach_path = kPlanApproachPath);
 
 /// Sorts valid options in `order` (kLoadResistance reads each option's CandidateRating::lambda, capped at
-/// kLambdaEnough).
+/// kLambdaEnough), options of turned grasps after the rest.
 void rank_options(std::vector<CandidateRating>& options, OptionOrder order);
 
 /// A rating as a scene shows it: options numbered, eliminated candidates marked, the first option's gripper
