@@ -32,9 +32,6 @@ double contact_depth(btCollisionWorld& world, const btCollisionObject* a, const 
 }
 
 
-// One Bullet pick after a free approach, in the phases simulate_pick_bullet runs: bodies (the part, the parts
-// that touch it, the still pile), the gripper (a driven palm and two motor-driven fingers), close, grip, lift and
-// hold, judge, settle. Each phase reads and writes the pick's state below; the order of Bullet calls is the pick.
 // Bullet's steps per spec step: enough that the grip force F moves the part (mass m) by at most kMostStepTravel in
 // one of them (F dt² / m), at most kMostSubsteps.
 int bullet_substeps(const PickSpec& spec, double mass) {
@@ -42,6 +39,9 @@ int bullet_substeps(const PickSpec& spec, double mass) {
   return std::clamp(static_cast<int>(std::ceil(spec.time_step / stable - 1e-9)), 1, kMostSubsteps);
 }
 
+// One Bullet pick after a free approach, in the phases simulate_pick_bullet runs: bodies (the part, the parts
+// that touch it, the still pile), the gripper (a driven palm and two motor-driven fingers), close, grip, lift and
+// hold, judge, settle. Each phase reads and writes the pick's state below; the order of Bullet calls is the pick.
 class BulletPick {
  public:
   BulletPick(const PileModel::Impl& m, const core::Pile& pile, int part, const Eigen::Isometry3d& world_T_gripper,

@@ -2,7 +2,6 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,26 +10,22 @@
 #include "pinch/bin_picking/grasp_loads.h"
 #include "pinch/bin_picking/turn_to_down.h"
 #include "pinch/core/params.h"
+#include "pinch/core/short_number.h"
 #include "pinch/geom/part.h"
 
 namespace pinch::cli {
 
 /// bin_picking::kLambdaEnough as the help and the output files write it.
-inline std::string lambda_enough_text() {
-  char enough[32];
-  std::snprintf(enough, sizeof enough, "%g", bin_picking::kLambdaEnough);
-  return enough;
-}
+inline std::string lambda_enough_text() { return core::short_number(bin_picking::kLambdaEnough); }
 /// How the planner for hold orders the options, as output files record it.
 inline std::string planned_for_hold_order() {
   return "options by lambda as the part lies up to " + lambda_enough_text() + ", then by free grasps";
 }
 /// What else the planner for hold does, as the help and the output files say it.
 inline std::string planned_for_hold_checks() {
-  char turn[32];
-  std::snprintf(turn, sizeof turn, "%g", bin_picking::kMostTurnToDown);
   return "lift check, reach cone, approach path and closing check; on a part they leave no grasp, its grasps tried "
-         "again turned toward straight down by at most " + std::string(turn) + " rad, those options last";
+         "again turned toward straight down by at most " + core::short_number(bin_picking::kMostTurnToDown) +
+         " rad, those options last";
 }
 
 class PlanFlag {
