@@ -4,6 +4,8 @@
 #include "pinch/geom/convex_hull_2d.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -19,18 +21,71 @@ struct BandPoint {
   Eigen::Vector3d normal;  // inward, part frame
 };
 
+// the points whose normal equals point i's (to 1e-9 in the dot product) among those not yet used, in index order.
+// A scan's band has a normal per triangle, thousands in all: past kFewBandPoints the candidates come from i's cell
+// of a grid of normals, and from a neighbouring cell only where i's normal lies within kEqualNormalGap of its side
+// (equal normals differ by less than that), not from all.
+constexpr std::size_t kFewBandPoints = 64;
+constexpr double kNormalCell = 1e-3;
+constexpr double kEqualNormal = 1.0 - 1e-9;
+constexpr double kEqualNormalGap = 5e-5;  // > sqrt(2 (1 - kEqualNormal))
+
+class NormalGroups {
+ public:
+  using Cell = std::array<std::int64_t, 3>;
+  explicit NormalGroups(const std::vector<BandPoint>& pts) : pts_(pts), used_(pts.size(), 0) {
+    if (pts.size() <= kFewBandPoints) return;
+    for (std::size_t i = 0; i < pts.size(); ++i) cells_.emplace_back(cell(pts[i].normal, {0, 0, 0}), i);
+    std::sort(cells_.begin(), cells_.end());
+  }
+  bool used(std::size_t i) const { return used_[i]; }
+  std::vector<Eigen::Vector2d> take(std::size_t i) {
+    std::vector<std::size_t> members;
+    const auto consider = [&](std::size_t j) {
+      if (j >= i && !used_[j] && pts_[j].normal.dot(pts_[i].normal) > kEqualNormal) members.push_back(j);
+    };
+    if (cells_.empty()) {
+      for (std::size_t j = i; j < pts_.size(); ++j) consider(j);
+    } else {
+      const Eigen::Vector3d& n = pts_[i].normal;
+      std::array<std::array<int, 2>, 3> side{};  // per axis: -1 or +1 when the neighbouring cell may hold a match
+      for (int k = 0; k < 3; ++k)
+        side[k] = {cell(n, Eigen::Vector3d::Unit(k) * -kEqualNormalGap)[k] < cell(n, {0, 0, 0})[k] ? -1 : 0,
+                   cell(n, Eigen::Vector3d::Unit(k) * kEqualNormalGap)[k] > cell(n, {0, 0, 0})[k] ? 1 : 0};
+      const Cell c = cell(n, {0, 0, 0});
+      for (int dx : {0, side[0][0], side[0][1]})
+        for (int dy : {0, side[1][0], side[1][1]})
+          for (int dz : {0, side[2][0], side[2][1]})
+            visit({c[0] + dx, c[1] + dy, c[2] + dz}, consider);
+      std::sort(members.begin(), members.end());
+      members.erase(std::unique(members.begin(), members.end()), members.end());
+    }
+    std::vector<Eigen::Vector2d> group;
+    for (std::size_t j : members) used_[j] = 1, group.push_back(pts_[j].x);
+    return group;
+  }
+
+ private:
+  static Cell cell(const Eigen::Vector3d& n, const Eigen::Vector3d& offset) {
+    Cell c;
+    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((n[k] + offset[k]) / kNormalCell));
+    return c;
+  }
+  template <class F> void visit(const Cell& c, const F& f) const {
+    auto it = std::lower_bound(cells_.begin(), cells_.end(), std::pair<Cell, std::size_t>{c, 0});
+    for (; it != cells_.end() && it->first == c; ++it) f(it->second);
+  }
+  const std::vector<BandPoint>& pts_;
+  std::vector<char> used_;
+  std::vector<std::pair<Cell, std::size_t>> cells_;  // sorted by cell, then index
+};
+
 void emit_reduced(const std::vector<BandPoint>& pts, const Eigen::Isometry3d& pose, std::uint8_t finger,
                   std::vector<core::Contact>& out) {
-  std::vector<char> used(pts.size(), 0);
+  NormalGroups groups(pts);
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (used[i]) continue;
-    std::vector<Eigen::Vector2d> group;
-    for (std::size_t j = i; j < pts.size(); ++j)
-      if (!used[j] && pts[j].normal.dot(pts[i].normal) > 1.0 - 1e-9) {
-        used[j] = 1;
-        group.push_back(pts[j].x);
-      }
-    for (const auto& x : geom::convex_hull_2d(group))
+    if (groups.used(i)) continue;
+    for (const auto& x : geom::convex_hull_2d(groups.take(i)))
       out.push_back({pose * Eigen::Vector3d(x.x(), 0.0, x.y()), pts[i].normal, finger});
   }
 }

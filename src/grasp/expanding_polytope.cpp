@@ -246,6 +246,17 @@ class ExpandingPolytope {
 
 namespace {
 std::atomic<std::size_t> calls{0}, fallbacks{0};
+// each wrench moved by up to move along its own fixed pseudo-random direction: the same bytes on every run
+std::vector<Wrench> moved_into_general_position(const std::vector<Wrench>& w, double move) {
+  std::vector<Wrench> moved = w;
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    for (int k = 0; k < kDim; ++k) {
+      std::uint64_t h = (i + 1) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(k) + 1) * 0xC2B2AE3D27D4EB4Full;
+      h ^= h >> 31, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 29;
+      moved[i][k] += move * (static_cast<double>(h >> 11) / 9007199254740992.0 - 0.5);
+    }
+  return moved;
+}
 }  // namespace
 
 Quality epsilon_support(const std::vector<Wrench>& w) {
@@ -256,16 +267,11 @@ Quality epsilon_support(const std::vector<Wrench>& w) {
   if (const auto q = ExpandingPolytope(w, scale).run()) return *q;
   // a degenerate step: wrenches of contacts on one flat face lie in common hyperplanes, so a new facet's normal is
   // not determined. Moved by kGeneralPosition of their scale, each along its own fixed direction, they are in
-  // general position, and ε moves by at most that much (well inside the methods' 1e-9 agreement); only if that
-  // fails too does qhull, which merges facets, take the set.
-  std::vector<Wrench> moved = w;
-  for (std::size_t i = 0; i < moved.size(); ++i)
-    for (int k = 0; k < kDim; ++k) {
-      std::uint64_t h = (i + 1) * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(k) + 1) * 0xC2B2AE3D27D4EB4Full;
-      h ^= h >> 31, h *= 0xBF58476D1CE4E5B9ull, h ^= h >> 29;
-      moved[i][k] += kGeneralPosition * scale * (static_cast<double>(h >> 11) / 9007199254740992.0 - 0.5);
-    }
-  if (const auto q = ExpandingPolytope(moved, scale).run()) return *q;
+  // general position, and ε moves by at most that much (well inside the methods' 1e-9 agreement). A set that is
+  // still degenerate (many contacts on a finely faceted cylinder) is moved ten and a hundred times as far before
+  // qhull, which merges facets but takes a second on such a set, gets it.
+  for (const double move : {kGeneralPosition, 10.0 * kGeneralPosition, 100.0 * kGeneralPosition})
+    if (const auto q = ExpandingPolytope(moved_into_general_position(w, move * scale), scale).run()) return *q;
   fallbacks.fetch_add(1, std::memory_order_relaxed);
   return epsilon_qhull(w);
 }

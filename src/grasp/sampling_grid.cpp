@@ -1,6 +1,7 @@
 // Segment frames, loop counts and poses of the dense grasp grid.
 #include "pinch/grasp/sampling_grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pinch::grasp {
@@ -53,8 +54,9 @@ core::GridShape make_grid(const core::Skeleton& s, const core::Params& params, d
   core::GridShape g;
   g.delta_d = params.delta_d;
   g.average_radius = average_radius;
-  g.delta_theta = std::isfinite(params.delta_theta) ? params.delta_theta : params.delta_d / average_radius;
-  g.delta_phi = std::isfinite(params.delta_phi) ? params.delta_phi : params.delta_d / average_radius;
+  const double paper_step = std::min(params.delta_d / average_radius, kMostAngleStep);
+  g.delta_theta = std::isfinite(params.delta_theta) ? params.delta_theta : paper_step;
+  g.delta_phi = std::isfinite(params.delta_phi) ? params.delta_phi : paper_step;
   count_samples(s, g);
   g.paper_total = g.total;
   // the budget widens only steps the paper's rule chose: a user's own steps are taken as given

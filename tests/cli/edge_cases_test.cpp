@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "pinch/io/json_files.h"
@@ -78,15 +79,18 @@ TEST(EdgeCases, AMillionTriangleMeshLoadsAndGenerates) {
 TEST(EdgeCases, EachGetsAClearAnswer) {
   const std::string dir = test::temp_dir();
   std::string out;
-  // a flat part (a closed box 0.001 mm thick): reported, and generation refuses it in one line or finds no
-  // stable grasp, never crashes
+  // a flat part (a closed box 0.001 mm thick): reported, and generation refuses it in one line or finds only
+  // grasps that pinch it across its thickness (z), never crashes
   io::write_stl(dir + "/flat.stl", test::box_mesh({0, 0, 0}, {60, 20, 0.001}), "flat");
   ASSERT_EQ(run("info --units mm " + dir + "/flat.stl", &out), 0) << out;
   const int flat = run("generate " + dir + "/flat.stl --units mm -s " + bar_skeleton(dir + "/flat_s.json", 20) + " -g " + kGripper +
                        " -o " + dir + "/flat.h5 --json", &out);
-  if (flat == 0) {
-    EXPECT_EQ(nlohmann::json::parse(out.substr(out.find('{')))["robust"].get<int>(), 0) << out;
-  } else {
+  if (flat == 0 && nlohmann::json::parse(out.substr(out.find('{')))["robust"].get<int>() > 0) {
+    ASSERT_EQ(run("select " + dir + "/flat.h5 --top 100% -o " + dir + "/flat_top.json", &out), 0) << out;
+    std::ifstream in(dir + "/flat_top.json");
+    for (const auto& g : nlohmann::json::parse(in)["grasps"])
+      EXPECT_GT(std::abs(g["transform"][8].get<double>()), 0.99) << "p = gripper x, row-major: its z component";
+  } else if (flat != 0) {
     EXPECT_LT(flat, 128) << out;
     EXPECT_EQ(last_line(out).rfind("pinch: error: ", 0), 0u) << out;
   }

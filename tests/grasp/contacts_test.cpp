@@ -86,6 +86,32 @@ TEST(Contacts, CylinderBandHoldsTheArcWithinEpsilonOfTheExtremum) {
   }
 }
 
+TEST(Contacts, AScanFineBandKeepsTheEndsOfEveryFacet) {
+  // a 2000-gon cylinder: some 500 band points a finger, each facet its own normal (a scan's band), which the normal
+  // grid groups; the count is still two end points per facet within ε, as on the 64-gon
+  const int n = 2000;
+  const double r = 10.0, eps = 3.0;
+  const core::Mesh cyl = test::cylinder_mesh(r, 30.0, n);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = Eigen::Vector3d(1, 0, 0);
+  pose.linear().col(1) = Eigen::Vector3d(0, 0, 1);
+  pose.linear().col(2) = Eigen::Vector3d(0, -1, 0);
+  std::vector<core::Contact> c;
+  ASSERT_EQ(contacts_at(cyl, pose, eps, c), core::GraspStatus::kContacts);
+  const double limit = std::acos(1.0 - eps / r);
+  int pieces = 0;
+  for (int i = 0; i < n; ++i) {
+    auto ang = [](double a) { return std::abs(std::remainder(a, 2 * M_PI)); };
+    if (ang(2 * M_PI * i / n) < limit || ang(2 * M_PI * (i + 1) / n) < limit) ++pieces;
+  }
+  EXPECT_GT(pieces, 500);
+  EXPECT_EQ(c.size(), static_cast<std::size_t>(2 * 2 * pieces));
+  for (std::size_t i = 0; i < c.size(); ++i)
+    for (std::size_t j = i + 1; j < c.size(); ++j)
+      ASSERT_FALSE(c[i].normal.dot(c[j].normal) > 1.0 - 1e-9 && (c[i].point - c[j].point).norm() < 1e-9)
+          << "a point given twice for one normal";
+}
+
 TEST(Contacts, StatusesForEmptyTooWideAndOneSided) {
   std::vector<core::Contact> c;
   const core::Mesh far_box = test::box_mesh({0, 0, 100}, {10, 10, 10});

@@ -190,11 +190,8 @@ TEST(Quality, SupportMethodAgreesWithQhullOnTenThousandRandomSets) {
   EXPECT_GT(outside, 1000);
 }
 
-TEST(Quality, DegenerateSetsOfFlatFacesMostlyNeedNoQhull) {
-  // wrench sets of the hammer's box faces (tests/data/epsilon/): coplanar contacts put the wrenches in common
-  // hyperplanes, the expanding polytope's degenerate case. Put in general position, most no longer go to qhull, and
-  // every one agrees with qhull to 1e-9.
-  std::ifstream in(test::source_path("tests/data/epsilon/hammer_degenerate_sets.txt"));
+std::vector<std::vector<Wrench>> read_sets(const std::string& file) {
+  std::ifstream in(test::source_path("tests/data/epsilon/" + file));
   std::vector<std::vector<Wrench>> sets;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -204,8 +201,33 @@ TEST(Quality, DegenerateSetsOfFlatFacesMostlyNeedNoQhull) {
     for (int k = 0; k < 6; ++k) row >> w[k];
     sets.back().push_back(w);
   }
+  return sets;
+}
+
+TEST(Quality, DegenerateSetsOfFlatFacesMostlyNeedNoQhull) {
+  // wrench sets of the hammer's box faces (tests/data/epsilon/): coplanar contacts put the wrenches in common
+  // hyperplanes, the expanding polytope's degenerate case. Put in general position, most no longer go to qhull, and
+  // every one agrees with qhull to 1e-9.
+  const auto sets = read_sets("hammer_degenerate_sets.txt");
   ASSERT_EQ(sets.size(), 20u);
   const std::size_t before = grasp::epsilon_support_counts().fallbacks;
   for (const auto& w : sets) both(w);
   EXPECT_LE(grasp::epsilon_support_counts().fallbacks - before, sets.size() / 4);
+}
+
+TEST(Quality, AFinelyFacetedRodsDegenerateSetsNeedNoQhull) {
+  // a 6 mm rod's band contacts, 6 facets a finger: still degenerate moved by 1e-10 of their scale, each went to
+  // qhull (a second apiece). Moved up to 100 times as far they no longer do, and ε moves by at most that much.
+  const auto sets = read_sets("rod_degenerate_sets.txt");
+  ASSERT_EQ(sets.size(), 3u);
+  const std::size_t before = grasp::epsilon_support_counts().fallbacks;
+  for (const auto& w : sets) {
+    const auto a = grasp::epsilon_qhull(w), b = grasp::epsilon_support(w);
+    ASSERT_EQ(a.reason, grasp::QualityReason::kStable);
+    EXPECT_EQ(b.reason, a.reason);
+    double scale = 0.0;
+    for (const auto& x : w) scale = std::max(scale, x.norm());
+    EXPECT_NEAR(b.q, a.q, 1e-8 * std::sqrt(6.0) / 2 * scale);  // the farthest move: 1e-8 of the scale per coordinate
+  }
+  EXPECT_EQ(grasp::epsilon_support_counts().fallbacks - before, 0u);
 }

@@ -70,6 +70,21 @@ TEST(SamplingGrid, LoopCountsFollowThePaperFormula) {
   EXPECT_EQ(grasp::make_grid(s, p, 12.0).n_theta, 12);
 }
 
+TEST(SamplingGrid, AThinPartsAngleStepIsNoCoarserThanTheCap) {
+  // a 6 mm wire (R = 3 mm): Δd / R = 1 rad would give 6 axial steps and ±57° neighbourhoods; it is held at π/8
+  const auto s = two_segments();
+  core::Params p;
+  p.delta_d = 3.0;
+  const auto g = grasp::make_grid(s, p, 3.0);
+  EXPECT_DOUBLE_EQ(g.delta_theta, grasp::kMostAngleStep);
+  EXPECT_DOUBLE_EQ(g.delta_phi, grasp::kMostAngleStep);
+  EXPECT_EQ(g.n_theta, 16);  // 0 .. 15π/8
+  EXPECT_EQ(g.n_phi, 9);     // 0 .. π
+  EXPECT_DOUBLE_EQ(grasp::make_grid(s, p, 12.0).delta_theta, 0.25) << "a finer step than the cap is the paper's";
+  p.delta_theta = p.delta_phi = 1.0;  // the user's own steps are taken as given
+  EXPECT_EQ(grasp::make_grid(s, p, 3.0).n_theta, 6);
+}
+
 TEST(SamplingGrid, FlatIndexRoundTrips) {
   core::Params p;
   const auto g = grasp::make_grid(two_segments(), p, 9.0);

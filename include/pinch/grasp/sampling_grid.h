@@ -1,5 +1,6 @@
 // The dense (segment, d, θ, φ) grid of Fig. 4: step sizes, loop counts, flat indices and gripper poses.
 #pragma once
+#include <cmath>
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <vector>
@@ -27,8 +28,12 @@ Eigen::Isometry3d grasp_pose(const SegmentFrame& f, double d, double theta, doub
 /// Builds the grid. `average_radius` is R (mm); Δθ and Δφ come from params when finite, else Δd / R, widened
 /// together (by 2 % steps) until the grid has at most kSampleBudget samples. The paper's Δd / R is a density for a
 /// skeleton that follows the part; one that covers a little of a large part gets an R of the part's size and
-/// millions of orientations. grid.paper_total keeps the count before the budget.
+/// millions of orientations. grid.paper_total keeps the count before the budget. For a thin part the rule gives
+/// the opposite: a 6 mm wire ring (R = 3 mm) gets Δθ = 1 rad, 6 axial steps, and a 3x3x3 neighbourhood of ±57°
+/// that no grasp survives, so Δd / R is taken no coarser than kMostAngleStep (the paper's con-rod, R = 12 mm, and
+/// ours, 9.4 mm, are finer than it already).
 constexpr std::size_t kSampleBudget = 60'000;
+constexpr double kMostAngleStep = M_PI / 8;  // rad
 core::GridShape make_grid(const core::Skeleton& s, const core::Params& params, double average_radius);
 
 /// Loop count of "for x = 0 to limit step delta", with a relative tolerance.
