@@ -40,6 +40,10 @@ void InspectorPanel::pile_controls(StudioApp& app) {
   Job<PileResult>& job = session.pile_job();
   const bool busy = job.running();
   ImGui::BeginDisabled(busy);
+  ImGui::Checkbox("plan for hold", &session.plan_for_hold);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("rate the options as pinch clear --plan-for-hold does: every robust grasp, by lambda as the part "
+                      "lies, with the lift, reach, approach path and closing checks and the turn toward straight down");
   if (ImGui::Button("Make pile and rate {G}, {N}")) session.make_pile(session.pile_seed);
   ImGui::SameLine();
   ImGui::BeginDisabled(!session.pile());

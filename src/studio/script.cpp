@@ -225,6 +225,12 @@ const ScriptCommand kScriptCommands[] = {
        s.app.session.touch();
        return true;
      }},
+    {"plan-for-hold", "on|off (the next pile's options rated as pinch clear --plan-for-hold rates them)", [](Script& s, Args& a) {
+       const std::string on = word(a);
+       if (on != "on" && on != "off") return s.fail("expected on or off");
+       s.app.session.plan_for_hold = on == "on";
+       return true;
+     }},
     {"show-pile", "on|off", [](Script& s, Args& a) {
        s.app.session.show_pile = word(a) != "off";
        s.app.session.touch();

@@ -110,7 +110,10 @@ class Session {
   bool add_nominal();
 
   // piles, picks and sensing (session_piles.cpp)
+  /// A pile on a job, its candidates rated with the top 10 % by Q as in the paper, or with plan_for_hold as
+  /// pinch clear --plan-for-hold rates them: every robust grasp and its symmetric images, by λ as the part lies.
   void make_pile(unsigned seed);
+  bool plan_for_hold = false;
   Job<PileResult>& pile_job() { return pile_job_; }
   void wait_for_pile();
   const std::optional<PileResult>& pile() const { return pile_; }
@@ -145,6 +148,7 @@ class Session {
   void touch() { ++view_revision_; }
 
  private:
+  io::GraspSelection hold_pool() const;
   std::string state_dir() const;
   /// The state folder's file of `kind` ("skeleton", "session") for the open part, named by its content hash.
   std::string state_file(const char* kind) const;

@@ -4,12 +4,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "pinch/bin_picking/pile.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/grasp/select.h"
 #include "pinch/io/grasp_selection_file.h"
 #include "pinch/bin_picking/evaluate.h"
+#include "pinch/bin_picking/grasp_loads.h"
+#include "pinch/sensing/pose_estimation.h"
 #include "pinch/sensing/sensed_figures.h"
 
 namespace pinch::studio {
@@ -23,10 +26,11 @@ void Session::make_pile(unsigned seed) {
     return status.error("a pile needs a part and a generated grasp set");
   if (doc.editor.skeleton().segments.empty()) return status.error("a pile needs the skeleton (its convex pieces)");
   pile_seed = seed;
-  io::GraspSelection top = io::make_selection(*doc.data.database, grasp::top_by_quality(*doc.data.database, 10.0), "", "top 10% by Q");
+  io::GraspSelection top = plan_for_hold ? hold_pool() : io::make_selection(*doc.data.database, grasp::top_by_quality(*doc.data.database, 10.0), "", "top 10% by Q");
   status.info("simulating pile " + std::to_string(seed));
   pile_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, nominal = doc.nominal,
-                   top = std::move(top), seed, candidates = scene.candidates](JobControl& control) {
+                   top = std::move(top), seed, candidates = scene.candidates, planned = plan_for_hold,
+                   mu = doc.params.mu](JobControl& control) {
     control.stage = "simulating the pile";
     core::PileSpec spec;
     spec.seed = seed;
@@ -40,6 +44,14 @@ void Session::make_pile(unsigned seed) {
     for (const auto& x : nominal) n.push_back(x.pose());
     bin_picking::EvaluateOptions eo;
     eo.candidates = candidates;
+    // planned as pinch clear --plan-for-hold plans, with the pads' μ the studio's pick uses
+    std::optional<bin_picking::GraspLoads> loads;
+    if (planned) {
+      bin_picking::PickSpec spec;
+      spec.mu = mu;
+      loads = bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, spec, g);
+      eo = bin_picking::planned_for_hold(eo, &*loads);
+    }
     const bin_picking::PileRating rated = bin_picking::evaluate_pile(scene, r.pile, g, eo);
     r.valid_g = rated.valid_options();
     r.valid_n = n.empty() ? 0 : bin_picking::evaluate_pile(scene, r.pile, n).valid_options();
@@ -55,6 +67,15 @@ void Session::make_pile(unsigned seed) {
   });
 }
 
+// the pool the planner for hold picks from, as the quick start selects it: every robust grasp (--top 100%), closed
+// under the part's symmetries (--symmetric)
+io::GraspSelection Session::hold_pool() const {
+  io::GraspSelection pool = io::make_selection(*doc.data.database, grasp::top_by_quality(*doc.data.database, 100.0), "",
+                                               "every robust grasp by Q");
+  core::close_under_symmetries(pool, sensing::part_symmetries(doc.data.part->mesh));
+  return pool;
+}
+
 void Session::wait_for_pile() {
   pile_job_.wait();
   poll_pile();
@@ -67,7 +88,7 @@ void Session::poll_pile() {
     pick_.reset();  // a pick belongs to the pile it was made in
     pick_playing = false;
     fit(render::ViewDirection::kIso, pile_->pile.poses);  // frame the whole pile
-    status.info("pile " + std::to_string(pile_seed) + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
+    status.info("pile " + std::to_string(pile_seed) + (plan_for_hold ? " planned for hold" : "") + ": {G} " + std::to_string(pile_->valid_g) + " valid picking options (" +
                 std::to_string(pile_->g) + " grasps), {N} " + std::to_string(pile_->valid_n) + " (" + std::to_string(pile_->n) + " grasps)");
     show_pile = true;
   });

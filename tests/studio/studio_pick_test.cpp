@@ -38,3 +38,30 @@ TEST(StudioPick, ThePilesBestOptionIsPickedAsTheCommandLinePicksItAndPlayedFromT
   const render::ImageDiff d = render::compare_images(approach, end, 8);
   EXPECT_GT(d.differing_fraction, 0.002) << "the gripper moved from the approach to the end";
 }
+
+TEST(StudioPick, APilePlannedForHoldPicksWhatPinchPickPlannedForHoldPicks) {
+  // a shared M12 screw (in metres, as its units are guessed): the paper's rating leaves few or no options on its
+  // piles; the planner for hold (every robust grasp and its symmetric images, by λ, turned toward down where
+  // nothing else is free) has them, and the studio picks the one pinch pick picks
+  const std::string dir = test::temp_dir(), part = test::shared_path("parts/real/bolt_m12_factory.obj");
+  const std::string gripper = test::source_path("assets/grippers/parallel_jaw_50.json"), skel = dir + "/s.json";
+  const std::string pinch = test::pinch_binary();
+  std::string cli;
+  ASSERT_EQ(test::run(pinch + " suggest-skeleton " + part + " -o " + skel, &cli), 0) << cli;
+  std::ofstream(dir + "/s.txt") << "open " << part << "\ngripper " << gripper << "\nskeleton " << skel << "\n"
+                                << "generate\nplan-for-hold on\npile 1\npick\n";
+  std::string out;
+  ASSERT_EQ(test::run("PINCH_STATE_DIR=" + dir + " " + test::studio_binary() + " --script " + dir + "/s.txt --size 640x400", &out), 0) << out;
+  ASSERT_NE(out.find("pile 1 planned for hold: {G} "), std::string::npos) << out;
+  const std::size_t at = out.find("pick: part ");
+  ASSERT_NE(at, std::string::npos) << out;
+
+  ASSERT_EQ(test::run(pinch + " generate " + part + " -s " + skel + " -g " + gripper + " -o " + dir + "/g.h5", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " select " + dir + "/g.h5 --top 100% --symmetric -o " + dir + "/pool.json", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " pile " + part + " -s " + skel + " --seed 1 -o " + dir + "/pile.json", &cli), 0) << cli;
+  ASSERT_EQ(test::run(pinch + " pick " + dir + "/pile.json -s " + skel + " --grasps " + dir +
+                          "/pool.json --plan-for-hold -o " + dir + "/picks.json", &cli), 0) << cli;
+  const auto p = nlohmann::json::parse(core::read_file(dir + "/picks.json"))["picks"][0];
+  const std::string expected = "pick: part " + std::to_string(p["part"].get<int>()) + " " + p["outcome"].get<std::string>() + ":";
+  EXPECT_EQ(out.substr(at, expected.size()), expected) << out;
+}
