@@ -88,7 +88,8 @@ TEST(EdgeCases, EachGetsAClearAnswer) {
   if (flat == 0 && nlohmann::json::parse(out.substr(out.find('{')))["robust"].get<int>() > 0) {
     ASSERT_EQ(run("select " + dir + "/flat.h5 --top 100% -o " + dir + "/flat_top.json", &out), 0) << out;
     std::ifstream in(dir + "/flat_top.json");
-    for (const auto& g : nlohmann::json::parse(in)["grasps"])
+    const nlohmann::json top = nlohmann::json::parse(in);  // kept: a range-for over parse(in)["grasps"] would dangle
+    for (const auto& g : top["grasps"])
       EXPECT_GT(std::abs(g["transform"][8].get<double>()), 0.99) << "p = gripper x, row-major: its z component";
   } else if (flat != 0) {
     EXPECT_LT(flat, 128) << out;
