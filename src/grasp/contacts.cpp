@@ -35,7 +35,7 @@ class NormalGroups {
   using Cell = std::array<std::int64_t, 3>;
   explicit NormalGroups(const std::vector<BandPoint>& pts) : pts_(pts), used_(pts.size(), 0) {
     if (pts.size() <= kFewBandPoints) return;
-    for (std::size_t i = 0; i < pts.size(); ++i) cells_.emplace_back(cell(pts[i].normal, {0, 0, 0}), i);
+    for (std::size_t i = 0; i < pts.size(); ++i) cells_.emplace_back(cell(pts[i].normal, Eigen::Vector3d::Zero()), i);
     std::sort(cells_.begin(), cells_.end());
   }
   bool used(std::size_t i) const { return used_[i]; }
@@ -48,17 +48,19 @@ class NormalGroups {
       for (std::size_t j = i; j < pts_.size(); ++j) consider(j);
     } else {
       const Eigen::Vector3d& n = pts_[i].normal;
-      std::array<std::array<int, 2>, 3> side{};  // per axis: -1 or +1 when the neighbouring cell may hold a match
-      for (int k = 0; k < 3; ++k)
-        side[k] = {cell(n, Eigen::Vector3d::Unit(k) * -kEqualNormalGap)[k] < cell(n, {0, 0, 0})[k] ? -1 : 0,
-                   cell(n, Eigen::Vector3d::Unit(k) * kEqualNormalGap)[k] > cell(n, {0, 0, 0})[k] ? 1 : 0};
-      const Cell c = cell(n, {0, 0, 0});
-      for (int dx : {0, side[0][0], side[0][1]})
-        for (int dy : {0, side[1][0], side[1][1]})
-          for (int dz : {0, side[2][0], side[2][1]})
-            visit({c[0] + dx, c[1] + dy, c[2] + dz}, consider);
+      const Cell c = cell(n, Eigen::Vector3d::Zero());
+      // per axis: this cell, and a neighbour only where a matching normal could lie across the side
+      std::array<std::array<int, 3>, 3> steps{};  // per axis: 0, then any neighbours
+      std::array<int, 3> count{};
+      for (int k = 0; k < 3; ++k) {
+        steps[k][count[k]++] = 0;
+        if (cell(n, -kEqualNormalGap * Eigen::Vector3d::Unit(k))[k] < c[k]) steps[k][count[k]++] = -1;
+        if (cell(n, kEqualNormalGap * Eigen::Vector3d::Unit(k))[k] > c[k]) steps[k][count[k]++] = 1;
+      }
+      for (int x = 0; x < count[0]; ++x)
+        for (int y = 0; y < count[1]; ++y)
+          for (int z = 0; z < count[2]; ++z) visit({c[0] + steps[0][x], c[1] + steps[1][y], c[2] + steps[2][z]}, consider);
       std::sort(members.begin(), members.end());
-      members.erase(std::unique(members.begin(), members.end()), members.end());
     }
     std::vector<Eigen::Vector2d> group;
     for (std::size_t j : members) used_[j] = 1, group.push_back(pts_[j].x);
