@@ -30,7 +30,7 @@ void Session::make_pile(unsigned seed) {
   status.info("simulating pile " + std::to_string(seed));
   pile_job_.start([part = *doc.data.part, skel = doc.editor.skeleton(), gripper = doc.gripper, nominal = doc.nominal,
                    top = std::move(top), seed, candidates = scene.candidates, planned = plan_for_hold,
-                   mu = doc.params.mu](JobControl& control) {
+                   mu = doc.params.mu](JobControl& control) mutable {
     control.stage = "simulating the pile";
     core::PileSpec spec;
     spec.seed = seed;
@@ -38,6 +38,8 @@ void Session::make_pile(unsigned seed) {
     r.pile = bin_picking::simulate_pile(part.solid(), skel, part.report.centre_of_mass, spec);
     r.pile.part_file = part.file;
     control.progress = 0.8, control.stage = "rating its candidates";
+    // the pool's symmetric images here, off the UI thread: finding the part's symmetries takes up to half a second
+    if (planned) core::close_under_symmetries(top, sensing::part_symmetries(part.mesh));
     const collide::SceneCollider scene(part.mesh, r.pile.poses, gripper, r.pile.spec.walls);
     std::vector<Eigen::Isometry3d> g, n;
     for (const auto& x : top.grasps) g.push_back(x.pose);
@@ -67,13 +69,10 @@ void Session::make_pile(unsigned seed) {
   });
 }
 
-// the pool the planner for hold picks from, as the quick start selects it: every robust grasp (--top 100%), closed
-// under the part's symmetries (--symmetric)
+// the pool the planner for hold picks from, as the quick start selects it: every robust grasp (--top 100%); the
+// pile's job closes it under the part's symmetries (--symmetric)
 io::GraspSelection Session::hold_pool() const {
-  io::GraspSelection pool = io::make_selection(*doc.data.database, grasp::top_by_quality(*doc.data.database, 100.0), "",
-                                               "every robust grasp by Q");
-  core::close_under_symmetries(pool, sensing::part_symmetries(doc.data.part->mesh));
-  return pool;
+  return io::make_selection(*doc.data.database, grasp::top_by_quality(*doc.data.database, 100.0), "", "every robust grasp by Q");
 }
 
 void Session::wait_for_pile() {
