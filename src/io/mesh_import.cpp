@@ -188,7 +188,11 @@ RawMesh read_with_assimp(const std::string& path) {
                                  "vertex index past the " + std::to_string(am->mNumVertices) + " vertices");
     }
   }
-  scene = check(importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType));
+  // STL stores every corner on its own with its face's normal, so assimp's join of identical vertices finds almost
+  // none there and costs a scan seconds; the weld joins them all by position anyway, keeping the same first-seen order
+  const bool stl = lowered || lower_case(std::filesystem::path(path).extension().string()) == ".stl";
+  scene = check(importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
+                                             (stl ? 0u : unsigned{aiProcess_JoinIdenticalVertices})));
 
   RawMesh raw;
   core::Mesh& m = raw.mesh;

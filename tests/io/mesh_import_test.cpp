@@ -105,6 +105,21 @@ TEST(MeshImport, EveryFormatGivesTheSameClosedBox) {
   }
 }
 
+// An STL repeats every corner; the weld joins them all (assimp's own join is skipped there, a scan's seconds) and
+// gives the very mesh, vertex order included, that the indexed OBJ of the same box gives.
+TEST(MeshImport, AnStlsRepeatedCornersWeldToTheIndexedFilesMesh) {
+  const std::string dir = test::temp_dir();
+  write(dir + "/box.obj", obj(30.0));
+  write(dir + "/box.stl", ascii_stl(30.0));
+  const geom::Part indexed = geom::load_part(dir + "/box.obj", io::Units::kMillimetre);
+  const geom::Part stl = geom::load_part(dir + "/box.stl", io::Units::kMillimetre);
+  EXPECT_EQ(stl.repair.merged_vertices, 36 - 8);  // every corner past a vertex's first is counted
+  ASSERT_EQ(stl.mesh.vertices.size(), 8u);
+  ASSERT_EQ(stl.mesh.triangles.size(), indexed.mesh.triangles.size());
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(stl.mesh.vertices[k], indexed.mesh.vertices[k]) << k;
+  for (std::size_t k = 0; k < stl.mesh.triangles.size(); ++k) EXPECT_EQ(stl.mesh.triangles[k], indexed.mesh.triangles[k]) << k;
+}
+
 TEST(MeshImport, UnitsAreConvertedAndGuessed) {
   const std::string dir = test::temp_dir();
   write(dir + "/m.obj", obj(0.03));  // a 30 mm box written in metres

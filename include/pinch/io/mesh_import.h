@@ -17,7 +17,7 @@ const char* units_name(Units u);
 double scale_of(Units u);
 
 struct ImportedMesh {
-  core::Mesh mesh;               ///< in mm, exact duplicate vertices joined, not yet welded
+  core::Mesh mesh;               ///< in mm, not yet welded; exact duplicates joined, except in STL files (each corner its own vertex)
   Units units = Units::kMillimetre;  ///< the units the file was read in
   bool units_guessed = false;    ///< true when --units auto chose them
   double scale_to_mm = 1.0;
