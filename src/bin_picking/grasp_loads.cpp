@@ -1,6 +1,9 @@
 // Contact patches of a grasp set, and λ for a part's real pose in the pile (grasp_loads.h).
 #include "pinch/bin_picking/grasp_loads.h"
 
+#include <atomic>
+
+#include "pinch/core/parallel.h"
 #include "pinch/grasp/contacts.h"
 
 namespace pinch::bin_picking {
@@ -22,7 +25,7 @@ grasp::PinchLine GraspLoads::line_at(const Eigen::Isometry3d& part_T_gripper) co
 }
 
 GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, double epsilon, const PickSpec& spec,
-                            const std::vector<Eigen::Isometry3d>& grasps) {
+                            const std::vector<Eigen::Isometry3d>& grasps, int threads) {
   GraspLoads out;
   out.model.grip_force = spec.finger_force;
   out.model.mu = spec.mu;
@@ -33,7 +36,12 @@ GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gri
   out.triangles = std::make_shared<const geom::TriangleIndex>(part.mesh);
   out.gripper = gripper;
   out.epsilon = epsilon;
-  for (const Eigen::Isometry3d& pose : grasps) out.lines.push_back(out.line_at(pose));
+  // a pool closed under a scan's symmetries has tens of thousands of grasps, each a section of the whole mesh
+  out.lines.resize(grasps.size());
+  std::atomic<std::size_t> next{0};
+  core::run_workers(threads, grasps.size(), [&] {
+    for (std::size_t g; (g = next++) < grasps.size();) out.lines[g] = out.line_at(grasps[g]);
+  });
   return out;
 }
 

@@ -3,6 +3,8 @@
 
 #include "pinch/geom/cross_section.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -67,23 +69,48 @@ TriangleIndex::TriangleIndex(const core::Mesh& mesh) : mesh_(&mesh) {
     balls_.emplace_back(centre.x(), centre.y(), centre.z(), corner * (1 + kSlack));
     reach_.push_back(reach * (1 + kSlack));
   }
+  for (std::size_t begin = 0; begin < balls_.size(); begin += kGroupSize) {
+    const std::size_t end = std::min(balls_.size(), begin + kGroupSize);
+    Eigen::AlignedBox3d box;
+    for (std::size_t c = begin; c < end; ++c) box.extend(Eigen::Vector3d(balls_[c].head<3>()));
+    const Eigen::Vector3d centre = box.center();
+    double radius = 0.0, reach = 0.0;
+    for (std::size_t c = begin; c < end; ++c) {
+      const double away = (balls_[c].head<3>() - centre).norm();
+      radius = std::max(radius, away + balls_[c][3]);
+      reach = std::max(reach, away + reach_[c]);
+    }
+    group_balls_.emplace_back(centre.x(), centre.y(), centre.z(), radius * (1 + kSlack));
+    group_reach_.push_back(reach * (1 + kSlack));
+  }
 }
 
 template <class Also, class Keep>
 void TriangleIndex::visit(const Eigen::Vector3d& centre, double radius, Also&& also, Keep&& keep) const {
   const int n = static_cast<int>(order_.size());
-  for (std::size_t c = 0; c < balls_.size(); ++c) {
-    const double gap = (balls_[c].head<3>() - centre).norm(), slack = kSlack * (gap + radius + reach_[c]);
-    // a triangle of the cluster passes only if gap - |its centroid - cluster centre| <= radius + its r
-    if (gap - reach_[c] > radius + slack || !also(balls_[c])) continue;
-    // and surely passes if gap + |its centroid - cluster centre| <= radius
-    const bool inside = gap + reach_[c] + slack <= radius;
-    const int begin = static_cast<int>(c) * kClusterSize, end = std::min(n, begin + kClusterSize);
-    for (int i = begin; i < end; ++i) {
-      if (inside) { keep(c, order_[i]); continue; }
-      const TriangleBall tb = triangle_ball(*mesh_, order_[i]);
-      if ((tb.c - centre).norm() <= radius + tb.r) keep(c, order_[i]);
-    }
+  for (std::size_t g = 0; g < group_balls_.size(); ++g) {
+    // a group is skipped only where each of its clusters would be: its ball holds theirs, and twice the slack
+    // covers theirs (see may_cut for `also`)
+    const double gap = (group_balls_[g].head<3>() - centre).norm();
+    if (gap - group_reach_[g] > radius + 2 * kSlack * (gap + radius + group_reach_[g]) || !also(group_balls_[g])) continue;
+    const std::size_t last = std::min(balls_.size(), (g + 1) * kGroupSize);
+    for (std::size_t c = g * kGroupSize; c < last; ++c) visit_cluster(c, centre, radius, n, also, keep);
+  }
+}
+
+template <class Also, class Keep>
+void TriangleIndex::visit_cluster(std::size_t c, const Eigen::Vector3d& centre, double radius, int n, Also& also,
+                                  Keep& keep) const {
+  const double gap = (balls_[c].head<3>() - centre).norm(), slack = kSlack * (gap + radius + reach_[c]);
+  // a triangle of the cluster passes only if gap - |its centroid - cluster centre| <= radius + its r
+  if (gap - reach_[c] > radius + slack || !also(balls_[c])) return;
+  // and surely passes if gap + |its centroid - cluster centre| <= radius
+  const bool inside = gap + reach_[c] + slack <= radius;
+  const int begin = static_cast<int>(c) * kClusterSize, end = std::min(n, begin + kClusterSize);
+  for (int i = begin; i < end; ++i) {
+    if (inside) { keep(c, order_[i]); continue; }
+    const TriangleBall tb = triangle_ball(*mesh_, order_[i]);
+    if ((tb.c - centre).norm() <= radius + tb.r) keep(c, order_[i]);
   }
 }
 
@@ -98,6 +125,29 @@ struct Bits {
   void each(F&& f) const {
     for (std::size_t w = 0; w < words.size(); ++w)
       for (std::uint64_t b = words[w]; b; b &= b - 1) f(static_cast<int>(w * 64 + static_cast<std::size_t>(std::countr_zero(b))));
+  }
+};
+// The same set for one plane query of a scan's million triangles: only the words it marks are read back and
+// cleared, in ascending order, rather than a bit per triangle of the mesh each query.
+struct SparseBits {
+  std::vector<std::uint64_t> words;  // all zero between queries
+  std::vector<std::size_t> marked;   // the words made non-zero
+  void reserve(std::size_t n) {
+    if (words.size() < (n + 63) / 64) words.resize((n + 63) / 64, 0);
+  }
+  void set(std::size_t i) {
+    std::uint64_t& w = words[i >> 6];
+    if (!w) marked.push_back(i >> 6);
+    w |= std::uint64_t{1} << (i & 63);
+  }
+  template <class F>
+  void take(F&& f) {
+    std::sort(marked.begin(), marked.end());
+    for (std::size_t w : marked) {
+      for (std::uint64_t b = words[w]; b; b &= b - 1) f(static_cast<int>(w * 64 + static_cast<std::size_t>(std::countr_zero(b))));
+      words[w] = 0;
+    }
+    marked.clear();
   }
 };
 }  // namespace
@@ -122,12 +172,12 @@ TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, 
 
 void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,
                                   const Eigen::Vector3d& normal, std::vector<int>& out) const {
-  thread_local Bits kept;
-  kept.reset(mesh_->triangles.size());
+  thread_local SparseBits kept;
+  kept.reserve(mesh_->triangles.size());
   visit(centre, radius, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal); },
         [&](std::size_t, int t) { kept.set(static_cast<std::size_t>(t)); });
   out.clear();
-  kept.each([&](int t) { out.push_back(t); });
+  kept.take([&](int t) { out.push_back(t); });
 }
 
 void TriangleIndex::select(const Near& near, const std::function<bool(const Eigen::Vector4d&)>& keep,

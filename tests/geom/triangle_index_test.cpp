@@ -1,6 +1,7 @@
 // The triangle clusters answer ball and plane queries exactly as a scan of every triangle does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "pinch/geom/conrod.h"
@@ -61,4 +62,33 @@ TEST(TriangleIndex, EveryCutTriangleIsInTheCrossingClustersAndTheSectionIsTheSam
   }
   // the point of the clusters: a plane through a dense scan offers a small part of the region's triangles
   EXPECT_LT(offered, near_total / 4);
+}
+
+// A mesh whose triangles come in no spatial order (an exporter's, or a merge of pieces): the plane query still
+// answers in ascending order, query after query, what a scan of every triangle would.
+TEST(TriangleIndex, APlaneQueryOnShuffledTrianglesIsTheFullScansAnswer) {
+  core::Mesh mesh = scanned_conrod();
+  std::mt19937 rng(5);
+  std::shuffle(mesh.triangles.begin(), mesh.triangles.end(), rng);
+  const geom::TriangleIndex index(mesh);
+  std::uniform_real_distribution<double> y(0, 120), u(-1, 1);
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector3d o(0, y(rng), 0);
+    const Eigen::Vector3d n = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    std::vector<int> direct, scan;
+    index.near_crossing(o, 30.0, o, n, direct);
+    for (int t : geom::triangles_near(mesh, o, 30.0)) {
+      double lo = 1e300, hi = -1e300;
+      for (int k = 0; k < 3; ++k) {
+        const double s = (mesh.vertices[mesh.triangles[t][k]] - o).dot(n);
+        lo = std::min(lo, s), hi = std::max(hi, s);
+      }
+      if (lo <= 0 && hi >= 0) scan.push_back(t);
+    }
+    EXPECT_TRUE(std::is_sorted(direct.begin(), direct.end()));
+    EXPECT_EQ(std::adjacent_find(direct.begin(), direct.end()), direct.end());
+    // every cut triangle is offered (the clusters may offer some more)
+    EXPECT_TRUE(std::includes(direct.begin(), direct.end(), scan.begin(), scan.end()));
+    EXPECT_GT(scan.size(), 0u);
+  }
 }

@@ -33,8 +33,9 @@ struct GraspLoads {
   double epsilon = 0.0;
 };
 
-/// Contacts of each grasp (T_part_gripper) by the same code as generation, with the soft-finger tolerance ε (mm).
+/// Contacts of each grasp (T_part_gripper) by the same code as generation, with the soft-finger tolerance ε (mm), on
+/// `threads` threads (0: one per core); the answer does not depend on them.
 GraspLoads make_grasp_loads(const geom::Part& part, const core::GripperSpec& gripper, double epsilon, const PickSpec& spec,
-                            const std::vector<Eigen::Isometry3d>& grasps);
+                            const std::vector<Eigen::Isometry3d>& grasps, int threads = 0);
 
 }  // namespace pinch::bin_picking

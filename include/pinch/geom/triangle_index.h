@@ -14,6 +14,8 @@ namespace pinch::geom {
 class TriangleIndex {
  public:
   static constexpr int kClusterSize = 32;
+  static constexpr int kGroupSize = 32;  ///< consecutive clusters (near each other: the split is recursive) a group
+
 
   explicit TriangleIndex(const core::Mesh& mesh);  ///< keeps a reference: the mesh must outlive the index
   const core::Mesh& mesh() const { return *mesh_; }
@@ -42,8 +44,14 @@ class TriangleIndex {
   std::vector<int> order_;                ///< triangles cluster by cluster; cluster c is order_[c*kClusterSize ...]
   std::vector<Eigen::Vector4d> balls_;    ///< per cluster: centre, radius (a little more than its farthest corner)
   std::vector<double> reach_;             ///< per cluster: the most |triangle centroid - centre| + triangle radius
+  /// per group of kGroupSize clusters: a centre with the most |cluster centre - it| + the cluster's radius, and the
+  /// same with its reach; a query skips a scan's thousands of clusters a group at a time
+  std::vector<Eigen::Vector4d> group_balls_;
+  std::vector<double> group_reach_;
   template <class Also, class Keep>  // keep(cluster, triangle) for each triangle in the ball whose cluster's ball passes also
   void visit(const Eigen::Vector3d& centre, double radius, Also&& also, Keep&& keep) const;
+  template <class Also, class Keep>
+  void visit_cluster(std::size_t c, const Eigen::Vector3d& centre, double radius, int n, Also& also, Keep& keep) const;
 };
 
 }  // namespace pinch::geom
