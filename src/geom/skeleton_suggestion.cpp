@@ -19,6 +19,7 @@
 #include "pinch/geom/ray_chord.h"
 #include "pinch/geom/skeleton_refine.h"
 #include "pinch/geom/skeleton_suggestion.h"
+#include "pinch/geom/weld.h"
 
 namespace pinch::geom {
 
@@ -39,6 +40,12 @@ double solid_area(const core::Mesh& m) {
 constexpr double kSpurRadii = 2.0;
 // The flow's work budget: contractions at most (each one linear solve over the remeshed surface)
 constexpr int kMcfMaxIterations = 100;
+// Past this many triangles (a scan's million) the remeshing's collapse down to SuggestOptions::triangles costs
+// tens of seconds: such a surface is first clustered to a quarter of the remeshed edge length and alpha-wrapped at
+// that length, which gives the remeshing about the triangles it keeps (the flow's curve moves by the cluster size
+// at most, far less than the segments' tolerance)
+constexpr std::size_t kMostRemeshedTriangles = 200'000;
+constexpr double kClusterShare = 0.25;
 
 // The curve skeleton as plain arrays: points, the local radius at each, and adjacency.
 struct Curve {
@@ -271,10 +278,35 @@ Curve curve_skeleton(const SurfaceMesh& sm, int& iterations) {
   return c;
 }
 
+// A scan's surface clustered and wrapped at the remeshing's edge length (kMostRemeshedTriangles)
+core::Mesh coarse_wrap(const core::Mesh& surface, double edge, SkeletonSuggestion& out) {
+  const double cluster = kClusterShare * edge;
+  const core::Mesh clustered = weld(surface, cluster / core::bounds(surface).diagonal()).mesh;
+  char line[240];
+  std::snprintf(line, sizeof line, "the flow ran on an alpha wrap (alpha %.3g mm) of the part's %zu triangles clustered to %.3g mm, "
+                "as more than %zu are too many to remesh", edge, surface.triangles.size(), cluster, kMostRemeshedTriangles);
+  out.warnings.emplace_back(line);
+  return alpha_wrap(clustered, edge, edge / kWrapOffsetDivisor);
+}
+
 // MCF's curve skeleton of a surface remeshing_defect passed, or nullopt (with the reason in `why`) when CGAL
 // fails on it after all
-std::optional<Curve> mcf_curve(const core::Mesh& surface, const SuggestOptions& options, SkeletonSuggestion& out,
+std::optional<Curve> mcf_curve(const core::Mesh& given, const SuggestOptions& options, SkeletonSuggestion& out,
                                std::string& why) {
+  // MCF wants well-shaped triangles: CAD meshes have long slivers (a shaft is a few dozen of them) and scans have
+  // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
+  const double edge = std::sqrt(solid_area(given) / (0.433 * std::max(100, options.triangles)));
+  core::Mesh coarse;
+  if (given.triangles.size() > kMostRemeshedTriangles) {
+    try {
+      coarse = coarse_wrap(given, edge, out);
+    } catch (const std::exception& e) {
+      why = std::string("CGAL failed on its coarse wrap: ") + e.what();
+      return std::nullopt;
+    }
+    if (why = remeshing_defect(coarse); !why.empty()) return why = "its coarse wrap: " + why, std::nullopt;
+  }
+  const core::Mesh& surface = coarse.triangles.empty() ? given : coarse;
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vi;
   vi.reserve(surface.vertices.size());
@@ -284,10 +316,7 @@ std::optional<Curve> mcf_curve(const core::Mesh& surface, const SuggestOptions& 
   // always gives the same skeleton (it is per thread)
   CGAL::get_default_random() = CGAL::Random(0);
   try {
-    // MCF wants well-shaped triangles: CAD meshes have long slivers (a shaft is a few dozen of them) and scans have
-    // far more triangles than its cost allows. Isotropic remeshing to about options.triangles fixes both.
     namespace PMP = CGAL::Polygon_mesh_processing;
-    const double edge = std::sqrt(solid_area(surface) / (0.433 * std::max(100, options.triangles)));
     PMP::isotropic_remeshing(faces(sm), edge, sm, CGAL::parameters::number_of_iterations(3));
     sm.collect_garbage();
     out.remeshed_to = static_cast<int>(sm.number_of_faces());
