@@ -157,7 +157,7 @@ void run_paper_experiment(const Opts& o, const io::GraspSelection& set, const co
 void run_experiment_verb(Opts& o) {
   const io::GraspSelection set = io::read_grasp_selection(o.grasps);
   const core::GripperSpec gripper = gripper_of(set, o.grasps, o.gripper);
-  const geom::Part part = o.part_args.load(o.part, gripper.max_opening);
+  const geom::Part part = o.part_args.load_online(o.part, gripper.max_opening);
   const core::Skeleton skel = io::read_skeleton(o.skeleton);
   const auto nominal = io::read_nominal_grasps(o.nominal);
   const core::Params params = o.params.empty() ? core::Params{} : io::read_params(o.params);

@@ -38,7 +38,7 @@ void add_pile(CLI::App& app) {
   sub->add_option("--output,-o", o->output, "pile JSON to write")->required();
   sub->add_flag("--json", o->json, "machine-readable summary");
   sub->callback([o] {
-    const geom::Part part = o->part_args.load(o->part);
+    const geom::Part part = o->part_args.load_online(o->part);
     const core::Skeleton skel = io::read_skeleton(o->skeleton);
     const auto t0 = std::chrono::steady_clock::now();
     const bin_picking::PileModel model(part.solid(), skel, part.report.centre_of_mass);

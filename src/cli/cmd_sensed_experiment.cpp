@@ -89,7 +89,7 @@ void add_sensed_experiment(CLI::App& app) {
     o->spec.picks = !o->no_picks;
     const io::GraspSelection set = io::read_grasp_selection(o->grasps);
     const core::GripperSpec gripper = gripper_of(set, o->grasps, o->gripper);
-    const geom::Part part = o->part_args.load(o->part, gripper.max_opening);
+    const geom::Part part = o->part_args.load_online(o->part, gripper.max_opening);
     const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
     core::Pile empty;
     empty.spec = o->spec.pile;

@@ -19,9 +19,15 @@ geom::Part PartArgs::load(const std::string& path, double opening_mm) const {
   return geom::load_part(path, options(opening_mm));
 }
 
+geom::Part PartArgs::load_online(const std::string& path, double opening_mm) const {
+  geom::LoadOptions o = options(opening_mm);
+  o.repair.count_self_intersections = false;
+  return geom::load_part(path, o);
+}
+
 geom::Part PartArgs::load_recorded(const std::string& path, const std::string& sha256, const std::string& recorder,
                                    const std::string& field, const std::string& kind, double opening_mm) const {
-  geom::Part part = load(path, opening_mm);
+  geom::Part part = load_online(path, opening_mm);
   if (!sha256.empty() && part.sha256 != sha256)
     throw core::InputError(recorder, field, "the part file " + path + " changed since the " + kind + " was made");
   return part;

@@ -14,8 +14,10 @@ struct PartArgs {
   /// The load options these arguments give; `opening_mm` is the gripper's, the cue for guessing units.
   geom::LoadOptions options(double opening_mm = core::GripperSpec{}.max_opening) const;
   geom::Part load(const std::string& path, double opening_mm = core::GripperSpec{}.max_opening) const;
+  /// For the online verbs (pile, experiments), whose outputs record no repair: self-intersections not counted.
+  geom::Part load_online(const std::string& path, double opening_mm = core::GripperSpec{}.max_opening) const;
   /// The part another file (`recorder`, a `kind` such as "pile") was made of, refused with that file's `field` when
-  /// the part no longer has the SHA-256 it recorded (an empty record is not checked).
+  /// the part no longer has the SHA-256 it recorded (an empty record is not checked). Loaded as load_online does.
   geom::Part load_recorded(const std::string& path, const std::string& sha256, const std::string& recorder,
                            const std::string& field, const std::string& kind,
                            double opening_mm = core::GripperSpec{}.max_opening) const;

@@ -294,7 +294,7 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
     sm = repaired(welded, o, r);
     out.surface = to_mesh(sm);
   }
-  r.self_intersections = count_self_intersections(sm);
+  r.self_intersections = o.count_self_intersections ? count_self_intersections(sm) : -1;
   if (!o.repair) return out;
   // a surface kept as it was needs no second analysis
   const MeshReport after = sound ? topology : analyse_mesh(out.surface);

@@ -2,6 +2,7 @@
 // a clean part left exactly as it was, and an open shell given a closed alpha-wrapped stand-in.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pinch/geom/conrod.h"
@@ -124,6 +125,20 @@ TEST(MeshRepair, SelfIntersectionsAreCountedNotChanged) {
   EXPECT_GT(p.repair.self_intersections, 0);
   EXPECT_EQ(p.mesh.triangles.size(), 24u);
   EXPECT_TRUE(p.report.closed);
+  // the online verbs skip the count: the same part, the count -1 and no line about it
+  geom::RepairOptions online;
+  online.count_self_intersections = false;
+  const geom::Part q = geom::make_part(m, "boxes", online);
+  EXPECT_EQ(q.repair.self_intersections, -1);
+  EXPECT_EQ(q.mesh.vertices, p.mesh.vertices);
+  EXPECT_EQ(q.mesh.triangles, p.mesh.triangles);
+  EXPECT_EQ(q.report.volume, p.report.volume);
+  auto mentions = [](const geom::Part& part) {
+    return std::count_if(part.warnings.begin(), part.warnings.end(),
+                         [](const std::string& w) { return w.find("self-intersecting") != std::string::npos; });
+  };
+  EXPECT_EQ(mentions(p), 1);
+  EXPECT_EQ(mentions(q), 0);
 }
 
 TEST(MeshRepair, AnOpenShellGetsAClosedWrapNearItsSurface) {

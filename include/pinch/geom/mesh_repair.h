@@ -21,6 +21,10 @@ struct RepairOptions {
   /// offset = alpha / kWrapOffsetDivisor.
   double wrap_alpha = 0.0;
   double wrap_offset = 0.0;
+  /// false: the surface's self-intersections are not counted (RepairReport::self_intersections stays -1), for
+  /// the verbs that read a part another file recorded and write no repair record: the count is a scan's slowest
+  /// step of loading (CGAL's box intersection), and nothing but the report and the suggestion reads it
+  bool count_self_intersections = true;
 };
 constexpr double kWrapAlphaDivisor = 40.0;  ///< alpha as a share of the bounding-box diagonal
 constexpr double kWrapHoleFactor = 1.5;     ///< alpha at least this many times the largest open hole
@@ -47,7 +51,7 @@ struct RepairReport {
   int stray_pieces = 0;         ///< closed pieces beside the part enclosing almost no volume, dropped (kStrayVolumeShare)
   int stray_faces = 0;          ///< the faces they had
   double largest_hole_left = 0.0;  ///< mm: bounding-box diagonal of the largest of them
-  int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex
+  int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex; -1: not counted
   bool wrapped = false;         ///< the mesh stayed open or broken: the solid is CGAL's alpha wrap of it
   double wrap_alpha = 0.0, wrap_offset = 0.0;  ///< mm
   double wrap_distance = 0.0;   ///< mm: largest vertex distance between the wrap and the surface, both ways
