@@ -13,8 +13,24 @@
 
 namespace pinch::collide {
 
+/// FCL's BVH model whose local bounding box is computed once, when it is built. FCL's CollisionObject recomputes
+/// it over every vertex each time one is made, and a pile makes one per part and probe: a scan's million vertices
+/// a time. Nothing moves a model's vertices after it is built, so the box stays right (and shared models across
+/// threads are only read).
+class PartBvh : public fcl::BVHModel<fcl::OBBd> {
+ public:
+  void computeLocalAABB() override {
+    if (computed_) return;
+    fcl::BVHModel<fcl::OBBd>::computeLocalAABB();
+    computed_ = true;
+  }
+
+ private:
+  bool computed_ = false;
+};
+
 inline std::shared_ptr<fcl::BVHModel<fcl::OBBd>> make_part_bvh(const core::Mesh& mesh) {
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBd>>();
+  auto bvh = std::make_shared<PartBvh>();
   std::vector<fcl::Vector3d> v(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> t;
   t.reserve(mesh.triangles.size());
@@ -22,6 +38,7 @@ inline std::shared_ptr<fcl::BVHModel<fcl::OBBd>> make_part_bvh(const core::Mesh&
   bvh->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
   bvh->addSubModel(v, t);
   bvh->endModel();
+  bvh->computeLocalAABB();
   return bvh;
 }
 

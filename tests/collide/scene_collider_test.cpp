@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "../../src/collide/part_bvh.h"
 #include "pinch/collide/gripper_collider.h"
 #include "pinch/collide/scene_collider.h"
 #include "pinch/io/mesh_import.h"
@@ -78,4 +79,17 @@ TEST(SceneCollider, ClosingBlockerSeesAPartBetweenTheOpenFingers) {
   const collide::SceneCollider alone(cube, {at}, g);
   EXPECT_TRUE(alone.closing_blocker(at, 0).free());
   EXPECT_EQ(alone.closing_blocker(at, -1), collide::Blocker::of_part(0));
+}
+
+// FCL recomputes a model's local box over every vertex for each collision object made of it; a part's model keeps
+// the box it was built with (a scan's million vertices for each of a pile's parts and probes otherwise)
+TEST(SceneCollider, APartsModelKeepsItsLocalBoxAcrossCollisionObjects) {
+  const core::Mesh box = test::box_mesh({0, 0, 0}, {20, 10, 4});
+  const auto bvh = collide::make_part_bvh(box);
+  EXPECT_TRUE(bvh->aabb_local.min_.isApprox(Eigen::Vector3d(-10, -5, -2)));
+  EXPECT_TRUE(bvh->aabb_local.max_.isApprox(Eigen::Vector3d(10, 5, 2)));
+  bvh->vertices[0] = fcl::Vector3d(100, 100, 100);  // not a move anything makes: it shows the box is not recomputed
+  const fcl::CollisionObjectd object(bvh, Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(bvh->aabb_local.max_.isApprox(Eigen::Vector3d(10, 5, 2)));
+  EXPECT_NEAR(object.getAABB().max_.x(), 10.0, 1e-12);
 }
