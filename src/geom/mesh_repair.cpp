@@ -1,5 +1,8 @@
 // Repair on import with CGAL's Polygon Mesh Processing and 3D alpha wrapping (one of the few CGAL translation units).
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
@@ -11,13 +14,18 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/alpha_wrap_3.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <queue>
 #include <stdexcept>
 
 #include "pinch/geom/mesh_report.h"
@@ -167,6 +175,169 @@ std::vector<int> self_intersecting_faces(const core::Mesh& mesh) {
 
 namespace {
 
+// A scan's missing side (the face it lay on), or a nut whose top face was lost: open cycles in one plane, a large
+// one around smaller ones, the region between them the missing face. Filled one by one, the smaller ones (a bore's
+// rim) would close what must stay open and the large one stays open, wrapped at its own size (a blob over the
+// bores); closed together, the region between them is triangulated flat and the bores stay open. A single cycle
+// (a dome's or a cup's rim: a sheet) is left to the wrap as before.
+constexpr double kCapFlatness = 0.02;  // every cycle vertex within this share of the large cycle's extent of its plane
+
+struct Cycle {
+  std::vector<SurfaceMesh::Vertex_index> v;
+  SurfaceMesh::Halfedge_index h;  // a border halfedge on it
+  double extent = 0;
+};
+
+std::vector<Cycle> boundary_cycles(const SurfaceMesh& sm) {
+  std::vector<SurfaceMesh::Halfedge_index> heads;
+  PMP::extract_boundary_cycles(sm, std::back_inserter(heads));
+  std::vector<Cycle> out;
+  for (auto h : heads) {
+    Cycle c{{}, h, 0.0};
+    CGAL::Bbox_3 box;
+    for (auto e : CGAL::halfedges_around_face(h, sm)) c.v.push_back(sm.source(e)), box += sm.point(sm.source(e)).bbox();
+    c.extent = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                         CGAL::square(box.zmax() - box.zmin()));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+using CapVb = CGAL::Triangulation_vertex_base_with_info_2<SurfaceMesh::Vertex_index, K>;
+using CapFb = CGAL::Constrained_triangulation_face_base_2<K, CGAL::Triangulation_face_base_with_info_2<int, K>>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<CapVb, CapFb>,
+                                                       CGAL::No_constraint_intersection_tag>;
+
+// nesting level of every face: 0 outside, +1 across each constrained edge (CGAL's polygon-with-holes example)
+void mark_levels(Cdt& cdt) {
+  for (auto f : cdt.all_face_handles()) f->info() = -1;
+  std::queue<std::pair<Cdt::Face_handle, int>> todo;
+  todo.emplace(cdt.infinite_face(), 0);
+  while (!todo.empty()) {
+    auto [f, level] = todo.front();
+    todo.pop();
+    if (f->info() != -1) continue;
+    f->info() = level;
+    for (int i = 0; i < 3; ++i) {
+      const auto n = f->neighbor(i);
+      if (n->info() == -1) todo.emplace(n, cdt.is_constrained({f, i}) ? level + 1 : level);
+    }
+  }
+}
+
+// The faces closing `group` (cycles[0] the large one) flat, oriented to continue the surface; empty when the
+// cycles do not make a plain region in their plane (crossing or doubled corners)
+std::vector<std::array<SurfaceMesh::Vertex_index, 3>> flat_cap(const SurfaceMesh& sm, const std::vector<const Cycle*>& group,
+                                                                const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes) {
+  Cdt cdt;
+  std::size_t corners = 0;
+  try {
+    for (const Cycle* c : group) {
+      std::vector<Cdt::Vertex_handle> vh;
+      for (auto v : c->v) {
+        const Point& p = sm.point(v);
+        const Eigen::Vector3d q = axes.transpose() * (Eigen::Vector3d(p.x(), p.y(), p.z()) - centre);
+        const std::size_t before = cdt.number_of_vertices();
+        vh.push_back(cdt.insert(K::Point_2(q.x(), q.y())));
+        if (cdt.number_of_vertices() == before) return {};  // two corners on one point of the plane
+        vh.back()->info() = v;
+        ++corners;
+      }
+      for (std::size_t k = 0; k < vh.size(); ++k) cdt.insert_constraint(vh[k], vh[(k + 1) % vh.size()]);
+    }
+  } catch (const std::exception&) {  // constraints that cross
+    return {};
+  }
+  if (cdt.number_of_vertices() != corners) return {};  // a constraint split where it met another
+  mark_levels(cdt);
+  std::vector<std::array<SurfaceMesh::Vertex_index, 3>> faces;
+  for (auto f : cdt.finite_face_handles())
+    if (f->info() % 2 == 1) faces.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  // the border halfedge source -> target must be one of the new faces' own edges
+  const auto s = sm.source(group[0]->h), t = sm.target(group[0]->h);
+  bool flip = true;
+  for (const auto& f : faces)
+    for (int k = 0; k < 3; ++k)
+      if (f[k] == s && f[(k + 1) % 3] == t) flip = false;
+  if (flip)
+    for (auto& f : faces) std::swap(f[1], f[2]);
+  return faces;
+}
+
+// The group's cycles in `m` with their ears trimmed, the large one first: a ragged rim's face with two edges on
+// the rim, whose third edge a flat cap would have to take a second time. Cycles of three are kept whole.
+std::vector<Cycle> trimmed_rims(SurfaceMesh& m, const std::vector<const Cycle*>& group) {
+  std::vector<Cycle> out;
+  for (const Cycle* c : group) {
+    SurfaceMesh::Halfedge_index seed = c->h;
+    for (bool trimmed = true; trimmed;) {
+      trimmed = false;
+      std::vector<SurfaceMesh::Halfedge_index> rim;
+      for (auto e : CGAL::halfedges_around_face(seed, m)) rim.push_back(e);
+      if (rim.size() <= 3) break;
+      for (std::size_t k = 0; k < rim.size() && !trimmed; ++k) {
+        const auto h = rim[k], n = rim[(k + 1) % rim.size()];
+        const auto f = m.face(m.opposite(h));
+        if (f == SurfaceMesh::null_face() || f != m.face(m.opposite(n))) continue;
+        seed = rim[(k + rim.size() - 1) % rim.size()];
+        CGAL::Euler::remove_face(m.opposite(h), m);
+        trimmed = true;
+      }
+    }
+    Cycle t{{}, seed, c->extent};
+    for (auto e : CGAL::halfedges_around_face(seed, m)) t.v.push_back(m.source(e));
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+// each large open cycle with the cycles in its plane and within its bounds, closed flat together (see above)
+void cap_flat_openings(SurfaceMesh& sm, const RepairOptions& o, double diagonal, RepairReport& r) {
+  std::vector<Cycle> cycles = boundary_cycles(sm);
+  std::stable_sort(cycles.begin(), cycles.end(), [](const Cycle& a, const Cycle& b) { return a.extent > b.extent; });
+  std::vector<bool> used(cycles.size(), false);
+  for (std::size_t i = 0; i < cycles.size(); ++i) {
+    const Cycle& big = cycles[i];
+    if (used[i] || (static_cast<int>(big.v.size()) <= o.max_hole_edges && big.extent <= o.max_hole_fraction * diagonal)) continue;
+    auto position = [&](SurfaceMesh::Vertex_index v) { const Point& p = sm.point(v); return Eigen::Vector3d(p.x(), p.y(), p.z()); };
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (auto v : big.v) centre += position(v);
+    centre /= static_cast<double>(big.v.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (auto v : big.v) cov += (position(v) - centre) * (position(v) - centre).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(cov);
+    Eigen::Matrix3d axes;  // the plane's two directions, then its normal
+    axes << pca.eigenvectors().col(2), pca.eigenvectors().col(1), pca.eigenvectors().col(0);
+    const double tol = kCapFlatness * big.extent;
+    auto flat = [&](const Cycle& c) {
+      return std::all_of(c.v.begin(), c.v.end(), [&](auto v) { return std::abs((position(v) - centre).dot(axes.col(2))) <= tol; });
+    };
+    if (!flat(big)) continue;
+    std::vector<const Cycle*> group{&big};
+    std::vector<std::size_t> members;
+    for (std::size_t j = i + 1; j < cycles.size(); ++j)
+      if (!used[j] && (position(cycles[j].v[0]) - centre).norm() < big.extent && flat(cycles[j]))
+        group.push_back(&cycles[j]), members.push_back(j);
+    if (group.size() < 2) continue;
+    SurfaceMesh trial = sm;
+    std::vector<Cycle> rims = trimmed_rims(trial, group);
+    if (rims.size() < 2) continue;
+    std::vector<const Cycle*> closing;
+    for (const Cycle& c : rims) closing.push_back(&c);
+    const auto faces = flat_cap(trial, closing, centre, axes);
+    if (faces.empty()) continue;
+    bool ok = true;
+    for (const auto& f : faces) ok = ok && trial.add_face(f[0], f[1], f[2]) != SurfaceMesh::null_face();
+    if (!ok) continue;
+    sm = std::move(trial);
+    used[i] = true;
+    for (std::size_t j : members) used[j] = true;
+    ++r.openings_capped;
+    r.capped_cycles += static_cast<int>(group.size());
+    r.cap_faces += static_cast<int>(faces.size());
+  }
+}
+
 // true when triangle b lists the same three positions as a, in the same cyclic order
 bool same_winding(const std::array<Point, 3>& a, const std::array<Point, 3>& b) {
   for (int k = 0; k < 3; ++k)
@@ -200,11 +371,13 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
   SurfaceMesh sm;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
   r.stitched_edges += static_cast<int>(PMP::stitch_borders(sm));
+  K::Iso_cuboid_3 all = CGAL::bounding_box(points.begin(), points.end());
+  const double diagonal = std::sqrt(CGAL::squared_distance(all.min(), all.max()));
+  const int crossings_before = CGAL::is_closed(sm) ? 0 : count_self_intersections(sm);
+  cap_flat_openings(sm, o, diagonal, r);
   // holes: every boundary cycle, smallest first so the order of filling does not depend on the file's order
   std::vector<SurfaceMesh::Halfedge_index> cycles;
   PMP::extract_boundary_cycles(sm, std::back_inserter(cycles));
-  K::Iso_cuboid_3 all = CGAL::bounding_box(points.begin(), points.end());
-  const double diagonal = std::sqrt(CGAL::squared_distance(all.min(), all.max()));
   struct Hole { SurfaceMesh::Halfedge_index h; int edges; double extent; };
   std::vector<Hole> holes;
   for (auto h : cycles) {
@@ -216,7 +389,6 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
     holes.push_back({h, n, ext});
   }
   std::stable_sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.edges < b.edges; });
-  const int crossings_before = holes.empty() ? 0 : count_self_intersections(sm);
   for (const Hole& h : holes) {
     auto left_open = [&] {
       ++r.holes_left;
@@ -233,7 +405,7 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
   const StrayPieces stray = stray_pieces(sm, true);
   r.stray_pieces += static_cast<int>(stray.pieces.size());
   r.stray_faces += stray.faces;
-  if (r.holes_filled > 0) r.fill_self_intersections = std::max(0, count_self_intersections(sm) - crossings_before);
+  if (r.holes_filled > 0 || r.openings_capped > 0) r.fill_self_intersections = std::max(0, count_self_intersections(sm) - crossings_before);
   return sm;
 }
 

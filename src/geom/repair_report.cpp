@@ -16,6 +16,9 @@ std::vector<std::string> RepairReport::lines() const {
   add(split_vertices, "non-manifold vertices split");
   add(stitched_edges, "border edge pairs stitched");
   if (holes_filled > 0) out.push_back(std::to_string(holes_filled) + " holes filled with " + std::to_string(fill_faces) + " faces");
+  if (openings_capped > 0)
+    out.push_back(std::to_string(openings_capped) + " flat openings across " + std::to_string(capped_cycles) +
+                  " boundary cycles closed with " + std::to_string(cap_faces) + " faces, the inner cycles kept open");
   add(holes_left, "holes too large to fill, left open");
   if (stray_pieces > 0)
     out.push_back(std::to_string(stray_pieces) + " stray pieces enclosing almost no volume dropped (" +
@@ -37,17 +40,17 @@ std::string RepairReport::to_json() const {
   std::snprintf(buf, sizeof buf,
                 "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
                 "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
-                "\"fill_faces\": %d, \"fill_self_intersections\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"stray_pieces\": %d, \"stray_faces\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
+                "\"fill_faces\": %d, \"openings_capped\": %d, \"capped_cycles\": %d, \"cap_faces\": %d, \"fill_self_intersections\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"stray_pieces\": %d, \"stray_faces\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
                 "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
                 enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
-                split_vertices, stitched_edges, holes_filled, fill_faces, fill_self_intersections, holes_left, largest_hole_left, stray_pieces, stray_faces, self_intersections,
+                split_vertices, stitched_edges, holes_filled, fill_faces, openings_capped, capped_cycles, cap_faces, fill_self_intersections, holes_left, largest_hole_left, stray_pieces, stray_faces, self_intersections,
                 wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
   return buf;
 }
 
 bool RepairReport::changed() const {
   return degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
-         holes_filled || stray_pieces || wrapped;
+         holes_filled || openings_capped || stray_pieces || wrapped;
 }
 
 }  // namespace pinch::geom

@@ -7,6 +7,7 @@
 
 #include "pinch/geom/conrod.h"
 #include "pinch/geom/hex_nut.h"
+#include "pinch/geom/inside.h"
 #include "pinch/geom/mesh_repair.h"
 #include "pinch/geom/messy_variants.h"
 #include "pinch/geom/part.h"
@@ -191,4 +192,57 @@ TEST(MeshRepair, TheReportReadsAsJsonAndLines) {
   bool said = false;
   for (const auto& l : p.repair.lines()) said |= l == "120 duplicate faces dropped (either winding)";
   EXPECT_TRUE(said);
+}
+
+namespace {
+// a ring (torus) of centre-line radius 30 mm and tube radius 8 mm, nu x nv quads in two triangles each
+core::Mesh ring(int nu, int nv) {
+  core::Mesh m;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      m.vertices.emplace_back((30 + 8 * std::cos(v)) * std::cos(u), (30 + 8 * std::cos(v)) * std::sin(u), 8 * std::sin(v));
+    }
+  auto at = [&](int i, int j) { return (i % nu) * nv + j % nv; };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+}  // namespace
+
+// A lost face around a bore (the nut's top) or a scan's missing underside around the ring's hole: the cycles in one
+// plane are closed together, flat, and the bore stays open; filled one by one, the bore was capped and the outside
+// wrapped at its own size, a solid blob.
+TEST(MeshRepair, AFlatOpeningAroundABoreIsClosedFlatAndTheBoreStaysOpen) {
+  const core::Mesh nut = geom::make_hex_nut_mesh();
+  const geom::Part clean = geom::make_part(nut, "nut");
+  for (const auto& v : geom::messy_variants(nut)) {
+    if (v.name != "cut_open") continue;
+    const geom::Part p = geom::make_part(v.mesh, "nut_cut_open");
+    EXPECT_EQ(p.repair.openings_capped, 1);
+    EXPECT_EQ(p.repair.capped_cycles, 2);
+    EXPECT_FALSE(p.repair.wrapped);
+    EXPECT_TRUE(p.report.closed);
+    EXPECT_NEAR(p.report.volume, clean.report.volume, 1e-6 * clean.report.volume);  // cut at the top face's own plane
+    EXPECT_FALSE(geom::is_inside(p.mesh, clean.report.centre_of_mass));              // the bore is open
+  }
+  // the ring cut below z = -5 by its triangles' centroids: a ragged rim with ears, trimmed before the cap
+  core::Mesh cut = ring(200, 80);
+  std::erase_if(cut.triangles, [&](const Eigen::Vector3i& t) {
+    return cut.vertices[t[0]].z() + cut.vertices[t[1]].z() + cut.vertices[t[2]].z() < -15.0;
+  });
+  const geom::Part r = geom::make_part(cut, "ring_cut");
+  EXPECT_EQ(r.repair.openings_capped, 1);
+  EXPECT_FALSE(r.repair.wrapped);
+  EXPECT_TRUE(r.report.closed);
+  // the torus less the tube's segment below the cap, (pi r^2 - segment(d)) 2 pi R: the ragged rim lies within one
+  // tube step (0.5 mm at z = -5) above the cut, and the cap on the rim's plane
+  auto below = [](double d) { return (M_PI * 64 - (64 * std::acos(d / 8) - d * std::sqrt(64 - d * d))) * 2 * M_PI * 30; };
+  EXPECT_GT(r.report.volume, below(4.4));
+  EXPECT_LT(r.report.volume, below(5.0));
+  EXPECT_FALSE(geom::is_inside(r.mesh, Eigen::Vector3d(0, 0, 0)));  // the ring's hole
+  EXPECT_TRUE(geom::is_inside(r.mesh, Eigen::Vector3d(30, 0, -4)));   // the tube just above the cut
 }

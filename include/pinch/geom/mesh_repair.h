@@ -44,6 +44,11 @@ struct RepairReport {
   int stitched_edges = 0;       ///< pairs of coincident border edges joined
   int holes_filled = 0;         ///< boundary cycles closed by triangulation
   int fill_faces = 0;           ///< faces added to fill them
+  /// flat openings closed whole: a large open cycle and the cycles in its plane within it (a lost face around its
+  /// bores), the region between them triangulated, the bores left open
+  int openings_capped = 0;
+  int capped_cycles = 0;        ///< the boundary cycles they had
+  int cap_faces = 0;            ///< faces added to close them
   /// face pairs the fills made cross: a cut face's outline and its bores, each filled on its own, overlap. The
   /// solid is still right for the inside test (the overlaps cancel), but the suggested skeleton may suffer.
   int fill_self_intersections = 0;
