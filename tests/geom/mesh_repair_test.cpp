@@ -12,6 +12,7 @@
 #include "pinch/geom/messy_variants.h"
 #include "pinch/geom/part.h"
 #include "pinch/geom/weld.h"
+#include "support/ring_mesh.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -194,25 +195,6 @@ TEST(MeshRepair, TheReportReadsAsJsonAndLines) {
   EXPECT_TRUE(said);
 }
 
-namespace {
-// a ring (torus) of centre-line radius 30 mm and tube radius 8 mm, nu x nv quads in two triangles each
-core::Mesh ring(int nu, int nv) {
-  core::Mesh m;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-      m.vertices.emplace_back((30 + 8 * std::cos(v)) * std::cos(u), (30 + 8 * std::cos(v)) * std::sin(u), 8 * std::sin(v));
-    }
-  auto at = [&](int i, int j) { return (i % nu) * nv + j % nv; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return m;
-}
-}  // namespace
-
 // A lost face around a bore (the nut's top) or a scan's missing underside around the ring's hole: the cycles in one
 // plane are closed together, flat, and the bore stays open; filled one by one, the bore was capped and the outside
 // wrapped at its own size, a solid blob.
@@ -230,7 +212,7 @@ TEST(MeshRepair, AFlatOpeningAroundABoreIsClosedFlatAndTheBoreStaysOpen) {
     EXPECT_FALSE(geom::is_inside(p.mesh, clean.report.centre_of_mass));              // the bore is open
   }
   // the ring cut below z = -5 by its triangles' centroids: a ragged rim with ears, trimmed before the cap
-  core::Mesh cut = ring(200, 80);
+  core::Mesh cut = test::ring_mesh(200, 80);
   std::erase_if(cut.triangles, [&](const Eigen::Vector3i& t) {
     return cut.vertices[t[0]].z() + cut.vertices[t[1]].z() + cut.vertices[t[2]].z() < -15.0;
   });

@@ -11,6 +11,7 @@
 #include "pinch/geom/inside.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/grasp/generate.h"
+#include "support/ring_mesh.h"
 #include "support/test_paths.h"
 
 using namespace pinch;
@@ -54,31 +55,12 @@ TEST(SkeletonSuggestion, TheConrodGetsItsRingAndBeamInsideTheSolid) {
   EXPECT_EQ(again.skeleton.segments, k.segments);
 }
 
-namespace {
-// a ring (torus) of centre-line radius 30 mm and tube radius 8 mm, nu x nv quads in two triangles each
-core::Mesh ring(int nu, int nv) {
-  core::Mesh m;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
-      m.vertices.emplace_back((30 + 8 * std::cos(v)) * std::cos(u), (30 + 8 * std::cos(v)) * std::sin(u), 8 * std::sin(v));
-    }
-  auto at = [&](int i, int j) { return (i % nu) * nv + j % nv; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return m;
-}
-}  // namespace
-
 // A scan's count of triangles is clustered and wrapped before the remeshing (a minute's collapse otherwise): the
 // fine ring's suggestion is the same loop along the centre line as a coarse ring's, which is remeshed as it is.
 TEST(SkeletonSuggestion, AFineScansLoopIsFoundOnACoarseWrapAsACoarseMeshsIs) {
   for (const auto& [nu, nv] : {std::pair{100, 40}, std::pair{420, 250}}) {
     SCOPED_TRACE(nu * nv * 2);
-    const geom::Part p = geom::make_part(ring(nu, nv), "ring");
+    const geom::Part p = geom::make_part(test::ring_mesh(nu, nv), "ring");
     const geom::SkeletonSuggestion s = geom::suggest_skeleton(p);
     const bool wrapped = std::any_of(s.warnings.begin(), s.warnings.end(),
                                      [](const std::string& w) { return w.find("alpha wrap") != std::string::npos; });
