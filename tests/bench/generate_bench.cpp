@@ -1,7 +1,14 @@
 // Benchmarks of the offline stage on the bundled con-rod (run by hand or by scripts/bench; never by ctest).
 #include <benchmark/benchmark.h>
 
+#include <random>
+
 #include "pinch/describe/gripper_file.h"
+#include "pinch/geom/conrod.h"
+#include "pinch/geom/messy_variants.h"
+#include "pinch/geom/triangle_index.h"
+#include "pinch/geom/weld.h"
+#include "pinch/grasp/contacts.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/hold_probability.h"
 #include "pinch/grasp/load_resistance.h"
@@ -114,5 +121,26 @@ static void BM_HoldProbabilityConrod100Draws(benchmark::State& state) {
   state.counters["robust"] = static_cast<double>(set.scores.count(core::GraspScores::kRobust));
 }
 BENCHMARK(BM_HoldProbabilityConrod100Draws)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// contacts_at on a fine scanner's export (the scan-like con-rod cut in sixteen, 1.15M triangles): one section a
+// query through the triangle index, as the pile's loads and p_hold's draws make them
+static void BM_ContactsAtDenseScan(benchmark::State& state) {
+  const core::Mesh mesh = geom::weld(geom::subdivided(geom::make_scanned_conrod_mesh({}, {}), 2)).mesh;
+  const geom::TriangleIndex index(mesh);
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> y(10, 110), u(-1, 1);
+  std::vector<Eigen::Isometry3d> poses(200, Eigen::Isometry3d::Identity());
+  for (auto& T : poses) {
+    T.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    T.translation() = Eigen::Vector3d(0, y(rng), 0);
+  }
+  std::vector<geom::SectionSegment> section;
+  std::vector<core::Contact> contacts;
+  for (auto _ : state)
+    for (const auto& T : poses) benchmark::DoNotOptimize(grasp::contacts_at(index, gripper, T, core::Params{}.epsilon, section, contacts));
+  state.counters["queries/s"] = benchmark::Counter(static_cast<double>(poses.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ContactsAtDenseScan)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
