@@ -188,18 +188,22 @@ struct Cycle {
   double extent = 0;
 };
 
+// the boundary cycle through border halfedge h: its corners and its box's diagonal
+Cycle cycle_at(const SurfaceMesh& sm, SurfaceMesh::Halfedge_index h) {
+  Cycle c{{}, h, 0.0};
+  CGAL::Bbox_3 box;
+  for (auto e : CGAL::halfedges_around_face(h, sm)) c.v.push_back(sm.source(e)), box += sm.point(sm.source(e)).bbox();
+  c.extent = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                       CGAL::square(box.zmax() - box.zmin()));
+  return c;
+}
+
+// every boundary cycle, in CGAL's order
 std::vector<Cycle> boundary_cycles(const SurfaceMesh& sm) {
   std::vector<SurfaceMesh::Halfedge_index> heads;
   PMP::extract_boundary_cycles(sm, std::back_inserter(heads));
   std::vector<Cycle> out;
-  for (auto h : heads) {
-    Cycle c{{}, h, 0.0};
-    CGAL::Bbox_3 box;
-    for (auto e : CGAL::halfedges_around_face(h, sm)) c.v.push_back(sm.source(e)), box += sm.point(sm.source(e)).bbox();
-    c.extent = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                         CGAL::square(box.zmax() - box.zmin()));
-    out.push_back(std::move(c));
-  }
+  for (auto h : heads) out.push_back(cycle_at(sm, h));
   return out;
 }
 
@@ -284,9 +288,7 @@ std::vector<Cycle> trimmed_rims(SurfaceMesh& m, const std::vector<const Cycle*>&
         trimmed = true;
       }
     }
-    Cycle t{{}, seed, c->extent};
-    for (auto e : CGAL::halfedges_around_face(seed, m)) t.v.push_back(m.source(e));
-    out.push_back(std::move(t));
+    out.push_back(cycle_at(m, seed));
   }
   return out;
 }
@@ -320,8 +322,7 @@ void cap_flat_openings(SurfaceMesh& sm, const RepairOptions& o, double diagonal,
         group.push_back(&cycles[j]), members.push_back(j);
     if (group.size() < 2) continue;
     SurfaceMesh trial = sm;
-    std::vector<Cycle> rims = trimmed_rims(trial, group);
-    if (rims.size() < 2) continue;
+    const std::vector<Cycle> rims = trimmed_rims(trial, group);
     std::vector<const Cycle*> closing;
     for (const Cycle& c : rims) closing.push_back(&c);
     const auto faces = flat_cap(trial, closing, centre, axes);
@@ -376,25 +377,14 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
   const int crossings_before = CGAL::is_closed(sm) ? 0 : count_self_intersections(sm);
   cap_flat_openings(sm, o, diagonal, r);
   // holes: every boundary cycle, smallest first so the order of filling does not depend on the file's order
-  std::vector<SurfaceMesh::Halfedge_index> cycles;
-  PMP::extract_boundary_cycles(sm, std::back_inserter(cycles));
-  struct Hole { SurfaceMesh::Halfedge_index h; int edges; double extent; };
-  std::vector<Hole> holes;
-  for (auto h : cycles) {
-    int n = 0;
-    CGAL::Bbox_3 box;
-    for (auto e : CGAL::halfedges_around_face(h, sm)) ++n, box += sm.point(sm.target(e)).bbox();
-    const double ext = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                 CGAL::square(box.zmax() - box.zmin()));
-    holes.push_back({h, n, ext});
-  }
-  std::stable_sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.edges < b.edges; });
-  for (const Hole& h : holes) {
+  std::vector<Cycle> holes = boundary_cycles(sm);
+  std::stable_sort(holes.begin(), holes.end(), [](const Cycle& a, const Cycle& b) { return a.v.size() < b.v.size(); });
+  for (const Cycle& h : holes) {
     auto left_open = [&] {
       ++r.holes_left;
       r.largest_hole_left = std::max(r.largest_hole_left, h.extent);
     };
-    if (h.edges > o.max_hole_edges || h.extent > o.max_hole_fraction * diagonal) { left_open(); continue; }
+    if (static_cast<int>(h.v.size()) > o.max_hole_edges || h.extent > o.max_hole_fraction * diagonal) { left_open(); continue; }
     std::vector<SurfaceMesh::Face_index> added;
     PMP::triangulate_hole(sm, h.h, std::back_inserter(added));
     if (added.empty()) { left_open(); continue; }

@@ -115,21 +115,10 @@ void TriangleIndex::visit_cluster(std::size_t c, const Eigen::Vector3d& centre, 
 }
 
 namespace {
-// A set of small integers as bits: marking is O(1) and reading them back in ascending order skips 64 at a time,
-// so a query returns its answer sorted without sorting it.
+// A set of small integers as bits: marking is O(1), and only the words a query marked are read back, in
+// ascending order, and cleared; a query returns its answer sorted without sorting it, and costs nothing per
+// triangle of a scan's million that it does not meet.
 struct Bits {
-  std::vector<std::uint64_t> words;
-  void reset(std::size_t n) { words.assign((n + 63) / 64, 0); }
-  void set(std::size_t i) { words[i >> 6] |= std::uint64_t{1} << (i & 63); }
-  template <class F>
-  void each(F&& f) const {
-    for (std::size_t w = 0; w < words.size(); ++w)
-      for (std::uint64_t b = words[w]; b; b &= b - 1) f(static_cast<int>(w * 64 + static_cast<std::size_t>(std::countr_zero(b))));
-  }
-};
-// The same set for one plane query of a scan's million triangles: only the words it marks are read back and
-// cleared, in ascending order, rather than a bit per triangle of the mesh each query.
-struct SparseBits {
   std::vector<std::uint64_t> words;  // all zero between queries
   std::vector<std::size_t> marked;   // the words made non-zero
   void reserve(std::size_t n) {
@@ -156,7 +145,7 @@ TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, 
   Near out;
   thread_local Bits kept;
   thread_local std::vector<int> position;  // of each kept triangle in out.triangles
-  kept.reset(mesh_->triangles.size());
+  kept.reserve(mesh_->triangles.size());
   if (position.size() < mesh_->triangles.size()) position.resize(mesh_->triangles.size());
   std::size_t last = balls_.size();
   visit(centre, radius, [](const Eigen::Vector4d&) { return true; }, [&](std::size_t c, int t) {
@@ -164,7 +153,7 @@ TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, 
     out.members.back().push_back(t);
     kept.set(static_cast<std::size_t>(t));
   });
-  kept.each([&](int t) { position[t] = static_cast<int>(out.triangles.size()), out.triangles.push_back(t); });
+  kept.take([&](int t) { position[t] = static_cast<int>(out.triangles.size()), out.triangles.push_back(t); });
   for (auto& m : out.members)
     for (int& t : m) t = position[t];
   return out;
@@ -172,7 +161,7 @@ TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, 
 
 void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,
                                   const Eigen::Vector3d& normal, std::vector<int>& out) const {
-  thread_local SparseBits kept;
+  thread_local Bits kept;
   kept.reserve(mesh_->triangles.size());
   visit(centre, radius, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal); },
         [&](std::size_t, int t) { kept.set(static_cast<std::size_t>(t)); });
@@ -183,12 +172,12 @@ void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, 
 void TriangleIndex::select(const Near& near, const std::function<bool(const Eigen::Vector4d&)>& keep,
                            std::vector<int>& positions) {
   thread_local Bits take;
-  take.reset(near.triangles.size());
+  take.reserve(near.triangles.size());
   for (std::size_t c = 0; c < near.balls.size(); ++c)
     if (keep(near.balls[c]))
       for (int i : near.members[c]) take.set(static_cast<std::size_t>(i));
   positions.clear();
-  take.each([&](int i) { positions.push_back(i); });
+  take.take([&](int i) { positions.push_back(i); });
 }
 
 void TriangleIndex::crossing(const Near& near, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
