@@ -109,7 +109,7 @@ pinch_plugin(sdformat SOURCES src/describe/sdf_reader.cpp DEPS pinch_describe sd
 pinch_module(collide
   SOURCES src/collide/gripper_collider.cpp src/collide/scene_collider.cpp src/collide/triangle_tree.cpp
   DEPS pinch_core
-  PRIVATE_DEPS fcl)
+  PRIVATE_DEPS fcl Qhull::qhull_r)
 pinch_module(geom
   SOURCES src/geom/weld.cpp src/geom/mesh_report.cpp src/geom/cross_section.cpp src/geom/triangle_index.cpp src/geom/inside.cpp
           src/geom/average_radius.cpp src/geom/sdf_mesher.cpp src/geom/ray_chord.cpp

@@ -32,13 +32,14 @@ struct PileFigures {
 PileFigures rate_piles(const io::BatchJob& job, const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
                        const std::vector<Eigen::Isometry3d>& top) {
   PileFigures f;
-  const bin_picking::PileModel model(part.solid(), skeleton, part.report.centre_of_mass);
+  const bin_picking::PartPileModels models(part, skeleton);
+  const bin_picking::PileModel& model = models.model;
   for (int p = 0; p < job.piles; ++p) {
     core::PileSpec spec;
     spec.count = job.count;
     spec.seed = job.seed + static_cast<unsigned>(p);
     const core::Pile pile = bin_picking::simulate_pile(model, spec);
-    const collide::SceneCollider scene(part.mesh, pile.poses, gripper, pile.spec.walls);
+    const collide::SceneCollider scene(models.surface(), pile.poses, gripper, pile.spec.walls);
     const bin_picking::PileRating r = bin_picking::evaluate_pile(scene, pile, top);
     f.options += r.valid_options();
     if (!job.picks || r.ranked.empty()) continue;

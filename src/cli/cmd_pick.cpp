@@ -43,15 +43,15 @@ struct Picker {
   const bin_picking::PickSpec spec;
   const RatedPileInputs in;
   const core::Skeleton skeleton;
-  const bin_picking::PileModel model;
+  const bin_picking::PartPileModels models;  // the scene shares the solid's BVH when the solid is the surface
   const collide::SceneCollider scene;
   nlohmann::json picks = nlohmann::json::array();
   int tried = 0, succeeded = 0;
 
   explicit Picker(const Opts& opts)
       : o(opts), spec(o.physics->spec()), in(load_rated_pile_inputs(o.pile, o.grasps, o.gripper, o.part_args)),
-        skeleton(io::read_skeleton(o.skeleton)), model(in.part.solid(), skeleton, in.part.report.centre_of_mass),
-        scene(in.part.mesh, in.pile.poses, in.gripper, in.pile.spec.walls) {
+        skeleton(io::read_skeleton(o.skeleton)), models(in.part, skeleton),
+        scene(models.surface(), in.pile.poses, in.gripper, in.pile.spec.walls) {
     if (o.grasp >= 0 && o.part < 0) throw core::InputError("", "--grasp", "needs --part");
     if (o.part >= static_cast<int>(in.pile.poses.size()))
       throw core::InputError(o.pile, "--part", "the pile has " + std::to_string(in.pile.poses.size()) + " parts");
@@ -84,7 +84,7 @@ struct Picker {
   void pick_at(const char* name, int part, int g, const Eigen::Isometry3d& world_T_gripper, const io::GraspSelection* scores,
                const Eigen::Isometry3d* turned = nullptr) {
     const int every = o.frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / spec.time_step));
-    const bin_picking::PickResult r = bin_picking::simulate_pick(model, in.pile, part, world_T_gripper, in.gripper, spec, every);
+    const bin_picking::PickResult r = bin_picking::simulate_pick(models.model, in.pile, part, world_T_gripper, in.gripper, spec, every);
     if (!o.frames.empty())
       write_pick_frames(o.frames, std::string(name) + "_" + std::to_string(tried), in.part, in.pile, part, in.gripper, r, 960, 540);
     nlohmann::json p{{"set", name}, {"part", part}, {"grasp", g}, {"outcome", bin_picking::name(r.outcome)},

@@ -14,6 +14,8 @@
 #include "part_bvh.h"
 #include "triangle_tree.h"
 
+#include <libqhull_r/qhull_ra.h>  // last: its True, False and helper macros
+
 namespace pinch::collide {
 
 struct SceneCollider::Impl {
@@ -34,13 +36,48 @@ struct SceneCollider::Impl {
 struct PartModel::Impl {
   std::shared_ptr<fcl::BVHModel<fcl::OBBd>> bvh;
   std::shared_ptr<const TriangleTree> tree;
-  std::vector<Eigen::Vector3d> vertices;
+  /// the vertices of the hull of the part's vertices, and how far (mm) any vertex may lie outside it: a box about
+  /// them, grown by that, holds the part at any pose, and a scan's million vertices are not walked per pose
+  std::vector<Eigen::Vector3d> hull;
+  double outside = 0.0;
 };
+
+namespace {
+// The vertices of the convex hull of `points` (qhull's, as input points) and qhull's bound on how far outside it
+// an input point may lie; all the points (and 0) where qhull cannot build a hull (a flat or tiny part).
+std::pair<std::vector<Eigen::Vector3d>, double> hull_of(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<coordT> coords(points.size() * 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) coords[i * 3 + k] = points[i][k];
+  static thread_local FILE* sink = std::fopen("/dev/null", "w");
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, sink);
+  char options[] = "qhull";
+  std::pair<std::vector<Eigen::Vector3d>, double> out{points, 0.0};
+  if (points.size() >= 4 && qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, sink) == qh_ERRnone) {
+    std::vector<int> ids;
+    vertexT* vertex;
+    FORALLvertices ids.push_back(qh_pointid(qh, vertex->point));
+    std::sort(ids.begin(), ids.end());
+    out.first.clear();
+    for (int id : ids) out.first.push_back(points[static_cast<std::size_t>(id)]);
+    out.second = qh->max_outside + qh->DISTround;
+  }
+  int curlong = 0, totlong = 0;
+  qh_freeqhull(qh, !qh_ALL);
+  qh_memfreeshort(qh, &curlong, &totlong);
+  return out;
+}
+}  // namespace
 
 PartModel::PartModel(const core::Mesh& part) : impl_(std::make_shared<Impl>()) {
   impl_->bvh = make_part_bvh(part);
   impl_->tree = std::make_shared<const TriangleTree>(part);
-  impl_->vertices = part.vertices;
+  std::tie(impl_->hull, impl_->outside) = hull_of(part.vertices);
+  // and the rounding of T * v, some 1e-16 of the coordinates, far below this
+  const core::Bounds b = core::bounds(part);
+  if (!part.vertices.empty()) impl_->outside += 1e-9 * (b.diagonal() + b.max.cwiseAbs().maxCoeff() + b.min.cwiseAbs().maxCoeff());
 }
 PartModel::~PartModel() = default;
 
@@ -70,7 +107,9 @@ SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Is
   impl_->walls = walls;
   for (const auto& T : poses) {
     Eigen::AlignedBox3d box;
-    for (const auto& v : model.impl_->vertices) box.extend(T * v);
+    for (const auto& v : model.impl_->hull) box.extend(T * v);
+    const Eigen::Vector3d grow = Eigen::Vector3d::Constant(model.impl_->outside);
+    if (!box.isEmpty()) box = Eigen::AlignedBox3d(box.min() - grow, box.max() + grow);
     impl_->world_boxes.push_back(box);
     impl_->part_T_world.push_back(T.inverse());
   }

@@ -42,6 +42,13 @@ bool may_cut(const Eigen::Vector4d& ball, const Eigen::Vector3d& origin, const E
   return std::abs(offset.dot(normal)) <= ball[3] + kSlack * (offset.norm() + ball[3]);
 }
 
+// The same conservative test for the slab: the ball's extent along the axis overlaps [lo, hi].
+bool may_meet(const Eigen::Vector4d& ball, const TriangleIndex::Slab& slab) {
+  const Eigen::Vector3d offset = ball.head<3>() - slab.origin;
+  const double t = offset.dot(slab.axis), slack = kSlack * (offset.norm() + ball[3] + std::max(std::abs(slab.lo), std::abs(slab.hi)));
+  return t + ball[3] + slack >= slab.lo && t - ball[3] - slack <= slab.hi;
+}
+
 }  // namespace
 
 TriangleIndex::TriangleIndex(const core::Mesh& mesh) : mesh_(&mesh) {
@@ -159,15 +166,26 @@ TriangleIndex::Near TriangleIndex::near_clusters(const Eigen::Vector3d& centre, 
   return out;
 }
 
-void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,
-                                  const Eigen::Vector3d& normal, std::vector<int>& out) const {
+template <class Also>
+void TriangleIndex::kept_in_ball(const Eigen::Vector3d& centre, double radius, Also&& also, std::vector<int>& out) const {
   thread_local Bits kept;
   kept.reserve(mesh_->triangles.size());
-  visit(centre, radius, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal); },
-        [&](std::size_t, int t) { kept.set(static_cast<std::size_t>(t)); });
+  visit(centre, radius, also, [&](std::size_t, int t) { kept.set(static_cast<std::size_t>(t)); });
   out.clear();
   kept.take([&](int t) { out.push_back(t); });
 }
+
+void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,
+                                  const Eigen::Vector3d& normal, std::vector<int>& out) const {
+  kept_in_ball(centre, radius, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal); }, out);
+}
+
+void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin,
+                                  const Eigen::Vector3d& normal, const Slab& slab, std::vector<int>& out) const {
+  kept_in_ball(centre, radius, [&](const Eigen::Vector4d& ball) { return may_cut(ball, origin, normal) && may_meet(ball, slab); },
+               out);
+}
+
 
 void TriangleIndex::select(const Near& near, const std::function<bool(const Eigen::Vector4d&)>& keep,
                            std::vector<int>& positions) {

@@ -154,9 +154,15 @@ core::GraspStatus contacts_at(const geom::TriangleIndex& triangles, const core::
   section.clear();
   out.clear();
   thread_local std::vector<int> cut;
-  triangles.near_crossing(pose.translation(), core::grasp_region_radius(gripper) + 1e-6, pose.translation(), pose.linear().col(1), cut);
+  const core::GraspRegion region = core::grasp_region(gripper);
+  const Eigen::Vector3d& o = pose.translation();
+  const double radius = core::grasp_region_radius(gripper) + 1e-6;
+  // find_contacts reads only the section's segments within Psi_g's z band (where the pads are); a linkage hand's
+  // band moves with its pads, so it keeps the whole ball
+  if (region.pad_path) triangles.near_crossing(o, radius, o, pose.linear().col(1), cut);
+  else triangles.near_crossing(o, radius, o, pose.linear().col(1), {o, pose.linear().col(2), region.z_min, region.z_max}, cut);
   geom::slice_plane(triangles.mesh(), cut, pose, section);
-  return find_contacts(section, triangles.mesh(), pose, core::grasp_region(gripper), epsilon, out);
+  return find_contacts(section, triangles.mesh(), pose, region, epsilon, out);
 }
 
 }  // namespace pinch::grasp

@@ -93,3 +93,32 @@ TEST(SceneCollider, APartsModelKeepsItsLocalBoxAcrossCollisionObjects) {
   EXPECT_TRUE(bvh->aabb_local.max_.isApprox(Eigen::Vector3d(10, 5, 2)));
   EXPECT_NEAR(object.getAABB().max_.x(), 10.0, 1e-12);
 }
+
+// A part's box in the pile comes from the hull of its vertices; a flat part has none (qhull refuses it) and keeps
+// every vertex. Both agree with FCL's box-against-BVH answer at a turned pose: a box too small would miss hits.
+TEST(SceneCollider, AFlatAndASolidPartAreFoundWhereverTheirBoxesReach) {
+  core::Mesh flat;
+  flat.vertices = {{-30, -20, 0}, {30, -20, 0}, {30, 20, 0}, {-30, 20, 0}};
+  flat.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const core::Mesh sheet = flat, solid = test::box_mesh({0, 0, 0}, {60, 40, 6});
+  const core::GripperSpec g;
+  const Eigen::Isometry3d world_T_part = Move(10, -5, 400) * Eigen::AngleAxisd(0.9, Eigen::Vector3d(2, -1, 3).normalized());
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::normal_distribution<double> n(0, 1);
+  for (const core::Mesh* part : {&sheet, &solid}) {
+    const collide::SceneCollider scene(*part, {world_T_part}, g);
+    const collide::GripperCollider fcl(*part, g);
+    int hits = 0;
+    const int draws = 4000;
+    for (int i = 0; i < draws; ++i) {
+      Eigen::Isometry3d part_T_gripper(Move(70 * u(rng), 60 * u(rng), 60 * u(rng)));
+      part_T_gripper.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+      const bool ours = !scene.blocker(world_T_part * part_T_gripper, -1).free();
+      ASSERT_EQ(ours, fcl.collides(part_T_gripper)) << "draw " << i;
+      hits += ours;
+    }
+    EXPECT_GT(hits, draws / 10);
+    EXPECT_LT(hits, draws * 9 / 10);
+  }
+}

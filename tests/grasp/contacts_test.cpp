@@ -1,7 +1,12 @@
-// Cross-sections and ε-band contacts on a box and a cylinder, against answers worked out by hand.
+// Cross-sections and ε-band contacts on a box and a cylinder, against answers worked out by hand; the band query on a scan.
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "pinch/geom/conrod.h"
 #include "pinch/geom/cross_section.h"
+#include "pinch/geom/triangle_index.h"
+#include "pinch/geom/weld.h"
 #include "pinch/grasp/contacts.h"
 #include "support/test_paths.h"
 
@@ -132,4 +137,33 @@ TEST(Contacts, StatusesForEmptyTooWideAndOneSided) {
   c.clear();
   EXPECT_EQ(contacts_at(plate, Eigen::Isometry3d::Identity(), 3.0, c, g), core::GraspStatus::kContacts);
   EXPECT_EQ(c.size(), 4u);
+}
+
+// contacts_at offers find_contacts only the triangles whose clusters reach Psi_g's band; on a dense scan at random
+// poses it finds the contacts (and the status) that the section of every triangle in Psi_g's ball gives.
+TEST(Contacts, TheBandQueryOnAScanFindsWhatTheBallsSectionGives) {
+  const core::Mesh mesh = geom::weld(geom::make_scanned_conrod_mesh({}, {})).mesh;
+  const geom::TriangleIndex index(mesh);
+  const core::GripperSpec g;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> y(-10, 150), u(-1, 1), x(-8, 8);
+  int with_contacts = 0;
+  for (int i = 0; i < 150; ++i) {
+    Eigen::Isometry3d pose(Eigen::Translation3d(x(rng), y(rng), x(rng)));
+    pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    std::vector<core::Contact> whole, banded;
+    std::vector<geom::SectionSegment> scratch;
+    geom::slice_plane(mesh, geom::triangles_near(mesh, pose.translation(), core::grasp_region_radius(g) + 1e-6), pose, scratch);
+    const core::GraspStatus a = grasp::find_contacts(scratch, mesh, pose, core::grasp_region(g), 3.0, whole);
+    ASSERT_EQ(grasp::contacts_at(index, g, pose, 3.0, scratch, banded), a) << "pose " << i;
+    ASSERT_EQ(banded.size(), whole.size()) << "pose " << i;
+    for (std::size_t k = 0; k < whole.size(); ++k) {
+      EXPECT_EQ(banded[k].point, whole[k].point);
+      EXPECT_EQ(banded[k].normal, whole[k].normal);
+      EXPECT_EQ(banded[k].finger, whole[k].finger);
+    }
+    with_contacts += a == core::GraspStatus::kContacts;
+  }
+  EXPECT_GT(with_contacts, 20);  // the poses reach the part, and some are not
+  EXPECT_LT(with_contacts, 140);
 }

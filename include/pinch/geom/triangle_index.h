@@ -39,6 +39,16 @@ class TriangleIndex {
   void near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
                      std::vector<int>& out) const;
 
+  /// The slab lo <= axis . (x - origin) <= hi (unit axis, mm).
+  struct Slab {
+    Eigen::Vector3d origin, axis;
+    double lo, hi;
+  };
+  /// near_crossing without the clusters that lie wholly outside `slab`: a section that is clipped to that band
+  /// anyway (a grasp's Psi_g, a third of its ball) has the same segments inside it, in the same order.
+  void near_crossing(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
+                     const Slab& slab, std::vector<int>& out) const;
+
  private:
   const core::Mesh* mesh_;
   std::vector<int> order_;                ///< triangles cluster by cluster; cluster c is order_[c*kClusterSize ...]
@@ -50,6 +60,8 @@ class TriangleIndex {
   std::vector<double> group_reach_;
   template <class Also, class Keep>  // keep(cluster, triangle) for each triangle in the ball whose cluster's ball passes also
   void visit(const Eigen::Vector3d& centre, double radius, Also&& also, Keep&& keep) const;
+  template <class Also>  // the triangles of the ball whose cluster's ball passes also, ascending
+  void kept_in_ball(const Eigen::Vector3d& centre, double radius, Also&& also, std::vector<int>& out) const;
   template <class Also, class Keep>
   void visit_cluster(std::size_t c, const Eigen::Vector3d& centre, double radius, int n, Also& also, Keep& keep) const;
 };
