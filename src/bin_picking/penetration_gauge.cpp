@@ -5,16 +5,23 @@
 
 namespace pinch::bin_picking {
 
-PenetrationGauge::PenetrationGauge(const core::Mesh& mesh) : mesh_(mesh), queries_(mesh) {
+PenetrationGauge::PenetrationGauge(const core::Mesh& mesh) : mesh_(mesh) {}
+
+PenetrationGauge::Trees::Trees(const core::Mesh& mesh) : queries(mesh) {
   const int nv = static_cast<int>(mesh.vertices.size()), nt = static_cast<int>(mesh.triangles.size());
-  first_.assign(nv + 1, 0);
+  first.assign(nv + 1, 0);
   for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++first_[t[k] + 1];
-  for (int v = 0; v < nv; ++v) first_[v + 1] += first_[v];
-  triangles_.resize(first_[nv]);
-  std::vector<int> fill(first_.begin(), first_.end() - 1);
+    for (int k = 0; k < 3; ++k) ++first[t[k] + 1];
+  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  triangles.resize(first[nv]);
+  std::vector<int> fill(first.begin(), first.end() - 1);
   for (int t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) triangles_[fill[mesh.triangles[t][k]]++] = t;
+    for (int k = 0; k < 3; ++k) triangles[fill[mesh.triangles[t][k]]++] = t;
+}
+
+const PenetrationGauge::Trees& PenetrationGauge::trees() const {
+  std::call_once(built_, [this] { trees_ = std::make_unique<const Trees>(mesh_); });
+  return *trees_;
 }
 
 double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::vector<Eigen::Isometry3d>& poses, int a,
@@ -24,6 +31,8 @@ double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::v
   const auto pairs = scene.intersecting_triangles(a, b);
   double deepest = 0.0;
   if (pairs.empty()) return deepest;
+  const Trees& trees = this->trees();
+  const geom::MeshQueries& queries = trees.queries;
   std::vector<char> cut(nt), seen(nv);
   std::vector<int> stack, component;
   // The surface of `from` crosses `into` only in the triangles that intersect it, so the vertices joined by the
@@ -42,14 +51,14 @@ double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::v
         const int v0 = mesh.triangles[t][k];
         if (seen[v0]) continue;
         seen[v0] = 1;
-        if (!queries_.inside(into_T_from * mesh.vertices[v0])) continue;
+        if (!queries.inside(into_T_from * mesh.vertices[v0])) continue;
         component.assign(1, v0);
         stack.assign(1, v0);
         while (!stack.empty()) {
           const int v = stack.back();
           stack.pop_back();
-          for (int e = first_[v]; e < first_[v + 1]; ++e) {
-            const int u = triangles_[e];
+          for (int e = trees.first[v]; e < trees.first[v + 1]; ++e) {
+            const int u = trees.triangles[e];
             if (cut[u]) continue;
             for (int c = 0; c < 3; ++c) {
               const int w = mesh.triangles[u][c];
@@ -59,8 +68,8 @@ double PenetrationGauge::depth(const collide::SceneCollider& scene, const std::v
         }
         for (int w : component) {
           const Eigen::Vector3d q = into_T_from * mesh.vertices[w];
-          if (w != v0 && !queries_.inside(q)) continue;  // a vertex on the surface, within rounding
-          deepest = std::max(deepest, queries_.distance(q));
+          if (w != v0 && !queries.inside(q)) continue;  // a vertex on the surface, within rounding
+          deepest = std::max(deepest, queries.distance(q));
         }
       }
     }
