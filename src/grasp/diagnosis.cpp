@@ -18,6 +18,21 @@ std::string mm(double v) { return core::short_number(v, 3); }
 double scale_to_mm(io::Units u) {
   return u == io::Units::kMetre ? 1000.0 : u == io::Units::kInch ? 25.4 : 1.0;
 }
+
+// What a part too big for the gripper, or a skeleton it cannot reach around, shows: nearly every pose infeasible
+// for one reason. "" when no reason takes this share of the samples.
+constexpr double kMostlyInfeasible = 0.9;
+std::string infeasible_clause(const core::GraspSet& set) {
+  const std::size_t n = set.samples.size(), collide = set.count(core::GraspStatus::kCollision),
+                    wide = set.count(core::GraspStatus::kTooWide);
+  const auto share = [n](std::size_t k) { return ": " + std::to_string(k) + " of " + std::to_string(n) + " poses"; };
+  if (n > 0 && collide >= kMostlyInfeasible * n)
+    return share(collide) + " put the open gripper into the part; a wider gripper, or a skeleton along features its "
+                            "fingers reach around";
+  if (n > 0 && wide >= kMostlyInfeasible * n)
+    return share(wide) + " cut a section wider than the opening; a wider gripper, or a skeleton along thinner features";
+  return "";
+}
 }  // namespace
 
 FitCheck check_fit(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
@@ -78,7 +93,7 @@ std::string explain_no_robust(const core::GraspSet& set, const std::array<int, 3
            " rad), fewer than rho's " + std::to_string(rho[2]) + ": lower delta_phi or give a larger --radius";
   if (g.n_theta < rho[1])
     return "0 robust: only " + std::to_string(g.n_theta) + " values of theta, fewer than rho's " + std::to_string(rho[1]);
-  if (s.count(core::GraspScores::kStable) == 0) return "0 robust: no grasp is stable (q > 0 nowhere)";
+  if (s.count(core::GraspScores::kStable) == 0) return "0 robust: no grasp is stable (q > 0 nowhere)" + infeasible_clause(set);
   // the best neighbourhood: how many of its samples are feasible and stable
   int best = 0;
   const int hd = rho[0] / 2, ht = rho[1] / 2, hp = rho[2] / 2;
@@ -96,7 +111,7 @@ std::string explain_no_robust(const core::GraspSet& set, const std::array<int, 3
     best = std::max(best, good);
   }
   return "0 robust: no grasp has all " + std::to_string(rho[0] * rho[1] * rho[2]) +
-         " of its neighbourhood feasible and stable; the best has " + std::to_string(best);
+         " of its neighbourhood feasible and stable; the best has " + std::to_string(best) + infeasible_clause(set);
 }
 
 }  // namespace pinch::grasp

@@ -8,6 +8,7 @@
 #include "pinch/describe/gripper_file.h"
 #include "pinch/core/error.h"
 #include "pinch/geom/conrod.h"
+#include "pinch/grasp/diagnosis.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/score.h"
 #include "pinch/io/json_files.h"
@@ -145,4 +146,21 @@ TEST(Generate, EverySampleIsReportedOnceAsItIsEvaluated) {
     ASSERT_EQ(seen_score[i], expected) << i;
     if (expected) ASSERT_EQ(q_seen[i], set.scores.q[i]) << i;
   }
+}
+
+// A part too big for the gripper: every pose of the 50 mm box gripper along a skeleton through a 120 mm cube puts
+// a finger into it. The no-robust line says so and what to change; the con-rod's set has robust grasps and no line.
+TEST(Generate, APartTooBigForTheGripperIsToldWhyNothingIsRobust) {
+  const geom::Part cube = geom::make_part(test::box_mesh({0, 0, 0}, {120, 120, 120}), "cube.stl");
+  core::Skeleton s;
+  s.nodes = {{-30, 0, 0}, {30, 0, 0}};
+  s.segments = {{0, 1}};
+  core::Params p;
+  p.delta_d = 6.0;
+  const core::GraspSet set = grasp::generate_and_score(cube, s, bundled_gripper(), p);
+  ASSERT_EQ(set.count(core::GraspStatus::kCollision), set.samples.size());
+  const std::string why = grasp::explain_no_robust(set, p.rho);
+  EXPECT_NE(why.find(std::to_string(set.samples.size()) + " of " + std::to_string(set.samples.size()) +
+                     " poses put the open gripper into the part; a wider gripper"), std::string::npos) << why;
+  EXPECT_EQ(grasp::explain_no_robust(grasp::generate_and_score(bundled_conrod(), bundled_skeleton(), bundled_gripper(), p), p.rho), "");
 }
