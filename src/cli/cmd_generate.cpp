@@ -129,7 +129,7 @@ Generated generate_and_score(const Opts& o, const Inputs& in) {
     options.progress = [&qbar](std::size_t done, std::size_t total) { qbar.update(done, total); };
     const auto tq = std::chrono::steady_clock::now();
     grasp::score_grasps(r.set, in.params, options, &r.times);
-    r.set.scores.columns.emplace_back("lambda_patch", grasp::lambda_patch(in.part, in.gripper, in.params, r.set));
+    r.set.scores.columns.emplace_back("lambda_patch", grasp::lambda_patch(in.part, in.gripper, in.params, r.set, options.threads));
     if (in.params.draws > 0) {
       Progress mbar("p_hold", "robust grasps", !o.json);
       options.progress = [&mbar](std::size_t done, std::size_t total) { mbar.update(done, total); };

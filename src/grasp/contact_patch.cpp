@@ -2,11 +2,13 @@
 #include "pinch/grasp/contact_patch.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
 
+#include "pinch/core/parallel.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/grasp/load_resistance.h"
 
@@ -112,23 +114,12 @@ double pad_reach(const core::GripperSpec& gripper) {
 }
 
 PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>& near) {
-  PatchCandidates out;
-  out.corners.reserve(near.size());
-  out.spheres.reserve(near.size());
-  for (int t : near) {
-    const auto& f = mesh.triangles[t];
-    out.corners.push_back({mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]});
-    const geom::TriangleBall b = geom::triangle_ball(mesh, t);
-    out.spheres.emplace_back(b.c.x(), b.c.y(), b.c.z(), b.r);
-  }
+  PatchCandidates out{&mesh, {}};
+  out.clusters.triangles = near;
   return out;
 }
 
-PatchCandidates patch_candidates(const core::Mesh& mesh, geom::TriangleIndex::Near near) {
-  PatchCandidates out = patch_candidates(mesh, near.triangles);
-  out.clusters = std::move(near);
-  return out;
-}
+PatchCandidates patch_candidates(const core::Mesh& mesh, geom::TriangleIndex::Near near) { return {&mesh, std::move(near)}; }
 
 std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, const Eigen::Isometry3d& pose,
                                           const core::GripperSpec& gripper, double gap, double epsilon) {
@@ -141,25 +132,26 @@ std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, con
   const Eigen::Matrix3d R = gripper_T_part.linear();
   const Eigen::Vector3d o = gripper_T_part.translation();
   const double y_lo = g.y0, y_hi = g.y0 + kN * g.hy, z_lo = g.z0, z_hi = g.z0 + kN * g.hz;
-  // most triangles near the grasp point miss the pads' faces: by their clusters' balls, their own, then their corners
+  // most triangles near the grasp point miss the pads' faces: by their clusters' balls, then their corners
   const auto misses = [&](const Eigen::Vector4d& s, double slack) {
     const double yc = R.row(1).dot(s.head<3>()) + o.y(), zc = R.row(2).dot(s.head<3>()) + o.z(), w = s.w() + slack;
     return yc + w < y_lo || yc - w > y_hi || zc + w < z_lo || zc - w > z_hi;
   };
   thread_local std::vector<int> order;
-  if (candidates.clusters.balls.empty()) {
-    order.resize(candidates.corners.size());
+  const geom::TriangleIndex::Near& near = candidates.clusters;
+  if (near.balls.empty()) {
+    order.resize(near.triangles.size());
     std::iota(order.begin(), order.end(), 0);
   } else {
     // a cluster ball holds all its corners: missing the faces by more than rounding, all of them miss
     const double slack = 1e-9 * (1.0 + o.norm() + std::abs(y_lo) + std::abs(y_hi) + std::abs(z_lo) + std::abs(z_hi));
-    geom::TriangleIndex::select(candidates.clusters, [&](const Eigen::Vector4d& b) { return !misses(b, b.w() * 1e-9 + slack); }, order);
+    geom::TriangleIndex::select(near, [&](const Eigen::Vector4d& b) { return !misses(b, b.w() * 1e-9 + slack); }, order);
   }
-  for (int t : order) {
-    if (misses(candidates.spheres[t], 0.0)) continue;
-    const auto& c = candidates.corners[t];
+  const core::Mesh& mesh = *candidates.mesh;
+  for (int position : order) {
+    const int t = near.triangles[position];
     std::array<Eigen::Vector3d, 3> p;
-    for (int k = 0; k < 3; ++k) p[k] = gripper_T_part * c[k];
+    for (int k = 0; k < 3; ++k) p[k] = gripper_T_part * mesh.vertices[mesh.triangles[t][k]];
     if (std::max({p[0].y(), p[1].y(), p[2].y()}) < y_lo || std::min({p[0].y(), p[1].y(), p[2].y()}) > y_hi) continue;
     if (std::max({p[0].z(), p[1].z(), p[2].z()}) < z_lo || std::min({p[0].z(), p[1].z(), p[2].z()}) > z_hi) continue;
     // a triangle lying wholly more than ε behind what a pad has met so far cannot change its patch: not drawn for it
@@ -175,27 +167,33 @@ std::array<core::PadPatch, 2> pad_patches(const core::Mesh& mesh, const std::vec
 }
 
 std::vector<double> lambda_patch(const geom::Part& part, const core::GripperSpec& gripper, const core::Params& params,
-                                 const core::GraspSet& set) {
+                                 const core::GraspSet& set, int threads) {
   const LoadModel model = load_model(set, params);
   const double reach = pad_reach(gripper) + 1e-6;
   std::vector<double> out(set.samples.size(), 0.0);
   // the samples of one skeleton position share its point, so its triangles are gathered once (the scan through the
   // whole mesh is what a grasp would cost otherwise)
-  std::map<std::pair<int, int>, std::vector<std::size_t>> positions;
+  std::map<std::pair<int, int>, std::vector<std::size_t>> by_position;
   for (std::size_t i = 0; i < set.samples.size(); ++i)
     if ((set.scores.flags[i] & core::GraspScores::kRobust) && set.samples[i].status == core::GraspStatus::kContacts)
-      positions[{set.samples[i].index.segment, set.samples[i].index.i_d}].push_back(i);
+      by_position[{set.samples[i].index.segment, set.samples[i].index.i_d}].push_back(i);
+  std::vector<const std::vector<std::size_t>*> positions;
+  for (const auto& [position, samples] : by_position) positions.push_back(&samples);
   const geom::TriangleIndex triangles(part.mesh);
-  for (const auto& [position, samples] : positions) {
-    const PatchCandidates near =
-        patch_candidates(part.mesh, triangles.near_clusters(set.samples[samples.front()].pose.translation(), reach));
-    for (std::size_t i : samples) {
-      const core::GraspSample& g = set.samples[i];
-      const core::Contact* contacts = set.contacts.data() + g.contact_begin;
-      const auto pads = pad_patches(near, g.pose, gripper, contact_gap(contacts, g.contact_count, g.pose), params.epsilon);
-      out[i] = load_resistance(contacts, g.contact_count, g.pose, pads, straight_down_gravity(g.pose), model).lambda;
+  std::atomic<std::size_t> next{0};
+  core::run_workers(threads, positions.size(), [&] {
+    for (std::size_t w; (w = next++) < positions.size();) {
+      const std::vector<std::size_t>& samples = *positions[w];
+      const PatchCandidates near =
+          patch_candidates(part.mesh, triangles.near_clusters(set.samples[samples.front()].pose.translation(), reach));
+      for (std::size_t i : samples) {
+        const core::GraspSample& g = set.samples[i];
+        const core::Contact* contacts = set.contacts.data() + g.contact_begin;
+        const auto pads = pad_patches(near, g.pose, gripper, contact_gap(contacts, g.contact_count, g.pose), params.epsilon);
+        out[i] = load_resistance(contacts, g.contact_count, g.pose, pads, straight_down_gravity(g.pose), model).lambda;
+      }
     }
-  }
+  });
   return out;
 }
 

@@ -87,7 +87,7 @@ core::GraspSet generate_and_score(const geom::Part& part, const core::Skeleton& 
                                   const core::Params& params, const GenerateOptions& options) {
   core::GraspSet set = generate_grasps(part, skeleton, gripper, params, options);
   score_grasps(set, params, options);
-  set.scores.columns.emplace_back("lambda_patch", lambda_patch(part, gripper, params, set));
+  set.scores.columns.emplace_back("lambda_patch", lambda_patch(part, gripper, params, set, options.threads));
   if (params.draws > 0) set.scores.columns.emplace_back("p_hold", hold_probability(part, gripper, params, set, options));
   return set;
 }

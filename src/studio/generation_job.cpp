@@ -34,7 +34,7 @@ Job<core::GraspSet>::Work generation_work(const geom::Part& part, const core::Sk
     preview->update([](io::GraspSelection& p) { p.grasps.clear(); });  // from here on: the stable ones, as scored
     o.progress = [&control](std::size_t d, std::size_t t) { control.progress = double(t + d) / double(2 * t); };
     grasp::score_grasps(set, params, o);
-    set.scores.columns.emplace_back("lambda_patch", grasp::lambda_patch(part, gripper, params, set));
+    set.scores.columns.emplace_back("lambda_patch", grasp::lambda_patch(part, gripper, params, set, o.threads));
     return set;
   };
 }

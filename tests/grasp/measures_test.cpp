@@ -114,10 +114,11 @@ TEST(Measures, LambdaOfAGeneratedSetIsTheClosedFormOfItsOwnContacts) {
   EXPECT_LT(holding, contacts);
 }
 
-TEST(Measures, LambdaPatchIsTheClosedFormOverEachRobustGraspsOwnPatches) {
+TEST(Measures, LambdaPatchIsTheClosedFormOverEachRobustGraspsOwnPatchesOnAnyThreadCount) {
   const Generated& g = conrod_set();
-  const std::vector<double> column = grasp::lambda_patch(g.part, g.gripper, g.params, g.set);
+  const std::vector<double> column = grasp::lambda_patch(g.part, g.gripper, g.params, g.set, 2);
   ASSERT_EQ(column.size(), g.set.samples.size());
+  ASSERT_EQ(column, grasp::lambda_patch(g.part, g.gripper, g.params, g.set, 1));  // positions on threads: same column
   const grasp::LoadModel model = grasp::load_model(g.set, g.params);
   std::size_t below = 0, above = 0;
   std::vector<geom::SectionSegment> section;

@@ -33,13 +33,12 @@ double pad_reach(const core::GripperSpec& gripper);
 std::array<core::PadPatch, 2> pad_patches(const core::Mesh& mesh, const std::vector<int>& near, const Eigen::Isometry3d& pose,
                                           const core::GripperSpec& gripper, double gap, double epsilon);
 
-/// The triangles of `near` as pad_patches reads them: their corners and bounding spheres (centre, radius), part
-/// frame. lambda_patch makes them once per skeleton position, for all its orientations. From a cluster query, the
-/// clusters too: a pad then looks only at the clusters whose balls reach its face.
+/// The triangles of `near` as pad_patches reads them, from the mesh, which must outlive them. lambda_patch makes them
+/// once per skeleton position, for all its orientations. From a cluster query, the clusters too: a pad then looks
+/// only at the clusters whose balls reach its face (on a scan, a few of the hundreds of thousands near the point).
 struct PatchCandidates {
-  std::vector<std::array<Eigen::Vector3d, 3>> corners;
-  std::vector<Eigen::Vector4d> spheres;
-  geom::TriangleIndex::Near clusters;  ///< empty, or the query the triangles came from
+  const core::Mesh* mesh = nullptr;
+  geom::TriangleIndex::Near clusters;  ///< the triangles; their clusters' balls when they came from a cluster query
 };
 PatchCandidates patch_candidates(const core::Mesh& mesh, const std::vector<int>& near);
 PatchCandidates patch_candidates(const core::Mesh& mesh, geom::TriangleIndex::Near near);
@@ -50,8 +49,9 @@ std::array<core::PadPatch, 2> pad_patches(const PatchCandidates& candidates, con
 /// with each pad pressing its own patch, found where the grasp's contacts are. λ itself keeps the pad-sized disc, as
 /// both engines' pads have it where they touch at a point. Robust samples only, as p_hold: the patches cost more than
 /// the rest of λ, and a planner's sets are drawn from the robust ones.
+/// Skeleton positions run on `threads` (0: all cores); the column is the same for any count.
 std::vector<double> lambda_patch(const geom::Part& part, const core::GripperSpec& gripper, const core::Params& params,
-                                 const core::GraspSet& set);
+                                 const core::GraspSet& set, int threads = 0);
 
 /// The contacts' extent along the pinching axis (the pose's x), mm: how far the pads have closed.
 double contact_gap(const core::Contact* contacts, std::size_t count, const Eigen::Isometry3d& pose);
