@@ -35,14 +35,17 @@ class NormalGroups {
   using Cell = std::array<std::int64_t, 3>;
   explicit NormalGroups(const std::vector<BandPoint>& pts) : pts_(pts), used_(pts.size(), 0) {
     if (pts.size() <= kFewBandPoints) return;
-    for (std::size_t i = 0; i < pts.size(); ++i) cells_.emplace_back(cell(pts[i].normal, Eigen::Vector3d::Zero()), i);
+    cells_.reserve(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) cells_.push_back(key(cell(pts[i].normal, Eigen::Vector3d::Zero())) << kIndexBits | i);
     std::sort(cells_.begin(), cells_.end());
+    at_.resize(pts.size());
+    for (std::size_t r = 0; r < cells_.size(); ++r) at_[cells_[r] & kIndexMask] = static_cast<std::uint32_t>(r);
   }
   bool used(std::size_t i) const { return used_[i]; }
-  std::vector<Eigen::Vector2d> take(std::size_t i) {
-    std::vector<std::size_t> members;
+  const std::vector<Eigen::Vector2d>& take(std::size_t i) {
+    members_.clear();
     const auto consider = [&](std::size_t j) {
-      if (j >= i && !used_[j] && pts_[j].normal.dot(pts_[i].normal) > kEqualNormal) members.push_back(j);
+      if (j >= i && !used_[j] && pts_[j].normal.dot(pts_[i].normal) > kEqualNormal) members_.push_back(j);
     };
     if (cells_.empty()) {
       for (std::size_t j = i; j < pts_.size(); ++j) consider(j);
@@ -59,27 +62,49 @@ class NormalGroups {
       }
       for (int x = 0; x < count[0]; ++x)
         for (int y = 0; y < count[1]; ++y)
-          for (int z = 0; z < count[2]; ++z) visit({c[0] + steps[0][x], c[1] + steps[1][y], c[2] + steps[2][z]}, consider);
-      std::sort(members.begin(), members.end());
+          for (int z = 0; z < count[2]; ++z)
+            if (x || y || z) visit({c[0] + steps[0][x], c[1] + steps[1][y], c[2] + steps[2][z]}, consider);
+      // i's own cell from i on, where the sort put it: the earlier indices are not considered
+      const std::uint64_t own = cells_[at_[i]] >> kIndexBits;
+      for (std::size_t r = at_[i]; r < cells_.size() && (cells_[r] >> kIndexBits) == own; ++r) consider(cells_[r] & kIndexMask);
+      std::sort(members_.begin(), members_.end());
     }
-    std::vector<Eigen::Vector2d> group;
-    for (std::size_t j : members) used_[j] = 1, group.push_back(pts_[j].x);
-    return group;
+    group_.clear();
+    for (std::size_t j : members_) used_[j] = 1, group_.push_back(pts_[j].x);
+    return group_;
   }
 
  private:
+  // a cell and a point's index in one integer, so that the grid is a sort of plain integers: 11 bits per axis
+  // (a unit normal's cells lie in [-1001, 1000]; anything else, a non-unit or NaN normal, shares one cell, and
+  // the dot product test decides), then the index
+  static constexpr int kIndexBits = 31;
+  static constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
+  static constexpr std::int64_t kCellBias = 1024, kCellSpan = 2048;
   static Cell cell(const Eigen::Vector3d& n, const Eigen::Vector3d& offset) {
     Cell c;
-    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((n[k] + offset[k]) / kNormalCell));
+    for (int k = 0; k < 3; ++k) {
+      const double v = std::floor((n[k] + offset[k]) / kNormalCell);
+      c[k] = v >= -kCellBias && v < kCellSpan - kCellBias ? static_cast<std::int64_t>(v) : -kCellBias;
+    }
     return c;
   }
+  static std::uint64_t key(const Cell& c) {
+    std::uint64_t k = 0;
+    for (int a = 0; a < 3; ++a) k = k << 11 | static_cast<std::uint64_t>(std::clamp<std::int64_t>(c[a] + kCellBias, 0, kCellSpan - 1));
+    return k;
+  }
   template <class F> void visit(const Cell& c, const F& f) const {
-    auto it = std::lower_bound(cells_.begin(), cells_.end(), std::pair<Cell, std::size_t>{c, 0});
-    for (; it != cells_.end() && it->first == c; ++it) f(it->second);
+    const std::uint64_t k = key(c);
+    for (auto it = std::lower_bound(cells_.begin(), cells_.end(), k << kIndexBits); it != cells_.end() && (*it >> kIndexBits) == k; ++it)
+      f(static_cast<std::size_t>(*it & kIndexMask));
   }
   const std::vector<BandPoint>& pts_;
   std::vector<char> used_;
-  std::vector<std::pair<Cell, std::size_t>> cells_;  // sorted by cell, then index
+  std::vector<std::uint64_t> cells_;  // sorted: cell, then index
+  std::vector<std::uint32_t> at_;     // per point: where it is in cells_
+  std::vector<std::size_t> members_;
+  std::vector<Eigen::Vector2d> group_;
 };
 
 void emit_reduced(const std::vector<BandPoint>& pts, const Eigen::Isometry3d& pose, std::uint8_t finger,
