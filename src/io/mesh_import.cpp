@@ -175,6 +175,7 @@ RawMesh read_with_assimp(const std::string& path) {
   const std::optional<std::string> lowered = lowered_ascii_stl(path);
   const aiScene* scene = check(lowered ? importer.ReadFileFromMemory(lowered->data(), lowered->size(), 0, "stl")
                                        : importer.ReadFile(ec ? path : resolved.string(), 0));
+  std::size_t polygons = 0;  // faces of three corners or more: what is left once points and lines are removed
   for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
     const aiMesh* am = scene->mMeshes[k];
     if (!am || (am->mNumFaces && !am->mFaces) || (am->mNumVertices && !am->mVertices))
@@ -182,12 +183,17 @@ RawMesh read_with_assimp(const std::string& path) {
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       if (am->mFaces[f].mNumIndices == 0)  // a PLY face count of 0: the post-processing asserts on it too
         throw core::InputError(path, "faces[" + std::to_string(f) + "]", "a face with no vertices");
+      polygons += am->mFaces[f].mNumIndices >= 3;
       for (unsigned i = 0; i < am->mFaces[f].mNumIndices; ++i)
         if (!am->mFaces[f].mIndices || am->mFaces[f].mIndices[i] >= am->mNumVertices)
           throw core::InputError(path, "faces[" + std::to_string(f) + "]",
                                  "vertex index past the " + std::to_string(am->mNumVertices) + " vertices");
     }
   }
+  // assimp's own words for this are "No meshes remaining", after the post-processing dropped the points and lines
+  if (polygons == 0)
+    throw core::InputError(path, "faces", "no triangles or polygons, only points or lines: a point cloud or a wire "
+                                          "frame, where Pinch needs the part's surface as a mesh");
   // STL stores every corner on its own with its face's normal, so assimp's join of identical vertices finds almost
   // none there and costs a scan seconds; the weld joins them all by position anyway, keeping the same first-seen order
   const bool stl = lowered || lower_case(std::filesystem::path(path).extension().string()) == ".stl";

@@ -156,6 +156,28 @@ TEST(MeshImport, BadFilesGiveAnErrorNamingTheFile) {
   }
 }
 
+// A point cloud (vertex-only PLY) or a wire frame (OBJ lines) is named for what it is, not by assimp's "No meshes
+// remaining"; a single triangle beside the same points is a mesh
+TEST(MeshImport, APointCloudOrAWireFrameIsRefusedAsNoSurface) {
+  const std::string dir = test::temp_dir();
+  const std::string points = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  write(dir + "/cloud.ply", points + "end_header\n0 0 0\n1 0 0\n0 1 0\n");
+  write(dir + "/wire.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n");
+  for (const std::string name : {"cloud.ply", "wire.obj"}) {
+    SCOPED_TRACE(name);
+    try {
+      io::import_mesh(dir + "/" + name, io::Units::kMillimetre);
+      ADD_FAILURE() << "no error";
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(e.file(), dir + "/" + name);
+      EXPECT_EQ(e.field(), "faces");
+      EXPECT_NE(std::string(e.what()).find("only points or lines"), std::string::npos) << e.what();
+    }
+  }
+  write(dir + "/one.ply", points + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(io::import_mesh(dir + "/one.ply", io::Units::kMillimetre).mesh.triangles.size(), 1u);
+}
+
 TEST(MeshImport, ACrashInsideAssimpIsARefusalAndTheProgramGoesOn) {
   // assimp 5.2.5's OFF reader dies with a SEGV on this file (found by fuzz_mesh); it reads in a child process
   const std::string path = test::source_path("tests/data/bad/mesh/off_assimp_segv.off");
