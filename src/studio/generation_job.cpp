@@ -22,8 +22,11 @@ Job<core::GraspSet>::Work generation_work(const geom::Part& part, const core::Sk
     o.progress = [&control](std::size_t d, std::size_t t) { control.progress = double(d) / double(2 * t); };
     o.on_evaluated = [&preview](const core::GraspSample& g, double q) {
       preview->update([&](io::GraspSelection& p) {
-        if (std::isnan(q)) p.grasps.push_back({g.index, g.pose, 0.0, 0.0, 0.0});
-        else if (q > 0) p.grasps.push_back({g.index, g.pose, q, q, q});
+        if (!std::isnan(q) && !(q > 0)) return;
+        core::SelectedGrasp s;  // the preview's glyph: q, or 0 while not yet scored
+        s.index = g.index, s.pose = g.pose;
+        s.q = s.r = s.Q = std::isnan(q) ? 0.0 : q;
+        p.grasps.push_back(s);
       });
     };
     core::GraspSet set = grasp::generate_grasps(part, skeleton, gripper, params, o);
