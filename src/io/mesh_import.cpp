@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <functional>
@@ -21,6 +22,7 @@
 
 #include "child_process.h"
 #include "pinch/core/error.h"
+#include "pinch/core/short_number.h"
 
 #if defined(PINCH_THREAD_SANITIZED)
 #define PINCH_THREAD_SANITIZED_BUILD 1
@@ -434,6 +436,24 @@ Units resolve_units(const std::string& path, Units units, double opening_mm, Imp
 }
 }  // namespace
 
+namespace {
+// The importer (assimp, and STL itself) holds coordinates as 32-bit floats, whose step grows with the distance from
+// the origin: a part exported in a plant's coordinates, far from the origin, is rounded to that step. Past this
+// share of the part's size the rounding is told.
+constexpr double kFloatStepShare = 1e-3;
+std::string float_step_warning(const core::Mesh& mesh, double scale_to_mm) {
+  double far = 0.0;
+  for (const auto& v : mesh.vertices) far = std::max(far, v.cwiseAbs().maxCoeff());
+  const double size = core::bounds(mesh).diagonal();
+  const float f = static_cast<float>(far);
+  const double step = double(std::nextafter(f, std::numeric_limits<float>::infinity())) - double(f);
+  if (!(step > kFloatStepShare * size)) return "";
+  return "vertices lie up to " + core::short_number(far * scale_to_mm, 4) + " mm from the origin, where the file's 32-bit "
+         "floats are " + core::short_number(step * scale_to_mm, 3) + " mm apart: the part (" +
+         core::short_number(size * scale_to_mm, 4) + " mm across) is rounded to that step; export it near the origin";
+}
+}  // namespace
+
 ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -448,6 +468,7 @@ ImportedMesh import_mesh(const std::string& path, Units units, double opening_mm
   if (out.mesh.triangles.empty()) throw core::InputError(path, "triangles", "the file holds no triangles");
   out.units = resolve_units(path, units, opening_mm, out);
   out.scale_to_mm = scale_of(out.units);
+  if (const std::string w = float_step_warning(out.mesh, out.scale_to_mm); !w.empty()) out.warnings.push_back(w);
   for (auto& v : out.mesh.vertices) v *= out.scale_to_mm;
   return out;
 }

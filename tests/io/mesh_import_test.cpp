@@ -156,6 +156,30 @@ TEST(MeshImport, BadFilesGiveAnErrorNamingTheFile) {
   }
 }
 
+// A part exported far from the origin is rounded to the 32-bit floats' step there: a 40 mm box at 1e9 mm comes in
+// 64 mm across and is told so; at 1e5 mm (a step of 0.008 mm) it is not
+TEST(MeshImport, APartFarFromTheOriginIsToldItsFloatStep) {
+  const std::string dir = test::temp_dir();
+  const auto shifted = [](double offset) {
+    std::string o;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d c = corner(k, 40.0) + Eigen::Vector3d::Constant(offset);
+      o += "v " + std::to_string(c.x()) + " " + std::to_string(c.y()) + " " + std::to_string(c.z()) + "\n";
+    }
+    for (const auto& q : kQuads) o += "f " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " + std::to_string(q[2] + 1) + " " + std::to_string(q[3] + 1) + "\n";
+    return o;
+  };
+  write(dir + "/far.obj", shifted(1e9));
+  write(dir + "/near.obj", shifted(1e5));
+  const auto far = io::import_mesh(dir + "/far.obj", io::Units::kMillimetre);
+  EXPECT_DOUBLE_EQ(core::bounds(far.mesh).size().x(), 64.0);  // 2^6: the floats' step at 1e9
+  ASSERT_EQ(far.warnings.size(), 1u);
+  EXPECT_NE(far.warnings[0].find("32-bit floats are 64 mm apart"), std::string::npos) << far.warnings[0];
+  const auto near = io::import_mesh(dir + "/near.obj", io::Units::kMillimetre);
+  EXPECT_NEAR(core::bounds(near.mesh).size().x(), 40.0, 1e-2);
+  EXPECT_TRUE(near.warnings.empty()) << near.warnings[0];
+}
+
 // A point cloud (vertex-only PLY) or a wire frame (OBJ lines) is named for what it is, not by assimp's "No meshes
 // remaining"; a single triangle beside the same points is a mesh
 TEST(MeshImport, APointCloudOrAWireFrameIsRefusedAsNoSurface) {
