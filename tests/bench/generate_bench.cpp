@@ -8,6 +8,7 @@
 #include "pinch/geom/messy_variants.h"
 #include "pinch/geom/triangle_index.h"
 #include "pinch/geom/weld.h"
+#include "pinch/grasp/contact_patch.h"
 #include "pinch/grasp/contacts.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/hold_probability.h"
@@ -121,6 +122,20 @@ static void BM_HoldProbabilityConrod100Draws(benchmark::State& state) {
   state.counters["robust"] = static_cast<double>(set.scores.count(core::GraspScores::kRobust));
 }
 BENCHMARK(BM_HoldProbabilityConrod100Draws)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// lambda_patch (every robust grasp's pad patches, then λ over them) of the scan-like con-rod's Table I set, on 1 or 2
+// threads: on a scan the pads look at a few clusters of the many triangles within their reach
+static void BM_LambdaPatchScanConrod(benchmark::State& state) {
+  const geom::Part part = geom::load_part(test::source_path("assets/parts/conrod/conrod_scan.stl"), io::Units::kMillimetre);
+  const auto gripper = describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json"));
+  const core::Params params;
+  auto set = grasp::generate_grasps(part, io::read_skeleton(test::source_path("assets/parts/conrod/skeleton.json")), gripper,
+                                    params);
+  grasp::score_grasps(set, params);
+  for (auto _ : state) benchmark::DoNotOptimize(grasp::lambda_patch(part, gripper, params, set, static_cast<int>(state.range(0))));
+  state.counters["robust"] = static_cast<double>(set.scores.count(core::GraspScores::kRobust));
+}
+BENCHMARK(BM_LambdaPatchScanConrod)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 // contacts_at on a fine scanner's export (the scan-like con-rod cut in sixteen, 1.15M triangles): one section a
 // query through the triangle index, as the pile's loads and p_hold's draws make them
