@@ -1,6 +1,6 @@
-// The threaded paths, small enough to run under ThreadSanitizer: parallel generation and scoring, the studio's
-// generation job (streamed preview, cancel, restart) and the parallel experiment. Results must not depend on
-// the number of threads.
+// The threaded paths, small enough to run under ThreadSanitizer: parallel generation and scoring (the pads' patches
+// too), the studio's generation job (streamed preview, cancel, restart) and the parallel experiment. Results must
+// not depend on the number of threads.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include "generation_job.h"
 #include "pinch/describe/gripper_file.h"
 #include "pinch/bin_picking/experiment.h"
+#include "pinch/grasp/contact_patch.h"
 #include "pinch/grasp/generate.h"
 #include "pinch/grasp/hold_probability.h"
 #include "pinch/grasp/score.h"
@@ -34,12 +35,14 @@ TEST(Threads, GenerateAndScoreGiveTheSameSetOnOneOrTwoThreads) {
     o.threads = threads;
     core::GraspSet s = grasp::generate_grasps(part, skeleton(), gripper(), p, o);
     grasp::score_grasps(s, p, o);
+    s.scores.columns.emplace_back("lambda_patch", grasp::lambda_patch(part, gripper(), p, s, threads));
     sets.push_back(std::move(s));
   }
   ASSERT_EQ(sets[0].samples.size(), sets[1].samples.size());
   EXPECT_EQ(sets[0].scores.q, sets[1].scores.q);
   EXPECT_EQ(sets[0].scores.Q, sets[1].scores.Q);
   EXPECT_EQ(sets[0].scores.flags, sets[1].scores.flags);
+  EXPECT_EQ(sets[0].scores.columns, sets[1].scores.columns);  // the pads' patches, skeleton positions on threads
 }
 
 TEST(Threads, GenerationJobStreamsCancelsAndRestartsWhileTheUiReads) {
