@@ -79,7 +79,7 @@ void add_clear(CLI::App& app) {
     o->spec.pick = o->physics->spec();
     const RatedPileInputs in = load_rated_pile_inputs(o->pile, o->grasps, o->gripper, o->part_args);
     const core::Skeleton skeleton = io::read_skeleton(o->skeleton);
-    const bin_picking::PartPileModels models(in.part, skeleton);
+    const bin_picking::PartPileModels models(announce_pile_model(in.part), skeleton);
     std::unique_ptr<sensing::Sensor> sensor;  // --sensed: every pick planned on what the camera sees of the bin
     if (o->sensing.on()) sensor = std::make_unique<sensing::Sensor>(o->sensing.read_camera(in.pile), in.part.mesh);
     const sensing::SensingOptions sensing = o->sensing.on() ? o->sensing.options() : sensing::SensingOptions{};

@@ -50,7 +50,7 @@ struct Picker {
 
   explicit Picker(const Opts& opts)
       : o(opts), spec(o.physics->spec()), in(load_rated_pile_inputs(o.pile, o.grasps, o.gripper, o.part_args)),
-        skeleton(io::read_skeleton(o.skeleton)), models(in.part, skeleton),
+        skeleton(io::read_skeleton(o.skeleton)), models(announce_pile_model(in.part), skeleton),
         scene(models.surface(), in.pile.poses, in.gripper, in.pile.spec.walls) {
     if (o.grasp >= 0 && o.part < 0) throw core::InputError("", "--grasp", "needs --part");
     if (o.part >= static_cast<int>(in.pile.poses.size()))

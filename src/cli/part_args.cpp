@@ -1,7 +1,10 @@
 // The shared part options: one place for their names, help and limits.
 #include "part_args.h"
 
+#include <filesystem>
+
 #include "pinch/core/error.h"
+#include "progress.h"
 
 namespace pinch::cli {
 
@@ -15,14 +18,23 @@ geom::LoadOptions PartArgs::options(double opening_mm) const {
   return o;
 }
 
-geom::Part PartArgs::load(const std::string& path, double opening_mm) const {
-  return geom::load_part(path, options(opening_mm));
+namespace {
+geom::Part load_announced(const std::string& path, const geom::LoadOptions& o) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes >= kLargePartBytes)
+    announce_step(path, "loading " + std::to_string(bytes >> 20) + " MB (import, weld, repair" +
+                            (o.repair.count_self_intersections ? ", self-intersections" : "") + ")");
+  return geom::load_part(path, o);
 }
+}  // namespace
+
+geom::Part PartArgs::load(const std::string& path, double opening_mm) const { return load_announced(path, options(opening_mm)); }
 
 geom::Part PartArgs::load_online(const std::string& path, double opening_mm) const {
   geom::LoadOptions o = options(opening_mm);
   o.repair.count_self_intersections = false;
-  return geom::load_part(path, o);
+  return load_announced(path, o);
 }
 
 geom::Part PartArgs::load_recorded(const std::string& path, const std::string& sha256, const std::string& recorder,
@@ -30,6 +42,13 @@ geom::Part PartArgs::load_recorded(const std::string& path, const std::string& s
   geom::Part part = load_online(path, opening_mm);
   if (!sha256.empty() && part.sha256 != sha256)
     throw core::InputError(recorder, field, "the part file " + path + " changed since the " + kind + " was made");
+  return part;
+}
+
+const geom::Part& announce_pile_model(const geom::Part& part) {
+  if (part.mesh.triangles.size() >= kLargePartTriangles)
+    announce_step(part.file, "the pile model of " + std::to_string(part.mesh.triangles.size()) +
+                                 " triangles (convex pieces, the part's tree)");
   return part;
 }
 

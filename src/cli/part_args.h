@@ -23,6 +23,9 @@ struct PartArgs {
                            double opening_mm = core::GripperSpec{}.max_opening) const;
 };
 
+/// `part`, once the step that builds its pile model (convex pieces, the part's tree) is named when it is large.
+const geom::Part& announce_pile_model(const geom::Part& part);
+
 /// Adds --units, --no-repair, --wrap-alpha and --wrap-offset to `sub`.
 void add_part_args(CLI::App* sub, PartArgs& args);
 

@@ -12,6 +12,7 @@
 #include "pinch/core/params.h"
 #include "pinch/core/short_number.h"
 #include "pinch/geom/part.h"
+#include "progress.h"
 
 namespace pinch::cli {
 
@@ -41,6 +42,8 @@ class PlanFlag {
   bin_picking::EvaluateOptions apply(bin_picking::EvaluateOptions base, const geom::Part& part, const core::GripperSpec& gripper,
                                      const bin_picking::PickSpec& spec, const std::vector<Eigen::Isometry3d>& grasps) {
     if (!on_) return base;
+    if (part.mesh.triangles.size() >= kLargePartTriangles)
+      announce_step(part.file, "the pinching lines of " + std::to_string(grasps.size()) + " grasps (a cross-section each)");
     loads_.push_back(std::make_unique<bin_picking::GraspLoads>(
         bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, spec, grasps)));
     return bin_picking::planned_for_hold(base, loads_.back().get());

@@ -1,4 +1,4 @@
-// Terminal progress bar.
+// Terminal progress bar, and the steps of a verb on a large part.
 #include "progress.h"
 
 #include <unistd.h>
@@ -36,6 +36,11 @@ void Progress::finish() {
   std::printf("\r%*s\r", 100, "");
   std::fflush(stdout);
   drawn_ = false;
+}
+
+void announce_step(const std::string& part_file, const std::string& step) {
+  if (!::isatty(2)) return;
+  std::fprintf(stderr, "pinch: %s: %s\n", part_file.c_str(), step.c_str());
 }
 
 }  // namespace pinch::cli

@@ -1,4 +1,4 @@
-// A progress bar with rate and ETA, drawn only when stdout is a terminal.
+// A progress bar with rate and ETA, drawn only when stdout is a terminal; the steps of a verb on a large part.
 #pragma once
 #include <chrono>
 #include <cstddef>
@@ -23,5 +23,12 @@ class Progress {
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_, last_;
 };
+
+/// A part file this large (bytes), or a mesh of this many triangles, is a scan whose steps take seconds each.
+inline constexpr std::size_t kLargePartBytes = 10u << 20;
+inline constexpr std::size_t kLargePartTriangles = 200000;
+/// Names a step of a verb on a large part as it starts ("pinch: ring.stl: loading 150 MB"), on stderr and only when
+/// stderr is a terminal: such a part keeps a verb silent for tens of seconds otherwise, which looks like a hang.
+void announce_step(const std::string& part_file, const std::string& step);
 
 }  // namespace pinch::cli

@@ -76,6 +76,26 @@ TEST(EdgeCases, AMillionTriangleMeshLoadsAndGenerates) {
   EXPECT_GT(g["stable_feasible"].get<int>(), 0);  // a 20 x 20 bar in a 50 mm gripper: stable grasps all along it
 }
 
+// A scan-sized file keeps a verb silent for tens of seconds, which looks like a hang: on a terminal (script(1) gives
+// one) its steps are named as they start; in a pipe, and for a small part, nothing is added
+TEST(EdgeCases, ALargePartsStepsAreNamedOnATerminalOnly) {
+  const std::string dir = test::temp_dir();
+  const core::Mesh m = fine_box({100, 20, 20}, 135);  // 218,700 triangles, an 11 MB STL
+  io::write_stl(dir + "/large.stl", m, "a large box");
+  io::write_stl(dir + "/small.stl", fine_box({100, 20, 20}, 2), "a small box");
+  const auto on_terminal = [&](const std::string& file, std::string* out) {
+    return test::run("script -qec '" + test::pinch_binary() + " info --units mm " + file + "' /dev/null", out);
+  };
+  std::string out;
+  ASSERT_EQ(on_terminal(dir + "/large.stl", &out), 0) << out;
+  EXPECT_NE(out.find("pinch: " + dir + "/large.stl: loading 10 MB (import, weld, repair, self-intersections)"),
+            std::string::npos) << out;
+  ASSERT_EQ(on_terminal(dir + "/small.stl", &out), 0) << out;
+  EXPECT_EQ(out.find("loading"), std::string::npos) << out;
+  ASSERT_EQ(run("info --units mm " + dir + "/large.stl", &out), 0) << out;
+  EXPECT_EQ(out.find("loading"), std::string::npos) << out;
+}
+
 TEST(EdgeCases, EachGetsAClearAnswer) {
   const std::string dir = test::temp_dir();
   std::string out;
