@@ -236,5 +236,4 @@ PartPileModels::PartPileModels(const geom::Part& part, const core::Skeleton& ske
     : model(part.solid(), skeleton, part.report.centre_of_mass),
       own_surface_(&part.solid() != &part.mesh ? std::make_unique<collide::PartModel>(part.mesh) : nullptr) {}
 
-
 }  // namespace pinch::bin_picking

@@ -186,7 +186,6 @@ void TriangleIndex::near_crossing(const Eigen::Vector3d& centre, double radius, 
                out);
 }
 
-
 void TriangleIndex::select(const Near& near, const std::function<bool(const Eigen::Vector4d&)>& keep,
                            std::vector<int>& positions) {
   thread_local Bits take;

@@ -9,7 +9,6 @@
 #include <numeric>
 
 #include "pinch/core/parallel.h"
-#include "pinch/geom/cross_section.h"
 #include "pinch/grasp/load_resistance.h"
 
 namespace pinch::grasp {
