@@ -119,7 +119,7 @@ pinch_module(geom
 # the geometry that needs CGAL (each of its translation units takes about a minute and 1 GB to compile): the
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
 pinch_module(geom_cgal
-  SOURCES src/geom/conrod.cpp src/geom/conrod_csg.cpp src/geom/skeleton_suggestion.cpp src/geom/mesh_repair.cpp
+  SOURCES src/geom/conrod.cpp src/geom/csg.cpp src/geom/skeleton_suggestion.cpp src/geom/mesh_repair.cpp
           src/geom/mesh_queries.cpp src/geom/part.cpp
   DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)

@@ -13,7 +13,7 @@ set(PINCH_TESTS
   core/gripper_test.cpp core/param_table_test.cpp
   io/mesh_import_test.cpp io/units_guess_test.cpp io/child_process_test.cpp io/json_files_test.cpp io/grasp_db_test.cpp
   geom/mesh_report_test.cpp geom/cross_section_test.cpp geom/conrod_test.cpp geom/real_parts_test.cpp geom/skeleton_suggestion_test.cpp
-  geom/mesh_repair_test.cpp geom/skeleton_refine_test.cpp geom/hard_parts_test.cpp geom/triangle_index_test.cpp
+  geom/mesh_repair_test.cpp geom/shell_union_test.cpp geom/skeleton_refine_test.cpp geom/hard_parts_test.cpp geom/triangle_index_test.cpp
   collide/gripper_collider_test.cpp collide/scene_collider_test.cpp
   grasp/sampling_grid_test.cpp grasp/contacts_test.cpp grasp/generate_test.cpp grasp/quality_test.cpp
   grasp/robustness_test.cpp grasp/conrod_quality_test.cpp grasp/load_resistance_test.cpp grasp/measures_test.cpp grasp/contact_patch_test.cpp

@@ -30,6 +30,7 @@
 
 #include "pinch/geom/mesh_report.h"
 #include "pinch/geom/mesh_repair.h"
+#include "pinch/geom/shell_union.h"
 
 namespace pinch::geom {
 
@@ -450,16 +451,34 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   if (topology.closed || !o.repair) sm = to_surface_mesh(welded);  // built once: the test below and the kept surface
   const bool sound = topology.closed && sm.number_of_faces() == welded.triangles.size() && stray_pieces(sm, false).pieces.empty();
   if (sound || !o.repair) {
-    // a closed, consistently wound mesh is kept as it is (order included); so is any mesh with --no-repair
+    // a closed, consistently wound mesh is kept as it is (order included) unless its shells cross; so is any
+    // mesh with --no-repair
     out.surface = welded;
   } else {
     sm = repaired(welded, o, r);
     out.surface = to_mesh(sm);
   }
+  // a surface kept as it was needs no second analysis
+  MeshReport after = sound || !o.repair ? topology : analyse_mesh(out.surface);
+  if (o.repair && after.closed && after.shells > 1 && after.volume != 0.0) {
+    // the union needs shells wound outwards; a part wound inwards as a whole is turned back afterwards, where
+    // loading turns every such part
+    auto turn = [](core::Mesh& m) { for (auto& t : m.triangles) std::swap(t[1], t[2]); };
+    const bool inwards = after.inside_out;
+    if (inwards) turn(out.surface);
+    ShellUnion u = unite_crossing_shells(out.surface);
+    if (inwards) turn(out.surface);
+    r.united_shells = u.united;
+    r.crossing_shells_left = u.left_crossing;
+    if (!u.mesh.triangles.empty()) {
+      if (inwards) turn(u.mesh);
+      out.surface = std::move(u.mesh);
+      sm = to_surface_mesh(out.surface);
+      after = analyse_mesh(out.surface);
+    }
+  }
   r.self_intersections = o.count_self_intersections ? count_self_intersections(sm) : -1;
   if (!o.repair) return out;
-  // a surface kept as it was needs no second analysis
-  const MeshReport after = sound ? topology : analyse_mesh(out.surface);
   if (after.closed && after.volume != 0.0) return out;
   // still open or broken: alpha-wrap the surface as it now is
   const double diagonal = core::bounds(out.surface).diagonal();

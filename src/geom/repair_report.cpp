@@ -23,6 +23,8 @@ std::vector<std::string> RepairReport::lines() const {
   if (stray_pieces > 0)
     out.push_back(std::to_string(stray_pieces) + " stray pieces enclosing almost no volume dropped (" +
                   std::to_string(stray_faces) + " faces)");
+  add(united_shells, "shells united with the shells they cross or lie in (their common volume counted once)");
+  add(crossing_shells_left, "shells that cross others but also themselves, not united: their common volume counts twice");
   add(fill_self_intersections, "face pairs where the fills cross the surface");
   add(self_intersections, "pairs of self-intersecting faces (reported, not changed)");
   if (wrapped) {
@@ -40,17 +42,17 @@ std::string RepairReport::to_json() const {
   std::snprintf(buf, sizeof buf,
                 "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
                 "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
-                "\"fill_faces\": %d, \"openings_capped\": %d, \"capped_cycles\": %d, \"cap_faces\": %d, \"fill_self_intersections\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"stray_pieces\": %d, \"stray_faces\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
+                "\"fill_faces\": %d, \"openings_capped\": %d, \"capped_cycles\": %d, \"cap_faces\": %d, \"fill_self_intersections\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"stray_pieces\": %d, \"stray_faces\": %d, \"united_shells\": %d, \"crossing_shells_left\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
                 "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
                 enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
-                split_vertices, stitched_edges, holes_filled, fill_faces, openings_capped, capped_cycles, cap_faces, fill_self_intersections, holes_left, largest_hole_left, stray_pieces, stray_faces, self_intersections,
+                split_vertices, stitched_edges, holes_filled, fill_faces, openings_capped, capped_cycles, cap_faces, fill_self_intersections, holes_left, largest_hole_left, stray_pieces, stray_faces, united_shells, crossing_shells_left, self_intersections,
                 wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
   return buf;
 }
 
 bool RepairReport::changed() const {
   return degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
-         holes_filled || openings_capped || stray_pieces || wrapped;
+         holes_filled || openings_capped || stray_pieces || united_shells || wrapped;
 }
 
 }  // namespace pinch::geom

@@ -117,15 +117,13 @@ TEST(MeshRepair, TheBundledScanLikeConrodDoesNotCrossItself) {
 }
 
 TEST(MeshRepair, SelfIntersectionsAreCountedNotChanged) {
-  // two closed boxes that overlap: each face of one crossing the other is a self-intersecting pair
+  // a closed box whose corner is pushed through its opposite face: each face of the fold crossing another is a
+  // self-intersecting pair (two shells that cross are united instead: shell_union_test.cpp)
   core::Mesh m = test::box_mesh({0, 0, 0}, {10, 10, 10});
-  const core::Mesh b = test::box_mesh({5, 5, 5}, {10, 10, 10});
-  const int base = static_cast<int>(m.vertices.size());
-  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (const auto& t : b.triangles) m.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  m.vertices[7] = {-8, 1, 2};
   const geom::Part p = geom::make_part(m, "boxes");
   EXPECT_GT(p.repair.self_intersections, 0);
-  EXPECT_EQ(p.mesh.triangles.size(), 24u);
+  EXPECT_EQ(p.mesh.triangles.size(), 12u);
   EXPECT_TRUE(p.report.closed);
   // the online verbs skip the count: the same part, the count -1 and no line about it
   geom::RepairOptions online;

@@ -17,8 +17,9 @@ struct Expected {
   double largest_extent_mm;
 };
 const Expected kParts[] = {
-    // SOURCES.md: 244 triangles, 6 boundary edges where the beam butts into the eye; repair fills that hole (4 faces)
-    {"conrod_ariac.stl", io::Units::kMillimetre, 248, true, 161.5},
+    // SOURCES.md: 244 triangles in 2 shells, 6 boundary edges where the beam butts into the eye; repair fills that
+    // hole (4 faces) and unites the beam with the eye it runs into (298 triangles)
+    {"conrod_ariac.stl", io::Units::kMillimetre, 298, true, 161.5},
     {"regulator_ariac.stl", io::Units::kMetre, 528, true, 115.0},
     {"bolt_m12_factory.obj", io::Units::kMetre, 23506, true, 32.0},
     {"gear_small_factory.obj", io::Units::kMetre, 20524, true, 22.0},
@@ -58,6 +59,11 @@ TEST(RealParts, LoadWithTheRightUnitsOrAClearWarning) {
       EXPECT_EQ(q.report.boundary_edges, 6);
       EXPECT_EQ(p.repair.holes_filled, 1);
       EXPECT_EQ(p.repair.fill_faces, 4);
+      EXPECT_EQ(q.report.shells, 2);
+      EXPECT_EQ(p.repair.united_shells, 1);
+      EXPECT_EQ(p.report.shells, 1);
+      EXPECT_EQ(p.repair.self_intersections, 0);
+      EXPECT_NEAR(p.report.volume, 24949.43, 0.01);  // 25,141.54 mm^3 while the overlap counted twice
     }
   }
 }
