@@ -16,7 +16,7 @@ void add_info(CLI::App& app) {
   struct Opts { std::string part, skeleton; PartArgs part_args; bool json = false; };
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("info", "Report a part mesh: units, shells, closedness, volume, centre of mass, radii");
-  sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE)")->required();
+  sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE, glTF)")->required();
   add_part_args(sub, o->part_args);
   sub->add_option("--skeleton", o->skeleton,
                   "also report R, the mean surface distance to this skeleton, and the convex pieces it gives the physics");

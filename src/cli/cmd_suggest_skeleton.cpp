@@ -13,7 +13,7 @@ void add_suggest_skeleton(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   CLI::App* sub = app.add_subcommand("suggest-skeleton",
                                      "Suggest a skeleton for a closed part (mean-curvature flow, straightened)");
-  sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE)")->required();
+  sub->add_option("part", o->part, "mesh file (STL, OBJ, PLY, OFF, DAE, glTF)")->required();
   add_part_args(sub, o->part_args);
   sub->add_option("-o,--output", o->out, "skeleton JSON to write")->required();
   sub->add_option("--tolerance", o->suggest.tolerance,

@@ -414,13 +414,20 @@ RawMesh read_protected(const std::string& path, std::uintmax_t bytes) {
   return raw;
 }
 
-// the file's units: COLLADA's own, the one given, or a guess from the mesh's size that the gripper could hold
+// the formats whose files say their unit: COLLADA declares it (assimp scales the numbers to metres), and glTF 2.0's
+// specification fixes it ("the units for all linear distances are meters"); "" for the others
+const char* declared_unit_format(const std::string& path) {
+  const std::string ext = lower_case(std::filesystem::path(path).extension().string());
+  return ext == ".dae" ? "COLLADA" : ext == ".gltf" || ext == ".glb" ? "glTF" : "";
+}
+
+// the file's units: its format's own, the one given, or a guess from the mesh's size that the gripper could hold
 Units resolve_units(const std::string& path, Units units, double opening_mm, ImportedMesh& out) {
   const core::Mesh& m = out.mesh;
-  if (lower_case(std::filesystem::path(path).extension().string()) == ".dae") {
-    // COLLADA declares its unit and assimp has already scaled the numbers to metres
+  if (const std::string format = declared_unit_format(path); !format.empty()) {
     if (units != Units::kAuto && units != Units::kMetre)
-      out.warnings.push_back(std::string("--units ") + units_name(units) + " ignored: COLLADA files declare their own unit");
+      out.warnings.push_back(std::string("--units ") + units_name(units) + " ignored: " + format +
+                             " files declare their own unit");
     units = Units::kMetre;
   } else if (units == Units::kAuto) {
     // an open sheet has sections as thin as its own skin: what decides is its size, not its bounding box's depth

@@ -52,7 +52,7 @@ void bind_part(py::module_& m) {
     py::gil_scoped_release free;
     return geom::load_part(path, o);
   }, py::arg("path"), py::arg("units") = "auto", py::arg("opening") = core::GripperSpec{}.max_opening,
-        "Reads, welds and repairs a mesh (STL, OBJ, PLY, OFF, DAE). units: mm, m, in or auto (guessed so that a gripper "
+        "Reads, welds and repairs a mesh (STL, OBJ, PLY, OFF, DAE, glTF). units: mm, m, in or auto (guessed so that a gripper "
         "of `opening` mm could hold it). Raises pinch.InputError with the file and the field.");
 }
 

@@ -1,6 +1,7 @@
 // Every supported mesh format loads the same box; units convert; bad files give one clear error.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -64,6 +65,30 @@ std::string dae(double s) {
 <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#box"/></node></visual_scene></library_visual_scenes>
 <scene><instance_visual_scene url="#s"/></scene></COLLADA>
 )";
+}
+
+// the box as glTF 2.0 with its buffer beside it (`stem`.bin): 8 float corners, 36 uint32 indices
+std::string gltf(const std::string& dir, const std::string& stem, double s) {
+  std::string bin;
+  for (int k = 0; k < 8; ++k)
+    for (int a = 0; a < 3; ++a) {
+      const float f = static_cast<float>(corner(k, s)[a]);
+      bin.append(reinterpret_cast<const char*>(&f), 4);
+    }
+  for (const auto& q : kQuads)
+    for (int k : {q[0], q[1], q[2], q[0], q[2], q[3]}) {
+      const std::uint32_t i = static_cast<std::uint32_t>(k);
+      bin.append(reinterpret_cast<const char*>(&i), 4);
+    }
+  write(dir + "/" + stem + ".bin", bin);
+  const std::string hi = std::to_string(s);
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+"meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+"buffers": [{"byteLength": 240, "uri": ")" + stem + R"(.bin"}],
+"bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 96}, {"buffer": 0, "byteOffset": 96, "byteLength": 144}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3", "min": [0, 0, 0], "max": [)" + hi +
+         ", " + hi + ", " + hi + R"(]},
+{"bufferView": 1, "componentType": 5125, "count": 36, "type": "SCALAR"}]})";
 }
 }  // namespace
 
@@ -135,6 +160,25 @@ TEST(MeshImport, UnitsAreConvertedAndGuessed) {
   const auto forced = io::import_mesh(dir + "/in.obj", io::Units::kMillimetre);
   EXPECT_NEAR(core::bounds(forced.mesh).size().x(), 1.5, 1e-6);
   EXPECT_THROW(io::parse_units("cm"), core::InputError);
+}
+
+// glTF's unit is the metre by its specification: a 5 m box stays 5 m (a guess would call it 5 inches), and
+// --units is refused with a warning, as for COLLADA
+TEST(MeshImport, GltfIsReadInMetresWithoutAGuess) {
+  const std::string dir = test::temp_dir();
+  write(dir + "/box.gltf", gltf(dir, "box", 0.03));
+  write(dir + "/big.gltf", gltf(dir, "big", 5.0));
+  const auto box = io::import_mesh(dir + "/box.gltf", io::Units::kAuto);
+  EXPECT_EQ(box.units, io::Units::kMetre);
+  EXPECT_FALSE(box.units_guessed);
+  EXPECT_NEAR(core::bounds(box.mesh).size().x(), 30.0, 1e-4);
+  EXPECT_EQ(box.mesh.triangles.size(), 12u);
+  const auto big = io::import_mesh(dir + "/big.gltf", io::Units::kAuto);
+  EXPECT_NEAR(core::bounds(big.mesh).size().x(), 5000.0, 1e-3);
+  const auto forced = io::import_mesh(dir + "/box.gltf", io::Units::kInch);
+  EXPECT_EQ(forced.units, io::Units::kMetre);
+  ASSERT_FALSE(forced.warnings.empty());
+  EXPECT_NE(forced.warnings.front().find("ignored: glTF files declare their own unit"), std::string::npos);
 }
 
 TEST(MeshImport, BadFilesGiveAnErrorNamingTheFile) {

@@ -151,6 +151,17 @@ write("mesh", "obj_lines_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n")
 write("mesh", "ply_truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n")
 write("mesh", "off_huge_count.off", "OFF\n999999999 999999999 0\n0 0 0\n")
 write("mesh", "a_json_file.stl", json.dumps(skeleton))
+# glTF, read in metres by its specification: cut off mid-way, a buffer whose file is not there, an accessor past it
+gltf_box = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+            "buffers": [{"byteLength": 36, "uri": "no_such_buffer.bin"}],
+            "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]}
+write("mesh", "gltf_missing_buffer.gltf", json.dumps(gltf_box))
+write("mesh", "gltf_truncated.gltf", json.dumps(gltf_box)[:120])
+gltf_box["buffers"][0]["uri"] = "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
+gltf_box["accessors"][0]["count"] = 1000000000
+write("mesh", "gltf_accessor_past_buffer.gltf", json.dumps(gltf_box))
 # found by fuzz_mesh: a property line run into end_header made assimp's PLY reader loop for ever
 write("mesh", "ply_broken_property.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int verSt13runtime_end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 # found by fuzz_mesh: two vertices declared, so the third vertex line is read as a face of 0 vertices and
