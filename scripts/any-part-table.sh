@@ -32,7 +32,9 @@ def repairs(r):
     said = []
     for key, name in (("duplicate_faces", "dup. faces"), ("degenerate_faces", "degenerate"), ("reoriented_faces", "reoriented"),
                       ("split_vertices", "split vertices"), ("stitched_edges", "stitched"), ("holes_filled", "holes filled"),
-                      ("holes_left", "holes left"), ("stray_pieces", "stray pieces dropped"),
+                      ("openings_capped", "flat openings closed"),
+                      ("holes_left", "holes left"), ("stray_pieces", "stray pieces dropped"), ("united_shells", "crossing shells united"),
+                      ("crossing_shells_left", "crossing shells left"),
                       ("self_intersections", "self-int. pairs")):
         if r[key]: said.append(f"{r[key]:,} {name}")
     if r["wrapped"]: said.append(f"wrapped (alpha {r['wrap_alpha_mm']:.3g} mm, {r['wrap_distance_mm']:.2g} mm off)")

@@ -211,8 +211,8 @@ SurfaceMesh shell_mesh(const core::Mesh& m, const Shell& s) {
   return sm;
 }
 
-// the group's union, canonical; empty when corefinement refuses (`refused`: a shell crosses itself) or when it
-// changes nothing. The shells are united in pairs, then the pairs in pairs: a large shell with many small ones
+// the group's union, canonical; empty when corefinement refuses (`refused`: a shell crosses itself, or the union
+// would not be manifold) or when it changes nothing. The shells are united in pairs, then the pairs in pairs: a large shell with many small ones
 // crossing it is corefined a few times, not once per small shell.
 core::Mesh group_union(const core::Mesh& m, const std::vector<Shell>& shells, const std::vector<int>& group,
                        bool& refused) {

@@ -24,7 +24,8 @@ std::vector<std::string> RepairReport::lines() const {
     out.push_back(std::to_string(stray_pieces) + " stray pieces enclosing almost no volume dropped (" +
                   std::to_string(stray_faces) + " faces)");
   add(united_shells, "shells united with the shells they cross or lie in (their common volume counted once)");
-  add(crossing_shells_left, "shells that cross others but also themselves, not united: their common volume counts twice");
+  add(crossing_shells_left, "shells whose boxes overlap could not be united (a shell crosses itself, or the union "
+                            "would not be a manifold surface): any volume they share counts twice");
   add(fill_self_intersections, "face pairs where the fills cross the surface");
   add(self_intersections, "pairs of self-intersecting faces (reported, not changed)");
   if (wrapped) {

@@ -65,7 +65,7 @@ void ParametersPanel::part_line(StudioApp& app) {
   ImGui::TextUnformatted(p.units_guessed ? "(guessed)" : "");
   const auto repairs = p.repair.lines();
   ImGui::TextDisabled("%s", !p.repair.enabled ? "repair off" : repairs.empty() ? "no repair needed"
-                                                                : (std::to_string(repairs.size()) + " kinds of repair (hover)").c_str());
+                                                                : (std::to_string(repairs.size()) + (repairs.size() == 1 ? " kind" : " kinds") + " of repair (hover)").c_str());
   if (!repairs.empty() && ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     for (const auto& l : repairs) ImGui::TextUnformatted(l.c_str());

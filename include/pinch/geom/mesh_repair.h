@@ -57,7 +57,9 @@ struct RepairReport {
   int stray_faces = 0;          ///< the faces they had
   double largest_hole_left = 0.0;  ///< mm: bounding-box diagonal of the largest of them
   int united_shells = 0;        ///< shells merged into the shells they cross or lie in (geom::unite_crossing_shells)
-  int crossing_shells_left = 0;  ///< shells in crossing groups that could not be united: each crosses itself there
+  /// shells in groups that could not be united: a shell crosses itself, or the union would not be a manifold
+  /// surface (shells that share an edge: a pinched edge split in two, boxes built edge to edge)
+  int crossing_shells_left = 0;
   int self_intersections = 0;   ///< pairs of faces that intersect other than at a shared edge or vertex; -1: not counted
   bool wrapped = false;         ///< the mesh stayed open or broken: the solid is CGAL's alpha wrap of it
   double wrap_alpha = 0.0, wrap_offset = 0.0;  ///< mm
