@@ -46,7 +46,7 @@ target_link_libraries(pinch_thread_tests PRIVATE pinch_test_support pinch_bin_pi
 gtest_discover_tests(pinch_thread_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_executable(pinch_bench bench/generate_bench.cpp bench/quality_bench.cpp bench/bin_picking_bench.cpp bench/render_bench.cpp
-  bench/studio_bench.cpp bench/real_part_bench.cpp bench/pick_bench.cpp bench/sensing_bench.cpp)
+  bench/studio_bench.cpp bench/real_part_bench.cpp bench/pick_bench.cpp bench/sensing_bench.cpp bench/repair_bench.cpp)
 target_link_libraries(pinch_bench PRIVATE pinch_test_support pinch_sensing pinch_scene pinch_studio pinch_render pinch_bin_picking benchmark::benchmark)
 pinch_uses_plugins(pinch_bench)
 

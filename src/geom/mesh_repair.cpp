@@ -28,6 +28,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "pinch/geom/mesh_queries.h"
 #include "pinch/geom/mesh_report.h"
 #include "pinch/geom/mesh_repair.h"
 #include "pinch/geom/shell_union.h"
@@ -105,6 +106,53 @@ struct StrayPieces {
   std::vector<std::size_t> pieces;
   int faces = 0;
 };
+// A small solid piece with a point of its surface inside the rest of the part is no speck: a pin through a bore, a rib an
+// assembly's export left as its own body. It stays, for the union of crossing shells to unite or absorb. Pieces of
+// at most kStraySliverShare of the largest's volume (a pillow's is zero) are dropped as before.
+constexpr double kStraySliverShare = 1e-6;
+void keep_pieces_in_the_body(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece,
+                             const std::vector<double>& volume6, double largest, std::vector<bool>& candidate) {
+  const std::size_t n = candidate.size();
+  std::vector<bool> solid_candidate(n, false);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) any |= solid_candidate[i] = candidate[i] && volume6[i] > kStraySliverShare * largest;
+  if (!any) return;
+  core::Mesh body;  // every piece but the candidates, as the inside test's solid
+  std::vector<int> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
+  for (auto f : sm.faces()) {
+    if (candidate[piece[f]]) continue;
+    Eigen::Vector3i t;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
+      int& i = index[v.idx()];
+      if (i < 0) {
+        i = static_cast<int>(body.vertices.size());
+        body.vertices.emplace_back(sm.point(v).x(), sm.point(v).y(), sm.point(v).z());
+      }
+      t[k++] = i;
+    }
+    body.triangles.push_back(t);
+  }
+  if (body.triangles.empty()) return;
+  const MeshQueries inside(body);
+  // each face's corners, edge midpoints and centroid: a pin's corners may all stand outside the plate it crosses
+  const double w[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {.5, .5, 0}, {0, .5, .5}, {.5, 0, .5}, {1. / 3, 1. / 3, 1. / 3}};
+  for (auto f : sm.faces()) {
+    const std::size_t i = piece[f];
+    if (!solid_candidate[i] || !candidate[i]) continue;
+    const K::Triangle_3 t = triangle(sm, f);
+    for (const auto& c : w) {
+      const Eigen::Vector3d p = c[0] * Eigen::Vector3d(t[0].x(), t[0].y(), t[0].z()) +
+                                c[1] * Eigen::Vector3d(t[1].x(), t[1].y(), t[1].z()) +
+                                c[2] * Eigen::Vector3d(t[2].x(), t[2].y(), t[2].z());
+      if (inside.inside(p)) {
+        candidate[i] = false;
+        break;
+      }
+    }
+  }
+}
+
 StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
   const std::size_t n = PMP::connected_components(sm, piece);
   if (n < 2) return {};
@@ -143,6 +191,7 @@ StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<S
       for (std::size_t i : it->second)
         if (i != own) candidate[i] = false;
     }
+  keep_pieces_in_the_body(sm, piece, volume6, largest, candidate);
   StrayPieces out;
   for (std::size_t i = 0; i < n; ++i)
     if (candidate[i]) out.pieces.push_back(i), out.faces += faces[i];
