@@ -10,6 +10,7 @@
 #include "pinch/collide/gripper_collider.h"
 #include "pinch/core/error.h"
 #include "pinch/core/parallel.h"
+#include "pinch/core/short_number.h"
 #include "pinch/geom/average_radius.h"
 #include "pinch/geom/cross_section.h"
 #include "pinch/geom/inside.h"
@@ -143,6 +144,17 @@ void assemble_contacts(core::GraspSet& set, const std::vector<std::pair<int, int
   }
 }
 
+// A part whose thinnest extent is many times the opening was most likely read in the wrong unit (a file in mm
+// taken for metres grows a thousandfold): said beside the grid's limit, which is what such a part reaches first.
+constexpr double kFarTooLarge = 10.0;
+std::string units_hint(const geom::Part& part, const core::GripperSpec& gripper) {
+  const Eigen::Vector3d size = part.report.bounds.size();
+  if (!(size.minCoeff() > kFarTooLarge * gripper.max_opening)) return "";
+  return "; the part is " + core::short_number(size.x(), 4) + " x " + core::short_number(size.y(), 4) + " x " +
+         core::short_number(size.z(), 4) + " mm, its thinnest extent " +
+         core::short_number(size.minCoeff() / gripper.max_opening, 3) + " times the gripper's " +
+         core::short_number(gripper.max_opening, 4) + " mm opening: are its units right (--units)?";
+}
 }  // namespace
 
 core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& skeleton, const core::GripperSpec& gripper,
@@ -151,7 +163,8 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   set.grid = plan_grid(part, skeleton, params);
   if (set.grid.paper_total > kMaxSamples)
     throw core::InputError("", "delta_d", "the grid has " + std::to_string(set.grid.paper_total) + " samples, more than the limit of " +
-                                              std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps");
+                                              std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps" +
+                                              units_hint(part, gripper));
   stamp_inputs(set, part, gripper, params);
   set.samples.resize(set.grid.total);
 

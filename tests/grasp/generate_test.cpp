@@ -164,3 +164,30 @@ TEST(Generate, APartTooBigForTheGripperIsToldWhyNothingIsRobust) {
                      " poses put the open gripper into the part; a wider gripper"), std::string::npos) << why;
   EXPECT_EQ(grasp::explain_no_robust(grasp::generate_and_score(bundled_conrod(), bundled_skeleton(), bundled_gripper(), p), p.rho), "");
 }
+
+// the con-rod read in metres as if they were millimetres' thousands: the grid's limit is what it reaches first,
+// and the refusal asks about the units; at its true size the same limit does not ask
+TEST(Generate, APartAThousandTimesTooLargeIsAskedAboutItsUnits) {
+  const geom::Part big = geom::make_part(test::box_mesh({0, 0, 0}, {60000, 170000, 22000}), "conrod_in_um.stl");
+  core::Skeleton s;
+  s.nodes = {{0, -60000, 0}, {0, 60000, 0}};
+  s.segments = {{0, 1}};
+  try {
+    grasp::generate_grasps(big, s, bundled_gripper(), core::Params{});
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("more than the limit of"), std::string::npos) << what;
+    EXPECT_NE(what.find("its thinnest extent 440 times the gripper's 50 mm opening: are its units right (--units)?"),
+              std::string::npos) << what;
+  }
+  core::Params fine;
+  fine.delta_d = 0.01;  // the limit reached on a part of the gripper's own size: no word about units
+  try {
+    grasp::generate_grasps(bundled_conrod(), bundled_skeleton(), bundled_gripper(), fine);
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the limit of"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("units"), std::string::npos) << e.what();
+  }
+}
