@@ -106,11 +106,11 @@ struct StrayPieces {
   std::vector<std::size_t> pieces;
   int faces = 0;
 };
-// A small solid piece with a point of its surface inside the rest of the part is no speck: a pin through a bore, a rib an
-// assembly's export left as its own body. It stays, for the union of crossing shells to unite or absorb. Pieces of
-// at most kStraySliverShare of the largest's volume (a pillow's is zero) are dropped as before.
+// A small solid piece that crosses the rest of the part (points of its faces inside it and outside) is no speck: a
+// pin through a bore, a rib an assembly's export left as its own body. It stays, for the union of crossing shells.
+// Pieces of at most kStraySliverShare of the largest's volume (a pillow's is zero) are dropped as before.
 constexpr double kStraySliverShare = 1e-6;
-void keep_pieces_in_the_body(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece,
+void keep_pieces_crossing_the_body(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece,
                              const std::vector<double>& volume6, double largest, std::vector<bool>& candidate) {
   const std::size_t n = candidate.size();
   std::vector<bool> solid_candidate(n, false);
@@ -137,20 +137,21 @@ void keep_pieces_in_the_body(const SurfaceMesh& sm, SurfaceMesh::Property_map<Su
   const MeshQueries inside(body);
   // each face's corners, edge midpoints and centroid: a pin's corners may all stand outside the plate it crosses
   const double w[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {.5, .5, 0}, {0, .5, .5}, {.5, 0, .5}, {1. / 3, 1. / 3, 1. / 3}};
+  std::vector<int> in(n, 0), out(n, 0);
   for (auto f : sm.faces()) {
     const std::size_t i = piece[f];
-    if (!solid_candidate[i] || !candidate[i]) continue;
+    if (!solid_candidate[i]) continue;
     const K::Triangle_3 t = triangle(sm, f);
     for (const auto& c : w) {
       const Eigen::Vector3d p = c[0] * Eigen::Vector3d(t[0].x(), t[0].y(), t[0].z()) +
                                 c[1] * Eigen::Vector3d(t[1].x(), t[1].y(), t[1].z()) +
                                 c[2] * Eigen::Vector3d(t[2].x(), t[2].y(), t[2].z());
-      if (inside.inside(p)) {
-        candidate[i] = false;
-        break;
-      }
+      ++(inside.inside(p) ? in : out)[i];
     }
   }
+  // partly inside: it crosses the body and stays; wholly inside, the union would only absorb it, so it goes
+  for (std::size_t i = 0; i < n; ++i)
+    if (solid_candidate[i] && in[i] > 0 && out[i] > 0) candidate[i] = false;
 }
 
 StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
@@ -191,7 +192,7 @@ StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<S
       for (std::size_t i : it->second)
         if (i != own) candidate[i] = false;
     }
-  keep_pieces_in_the_body(sm, piece, volume6, largest, candidate);
+  keep_pieces_crossing_the_body(sm, piece, volume6, largest, candidate);
   StrayPieces out;
   for (std::size_t i = 0; i < n; ++i)
     if (candidate[i]) out.pieces.push_back(i), out.faces += faces[i];

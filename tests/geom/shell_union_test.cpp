@@ -112,12 +112,13 @@ TEST(ShellUnion, AGroupWithAShellThatCrossesItselfIsLeftAndReported) {
 
 TEST(ShellUnion, ASmallPinThroughAPlateIsUnitedNotDroppedAsAStrayPiece) {
   // the pin is 4.5e-4 of the plate's volume, under the stray-piece share, but it crosses the plate: it stays and
-  // is united (10 mm of it stand out on each side); a speck of the same size beside the plate is still dropped
+  // is united (10 mm of it stand out on each side); a speck of the same size beside the plate is still dropped, and
+  // so is one wholly inside it (the union would only absorb it)
   const core::Mesh plate = test::box_mesh({0, 0, 0}, {200, 200, 20});
   const core::Mesh pin = test::box_mesh({50, 50, 0}, {3, 3, 40});
-  const core::Mesh speck = test::box_mesh({150, 0, 0}, {3, 3, 3});
-  const geom::Part p = geom::make_part(joined(joined(plate, pin), speck), "plate with a pin");
-  EXPECT_EQ(p.repair.stray_pieces, 1);
+  const core::Mesh speck = test::box_mesh({150, 0, 0}, {3, 3, 3}), inner = test::box_mesh({-50, -50, 0}, {3, 3, 3});
+  const geom::Part p = geom::make_part(joined(joined(joined(plate, pin), speck), inner), "plate with a pin");
+  EXPECT_EQ(p.repair.stray_pieces, 2);
   EXPECT_EQ(p.repair.united_shells, 1);
   EXPECT_EQ(p.report.shells, 1);
   EXPECT_NEAR(p.report.volume, 200.0 * 200.0 * 20.0 + 3.0 * 3.0 * 20.0, 1e-6);
