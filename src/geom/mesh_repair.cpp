@@ -111,7 +111,7 @@ struct StrayPieces {
 // Pieces of at most kStraySliverShare of the largest's volume (a pillow's is zero) are dropped as before.
 constexpr double kStraySliverShare = 1e-6;
 void keep_pieces_crossing_the_body(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece,
-                             const std::vector<double>& volume6, double largest, std::vector<bool>& candidate) {
+                                   const std::vector<double>& volume6, double largest, std::vector<bool>& candidate) {
   const std::size_t n = candidate.size();
   std::vector<bool> solid_candidate(n, false);
   bool any = false;
