@@ -211,12 +211,13 @@ SurfaceMesh shell_mesh(const core::Mesh& m, const Shell& s) {
   return sm;
 }
 
-// the group's union, canonical; empty when corefinement refuses (`refused`: a shell crosses itself, or the union
-// would not be manifold) or when it changes nothing. The shells are united in pairs, then the pairs in pairs: a large shell with many small ones
-// crossing it is corefined a few times, not once per small shell.
-core::Mesh group_union(const core::Mesh& m, const std::vector<Shell>& shells, const std::vector<int>& group,
-                       bool& refused) {
-  refused = false;
+// The group united, canonical, and how many of its pieces could not be united (`left`, 0 or at least 2). Shells are
+// united in pairs, then the pairs in pairs: a large shell with many small ones crossing it is corefined a few
+// times, not once per small shell. A pair whose union would not be a manifold surface (shells that share an edge)
+// stays two pieces and meets other partners on the next levels, until two levels unite nothing. Empty when
+// corefinement throws (a shell crosses itself: every shell of the group is left) or when nothing changed.
+core::Mesh group_union(const core::Mesh& m, const std::vector<Shell>& shells, const std::vector<int>& group, int& left) {
+  left = 0;
   std::vector<SurfaceMesh> level;
   std::size_t faces_in = 0;
   for (int s : group) {
@@ -224,29 +225,43 @@ core::Mesh group_union(const core::Mesh& m, const std::vector<Shell>& shells, co
     faces_in += level.back().number_of_faces();
   }
   try {
-    while (level.size() > 1) {
+    // a level that unites nothing is tried once more with every piece's partner shifted by one, then it stops
+    for (int idle = 0; idle < 2 && level.size() > 1;) {
+      bool united = false;
       std::vector<SurfaceMesh> next;
       for (std::size_t k = 0; k + 1 < level.size(); k += 2) {
         SurfaceMesh out;
-        if (!PMP::corefine_and_compute_union(level[k], level[k + 1], out,
-                                             CGAL::parameters::throw_on_self_intersection(true),
-                                             CGAL::parameters::throw_on_self_intersection(true))) {
-          refused = true;
-          return {};
+        if (PMP::corefine_and_compute_union(level[k], level[k + 1], out, CGAL::parameters::throw_on_self_intersection(true),
+                                            CGAL::parameters::throw_on_self_intersection(true))) {
+          next.push_back(std::move(out));
+          united = true;
+        } else {  // both corefined along their crossing, each still its own closed surface
+          next.push_back(std::move(level[k]));
+          next.push_back(std::move(level[k + 1]));
         }
-        next.push_back(std::move(out));
       }
       if (level.size() % 2) next.push_back(std::move(level.back()));
       level = std::move(next);
+      idle = united ? 0 : idle + 1;
+      if (!united) std::rotate(level.begin(), level.begin() + 1, level.end());
     }
   } catch (const std::exception&) {  // CGAL's Self_intersection_exception
-    refused = true;
+    left = static_cast<int>(group.size());
     return {};
   }
-  SurfaceMesh& all = level.front();
-  PMP::triangulate_faces(all);
-  if (all.number_of_faces() == faces_in) return {};  // boxes overlapped, solids did not touch
-  return canonical(to_core_mesh(all));
+  if (level.size() > 1) left = static_cast<int>(level.size());
+  core::Mesh all;
+  std::size_t faces_out = 0;
+  for (SurfaceMesh& piece : level) {
+    PMP::triangulate_faces(piece);
+    faces_out += piece.number_of_faces();
+    const core::Mesh c = to_core_mesh(piece);
+    const int base = static_cast<int>(all.vertices.size());
+    all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
+    for (const auto& t : c.triangles) all.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  }
+  if (level.size() == group.size() || faces_out == faces_in) return {};  // nothing united, or solids did not touch
+  return canonical(all);
 }
 }  // namespace
 
@@ -257,12 +272,10 @@ ShellUnion unite_crossing_shells(const core::Mesh& closed) {
   std::vector<bool> replaced(shells.size(), false);
   std::vector<core::Mesh> unions;
   for (const auto& group : overlapping_groups(shells)) {
-    bool refused = false;
-    core::Mesh u = group_union(closed, shells, group, refused);
-    if (u.triangles.empty()) {
-      if (refused) result.left_crossing += static_cast<int>(group.size());
-      continue;
-    }
+    int left = 0;
+    core::Mesh u = group_union(closed, shells, group, left);
+    result.left_crossing += left;
+    if (u.triangles.empty()) continue;
     for (int s : group) replaced[s] = true;
     result.united += static_cast<int>(group.size() - shells_of(u).size());
     unions.push_back(std::move(u));
