@@ -3,22 +3,22 @@
 #include <algorithm>
 #include <numeric>
 #include <tuple>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <cmath>
 #include <stdexcept>
 
 #include "pinch/geom/conrod.h"
 #include "pinch/geom/shell_union.h"
+#include "disjoint_sets.h"
+#include "surface_mesh.h"
 
 namespace pinch::geom {
 
 namespace {
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+using cgal::K;
+using cgal::SurfaceMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 // closed prism over a convex, counter-clockwise outline, from z0 to z1
@@ -60,23 +60,6 @@ SurfaceMesh boolean(SurfaceMesh a, SurfaceMesh b, bool unite, const char* what) 
   const bool ok = unite ? PMP::corefine_and_compute_union(a, b, out) : PMP::corefine_and_compute_difference(a, b, out);
   if (!ok) throw std::runtime_error(std::string("con-rod CSG failed at ") + what);
   return out;
-}
-
-core::Mesh to_core_mesh(const SurfaceMesh& sm) {
-  core::Mesh mesh;
-  std::vector<int> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
-  for (auto v : sm.vertices()) {
-    const auto& p = sm.point(v);
-    index[v.idx()] = static_cast<int>(mesh.vertices.size());
-    mesh.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  for (auto f : sm.faces()) {
-    int k = 0;
-    Eigen::Vector3i tri;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) tri[k++] = index[v.idx()];
-    mesh.triangles.push_back(tri);
-  }
-  return mesh;
 }
 
 // canonical order: CGAL's boolean operations give the same triangles in an order that varies from run to run
@@ -130,7 +113,7 @@ core::Mesh make_conrod_mesh(const ConrodSpec& s) {
   shank = boolean(shank, prism(pocket, -s.flange_half_thickness - 1.0, -s.web_half_thickness), false, "lower pocket");
   rod = boolean(rod, shank, true, "shank");
   PMP::triangulate_faces(rod);
-  return canonical(to_core_mesh(rod));
+  return canonical(cgal::to_mesh(rod));
 }
 
 
@@ -142,9 +125,11 @@ struct Shell {
   double volume6 = 0.0;
 };
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
+// `piece` after the vertices and triangles already in `all`
+void append(core::Mesh& all, const core::Mesh& piece) {
+  const int base = static_cast<int>(all.vertices.size());
+  all.vertices.insert(all.vertices.end(), piece.vertices.begin(), piece.vertices.end());
+  for (const auto& t : piece.triangles) all.triangles.push_back(t + Eigen::Vector3i::Constant(base));
 }
 
 // shells as the faces joined through shared vertices, in the order of their first face
@@ -193,24 +178,6 @@ std::vector<std::vector<int>> overlapping_groups(const std::vector<Shell>& shell
   return groups;
 }
 
-SurfaceMesh shell_mesh(const core::Mesh& m, const Shell& s) {
-  SurfaceMesh sm;
-  std::vector<int> index(m.vertices.size(), -1);
-  for (int f : s.faces) {
-    std::array<SurfaceMesh::Vertex_index, 3> v;
-    for (int k = 0; k < 3; ++k) {
-      int& i = index[m.triangles[f][k]];
-      if (i < 0) {
-        const auto& p = m.vertices[m.triangles[f][k]];
-        i = static_cast<int>(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
-      }
-      v[k] = SurfaceMesh::Vertex_index(i);
-    }
-    sm.add_face(v[0], v[1], v[2]);
-  }
-  return sm;
-}
-
 // The group united, canonical, and how many of its pieces could not be united (`left`, 0 or at least 2). Shells are
 // united in pairs, then the pairs in pairs: a large shell with many small ones crossing it is corefined a few
 // times, not once per small shell. A pair whose union would not be a manifold surface (shells that share an edge)
@@ -221,7 +188,7 @@ core::Mesh group_union(const core::Mesh& m, const std::vector<Shell>& shells, co
   std::vector<SurfaceMesh> level;
   std::size_t faces_in = 0;
   for (int s : group) {
-    level.push_back(shell_mesh(m, shells[s]));
+    level.push_back(cgal::to_surface_mesh(m, shells[s].faces));
     faces_in += level.back().number_of_faces();
   }
   try {
@@ -255,10 +222,7 @@ core::Mesh group_union(const core::Mesh& m, const std::vector<Shell>& shells, co
   for (SurfaceMesh& piece : level) {
     PMP::triangulate_faces(piece);
     faces_out += piece.number_of_faces();
-    const core::Mesh c = to_core_mesh(piece);
-    const int base = static_cast<int>(all.vertices.size());
-    all.vertices.insert(all.vertices.end(), c.vertices.begin(), c.vertices.end());
-    for (const auto& t : c.triangles) all.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+    append(all, cgal::to_mesh(piece));
   }
   if (level.size() == group.size() || faces_out == faces_in) return {};  // nothing united, or solids did not touch
   return canonical(all);
@@ -295,11 +259,7 @@ ShellUnion unite_crossing_shells(const core::Mesh& closed) {
       result.mesh.triangles.push_back(t);
     }
   }
-  for (const auto& u : unions) {
-    const int base = static_cast<int>(result.mesh.vertices.size());
-    result.mesh.vertices.insert(result.mesh.vertices.end(), u.vertices.begin(), u.vertices.end());
-    for (const auto& t : u.triangles) result.mesh.triangles.push_back(t + Eigen::Vector3i::Constant(base));
-  }
+  for (const auto& u : unions) append(result.mesh, u);
   return result;
 }
 

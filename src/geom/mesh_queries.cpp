@@ -4,15 +4,15 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
+
+#include "surface_mesh.h"
 
 namespace pinch::geom {
 
 namespace {
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+using cgal::K;
+using cgal::SurfaceMesh;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 using Side = CGAL::Side_of_triangle_mesh<SurfaceMesh, K>;
@@ -26,9 +26,7 @@ struct MeshQueries::Impl {
 
 MeshQueries::MeshQueries(const core::Mesh& closed) : impl_(new Impl) {
   auto& sm = impl_->mesh;
-  for (const auto& v : closed.vertices) sm.add_vertex(K::Point_3(v.x(), v.y(), v.z()));
-  for (const auto& t : closed.triangles)
-    sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
+  sm = cgal::to_surface_mesh(closed);
   impl_->tree.insert(faces(sm).first, faces(sm).second, sm);
   impl_->tree.accelerate_distance_queries();
   impl_->side = std::make_unique<Side>(impl_->tree);

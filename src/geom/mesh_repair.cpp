@@ -4,7 +4,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -13,7 +12,6 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/alpha_wrap_3.h>
@@ -28,50 +26,22 @@
 #include <queue>
 #include <stdexcept>
 
-#include "pinch/geom/mesh_queries.h"
 #include "pinch/geom/mesh_report.h"
 #include "pinch/geom/mesh_repair.h"
 #include "pinch/geom/shell_union.h"
+#include "stray_pieces.h"
 
 namespace pinch::geom {
 
 namespace {
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = K::Point_3;
-using SurfaceMesh = CGAL::Surface_mesh<Point>;
+using cgal::K;
+using cgal::Point;
+using cgal::SurfaceMesh;
+using cgal::to_mesh;
+using cgal::to_surface_mesh;
+using cgal::triangle;
 using Polygon = std::vector<std::size_t>;
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-SurfaceMesh to_surface_mesh(const core::Mesh& m) {
-  SurfaceMesh sm;
-  for (const auto& v : m.vertices) sm.add_vertex(Point(v.x(), v.y(), v.z()));
-  for (const auto& t : m.triangles)
-    sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
-  return sm;
-}
-
-core::Mesh to_mesh(const SurfaceMesh& sm) {
-  core::Mesh m;
-  std::vector<int> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
-  for (auto v : sm.vertices()) {
-    index[v.idx()] = static_cast<int>(m.vertices.size());
-    const Point& p = sm.point(v);
-    m.vertices.emplace_back(p.x(), p.y(), p.z());
-  }
-  for (auto f : sm.faces()) {
-    Eigen::Vector3i t;
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm))
-      if (k < 3) t[k++] = index[v.idx()];
-    if (k == 3) m.triangles.push_back(t);
-  }
-  return m;
-}
-
-K::Triangle_3 triangle(const SurfaceMesh& sm, SurfaceMesh::Face_index f) {
-  auto h = sm.halfedge(f);
-  return {sm.point(sm.source(h)), sm.point(sm.target(h)), sm.point(sm.target(sm.next(h)))};
-}
 
 // Two faces that meet only at one point where each has a corner cross nothing: CGAL reports them because the
 // corners are different vertices (a non-manifold vertex the repair split, or a double-sided export's pinched
@@ -99,115 +69,6 @@ int count_self_intersections(const SurfaceMesh& sm) {
   return crossing;
 }
 
-// The connected pieces that are stray (kStrayVolumeShare): closed, beside a closed piece that encloses volume,
-// enclosing at most that share of the largest one's, and touching no other piece (a fin or a tetrahedron pinched
-// onto the part at a split vertex is part of it). A pillow's two faces cancel exactly.
-struct StrayPieces {
-  std::vector<std::size_t> pieces;
-  int faces = 0;
-};
-// A small solid piece that crosses the rest of the part (points of its faces inside it and outside) is no speck: a
-// pin through a bore, a rib an assembly's export left as its own body. It stays, for the union of crossing shells.
-// Pieces of at most kStraySliverShare of the largest's volume (a pillow's is zero) are dropped as before.
-constexpr double kStraySliverShare = 1e-6;
-void keep_pieces_crossing_the_body(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece,
-                                   const std::vector<double>& volume6, double largest, std::vector<bool>& candidate) {
-  const std::size_t n = candidate.size();
-  std::vector<bool> solid_candidate(n, false);
-  bool any = false;
-  for (std::size_t i = 0; i < n; ++i) any |= solid_candidate[i] = candidate[i] && volume6[i] > kStraySliverShare * largest;
-  if (!any) return;
-  core::Mesh body;  // every piece but the candidates, as the inside test's solid
-  std::vector<int> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
-  for (auto f : sm.faces()) {
-    if (candidate[piece[f]]) continue;
-    Eigen::Vector3i t;
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
-      int& i = index[v.idx()];
-      if (i < 0) {
-        i = static_cast<int>(body.vertices.size());
-        body.vertices.emplace_back(sm.point(v).x(), sm.point(v).y(), sm.point(v).z());
-      }
-      t[k++] = i;
-    }
-    body.triangles.push_back(t);
-  }
-  if (body.triangles.empty()) return;
-  const MeshQueries inside(body);
-  // each face's corners, edge midpoints and centroid: a pin's corners may all stand outside the plate it crosses
-  const double w[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {.5, .5, 0}, {0, .5, .5}, {.5, 0, .5}, {1. / 3, 1. / 3, 1. / 3}};
-  std::vector<int> in(n, 0), out(n, 0);
-  for (auto f : sm.faces()) {
-    const std::size_t i = piece[f];
-    if (!solid_candidate[i]) continue;
-    const K::Triangle_3 t = triangle(sm, f);
-    for (const auto& c : w) {
-      const Eigen::Vector3d p = c[0] * Eigen::Vector3d(t[0].x(), t[0].y(), t[0].z()) +
-                                c[1] * Eigen::Vector3d(t[1].x(), t[1].y(), t[1].z()) +
-                                c[2] * Eigen::Vector3d(t[2].x(), t[2].y(), t[2].z());
-      ++(inside.inside(p) ? in : out)[i];
-    }
-  }
-  // partly inside: it crosses the body and stays; wholly inside, the union would only absorb it, so it goes
-  for (std::size_t i = 0; i < n; ++i)
-    if (solid_candidate[i] && in[i] > 0 && out[i] > 0) candidate[i] = false;
-}
-
-StrayPieces find_stray_pieces(const SurfaceMesh& sm, SurfaceMesh::Property_map<SurfaceMesh::Face_index, std::size_t> piece) {
-  const std::size_t n = PMP::connected_components(sm, piece);
-  if (n < 2) return {};
-  std::vector<double> volume6(n, 0.0);
-  std::vector<int> faces(n, 0);
-  std::vector<bool> closed(n, true);
-  const Point origin = sm.point(*sm.vertices().begin());  // near the part: no cancellation far from the file's origin
-  for (auto f : sm.faces()) {
-    const K::Triangle_3 t = triangle(sm, f);
-    const K::Vector_3 a = t[0] - origin, b = t[1] - origin, c = t[2] - origin;
-    volume6[piece[f]] += CGAL::scalar_product(a, CGAL::cross_product(b, c));
-    ++faces[piece[f]];
-  }
-  for (auto h : sm.halfedges())
-    if (sm.is_border(h)) closed[piece[sm.face(sm.opposite(h))]] = false;
-  double largest = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (closed[i]) largest = std::max(largest, std::abs(volume6[i]));
-  std::vector<bool> candidate(n, false);
-  for (std::size_t i = 0; i < n; ++i) candidate[i] = largest > 0 && closed[i] && std::abs(volume6[i]) <= kStrayVolumeShare * largest;
-  auto piece_of = [&](SurfaceMesh::Vertex_index v) {
-    for (auto h : CGAL::halfedges_around_target(v, sm))
-      if (!sm.is_border(h)) return piece[sm.face(h)];
-    return n;
-  };
-  std::map<Point, std::vector<std::size_t>> corners;  // of the candidates: few, and none on a clean part
-  for (auto v : sm.vertices())
-    if (!sm.is_isolated(v))
-      if (const std::size_t i = piece_of(v); i < n && candidate[i]) corners[sm.point(v)].push_back(i);
-  if (!corners.empty())
-    for (auto v : sm.vertices()) {
-      if (sm.is_isolated(v)) continue;
-      const auto it = corners.find(sm.point(v));
-      if (it == corners.end()) continue;
-      const std::size_t own = piece_of(v);
-      for (std::size_t i : it->second)
-        if (i != own) candidate[i] = false;
-    }
-  keep_pieces_crossing_the_body(sm, piece, volume6, largest, candidate);
-  StrayPieces out;
-  for (std::size_t i = 0; i < n; ++i)
-    if (candidate[i]) out.pieces.push_back(i), out.faces += faces[i];
-  return out;
-}
-
-// the stray pieces, dropped from the mesh when `drop` (the piece map is a property of the mesh, hence not const)
-StrayPieces stray_pieces(SurfaceMesh& sm, bool drop) {
-  auto piece = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:piece", 0).first;
-  const StrayPieces stray = find_stray_pieces(sm, piece);
-  if (drop && !stray.pieces.empty()) PMP::remove_connected_components(sm, stray.pieces, piece);
-  sm.remove_property_map(piece);
-  if (drop) sm.collect_garbage();
-  return stray;
-}
 
 }  // namespace
 
@@ -443,7 +304,7 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
     r.fill_faces += static_cast<int>(added.size());
   }
   // after the fills, which close a stray triangle or patch into a pillow
-  const StrayPieces stray = stray_pieces(sm, true);
+  const cgal::StrayPieces stray = cgal::stray_pieces(sm, true);
   r.stray_pieces += static_cast<int>(stray.pieces.size());
   r.stray_faces += stray.faces;
   if (r.holes_filled > 0 || r.openings_capped > 0) r.fill_self_intersections = std::max(0, count_self_intersections(sm) - crossings_before);
@@ -466,7 +327,7 @@ std::string remeshing_defect(const core::Mesh& mesh, int benign_crossings, int k
   int degenerate = 0;
   for (auto f : sm.faces()) degenerate += PMP::is_degenerate_triangle_face(f, sm);
   if (degenerate) return std::to_string(degenerate) + " faces have zero area";
-  if (const StrayPieces stray = stray_pieces(sm, false); !stray.pieces.empty())
+  if (const cgal::StrayPieces stray = cgal::stray_pieces(sm, false); !stray.pieces.empty())
     return std::to_string(stray.pieces.size()) + " pieces enclose almost no volume";
   if (const int crossing = known_crossings >= 0 ? known_crossings : count_self_intersections(sm); crossing > benign_crossings)
     return std::to_string(crossing) + " pairs of faces cross" +
@@ -499,7 +360,7 @@ RepairResult repair_mesh(const core::Mesh& welded, const RepairOptions& o) {
   // have every edge on two faces, but CGAL's surfaces refuse such a vertex until the repair splits it
   SurfaceMesh sm;
   if (topology.closed || !o.repair) sm = to_surface_mesh(welded);  // built once: the test below and the kept surface
-  const bool sound = topology.closed && sm.number_of_faces() == welded.triangles.size() && stray_pieces(sm, false).pieces.empty();
+  const bool sound = topology.closed && sm.number_of_faces() == welded.triangles.size() && cgal::stray_pieces(sm, false).pieces.empty();
   if (sound || !o.repair) {
     // a closed, consistently wound mesh is kept as it is (order included) unless its shells cross; so is any
     // mesh with --no-repair

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "disjoint_sets.h"
+
 namespace pinch::geom {
 
 namespace {
@@ -14,13 +16,6 @@ struct HalfEdge {
   bool operator<(const HalfEdge& o) const { return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : tri < o.tri; }
 };
 
-int find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-}  // namespace
-
-namespace {
 // boundary, non-manifold and inconsistently wound edges, and the shells (triangles joined by edges)
 void count_topology(const core::Mesh& mesh, MeshReport& r) {
   std::vector<HalfEdge> edges;
@@ -40,11 +35,11 @@ void count_topology(const core::Mesh& mesh, MeshReport& r) {
     if (n == 1) ++r.boundary_edges;
     if (n > 2) ++r.non_manifold_edges;
     if (n == 2 && edges[i].forward == edges[i + 1].forward) ++r.inconsistent_edges;
-    for (std::size_t k = i + 1; k < j; ++k) parent[find(parent, edges[k].tri)] = find(parent, edges[i].tri);
+    for (std::size_t k = i + 1; k < j; ++k) parent[find_root(parent, edges[k].tri)] = find_root(parent, edges[i].tri);
     i = j;
   }
   for (int t = 0; t < r.triangles; ++t)
-    if (find(parent, t) == t) ++r.shells;
+    if (find_root(parent, t) == t) ++r.shells;
   r.closed = r.boundary_edges == 0 && r.non_manifold_edges == 0 && r.inconsistent_edges == 0;
 
 }

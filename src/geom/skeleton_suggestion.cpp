@@ -1,9 +1,7 @@
 // Suggested skeletons: CGAL mean-curvature-flow skeletonization, then spur pruning and Douglas-Peucker straightening.
 // One of the few translation units that include CGAL (MCF and edge collapse are heavy templates: keep them here).
 #define CGAL_EIGEN3_ENABLED 1
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <algorithm>
@@ -20,12 +18,13 @@
 #include "pinch/geom/skeleton_refine.h"
 #include "pinch/geom/skeleton_suggestion.h"
 #include "pinch/geom/weld.h"
+#include "surface_mesh.h"
 
 namespace pinch::geom {
 
 namespace {
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+using cgal::K;
+using cgal::SurfaceMesh;
 using Mcf = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
 
 Eigen::Vector3d to_eigen(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
@@ -307,11 +306,7 @@ std::optional<Curve> mcf_curve(const core::Mesh& given, const SuggestOptions& op
     if (why = remeshing_defect(coarse); !why.empty()) return why = "its coarse wrap: " + why, std::nullopt;
   }
   const core::Mesh& surface = coarse.triangles.empty() ? given : coarse;
-  SurfaceMesh sm;
-  std::vector<SurfaceMesh::Vertex_index> vi;
-  vi.reserve(surface.vertices.size());
-  for (const auto& p : surface.vertices) vi.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
-  for (const auto& t : surface.triangles) sm.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+  SurfaceMesh sm = cgal::to_surface_mesh(surface);
   // CGAL's triangulations and remeshing draw from its default random generator: seed it, so that the same mesh
   // always gives the same skeleton (it is per thread)
   CGAL::get_default_random() = CGAL::Random(0);
