@@ -155,6 +155,25 @@ std::optional<std::string> lowered_ascii_stl(const std::string& path) {
   return lower_case(std::move(text));
 }
 
+// assimp's reason a file did not read, in a user's words where assimp's own mislead: a CAD file that its IFC reader
+// claims, or "no suitable reader" for a file of a format it reads but cut short
+std::string why_unreadable(const std::string& path, const Assimp::Importer& importer) {
+  const std::string ext = lower_case(std::filesystem::path(path).extension().string());
+  if (ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs")
+    return "a STEP or IGES CAD file, not a mesh: export the part from the CAD tool as STL, OBJ, PLY, 3MF or glTF";
+  const std::string why = importer.GetErrorString();
+  const bool known = !ext.empty() && importer.IsExtensionSupported(ext);
+  // a zip-based format (3MF) that is cut short is a file assimp "failed to open"
+  const bool no_reader = why.rfind("No suitable reader", 0) == 0, unopened = why.rfind("Failed to open file", 0) == 0;
+  if (known && (no_reader || (unopened && std::filesystem::is_regular_file(path))))
+    return "not a readable " + ext + " file: cut short or broken, or not the format its name says";
+  if (no_reader)
+    return (ext.empty() ? std::string("no mesh reader knows this file, which has no extension")
+                        : "no mesh reader for " + ext + " files") +
+           ": Pinch reads STL, OBJ, PLY, OFF, COLLADA, glTF, 3MF and assimp's other mesh formats";
+  return why.empty() ? "not a readable mesh" : why;
+}
+
 // Everything that touches assimp. It runs in a child process (import_mesh), so it only throws InputError for a
 // refusal; a crash, hang or runaway allocation inside assimp ends the child instead.
 RawMesh read_with_assimp(const std::string& path) {
@@ -167,9 +186,7 @@ RawMesh read_with_assimp(const std::string& path) {
   // abort the process (an assertion) on a face index past the vertices, which a truncated OFF or PLY produces
   auto check = [&](const aiScene* scene) {
     if (scene && scene->mRootNode) return scene;
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "not a readable mesh";
-    throw core::InputError(path, "mesh", why);
+    throw core::InputError(path, "mesh", why_unreadable(path, importer));
   };
   // assimp's OBJ reader fails on a path with ".." in it ("File read error"): it gets the path with them resolved
   std::error_code ec;

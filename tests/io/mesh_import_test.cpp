@@ -202,6 +202,30 @@ TEST(MeshImport, BadFilesGiveAnErrorNamingTheFile) {
 
 // A part exported far from the origin is rounded to the 32-bit floats' step there: a 40 mm box at 1e9 mm comes in
 // 64 mm across and is told so; at 1e5 mm (a step of 0.008 mm) it is not
+// where assimp's own words mislead, the reason is a user's: a STEP file (which assimp's IFC reader claims), a glTF
+// cut short ("no suitable reader" for a format it reads), a format no reader knows
+TEST(MeshImport, AnUnreadableFileIsToldWhatKindOfProblemItHas) {
+  const std::string dir = test::temp_dir();
+  write(dir + "/part.step", "ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\nENDSEC;\nEND-ISO-10303-21;\n");
+  write(dir + "/cut.gltf", gltf(dir, "cut", 0.03).substr(0, 120));
+  write(dir + "/cut.3mf", std::string("PK\x03\x04", 4) + std::string(40, 'x'));
+  write(dir + "/part.xyz123", "0 0 0\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"part.step", "a STEP or IGES CAD file, not a mesh"},
+      {"cut.gltf", "not a readable .gltf file: cut short or broken"},
+      {"cut.3mf", "not a readable .3mf file: cut short or broken"},
+      {"part.xyz123", "no mesh reader for .xyz123 files"}};
+  for (const auto& [name, reason] : cases) {
+    SCOPED_TRACE(name);
+    try {
+      io::import_mesh(dir + "/" + name, io::Units::kMillimetre);
+      ADD_FAILURE() << "no error";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(dir + "/" + name + ": mesh: " + reason), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(MeshImport, APartFarFromTheOriginIsToldItsFloatStep) {
   const std::string dir = test::temp_dir();
   const auto shifted = [](double offset) {

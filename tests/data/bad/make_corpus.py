@@ -159,6 +159,10 @@ gltf_box = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
             "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]}
 write("mesh", "gltf_missing_buffer.gltf", json.dumps(gltf_box))
 write("mesh", "gltf_truncated.gltf", json.dumps(gltf_box)[:120])
+# a CAD file where a mesh belongs (assimp's IFC reader claims STEP), a 3MF archive cut short, an unknown extension
+write("mesh", "cad_part.step", "ISO-10303-21;\nHEADER;\nFILE_NAME('part.step');\nENDSEC;\nDATA;\nENDSEC;\nEND-ISO-10303-21;\n")
+write("mesh", "zip_cut_short.3mf", b"PK\x03\x04" + b"\x14\x00" * 10)
+write("mesh", "unknown_format.xyz123", "0 0 0\n1 0 0\n0 1 0\n")
 gltf_box["buffers"][0]["uri"] = "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"
 gltf_box["accessors"][0]["count"] = 1000000000
 write("mesh", "gltf_accessor_past_buffer.gltf", json.dumps(gltf_box))
