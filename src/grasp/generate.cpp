@@ -162,7 +162,7 @@ core::GraspSet generate_grasps(const geom::Part& part, const core::Skeleton& ske
   core::GraspSet set;
   set.grid = plan_grid(part, skeleton, params);
   if (set.grid.paper_total > kMaxSamples)
-    throw core::InputError("", "delta_d", "the grid has " + std::to_string(set.grid.paper_total) + " samples, more than the limit of " +
+    throw core::InputError(part.file, "delta_d", "the grid has " + std::to_string(set.grid.paper_total) + " samples, more than the limit of " +
                                               std::to_string(kMaxSamples) + ": use a larger delta_d or larger angular steps" +
                                               units_hint(part, gripper));
   stamp_inputs(set, part, gripper, params);

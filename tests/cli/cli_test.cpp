@@ -75,7 +75,7 @@ TEST(Cli, BadInputGivesOneLineNamingTheFileAndNonZeroExit) {
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + dir + "/tiny.json -o " + dir + "/o.h5 --units mm", "tiny.json: max_opening"},
       {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --delta-d nan", "--delta-d"},
       {"export " + dir + "/garbage.stl -o " + dir + "/x.json", "garbage.stl: not a pinch grasp database"},
-      {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --units mm --delta-d 0.01", "delta_d: the grid has"},
+      {"generate " + kConrod + " -s " + kSkeleton + " -g " + kGripper + " -o " + dir + "/o.h5 --units mm --delta-d 0.01", "conrod.stl: delta_d: the grid has"},
       {"render --part " + kConrod + " --units mm --filter sparkly -o " + dir + "/o.png", "--filter: expected all, feasible"},
       {"render --part " + kConrod + " --units mm --colour-by quality -o " + dir + "/o.png", "--colour-by: expected a measure: q, r, Q, lambda, p_hold"},
   };

@@ -177,6 +177,7 @@ TEST(Generate, APartAThousandTimesTooLargeIsAskedAboutItsUnits) {
     ADD_FAILURE() << "no error";
   } catch (const core::InputError& e) {
     const std::string what = e.what();
+    EXPECT_EQ(what.rfind("conrod_in_um.stl: delta_d: the grid has ", 0), 0u) << what;  // the part's file and the field
     EXPECT_NE(what.find("more than the limit of"), std::string::npos) << what;
     EXPECT_NE(what.find("its thinnest extent 440 times the gripper's 50 mm opening: are its units right (--units)?"),
               std::string::npos) << what;
