@@ -58,6 +58,9 @@ asan_skips+='|Threads\.|Pick\.ThePlannerForHold|Pile\.RestingPartsBarelyInterpen
 asan_skips+='|Experiment\.SameResultsWithOneOrTwoThreads|pinch_thread_tests_NOT_BUILT'
 # the studio's whole loop on a real part by keys and buttons: its other scripts run here, this one in stage 1
 asan_skips+='|Studio\.WholeLoopOnARealPartWithKeysAndButtonsOnly)'
+# stage 1's measured times order this run, longest first, so that no long test starts last and runs alone
+mkdir -p build-asan/Testing/Temporary
+cp build/Testing/Temporary/CTestCostData.txt build-asan/Testing/Temporary/ 2>/dev/null || true
 run_ctest build-asan -E "$asan_skips"
 unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 
