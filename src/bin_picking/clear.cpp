@@ -12,7 +12,7 @@ PlannedPick first_untried_of(const std::vector<CandidateRating>& options, const 
       for (int g : option.best_first()) {
         const auto [part, at] = place(option, g);
         if (part < 0 || history.failed_parts.count(original[part]) != static_cast<std::size_t>(retry)) continue;
-        if (!history.failed.count({original[part], g})) return {part, g, false, at, option.lambda_of(g), option.is_turned(g)};
+        if (!history.failed.count({original[part], g})) return {part, g, false, at, option.lambda_of(g), option.is_turned(g), option.is_raised(g)};
       }
   return {};
 }
@@ -55,7 +55,8 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     const int part = next.part, grasp = next.grasp;
     if (part < 0) { out.stop = ClearStop::kNoOption; break; }
     const PickResult r = simulate_pick(model, bin, part, next.world_T_gripper, gripper, spec.pick, 0, true);
-    out.attempts.push_back({original[part], grasp, static_cast<int>(bin.poses.size()), r.outcome, next.pinned, next.lambda, next.turned});
+    out.attempts.push_back({original[part], grasp, static_cast<int>(bin.poses.size()), r.outcome, next.pinned, next.lambda,
+                            next.turned && !next.raised, next.raised});
     ++out.outcomes[static_cast<int>(r.outcome)];
     bin.poses = r.after;
     if (r.outcome == PickOutcome::kSuccess) {

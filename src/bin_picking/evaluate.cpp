@@ -27,6 +27,22 @@ collide::Blocker blocker_at(const collide::SceneCollider& scene, const Eigen::Is
   return blocked;
 }
 
+// Grasp g moved from its sampled pose to world_T_gripper: free there (its own part included) with contacts on both
+// fingers, it joins the candidate's free grasps with that pose and its λ there, found again from the mesh.
+void join_moved(const collide::SceneCollider& scene, const core::Pile& pile, const Eigen::Isometry3d& world_T_gripper, int g,
+                const EvaluateOptions& options, CandidateRating& c, bool raised) {
+  if (!blocker_at(scene, world_T_gripper, c.part, options, true).free()) return;
+  const Eigen::Isometry3d& P = pile.poses[c.part];
+  const Eigen::Isometry3d part_T_gripper = P.inverse() * world_T_gripper;
+  const grasp::PinchLine line = options.loads->line_at(part_T_gripper);
+  if (!line.valid) return;
+  c.blocked_by[g] = {};
+  c.free_grasps.push_back(g);
+  c.turned.emplace_back(g, part_T_gripper);
+  if (raised) c.raised.push_back(g);
+  c.free_lambda.push_back(options.loads->in_pile(line, P.linear()).lambda);
+}
+
 // Grasp g, eliminated as sampled, turned toward straight down: free there with contacts on both fingers, it joins
 // the candidate's free grasps with its turned pose and λ.
 void try_turned(const collide::SceneCollider& scene, const core::Pile& pile, const Eigen::Isometry3d& grasp, int g,
@@ -36,14 +52,26 @@ void try_turned(const collide::SceneCollider& scene, const core::Pile& pile, con
   const Eigen::Isometry3d& P = pile.poses[c.part];
   const Eigen::Isometry3d T = P * grasp;
   const Eigen::Isometry3d turned = turned_toward_down(T, P * loads.lines[g].origin, options.turn_to_down);
-  if (turned.isApprox(T, 0.0) || !blocker_at(scene, turned, c.part, options, true).free()) return;
-  const Eigen::Isometry3d part_T_gripper = P.inverse() * turned;
-  const grasp::PinchLine line = loads.line_at(part_T_gripper);
-  if (!line.valid) return;
-  c.blocked_by[g] = {};
-  c.free_grasps.push_back(g);
-  c.turned.emplace_back(g, part_T_gripper);
-  c.free_lambda.push_back(loads.in_pile(line, P.linear()).lambda);
+  if (!turned.isApprox(T, 0.0)) join_moved(scene, pile, turned, g, options, c, false);
+}
+
+// Grasp g, which the ground blocks as sampled, moved back along its approach just far enough that its lowest point
+// clears the ground by kRaiseClearance: free there, with contacts on both fingers (they now press nearer the
+// fingertips), it joins the candidate's free grasps with its raised pose and λ. A grasp whose approach is near
+// horizontal, or that would have to move further than its pads are long, is not raised.
+void try_raised(const collide::SceneCollider& scene, const core::Pile& pile, const Eigen::Isometry3d& grasp, int g,
+                const EvaluateOptions& options, CandidateRating& c) {
+  const GraspLoads& loads = *options.loads;
+  if (c.blocked_by[g].kind != collide::Blocker::Kind::kGround) return;
+  const Eigen::Isometry3d& P = pile.poses[c.part];
+  const Eigen::Isometry3d T = P * grasp;
+  const double down = -T.linear().col(2).z();  // how much of a move back along -a is upward
+  if (down < std::cos(kPlanReachCone * M_PI / 180.0)) return;
+  const double rise = kRaiseClearance - scene.lowest_point(T);
+  const double back = std::ceil(rise / down / kRaiseStep) * kRaiseStep;
+  const core::GraspRegion region = core::grasp_region(loads.gripper);
+  if (!(back > 0.0) || back > region.z_max - region.z_min) return;
+  join_moved(scene, pile, T * Eigen::Translation3d(0, 0, -back), g, options, c, true);
 }
 }  // namespace
 
@@ -64,6 +92,9 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
     }
     // turned only where no grasp is free as sampled: a turn that levels the pinching axis also tilts the pads
     // against a flat part's faces, and on the CAD con-rod such grasps turned out in MuJoCo where sampled ones held
+    // raised first: it keeps the sampled approach and pinching axis, and only slides the pads along the part
+    if (options.raise_off_ground && options.loads && c.free_grasps.empty())
+      for (std::size_t g = 0; g < grasps.size(); ++g) try_raised(scene, pile, grasps[g], static_cast<int>(g), options, c);
     for (std::size_t g = 0; turn && c.free_grasps.empty() && g < grasps.size(); ++g)
       try_turned(scene, pile, grasps[g], static_cast<int>(g), options, c);
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();
@@ -95,6 +126,8 @@ Eigen::Isometry3d CandidateRating::part_T_gripper(int g, const std::vector<Eigen
 
 bool CandidateRating::is_turned(int g) const { return turned_entry(turned, g) != turned.end(); }
 
+bool CandidateRating::is_raised(int g) const { return std::binary_search(raised.begin(), raised.end(), g); }
+
 std::vector<int> CandidateRating::best_first() const {
   std::vector<int> out = free_grasps;
   std::stable_partition(out.begin(), out.end(), [this](int g) { return g == best; });
@@ -116,6 +149,7 @@ EvaluateOptions planned_for_hold(EvaluateOptions base, const GraspLoads* loads, 
   base.approach_path = approach_path;
   base.closing_check = true;
   base.turn_to_down = kMostTurnToDown;
+  base.raise_off_ground = true;
   return base;
 }
 

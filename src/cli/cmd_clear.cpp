@@ -27,6 +27,7 @@ nlohmann::json clear_json(const bin_picking::ClearResult& r) {
     attempts.push_back({{"part", a.part}, {"grasp", a.grasp}, {"parts_left", a.left}, {"outcome", bin_picking::name(a.outcome)},
                         {"pinned", a.pinned}, {"turned", a.turned}});
     if (a.lambda >= 0.0) attempts.back()["lambda"] = a.lambda;
+    if (a.raised) attempts.back()["raised"] = true;  // only when raised: the files of picks that were not stay as they were
   }
   return {{"parts", r.parts}, {"cleared", r.cleared}, {"cleared_share", r.cleared_share()}, {"stop", bin_picking::name(r.stop)},
           {"outcomes", outcomes}, {"attempts", attempts}};

@@ -76,13 +76,14 @@ struct Picker {
   void pick(const char* name, const bin_picking::CandidateRating& option, int g, const std::vector<Eigen::Isometry3d>& grasps,
             const io::GraspSelection* scores) {
     const Eigen::Isometry3d part_T_gripper = option.part_T_gripper(g, grasps);
-    pick_at(name, option.part, g, in.pile.poses[option.part] * part_T_gripper, scores, option.is_turned(g) ? &part_T_gripper : nullptr);
+    pick_at(name, option.part, g, in.pile.poses[option.part] * part_T_gripper, scores, option.is_turned(g) ? &part_T_gripper : nullptr,
+            option.is_raised(g));
   }
 
   // the gripper at a world pose (planned on the true pose, or on an estimate of it) picking true part `part`; `turned`:
-  // the grasp turned toward straight down, as T_part_gripper
+  // the grasp moved from its sampled pose (turned toward straight down, or `raised` off the ground), as T_part_gripper
   void pick_at(const char* name, int part, int g, const Eigen::Isometry3d& world_T_gripper, const io::GraspSelection* scores,
-               const Eigen::Isometry3d* turned = nullptr) {
+               const Eigen::Isometry3d* turned = nullptr, bool raised = false) {
     const int every = o.frames.empty() ? 0 : static_cast<int>(std::lround(0.1 / spec.time_step));
     const bin_picking::PickResult r = bin_picking::simulate_pick(models.model, in.pile, part, world_T_gripper, in.gripper, spec, every);
     if (!o.frames.empty())
@@ -91,7 +92,8 @@ struct Picker {
                      {"lifted_mm", r.lifted}, {"hold_slip_mm", r.hold_slip}, {"hold_rotation_deg", r.hold_rotation},
                      {"grip_width_mm", r.grip_width}, {"mass_kg", r.mass}};
     if (scores) p["q"] = scores->grasps[g].q, p["r"] = scores->grasps[g].r, p["Q"] = scores->grasps[g].Q;
-    p["turned"] = turned != nullptr;
+    p["turned"] = turned != nullptr && !raised;
+    if (raised) p["raised"] = true;  // only when raised: the files of picks that were not stay as they were
     p["approach_tilt_deg"] = std::acos(std::clamp(-world_T_gripper.linear()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;  // from straight down
     std::string load;  // planned for hold: λ for the part as it lies, and the limit that binds
     if (const bin_picking::GraspLoads* loads = o.plan->loads()) {

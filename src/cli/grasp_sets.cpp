@@ -51,9 +51,11 @@ nlohmann::json rating_json(const bin_picking::PileRating& r, const std::vector<s
     list.push_back({{"rank", k + 1}, {"part", c.part}, {"free_grasps", c.free_grasps.size()}, {"best_grasp", c.best},
                     {"best_name", c.best >= 0 && c.best < static_cast<int>(names.size()) ? names[c.best] : ""},
                     {"free", c.free_grasps}});
-    if (!c.turned.empty()) {  // the free grasps that are free only turned toward straight down
+    if (!c.turned.empty()) {  // the free grasps that are free only moved: turned toward straight down, or raised
       list.back()["turned"] = nlohmann::json::array();
-      for (const auto& t : c.turned) list.back()["turned"].push_back(t.first);
+      for (const auto& t : c.turned)
+        if (!c.is_raised(t.first)) list.back()["turned"].push_back(t.first);
+      if (!c.raised.empty()) list.back()["raised"] = c.raised;
     }
   }
   return list;

@@ -24,9 +24,10 @@ inline std::string planned_for_hold_order() {
 }
 /// What else the planner for hold does, as the help and the output files say it.
 inline std::string planned_for_hold_checks() {
-  return "lift check, reach cone, approach path and closing check; on a part they leave no grasp, its grasps tried "
-         "again turned toward straight down by at most " + core::short_number(bin_picking::kMostTurnToDown) +
-         " rad, those options last";
+  return "lift check, reach cone, approach path and closing check; on a part they leave no grasp, the grasps the "
+         "ground blocks tried again raised off it (fingertips " + core::short_number(bin_picking::kRaiseClearance) +
+         " mm above it), failing that its grasps turned toward straight down by at most " +
+         core::short_number(bin_picking::kMostTurnToDown) + " rad, those options last";
 }
 
 class PlanFlag {

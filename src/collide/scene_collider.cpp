@@ -241,6 +241,20 @@ Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ign
   return {};
 }
 
+double SceneCollider::lowest_point(const Eigen::Isometry3d& world_T_gripper) const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (!impl_->solids.vertices[k].empty()) {
+      for (const auto& v : impl_->solids.vertices[k]) lowest = std::min(lowest, (world_T_gripper * v).z());
+      continue;
+    }
+    const core::GripperBox& box = impl_->solids.boxes[k];
+    const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(box.centre);
+    lowest = std::min(lowest, T.translation().z() - T.linear().row(2).cwiseAbs().dot(box.half_extent));
+  }
+  return lowest;
+}
+
 // the lowest-numbered part (not `ignore`) that a box meets: the first part whose bounds the box's own bounds
 // overlap, and whose triangles it meets
 int SceneCollider::box_part(const Eigen::Isometry3d& world_T_box, const Eigen::Vector3d& half_extent, int ignore) const {

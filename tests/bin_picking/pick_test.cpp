@@ -206,13 +206,21 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
       EXPECT_GE(down, std::cos(bin_picking::kPlanReachCone * M_PI / 180.0) - 1e-12);
       if (!c.is_turned(g)) continue;
       ++turned;
+      if (c.is_raised(g)) {  // raised off the ground: the sampled orientation, moved back along -a by whole steps
+        EXPECT_TRUE(at.linear().isApprox(grasps[g].linear(), 1e-12)) << "grasp " << g;
+        const double back = (grasps[g].inverse() * at).translation().z();
+        EXPECT_LT(back, 0.0);
+        EXPECT_NEAR(back / bin_picking::kRaiseStep, std::round(back / bin_picking::kRaiseStep), 1e-6);
+        EXPECT_GE(scene.lowest_point(pile.poses[c.part] * at), bin_picking::kRaiseClearance - 1e-9);
+        continue;
+      }
       EXPECT_LE(Eigen::AngleAxisd(at.linear() * grasps[g].linear().transpose()).angle(), bin_picking::kMostTurnToDown + 1e-9);
       EXPECT_GT(down, -(pile.poses[c.part] * grasps[g]).linear().col(2).z()) << "turned toward straight down";
     }
     EXPECT_DOUBLE_EQ(c.lambda, largest) << "its best grasp is its free grasp of largest lambda";
     EXPECT_DOUBLE_EQ(c.lambda_of(c.best), largest);
   }
-  EXPECT_GT(turned, 0) << "some grasps the checks eliminate as sampled are free turned";
+  EXPECT_GT(turned, 0) << "some grasps the checks eliminate as sampled are free moved (turned or raised)";
   EXPECT_EQ(paper.ranked.front().lambda_of(paper.ranked.front().best), -1.0) << "no loads, no lambda";
   // the clearing's choice carries the λ it was chosen by (written on each attempt of a clearing file)
   std::vector<int> original(pile.poses.size());

@@ -1,4 +1,4 @@
-// Grasps turned toward a straight-down pick: the turn's geometry, and a box whose tilted grasp the ground blocks.
+// Grasps moved online: turned toward a straight-down pick (its geometry, a tilted grasp of a box), raised off the ground.
 #include <gtest/gtest.h>
 
 #include "pinch/bin_picking/evaluate.h"
@@ -52,8 +52,9 @@ TEST(TurnToDown, APoseAlreadyDownOrWithAVerticalPinchingAxisIsLeftAsItIs) {
 
 // A 60 x 30 x 30 mm box on the ground, the grasp through its centre tilted about the gripper's third axis: the
 // fingertips are 10 mm below the centre, 5 mm above the ground, and 25 mm to either side, so a tilt of 0.3 rad
-// lowers one of them 7.4 mm, into the ground. The paper's evaluation says the ground blocks it; the planner for hold
-// turns it straight down, finds its contacts again, and picks it; a tilt of 0.9 rad is more than a turn takes back.
+// lowers one of them 7.4 mm, into the ground. The paper's evaluation says the ground blocks it; the planner for hold,
+// raising off the ground left out, turns it straight down, finds its contacts again, and picks it; a tilt of 0.9 rad
+// is more than a turn takes back. With raising on, the planner raises it first: it keeps its sampled orientation.
 TEST(TurnToDown, TheGroundBlocksATiltedGraspOfABoxAndThePlannerPicksItTurnedStraightDown) {
   const test::BoxPart box({60, 30, 30});
   const geom::Part part = geom::make_part(box.mesh, "box");
@@ -73,10 +74,16 @@ TEST(TurnToDown, TheGroundBlocksATiltedGraspOfABoxAndThePlannerPicksItTurnedStra
   EXPECT_EQ(paper.all[0].blocked_by[0], collide::Blocker{collide::Blocker::Kind::kGround});
   EXPECT_EQ(paper.valid_options(), 0);
 
-  const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
+  bin_picking::EvaluateOptions turn_only = bin_picking::planned_for_hold({}, &loads);
+  turn_only.raise_off_ground = false;
+  const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, turn_only);
   ASSERT_EQ(planned.valid_options(), 1);
   const bin_picking::CandidateRating& c = planned.ranked[0];
   EXPECT_EQ(c.free_grasps, std::vector<int>{0}) << "0.9 rad is more than kMostTurnToDown takes back";
+  EXPECT_FALSE(c.is_raised(0));
+  const bin_picking::PileRating raised = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
+  ASSERT_EQ(raised.valid_options(), 1);
+  EXPECT_TRUE(raised.ranked[0].is_raised(0));
   ASSERT_TRUE(c.is_turned(0));
   const Eigen::Isometry3d world_T_gripper = pile.poses[0] * c.part_T_gripper(0, grasps);
   EXPECT_NEAR(tilt_of(world_T_gripper), 0.0, 1e-9);
@@ -116,4 +123,54 @@ TEST(TurnToDown, APartWithAGraspFreeAsSampledIsNotTurnedAndTurnedOptionsRankLast
   EXPECT_EQ(options[0].part, 1);
   EXPECT_EQ(options[1].part, 0);
   EXPECT_EQ(options[2].part, 2);
+}
+
+// A 60 x 20 x 10 mm plate flat on the ground, gripped straight down through its centre: the fingertips reach 10 mm
+// past the grasp point, 5 mm into the ground, so the paper's evaluation says the ground blocks every such grasp. The
+// planner moves it back along its approach until the fingertips clear the ground by kRaiseClearance (6 mm, a whole
+// number of kRaiseSteps): the pads (10 mm past the grasp point to 10 mm short of it) then press the plate's sides from
+// 1 to 10 mm up, still through its centre of mass, so λ is the friction cone's 2μF against the weight, and Bullet
+// picks it. A grasp that would need more than its pads' length is not raised.
+TEST(TurnToDown, AFlatPartTheGroundBlocksIsPickedWithTheGraspRaisedOffTheGround) {
+  const test::BoxPart plate({60, 20, 10});
+  const geom::Part part = geom::make_part(plate.mesh, "plate");
+  const core::GripperSpec gripper;
+  const bin_picking::PileModel model(plate.mesh, plate.skeleton, Eigen::Vector3d::Zero());
+  core::Pile pile;
+  pile.poses = {test::on_ground(plate)};
+  const collide::SceneCollider scene(plate.mesh, pile.poses, gripper);
+  const Eigen::Isometry3d down = test::top_down({0, 0, 5});
+  ASSERT_NEAR(scene.lowest_point(down), -5.0, 1e-9) << "the fingertips 10 mm below the grasp point";
+  const std::vector<Eigen::Isometry3d> grasps{pile.poses[0].inverse() * down};
+  const bin_picking::PickSpec spec;
+  const bin_picking::GraspLoads loads = bin_picking::make_grasp_loads(part, gripper, core::Params{}.epsilon, spec, grasps);
+  ASSERT_TRUE(loads.lines[0].valid);
+
+  const bin_picking::PileRating paper = bin_picking::evaluate_pile(scene, pile, grasps, {});
+  EXPECT_EQ(paper.all[0].blocked_by[0], collide::Blocker{collide::Blocker::Kind::kGround});
+  EXPECT_EQ(paper.valid_options(), 0);
+
+  const bin_picking::PileRating planned = bin_picking::evaluate_pile(scene, pile, grasps, bin_picking::planned_for_hold({}, &loads));
+  ASSERT_EQ(planned.valid_options(), 1);
+  const bin_picking::CandidateRating& c = planned.ranked[0];
+  ASSERT_TRUE(c.is_raised(0));
+  EXPECT_TRUE(c.is_turned(0)) << "a raised grasp is picked at its moved pose";
+  const Eigen::Isometry3d world_T_gripper = pile.poses[0] * c.part_T_gripper(0, grasps);
+  EXPECT_TRUE(world_T_gripper.linear().isApprox(down.linear(), 1e-12)) << "the same approach and pinching axis";
+  EXPECT_NEAR(world_T_gripper.translation().z(), 5.0 + 6.0, 1e-9) << "moved back 6 mm along -a";
+  EXPECT_NEAR(scene.lowest_point(world_T_gripper), bin_picking::kRaiseClearance, 1e-9);
+  const double weight = loads.model.mass * (loads.model.gravity + loads.model.lift_acceleration);
+  EXPECT_NEAR(c.lambda_of(0), 2.0 * spec.mu * spec.finger_force / weight, 1e-6 * c.lambda_of(0));
+  const bin_picking::PickResult r = bin_picking::simulate_pick(model, pile, 0, world_T_gripper, gripper, spec);
+  EXPECT_EQ(r.outcome, bin_picking::PickOutcome::kSuccess) << bin_picking::name(r.outcome);
+  EXPECT_NEAR(r.grip_width, 20.0, 1.5);
+
+  // a gripper whose pads are 4 mm long: the 6 mm raise would leave them above the plate, so it stays blocked
+  core::GripperSpec short_pads = gripper;
+  short_pads.pad_length = 4.0;
+  const collide::SceneCollider short_scene(plate.mesh, pile.poses, short_pads);
+  const bin_picking::GraspLoads short_loads = bin_picking::make_grasp_loads(part, short_pads, core::Params{}.epsilon, spec, grasps);
+  const bin_picking::PileRating none =
+      bin_picking::evaluate_pile(short_scene, pile, grasps, bin_picking::planned_for_hold({}, &short_loads));
+  EXPECT_EQ(none.valid_options(), 0);
 }

@@ -17,12 +17,15 @@ struct CandidateRating {
   bool pinned = false;             ///< extra: lifted by lift_check mm it hits another part (buried under neighbours)
   double lambda = -1.0;            ///< with EvaluateOptions::loads: λ of `best` in the pile (-1: not computed)
   std::vector<double> free_lambda; ///< with loads: λ of each free grasp in the pile, as free_grasps (else empty)
-  /// with EvaluateOptions::turn_to_down: the free grasps that are free only turned toward straight down, each with
-  /// the T_part_gripper it is picked with, ascending by grasp
+  /// with EvaluateOptions::raise_off_ground or turn_to_down: the free grasps that are free only moved from their
+  /// sampled pose (raised off the ground, or turned toward straight down), each with the T_part_gripper it is picked
+  /// with, ascending by grasp
   std::vector<std::pair<int, Eigen::Isometry3d>> turned;
-  /// The pose free grasp g of `grasps` is picked with on this part: turned, or as in the set.
+  std::vector<int> raised;  ///< those of `turned` that are raised along -a, not turned, ascending
+  /// The pose free grasp g of `grasps` is picked with on this part: moved, or as in the set.
   Eigen::Isometry3d part_T_gripper(int g, const std::vector<Eigen::Isometry3d>& grasps) const;
-  bool is_turned(int g) const;  ///< free grasp g is picked turned
+  bool is_turned(int g) const;  ///< free grasp g is picked moved from its sampled pose (turned or raised)
+  bool is_raised(int g) const;  ///< free grasp g is picked raised off the ground
   /// λ of free grasp g in the pile, -1 when not computed or g is not free
   double lambda_of(int g) const;
   /// free_grasps with `best` first (the set's first free one, or with loads the one of largest λ), the rest in set order
@@ -44,6 +47,10 @@ struct EvaluateOptions {
   /// toward a straight-down pick by at most this (turn_to_down.h), its contacts and λ found again from the mesh; such
   /// an option ranks after every option of grasps as sampled
   double turn_to_down = 0.0;
+  /// (needs loads) on a candidate none of whose grasps is free as sampled, each grasp the ground blocks is checked
+  /// again moved back along its approach until its lowest point is kRaiseClearance above the ground, at most as far
+  /// as its pads are long, its contacts and λ found again from the mesh; tried before turning, ranked as turned
+  bool raise_off_ground = false;
   /// Beyond the paper: the set's contact patches (grasp_loads.h). Given, each candidate's best grasp is its free
   /// grasp with the largest λ for the part as it lies (ties: set order), and CandidateRating::lambda is that λ.
   const struct GraspLoads* loads = nullptr;
@@ -72,10 +79,15 @@ inline constexpr double kPlanReachCone = 60.0;  ///< deg: the planner's reach co
 /// mm: the planner's approach path check, as far back as a pick starts (PickSpec::standoff): a grasp free where it
 /// closes but reached past a neighbour's overhang ends as collided_on_approach
 inline constexpr double kPlanApproachPath = 100.0;
+/// mm: how far above the ground a raised grasp's lowest point ends (EvaluateOptions::raise_off_ground): a fingertip
+/// that grazes the floor drags on it as it closes. Raises are whole multiples of kRaiseStep, so equal inputs give
+/// equal poses.
+inline constexpr double kRaiseClearance = 1.0;
+inline constexpr double kRaiseStep = 0.5;  ///< mm
 /// The planner for picks that hold (beyond the paper): `base` with its options ranked by λ of their best free grasp
 /// as the part lies (`loads`: the set's contact patches), and the lift check, the reach cone, the approach path and
-/// the closing check applied to them; on a part they leave no grasp, its grasps are tried turned toward straight
-/// down by at most kMostTurnToDown.
+/// the closing check applied to them; on a part they leave no grasp, the grasps the ground blocks are tried raised
+/// off it, and failing that its grasps are tried turned toward straight down by at most kMostTurnToDown.
 EvaluateOptions planned_for_hold(EvaluateOptions base, const struct GraspLoads* loads, double lift_check = kPlanLiftCheck,
                                  double reach_cone_deg = kPlanReachCone, double approach_path = kPlanApproachPath);
 

@@ -85,6 +85,10 @@ class SceneCollider {
   /// finger short of it or is squeezed with it, which the open gripper's test cannot see.
   Blocker closing_blocker(const Eigen::Isometry3d& world_T_gripper, int ignore) const;
 
+  /// World z (mm) of the fully opened gripper's lowest point at world_T_gripper: a box solid's lowest corner, a
+  /// described hand's lowest mesh vertex. Below 0 the ground blocks it.
+  double lowest_point(const Eigen::Isometry3d& world_T_gripper) const;
+
   /// The same for a moved copy of part `index`: does it hit any other part? (lift_blocker is the online stage's
   /// buried test.)
   Blocker part_blocker(int index, const Eigen::Isometry3d& world_T_part) const;
