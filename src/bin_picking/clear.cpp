@@ -56,7 +56,7 @@ ClearResult clear_bin(const PileModel& model, const collide::PartModel& surface,
     if (part < 0) { out.stop = ClearStop::kNoOption; break; }
     const PickResult r = simulate_pick(model, bin, part, next.world_T_gripper, gripper, spec.pick, 0, true);
     out.attempts.push_back({original[part], grasp, static_cast<int>(bin.poses.size()), r.outcome, next.pinned, next.lambda,
-                            next.turned && !next.raised, next.raised});
+                            next.moved && !next.raised, next.raised});
     ++out.outcomes[static_cast<int>(r.outcome)];
     bin.poses = r.after;
     if (r.outcome == PickOutcome::kSuccess) {

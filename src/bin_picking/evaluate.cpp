@@ -90,11 +90,12 @@ PileRating evaluate_pile(const collide::SceneCollider& scene, const core::Pile& 
       c.free_grasps.push_back(static_cast<int>(g));
       if (options.loads) c.free_lambda.push_back(options.loads->in_pile(g, pile.poses[part].linear()).lambda);
     }
-    // turned only where no grasp is free as sampled: a turn that levels the pinching axis also tilts the pads
-    // against a flat part's faces, and on the CAD con-rod such grasps turned out in MuJoCo where sampled ones held
-    // raised first: it keeps the sampled approach and pinching axis, and only slides the pads along the part
+    // raised first, where no grasp is free as sampled: it keeps the sampled approach and pinching axis, and only
+    // slides the pads along the part
     if (options.raise_off_ground && options.loads && c.free_grasps.empty())
       for (std::size_t g = 0; g < grasps.size(); ++g) try_raised(scene, pile, grasps[g], static_cast<int>(g), options, c);
+    // turned only where none is free as sampled or raised: a turn that levels the pinching axis also tilts the pads
+    // against a flat part's faces, and on the CAD con-rod such grasps turned out in MuJoCo where sampled ones held
     for (std::size_t g = 0; turn && c.free_grasps.empty() && g < grasps.size(); ++g)
       try_turned(scene, pile, grasps[g], static_cast<int>(g), options, c);
     c.best = c.free_grasps.empty() ? -1 : c.free_grasps.front();

@@ -129,6 +129,11 @@ SceneCollider::SceneCollider(const PartModel& model, const std::vector<Eigen::Is
 SceneCollider::~SceneCollider() = default;
 
 namespace {
+// world z of the lowest corner of the box centred at world_T_box's origin along its axes, half extents `half`
+double box_lowest(const Eigen::Isometry3d& world_T_box, const Eigen::Vector3d& half) {
+  return world_T_box.translation().z() - world_T_box.linear().row(2).cwiseAbs().dot(half);
+}
+
 struct Query {
   int ignore;
   int hit = -1;
@@ -221,7 +226,7 @@ Blocker SceneCollider::blocker(const Eigen::Isometry3d& world_T_gripper, int ign
     const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(box.centre);
     Blocker hit;
     if (!impl_->walls.present) {  // only the ground: a corner below it exactly when the lowest one is
-      if (T.translation().z() - T.linear().row(2).cwiseAbs().dot(box.half_extent) < 0.0) hit = {Kind::kGround};
+      if (box_lowest(T, box.half_extent) < 0.0) hit = {Kind::kGround};
     } else {
       for (const auto& c : corners(T, box.half_extent))
         if (!(hit = below(c)).free()) break;
@@ -249,8 +254,7 @@ double SceneCollider::lowest_point(const Eigen::Isometry3d& world_T_gripper) con
       continue;
     }
     const core::GripperBox& box = impl_->solids.boxes[k];
-    const Eigen::Isometry3d T = world_T_gripper * Eigen::Translation3d(box.centre);
-    lowest = std::min(lowest, T.translation().z() - T.linear().row(2).cwiseAbs().dot(box.half_extent));
+    lowest = std::min(lowest, box_lowest(world_T_gripper * Eigen::Translation3d(box.centre), box.half_extent));
   }
   return lowest;
 }

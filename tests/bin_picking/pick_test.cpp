@@ -230,7 +230,7 @@ TEST(Pick, ThePlannerForHoldRanksTheConrodsOptionsByTheLambdaOfTheirBestGraspAsT
         return std::pair<int, Eigen::Isometry3d>{o.part, pile.poses[o.part] * o.part_T_gripper(g, grasps)};
       });
   EXPECT_EQ(next.part, planned.ranked.front().part);
-  EXPECT_EQ(next.turned, planned.ranked.front().is_turned(planned.ranked.front().best));
+  EXPECT_EQ(next.moved, planned.ranked.front().is_turned(planned.ranked.front().best));
   EXPECT_DOUBLE_EQ(next.lambda, planned.ranked.front().lambda);
 }
 

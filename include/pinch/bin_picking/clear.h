@@ -51,8 +51,8 @@ struct PlannedPick {
   bool pinned = false;
   Eigen::Isometry3d world_T_gripper = Eigen::Isometry3d::Identity();
   double lambda = -1.0;  ///< planned for hold: λ of the grasp for the part as it lies (-1: not computed)
-  bool turned = false;   ///< the grasp is moved from its sampled pose: turned, or raised (EvaluateOptions)
-  bool raised = false;   ///< the grasp is raised off the ground (EvaluateOptions::raise_off_ground)
+  bool moved = false;    ///< the grasp is picked moved from its sampled pose: turned toward straight down, or raised
+  bool raised = false;   ///< of those, raised off the ground (EvaluateOptions::raise_off_ground)
 };
 /// What a clearing has tried: the (original part, grasp) picks that failed, never tried again, and the original
 /// parts that failed since the last success, tried only when no other part has an untried grasp (tried again at
