@@ -4,38 +4,49 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "pinch/geom/inside.h"
 
 namespace pinch::geom {
 
 namespace {
+// a direction's sign fixed by the geometry, not by a solver: its largest component positive
+Eigen::Vector3d sign_fixed(const Eigen::Vector3d& e) {
+  int big = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(e[j]) > std::abs(e[big]) + 1e-12) big = j;
+  return e[big] < 0 ? Eigen::Vector3d(-e) : e;
+}
+
 double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
 }
 
-// principal axes (columns, largest spread first) of the solid's surface, area-weighted about the centre of mass
-Eigen::Matrix3d principal_axes(const core::Mesh& m, const Eigen::Vector3d& c) {
+// principal axes (columns, largest spread first) of the solid's surface, area-weighted about the centre of mass,
+// and their spreads (the covariance's eigenvalues, same order)
+Eigen::Matrix3d principal_axes(const core::Mesh& m, const Eigen::Vector3d& c, Eigen::Vector3d* spread = nullptr) {
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  // each triangle's exact second moment, A/12 (sum of p p^T + (sum of p)(sum of p)^T), so that the axes do not
+  // depend on how the surface is cut into triangles (corner-lumped weights put a cube's first axis on a diagonal)
   for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) {
     const auto& f = m.triangles[t];
     const double a = core::face_area(m, t);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d d = m.vertices[f[k]] - c;
-      cov += a / 3.0 * d * d.transpose();
+      cov += a / 12.0 * d * d.transpose();
+      sum += d;
     }
+    cov += a / 12.0 * sum * sum.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   Eigen::Matrix3d axes;
   for (int k = 0; k < 3; ++k) {
-    Eigen::Vector3d e = es.eigenvectors().col(2 - k);
-    // a sign fixed by the geometry, not by the solver: the largest component positive
-    int big = 0;
-    for (int j = 1; j < 3; ++j)
-      if (std::abs(e[j]) > std::abs(e[big]) + 1e-12) big = j;
-    axes.col(k) = e[big] < 0 ? Eigen::Vector3d(-e) : e;
+    axes.col(k) = sign_fixed(es.eigenvectors().col(2 - k));
+    if (spread) (*spread)[k] = es.eigenvalues()[2 - k];
   }
   return axes;
 }
@@ -44,6 +55,50 @@ std::pair<double, double> span_along(const core::Mesh& m, const Eigen::Vector3d&
   double lo = 0, hi = 0;
   for (const auto& v : m.vertices) lo = std::min(lo, (v - c).dot(e)), hi = std::max(hi, (v - c).dot(e));
   return {lo, hi};
+}
+
+// spreads this close are one eigenspace: the solver's axis within it is rounding noise
+constexpr double kSameSpread = 0.95;
+// a face within 5 degrees of parallel to an axis is one a pinch across that axis meets square on
+const double kParallelFace = std::sin(5.0 * M_PI / 180.0);
+// face normals within 5 degrees of one already tried are the same candidate
+const double kSameDirection = std::cos(5.0 * M_PI / 180.0);
+constexpr int kMostCandidateNormals = 32;
+
+// the area of the faces parallel to `d` (within kParallelFace): the faces pinches across it meet square on
+double parallel_area(const core::Mesh& m, const Eigen::Vector3d& d) {
+  double area = 0;
+  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
+    if (std::abs(core::face_normal(m, t).dot(d)) < kParallelFace) area += core::face_area(m, t);
+  return area;
+}
+
+// A part whose two largest spreads are equal (a cube, a puck, a hex nut) has no first principal axis: the solver's
+// pick is rounding noise, and a cube's came out along a body diagonal, where every pinch meets faces at 35 degrees
+// and nothing holds. The largest faces' normals that lie in that eigenspace are tried instead; one with twice the
+// solver's axis's parallel face area replaces it as the first axis.
+Eigen::Matrix3d settle_first_axis(const core::Mesh& m, Eigen::Matrix3d axes, const Eigen::Vector3d& spread) {
+  if (spread[1] < kSameSpread * spread[0]) return axes;
+  const bool all_three = spread[2] >= kSameSpread * spread[0];
+  std::vector<int> faces(m.triangles.size());
+  std::vector<double> area(m.triangles.size());
+  for (int t = 0; t < static_cast<int>(faces.size()); ++t) faces[t] = t, area[t] = core::face_area(m, t);
+  std::stable_sort(faces.begin(), faces.end(), [&](int a, int b) { return area[a] > area[b]; });
+  std::vector<Eigen::Vector3d> tried;
+  Eigen::Vector3d best = axes.col(0);
+  double best_area = parallel_area(m, best);
+  const double solver_area = best_area;
+  for (int t : faces) {
+    if (static_cast<int>(tried.size()) == kMostCandidateNormals) break;
+    const Eigen::Vector3d n = sign_fixed(core::face_normal(m, t));
+    if (!n.allFinite() || (!all_three && std::abs(n.dot(axes.col(2))) >= kParallelFace)) continue;
+    if (std::any_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& e) { return std::abs(e.dot(n)) > kSameDirection; }))
+      continue;
+    tried.push_back(n);
+    if (const double a = parallel_area(m, n); a > best_area) best = n, best_area = a;
+  }
+  if (best_area >= 2 * solver_area && best_area > 0) axes.col(0) = best;
+  return axes;
 }
 }  // namespace
 
@@ -94,7 +149,8 @@ Eigen::Vector3d principal_extents(const core::Mesh& solid, const Eigen::Vector3d
 }
 
 core::Skeleton principal_axes_skeleton(const core::Mesh& solid, const Eigen::Vector3d& c, double delta_d) {
-  const Eigen::Matrix3d axes = principal_axes(solid, c);
+  Eigen::Vector3d spread;
+  const Eigen::Matrix3d axes = settle_first_axis(solid, principal_axes(solid, c, &spread), spread);
   // one segment, centred on the centre of mass: a single segment keeps R (the mean surface distance to the
   // skeleton) large, so delta_theta = delta_d / R stays fine enough for 3 x 3 x 3 neighbourhoods; its length is a
   // whole number (at least 2) of delta_d steps, so that the middle position sits at the centre of mass

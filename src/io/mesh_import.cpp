@@ -368,8 +368,10 @@ Units guess_units(const Eigen::Vector3d& extent, double opening_mm, double thinn
     const double largest = extent.maxCoeff() * scale_of(u);
     if (largest >= kMinGuessedExtentMm && largest <= kMaxGuessedExtentMm && thinnest * scale_of(u) <= opening_mm) return u;
   }
-  // nothing a gripper could hold in any unit: the plain size rule
+  // nothing a gripper could hold in any unit: the plain size rule, but for a small part in mm (an M3 nut, a pin)
+  // that the gripper closes on, which read as inches (a 5 mm cube: 127 mm) it would not
   const double e = extent.maxCoeff();
+  if (e >= kMinHeldExtentMm && e < kMinGuessedExtentMm && thinnest <= opening_mm) return Units::kMillimetre;
   return e < 1.0 ? Units::kMetre : e < kMinGuessedExtentMm ? Units::kInch : Units::kMillimetre;
 }
 

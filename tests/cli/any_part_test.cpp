@@ -38,7 +38,7 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
                                       "conrod_scan_specks"};
   // the parts that truly cannot give a set, and the word their one-line refusal must hold
   const std::map<std::string, std::string> refusals = {
-      {"regulator_ariac", "robust"},     // a 70 mm block: the 50 mm fingers collide wherever its pegs fit between them
+      {"regulator_ariac", "max_opening"},  // a 70 x 115 mm block: the 50 mm fingers collide wherever they close on it
       {"dome_sheet_metres", "but its rim"},  // a 470 mm open sheet: the fingers reach it only at its rim
       {"cup_rolled_rim_metres", "max_opening"}};  // its suggestion is the cup's axis, and the cup is 95 mm across
 #if defined(PINCH_ADDRESS_SANITIZED) || defined(PINCH_THREAD_SANITIZED)

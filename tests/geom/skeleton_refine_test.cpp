@@ -56,3 +56,34 @@ TEST(SkeletonRefine, TheNutGetsOneAxisThroughItsCentreThatYieldsRobustGrasps) {
   const geom::SkeletonSuggestion again = geom::suggest_skeleton(nut);
   EXPECT_EQ(again.skeleton.nodes, g.skeleton.nodes);
 }
+
+namespace {
+// a cube of side `side` centred on the origin, turned by `turn`: twelve triangles, each face cut along the
+// diagonal that meets the corners (-,-,-) and (+,+,+), the cut that used to pull the first axis onto that diagonal
+core::Mesh turned_cube(double side, const Eigen::Matrix3d& turn) {
+  core::Mesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back(turn * (0.5 * side * Eigen::Vector3d(i & 4 ? 1 : -1, i & 2 ? 1 : -1, i & 1 ? 1 : -1)));
+  m.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                 {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  return m;
+}
+}  // namespace
+
+TEST(SkeletonRefine, ACubesAxisRunsAlongAFaceNormalHoweverItIsCutOrTurned) {
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (const Eigen::Matrix3d& r : {Eigen::Matrix3d(Eigen::Matrix3d::Identity()), turn}) {
+    const geom::Part cube = geom::make_part(turned_cube(38.0, r), "cube.stl");
+    const core::Skeleton s = geom::principal_axes_skeleton(cube.solid(), cube.report.centre_of_mass, 3.0);
+    ASSERT_EQ(s.segments.size(), 1u);
+    const Eigen::Vector3d axis = (s.nodes[1] - s.nodes[0]).normalized();
+    // along one of the turned cube's face normals, not a body diagonal (|cos| 0.577 to each)
+    const double along = (r.transpose() * axis).cwiseAbs().maxCoeff();
+    EXPECT_NEAR(along, 1.0, 1e-6);
+    // a 38 mm cube in 50 mm fingers: pinches across that axis meet two faces square on, and hold
+    core::GraspSet set = grasp::generate_grasps(
+        cube, s, describe::read_gripper_file(test::source_path("assets/grippers/parallel_jaw_50.json")), core::Params{});
+    grasp::score_grasps(set, core::Params{});
+    EXPECT_GT(set.scores.count(core::GraspScores::kRobust), 100u);
+  }
+}

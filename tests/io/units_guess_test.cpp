@@ -22,6 +22,12 @@ TEST(Units, GuessedFromTheSizeAndTheGrippersOpening) {
   // the gripper is the cue: an 11.5 mm part read as inches is 292 mm across, too wide to close on
   EXPECT_EQ(io::guess_units({11.5, 11.5, 11.5}, 50), Units::kMillimetre);
   EXPECT_EQ(io::guess_units({11.5, 11.5, 11.5}, 300), Units::kMillimetre);   // mm still comes first
+  // a part smaller than a bin's usual ones, that no unit makes bin-sized and the gripper can hold: its mm reading
+  // (as inches a 5 mm cube is 127 mm, wider than the opening; as metres 5 m)
+  EXPECT_EQ(io::guess_units({5.0, 5.0, 5.0}, 50), Units::kMillimetre);
+  EXPECT_EQ(io::guess_units({3.0, 3.0, 6.0}, 50), Units::kMillimetre);
+  EXPECT_EQ(io::guess_units({1.5, 1.5, 1.5}, 50), Units::kInch);       // 38 mm read as inches is bin-sized and fits
+  EXPECT_EQ(io::guess_units({2.5, 2.5, 2.5}, 30), Units::kMillimetre);  // 63.5 mm as inches: too wide for 30
   // nothing fits any unit: the size rule
   EXPECT_EQ(io::guess_units({0.5, 0.5, 0.5}, 1), Units::kMetre);
 }

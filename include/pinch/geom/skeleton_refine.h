@@ -16,7 +16,9 @@ int merge_straight_runs(core::Skeleton& skeleton, double tolerance, double max_t
 
 /// A compact part's skeleton: one segment through `centre_of_mass` along the first principal axis of `solid`
 /// (area-weighted, largest spread first) on which it fits: an even number of `delta_d` steps long, at most 90 % of
-/// the solid's extent on the shorter side, both ends inside `solid`. Empty when no axis takes 2 steps.
+/// the solid's extent on the shorter side, both ends inside `solid`. Empty when no axis takes 2 steps. When the two
+/// largest spreads are within 5 % (a cube, a puck), the first axis is the largest-face normal in their eigenspace with
+/// the most surface parallel to it, if that is at least twice the solver's axis's.
 /// Deterministic.
 core::Skeleton principal_axes_skeleton(const core::Mesh& solid, const Eigen::Vector3d& centre_of_mass, double delta_d);
 

@@ -26,12 +26,14 @@ struct ImportedMesh {
 
 /// Guessed units: a part's largest extent is kMinGuessedExtentMm to kMaxGuessedExtentMm (the largest part a bin
 /// of parts holds) and its thinnest section fits in `opening_mm` (the gripper can close on it somewhere). The first
-/// of mm, m and in that gives such a part wins; when none does, E < 1 is m, E < kMinGuessedExtentMm is in, else mm
+/// of mm, m and in that gives such a part wins; when none does, E < 1 is m, E < kMinGuessedExtentMm is in (but mm for
+/// a part of kMinHeldExtentMm or more that fits the opening in mm: an M3 nut, not a 127 mm block), else mm
 /// (E: the largest raw extent), so a part too large for any bin keeps its most plausible unit and its true size.
 /// `thinnest_raw` is the thinnest section in the file's numbers when known: 0 for an open sheet, whose rim any
 /// gripper reaches; negative: unknown, the bounding box's smallest extent stands in for it.
 constexpr double kMinGuessedExtentMm = 8.0;
 constexpr double kMaxGuessedExtentMm = 1000.0;
+constexpr double kMinHeldExtentMm = 2.0;
 Units guess_units(const Eigen::Vector3d& raw_extent, double opening_mm, double thinnest_raw = -1.0);
 
 /// Edges of a mesh that only one face uses, corners within 1e-6 of its size taken as one: an open surface has some.
