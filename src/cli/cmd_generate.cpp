@@ -150,12 +150,22 @@ Generated generate_and_score(const Opts& o, const Inputs& in) {
 }
 
 // a set with no contacts is an error; a widened grid and a set without robust grasps are warnings
-void check_result(const Opts& o, const core::GraspSet& set, std::vector<std::string>& warnings) {
-  if (set.count(core::GraspStatus::kContacts) == 0)
-    throw core::InputError(o.gripper, "max_opening",
-                           "the gripper closes on the part nowhere along the skeleton (" + std::to_string(set.samples.size()) +
-                               " samples: " + std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
-                               std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide)");
+void check_result(const Opts& o, const Inputs& in, const core::GraspSet& set, std::vector<std::string>& warnings) {
+  if (set.count(core::GraspStatus::kContacts) == 0) {
+    const std::size_t flat = set.count(core::GraspStatus::kOneSided);
+    // sections with no width along the pinch are a sheet's own fault, not the gripper's
+    const bool sheet = flat > set.count(core::GraspStatus::kCollision) + set.count(core::GraspStatus::kTooWide) &&
+                       in.part.report.boundary_edges > 0;
+    const std::string counts = " (" + std::to_string(set.samples.size()) + " samples: " +
+                               std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
+                               std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide, " +
+                               std::to_string(set.count(core::GraspStatus::kEmpty)) + " with nothing between the fingers, " +
+                               std::to_string(flat) + " touching one finger only)";
+    if (sheet)
+      throw core::InputError(o.part, "mesh", "an open surface with no thickness: the pads find nothing to squeeze anywhere "
+                                             "along the skeleton" + counts + "; export the part as a closed solid");
+    throw core::InputError(o.gripper, "max_opening", "the gripper closes on the part nowhere along the skeleton" + counts);
+  }
   if (set.grid.paper_total > set.grid.total) {
     warnings.push_back(o.output + ": the paper's density (dtheta = dphi = delta_d / R, R " + std::to_string(set.grid.average_radius) +
                        " mm) gives " + std::to_string(set.grid.paper_total) + " samples, more than the budget of " +
@@ -243,7 +253,7 @@ void run_generate(const Opts& o) {
   if (!o.json)
     for (const auto& w : in.warnings) std::cerr << "pinch: warning: " << w << "\n";
   const Generated r = generate_and_score(o, in);
-  check_result(o, r.set, in.warnings);
+  check_result(o, in, r.set, in.warnings);
   const std::string no_robust = grasp::explain_no_robust(r.set, in.params.rho);
   if (!no_robust.empty()) in.warnings.push_back(o.output + ": " + no_robust);
   io::write_grasp_db(o.output, r.set);

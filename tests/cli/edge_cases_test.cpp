@@ -123,6 +123,17 @@ TEST(EdgeCases, EachGetsAClearAnswer) {
   EXPECT_NE(last_line(out).find("max_opening: the gripper closes on the part nowhere"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/wide.h5"));
 
+  // a square of no thickness stored both ways round (a double-sided export of a sheet): the part's own fault, not
+  // the gripper's: refused naming the part file, nothing written
+  core::Mesh sheet;
+  sheet.vertices = {{-15, -15, 0}, {15, -15, 0}, {15, 15, 0}, {-15, 15, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}, {0, 3, 2}};
+  io::write_stl(dir + "/sheet.stl", sheet, "sheet");
+  EXPECT_EQ(run("generate " + dir + "/sheet.stl --units mm -s " + bar_skeleton(dir + "/sheet_s.json", 10) + " -g " + kGripper +
+                " -o " + dir + "/sheet.h5", &out), 2) << out;
+  EXPECT_NE(last_line(out).find("sheet.stl: mesh: an open surface with no thickness"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/sheet.h5"));
+
   // a skeleton outside the part: refused, naming the node
   io::write_stl(dir + "/bar.stl", test::box_mesh({0, 0, 0}, {60, 20, 10}), "bar");
   core::Skeleton outside;
