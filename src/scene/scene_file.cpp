@@ -30,12 +30,16 @@ std::string resolve(const std::string& base, const std::string& p) {
 
 SceneData load_scene_data(const Scene& s) {
   SceneData d;
-  if (!s.part.empty()) d.part = geom::load_part(s.part, io::parse_units(s.units));
+  // a picture does not show the self-intersection count, the slowest step of loading a scan
+  geom::LoadOptions load;
+  load.units = io::parse_units(s.units);
+  load.repair.count_self_intersections = false;
+  if (!s.part.empty()) d.part = geom::load_part(s.part, load);
   if (!s.pile.empty()) {
     d.pile = io::read_pile(s.pile);
     // the pile names its part as `pinch pile` was given it: from the working folder, else beside the pile file
     const std::string f = std::filesystem::exists(d.pile->part_file) ? d.pile->part_file : resolve(s.pile, d.pile->part_file);
-    if (!d.part) d.part = geom::load_part(f, io::parse_units(s.units));
+    if (!d.part) d.part = geom::load_part(f, load);
   }
   if (!s.skeleton.empty()) d.skeleton = io::read_skeleton(s.skeleton);
   if (!s.grasps.empty()) {
