@@ -120,7 +120,7 @@ pinch_module(geom
 # project's con-rod (exact CSG) and suggested skeletons (mean-curvature flow); the rest of geom builds without it
 pinch_module(geom_cgal
   SOURCES src/geom/conrod.cpp src/geom/csg.cpp src/geom/skeleton_suggestion.cpp src/geom/mesh_repair.cpp
-          src/geom/mesh_queries.cpp src/geom/stray_pieces.cpp src/geom/part.cpp
+          src/geom/mesh_queries.cpp src/geom/stray_pieces.cpp src/geom/t_junctions.cpp src/geom/part.cpp
   DEPS pinch_geom
   PRIVATE_DEPS CGAL::CGAL)
 # CGAL's templates take most of a sanitized build's time at -O2; -O1 is what sanitizers are usually run at

@@ -31,7 +31,7 @@ def js(text):
 def repairs(r):
     said = []
     for key, name in (("duplicate_faces", "dup. faces"), ("degenerate_faces", "degenerate"), ("reoriented_faces", "reoriented"),
-                      ("split_vertices", "split vertices"), ("stitched_edges", "stitched"), ("holes_filled", "holes filled"),
+                      ("split_vertices", "split vertices"), ("stitched_edges", "stitched"), ("t_junctions", "T-junctions closed"), ("holes_filled", "holes filled"),
                       ("openings_capped", "flat openings closed"),
                       ("holes_left", "holes left"), ("stray_pieces", "stray pieces dropped"), ("united_shells", "crossing shells united"),
                       ("crossing_shells_left", "crossing shells left"),

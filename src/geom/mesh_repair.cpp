@@ -30,6 +30,7 @@
 #include "pinch/geom/mesh_repair.h"
 #include "pinch/geom/shell_union.h"
 #include "stray_pieces.h"
+#include "t_junctions.h"
 
 namespace pinch::geom {
 
@@ -286,6 +287,7 @@ SurfaceMesh repaired(const core::Mesh& m, const RepairOptions& o, RepairReport& 
   r.stitched_edges += static_cast<int>(PMP::stitch_borders(sm));
   K::Iso_cuboid_3 all = CGAL::bounding_box(points.begin(), points.end());
   const double diagonal = std::sqrt(CGAL::squared_distance(all.min(), all.max()));
+  r.t_junctions += cgal::close_t_junctions(sm, kTJunctionTolerance * diagonal);
   const int crossings_before = CGAL::is_closed(sm) ? 0 : count_self_intersections(sm);
   cap_flat_openings(sm, o, diagonal, r);
   // holes: every boundary cycle, smallest first so the order of filling does not depend on the file's order

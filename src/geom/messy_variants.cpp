@@ -68,6 +68,20 @@ std::vector<MessyVariant> messy_variants(const core::Mesh& clean, unsigned seed)
   }
   out.push_back({"unshared_vertices", unshared, "mm", "every face with its own three vertices, moved by up to 1e-9 of the diagonal"});
 
+  // every other face cut in two at the midpoint of its first edge, the neighbour across that edge left whole
+  core::Mesh t_junctions = clean;
+  t_junctions.triangles.clear();
+  for (std::size_t i = 0; i < clean.triangles.size(); ++i) {
+    const auto& t = clean.triangles[i];
+    if (i % 2 == 1) { t_junctions.triangles.push_back(t); continue; }
+    const int mid = static_cast<int>(t_junctions.vertices.size());
+    t_junctions.vertices.push_back(0.5 * (clean.vertices[t[0]] + clean.vertices[t[1]]));
+    t_junctions.triangles.emplace_back(t[0], mid, t[2]);
+    t_junctions.triangles.emplace_back(mid, t[1], t[2]);
+  }
+  out.push_back({"t_junctions", t_junctions, "mm",
+                 "every other face cut in two at an edge's midpoint, its neighbour there left whole (T-junctions)"});
+
   for (const auto& [name, unit, scale] : {std::tuple{"inches", "in", 1 / 25.4}, std::tuple{"metres", "m", 1e-3}}) {
     core::Mesh scaled = clean;
     for (auto& v : scaled.vertices) v *= scale;

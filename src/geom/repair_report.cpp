@@ -15,6 +15,7 @@ std::vector<std::string> RepairReport::lines() const {
   add(reoriented_faces, "faces reoriented to agree with their neighbours");
   add(split_vertices, "non-manifold vertices split");
   add(stitched_edges, "border edge pairs stitched");
+  add(t_junctions, "T-junctions closed (a border vertex on another face's edge: the edge split there and stitched)");
   if (holes_filled > 0) out.push_back(std::to_string(holes_filled) + " holes filled with " + std::to_string(fill_faces) + " faces");
   if (openings_capped > 0)
     out.push_back(std::to_string(openings_capped) + " flat openings across " + std::to_string(capped_cycles) +
@@ -42,17 +43,17 @@ std::string RepairReport::to_json() const {
   char buf[1200];
   std::snprintf(buf, sizeof buf,
                 "{\"enabled\": %s, \"merged_vertices\": %d, \"degenerate_faces\": %d, \"duplicate_faces\": %d, "
-                "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"holes_filled\": %d, "
+                "\"reoriented_faces\": %d, \"split_vertices\": %d, \"stitched_edges\": %d, \"t_junctions\": %d, \"holes_filled\": %d, "
                 "\"fill_faces\": %d, \"openings_capped\": %d, \"capped_cycles\": %d, \"cap_faces\": %d, \"fill_self_intersections\": %d, \"holes_left\": %d, \"largest_hole_left_mm\": %.17g, \"stray_pieces\": %d, \"stray_faces\": %d, \"united_shells\": %d, \"crossing_shells_left\": %d, \"self_intersections\": %d, \"wrapped\": %s, "
                 "\"wrap_alpha_mm\": %.17g, \"wrap_offset_mm\": %.17g, \"wrap_distance_mm\": %.17g, \"wrap_triangles\": %d}",
                 enabled ? "true" : "false", merged_vertices, degenerate_faces, duplicate_faces, reoriented_faces,
-                split_vertices, stitched_edges, holes_filled, fill_faces, openings_capped, capped_cycles, cap_faces, fill_self_intersections, holes_left, largest_hole_left, stray_pieces, stray_faces, united_shells, crossing_shells_left, self_intersections,
+                split_vertices, stitched_edges, t_junctions, holes_filled, fill_faces, openings_capped, capped_cycles, cap_faces, fill_self_intersections, holes_left, largest_hole_left, stray_pieces, stray_faces, united_shells, crossing_shells_left, self_intersections,
                 wrapped ? "true" : "false", wrap_alpha, wrap_offset, wrap_distance, wrap_triangles);
   return buf;
 }
 
 bool RepairReport::changed() const {
-  return degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges ||
+  return degenerate_faces || duplicate_faces || reoriented_faces || split_vertices || stitched_edges || t_junctions ||
          holes_filled || openings_capped || stray_pieces || united_shells || wrapped;
 }
 

@@ -27,7 +27,7 @@ TEST(AnyPart, EveryMessyVariantAndRealPartReachesAnOnlineSetOrSaysWhyNot) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/parts")) files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  ASSERT_EQ(files.size(), 22u);  // the nut, 7 variants of each part, and the 7 hard parts
+  ASSERT_EQ(files.size(), 24u);  // the nut, 8 variants of each part, and the 7 hard parts
   if (std::filesystem::exists(test::shared_path("parts/real/SOURCES.md")))
     for (const char* f : {"conrod_ariac.stl", "regulator_ariac.stl", "bolt_m12_factory.obj", "gear_small_factory.obj",
                           "bracket_wrs.stl", "housing_cap_wrs.stl", "shaft_d_wrs.stl", "plate_featuretype_trimesh.stl"})

@@ -57,6 +57,24 @@ TEST(MeshRepair, DoubledFacesAreDroppedAndTheVolumeIsWhole) {
   }
 }
 
+// a face cut finer than its neighbour leaves a vertex on the neighbour's edge: every such edge was a border, the
+// con-rod came apart into 180 shells and its wrap (16 mm off the surface) weighed four times the part
+TEST(MeshRepair, TJunctionsAreClosedAndTheVolumeIsWhole) {
+  for (const auto* set : {&nut_variants(), &conrod_variants()}) {
+    const auto& v = variant(*set, "t_junctions");
+    const geom::Part p = geom::make_part(v.mesh, v.name);
+    EXPECT_TRUE(p.report.closed);
+    EXPECT_FALSE(p.repair.wrapped);
+    EXPECT_EQ(p.repair.holes_filled, 0);
+    EXPECT_GT(p.repair.t_junctions, 0);
+    EXPECT_EQ(p.report.shells, 1);
+    EXPECT_NEAR(p.report.volume, volume_of(variant(*set, "unshared_vertices").mesh), 1e-6 * p.report.volume);
+  }
+  // a part with true holes and no T-junction keeps its repair as it was: no snapping
+  const geom::Part holes = geom::make_part(variant(conrod_variants(), "punched_holes").mesh, "holes");
+  EXPECT_EQ(holes.repair.t_junctions, 0);
+}
+
 TEST(MeshRepair, ShuffledWindingIsReorientedOutwards) {
   const double clean = volume_of(geom::make_hex_nut_mesh());
   for (const auto* set : {&nut_variants(), &conrod_variants()}) {

@@ -32,6 +32,9 @@ constexpr double kWrapOffsetDivisor = 30.0;  ///< offset as a share of alpha (CG
 /// A closed piece of the surface whose enclosed volume is at most this share of the largest piece's is a stray
 /// piece: a scan's floating speck, or a stray triangle the hole filling closed into a flat pillow.
 constexpr double kStrayVolumeShare = 1e-3;
+/// A border vertex this share of the diagonal or nearer to a border edge lies on it (a T-junction): float rounding
+/// of a point computed on the edge, and no nearer than a real opening's rims come
+constexpr double kTJunctionTolerance = 1e-5;
 
 /// Every change the repair made, and what it found; zero means nothing of that kind.
 struct RepairReport {
@@ -42,6 +45,7 @@ struct RepairReport {
   int reoriented_faces = 0;     ///< faces whose winding was reversed to agree with their neighbours
   int split_vertices = 0;       ///< non-manifold vertices duplicated so that each fan is its own vertex
   int stitched_edges = 0;       ///< pairs of coincident border edges joined
+  int t_junctions = 0;          ///< border vertices on another border edge (kTJunctionTolerance): the edge split there, stitched
   int holes_filled = 0;         ///< boundary cycles closed by triangulation
   int fill_faces = 0;           ///< faces added to fill them
   /// flat openings closed whole: a large open cycle and the cycles in its plane within it (a lost face around its
