@@ -32,9 +32,10 @@ constexpr double kWrapOffsetDivisor = 30.0;  ///< offset as a share of alpha (CG
 /// A closed piece of the surface whose enclosed volume is at most this share of the largest piece's is a stray
 /// piece: a scan's floating speck, or a stray triangle the hole filling closed into a flat pillow.
 constexpr double kStrayVolumeShare = 1e-3;
-/// A border vertex this share of the diagonal or nearer to a border edge lies on it (a T-junction): float rounding
-/// of a point computed on the edge, and no nearer than a real opening's rims come
-constexpr double kTJunctionTolerance = 1e-5;
+/// A border vertex this share of the diagonal or nearer to a border edge lies on it (a T-junction): a few float
+/// roundings of a point computed on the edge of a part about the origin. Wider tolerances let CGAL's vertex-vertex
+/// snapping move nearby corners too (a con-rod cut at every face's midpoint then needed 7 holes filled, here none).
+constexpr double kTJunctionTolerance = 1e-7;
 
 /// Every change the repair made, and what it found; zero means nothing of that kind.
 struct RepairReport {
