@@ -152,13 +152,12 @@ Generated generate_and_score(const Opts& o, const Inputs& in) {
 // a set with no contacts is an error; a widened grid and a set without robust grasps are warnings
 void check_result(const Opts& o, const Inputs& in, const core::GraspSet& set, std::vector<std::string>& warnings) {
   if (set.count(core::GraspStatus::kContacts) == 0) {
+    const std::size_t collide = set.count(core::GraspStatus::kCollision), too_wide = set.count(core::GraspStatus::kTooWide);
     const std::size_t flat = set.count(core::GraspStatus::kOneSided);
     // sections with no width along the pinch are a sheet's own fault, not the gripper's
-    const bool sheet = flat > set.count(core::GraspStatus::kCollision) + set.count(core::GraspStatus::kTooWide) &&
-                       in.part.report.boundary_edges > 0;
-    const std::string counts = " (" + std::to_string(set.samples.size()) + " samples: " +
-                               std::to_string(set.count(core::GraspStatus::kCollision)) + " collide, " +
-                               std::to_string(set.count(core::GraspStatus::kTooWide)) + " too wide, " +
+    const bool sheet = flat > collide + too_wide && in.part.report.boundary_edges > 0;
+    const std::string counts = " (" + std::to_string(set.samples.size()) + " samples: " + std::to_string(collide) +
+                               " collide, " + std::to_string(too_wide) + " too wide, " +
                                std::to_string(set.count(core::GraspStatus::kEmpty)) + " with nothing between the fingers, " +
                                std::to_string(flat) + " touching one finger only)";
     if (sheet)

@@ -66,11 +66,11 @@ const double kSameDirection = std::cos(5.0 * M_PI / 180.0);
 constexpr int kMostCandidateNormals = 32;
 
 // the area of the faces parallel to `d` (within kParallelFace): the faces pinches across it meet square on
-double parallel_area(const core::Mesh& m, const Eigen::Vector3d& d) {
-  double area = 0;
-  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
-    if (std::abs(core::face_normal(m, t).dot(d)) < kParallelFace) area += core::face_area(m, t);
-  return area;
+double parallel_area(const std::vector<Eigen::Vector3d>& normal, const std::vector<double>& area, const Eigen::Vector3d& d) {
+  double sum = 0;
+  for (std::size_t t = 0; t < normal.size(); ++t)
+    if (std::abs(normal[t].dot(d)) < kParallelFace) sum += area[t];
+  return sum;
 }
 
 // A part whose two largest spreads are equal (a cube, a puck, a hex nut) has no first principal axis: the solver's
@@ -80,22 +80,25 @@ double parallel_area(const core::Mesh& m, const Eigen::Vector3d& d) {
 Eigen::Matrix3d settle_first_axis(const core::Mesh& m, Eigen::Matrix3d axes, const Eigen::Vector3d& spread) {
   if (spread[1] < kSameSpread * spread[0]) return axes;
   const bool all_three = spread[2] >= kSameSpread * spread[0];
+  // each face's normal and area once: every candidate's parallel area reads them all
   std::vector<int> faces(m.triangles.size());
+  std::vector<Eigen::Vector3d> normal(m.triangles.size());
   std::vector<double> area(m.triangles.size());
-  for (int t = 0; t < static_cast<int>(faces.size()); ++t) faces[t] = t, area[t] = core::face_area(m, t);
+  for (int t = 0; t < static_cast<int>(faces.size()); ++t)
+    faces[t] = t, normal[t] = core::face_normal(m, t), area[t] = core::face_area(m, t);
   std::stable_sort(faces.begin(), faces.end(), [&](int a, int b) { return area[a] > area[b]; });
   std::vector<Eigen::Vector3d> tried;
   Eigen::Vector3d best = axes.col(0);
-  double best_area = parallel_area(m, best);
+  double best_area = parallel_area(normal, area, best);
   const double solver_area = best_area;
   for (int t : faces) {
     if (static_cast<int>(tried.size()) == kMostCandidateNormals) break;
-    const Eigen::Vector3d n = sign_fixed(core::face_normal(m, t));
+    const Eigen::Vector3d n = sign_fixed(normal[t]);
     if (!n.allFinite() || (!all_three && std::abs(n.dot(axes.col(2))) >= kParallelFace)) continue;
     if (std::any_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& e) { return std::abs(e.dot(n)) > kSameDirection; }))
       continue;
     tried.push_back(n);
-    if (const double a = parallel_area(m, n); a > best_area) best = n, best_area = a;
+    if (const double a = parallel_area(normal, area, n); a > best_area) best = n, best_area = a;
   }
   if (best_area >= 2 * solver_area && best_area > 0) axes.col(0) = best;
   return axes;

@@ -34,7 +34,7 @@ constexpr double kWrapOffsetDivisor = 30.0;  ///< offset as a share of alpha (CG
 constexpr double kStrayVolumeShare = 1e-3;
 /// A border vertex this share of the diagonal or nearer to a border edge lies on it (a T-junction): a few float
 /// roundings of a point computed on the edge of a part about the origin. Wider tolerances let CGAL's vertex-vertex
-/// snapping move nearby corners too (a con-rod cut at every face's midpoint then needed 7 holes filled, here none).
+/// snapping move nearby corners as well, which opens gaps the hole filling then has to close.
 constexpr double kTJunctionTolerance = 1e-7;
 
 /// Every change the repair made, and what it found; zero means nothing of that kind.
